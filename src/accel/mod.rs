@@ -1,0 +1,5 @@
+//! Acceleration structure. The BVH sees only primitive bounds and an intersect callback.
+
+mod bvh;
+
+pub use bvh::{Bvh, Visit};

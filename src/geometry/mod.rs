@@ -1,0 +1,106 @@
+//! Primitive intersectors: each knows its bounds, its closest hit along a ray, and the surface
+//! (point, error bound, outward normals) at a hit. Nothing here knows about scenes or materials.
+//!
+//! Every intersector reports hits with `0 < t < t_max`; spawned rays avoid re-hitting the
+//! surface they leave by starting outside its error bound (`math::offset_origin`), never by a
+//! distance epsilon.
+
+mod boxes;
+mod plane;
+mod polygon;
+mod polyhedron;
+mod quadric;
+mod sphere;
+mod triangle;
+
+pub use boxes::AxisBox;
+pub use plane::Plane;
+pub use polygon::{centroid, newell_normal, Polygon};
+pub use polyhedron::Polyhedron;
+pub use quadric::Quadric;
+pub use sphere::Sphere;
+pub use triangle::{intersect_triangle, triangle_surface};
+
+use crate::math::DVec3;
+
+/// What an intersector reports: the ray parameter and enough to build the surface later
+/// (the face of a box or polyhedron, the barycentrics of a triangle).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct LocalHit {
+    pub t: f64,
+    pub face: u32,
+    pub uv: [f64; 2],
+}
+
+impl LocalHit {
+    #[inline]
+    pub fn at(t: f64) -> Self {
+        LocalHit { t, face: 0, uv: [0.0; 2] }
+    }
+}
+
+/// The surface at a hit. `p_err` bounds, per axis, how far the true surface point may be from
+/// `p`; `n` is the unit outward geometric normal and `ns` the unit outward shading normal.
+#[derive(Clone, Copy, Debug)]
+pub struct Surface {
+    pub p: DVec3,
+    pub p_err: DVec3,
+    pub n: DVec3,
+    pub ns: DVec3,
+}
+
+impl Surface {
+    pub fn flat(p: DVec3, p_err: DVec3, n: DVec3) -> Self {
+        Surface { p, p_err, n, ns: n }
+    }
+}
+
+/// Bound on the distance from `p` to the plane `x·n + c = 0` (n unit): the evaluated
+/// residual plus the rounding error of evaluating it (a 3-term dot product and one add: γ₄).
+#[inline]
+pub(crate) fn plane_distance_bound(p: DVec3, n: DVec3, c: f64) -> f64 {
+    let r = p.dot(n) + c;
+    r.abs() + crate::math::gamma(4) * (p.abs().dot(n.abs()) + c.abs())
+}
+
+/// Roots of a t² + b t + c = 0 without catastrophic cancellation: Kahan's fma discriminant
+/// and the near root from c/q. A zero `a` (the linear case) falls out as q/a = ±∞.
+#[inline]
+pub(crate) fn solve_quadratic(a: f64, b: f64, c: f64) -> Option<(f64, f64)> {
+    let w = 4.0 * a * c;
+    let e = (-4.0 * a).mul_add(c, w);
+    let disc = b.mul_add(b, -w) + e;
+    if disc < 0.0 || !disc.is_finite() {
+        return None;
+    }
+    let q = -0.5 * (b + disc.sqrt().copysign(b));
+    if q == 0.0 {
+        // b = 0 and disc = 0: either a double root at 0 or (a = 0) no equation at all.
+        return if a != 0.0 { Some((0.0, 0.0)) } else { None };
+    }
+    let (t0, t1) = (c / q, q / a);
+    Some(if t0 <= t1 { (t0, t1) } else { (t1, t0) })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn quadratic_roots_are_accurate_when_b_dominates() {
+        let (t0, t1) = solve_quadratic(1.0, 1e8, 1.0).unwrap();
+        assert!((t0 - -1e8).abs() / 1e8 < 1e-15);
+        assert!((t1 - -1e-8).abs() / 1e-8 < 1e-15);
+    }
+
+    #[test]
+    fn quadratic_with_zero_a_is_linear() {
+        let (t0, t1) = solve_quadratic(0.0, 2.0, -4.0).unwrap();
+        assert!(t0 == 2.0 || t1 == 2.0);
+    }
+
+    #[test]
+    fn quadratic_with_negative_discriminant_has_no_roots() {
+        assert!(solve_quadratic(1.0, 0.0, 1.0).is_none());
+    }
+}

@@ -1,0 +1,107 @@
+use super::{LocalHit, Surface};
+use crate::math::{gamma, Aabb, DVec3, Ray};
+
+#[derive(Clone, Copy, Debug)]
+pub struct Sphere {
+    pub center: DVec3,
+    pub radius: f64,
+}
+
+impl Sphere {
+    pub fn bounds(&self) -> Aabb {
+        let r = DVec3::splat(self.radius);
+        Aabb::new(self.center - r, self.center + r).padded(self.center.abs() * gamma(1))
+    }
+
+    /// Ray Tracing Gems ch. 7: the discriminant from the ray's closest approach to the centre
+    /// (r² − |l|² factored as (r − |l|)(r + |l|)), and the near root from c/q, so neither
+    /// tiny far spheres nor huge near ones lose their digits.
+    #[inline]
+    pub fn intersect(&self, ray: &Ray, t_max: f64) -> Option<LocalHit> {
+        let f = ray.origin - self.center;
+        let b = -f.dot(ray.dir);
+        let l = f + ray.dir * b;
+        let ll = l.length();
+        let disc = (self.radius - ll) * (self.radius + ll);
+        if disc < 0.0 {
+            return None;
+        }
+        let c = (f.length() - self.radius) * (f.length() + self.radius);
+        let q = b + disc.sqrt().copysign(b);
+        let (t0, t1) = if q == 0.0 { (0.0, 0.0) } else { (c / q, q) };
+        let (near, far) = if t0 <= t1 { (t0, t1) } else { (t1, t0) };
+        if near > 0.0 && near < t_max {
+            Some(LocalHit::at(near))
+        } else if far > 0.0 && far < t_max {
+            Some(LocalHit::at(far))
+        } else {
+            None
+        }
+    }
+
+    /// The hit point re-projected onto the sphere: its error is then γ₅·|p − c| (pbrt-v4),
+    /// plus one rounding for adding the centre back.
+    pub fn surface(&self, ray: &Ray, t: f64) -> Surface {
+        let local = ray.origin - self.center + ray.dir * t;
+        let local = local * (self.radius / local.length());
+        let p = self.center + local;
+        let p_err = local.abs() * gamma(5) + p.abs() * gamma(1);
+        Surface::flat(p, p_err, local / self.radius)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn unit() -> Sphere {
+        Sphere { center: DVec3::ZERO, radius: 1.0 }
+    }
+
+    #[test]
+    fn ray_from_outside_hits_the_near_side() {
+        let r = Ray::new(DVec3::new(0.0, 0.0, -5.0), DVec3::Z);
+        assert_eq!(unit().intersect(&r, f64::INFINITY).unwrap().t, 4.0);
+    }
+
+    #[test]
+    fn ray_from_inside_hits_the_far_side() {
+        let r = Ray::new(DVec3::ZERO, DVec3::X);
+        let h = unit().intersect(&r, f64::INFINITY).unwrap();
+        assert!((h.t - 1.0).abs() < 1e-15);
+        let s = unit().surface(&r, h.t);
+        assert!(s.n.dot(r.dir) > 0.0);
+    }
+
+    #[test]
+    fn ray_missing_and_ray_pointing_away_do_not_hit() {
+        let miss = Ray::new(DVec3::new(0.0, 2.0, -5.0), DVec3::Z);
+        let away = Ray::new(DVec3::new(0.0, 0.0, -5.0), -DVec3::Z);
+        assert!(unit().intersect(&miss, f64::INFINITY).is_none());
+        assert!(unit().intersect(&away, f64::INFINITY).is_none());
+    }
+
+    #[test]
+    fn tangent_ray_touches_at_one_point() {
+        let r = Ray::new(DVec3::new(0.0, 1.0, -5.0), DVec3::Z);
+        let h = unit().intersect(&r, f64::INFINITY).unwrap();
+        assert!((h.t - 5.0).abs() < 1e-7);
+    }
+
+    #[test]
+    fn t_max_cuts_off_hits() {
+        let r = Ray::new(DVec3::new(0.0, 0.0, -5.0), DVec3::Z);
+        assert!(unit().intersect(&r, 3.9).is_none());
+    }
+
+    #[test]
+    fn tiny_sphere_far_away_is_hit_accurately() {
+        let s = Sphere { center: DVec3::new(1e6, 1e6, 1e6), radius: 1e-4 };
+        let o = DVec3::new(1e6, 1e6, 1e6 - 10.0);
+        let r = Ray::new(o, DVec3::Z);
+        let h = s.intersect(&r, f64::INFINITY).unwrap();
+        assert!((h.t - (10.0 - 1e-4)).abs() < 1e-9);
+        let surf = s.surface(&r, h.t);
+        assert!(((surf.p - s.center).length() - 1e-4).abs() <= surf.p_err.length());
+    }
+}

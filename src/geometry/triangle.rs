@@ -1,0 +1,113 @@
+use super::{LocalHit, Surface};
+use crate::math::{gamma, DVec3, Ray};
+
+/// Watertight ray–triangle test (Woop, Benthin & Wald, JCGT 2013). The vertices are moved into
+/// a frame where the ray is the +z axis, and the three 2-D edge functions are evaluated
+/// there. An edge shared by two triangles gives exactly negated values in both (the same
+/// products, subtracted in the other order), so a ray through a shared edge or vertex can
+/// never slip between them. Barycentrics of v0, v1, v2 are returned in `uv` (b1, b2).
+#[inline]
+pub fn intersect_triangle(ray: &Ray, v0: DVec3, v1: DVec3, v2: DVec3, t_max: f64) -> Option<LocalHit> {
+    let [kx, ky, kz] = ray.perm.map(usize::from);
+    let s = ray.shear;
+    let a = v0 - ray.origin;
+    let b = v1 - ray.origin;
+    let c = v2 - ray.origin;
+    let (ax, ay) = (a[kx] - s.x * a[kz], a[ky] - s.y * a[kz]);
+    let (bx, by) = (b[kx] - s.x * b[kz], b[ky] - s.y * b[kz]);
+    let (cx, cy) = (c[kx] - s.x * c[kz], c[ky] - s.y * c[kz]);
+    let u = cx * by - cy * bx;
+    let v = ax * cy - ay * cx;
+    let w = bx * ay - by * ax;
+    if (u < 0.0 || v < 0.0 || w < 0.0) && (u > 0.0 || v > 0.0 || w > 0.0) {
+        return None;
+    }
+    let det = u + v + w;
+    if det == 0.0 {
+        return None;
+    }
+    let t_scaled = s.z * (u * a[kz] + v * b[kz] + w * c[kz]);
+    let t = t_scaled / det;
+    if !(t > 0.0 && t < t_max) {
+        return None;
+    }
+    let inv = 1.0 / det;
+    Some(LocalHit { t, face: 0, uv: [v * inv, w * inv] })
+}
+
+/// The hit point from the barycentrics (not from o + t·d): its error is bounded by
+/// γ₇·Σ|bᵢ·vᵢ| (pbrt-v4). `n` follows the winding, flipped to agree with the interpolated
+/// shading normal when vertex normals are given.
+#[inline]
+pub fn triangle_surface(v: [DVec3; 3], uv: [f64; 2], normals: Option<[DVec3; 3]>) -> Surface {
+    let b0 = 1.0 - uv[0] - uv[1];
+    let (t0, t1, t2) = (v[0] * b0, v[1] * uv[0], v[2] * uv[1]);
+    let p = t0 + t1 + t2;
+    let p_err = (t0.abs() + t1.abs() + t2.abs()) * gamma(7);
+    let mut n = (v[1] - v[0]).cross(v[2] - v[0]).normalize();
+    let ns = match normals {
+        Some(nv) => {
+            let ns = (nv[0] * b0 + nv[1] * uv[0] + nv[2] * uv[1]).normalize_or_zero();
+            if ns == DVec3::ZERO {
+                n
+            } else {
+                if ns.dot(n) < 0.0 {
+                    n = -n;
+                }
+                ns
+            }
+        }
+        None => n,
+    };
+    Surface { p, p_err, n, ns }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const V: [DVec3; 3] = [DVec3::new(0.0, 0.0, 0.0), DVec3::new(1.0, 0.0, 0.0), DVec3::new(0.0, 1.0, 0.0)];
+
+    fn down(x: f64, y: f64) -> Ray {
+        Ray::new(DVec3::new(x, y, 3.0), -DVec3::Z)
+    }
+
+    #[test]
+    fn ray_through_the_interior_hits_with_barycentrics() {
+        let h = intersect_triangle(&down(0.25, 0.25), V[0], V[1], V[2], f64::INFINITY).unwrap();
+        assert_eq!(h.t, 3.0);
+        assert_eq!(h.uv, [0.25, 0.25]);
+        let s = triangle_surface(V, h.uv, None);
+        assert_eq!(s.n, DVec3::Z);
+        assert!((s.p - DVec3::new(0.25, 0.25, 0.0)).length() < 1e-15);
+    }
+
+    #[test]
+    fn ray_outside_misses() {
+        assert!(intersect_triangle(&down(0.8, 0.8), V[0], V[1], V[2], f64::INFINITY).is_none());
+    }
+
+    #[test]
+    fn ray_parallel_to_the_plane_misses() {
+        let r = Ray::new(DVec3::new(-1.0, 0.2, 0.0), DVec3::X);
+        assert!(intersect_triangle(&r, V[0], V[1], V[2], f64::INFINITY).is_none());
+    }
+
+    #[test]
+    fn ray_through_a_shared_edge_hits_at_least_one_of_two_triangles() {
+        let q = DVec3::new(1.0, 1.0, 0.0);
+        for i in 0..100 {
+            let x = i as f64 / 100.0 + 0.003;
+            let r = down(x, 1.0 - x);
+            let a = intersect_triangle(&r, V[0], V[1], V[2], f64::INFINITY).is_some();
+            let b = intersect_triangle(&r, V[1], q, V[2], f64::INFINITY).is_some();
+            assert!(a || b, "leak at x = {x}");
+        }
+    }
+
+    #[test]
+    fn ray_from_the_back_hits_too() {
+        let r = Ray::new(DVec3::new(0.2, 0.2, -1.0), DVec3::Z);
+        assert_eq!(intersect_triangle(&r, V[0], V[1], V[2], f64::INFINITY).unwrap().t, 1.0);
+    }
+}

@@ -1,0 +1,52 @@
+use clap::{Parser, Subcommand};
+use raytree::film::BitDepth;
+use std::path::PathBuf;
+
+#[derive(Parser)]
+#[command(name = "raytree", version, about = "A recursive ray tracer as a render service, with per-pixel ray trees")]
+struct Cli {
+    #[command(subcommand)]
+    command: Option<Command>,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Render a scene to a PNG.
+    Render {
+        scene: PathBuf,
+        #[arg(short, long, default_value = "out.png")]
+        output: PathBuf,
+        /// Write a 16-bit PNG.
+        #[arg(long)]
+        sixteen_bit: bool,
+    },
+    /// Print the ray tree of one pixel as JSON.
+    Trace {
+        scene: PathBuf,
+        /// The pixel as X,Y (x to the right, y down from the top row).
+        #[arg(long)]
+        pixel: String,
+    },
+}
+
+fn main() {
+    let cli = match Cli::try_parse() {
+        Ok(c) => c,
+        Err(e) => {
+            let code = if e.use_stderr() { 2 } else { 0 };
+            let _ = e.print();
+            std::process::exit(code);
+        }
+    };
+    let result = match cli.command {
+        Some(Command::Render { scene, output, sixteen_bit }) => {
+            raytree::cli::render_command(&scene, &output, if sixteen_bit { BitDepth::Sixteen } else { BitDepth::Eight })
+        }
+        Some(Command::Trace { scene, pixel }) => raytree::cli::trace_command(&scene, &pixel),
+        None => Ok(()),
+    };
+    if let Err(e) = result {
+        eprintln!("error: {e}");
+        std::process::exit(e.exit_code());
+    }
+}

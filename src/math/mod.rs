@@ -1,0 +1,24 @@
+//! Rays, bounds, floating-point error bounds and sampling. Knows nothing of scenes.
+
+mod bounds;
+mod error;
+mod ray;
+mod rgb;
+mod sampling;
+
+pub use bounds::Aabb;
+pub use error::{gamma, offset_origin, UNIT_ROUNDOFF};
+pub use ray::Ray;
+pub use rgb::Rgb;
+pub use sampling::{pixel_samples, Rng, SamplePattern};
+
+pub use glam::DVec3;
+
+/// Any vector orthogonal to `n` (not normalised), robust for every direction.
+pub fn orthogonal(n: DVec3) -> DVec3 {
+    if n.x.abs() > n.z.abs() {
+        DVec3::new(-n.y, n.x, 0.0)
+    } else {
+        DVec3::new(0.0, -n.z, n.y)
+    }
+}

@@ -1,0 +1,148 @@
+//! Deterministic sample patterns: every pixel seeds its own generator from (seed, x, y), so a
+//! pixel's samples never depend on which thread renders it or in what order.
+
+/// SplitMix64: tiny, fast, and good enough to jitter samples (passes BigCrush as a stream).
+#[derive(Clone, Debug)]
+pub struct Rng(u64);
+
+impl Rng {
+    pub fn for_pixel(seed: u64, x: u32, y: u32) -> Self {
+        let mut r = Rng(seed ^ 0x9E37_79B9_7F4A_7C15);
+        let a = r.next_u64();
+        let mut r = Rng(a ^ ((x as u64) << 32 | y as u64).wrapping_mul(0xD1B5_4A32_D192_ED03));
+        r.next_u64();
+        r
+    }
+    #[inline]
+    pub fn next_u64(&mut self) -> u64 {
+        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        z ^ (z >> 31)
+    }
+    /// Uniform in [0, 1) with 53 random bits.
+    #[inline]
+    pub fn next_f64(&mut self) -> f64 {
+        (self.next_u64() >> 11) as f64 * (1.0 / (1u64 << 53) as f64)
+    }
+    /// Uniform integer in [0, n).
+    #[inline]
+    pub fn below(&mut self, n: u32) -> u32 {
+        ((self.next_u64() >> 32) * n as u64 >> 32) as u32
+    }
+}
+
+/// How the samples of one pixel are placed.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum SamplePattern {
+    /// One sample at the pixel centre.
+    Centre,
+    /// k×k jittered grid (n a perfect square).
+    Grid(u32),
+    /// n-rooks (Latin hypercube): one sample per row and per column stratum of an n×n grid.
+    Rooks(u32),
+}
+
+impl SamplePattern {
+    pub fn for_count(n: u32) -> Self {
+        let k = (n as f64).sqrt().round() as u32;
+        match n {
+            0 | 1 => SamplePattern::Centre,
+            _ if k * k == n => SamplePattern::Grid(k),
+            _ => SamplePattern::Rooks(n),
+        }
+    }
+    pub fn count(self) -> u32 {
+        match self {
+            SamplePattern::Centre => 1,
+            SamplePattern::Grid(k) => k * k,
+            SamplePattern::Rooks(n) => n,
+        }
+    }
+}
+
+/// Calls `f(px, py)` with the film position of every sample of pixel (x, y), in a fixed order.
+/// `scratch` holds the row permutation of the n-rooks pattern and is reused between pixels.
+#[inline]
+pub fn pixel_samples(
+    pattern: SamplePattern,
+    seed: u64,
+    x: u32,
+    y: u32,
+    scratch: &mut Vec<u32>,
+    mut f: impl FnMut(f64, f64),
+) {
+    let (fx, fy) = (x as f64, y as f64);
+    match pattern {
+        SamplePattern::Centre => f(fx + 0.5, fy + 0.5),
+        SamplePattern::Grid(k) => {
+            let mut rng = Rng::for_pixel(seed, x, y);
+            let inv = 1.0 / k as f64;
+            for j in 0..k {
+                for i in 0..k {
+                    let sx = (i as f64 + rng.next_f64()) * inv;
+                    let sy = (j as f64 + rng.next_f64()) * inv;
+                    f(fx + sx, fy + sy);
+                }
+            }
+        }
+        SamplePattern::Rooks(n) => {
+            let mut rng = Rng::for_pixel(seed, x, y);
+            scratch.clear();
+            scratch.extend(0..n);
+            for i in (1..n).rev() {
+                let j = rng.below(i + 1);
+                scratch.swap(i as usize, j as usize);
+            }
+            let inv = 1.0 / n as f64;
+            for i in 0..n {
+                let sx = (i as f64 + rng.next_f64()) * inv;
+                let sy = (scratch[i as usize] as f64 + rng.next_f64()) * inv;
+                f(fx + sx, fy + sy);
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn collect(n: u32) -> Vec<(f64, f64)> {
+        let mut v = Vec::new();
+        pixel_samples(SamplePattern::for_count(n), 7, 3, 4, &mut Vec::new(), |a, b| v.push((a, b)));
+        v
+    }
+
+    #[test]
+    fn one_sample_is_the_pixel_centre() {
+        assert_eq!(collect(1), vec![(3.5, 4.5)]);
+    }
+
+    #[test]
+    fn square_counts_give_one_sample_per_grid_cell() {
+        let s = collect(16);
+        assert_eq!(s.len(), 16);
+        for (idx, (px, py)) in s.iter().enumerate() {
+            let (i, j) = ((px - 3.0) * 4.0, (py - 4.0) * 4.0);
+            assert_eq!((i.floor() as usize, j.floor() as usize), (idx % 4, idx / 4));
+        }
+    }
+
+    #[test]
+    fn other_counts_are_latin_hypercube_stratified() {
+        let s = collect(5);
+        let mut rows: Vec<usize> = s.iter().map(|(_, py)| ((py - 4.0) * 5.0).floor() as usize).collect();
+        rows.sort();
+        assert_eq!(rows, vec![0, 1, 2, 3, 4]);
+    }
+
+    #[test]
+    fn samples_depend_only_on_seed_and_pixel() {
+        assert_eq!(collect(9), collect(9));
+        let mut other = Vec::new();
+        pixel_samples(SamplePattern::for_count(9), 8, 3, 4, &mut Vec::new(), |a, b| other.push((a, b)));
+        assert_ne!(collect(9), other);
+    }
+}

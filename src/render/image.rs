@@ -1,0 +1,141 @@
+//! The parallel render loop: tiles over rayon, a progress callback, a cancellation flag
+//! checked per tile, and the per-pixel sample loop shared with the ray-tree endpoint.
+
+use super::record::{NoRecord, Node, RayTree, Recorder};
+use super::stats::Stats;
+use super::tracer::{RayState, Tracer};
+use super::world::World;
+use crate::math::{pixel_samples, Rgb};
+use rayon::prelude::*;
+use serde::Serialize;
+use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
+
+const TILE: u32 = 16;
+
+/// A finished render: linear colours, top row first.
+#[derive(Clone, Debug)]
+pub struct Rendered {
+    pub width: u32,
+    pub height: u32,
+    pub pixels: Vec<Rgb>,
+    pub stats: Stats,
+}
+
+#[derive(Debug, thiserror::Error, PartialEq, Eq)]
+#[error("render cancelled")]
+pub struct Cancelled;
+
+/// Hooks a caller can give a render.
+#[derive(Default, Clone, Copy)]
+pub struct RenderControl<'a> {
+    /// Checked before each tile: once set, the render stops and returns `Cancelled`.
+    pub cancel: Option<&'a AtomicBool>,
+    /// Called with the fraction of tiles done, from worker threads.
+    pub progress: Option<&'a (dyn Fn(f64) + Sync)>,
+}
+
+/// Render the whole image on the current rayon pool.
+pub fn render(world: &World, control: RenderControl<'_>) -> Result<Rendered, Cancelled> {
+    let (w, h) = (world.camera.width, world.camera.height);
+    let tiles_x = w.div_ceil(TILE);
+    let tiles_y = h.div_ceil(TILE);
+    let n_tiles = (tiles_x * tiles_y) as usize;
+    let done = AtomicUsize::new(0);
+    let tiles: Vec<(Vec<Rgb>, Stats)> = (0..n_tiles)
+        .into_par_iter()
+        .map(|i| {
+            if control.cancel.is_some_and(|c| c.load(Ordering::Relaxed)) {
+                return Err(Cancelled);
+            }
+            let (tx, ty) = (i as u32 % tiles_x, i as u32 / tiles_x);
+            let (x0, y0) = (tx * TILE, ty * TILE);
+            let (x1, y1) = ((x0 + TILE).min(w), (y0 + TILE).min(h));
+            let mut tracer = Tracer::new(world);
+            let mut scratch = Vec::new();
+            let mut out = Vec::with_capacity(((x1 - x0) * (y1 - y0)) as usize);
+            for y in y0..y1 {
+                for x in x0..x1 {
+                    out.push(shade_pixel(&mut tracer, x, y, &mut scratch, &mut NoRecord, |_, _, _| {}));
+                }
+            }
+            let k = done.fetch_add(1, Ordering::Relaxed) + 1;
+            if let Some(p) = control.progress {
+                p(k as f64 / n_tiles as f64);
+            }
+            Ok((out, tracer.stats))
+        })
+        .collect::<Result<_, _>>()?;
+
+    let mut pixels = vec![Rgb::BLACK; (w * h) as usize];
+    let mut stats = Stats::default();
+    for (i, (tile, st)) in tiles.into_iter().enumerate() {
+        stats += st;
+        let (tx, ty) = (i as u32 % tiles_x, i as u32 / tiles_x);
+        let (x0, y0) = (tx * TILE, ty * TILE);
+        let tw = (x0 + TILE).min(w) - x0;
+        for (j, row) in tile.chunks(tw as usize).enumerate() {
+            let start = ((y0 + j as u32) * w + x0) as usize;
+            pixels[start..start + tw as usize].copy_from_slice(row);
+        }
+    }
+    Ok(Rendered { width: w, height: h, pixels, stats })
+}
+
+/// The mean of the samples of pixel (x, y). `after_sample(px, py, colour)` runs after each
+/// sample so a recorder can collect it; the render path passes a no-op.
+#[inline]
+fn shade_pixel<R: Recorder>(
+    tracer: &mut Tracer<'_>,
+    x: u32,
+    y: u32,
+    scratch: &mut Vec<u32>,
+    rec: &mut R,
+    mut after_sample: impl FnMut(&mut R, [f64; 2], Rgb),
+) -> Rgb {
+    let world = tracer.world;
+    let s = world.settings;
+    let mut sum = Rgb::BLACK;
+    pixel_samples(s.samples, s.seed, x, y, scratch, |px, py| {
+        let ray = world.camera.ray(px, py);
+        let c = tracer.trace(&ray, RayState::primary(), rec);
+        after_sample(rec, [px, py], c);
+        sum += c;
+    });
+    sum * (1.0 / s.samples.count() as f64)
+}
+
+#[derive(Clone, Debug, Serialize)]
+pub struct SampleTree {
+    pub position: [f64; 2],
+    pub color: Rgb,
+    pub ray: Node,
+}
+
+/// The ray tree of one pixel: the response of the trace endpoint.
+#[derive(Clone, Debug, Serialize)]
+pub struct PixelTree {
+    pub pixel: [u32; 2],
+    pub color: Rgb,
+    pub samples: Vec<SampleTree>,
+    /// Rays cast for this pixel.
+    pub stats: Stats,
+}
+
+/// Trace one pixel with the recording recorder. `x < width`, `y < height` (checked by the caller).
+pub fn trace_pixel(world: &World, x: u32, y: u32) -> PixelTree {
+    let mut tracer = Tracer::new(world);
+    let mut tree = RayTree::default();
+    let mut samples = Vec::new();
+    let color = shade_pixel(&mut tracer, x, y, &mut Vec::new(), &mut tree, |t, position, color| {
+        if let Some(ray) = t.take_root() {
+            samples.push(SampleTree { position, color, ray });
+        }
+    });
+    PixelTree { pixel: [x, y], color, samples, stats: tracer.stats }
+}
+
+/// The colour of one pixel on the render path (for tests comparing it with `trace_pixel`).
+pub fn pixel_color(world: &World, x: u32, y: u32) -> Rgb {
+    let mut tracer = Tracer::new(world);
+    shade_pixel(&mut tracer, x, y, &mut Vec::new(), &mut NoRecord, |_, _, _| {})
+}

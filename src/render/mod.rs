@@ -1,0 +1,13 @@
+//! The tracer and the render loop. Knows nothing of JSON or HTTP: it runs on a compiled `World`.
+
+mod image;
+pub mod record;
+pub mod stats;
+mod tracer;
+pub mod world;
+
+pub use image::{pixel_color, render, trace_pixel, Cancelled, PixelTree, RenderControl, Rendered, SampleTree};
+pub use record::{NoRecord, Node, RayTree, Recorder};
+pub use stats::Stats;
+pub use tracer::{RayState, Tracer};
+pub use world::World;

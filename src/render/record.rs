@@ -1,0 +1,212 @@
+//! What the tracer tells an observer about each ray. `NoRecord` is zero-sized with empty
+//! inline hooks, so the render path compiles to the tracer alone; `RayTree` builds the
+//! contract's NODE JSON.
+
+use crate::math::{DVec3, Ray, Rgb};
+use serde::Serialize;
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum RayKind {
+    Primary,
+    Reflection,
+    Refraction,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Termination {
+    Miss,
+    MaxDepth,
+    MinWeight,
+    TotalInternalReflection,
+}
+
+/// How a node came to be: everything its parent decided.
+#[derive(Clone, Copy, Debug)]
+pub struct NodeStart<'a> {
+    pub kind: RayKind,
+    pub channel: Option<u8>,
+    pub depth: u32,
+    pub weight: Rgb,
+    pub coefficient: Rgb,
+    pub ray: &'a Ray,
+    /// For refraction rays: the indices of refraction (from, to).
+    pub ior: Option<(f64, f64)>,
+}
+
+#[derive(Clone, Copy, Debug)]
+pub struct HitRecord<'a> {
+    pub object: u32,
+    pub name: Option<&'a str>,
+    pub primitive: Option<u32>,
+    pub t: f64,
+    pub point: DVec3,
+    pub normal: DVec3,
+    pub inside: bool,
+    pub material: &'a str,
+}
+
+#[derive(Clone, Copy, Debug)]
+pub struct ShadowRecord {
+    pub light: usize,
+    pub direction: DVec3,
+    pub distance: Option<f64>,
+    pub occluded_by: Option<u32>,
+    pub transmittance: Rgb,
+}
+
+pub trait Recorder {
+    /// True when the recorder keeps what it is told: the tracer then also finds the nearest
+    /// opaque occluder of a shadow ray instead of stopping at the first one it meets.
+    const RECORDS: bool;
+    fn begin(&mut self, start: NodeStart<'_>);
+    fn hit(&mut self, hit: HitRecord<'_>);
+    fn shadow(&mut self, shadow: ShadowRecord);
+    fn local(&mut self, local: Rgb);
+    fn end(&mut self, color: Rgb, terminated: Option<Termination>);
+}
+
+/// The render path's recorder: nothing, at no cost.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct NoRecord;
+
+impl Recorder for NoRecord {
+    const RECORDS: bool = false;
+    #[inline(always)]
+    fn begin(&mut self, _: NodeStart<'_>) {}
+    #[inline(always)]
+    fn hit(&mut self, _: HitRecord<'_>) {}
+    #[inline(always)]
+    fn shadow(&mut self, _: ShadowRecord) {}
+    #[inline(always)]
+    fn local(&mut self, _: Rgb) {}
+    #[inline(always)]
+    fn end(&mut self, _: Rgb, _: Option<Termination>) {}
+}
+
+#[derive(Clone, Debug, Serialize, PartialEq)]
+pub struct IorPair {
+    pub from: f64,
+    pub to: f64,
+}
+
+#[derive(Clone, Debug, Serialize, PartialEq)]
+pub struct HitJson {
+    pub object: u32,
+    pub name: Option<String>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub primitive: Option<u32>,
+    pub t: f64,
+    pub point: [f64; 3],
+    pub normal: [f64; 3],
+    pub inside: bool,
+    pub material: String,
+}
+
+#[derive(Clone, Debug, Serialize, PartialEq)]
+pub struct ShadowJson {
+    pub light: usize,
+    pub direction: [f64; 3],
+    /// Null for a directional light (at infinity).
+    pub distance: Option<f64>,
+    pub occluded_by: Option<u32>,
+    pub transmittance: Rgb,
+}
+
+/// One NODE of the contract's ray tree. `coefficient` and `ior` are additions: the factor
+/// this node's colour is multiplied by in its parent's, and the indices of refraction on
+/// both sides for refraction rays, so a client can check the colour sum and Snell's law.
+#[derive(Clone, Debug, Serialize, PartialEq)]
+pub struct Node {
+    pub kind: RayKind,
+    pub channel: Option<u8>,
+    pub depth: u32,
+    pub weight: Rgb,
+    pub coefficient: Rgb,
+    pub origin: [f64; 3],
+    pub direction: [f64; 3],
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub ior: Option<IorPair>,
+    pub hit: Option<HitJson>,
+    pub shadow_rays: Vec<ShadowJson>,
+    pub local: Rgb,
+    pub color: Rgb,
+    pub terminated: Option<Termination>,
+    pub children: Vec<Node>,
+}
+
+/// Builds the tree of one sample: a stack of open nodes, each closed into its parent.
+#[derive(Debug, Default)]
+pub struct RayTree {
+    open: Vec<Node>,
+    root: Option<Node>,
+}
+
+impl RayTree {
+    pub fn take_root(&mut self) -> Option<Node> {
+        self.open.clear();
+        self.root.take()
+    }
+}
+
+impl Recorder for RayTree {
+    const RECORDS: bool = true;
+    fn begin(&mut self, s: NodeStart<'_>) {
+        self.open.push(Node {
+            kind: s.kind,
+            channel: s.channel,
+            depth: s.depth,
+            weight: s.weight,
+            coefficient: s.coefficient,
+            origin: s.ray.origin.to_array(),
+            direction: s.ray.dir.to_array(),
+            ior: s.ior.map(|(from, to)| IorPair { from, to }),
+            hit: None,
+            shadow_rays: Vec::new(),
+            local: Rgb::BLACK,
+            color: Rgb::BLACK,
+            terminated: None,
+            children: Vec::new(),
+        });
+    }
+    fn hit(&mut self, h: HitRecord<'_>) {
+        if let Some(n) = self.open.last_mut() {
+            n.hit = Some(HitJson {
+                object: h.object,
+                name: h.name.map(str::to_owned),
+                primitive: h.primitive,
+                t: h.t,
+                point: h.point.to_array(),
+                normal: h.normal.to_array(),
+                inside: h.inside,
+                material: h.material.to_owned(),
+            });
+        }
+    }
+    fn shadow(&mut self, s: ShadowRecord) {
+        if let Some(n) = self.open.last_mut() {
+            n.shadow_rays.push(ShadowJson {
+                light: s.light,
+                direction: s.direction.to_array(),
+                distance: s.distance,
+                occluded_by: s.occluded_by,
+                transmittance: s.transmittance,
+            });
+        }
+    }
+    fn local(&mut self, local: Rgb) {
+        if let Some(n) = self.open.last_mut() {
+            n.local = local;
+        }
+    }
+    fn end(&mut self, color: Rgb, terminated: Option<Termination>) {
+        let Some(mut n) = self.open.pop() else { return };
+        n.color = color;
+        n.terminated = terminated;
+        match self.open.last_mut() {
+            Some(parent) => parent.children.push(n),
+            None => self.root = Some(n),
+        }
+    }
+}

@@ -1,0 +1,46 @@
+//! Ray counters, kept per worker and summed, so counting costs no synchronisation.
+
+use serde::Serialize;
+use std::ops::AddAssign;
+
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize)]
+pub struct RayCounts {
+    pub primary: u64,
+    pub shadow: u64,
+    pub reflection: u64,
+    pub refraction: u64,
+}
+
+impl RayCounts {
+    pub fn total(&self) -> u64 {
+        self.primary + self.shadow + self.reflection + self.refraction
+    }
+}
+
+/// Why branches of the ray tree ended.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize)]
+pub struct Terminations {
+    pub miss: u64,
+    pub max_depth: u64,
+    pub min_weight: u64,
+    pub total_internal_reflection: u64,
+}
+
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize)]
+pub struct Stats {
+    pub rays: RayCounts,
+    pub terminated: Terminations,
+}
+
+impl AddAssign for Stats {
+    fn add_assign(&mut self, o: Stats) {
+        self.rays.primary += o.rays.primary;
+        self.rays.shadow += o.rays.shadow;
+        self.rays.reflection += o.rays.reflection;
+        self.rays.refraction += o.rays.refraction;
+        self.terminated.miss += o.terminated.miss;
+        self.terminated.max_depth += o.terminated.max_depth;
+        self.terminated.min_weight += o.terminated.min_weight;
+        self.terminated.total_internal_reflection += o.terminated.total_internal_reflection;
+    }
+}

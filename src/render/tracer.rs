@@ -1,0 +1,367 @@
+//! The one recursive tracer of the contract's Shading section, generic over a recorder.
+
+use super::record::{HitRecord, NodeStart, RayKind, Recorder, ShadowRecord, Termination};
+use super::stats::Stats;
+use super::world::{LightKind, World};
+use crate::accel::Visit;
+use crate::material::{fresnel_dielectric, reflect, refract, Material};
+use crate::math::{gamma, offset_origin, DVec3, Ray, Rgb};
+
+/// Nested transparent media the ray is inside, innermost last (material indices). Fixed
+/// size so spawning a ray allocates nothing; deeper nesting than this is treated as leaving
+/// into the innermost medium still recorded.
+#[derive(Clone, Copy, Debug)]
+pub struct Media {
+    stack: [u32; Media::CAP],
+    len: u8,
+}
+
+impl Media {
+    const CAP: usize = 8;
+    pub const EMPTY: Media = Media { stack: [0; Media::CAP], len: 0 };
+
+    #[inline]
+    fn ior(&self, world: &World, channel: usize) -> f64 {
+        match self.len {
+            0 => 1.0,
+            n => world.materials[self.stack[n as usize - 1] as usize].ior.channel(channel),
+        }
+    }
+    #[inline]
+    fn entered(mut self, material: u32) -> Media {
+        if (self.len as usize) < Media::CAP {
+            self.stack[self.len as usize] = material;
+            self.len += 1;
+        }
+        self
+    }
+    #[inline]
+    fn left(mut self, material: u32) -> Media {
+        let n = self.len as usize;
+        if let Some(i) = self.stack[..n].iter().rposition(|&m| m == material) {
+            self.stack.copy_within(i + 1..n, i);
+            self.len -= 1;
+        }
+        self
+    }
+}
+
+/// Everything a ray inherits from its parent.
+#[derive(Clone, Copy, Debug)]
+pub struct RayState {
+    pub kind: RayKind,
+    pub channel: Option<u8>,
+    pub depth: u32,
+    pub weight: Rgb,
+    pub coefficient: Rgb,
+    pub media: Media,
+    pub ior: Option<(f64, f64)>,
+}
+
+impl RayState {
+    pub fn primary() -> Self {
+        RayState {
+            kind: RayKind::Primary,
+            channel: None,
+            depth: 0,
+            weight: Rgb::WHITE,
+            coefficient: Rgb::WHITE,
+            media: Media::EMPTY,
+            ior: None,
+        }
+    }
+}
+
+pub struct Tracer<'w> {
+    pub world: &'w World,
+    pub stats: Stats,
+}
+
+impl<'w> Tracer<'w> {
+    pub fn new(world: &'w World) -> Self {
+        Tracer { world, stats: Stats::default() }
+    }
+
+    /// The colour seen along `ray`: step 1–5 of the contract's `intensity`.
+    pub fn trace<R: Recorder>(&mut self, ray: &Ray, st: RayState, rec: &mut R) -> Rgb {
+        let world = self.world;
+        let s = &world.settings;
+        rec.begin(NodeStart {
+            kind: st.kind,
+            channel: st.channel,
+            depth: st.depth,
+            weight: st.weight,
+            coefficient: st.coefficient,
+            ray,
+            ior: st.ior,
+        });
+        if st.depth > s.max_depth {
+            self.stats.terminated.max_depth += 1;
+            rec.end(world.background, Some(Termination::MaxDepth));
+            return world.background;
+        }
+        if st.weight.max_channel() < s.min_weight {
+            self.stats.terminated.min_weight += 1;
+            rec.end(world.background, Some(Termination::MinWeight));
+            return world.background;
+        }
+        match st.kind {
+            RayKind::Primary => self.stats.rays.primary += 1,
+            RayKind::Reflection => self.stats.rays.reflection += 1,
+            RayKind::Refraction => self.stats.rays.refraction += 1,
+        }
+
+        let Some(hit) = world.geometry.closest(ray, f64::INFINITY) else {
+            self.stats.terminated.miss += 1;
+            let c = self.escaped(ray.dir);
+            rec.end(c, Some(Termination::Miss));
+            return c;
+        };
+
+        let surf = world.geometry.surface(ray, &hit);
+        let object = world.geometry.object(hit.prim);
+        let info = &world.objects[object as usize];
+        let mat_index = info.material;
+        let mat = &world.materials[mat_index as usize];
+        let inside = ray.dir.dot(surf.n) > 0.0;
+        let (ng, ns) = if inside { (-surf.n, -surf.ns) } else { (surf.n, surf.ns) };
+        // An interpolated normal can tilt away from the viewer at a silhouette; shade with
+        // the geometric one there, as refraction needs a normal facing the ray.
+        let ns = if ray.dir.dot(ns) < 0.0 { ns } else { ng };
+        if R::RECORDS {
+            rec.hit(HitRecord {
+                object,
+                name: info.name.as_deref(),
+                primitive: if info.is_mesh { world.geometry.mesh_triangle(hit.prim) } else { None },
+                t: hit.local.t,
+                point: ray.at(hit.local.t),
+                normal: ns,
+                inside,
+                material: &world.material_names[mat_index as usize],
+            });
+        }
+
+        let base = match &mat.texture {
+            Some(tex) => {
+                // Nudged inside the surface by the error bound, so a plane on a cell boundary
+                // reads one cell and never flickers.
+                let p_in = offset_origin(surf.p, surf.p_err, surf.n, -surf.n);
+                mat.color * tex.at(p_in)
+            }
+            None => mat.color,
+        };
+
+        let local = self.local(ray, &surf.p, surf.p_err, ng, ns, mat, base, rec);
+        rec.local(local);
+        let mut color = local;
+
+        // Coefficients of the recursive rays (the contract's Ks / Kt, or the Fresnel split).
+        let spec_total = mat.specular + mat.transmission;
+        let mut refl_coef = if mat.fresnel { Rgb::BLACK } else { Rgb::splat(mat.specular) };
+        let v = ray.dir;
+        let refl_dir = reflect(v, ns).normalize();
+
+        if mat.transmission > 0.0 {
+            let dispersive = st.channel.is_none() && mat.ior.is_dispersive();
+            let media_after = if inside { st.media.left(mat_index) } else { st.media.entered(mat_index) };
+            let channels: &[usize] = if dispersive {
+                &[0, 1, 2]
+            } else {
+                match st.channel {
+                    Some(0) | None => &[0],
+                    Some(1) => &[1],
+                    Some(_) => &[2],
+                }
+            };
+            for &c in channels {
+                let n1 = if inside { mat.ior.channel(c) } else { st.media.ior(world, c) };
+                let n2 = if inside { media_after.ior(world, c) } else { mat.ior.channel(c) };
+                // The channels this refracted ray carries: one for a split, all otherwise.
+                let mask = |x: Rgb| if dispersive || st.channel.is_some() { x.only(c) } else { x };
+                match refract(v, ns, n1, n2) {
+                    None => {
+                        // Total internal reflection: the refracted weight goes to reflection.
+                        let add = mask(Rgb::splat(if mat.fresnel { spec_total } else { mat.transmission }));
+                        refl_coef += add;
+                        self.stats.terminated.total_internal_reflection += 1;
+                        if R::RECORDS {
+                            let r = Ray::new(surf.p, refl_dir);
+                            rec.begin(NodeStart {
+                                kind: RayKind::Refraction,
+                                channel: dispersive.then_some(c as u8).or(st.channel),
+                                depth: st.depth + 1,
+                                weight: Rgb::BLACK,
+                                coefficient: Rgb::BLACK,
+                                ray: &r,
+                                ior: Some((n1, n2)),
+                            });
+                            rec.end(Rgb::BLACK, Some(Termination::TotalInternalReflection));
+                        }
+                    }
+                    Some((t_dir, cos_t)) => {
+                        let kt = if mat.fresnel {
+                            let f = fresnel_dielectric(-v.dot(ns), cos_t, n1, n2);
+                            refl_coef += mask(Rgb::splat(spec_total * f));
+                            spec_total * (1.0 - f)
+                        } else {
+                            mat.transmission
+                        };
+                        let coef = mask(Rgb::splat(kt));
+                        let origin = offset_origin(surf.p, surf.p_err, ng, t_dir);
+                        let child = RayState {
+                            kind: RayKind::Refraction,
+                            channel: if dispersive { Some(c as u8) } else { st.channel },
+                            depth: st.depth + 1,
+                            weight: st.weight * coef,
+                            coefficient: coef,
+                            media: media_after,
+                            ior: Some((n1, n2)),
+                        };
+                        let c_col = self.trace(&Ray::new(origin, t_dir), child, rec);
+                        color += coef * c_col;
+                    }
+                }
+            }
+        }
+
+        if !refl_coef.is_black() {
+            let refl_coef = match st.channel {
+                Some(c) => refl_coef.only(c as usize),
+                None => refl_coef,
+            };
+            let origin = offset_origin(surf.p, surf.p_err, ng, refl_dir);
+            let child = RayState {
+                kind: RayKind::Reflection,
+                channel: st.channel,
+                depth: st.depth + 1,
+                weight: st.weight * refl_coef,
+                coefficient: refl_coef,
+                media: st.media,
+                ior: None,
+            };
+            let r_col = self.trace(&Ray::new(origin, refl_dir), child, rec);
+            color += refl_coef * r_col;
+        }
+
+        rec.end(color, None);
+        color
+    }
+
+    /// A ray that left the scene: the first directional light whose disc holds its
+    /// direction, else the background.
+    #[inline]
+    fn escaped(&self, dir: DVec3) -> Rgb {
+        let world = self.world;
+        if world.features.visible_lights {
+            for l in &world.lights {
+                if let LightKind::Directional { to_light, cos_radius } = l.kind {
+                    if dir.dot(to_light) >= cos_radius {
+                        return l.color;
+                    }
+                }
+            }
+        }
+        world.background
+    }
+
+    /// The Phong local term with shadow feelers.
+    #[allow(clippy::too_many_arguments)]
+    #[inline]
+    fn local<R: Recorder>(
+        &mut self,
+        ray: &Ray,
+        p: &DVec3,
+        p_err: DVec3,
+        ng: DVec3,
+        ns: DVec3,
+        mat: &Material,
+        base: Rgb,
+        rec: &mut R,
+    ) -> Rgb {
+        let world = self.world;
+        let mut local = base * world.ambient * mat.ambient;
+        let view = -ray.dir;
+        for (li, light) in world.lights.iter().enumerate() {
+            let (to_light, distance) = match light.kind {
+                LightKind::Point { position } => {
+                    let d = position - *p;
+                    let len = d.length();
+                    (d / len, Some(len))
+                }
+                LightKind::Directional { to_light, .. } => (to_light, None),
+            };
+            let n_dot_l = ns.dot(to_light);
+            if n_dot_l <= 0.0 {
+                continue;
+            }
+            let origin = offset_origin(*p, p_err, ng, to_light);
+            let (dir, t_max) = match (light.kind, distance) {
+                (LightKind::Point { position }, Some(_)) => {
+                    let d = position - origin;
+                    let len = d.length();
+                    // Stop short of the light by the rounding bound of |light − origin|
+                    // (subtract, square, sum, root: γ₄), so nothing at the light's own
+                    // position can count as an occluder.
+                    (d / len, len * (1.0 - gamma(4)))
+                }
+                _ => (to_light, f64::INFINITY),
+            };
+            self.stats.rays.shadow += 1;
+            let (vis, occluder) = self.transmittance::<R>(&Ray::new(origin, dir), t_max);
+            if R::RECORDS {
+                rec.shadow(ShadowRecord { light: li, direction: dir, distance, occluded_by: occluder, transmittance: vis });
+            }
+            if vis.is_black() {
+                continue;
+            }
+            let diffuse = base * (mat.diffuse * n_dot_l);
+            let r_l = reflect(-to_light, ns);
+            let highlight = if mat.specular > 0.0 {
+                mat.specular * r_l.dot(view).max(0.0).powf(mat.shininess)
+            } else {
+                0.0
+            };
+            local += vis * light.color * (diffuse + Rgb::splat(highlight));
+        }
+        local
+    }
+
+    /// Shadow-ray transmittance over (0, t_max): zero at an opaque occluder, else the product
+    /// of transmission × colour of each transparent object passed (each object once). With
+    /// a recording recorder the nearest opaque occluder is found, for the ray tree.
+    #[inline]
+    fn transmittance<R: Recorder>(&self, ray: &Ray, t_max: f64) -> (Rgb, Option<u32>) {
+        let world = self.world;
+        let mut vis = Rgb::WHITE;
+        let mut seen = [u32::MAX; 8];
+        let mut n_seen = 0usize;
+        let mut nearest_opaque: Option<(f64, u32)> = None;
+        world.geometry.each_hit(ray, t_max, |prim, t| {
+            let object = world.geometry.object(prim);
+            let mat = world.material_of(object);
+            if !mat.is_transparent() {
+                if !R::RECORDS {
+                    nearest_opaque = Some((t, object));
+                    return Visit::Stop;
+                }
+                if nearest_opaque.is_none_or(|(t0, _)| t < t0) {
+                    nearest_opaque = Some((t, object));
+                }
+                return Visit::Continue;
+            }
+            if seen[..n_seen].contains(&object) {
+                return Visit::Continue;
+            }
+            if n_seen < seen.len() {
+                seen[n_seen] = object;
+                n_seen += 1;
+            }
+            vis *= mat.shadow_filter();
+            Visit::Continue
+        });
+        match nearest_opaque {
+            Some((_, o)) => (Rgb::BLACK, Some(o)),
+            None => (vis, None),
+        }
+    }
+}

@@ -1,0 +1,307 @@
+//! The compiled scene the tracer runs on: plain data, already validated, with unit normals,
+//! material indices and precomputed constants. Built only by `scene::compile`.
+
+use crate::accel::{Bvh, Visit};
+use crate::camera::Camera;
+use crate::geometry::{intersect_triangle, triangle_surface, AxisBox, LocalHit, Plane, Polygon, Polyhedron, Quadric, Sphere, Surface};
+use crate::material::Material;
+use crate::math::{Aabb, DVec3, Ray, Rgb, SamplePattern};
+
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Settings {
+    pub max_depth: u32,
+    pub min_weight: f64,
+    pub samples: SamplePattern,
+    pub seed: u64,
+}
+
+#[derive(Clone, Copy, Debug)]
+pub enum LightKind {
+    Point { position: DVec3 },
+    /// `to_light` is the unit vector against the light's travel; a ray that misses everything
+    /// sees the light when its direction is within the disc: dir·to_light >= cos_radius.
+    Directional { to_light: DVec3, cos_radius: f64 },
+}
+
+#[derive(Clone, Copy, Debug)]
+pub struct Light {
+    pub kind: LightKind,
+    pub color: Rgb,
+}
+
+#[derive(Clone, Debug)]
+pub struct ObjectInfo {
+    pub name: Option<String>,
+    pub material: u32,
+    /// Meshes report the triangle index of a hit.
+    pub is_mesh: bool,
+}
+
+/// What the scene uses, so the tracer can skip what it does not need.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Features {
+    pub reflective: bool,
+    pub transmissive: bool,
+    pub dispersive: bool,
+    pub textured: bool,
+    pub fresnel: bool,
+    /// Some directional light has a disc a missing ray can see.
+    pub visible_lights: bool,
+}
+
+/// A triangle of a mesh: vertex indices into `Geometry::positions`.
+#[derive(Clone, Copy, Debug)]
+pub struct Tri {
+    pub v: [u32; 3],
+    pub object: u32,
+    /// Index within its mesh (the ray tree's `primitive`).
+    pub index: u32,
+}
+
+/// Kinds of bounded primitive, packed into the top bits of a `PrimRef`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[repr(u8)]
+pub enum PrimKind {
+    Sphere = 0,
+    Quadric = 1,
+    Polyhedron = 2,
+    Box = 3,
+    Polygon = 4,
+    Triangle = 5,
+    Plane = 6,
+}
+
+/// A primitive: kind in the top 3 bits, index into that kind's array in the low 29.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct PrimRef(u32);
+
+const KIND_SHIFT: u32 = 29;
+pub const MAX_PRIMS_PER_KIND: usize = 1 << KIND_SHIFT;
+
+impl PrimRef {
+    pub fn new(kind: PrimKind, index: usize) -> Self {
+        debug_assert!(index < MAX_PRIMS_PER_KIND);
+        PrimRef(((kind as u32) << KIND_SHIFT) | index as u32)
+    }
+    #[inline]
+    pub fn kind(self) -> PrimKind {
+        match self.0 >> KIND_SHIFT {
+            0 => PrimKind::Sphere,
+            1 => PrimKind::Quadric,
+            2 => PrimKind::Polyhedron,
+            3 => PrimKind::Box,
+            4 => PrimKind::Polygon,
+            5 => PrimKind::Triangle,
+            _ => PrimKind::Plane,
+        }
+    }
+    #[inline]
+    pub fn index(self) -> usize {
+        (self.0 & ((1 << KIND_SHIFT) - 1)) as usize
+    }
+}
+
+/// A closest hit: the primitive and what its intersector reported.
+#[derive(Clone, Copy, Debug)]
+pub struct Hit {
+    pub prim: PrimRef,
+    pub local: LocalHit,
+}
+
+/// Every primitive of the scene, by kind, with the object each belongs to; a BVH over the
+/// bounded ones and a list of the unbounded planes.
+#[derive(Clone, Debug, Default)]
+pub struct Geometry {
+    pub spheres: Vec<(Sphere, u32)>,
+    pub quadrics: Vec<(Quadric, u32)>,
+    pub polyhedra: Vec<(Polyhedron, u32)>,
+    pub boxes: Vec<(AxisBox, u32)>,
+    pub polygons: Vec<(Polygon, u32)>,
+    pub planes: Vec<(Plane, u32)>,
+    pub tris: Vec<Tri>,
+    pub positions: Vec<DVec3>,
+    /// Per-vertex normals, parallel to `positions`; only read for meshes that have them.
+    pub normals: Vec<DVec3>,
+    pub has_normals: Vec<bool>,
+    /// Bounded primitives in BVH index order.
+    pub prims: Vec<PrimRef>,
+    pub bvh: Bvh,
+    /// When false, the BVH is ignored and every primitive is tested (the reference path).
+    pub use_bvh: bool,
+}
+
+impl Geometry {
+    /// Collect the bounded primitives and build the BVH over them.
+    pub fn finish(&mut self) {
+        let mut prims = Vec::new();
+        let kinds: [(PrimKind, usize); 6] = [
+            (PrimKind::Sphere, self.spheres.len()),
+            (PrimKind::Quadric, self.quadrics.len()),
+            (PrimKind::Polyhedron, self.polyhedra.len()),
+            (PrimKind::Box, self.boxes.len()),
+            (PrimKind::Polygon, self.polygons.len()),
+            (PrimKind::Triangle, self.tris.len()),
+        ];
+        for (k, n) in kinds {
+            prims.extend((0..n).map(|i| PrimRef::new(k, i)));
+        }
+        let bounds: Vec<Aabb> = prims.iter().map(|&p| self.bounds(p)).collect();
+        self.bvh = Bvh::build(&bounds);
+        self.prims = prims;
+        self.use_bvh = true;
+    }
+
+    pub fn bounds(&self, p: PrimRef) -> Aabb {
+        let i = p.index();
+        match p.kind() {
+            PrimKind::Sphere => self.spheres[i].0.bounds(),
+            PrimKind::Quadric => self.quadrics[i].0.bounds,
+            PrimKind::Polyhedron => self.polyhedra[i].0.bounds,
+            PrimKind::Box => self.boxes[i].0.bounds,
+            PrimKind::Polygon => self.polygons[i].0.bounds,
+            PrimKind::Plane => Aabb::new(DVec3::NEG_INFINITY, DVec3::INFINITY),
+            PrimKind::Triangle => {
+                let v = self.tri_vertices(i);
+                Aabb::from_points(v)
+            }
+        }
+    }
+
+    #[inline]
+    pub fn tri_vertices(&self, i: usize) -> [DVec3; 3] {
+        let t = &self.tris[i];
+        t.v.map(|k| self.positions[k as usize])
+    }
+
+    #[inline]
+    fn intersect(&self, p: PrimRef, ray: &Ray, t_max: f64) -> Option<LocalHit> {
+        let i = p.index();
+        match p.kind() {
+            PrimKind::Sphere => self.spheres[i].0.intersect(ray, t_max),
+            PrimKind::Quadric => self.quadrics[i].0.intersect(ray, t_max),
+            PrimKind::Polyhedron => self.polyhedra[i].0.intersect(ray, t_max),
+            PrimKind::Box => self.boxes[i].0.intersect(ray, t_max),
+            PrimKind::Polygon => self.polygons[i].0.intersect(ray, t_max),
+            PrimKind::Triangle => {
+                let [a, b, c] = self.tri_vertices(i);
+                intersect_triangle(ray, a, b, c, t_max)
+            }
+            PrimKind::Plane => self.planes[i].0.intersect(ray, t_max),
+        }
+    }
+
+    /// The object a primitive belongs to.
+    #[inline]
+    pub fn object(&self, p: PrimRef) -> u32 {
+        let i = p.index();
+        match p.kind() {
+            PrimKind::Sphere => self.spheres[i].1,
+            PrimKind::Quadric => self.quadrics[i].1,
+            PrimKind::Polyhedron => self.polyhedra[i].1,
+            PrimKind::Box => self.boxes[i].1,
+            PrimKind::Polygon => self.polygons[i].1,
+            PrimKind::Triangle => self.tris[i].object,
+            PrimKind::Plane => self.planes[i].1,
+        }
+    }
+
+    /// The triangle's index within its mesh, for triangle primitives.
+    pub fn mesh_triangle(&self, p: PrimRef) -> Option<u32> {
+        (p.kind() == PrimKind::Triangle).then(|| self.tris[p.index()].index)
+    }
+
+    /// Nearest hit with 0 < t < t_max over the whole database.
+    #[inline]
+    pub fn closest(&self, ray: &Ray, t_max: f64) -> Option<Hit> {
+        let mut best: Option<Hit> = None;
+        let mut t_best = t_max;
+        for (i, (pl, _)) in self.planes.iter().enumerate() {
+            if let Some(h) = pl.intersect(ray, t_best) {
+                t_best = h.t;
+                best = Some(Hit { prim: PrimRef::new(PrimKind::Plane, i), local: h });
+            }
+        }
+        let mut test = |p: PrimRef, tm: f64| {
+            let h = self.intersect(p, ray, tm)?;
+            best = Some(Hit { prim: p, local: h });
+            Some(h.t)
+        };
+        if self.use_bvh {
+            self.bvh.closest(ray, t_best, |i, tm| test(self.prims[i as usize], tm));
+        } else {
+            for &p in &self.prims {
+                if let Some(t) = test(p, t_best) {
+                    t_best = t;
+                }
+            }
+        }
+        best
+    }
+
+    /// Every primitive hit by the segment (0, t_max), in no particular order, until `visit`
+    /// says stop. Returns true if stopped.
+    #[inline]
+    pub fn each_hit(&self, ray: &Ray, t_max: f64, mut visit: impl FnMut(PrimRef, f64) -> Visit) -> bool {
+        for (i, (pl, _)) in self.planes.iter().enumerate() {
+            if let Some(h) = pl.intersect(ray, t_max) {
+                if let Visit::Stop = visit(PrimRef::new(PrimKind::Plane, i), h.t) {
+                    return true;
+                }
+            }
+        }
+        let mut test = |p: PrimRef| match self.intersect(p, ray, t_max) {
+            Some(h) => visit(p, h.t),
+            None => Visit::Continue,
+        };
+        if self.use_bvh {
+            self.bvh.any(ray, t_max, |i| test(self.prims[i as usize]))
+        } else {
+            self.prims.iter().any(|&p| matches!(test(p), Visit::Stop))
+        }
+    }
+
+    pub fn surface(&self, ray: &Ray, hit: &Hit) -> Surface {
+        let i = hit.prim.index();
+        let h = &hit.local;
+        match hit.prim.kind() {
+            PrimKind::Sphere => self.spheres[i].0.surface(ray, h.t),
+            PrimKind::Quadric => self.quadrics[i].0.surface(ray, h.t),
+            PrimKind::Polyhedron => self.polyhedra[i].0.surface(ray, h),
+            PrimKind::Box => self.boxes[i].0.surface(ray, h),
+            PrimKind::Polygon => self.polygons[i].0.surface(ray, h.t),
+            PrimKind::Plane => self.planes[i].0.surface(ray, h.t),
+            PrimKind::Triangle => {
+                let t = &self.tris[i];
+                let v = self.tri_vertices(i);
+                let normals = self.has_normals[t.object as usize].then(|| t.v.map(|k| self.normals[k as usize]));
+                triangle_surface(v, h.uv, normals)
+            }
+        }
+    }
+}
+
+/// The compiled scene.
+#[derive(Clone, Debug)]
+pub struct World {
+    pub camera: Camera,
+    pub settings: Settings,
+    pub background: Rgb,
+    pub ambient: Rgb,
+    pub lights: Vec<Light>,
+    pub materials: Vec<Material>,
+    pub material_names: Vec<String>,
+    pub objects: Vec<ObjectInfo>,
+    pub geometry: Geometry,
+    pub features: Features,
+}
+
+impl World {
+    #[inline]
+    pub fn material_of(&self, object: u32) -> &Material {
+        &self.materials[self.objects[object as usize].material as usize]
+    }
+
+    pub fn triangle_count(&self) -> usize {
+        self.geometry.tris.len()
+    }
+}

@@ -1,0 +1,303 @@
+//! Serde types mirroring `api/scene.schema.json`: the scene as a user writes it. Plain data;
+//! `compile` checks it and builds the tracer's form.
+
+use schemars::JsonSchema;
+use serde::{Deserialize, Serialize};
+use std::collections::BTreeMap;
+
+pub type Vec3 = [f64; 3];
+pub type Color = [f64; 3];
+
+/// A scene, generic over the form of its tagged lists so that parsing can first read them as
+/// raw JSON (keeping the JSON path of every error inside them) and then type each entry.
+#[derive(Clone, Debug, Serialize, Deserialize, JsonSchema, PartialEq)]
+#[serde(deny_unknown_fields)]
+#[schemars(title = "raytree scene v1")]
+pub struct SceneOf<L, O> {
+    pub camera: CameraDesc,
+    #[serde(default)]
+    pub render: RenderDesc,
+    #[serde(default)]
+    pub background: Color,
+    #[serde(default = "default_ambient")]
+    pub ambient: Color,
+    #[serde(default)]
+    pub lights: Vec<L>,
+    #[serde(default)]
+    pub materials: BTreeMap<String, MaterialDesc>,
+    pub objects: Vec<O>,
+}
+
+pub type SceneDesc = SceneOf<LightDesc, ObjectDesc>;
+
+fn default_ambient() -> Color {
+    [0.1; 3]
+}
+
+#[derive(Clone, Debug, Serialize, Deserialize, JsonSchema, PartialEq)]
+#[serde(deny_unknown_fields, default)]
+pub struct CameraDesc {
+    pub eye: Vec3,
+    pub look_at: Vec3,
+    pub up: Vec3,
+    /// Vertical field of view in degrees, 0 < fov_y < 180.
+    pub fov_y: f64,
+    pub width: u32,
+    pub height: u32,
+}
+
+impl Default for CameraDesc {
+    fn default() -> Self {
+        CameraDesc { eye: [0.0, 2.0, -8.0], look_at: [0.0, 1.0, 0.0], up: [0.0, 1.0, 0.0], fov_y: 40.0, width: 640, height: 480 }
+    }
+}
+
+#[derive(Clone, Debug, Serialize, Deserialize, JsonSchema, PartialEq)]
+#[serde(deny_unknown_fields, default)]
+pub struct RenderDesc {
+    /// Deepest ray-tree level traced (primary ray = depth 0).
+    pub max_depth: u32,
+    /// A branch whose accumulated weight (largest channel) is below this is not traced.
+    pub min_weight: f64,
+    /// Samples per pixel: 1 = the pixel centre; n > 1 = stratified jittered.
+    pub samples: u32,
+    /// Supersample only where needed (accepted; uniform sampling is used for now).
+    pub adaptive: Option<AdaptiveDesc>,
+    /// Sampling is deterministic for a given seed.
+    pub seed: u64,
+}
+
+impl Default for RenderDesc {
+    fn default() -> Self {
+        RenderDesc { max_depth: 5, min_weight: 0.001, samples: 1, adaptive: None, seed: 0 }
+    }
+}
+
+#[derive(Clone, Debug, Serialize, Deserialize, JsonSchema, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct AdaptiveDesc {
+    pub threshold: f64,
+    pub max_samples: u32,
+}
+
+#[derive(Clone, Debug, Serialize, Deserialize, JsonSchema, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct PointLightDesc {
+    pub position: Vec3,
+    #[serde(default = "white")]
+    pub color: Color,
+}
+
+#[derive(Clone, Debug, Serialize, Deserialize, JsonSchema, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct DirectionalLightDesc {
+    /// Where the light travels.
+    pub direction: Vec3,
+    #[serde(default = "white")]
+    pub color: Color,
+    /// Angular radius of the light's disc in degrees, as seen by rays that miss everything.
+    #[serde(default)]
+    pub angular_radius: f64,
+}
+
+/// A light, tagged by `type`.
+#[derive(Clone, Debug, Serialize, Deserialize, JsonSchema, PartialEq)]
+#[serde(tag = "type", rename_all = "snake_case")]
+pub enum LightDesc {
+    Point(PointLightDesc),
+    Directional(DirectionalLightDesc),
+}
+
+impl LightDesc {
+    pub const TYPES: &'static [&'static str] = &["point", "directional"];
+
+    pub(crate) fn from_tagged(tag: &str, rest: serde_json::Value) -> Option<Result<Self, serde_path_to_error::Error<serde_json::Error>>> {
+        Some(match tag {
+            "point" => serde_path_to_error::deserialize(rest).map(LightDesc::Point),
+            "directional" => serde_path_to_error::deserialize(rest).map(LightDesc::Directional),
+            _ => return None,
+        })
+    }
+}
+
+fn white() -> Color {
+    [1.0; 3]
+}
+
+#[derive(Clone, Debug, Serialize, Deserialize, JsonSchema, PartialEq)]
+#[serde(deny_unknown_fields, default)]
+pub struct MaterialDesc {
+    /// Base colour, multiplies ambient and diffuse.
+    pub color: Color,
+    /// Ka.
+    pub ambient: f64,
+    /// Kd.
+    pub diffuse: f64,
+    /// Ks: weight of the mirror-reflected ray and of the Phong highlight.
+    pub specular: f64,
+    /// S: Phong exponent of the highlight.
+    pub shininess: f64,
+    /// Kt: weight of the refracted ray.
+    pub transmission: f64,
+    /// Index of refraction, or one per channel (dispersion).
+    pub ior: IorDesc,
+    /// Exact dielectric Fresnel splits Ks + Kt between reflection and transmission by angle.
+    pub fresnel: bool,
+    pub texture: Option<TextureDesc>,
+}
+
+impl Default for MaterialDesc {
+    fn default() -> Self {
+        MaterialDesc {
+            color: [1.0; 3],
+            ambient: 0.1,
+            diffuse: 0.7,
+            specular: 0.0,
+            shininess: 50.0,
+            transmission: 0.0,
+            ior: IorDesc::Single(1.5),
+            fresnel: false,
+            texture: None,
+        }
+    }
+}
+
+/// A number or an `[r, g, b]` triple.
+#[derive(Clone, Copy, Debug, Serialize, JsonSchema, PartialEq)]
+#[serde(untagged)]
+pub enum IorDesc {
+    Single(f64),
+    PerChannel([f64; 3]),
+}
+
+impl<'de> Deserialize<'de> for IorDesc {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        struct V;
+        impl<'de> serde::de::Visitor<'de> for V {
+            type Value = IorDesc;
+            fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+                f.write_str("a number or an array of three numbers")
+            }
+            fn visit_f64<E>(self, v: f64) -> Result<IorDesc, E> {
+                Ok(IorDesc::Single(v))
+            }
+            fn visit_i64<E>(self, v: i64) -> Result<IorDesc, E> {
+                Ok(IorDesc::Single(v as f64))
+            }
+            fn visit_u64<E>(self, v: u64) -> Result<IorDesc, E> {
+                Ok(IorDesc::Single(v as f64))
+            }
+            fn visit_seq<A: serde::de::SeqAccess<'de>>(self, seq: A) -> Result<IorDesc, A::Error> {
+                let v = <[f64; 3]>::deserialize(serde::de::value::SeqAccessDeserializer::new(seq))?;
+                Ok(IorDesc::PerChannel(v))
+            }
+        }
+        d.deserialize_any(V)
+    }
+}
+
+#[derive(Clone, Debug, Serialize, Deserialize, JsonSchema, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct TextureDesc {
+    #[serde(rename = "type")]
+    pub kind: TextureKind,
+    #[serde(default = "one")]
+    pub size: f64,
+    #[serde(default = "checker_colors")]
+    pub colors: [Color; 2],
+}
+
+fn one() -> f64 {
+    1.0
+}
+
+fn checker_colors() -> [Color; 2] {
+    [[1.0; 3], [0.0; 3]]
+}
+
+#[derive(Clone, Copy, Debug, Serialize, Deserialize, JsonSchema, PartialEq, Eq)]
+#[serde(rename_all = "snake_case")]
+pub enum TextureKind {
+    Checker,
+}
+
+#[derive(Clone, Debug, Serialize, Deserialize, JsonSchema, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct BoundsDesc {
+    pub min: Vec3,
+    pub max: Vec3,
+}
+
+#[derive(Clone, Debug, Serialize, Deserialize, JsonSchema, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct HalfSpaceDesc {
+    pub normal: Vec3,
+    #[serde(default)]
+    pub offset: f64,
+}
+
+macro_rules! object_structs {
+    ($( $(#[$doc:meta])* $variant:ident($name:ident, $tag:literal) { $( $(#[$fdoc:meta])* $field:ident : $ty:ty ),* $(,)? } )*) => {
+        $(
+            $(#[$doc])*
+            #[derive(Clone, Debug, Serialize, Deserialize, JsonSchema, PartialEq)]
+            #[serde(deny_unknown_fields)]
+            pub struct $name {
+                $( $(#[$fdoc])* pub $field: $ty, )*
+                /// Name of a material in `materials`.
+                pub material: String,
+                #[serde(default, skip_serializing_if = "Option::is_none")]
+                pub name: Option<String>,
+            }
+        )*
+
+        /// An object of the scene, tagged by `type`.
+        #[derive(Clone, Debug, Serialize, Deserialize, JsonSchema, PartialEq)]
+        #[serde(tag = "type", rename_all = "snake_case")]
+        pub enum ObjectDesc {
+            $( $variant($name), )*
+        }
+
+        impl ObjectDesc {
+            /// The `type` tags, in declaration order.
+            pub const TYPES: &'static [&'static str] = &[$($tag),*];
+
+            pub fn material(&self) -> &str {
+                match self { $( ObjectDesc::$variant(o) => &o.material, )* }
+            }
+            pub fn name(&self) -> Option<&str> {
+                match self { $( ObjectDesc::$variant(o) => o.name.as_deref(), )* }
+            }
+            /// Type one object given its tag and its other fields as JSON, keeping the path of
+            /// any error inside it.
+            pub(crate) fn from_tagged(tag: &str, rest: serde_json::Value) -> Option<Result<Self, serde_path_to_error::Error<serde_json::Error>>> {
+                Some(match tag {
+                    $( $tag => serde_path_to_error::deserialize(rest).map(ObjectDesc::$variant), )*
+                    _ => return None,
+                })
+            }
+        }
+    };
+}
+
+object_structs! {
+    Sphere(SphereDesc, "sphere") { center: Vec3, radius: f64 }
+    /// The points p with p·normal + offset = 0.
+    Plane(PlaneDesc, "plane") { normal: Vec3, #[serde(default)] offset: f64 }
+    /// A x² + B y² + C z² + D xy + E xz + F yz + G x + H y + I z + J = 0, clipped to `bounds`.
+    Quadric(QuadricDesc, "quadric") { coefficients: [f64; 10], bounds: BoundsDesc }
+    /// Convex: the intersection of the half-spaces p·normal + offset <= 0; must be bounded.
+    Polyhedron(PolyhedronDesc, "polyhedron") { planes: Vec<HalfSpaceDesc> }
+    Box(BoxDesc, "box") { min: Vec3, max: Vec3 }
+    /// Planar and simple (convex or concave), at least 3 vertices.
+    Polygon(PolygonDesc, "polygon") { vertices: Vec<Vec3> }
+    Triangle(TriangleDesc, "triangle") { vertices: [Vec3; 3] }
+    Mesh(MeshDesc, "mesh") {
+        positions: Vec<Vec3>,
+        triangles: Vec<[u32; 3]>,
+        /// Per-vertex normals for smooth shading.
+        #[serde(default)]
+        normals: Option<Vec<Vec3>>
+    }
+}
+

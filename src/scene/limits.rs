@@ -1,0 +1,28 @@
+/// Bounds on what one scene may ask for. The library's defaults only keep a scene within
+/// what the tracer's data structures can hold; the service configures tighter ones.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Limits {
+    pub max_dimension: u32,
+    pub max_pixels: u64,
+    pub max_samples: u32,
+    pub max_depth: u32,
+    pub max_objects: usize,
+    pub max_triangles: usize,
+    pub max_lights: usize,
+}
+
+impl Default for Limits {
+    fn default() -> Self {
+        Limits {
+            max_dimension: 32_768,
+            max_pixels: 1 << 28,
+            max_samples: 4096,
+            // Deeper trees are exponential in work and recursion; 64 is far past any
+            // visible contribution at the default min_weight.
+            max_depth: 64,
+            max_objects: 10_000_000,
+            max_triangles: 100_000_000,
+            max_lights: 10_000,
+        }
+    }
+}

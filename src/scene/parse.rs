@@ -1,0 +1,208 @@
+//! JSON text → `SceneDesc`, with the JSON path of every error. Serde alone loses the path
+//! inside internally tagged enums, so tagged lists (lights, objects) are read as raw JSON
+//! first and each entry is typed by its `type` afterwards.
+
+use super::desc::{LightDesc, ObjectDesc, SceneDesc, SceneOf};
+use super::error::{SceneError, SceneErrorKind};
+use serde_json::Value;
+
+type RawScene = SceneOf<Value, Value>;
+
+pub fn parse(json: &str) -> Result<SceneDesc, SceneError> {
+    let mut de = serde_json::Deserializer::from_str(json);
+    let raw: RawScene = serde_path_to_error::deserialize(&mut de).map_err(|e| path_error("", e))?;
+    de.end().map_err(|e| syntax(&e))?;
+    from_raw(raw)
+}
+
+/// A scene already parsed as JSON (the HTTP layer's body extractor gives one).
+pub fn from_value(v: Value) -> Result<SceneDesc, SceneError> {
+    let raw: RawScene = serde_path_to_error::deserialize(v).map_err(|e| path_error("", e))?;
+    from_raw(raw)
+}
+
+fn from_raw(raw: RawScene) -> Result<SceneDesc, SceneError> {
+    let lights = typed_list(raw.lights, "lights", LightDesc::TYPES, LightDesc::from_tagged)?;
+    let objects = typed_list(raw.objects, "objects", ObjectDesc::TYPES, ObjectDesc::from_tagged)?;
+    Ok(SceneOf {
+        camera: raw.camera,
+        render: raw.render,
+        background: raw.background,
+        ambient: raw.ambient,
+        lights,
+        materials: raw.materials,
+        objects,
+    })
+}
+
+type Tagged<T> = fn(&str, Value) -> Option<Result<T, serde_path_to_error::Error<serde_json::Error>>>;
+
+fn typed_list<T>(items: Vec<Value>, list: &str, types: &[&str], from_tagged: Tagged<T>) -> Result<Vec<T>, SceneError> {
+    items
+        .into_iter()
+        .enumerate()
+        .map(|(i, v)| {
+            let at = format!("{list}[{i}]");
+            let Value::Object(mut map) = v else {
+                return Err(SceneError::invalid(at, format!("must be an object (got {})", json_kind(&v))));
+            };
+            let tag = match map.remove("type") {
+                Some(Value::String(s)) => s,
+                Some(other) => {
+                    return Err(SceneError::invalid(format!("{at}.type"), format!("must be a string (got {})", json_kind(&other))));
+                }
+                None => return Err(SceneError::invalid(format!("{at}.type"), format!("is required: one of {}", types.join(", ")))),
+            };
+            match from_tagged(&tag, Value::Object(map)) {
+                Some(r) => r.map_err(|e| path_error(&at, e)),
+                None => Err(SceneError::invalid(
+                    format!("{at}.type"),
+                    format!("unknown type {tag:?}: must be one of {}", types.join(", ")),
+                )),
+            }
+        })
+        .collect()
+}
+
+fn json_kind(v: &Value) -> &'static str {
+    match v {
+        Value::Null => "null",
+        Value::Bool(_) => "a boolean",
+        Value::Number(_) => "a number",
+        Value::String(_) => "a string",
+        Value::Array(_) => "an array",
+        Value::Object(_) => "an object",
+    }
+}
+
+fn syntax(e: &serde_json::Error) -> SceneError {
+    SceneError {
+        kind: SceneErrorKind::Syntax,
+        path: String::new(),
+        message: format!("malformed JSON at line {} column {}: {}", e.line(), e.column(), strip_position(&e.to_string())),
+    }
+}
+
+fn strip_position(msg: &str) -> String {
+    match msg.rfind(" at line ") {
+        Some(i) => msg[..i].to_owned(),
+        None => msg.to_owned(),
+    }
+}
+
+/// Join a prefix and serde's path as `a.b[2].c`, and point unknown-field errors at the field.
+fn path_error(prefix: &str, e: serde_path_to_error::Error<serde_json::Error>) -> SceneError {
+    use serde_path_to_error::Segment;
+    let inner = e.inner();
+    let out_of_range = inner.to_string().starts_with("number out of range");
+    if (inner.is_syntax() || inner.is_eof()) && !out_of_range {
+        return syntax(inner);
+    }
+    let mut path = prefix.to_owned();
+    for seg in e.path().iter() {
+        match seg {
+            Segment::Seq { index } => path.push_str(&format!("[{index}]")),
+            Segment::Map { key } | Segment::Enum { variant: key } => push_key(&mut path, key),
+            Segment::Unknown => push_key(&mut path, "?"),
+        }
+    }
+    let message = strip_position(&inner.to_string());
+    if out_of_range {
+        return SceneError::invalid(path, "must be a finite number (got one beyond the f64 range)");
+    }
+    if let Some(field) = message.strip_prefix("unknown field `").and_then(|r| r.split('`').next()) {
+        push_key(&mut path, field);
+        let expected = message.split_once(", expected ").map(|(_, x)| format!(" (expected {x})")).unwrap_or_default();
+        return SceneError::invalid(path, format!("unknown field{expected}"));
+    }
+    if let Some(field) = message.strip_prefix("missing field `").and_then(|r| r.split('`').next()) {
+        push_key(&mut path, field);
+        return SceneError::invalid(path, "is required");
+    }
+    SceneError::invalid(path, message)
+}
+
+fn push_key(path: &mut String, key: &str) {
+    let plain = !key.is_empty() && key.chars().all(|c| c.is_ascii_alphanumeric() || c == '_' || c == '-');
+    if plain {
+        if !path.is_empty() {
+            path.push('.');
+        }
+        path.push_str(key);
+    } else {
+        path.push_str(&format!("[{key:?}]"));
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn err(json: &str) -> SceneError {
+        parse(json).unwrap_err()
+    }
+
+    const MIN: &str = r#""camera": {}, "objects": []"#;
+
+    #[test]
+    fn unknown_field_names_its_path() {
+        let e = err(r#"{"camera": {"zoom": 2}, "objects": []}"#);
+        assert_eq!(e.path, "camera.zoom");
+        assert!(e.message.starts_with("unknown field"), "{e}");
+    }
+
+    #[test]
+    fn wrong_type_inside_an_object_names_the_field() {
+        let e = err(&format!(r#"{{{MIN}, "materials": {{}}}}"#).replace(
+            r#""objects": []"#,
+            r#""objects": [{"type": "sphere", "center": [0,0,0], "radius": 1, "material": "m"}, {"type": "sphere", "center": [0,0,0], "radius": "wide", "material": "m"}]"#,
+        ));
+        assert_eq!(e.path, "objects[1].radius");
+        assert!(e.message.contains("invalid type"), "{e}");
+    }
+
+    #[test]
+    fn unknown_object_type_is_named() {
+        let e = err(r#"{"camera": {}, "objects": [{"type": "torus", "material": "m"}]}"#);
+        assert_eq!(e.path, "objects[0].type");
+        assert!(e.message.contains("torus"));
+    }
+
+    #[test]
+    fn missing_field_is_named() {
+        let e = err(r#"{"camera": {}, "objects": [{"type": "sphere", "center": [0,0,0], "material": "m"}]}"#);
+        assert_eq!(e.path, "objects[0].radius");
+        assert_eq!(e.message, "is required");
+    }
+
+    #[test]
+    fn wrong_vector_length_names_the_vector() {
+        let e = err(r#"{"camera": {"eye": [0, 1]}, "objects": []}"#);
+        assert_eq!(e.path, "camera.eye");
+    }
+
+    #[test]
+    fn malformed_json_is_a_syntax_error_with_position() {
+        let e = err("{broken");
+        assert_eq!(e.kind, SceneErrorKind::Syntax);
+        assert!(e.message.contains("line 1"), "{e}");
+    }
+
+    #[test]
+    fn huge_numbers_are_refused() {
+        let e = err(r#"{"camera": {"fov_y": 1e999}, "objects": []}"#);
+        assert_eq!(e.path, "camera.fov_y");
+    }
+
+    #[test]
+    fn material_names_with_spaces_are_quoted_in_paths() {
+        let e = err(r#"{"camera": {}, "objects": [], "materials": {"my glass": {"ior": "x"}}}"#);
+        assert_eq!(e.path, r#"materials["my glass"].ior"#);
+    }
+
+    #[test]
+    fn ior_accepts_a_number_or_a_triple() {
+        let s = parse(r#"{"camera": {}, "objects": [], "materials": {"a": {"ior": 1.3}, "b": {"ior": [1.5, 1.52, 1.54]}}}"#).unwrap();
+        assert_eq!(s.materials["a"].ior, super::super::desc::IorDesc::Single(1.3));
+    }
+}
