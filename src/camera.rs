@@ -15,13 +15,27 @@ pub struct Camera {
 
 impl Camera {
     /// `look_at − eye` and `up` must be non-zero and not parallel (checked by the compiler).
-    pub fn new(eye: DVec3, look_at: DVec3, up: DVec3, fov_y_deg: f64, width: u32, height: u32) -> Self {
+    pub fn new(
+        eye: DVec3,
+        look_at: DVec3,
+        up: DVec3,
+        fov_y_deg: f64,
+        width: u32,
+        height: u32,
+    ) -> Self {
         let f = (look_at - eye).normalize();
         let r = f.cross(up).normalize();
         let u = r.cross(f);
         let t = (fov_y_deg.to_radians() * 0.5).tan();
         let a = width as f64 / height as f64;
-        Camera { eye, width, height, forward: f, right: r * (a * t), up: u * t }
+        Camera {
+            eye,
+            width,
+            height,
+            forward: f,
+            right: r * (a * t),
+            up: u * t,
+        }
     }
 
     /// The primary ray through film position (px, py), y counted down from the top row.
@@ -40,7 +54,14 @@ mod tests {
 
     #[test]
     fn centre_ray_looks_at_the_target() {
-        let c = Camera::new(DVec3::new(0.0, 2.0, -8.0), DVec3::new(0.0, 2.0, 0.0), DVec3::Y, 40.0, 64, 48);
+        let c = Camera::new(
+            DVec3::new(0.0, 2.0, -8.0),
+            DVec3::new(0.0, 2.0, 0.0),
+            DVec3::Y,
+            40.0,
+            64,
+            48,
+        );
         let r = c.ray(32.0, 24.0);
         assert!((r.dir - DVec3::Z).length() < 1e-15);
     }

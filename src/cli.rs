@@ -1,7 +1,7 @@
 //! The command-line layer: read a scene file, call the library, write the result.
 
-use crate::film::{encode_png, BitDepth};
-use crate::render::{render, trace_pixel, RenderControl};
+use crate::film::{BitDepth, encode_png};
+use crate::render::{RenderControl, render, trace_pixel};
 use crate::scene::{Scene, SceneError};
 use std::io::{IsTerminal, Write};
 use std::path::Path;
@@ -11,7 +11,10 @@ use std::time::Instant;
 #[derive(Debug, thiserror::Error)]
 pub enum CliError {
     #[error("{path}: {source}")]
-    Io { path: String, source: std::io::Error },
+    Io {
+        path: String,
+        source: std::io::Error,
+    },
     #[error("{file}: {source}")]
     Scene { file: String, source: SceneError },
     #[error("{0}")]
@@ -32,7 +35,10 @@ impl CliError {
 
 pub fn load_scene(path: &Path) -> Result<Scene, CliError> {
     let file = path.display().to_string();
-    let text = std::fs::read_to_string(path).map_err(|source| CliError::Io { path: file.clone(), source })?;
+    let text = std::fs::read_to_string(path).map_err(|source| CliError::Io {
+        path: file.clone(),
+        source,
+    })?;
     Scene::from_json(&text).map_err(|source| CliError::Scene { file, source })
 }
 
@@ -46,17 +52,31 @@ pub fn render_command(scene: &Path, out: &Path, depth: BitDepth) -> Result<(), C
     let last = AtomicU64::new(0);
     let progress = |f: f64| {
         let pct = (f * 100.0) as u64;
-        if tty && start.elapsed().as_secs_f64() > 0.5 && last.fetch_max(pct, Ordering::Relaxed) < pct {
+        if tty
+            && start.elapsed().as_secs_f64() > 0.5
+            && last.fetch_max(pct, Ordering::Relaxed) < pct
+        {
             eprint!("\rrendering {pct:3}%");
         }
     };
-    let img = render(w, RenderControl { cancel: None, progress: Some(&progress) }).map_err(|e| CliError::Other(e.to_string()))?;
+    let img = render(
+        w,
+        RenderControl {
+            cancel: None,
+            progress: Some(&progress),
+        },
+    )
+    .map_err(|e| CliError::Other(e.to_string()))?;
     let secs = start.elapsed().as_secs_f64();
     if tty && secs > 0.5 {
         eprint!("\r");
     }
-    let png = encode_png(&img.pixels, img.width, img.height, depth).map_err(|e| CliError::Other(e.to_string()))?;
-    std::fs::write(out, png).map_err(|source| CliError::Io { path: out.display().to_string(), source })?;
+    let png = encode_png(&img.pixels, img.width, img.height, depth)
+        .map_err(|e| CliError::Other(e.to_string()))?;
+    std::fs::write(out, png).map_err(|source| CliError::Io {
+        path: out.display().to_string(),
+        source,
+    })?;
     let r = img.stats.rays;
     let t = img.stats.terminated;
     eprintln!(
@@ -86,17 +106,30 @@ pub fn trace_command(scene: &Path, pixel: &str) -> Result<(), CliError> {
     let scene = load_scene(scene)?;
     let cam = &scene.world.camera;
     if x >= cam.width || y >= cam.height {
-        return Err(CliError::Usage(format!("--pixel {x},{y} is outside the {}x{} image", cam.width, cam.height)));
+        return Err(CliError::Usage(format!(
+            "--pixel {x},{y} is outside the {}x{} image",
+            cam.width, cam.height
+        )));
     }
     let tree = trace_pixel(&scene.world, x, y);
     let mut out = std::io::stdout().lock();
     serde_json::to_writer_pretty(&mut out, &tree).map_err(|e| CliError::Other(e.to_string()))?;
-    writeln!(out).map_err(|source| CliError::Io { path: "stdout".into(), source })?;
+    writeln!(out).map_err(|source| CliError::Io {
+        path: "stdout".into(),
+        source,
+    })?;
     Ok(())
 }
 
 pub fn parse_pixel(s: &str) -> Result<(u32, u32), CliError> {
-    let bad = || CliError::Usage(format!("--pixel must be X,Y with non-negative integers (got {s:?})"));
+    let bad = || {
+        CliError::Usage(format!(
+            "--pixel must be X,Y with non-negative integers (got {s:?})"
+        ))
+    };
     let (a, b) = s.split_once(',').ok_or_else(bad)?;
-    Ok((a.trim().parse().map_err(|_| bad())?, b.trim().parse().map_err(|_| bad())?))
+    Ok((
+        a.trim().parse().map_err(|_| bad())?,
+        b.trim().parse().map_err(|_| bad())?,
+    ))
 }

@@ -13,18 +13,33 @@ pub enum BitDepth {
 /// The sRGB transfer function (IEC 61966-2-1) of a linear value in [0, 1].
 #[inline]
 pub fn srgb_encode(v: f64) -> f64 {
-    if v <= 0.003_130_8 { 12.92 * v } else { 1.055 * v.powf(1.0 / 2.4) - 0.055 }
+    if v <= 0.003_130_8 {
+        12.92 * v
+    } else {
+        1.055 * v.powf(1.0 / 2.4) - 0.055
+    }
 }
 
 /// Inverse of `srgb_encode`.
 #[inline]
 pub fn srgb_decode(v: f64) -> f64 {
-    if v <= 0.040_45 { v / 12.92 } else { ((v + 0.055) / 1.055).powf(2.4) }
+    if v <= 0.040_45 {
+        v / 12.92
+    } else {
+        ((v + 0.055) / 1.055).powf(2.4)
+    }
 }
 
 /// Each channel clamped to [0, 1], encoded, rounded to the nearest 8-bit value.
 pub fn to_srgb8(pixels: &[Rgb]) -> Vec<u8> {
-    pixels.iter().flat_map(|c| c.clamp01().0.map(|v| (srgb_encode(v) * 255.0).round() as u8)).collect()
+    pixels
+        .iter()
+        .flat_map(|c| {
+            c.clamp01()
+                .0
+                .map(|v| (srgb_encode(v) * 255.0).round() as u8)
+        })
+        .collect()
 }
 
 #[derive(Debug, thiserror::Error)]
@@ -32,20 +47,34 @@ pub fn to_srgb8(pixels: &[Rgb]) -> Vec<u8> {
 pub struct EncodeError(String);
 
 /// Encode an RGB PNG, top row first.
-pub fn encode_png(pixels: &[Rgb], width: u32, height: u32, depth: BitDepth) -> Result<Vec<u8>, EncodeError> {
+pub fn encode_png(
+    pixels: &[Rgb],
+    width: u32,
+    height: u32,
+    depth: BitDepth,
+) -> Result<Vec<u8>, EncodeError> {
     let mut out = Vec::new();
     let cur = Cursor::new(&mut out);
     let enc = image::codecs::png::PngEncoder::new(cur);
     use image::ImageEncoder;
     match depth {
         BitDepth::Eight => {
-            enc.write_image(&to_srgb8(pixels), width, height, image::ExtendedColorType::Rgb8)
-                .map_err(|e| EncodeError(e.to_string()))?;
+            enc.write_image(
+                &to_srgb8(pixels),
+                width,
+                height,
+                image::ExtendedColorType::Rgb8,
+            )
+            .map_err(|e| EncodeError(e.to_string()))?;
         }
         BitDepth::Sixteen => {
             let bytes: Vec<u8> = pixels
                 .iter()
-                .flat_map(|c| c.clamp01().0.map(|v| (srgb_encode(v) * 65535.0).round() as u16))
+                .flat_map(|c| {
+                    c.clamp01()
+                        .0
+                        .map(|v| (srgb_encode(v) * 65535.0).round() as u16)
+                })
                 .flat_map(u16::to_be_bytes)
                 .collect();
             enc.write_image(&bytes, width, height, image::ExtendedColorType::Rgb16)

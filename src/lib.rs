@@ -6,6 +6,8 @@
 //! let tree = raytree::trace_pixel(&scene.world, 10, 20);
 //! ```
 #![forbid(unsafe_code)]
+// `!(x > y)` is deliberate throughout: it is true for NaN, which must fail every check.
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
 
 pub mod accel;
 pub mod camera;
@@ -19,5 +21,5 @@ pub mod render;
 pub mod scene;
 pub mod server;
 
-pub use render::{render, trace_pixel, PixelTree, RenderControl, Rendered, Stats, World};
+pub use render::{PixelTree, RenderControl, Rendered, Stats, World, render, trace_pixel};
 pub use scene::{Limits, Scene, SceneError, SceneErrorKind};

@@ -3,7 +3,11 @@ use raytree::film::BitDepth;
 use std::path::PathBuf;
 
 #[derive(Parser)]
-#[command(name = "raytree", version, about = "A recursive ray tracer as a render service, with per-pixel ray trees")]
+#[command(
+    name = "raytree",
+    version,
+    about = "A recursive ray tracer as a render service, with per-pixel ray trees"
+)]
 struct Cli {
     #[command(subcommand)]
     command: Option<Command>,
@@ -39,9 +43,19 @@ fn main() {
         }
     };
     let result = match cli.command {
-        Some(Command::Render { scene, output, sixteen_bit }) => {
-            raytree::cli::render_command(&scene, &output, if sixteen_bit { BitDepth::Sixteen } else { BitDepth::Eight })
-        }
+        Some(Command::Render {
+            scene,
+            output,
+            sixteen_bit,
+        }) => raytree::cli::render_command(
+            &scene,
+            &output,
+            if sixteen_bit {
+                BitDepth::Sixteen
+            } else {
+                BitDepth::Eight
+            },
+        ),
         Some(Command::Trace { scene, pixel }) => raytree::cli::trace_command(&scene, &pixel),
         None => Ok(()),
     };

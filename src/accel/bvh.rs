@@ -46,9 +46,16 @@ impl Bvh {
         let mut items: Vec<BuildItem> = bounds
             .iter()
             .enumerate()
-            .map(|(i, b)| BuildItem { bounds: *b, centroid: b.centroid(), index: i as u32 })
+            .map(|(i, b)| BuildItem {
+                bounds: *b,
+                centroid: b.centroid(),
+                index: i as u32,
+            })
             .collect();
-        let mut bvh = Bvh { nodes: Vec::with_capacity(2 * bounds.len().max(1)), order: Vec::with_capacity(bounds.len()) };
+        let mut bvh = Bvh {
+            nodes: Vec::with_capacity(2 * bounds.len().max(1)),
+            order: Vec::with_capacity(bounds.len()),
+        };
         if !items.is_empty() {
             bvh.build_node(&mut items, 0);
         }
@@ -70,9 +77,18 @@ impl Bvh {
     fn build_node(&mut self, items: &mut [BuildItem], depth: usize) -> usize {
         let bounds = items.iter().fold(Aabb::EMPTY, |b, it| b.union(it.bounds));
         let idx = self.nodes.len();
-        self.nodes.push(Node { bounds, offset: 0, count: 0, axis: 0 });
+        self.nodes.push(Node {
+            bounds,
+            offset: 0,
+            count: 0,
+            axis: 0,
+        });
         let n = items.len();
-        let split = if n <= MAX_LEAF || depth >= MAX_DEPTH - 2 { None } else { sah_split(items, &bounds) };
+        let split = if n <= MAX_LEAF || depth >= MAX_DEPTH - 2 {
+            None
+        } else {
+            sah_split(items, &bounds)
+        };
         let Some((axis, mid)) = split else {
             // A leaf; MAX_DEPTH is only reached by degenerate inputs (all centroids equal).
             if n > u16::MAX as usize {
@@ -82,7 +98,12 @@ impl Bvh {
             }
             let start = self.order.len() as u32;
             self.order.extend(items.iter().map(|it| it.index));
-            self.nodes[idx] = Node { bounds, offset: start, count: n as u16, axis: 0 };
+            self.nodes[idx] = Node {
+                bounds,
+                offset: start,
+                count: n as u16,
+                axis: 0,
+            };
             return idx;
         };
         let (left, right) = items.split_at_mut(mid);
@@ -96,7 +117,12 @@ impl Bvh {
     fn build_forced(&mut self, items: &mut [BuildItem], depth: usize) -> usize {
         let bounds = items.iter().fold(Aabb::EMPTY, |b, it| b.union(it.bounds));
         let idx = self.nodes.len();
-        self.nodes.push(Node { bounds, offset: 0, count: 0, axis: 0 });
+        self.nodes.push(Node {
+            bounds,
+            offset: 0,
+            count: 0,
+            axis: 0,
+        });
         let mid = items.len() / 2;
         let (left, right) = items.split_at_mut(mid);
         self.build_node(left, depth + 1);
@@ -108,7 +134,12 @@ impl Bvh {
     /// Closest hit: `hit(prim, t_max)` tests one primitive and returns its t when it is hit
     /// nearer than `t_max`. Returns the nearest t found (or `t_max` if none).
     #[inline]
-    pub fn closest(&self, ray: &Ray, mut t_max: f64, mut hit: impl FnMut(u32, f64) -> Option<f64>) -> f64 {
+    pub fn closest(
+        &self,
+        ray: &Ray,
+        mut t_max: f64,
+        mut hit: impl FnMut(u32, f64) -> Option<f64>,
+    ) -> f64 {
         if self.nodes.is_empty() {
             return t_max;
         }
@@ -128,8 +159,11 @@ impl Bvh {
                     }
                 } else {
                     // Near child first: the left child holds the smaller coordinates.
-                    let (first, second) =
-                        if neg[n.axis as usize] { (n.offset as usize, node + 1) } else { (node + 1, n.offset as usize) };
+                    let (first, second) = if neg[n.axis as usize] {
+                        (n.offset as usize, node + 1)
+                    } else {
+                        (node + 1, n.offset as usize)
+                    };
                     stack[sp] = second as u32;
                     sp += 1;
                     node = first;
@@ -233,7 +267,12 @@ fn sah_split(items: &mut [BuildItem], bounds: &Aabb) -> Option<(usize, usize)> {
     let parent_area = bounds.surface_area();
     let n = items.len();
     let leaf_cost = n as f64;
-    let split_cost = TRAVERSAL_COST + if parent_area > 0.0 { best.0 / parent_area } else { n as f64 };
+    let split_cost = TRAVERSAL_COST
+        + if parent_area > 0.0 {
+            best.0 / parent_area
+        } else {
+            n as f64
+        };
     // A leaf when splitting does not pay, but only for small sets: big leaves cost more in
     // practice than the SAH's linear model says.
     if best.0.is_infinite() || (split_cost >= leaf_cost && n <= MAX_LEAF * 4) {
@@ -274,8 +313,14 @@ mod tests {
             let o = DVec3::new(rng.next_f64(), rng.next_f64(), rng.next_f64()) * 30.0 - 15.0;
             let d = (DVec3::new(rng.next_f64(), rng.next_f64(), rng.next_f64()) - 0.5).normalize();
             let r = Ray::new(o, d);
-            let brute = s.iter().filter_map(|s| s.intersect(&r, f64::INFINITY)).map(|h| h.t).fold(f64::INFINITY, f64::min);
-            let fast = bvh.closest(&r, f64::INFINITY, |i, tm| s[i as usize].intersect(&r, tm).map(|h| h.t));
+            let brute = s
+                .iter()
+                .filter_map(|s| s.intersect(&r, f64::INFINITY))
+                .map(|h| h.t)
+                .fold(f64::INFINITY, f64::min);
+            let fast = bvh.closest(&r, f64::INFINITY, |i, tm| {
+                s[i as usize].intersect(&r, tm).map(|h| h.t)
+            });
             assert_eq!(brute, fast);
         }
     }
@@ -285,7 +330,10 @@ mod tests {
         let s = spheres(200);
         let bvh = Bvh::build(&s.iter().map(|s| s.bounds()).collect::<Vec<_>>());
         let r = Ray::new(DVec3::new(-15.0, 0.0, 0.0), DVec3::X);
-        let brute = s.iter().filter(|s| s.intersect(&r, f64::INFINITY).is_some()).count();
+        let brute = s
+            .iter()
+            .filter(|s| s.intersect(&r, f64::INFINITY).is_some())
+            .count();
         let mut seen = 0;
         bvh.any(&r, f64::INFINITY, |i| {
             seen += s[i as usize].intersect(&r, f64::INFINITY).is_some() as usize;

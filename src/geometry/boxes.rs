@@ -1,5 +1,5 @@
 use super::{LocalHit, Surface};
-use crate::math::{gamma, Aabb, DVec3, Ray};
+use crate::math::{Aabb, DVec3, Ray, gamma};
 
 /// An axis-aligned solid box. Faces are numbered 0..6 as (axis, side): 2·axis + (max side).
 #[derive(Clone, Copy, Debug)]
@@ -44,9 +44,17 @@ impl AxisBox {
             return None;
         }
         if t0 > 0.0 && t0 < t_max {
-            Some(LocalHit { t: t0, face: f0, uv: [0.0; 2] })
+            Some(LocalHit {
+                t: t0,
+                face: f0,
+                uv: [0.0; 2],
+            })
         } else if t1 > 0.0 && t1 < t_max {
-            Some(LocalHit { t: t1, face: f1, uv: [0.0; 2] })
+            Some(LocalHit {
+                t: t1,
+                face: f1,
+                uv: [0.0; 2],
+            })
         } else {
             None
         }
@@ -58,7 +66,11 @@ impl AxisBox {
         let axis = (hit.face / 2) as usize;
         let max_side = hit.face % 2 == 1;
         let mut p = ray.at(hit.t);
-        p[axis] = if max_side { self.bounds.max[axis] } else { self.bounds.min[axis] };
+        p[axis] = if max_side {
+            self.bounds.max[axis]
+        } else {
+            self.bounds.min[axis]
+        };
         let mut n = DVec3::ZERO;
         n[axis] = if max_side { 1.0 } else { -1.0 };
         let mut p_err = (ray.origin.abs() + (ray.dir * hit.t).abs()) * gamma(3);
@@ -72,7 +84,9 @@ mod tests {
     use super::*;
 
     fn cube() -> AxisBox {
-        AxisBox { bounds: Aabb::new(DVec3::splat(-1.0), DVec3::splat(1.0)) }
+        AxisBox {
+            bounds: Aabb::new(DVec3::splat(-1.0), DVec3::splat(1.0)),
+        }
     }
 
     #[test]

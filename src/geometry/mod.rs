@@ -15,7 +15,7 @@ mod triangle;
 
 pub use boxes::AxisBox;
 pub use plane::Plane;
-pub use polygon::{centroid, newell_normal, Polygon};
+pub use polygon::{Polygon, centroid, newell_normal};
 pub use polyhedron::Polyhedron;
 pub use quadric::Quadric;
 pub use sphere::Sphere;
@@ -35,7 +35,11 @@ pub struct LocalHit {
 impl LocalHit {
     #[inline]
     pub fn at(t: f64) -> Self {
-        LocalHit { t, face: 0, uv: [0.0; 2] }
+        LocalHit {
+            t,
+            face: 0,
+            uv: [0.0; 2],
+        }
     }
 }
 

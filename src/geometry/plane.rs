@@ -1,4 +1,4 @@
-use super::{plane_distance_bound, LocalHit, Surface};
+use super::{LocalHit, Surface, plane_distance_bound};
 use crate::math::{DVec3, Ray};
 
 /// The points p with p·n + c = 0; `n` is unit (compiled from the scene's normal) and points
@@ -13,7 +13,10 @@ impl Plane {
     /// From any non-zero normal: both sides scaled so that the normal is unit.
     pub fn new(normal: DVec3, offset: f64) -> Self {
         let len = normal.length();
-        Plane { n: normal / len, c: offset / len }
+        Plane {
+            n: normal / len,
+            c: offset / len,
+        }
     }
 
     #[inline]

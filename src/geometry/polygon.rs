@@ -1,5 +1,5 @@
-use super::{plane_distance_bound, LocalHit, Plane, Surface};
-use crate::math::{gamma, Aabb, DVec3, Ray};
+use super::{LocalHit, Plane, Surface, plane_distance_bound};
+use crate::math::{Aabb, DVec3, Ray, gamma};
 
 /// A planar simple polygon (convex or concave). The inside test runs in 2-D, on the two axes
 /// the plane is least inclined to, with the crossing-number rule; each edge is half-open
@@ -18,7 +18,10 @@ impl Polygon {
     /// `vertices` must be planar (checked by the scene compiler); `normal` is the unit normal
     /// from their winding (right-hand rule).
     pub fn new(vertices: &[DVec3], normal: DVec3) -> Self {
-        let plane = Plane { n: normal, c: -normal.dot(centroid(vertices)) };
+        let plane = Plane {
+            n: normal,
+            c: -normal.dot(centroid(vertices)),
+        };
         let a = normal.abs();
         let drop = if a.x >= a.y && a.x >= a.z {
             0
@@ -32,7 +35,12 @@ impl Polygon {
         let bounds = Aabb::from_points(vertices.iter().copied());
         // The hit point o + t·d may stray from the plane by its rounding; pad the box by it.
         let bounds = bounds.padded((bounds.min.abs().max(bounds.max.abs())) * gamma(4));
-        Polygon { plane, bounds, axes, pts }
+        Polygon {
+            plane,
+            bounds,
+            axes,
+            pts,
+        }
     }
 
     pub fn vertices_2d(&self) -> &[[f64; 2]] {
@@ -56,7 +64,11 @@ impl Polygon {
                 // Is (u, v) strictly left of the edge at height v? Compared without dividing:
                 // the sign of the cross product, flipped for downward edges.
                 let cross = (b[0] - a[0]) * (v - a[1]) - (u - a[0]) * (b[1] - a[1]);
-                let left = if b[1] > a[1] { cross > 0.0 } else { cross < 0.0 };
+                let left = if b[1] > a[1] {
+                    cross > 0.0
+                } else {
+                    cross < 0.0
+                };
                 if left {
                     inside = !inside;
                 }
@@ -126,12 +138,19 @@ mod tests {
 
     #[test]
     fn two_polygons_sharing_an_edge_claim_a_point_on_it_once() {
-        let a: Vec<DVec3> = [[0., 0.], [1., 0.], [1., 1.], [0., 1.]].iter().map(|p| DVec3::new(p[0], p[1], 0.0)).collect();
-        let b: Vec<DVec3> = [[1., 0.], [2., 0.], [2., 1.], [1., 1.]].iter().map(|p| DVec3::new(p[0], p[1], 0.0)).collect();
+        let a: Vec<DVec3> = [[0., 0.], [1., 0.], [1., 1.], [0., 1.]]
+            .iter()
+            .map(|p| DVec3::new(p[0], p[1], 0.0))
+            .collect();
+        let b: Vec<DVec3> = [[1., 0.], [2., 0.], [2., 1.], [1., 1.]]
+            .iter()
+            .map(|p| DVec3::new(p[0], p[1], 0.0))
+            .collect();
         let (pa, pb) = (Polygon::new(&a, DVec3::Z), Polygon::new(&b, DVec3::Z));
         for y in [0.1, 0.5, 0.9] {
             let r = down_z(1.0, y);
-            let hits = pa.intersect(&r, f64::INFINITY).is_some() as u32 + pb.intersect(&r, f64::INFINITY).is_some() as u32;
+            let hits = pa.intersect(&r, f64::INFINITY).is_some() as u32
+                + pb.intersect(&r, f64::INFINITY).is_some() as u32;
             assert_eq!(hits, 1, "y = {y}");
         }
     }

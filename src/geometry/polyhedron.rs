@@ -1,4 +1,4 @@
-use super::{plane_distance_bound, LocalHit, Plane, Surface};
+use super::{LocalHit, Plane, Surface, plane_distance_bound};
 use crate::math::{Aabb, DVec3, Ray};
 
 /// A convex polyhedron: the intersection of the half-spaces p·nᵢ + cᵢ <= 0 (nᵢ unit, outward).
@@ -40,9 +40,17 @@ impl Polyhedron {
             }
         }
         if t0 > 0.0 && t0 < t_max {
-            Some(LocalHit { t: t0, face: f0, uv: [0.0; 2] })
+            Some(LocalHit {
+                t: t0,
+                face: f0,
+                uv: [0.0; 2],
+            })
         } else if t1 > 0.0 && t1 < t_max && t1 < f64::INFINITY {
-            Some(LocalHit { t: t1, face: f1, uv: [0.0; 2] })
+            Some(LocalHit {
+                t: t1,
+                face: f1,
+                uv: [0.0; 2],
+            })
         } else {
             None
         }
@@ -68,7 +76,10 @@ mod tests {
                 }
             }
         }
-        Polyhedron { planes, bounds: Aabb::new(DVec3::splat(-1.0), DVec3::splat(1.0)) }
+        Polyhedron {
+            planes,
+            bounds: Aabb::new(DVec3::splat(-1.0), DVec3::splat(1.0)),
+        }
     }
 
     #[test]
@@ -90,7 +101,10 @@ mod tests {
 
     #[test]
     fn ray_parallel_to_a_face_outside_misses() {
-        let p = Polyhedron { planes: vec![Plane::new(DVec3::Y, -1.0), Plane::new(-DVec3::Y, -1.0)], bounds: Aabb::EMPTY };
+        let p = Polyhedron {
+            planes: vec![Plane::new(DVec3::Y, -1.0), Plane::new(-DVec3::Y, -1.0)],
+            bounds: Aabb::EMPTY,
+        };
         let r = Ray::new(DVec3::new(0.0, 2.0, 0.0), DVec3::X);
         assert!(p.intersect(&r, f64::INFINITY).is_none());
     }

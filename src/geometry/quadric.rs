@@ -1,5 +1,5 @@
-use super::{solve_quadratic, LocalHit, Surface};
-use crate::math::{gamma, Aabb, DVec3, Ray};
+use super::{LocalHit, Surface, solve_quadratic};
+use crate::math::{Aabb, DVec3, Ray, gamma};
 
 /// A x² + B y² + C z² + D xy + E xz + F yz + G x + H y + I z + J = 0 (POV-Ray's order), clipped
 /// to `bounds`. The coefficients are stored translated to the centre of the bounds so that a
@@ -20,7 +20,11 @@ impl Quadric {
         t[7] = h + 2.0 * b * m.y + d * m.x + f * m.z;
         t[8] = i + 2.0 * c * m.z + e * m.x + f * m.y;
         t[9] = eval(&k, m);
-        Quadric { k: t, bounds, center: m }
+        Quadric {
+            k: t,
+            bounds,
+            center: m,
+        }
     }
 
     /// Roots of the quadric along the ray, solved from the ray's entry into the bounds (small
@@ -32,7 +36,12 @@ impl Quadric {
         let o = ray.origin + ray.dir * t_in - self.center;
         let d = ray.dir;
         let [ka, kb, kc, kd, ke, kf, kg, kh, ki, _] = self.k;
-        let a = ka * d.x * d.x + kb * d.y * d.y + kc * d.z * d.z + kd * d.x * d.y + ke * d.x * d.z + kf * d.y * d.z;
+        let a = ka * d.x * d.x
+            + kb * d.y * d.y
+            + kc * d.z * d.z
+            + kd * d.x * d.y
+            + ke * d.x * d.z
+            + kf * d.y * d.z;
         let b = 2.0 * (ka * o.x * d.x + kb * o.y * d.y + kc * o.z * d.z)
             + kd * (o.x * d.y + o.y * d.x)
             + ke * (o.x * d.z + o.z * d.x)
@@ -73,7 +82,11 @@ impl Quadric {
             // coordinate rounding alone.
             (-ray.dir, 0.0)
         };
-        Surface::flat(p, DVec3::splat(dist) + p.abs() * gamma(2) + q.abs() * gamma(1), n)
+        Surface::flat(
+            p,
+            DVec3::splat(dist) + p.abs() * gamma(2) + q.abs() * gamma(1),
+            n,
+        )
     }
 
     fn gradient(&self, q: DVec3) -> DVec3 {
@@ -89,7 +102,10 @@ impl Quadric {
 #[inline]
 fn eval(k: &[f64; 10], p: DVec3) -> f64 {
     let [a, b, c, d, e, f, g, h, i, j] = *k;
-    p.x * (a * p.x + d * p.y + e * p.z + g) + p.y * (b * p.y + f * p.z + h) + p.z * (c * p.z + i) + j
+    p.x * (a * p.x + d * p.y + e * p.z + g)
+        + p.y * (b * p.y + f * p.z + h)
+        + p.z * (c * p.z + i)
+        + j
 }
 
 #[cfg(test)]
@@ -97,7 +113,10 @@ mod tests {
     use super::*;
 
     fn unit_sphere() -> Quadric {
-        Quadric::new([1., 1., 1., 0., 0., 0., 0., 0., 0., -1.], Aabb::new(DVec3::splat(-2.0), DVec3::splat(2.0)))
+        Quadric::new(
+            [1., 1., 1., 0., 0., 0., 0., 0., 0., -1.],
+            Aabb::new(DVec3::splat(-2.0), DVec3::splat(2.0)),
+        )
     }
 
     #[test]
@@ -120,7 +139,10 @@ mod tests {
     #[test]
     fn cylinder_clipped_by_bounds_is_open_at_the_ends() {
         // x² + z² = 1, |y| <= 1: a ray along the axis passes through the open ends.
-        let cyl = Quadric::new([1., 0., 1., 0., 0., 0., 0., 0., 0., -1.], Aabb::new(DVec3::new(-1., -1., -1.), DVec3::new(1., 1., 1.)));
+        let cyl = Quadric::new(
+            [1., 0., 1., 0., 0., 0., 0., 0., 0., -1.],
+            Aabb::new(DVec3::new(-1., -1., -1.), DVec3::new(1., 1., 1.)),
+        );
         let along = Ray::new(DVec3::new(0.0, -5.0, 0.0), DVec3::Y);
         assert!(cyl.intersect(&along, f64::INFINITY).is_none());
         let across = Ray::new(DVec3::new(-5.0, 0.0, 0.0), DVec3::X);
@@ -131,7 +153,10 @@ mod tests {
     fn ray_entering_the_box_can_cross_the_surface_twice() {
         // Hyperboloid of one sheet x² + z² − y² = 1 in a box: a ray along x through y = 0
         // hits at x = −1 first.
-        let h = Quadric::new([1., -1., 1., 0., 0., 0., 0., 0., 0., -1.], Aabb::new(DVec3::splat(-2.0), DVec3::splat(2.0)));
+        let h = Quadric::new(
+            [1., -1., 1., 0., 0., 0., 0., 0., 0., -1.],
+            Aabb::new(DVec3::splat(-2.0), DVec3::splat(2.0)),
+        );
         let r = Ray::new(DVec3::new(-5.0, 0.0, 0.0), DVec3::X);
         assert!((h.intersect(&r, f64::INFINITY).unwrap().t - 4.0).abs() < 1e-12);
     }
@@ -139,7 +164,10 @@ mod tests {
     #[test]
     fn degenerate_linear_case_along_a_paraboloid_axis() {
         // y = x² + z² (A = C = 1, H = −1); a ray straight down the axis has a = 0.
-        let p = Quadric::new([1., 0., 1., 0., 0., 0., 0., -1., 0., 0.], Aabb::new(DVec3::new(-2., -1., -2.), DVec3::new(2., 4., 2.)));
+        let p = Quadric::new(
+            [1., 0., 1., 0., 0., 0., 0., -1., 0., 0.],
+            Aabb::new(DVec3::new(-2., -1., -2.), DVec3::new(2., 4., 2.)),
+        );
         let r = Ray::new(DVec3::new(0.0, 3.0, 0.0), -DVec3::Y);
         assert!((p.intersect(&r, f64::INFINITY).unwrap().t - 3.0).abs() < 1e-12);
     }

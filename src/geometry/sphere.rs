@@ -1,5 +1,5 @@
 use super::{LocalHit, Surface};
-use crate::math::{gamma, Aabb, DVec3, Ray};
+use crate::math::{Aabb, DVec3, Ray, gamma};
 
 #[derive(Clone, Copy, Debug)]
 pub struct Sphere {
@@ -55,7 +55,10 @@ mod tests {
     use super::*;
 
     fn unit() -> Sphere {
-        Sphere { center: DVec3::ZERO, radius: 1.0 }
+        Sphere {
+            center: DVec3::ZERO,
+            radius: 1.0,
+        }
     }
 
     #[test]
@@ -96,7 +99,10 @@ mod tests {
 
     #[test]
     fn tiny_sphere_far_away_is_hit_accurately() {
-        let s = Sphere { center: DVec3::new(1e6, 1e6, 1e6), radius: 1e-4 };
+        let s = Sphere {
+            center: DVec3::new(1e6, 1e6, 1e6),
+            radius: 1e-4,
+        };
         let o = DVec3::new(1e6, 1e6, 1e6 - 10.0);
         let r = Ray::new(o, DVec3::Z);
         let h = s.intersect(&r, f64::INFINITY).unwrap();

@@ -1,5 +1,5 @@
 use super::{LocalHit, Surface};
-use crate::math::{gamma, DVec3, Ray};
+use crate::math::{DVec3, Ray, gamma};
 
 /// Watertight ray–triangle test (Woop, Benthin & Wald, JCGT 2013). The vertices are moved into
 /// a frame where the ray is the +z axis, and the three 2-D edge functions are evaluated
@@ -7,7 +7,13 @@ use crate::math::{gamma, DVec3, Ray};
 /// products, subtracted in the other order), so a ray through a shared edge or vertex can
 /// never slip between them. Barycentrics of v0, v1, v2 are returned in `uv` (b1, b2).
 #[inline]
-pub fn intersect_triangle(ray: &Ray, v0: DVec3, v1: DVec3, v2: DVec3, t_max: f64) -> Option<LocalHit> {
+pub fn intersect_triangle(
+    ray: &Ray,
+    v0: DVec3,
+    v1: DVec3,
+    v2: DVec3,
+    t_max: f64,
+) -> Option<LocalHit> {
     let [kx, ky, kz] = ray.perm.map(usize::from);
     let s = ray.shear;
     let a = v0 - ray.origin;
@@ -32,7 +38,11 @@ pub fn intersect_triangle(ray: &Ray, v0: DVec3, v1: DVec3, v2: DVec3, t_max: f64
         return None;
     }
     let inv = 1.0 / det;
-    Some(LocalHit { t, face: 0, uv: [v * inv, w * inv] })
+    Some(LocalHit {
+        t,
+        face: 0,
+        uv: [v * inv, w * inv],
+    })
 }
 
 /// The hit point from the barycentrics (not from o + t·d): its error is bounded by
@@ -66,7 +76,11 @@ pub fn triangle_surface(v: [DVec3; 3], uv: [f64; 2], normals: Option<[DVec3; 3]>
 mod tests {
     use super::*;
 
-    const V: [DVec3; 3] = [DVec3::new(0.0, 0.0, 0.0), DVec3::new(1.0, 0.0, 0.0), DVec3::new(0.0, 1.0, 0.0)];
+    const V: [DVec3; 3] = [
+        DVec3::new(0.0, 0.0, 0.0),
+        DVec3::new(1.0, 0.0, 0.0),
+        DVec3::new(0.0, 1.0, 0.0),
+    ];
 
     fn down(x: f64, y: f64) -> Ray {
         Ray::new(DVec3::new(x, y, 3.0), -DVec3::Z)
@@ -108,6 +122,11 @@ mod tests {
     #[test]
     fn ray_from_the_back_hits_too() {
         let r = Ray::new(DVec3::new(0.2, 0.2, -1.0), DVec3::Z);
-        assert_eq!(intersect_triangle(&r, V[0], V[1], V[2], f64::INFINITY).unwrap().t, 1.0);
+        assert_eq!(
+            intersect_triangle(&r, V[0], V[1], V[2], f64::INFINITY)
+                .unwrap()
+                .t,
+            1.0
+        );
     }
 }

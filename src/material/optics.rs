@@ -70,7 +70,8 @@ mod tests {
 
     #[test]
     fn fresnel_goes_to_one_at_grazing_incidence() {
-        let (_, cos_t) = refract(DVec3::new(1.0, -1e-9, 0.0).normalize(), DVec3::Y, 1.0, 1.5).unwrap();
+        let (_, cos_t) =
+            refract(DVec3::new(1.0, -1e-9, 0.0).normalize(), DVec3::Y, 1.0, 1.5).unwrap();
         assert!(fresnel_dielectric(1e-9, cos_t, 1.0, 1.5) > 0.999_999);
     }
 }

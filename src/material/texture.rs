@@ -13,7 +13,9 @@ impl Checker {
     #[inline]
     pub fn at(&self, p: DVec3) -> Rgb {
         let c = (p * self.inv_size).floor();
-        let k = (c.x as i64).wrapping_add(c.y as i64).wrapping_add(c.z as i64);
+        let k = (c.x as i64)
+            .wrapping_add(c.y as i64)
+            .wrapping_add(c.z as i64);
         self.colors[(k & 1) as usize]
     }
 }
@@ -24,7 +26,10 @@ mod tests {
 
     #[test]
     fn neighbouring_cells_alternate() {
-        let ch = Checker { inv_size: 1.0, colors: [Rgb::BLACK, Rgb::WHITE] };
+        let ch = Checker {
+            inv_size: 1.0,
+            colors: [Rgb::BLACK, Rgb::WHITE],
+        };
         assert_eq!(ch.at(DVec3::new(0.5, -0.5, 0.5)), Rgb::WHITE);
         assert_eq!(ch.at(DVec3::new(1.5, -0.5, 0.5)), Rgb::BLACK);
         assert_eq!(ch.at(DVec3::new(-0.5, -0.5, 0.5)), Rgb::BLACK);

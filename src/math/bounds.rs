@@ -1,4 +1,4 @@
-use super::{gamma, Ray};
+use super::{Ray, gamma};
 use glam::DVec3;
 
 /// An axis-aligned box. The empty box has min = +inf, max = -inf.
@@ -9,7 +9,10 @@ pub struct Aabb {
 }
 
 impl Aabb {
-    pub const EMPTY: Aabb = Aabb { min: DVec3::splat(f64::INFINITY), max: DVec3::splat(f64::NEG_INFINITY) };
+    pub const EMPTY: Aabb = Aabb {
+        min: DVec3::splat(f64::INFINITY),
+        max: DVec3::splat(f64::NEG_INFINITY),
+    };
 
     pub fn new(min: DVec3, max: DVec3) -> Self {
         Aabb { min, max }
@@ -19,15 +22,24 @@ impl Aabb {
     }
     #[inline]
     pub fn grow(self, p: DVec3) -> Self {
-        Aabb { min: self.min.min(p), max: self.max.max(p) }
+        Aabb {
+            min: self.min.min(p),
+            max: self.max.max(p),
+        }
     }
     #[inline]
     pub fn union(self, o: Aabb) -> Self {
-        Aabb { min: self.min.min(o.min), max: self.max.max(o.max) }
+        Aabb {
+            min: self.min.min(o.min),
+            max: self.max.max(o.max),
+        }
     }
     /// Enlarge by `pad` on every side.
     pub fn padded(self, pad: DVec3) -> Self {
-        Aabb { min: self.min - pad, max: self.max + pad }
+        Aabb {
+            min: self.min - pad,
+            max: self.max + pad,
+        }
     }
     #[inline]
     pub fn centroid(&self) -> DVec3 {

@@ -7,10 +7,10 @@ mod rgb;
 mod sampling;
 
 pub use bounds::Aabb;
-pub use error::{gamma, offset_origin, UNIT_ROUNDOFF};
+pub use error::{UNIT_ROUNDOFF, gamma, offset_origin};
 pub use ray::Ray;
 pub use rgb::Rgb;
-pub use sampling::{pixel_samples, Rng, SamplePattern};
+pub use sampling::{Rng, SamplePattern, pixel_samples};
 
 pub use glam::DVec3;
 

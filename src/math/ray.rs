@@ -30,7 +30,13 @@ impl Ray {
             std::mem::swap(&mut kx, &mut ky);
         }
         let shear = DVec3::new(dir[kx] / dir[kz], dir[ky] / dir[kz], 1.0 / dir[kz]);
-        Ray { origin, dir, inv_dir: dir.recip(), perm: [kx as u8, ky as u8, kz as u8], shear }
+        Ray {
+            origin,
+            dir,
+            inv_dir: dir.recip(),
+            perm: [kx as u8, ky as u8, kz as u8],
+            shear,
+        }
     }
 
     #[inline]

@@ -29,7 +29,7 @@ impl Rng {
     /// Uniform integer in [0, n).
     #[inline]
     pub fn below(&mut self, n: u32) -> u32 {
-        ((self.next_u64() >> 32) * n as u64 >> 32) as u32
+        (((self.next_u64() >> 32) * n as u64) >> 32) as u32
     }
 }
 
@@ -111,7 +111,14 @@ mod tests {
 
     fn collect(n: u32) -> Vec<(f64, f64)> {
         let mut v = Vec::new();
-        pixel_samples(SamplePattern::for_count(n), 7, 3, 4, &mut Vec::new(), |a, b| v.push((a, b)));
+        pixel_samples(
+            SamplePattern::for_count(n),
+            7,
+            3,
+            4,
+            &mut Vec::new(),
+            |a, b| v.push((a, b)),
+        );
         v
     }
 
@@ -133,7 +140,10 @@ mod tests {
     #[test]
     fn other_counts_are_latin_hypercube_stratified() {
         let s = collect(5);
-        let mut rows: Vec<usize> = s.iter().map(|(_, py)| ((py - 4.0) * 5.0).floor() as usize).collect();
+        let mut rows: Vec<usize> = s
+            .iter()
+            .map(|(_, py)| ((py - 4.0) * 5.0).floor() as usize)
+            .collect();
         rows.sort();
         assert_eq!(rows, vec![0, 1, 2, 3, 4]);
     }
@@ -142,7 +152,14 @@ mod tests {
     fn samples_depend_only_on_seed_and_pixel() {
         assert_eq!(collect(9), collect(9));
         let mut other = Vec::new();
-        pixel_samples(SamplePattern::for_count(9), 8, 3, 4, &mut Vec::new(), |a, b| other.push((a, b)));
+        pixel_samples(
+            SamplePattern::for_count(9),
+            8,
+            3,
+            4,
+            &mut Vec::new(),
+            |a, b| other.push((a, b)),
+        );
         assert_ne!(collect(9), other);
     }
 }

@@ -5,7 +5,7 @@ use super::record::{NoRecord, Node, RayTree, Recorder};
 use super::stats::Stats;
 use super::tracer::{RayState, Tracer};
 use super::world::World;
-use crate::math::{pixel_samples, Rgb};
+use crate::math::{Rgb, pixel_samples};
 use rayon::prelude::*;
 use serde::Serialize;
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
@@ -55,7 +55,14 @@ pub fn render(world: &World, control: RenderControl<'_>) -> Result<Rendered, Can
             let mut out = Vec::with_capacity(((x1 - x0) * (y1 - y0)) as usize);
             for y in y0..y1 {
                 for x in x0..x1 {
-                    out.push(shade_pixel(&mut tracer, x, y, &mut scratch, &mut NoRecord, |_, _, _| {}));
+                    out.push(shade_pixel(
+                        &mut tracer,
+                        x,
+                        y,
+                        &mut scratch,
+                        &mut NoRecord,
+                        |_, _, _| {},
+                    ));
                 }
             }
             let k = done.fetch_add(1, Ordering::Relaxed) + 1;
@@ -78,7 +85,12 @@ pub fn render(world: &World, control: RenderControl<'_>) -> Result<Rendered, Can
             pixels[start..start + tw as usize].copy_from_slice(row);
         }
     }
-    Ok(Rendered { width: w, height: h, pixels, stats })
+    Ok(Rendered {
+        width: w,
+        height: h,
+        pixels,
+        stats,
+    })
 }
 
 /// The mean of the samples of pixel (x, y). `after_sample(px, py, colour)` runs after each
@@ -126,16 +138,39 @@ pub fn trace_pixel(world: &World, x: u32, y: u32) -> PixelTree {
     let mut tracer = Tracer::new(world);
     let mut tree = RayTree::default();
     let mut samples = Vec::new();
-    let color = shade_pixel(&mut tracer, x, y, &mut Vec::new(), &mut tree, |t, position, color| {
-        if let Some(ray) = t.take_root() {
-            samples.push(SampleTree { position, color, ray });
-        }
-    });
-    PixelTree { pixel: [x, y], color, samples, stats: tracer.stats }
+    let color = shade_pixel(
+        &mut tracer,
+        x,
+        y,
+        &mut Vec::new(),
+        &mut tree,
+        |t, position, color| {
+            if let Some(ray) = t.take_root() {
+                samples.push(SampleTree {
+                    position,
+                    color,
+                    ray,
+                });
+            }
+        },
+    );
+    PixelTree {
+        pixel: [x, y],
+        color,
+        samples,
+        stats: tracer.stats,
+    }
 }
 
 /// The colour of one pixel on the render path (for tests comparing it with `trace_pixel`).
 pub fn pixel_color(world: &World, x: u32, y: u32) -> Rgb {
     let mut tracer = Tracer::new(world);
-    shade_pixel(&mut tracer, x, y, &mut Vec::new(), &mut NoRecord, |_, _, _| {})
+    shade_pixel(
+        &mut tracer,
+        x,
+        y,
+        &mut Vec::new(),
+        &mut NoRecord,
+        |_, _, _| {},
+    )
 }

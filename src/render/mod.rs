@@ -6,7 +6,9 @@ pub mod stats;
 mod tracer;
 pub mod world;
 
-pub use image::{pixel_color, render, trace_pixel, Cancelled, PixelTree, RenderControl, Rendered, SampleTree};
+pub use image::{
+    Cancelled, PixelTree, RenderControl, Rendered, SampleTree, pixel_color, render, trace_pixel,
+};
 pub use record::{NoRecord, Node, RayTree, Recorder};
 pub use stats::Stats;
 pub use tracer::{RayState, Tracer};

@@ -4,8 +4,8 @@ use super::record::{HitRecord, NodeStart, RayKind, Recorder, ShadowRecord, Termi
 use super::stats::Stats;
 use super::world::{LightKind, World};
 use crate::accel::Visit;
-use crate::material::{fresnel_dielectric, reflect, refract, Material};
-use crate::math::{gamma, offset_origin, DVec3, Ray, Rgb};
+use crate::material::{Material, fresnel_dielectric, reflect, refract};
+use crate::math::{DVec3, Ray, Rgb, gamma, offset_origin};
 
 /// Nested transparent media the ray is inside, innermost last (material indices). Fixed
 /// size so spawning a ray allocates nothing; deeper nesting than this is treated as leaving
@@ -18,13 +18,18 @@ pub struct Media {
 
 impl Media {
     const CAP: usize = 8;
-    pub const EMPTY: Media = Media { stack: [0; Media::CAP], len: 0 };
+    pub const EMPTY: Media = Media {
+        stack: [0; Media::CAP],
+        len: 0,
+    };
 
     #[inline]
     fn ior(&self, world: &World, channel: usize) -> f64 {
         match self.len {
             0 => 1.0,
-            n => world.materials[self.stack[n as usize - 1] as usize].ior.channel(channel),
+            n => world.materials[self.stack[n as usize - 1] as usize]
+                .ior
+                .channel(channel),
         }
     }
     #[inline]
@@ -79,7 +84,10 @@ pub struct Tracer<'w> {
 
 impl<'w> Tracer<'w> {
     pub fn new(world: &'w World) -> Self {
-        Tracer { world, stats: Stats::default() }
+        Tracer {
+            world,
+            stats: Stats::default(),
+        }
     }
 
     /// The colour seen along `ray`: step 1–5 of the contract's `intensity`.
@@ -124,7 +132,11 @@ impl<'w> Tracer<'w> {
         let mat_index = info.material;
         let mat = &world.materials[mat_index as usize];
         let inside = ray.dir.dot(surf.n) > 0.0;
-        let (ng, ns) = if inside { (-surf.n, -surf.ns) } else { (surf.n, surf.ns) };
+        let (ng, ns) = if inside {
+            (-surf.n, -surf.ns)
+        } else {
+            (surf.n, surf.ns)
+        };
         // An interpolated normal can tilt away from the viewer at a silhouette; shade with
         // the geometric one there, as refraction needs a normal facing the ray.
         let ns = if ray.dir.dot(ns) < 0.0 { ns } else { ng };
@@ -132,9 +144,13 @@ impl<'w> Tracer<'w> {
             rec.hit(HitRecord {
                 object,
                 name: info.name.as_deref(),
-                primitive: if info.is_mesh { world.geometry.mesh_triangle(hit.prim) } else { None },
+                primitive: if info.is_mesh {
+                    world.geometry.mesh_triangle(hit.prim)
+                } else {
+                    None
+                },
                 t: hit.local.t,
-                point: ray.at(hit.local.t),
+                point: surf.p,
                 normal: ns,
                 inside,
                 material: &world.material_names[mat_index as usize],
@@ -157,13 +173,21 @@ impl<'w> Tracer<'w> {
 
         // Coefficients of the recursive rays (the contract's Ks / Kt, or the Fresnel split).
         let spec_total = mat.specular + mat.transmission;
-        let mut refl_coef = if mat.fresnel { Rgb::BLACK } else { Rgb::splat(mat.specular) };
+        let mut refl_coef = if mat.fresnel {
+            Rgb::BLACK
+        } else {
+            Rgb::splat(mat.specular)
+        };
         let v = ray.dir;
         let refl_dir = reflect(v, ns).normalize();
 
         if mat.transmission > 0.0 {
             let dispersive = st.channel.is_none() && mat.ior.is_dispersive();
-            let media_after = if inside { st.media.left(mat_index) } else { st.media.entered(mat_index) };
+            let media_after = if inside {
+                st.media.left(mat_index)
+            } else {
+                st.media.entered(mat_index)
+            };
             let channels: &[usize] = if dispersive {
                 &[0, 1, 2]
             } else {
@@ -174,14 +198,32 @@ impl<'w> Tracer<'w> {
                 }
             };
             for &c in channels {
-                let n1 = if inside { mat.ior.channel(c) } else { st.media.ior(world, c) };
-                let n2 = if inside { media_after.ior(world, c) } else { mat.ior.channel(c) };
+                let n1 = if inside {
+                    mat.ior.channel(c)
+                } else {
+                    st.media.ior(world, c)
+                };
+                let n2 = if inside {
+                    media_after.ior(world, c)
+                } else {
+                    mat.ior.channel(c)
+                };
                 // The channels this refracted ray carries: one for a split, all otherwise.
-                let mask = |x: Rgb| if dispersive || st.channel.is_some() { x.only(c) } else { x };
+                let mask = |x: Rgb| {
+                    if dispersive || st.channel.is_some() {
+                        x.only(c)
+                    } else {
+                        x
+                    }
+                };
                 match refract(v, ns, n1, n2) {
                     None => {
                         // Total internal reflection: the refracted weight goes to reflection.
-                        let add = mask(Rgb::splat(if mat.fresnel { spec_total } else { mat.transmission }));
+                        let add = mask(Rgb::splat(if mat.fresnel {
+                            spec_total
+                        } else {
+                            mat.transmission
+                        }));
                         refl_coef += add;
                         self.stats.terminated.total_internal_reflection += 1;
                         if R::RECORDS {
@@ -210,7 +252,11 @@ impl<'w> Tracer<'w> {
                         let origin = offset_origin(surf.p, surf.p_err, ng, t_dir);
                         let child = RayState {
                             kind: RayKind::Refraction,
-                            channel: if dispersive { Some(c as u8) } else { st.channel },
+                            channel: if dispersive {
+                                Some(c as u8)
+                            } else {
+                                st.channel
+                            },
                             depth: st.depth + 1,
                             weight: st.weight * coef,
                             coefficient: coef,
@@ -254,10 +300,13 @@ impl<'w> Tracer<'w> {
         let world = self.world;
         if world.features.visible_lights {
             for l in &world.lights {
-                if let LightKind::Directional { to_light, cos_radius } = l.kind {
-                    if dir.dot(to_light) >= cos_radius {
-                        return l.color;
-                    }
+                if let LightKind::Directional {
+                    to_light,
+                    cos_radius,
+                } = l.kind
+                    && dir.dot(to_light) >= cos_radius
+                {
+                    return l.color;
                 }
             }
         }
@@ -309,7 +358,13 @@ impl<'w> Tracer<'w> {
             self.stats.rays.shadow += 1;
             let (vis, occluder) = self.transmittance::<R>(&Ray::new(origin, dir), t_max);
             if R::RECORDS {
-                rec.shadow(ShadowRecord { light: li, direction: dir, distance, occluded_by: occluder, transmittance: vis });
+                rec.shadow(ShadowRecord {
+                    light: li,
+                    direction: dir,
+                    distance,
+                    occluded_by: occluder,
+                    transmittance: vis,
+                });
             }
             if vis.is_black() {
                 continue;

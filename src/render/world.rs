@@ -3,7 +3,10 @@
 
 use crate::accel::{Bvh, Visit};
 use crate::camera::Camera;
-use crate::geometry::{intersect_triangle, triangle_surface, AxisBox, LocalHit, Plane, Polygon, Polyhedron, Quadric, Sphere, Surface};
+use crate::geometry::{
+    AxisBox, LocalHit, Plane, Polygon, Polyhedron, Quadric, Sphere, Surface, intersect_triangle,
+    triangle_surface,
+};
 use crate::material::Material;
 use crate::math::{Aabb, DVec3, Ray, Rgb, SamplePattern};
 
@@ -17,10 +20,15 @@ pub struct Settings {
 
 #[derive(Clone, Copy, Debug)]
 pub enum LightKind {
-    Point { position: DVec3 },
+    Point {
+        position: DVec3,
+    },
     /// `to_light` is the unit vector against the light's travel; a ray that misses everything
     /// sees the light when its direction is within the disc: dir·to_light >= cos_radius.
-    Directional { to_light: DVec3, cos_radius: f64 },
+    Directional {
+        to_light: DVec3,
+        cos_radius: f64,
+    },
 }
 
 #[derive(Clone, Copy, Debug)]
@@ -218,7 +226,10 @@ impl Geometry {
         for (i, (pl, _)) in self.planes.iter().enumerate() {
             if let Some(h) = pl.intersect(ray, t_best) {
                 t_best = h.t;
-                best = Some(Hit { prim: PrimRef::new(PrimKind::Plane, i), local: h });
+                best = Some(Hit {
+                    prim: PrimRef::new(PrimKind::Plane, i),
+                    local: h,
+                });
             }
         }
         let mut test = |p: PrimRef, tm: f64| {
@@ -227,7 +238,8 @@ impl Geometry {
             Some(h.t)
         };
         if self.use_bvh {
-            self.bvh.closest(ray, t_best, |i, tm| test(self.prims[i as usize], tm));
+            self.bvh
+                .closest(ray, t_best, |i, tm| test(self.prims[i as usize], tm));
         } else {
             for &p in &self.prims {
                 if let Some(t) = test(p, t_best) {
@@ -241,12 +253,17 @@ impl Geometry {
     /// Every primitive hit by the segment (0, t_max), in no particular order, until `visit`
     /// says stop. Returns true if stopped.
     #[inline]
-    pub fn each_hit(&self, ray: &Ray, t_max: f64, mut visit: impl FnMut(PrimRef, f64) -> Visit) -> bool {
+    pub fn each_hit(
+        &self,
+        ray: &Ray,
+        t_max: f64,
+        mut visit: impl FnMut(PrimRef, f64) -> Visit,
+    ) -> bool {
         for (i, (pl, _)) in self.planes.iter().enumerate() {
-            if let Some(h) = pl.intersect(ray, t_max) {
-                if let Visit::Stop = visit(PrimRef::new(PrimKind::Plane, i), h.t) {
-                    return true;
-                }
+            if let Some(h) = pl.intersect(ray, t_max)
+                && let Visit::Stop = visit(PrimRef::new(PrimKind::Plane, i), h.t)
+            {
+                return true;
             }
         }
         let mut test = |p: PrimRef| match self.intersect(p, ray, t_max) {
@@ -273,7 +290,8 @@ impl Geometry {
             PrimKind::Triangle => {
                 let t = &self.tris[i];
                 let v = self.tri_vertices(i);
-                let normals = self.has_normals[t.object as usize].then(|| t.v.map(|k| self.normals[k as usize]));
+                let normals = self.has_normals[t.object as usize]
+                    .then(|| t.v.map(|k| self.normals[k as usize]));
                 triangle_surface(v, h.uv, normals)
             }
         }

@@ -9,8 +9,10 @@ use super::limits::Limits;
 use crate::camera::Camera;
 use crate::geometry::{AxisBox, Plane, Polygon, Polyhedron, Quadric, Sphere};
 use crate::material::{Checker, Ior, Material};
-use crate::math::{gamma, Aabb, DVec3, Rgb, SamplePattern};
-use crate::render::world::{Geometry, Light, LightKind, ObjectInfo, Settings, Tri, World, MAX_PRIMS_PER_KIND};
+use crate::math::{Aabb, DVec3, Rgb, SamplePattern, gamma};
+use crate::render::world::{
+    Geometry, Light, LightKind, MAX_PRIMS_PER_KIND, ObjectInfo, Settings, Tri, World,
+};
 use std::collections::HashMap;
 
 /// Coordinates, sizes and coefficients are capped in magnitude so that products of a few of
@@ -32,7 +34,10 @@ fn bad(path: &str, rule: impl Into<String>) -> SceneError {
 
 fn num(path: &str, v: f64) -> R<f64> {
     if !v.is_finite() || v.abs() > MAX_MAGNITUDE {
-        return Err(bad(path, format!("must be a finite number of magnitude <= 1e100 (got {v})")));
+        return Err(bad(
+            path,
+            format!("must be a finite number of magnitude <= 1e100 (got {v})"),
+        ));
     }
     Ok(v)
 }
@@ -71,7 +76,10 @@ fn direction(path: &str, v: Vec3) -> R<DVec3> {
 fn reflectance(path: &str, v: Color) -> R<Rgb> {
     for (i, c) in v.iter().enumerate() {
         if !(c.is_finite() && (0.0..=1.0).contains(c)) {
-            return Err(bad(&format!("{path}[{i}]"), format!("must be a number in [0, 1] (got {c})")));
+            return Err(bad(
+                &format!("{path}[{i}]"),
+                format!("must be a number in [0, 1] (got {c})"),
+            ));
         }
     }
     Ok(Rgb(v))
@@ -91,9 +99,21 @@ pub fn compile(desc: &SceneDesc, limits: &Limits) -> R<World> {
     let background = radiance("background", desc.background)?;
     let ambient = radiance("ambient", desc.ambient)?;
     if desc.lights.len() > limits.max_lights {
-        return Err(SceneError::limit("lights", format!("at most {} lights are allowed (got {})", limits.max_lights, desc.lights.len())));
+        return Err(SceneError::limit(
+            "lights",
+            format!(
+                "at most {} lights are allowed (got {})",
+                limits.max_lights,
+                desc.lights.len()
+            ),
+        ));
     }
-    let lights = desc.lights.iter().enumerate().map(|(i, l)| light(&format!("lights[{i}]"), l)).collect::<R<Vec<_>>>()?;
+    let lights = desc
+        .lights
+        .iter()
+        .enumerate()
+        .map(|(i, l)| light(&format!("lights[{i}]"), l))
+        .collect::<R<Vec<_>>>()?;
 
     let mut materials = Vec::with_capacity(desc.materials.len());
     let mut material_names = Vec::with_capacity(desc.materials.len());
@@ -108,7 +128,11 @@ pub fn compile(desc: &SceneDesc, limits: &Limits) -> R<World> {
     if desc.objects.len() > limits.max_objects {
         return Err(SceneError::limit(
             "objects",
-            format!("at most {} objects are allowed (got {})", limits.max_objects, desc.objects.len()),
+            format!(
+                "at most {} objects are allowed (got {})",
+                limits.max_objects,
+                desc.objects.len()
+            ),
         ));
     }
     let triangles: usize = desc
@@ -123,7 +147,10 @@ pub fn compile(desc: &SceneDesc, limits: &Limits) -> R<World> {
     if triangles > limits.max_triangles {
         return Err(SceneError::limit(
             "objects",
-            format!("at most {} triangles are allowed in all (got {triangles})", limits.max_triangles),
+            format!(
+                "at most {} triangles are allowed in all (got {triangles})",
+                limits.max_triangles
+            ),
         ));
     }
 
@@ -135,13 +162,25 @@ pub fn compile(desc: &SceneDesc, limits: &Limits) -> R<World> {
             let known: Vec<&str> = by_name.keys().copied().collect();
             return Err(bad(
                 &format!("{path}.material"),
-                format!("no material named {:?} (defined: {})", o.material(), if known.is_empty() { "none".into() } else { sorted(known) }),
+                format!(
+                    "no material named {:?} (defined: {})",
+                    o.material(),
+                    if known.is_empty() {
+                        "none".into()
+                    } else {
+                        sorted(known)
+                    }
+                ),
             ));
         };
         let id = i as u32;
         let is_mesh = matches!(o, ObjectDesc::Mesh(_));
         object(&path, o, id, &mut geo)?;
-        objects.push(ObjectInfo { name: o.name().map(str::to_owned), material: mat, is_mesh });
+        objects.push(ObjectInfo {
+            name: o.name().map(str::to_owned),
+            material: mat,
+            is_mesh,
+        });
     }
     geo.finish();
 
@@ -167,8 +206,15 @@ fn sorted(mut v: Vec<&str>) -> String {
 }
 
 fn material_path(name: &str) -> String {
-    let plain = !name.is_empty() && name.chars().all(|c| c.is_ascii_alphanumeric() || c == '_' || c == '-');
-    if plain { format!("materials.{name}") } else { format!("materials[{name:?}]") }
+    let plain = !name.is_empty()
+        && name
+            .chars()
+            .all(|c| c.is_ascii_alphanumeric() || c == '_' || c == '-');
+    if plain {
+        format!("materials.{name}")
+    } else {
+        format!("materials[{name:?}]")
+    }
 }
 
 fn camera(c: &CameraDesc, limits: &Limits) -> R<Camera> {
@@ -176,29 +222,47 @@ fn camera(c: &CameraDesc, limits: &Limits) -> R<Camera> {
     let look_at = vec3("camera.look_at", c.look_at)?;
     let up = direction("camera.up", c.up)?;
     if !(c.fov_y.is_finite() && c.fov_y > 0.0 && c.fov_y < 180.0) {
-        return Err(bad("camera.fov_y", format!("must be a number in (0, 180) degrees (got {})", c.fov_y)));
+        return Err(bad(
+            "camera.fov_y",
+            format!("must be a number in (0, 180) degrees (got {})", c.fov_y),
+        ));
     }
     let f = look_at - eye;
     let len = f.length();
     if !(len > 0.0 && len.is_finite()) {
-        return Err(bad("camera.look_at", "must differ from camera.eye (the view direction is zero)"));
+        return Err(bad(
+            "camera.look_at",
+            "must differ from camera.eye (the view direction is zero)",
+        ));
     }
     if (f / len).cross(up).length() < CAMERA_PARALLEL_SINE {
-        return Err(bad("camera.up", "must not be parallel to the view direction (look_at - eye)"));
+        return Err(bad(
+            "camera.up",
+            "must not be parallel to the view direction (look_at - eye)",
+        ));
     }
     for (name, v) in [("width", c.width), ("height", c.height)] {
         if v == 0 {
-            return Err(bad(&format!("camera.{name}"), "must be an integer >= 1 (got 0)"));
+            return Err(bad(
+                &format!("camera.{name}"),
+                "must be an integer >= 1 (got 0)",
+            ));
         }
         if v > limits.max_dimension {
-            return Err(SceneError::limit(&format!("camera.{name}"), format!("must be <= {} (got {v})", limits.max_dimension)));
+            return Err(SceneError::limit(
+                format!("camera.{name}"),
+                format!("must be <= {} (got {v})", limits.max_dimension),
+            ));
         }
     }
     let pixels = c.width as u64 * c.height as u64;
     if pixels > limits.max_pixels {
         return Err(SceneError::limit(
             "camera",
-            format!("width × height must be <= {} pixels (got {} × {} = {pixels})", limits.max_pixels, c.width, c.height),
+            format!(
+                "width × height must be <= {} pixels (got {} × {} = {pixels})",
+                limits.max_pixels, c.width, c.height
+            ),
         ));
     }
     Ok(Camera::new(eye, look_at, up, c.fov_y, c.width, c.height))
@@ -206,19 +270,28 @@ fn camera(c: &CameraDesc, limits: &Limits) -> R<Camera> {
 
 fn settings(r: &RenderDesc, limits: &Limits) -> R<Settings> {
     if r.max_depth > limits.max_depth {
-        return Err(SceneError::limit("render.max_depth", format!("must be <= {} (got {})", limits.max_depth, r.max_depth)));
+        return Err(SceneError::limit(
+            "render.max_depth",
+            format!("must be <= {} (got {})", limits.max_depth, r.max_depth),
+        ));
     }
     non_negative("render.min_weight", r.min_weight)?;
     if r.samples == 0 {
         return Err(bad("render.samples", "must be an integer >= 1 (got 0)"));
     }
     if r.samples > limits.max_samples {
-        return Err(SceneError::limit("render.samples", format!("must be <= {} (got {})", limits.max_samples, r.samples)));
+        return Err(SceneError::limit(
+            "render.samples",
+            format!("must be <= {} (got {})", limits.max_samples, r.samples),
+        ));
     }
     if let Some(a) = &r.adaptive {
         positive("render.adaptive.threshold", a.threshold)?;
         if a.max_samples == 0 {
-            return Err(bad("render.adaptive.max_samples", "must be an integer >= 1 (got 0)"));
+            return Err(bad(
+                "render.adaptive.max_samples",
+                "must be an integer >= 1 (got 0)",
+            ));
         }
         if a.max_samples > limits.max_samples {
             return Err(SceneError::limit(
@@ -227,23 +300,44 @@ fn settings(r: &RenderDesc, limits: &Limits) -> R<Settings> {
             ));
         }
     }
-    Ok(Settings { max_depth: r.max_depth, min_weight: r.min_weight, samples: SamplePattern::for_count(r.samples), seed: r.seed })
+    Ok(Settings {
+        max_depth: r.max_depth,
+        min_weight: r.min_weight,
+        samples: SamplePattern::for_count(r.samples),
+        seed: r.seed,
+    })
 }
 
 fn light(path: &str, l: &LightDesc) -> R<Light> {
     Ok(match l {
-        LightDesc::Point(p) => {
-            Light { kind: LightKind::Point { position: vec3(&format!("{path}.position"), p.position)? }, color: radiance(&format!("{path}.color"), p.color)? }
-        }
+        LightDesc::Point(p) => Light {
+            kind: LightKind::Point {
+                position: vec3(&format!("{path}.position"), p.position)?,
+            },
+            color: radiance(&format!("{path}.color"), p.color)?,
+        },
         LightDesc::Directional(d) => {
             let dir = direction(&format!("{path}.direction"), d.direction)?;
             let r = d.angular_radius;
             if !(r.is_finite() && (0.0..90.0).contains(&r)) {
-                return Err(bad(&format!("{path}.angular_radius"), format!("must be a number of degrees in [0, 90) (got {r})")));
+                return Err(bad(
+                    &format!("{path}.angular_radius"),
+                    format!("must be a number of degrees in [0, 90) (got {r})"),
+                ));
             }
             // A zero radius is a single direction no ray can hit exactly: invisible.
-            let cos_radius = if r > 0.0 { r.to_radians().cos() } else { f64::INFINITY };
-            Light { kind: LightKind::Directional { to_light: -dir, cos_radius }, color: radiance(&format!("{path}.color"), d.color)? }
+            let cos_radius = if r > 0.0 {
+                r.to_radians().cos()
+            } else {
+                f64::INFINITY
+            };
+            Light {
+                kind: LightKind::Directional {
+                    to_light: -dir,
+                    cos_radius,
+                },
+                color: radiance(&format!("{path}.color"), d.color)?,
+            }
         }
     })
 }
@@ -266,7 +360,10 @@ fn material(path: &str, m: &MaterialDesc) -> R<Material> {
             let size = positive(&p("texture.size"), t.size)?;
             let a = reflectance(&p("texture.colors[0]"), t.colors[0])?;
             let b = reflectance(&p("texture.colors[1]"), t.colors[1])?;
-            Some(Checker { inv_size: 1.0 / size, colors: [a, b] })
+            Some(Checker {
+                inv_size: 1.0 / size,
+                colors: [a, b],
+            })
         }
     };
     Ok(Material {
@@ -284,7 +381,13 @@ fn material(path: &str, m: &MaterialDesc) -> R<Material> {
 
 fn check_count(path: &str, n: usize) -> R<()> {
     if n >= MAX_PRIMS_PER_KIND {
-        return Err(SceneError::limit(path, format!("too many primitives of this kind (at most {})", MAX_PRIMS_PER_KIND - 1)));
+        return Err(SceneError::limit(
+            path,
+            format!(
+                "too many primitives of this kind (at most {})",
+                MAX_PRIMS_PER_KIND - 1
+            ),
+        ));
     }
     Ok(())
 }
@@ -311,7 +414,10 @@ fn object(path: &str, o: &ObjectDesc, id: u32, geo: &mut Geometry) -> R<()> {
                 num(&format!("{}[{i}]", p("coefficients")), *k)?;
             }
             if q.coefficients[..9].iter().all(|k| *k == 0.0) {
-                return Err(bad(&p("coefficients"), "must have a non-zero quadratic or linear term (A..I all zero)"));
+                return Err(bad(
+                    &p("coefficients"),
+                    "must have a non-zero quadratic or linear term (A..I all zero)",
+                ));
             }
             let b = bounds(&p("bounds"), &q.bounds)?;
             geo.quadrics.push((Quadric::new(q.coefficients, b), id));
@@ -322,7 +428,13 @@ fn object(path: &str, o: &ObjectDesc, id: u32, geo: &mut Geometry) -> R<()> {
         }
         ObjectDesc::Box(b) => {
             check_count(path, geo.boxes.len())?;
-            let bb = bounds(path, &BoundsDesc { min: b.min, max: b.max })?;
+            let bb = bounds(
+                path,
+                &BoundsDesc {
+                    min: b.min,
+                    max: b.max,
+                },
+            )?;
             geo.boxes.push((AxisBox { bounds: bb }, id));
         }
         ObjectDesc::Polygon(pg) => {
@@ -330,9 +442,17 @@ fn object(path: &str, o: &ObjectDesc, id: u32, geo: &mut Geometry) -> R<()> {
             geo.polygons.push((polygon(path, pg)?, id));
         }
         ObjectDesc::Triangle(t) => {
-            let v = t.vertices.iter().enumerate().map(|(i, v)| vec3(&format!("{}[{i}]", p("vertices")), *v)).collect::<R<Vec<_>>>()?;
+            let v = t
+                .vertices
+                .iter()
+                .enumerate()
+                .map(|(i, v)| vec3(&format!("{}[{i}]", p("vertices")), *v))
+                .collect::<R<Vec<_>>>()?;
             if degenerate(v[0], v[1], v[2]) {
-                return Err(bad(&p("vertices"), "must not be collinear (the triangle has no area)"));
+                return Err(bad(
+                    &p("vertices"),
+                    "must not be collinear (the triangle has no area)",
+                ));
             }
             add_mesh(geo, id, &v, None, &[[0, 1, 2]], path)?;
         }
@@ -340,13 +460,21 @@ fn object(path: &str, o: &ObjectDesc, id: u32, geo: &mut Geometry) -> R<()> {
             if m.positions.is_empty() {
                 return Err(bad(&p("positions"), "must have at least 3 positions"));
             }
-            let pos = m.positions.iter().enumerate().map(|(i, v)| vec3(&format!("{}[{i}]", p("positions")), *v)).collect::<R<Vec<_>>>()?;
+            let pos = m
+                .positions
+                .iter()
+                .enumerate()
+                .map(|(i, v)| vec3(&format!("{}[{i}]", p("positions")), *v))
+                .collect::<R<Vec<_>>>()?;
             for (i, t) in m.triangles.iter().enumerate() {
                 for (k, &ix) in t.iter().enumerate() {
                     if ix as usize >= pos.len() {
                         return Err(bad(
                             &format!("{}[{i}][{k}]", p("triangles")),
-                            format!("index {ix} out of range (the mesh has {} positions)", pos.len()),
+                            format!(
+                                "index {ix} out of range (the mesh has {} positions)",
+                                pos.len()
+                            ),
                         ));
                     }
                 }
@@ -357,10 +485,19 @@ fn object(path: &str, o: &ObjectDesc, id: u32, geo: &mut Geometry) -> R<()> {
                     if ns.len() != pos.len() {
                         return Err(bad(
                             &p("normals"),
-                            format!("must have one normal per position ({} positions, got {})", pos.len(), ns.len()),
+                            format!(
+                                "must have one normal per position ({} positions, got {})",
+                                pos.len(),
+                                ns.len()
+                            ),
                         ));
                     }
-                    Some(ns.iter().enumerate().map(|(i, n)| direction(&format!("{}[{i}]", p("normals")), *n)).collect::<R<Vec<_>>>()?)
+                    Some(
+                        ns.iter()
+                            .enumerate()
+                            .map(|(i, n)| direction(&format!("{}[{i}]", p("normals")), *n))
+                            .collect::<R<Vec<_>>>()?,
+                    )
                 }
             };
             add_mesh(geo, id, &pos, normals.as_deref(), &m.triangles, path)?;
@@ -369,15 +506,27 @@ fn object(path: &str, o: &ObjectDesc, id: u32, geo: &mut Geometry) -> R<()> {
     Ok(())
 }
 
-fn add_mesh(geo: &mut Geometry, id: u32, pos: &[DVec3], normals: Option<&[DVec3]>, tris: &[[u32; 3]], path: &str) -> R<()> {
+fn add_mesh(
+    geo: &mut Geometry,
+    id: u32,
+    pos: &[DVec3],
+    normals: Option<&[DVec3]>,
+    tris: &[[u32; 3]],
+    path: &str,
+) -> R<()> {
     let base = geo.positions.len();
     if base + pos.len() > u32::MAX as usize || geo.tris.len() + tris.len() >= MAX_PRIMS_PER_KIND {
-        return Err(SceneError::limit(path, "too many vertices or triangles in the scene"));
+        return Err(SceneError::limit(
+            path,
+            "too many vertices or triangles in the scene",
+        ));
     }
     geo.positions.extend_from_slice(pos);
     match normals {
         Some(n) => geo.normals.extend_from_slice(n),
-        None => geo.normals.extend(std::iter::repeat_n(DVec3::ZERO, pos.len())),
+        None => geo
+            .normals
+            .extend(std::iter::repeat_n(DVec3::ZERO, pos.len())),
     }
     while geo.has_normals.len() <= id as usize {
         geo.has_normals.push(false);
@@ -386,7 +535,11 @@ fn add_mesh(geo: &mut Geometry, id: u32, pos: &[DVec3], normals: Option<&[DVec3]
     for (i, t) in tris.iter().enumerate() {
         // Zero-area triangles are kept (a generated mesh may have them) but can never be hit:
         // the watertight test's determinant is zero for them.
-        geo.tris.push(Tri { v: t.map(|k| k + base as u32), object: id, index: i as u32 });
+        geo.tris.push(Tri {
+            v: t.map(|k| k + base as u32),
+            object: id,
+            index: i as u32,
+        });
     }
     Ok(())
 }
@@ -402,7 +555,13 @@ fn bounds(path: &str, b: &BoundsDesc) -> R<Aabb> {
     let max = vec3(&format!("{path}.max"), b.max)?;
     for i in 0..3 {
         if !(min[i] < max[i]) {
-            return Err(bad(&format!("{path}.max[{i}]"), format!("must be greater than min[{i}] (got {} <= {})", max[i], min[i])));
+            return Err(bad(
+                &format!("{path}.max[{i}]"),
+                format!(
+                    "must be greater than min[{i}] (got {} <= {})",
+                    max[i], min[i]
+                ),
+            ));
         }
     }
     Ok(Aabb::new(min, max))
@@ -414,10 +573,16 @@ pub const MAX_POLYHEDRON_PLANES: usize = 128;
 fn polyhedron(path: &str, ph: &PolyhedronDesc) -> R<Polyhedron> {
     let n = ph.planes.len();
     if n < 4 {
-        return Err(bad(&format!("{path}.planes"), format!("must have at least 4 half-spaces to be bounded (got {n})")));
+        return Err(bad(
+            &format!("{path}.planes"),
+            format!("must have at least 4 half-spaces to be bounded (got {n})"),
+        ));
     }
     if n > MAX_POLYHEDRON_PLANES {
-        return Err(SceneError::limit(&format!("{path}.planes"), format!("at most {MAX_POLYHEDRON_PLANES} half-spaces are allowed (got {n})")));
+        return Err(SceneError::limit(
+            format!("{path}.planes"),
+            format!("at most {MAX_POLYHEDRON_PLANES} half-spaces are allowed (got {n})"),
+        ));
     }
     let mut planes = Vec::with_capacity(n);
     for (i, h) in ph.planes.iter().enumerate() {
@@ -430,19 +595,33 @@ fn polyhedron(path: &str, ph: &PolyhedronDesc) -> R<Polyhedron> {
     if let Some(d) = recession_direction(&planes) {
         return Err(bad(
             &format!("{path}.planes"),
-            format!("must bound a finite solid: it is unbounded towards [{:.3}, {:.3}, {:.3}]", d.x, d.y, d.z),
+            format!(
+                "must bound a finite solid: it is unbounded towards [{:.3}, {:.3}, {:.3}]",
+                d.x, d.y, d.z
+            ),
         ));
     }
     let verts = vertices(&planes);
     if verts.is_empty() {
-        return Err(bad(&format!("{path}.planes"), "must enclose a non-empty solid (the half-spaces do not intersect)"));
+        return Err(bad(
+            &format!("{path}.planes"),
+            "must enclose a non-empty solid (the half-spaces do not intersect)",
+        ));
     }
     let b = Aabb::from_points(verts.iter().copied());
-    let scale = b.min.abs().max(b.max.abs()).max_element().max(b.extent().max_element());
+    let scale = b
+        .min
+        .abs()
+        .max(b.max.abs())
+        .max_element()
+        .max(b.extent().max_element());
     // Vertices come from 3×3 solves with a tolerance: pad by that tolerance and more, as the
     // box only has to be conservative.
     let pad = DVec3::splat(scale * SHAPE_TOLERANCE * 16.0);
-    Ok(Polyhedron { planes, bounds: b.padded(pad) })
+    Ok(Polyhedron {
+        planes,
+        bounds: b.padded(pad),
+    })
 }
 
 /// A direction d ≠ 0 with nᵢ·d <= 0 for every plane (the polyhedron is unbounded along it),
@@ -459,10 +638,8 @@ fn recession_direction(planes: &[Plane]) -> Option<DVec3> {
                 continue;
             }
             best_rank_vec.get_or_insert(e);
-            for k in 0..n {
-                if planes[k].n.dot(e).abs() > SHAPE_TOLERANCE {
-                    spans = true;
-                }
+            if planes.iter().any(|p| p.n.dot(e).abs() > SHAPE_TOLERANCE) {
+                spans = true;
             }
             let e = e.normalize();
             for d in [e, -e] {
@@ -496,7 +673,8 @@ fn vertices(planes: &[Plane]) -> Vec<DVec3> {
                 }
                 let (a, b, c) = (planes[i], planes[j], planes[k]);
                 let p = (b.n.cross(c.n) * -a.c + c.n.cross(a.n) * -b.c + nij * -c.c) / det;
-                let tol = SHAPE_TOLERANCE * (scale + p.abs().max_element()) + gamma(8) * p.abs().max_element();
+                let tol = SHAPE_TOLERANCE * (scale + p.abs().max_element())
+                    + gamma(8) * p.abs().max_element();
                 if planes.iter().all(|pl| pl.n.dot(p) + pl.c <= tol) {
                     out.push(p);
                 }
@@ -509,26 +687,56 @@ fn vertices(planes: &[Plane]) -> Vec<DVec3> {
 fn polygon(path: &str, pg: &PolygonDesc) -> R<Polygon> {
     let vp = format!("{path}.vertices");
     if pg.vertices.len() < 3 {
-        return Err(bad(&vp, format!("must have at least 3 vertices (got {})", pg.vertices.len())));
+        return Err(bad(
+            &vp,
+            format!("must have at least 3 vertices (got {})", pg.vertices.len()),
+        ));
     }
-    let v = pg.vertices.iter().enumerate().map(|(i, x)| vec3(&format!("{vp}[{i}]"), *x)).collect::<R<Vec<_>>>()?;
+    let v = pg
+        .vertices
+        .iter()
+        .enumerate()
+        .map(|(i, x)| vec3(&format!("{vp}[{i}]"), *x))
+        .collect::<R<Vec<_>>>()?;
     let nrm = crate::geometry::newell_normal(&v);
     let b = Aabb::from_points(v.iter().copied());
     let size = b.extent().max_element();
     if !(nrm.length() > SHAPE_TOLERANCE * size * size) {
-        return Err(bad(&vp, "must enclose a non-zero area (the vertices are collinear or coincide)"));
+        // Zero net area: collinear, or a figure-eight whose lobes cancel. Tell them apart with
+        // the plane of any non-collinear corner.
+        let corner = (0..v.len())
+            .map(|i| (v[(i + 1) % v.len()] - v[i]).cross(v[(i + 2) % v.len()] - v[i]))
+            .max_by(|a, b| a.length().total_cmp(&b.length()));
+        if let Some(n) = corner.filter(|n| n.length() > SHAPE_TOLERANCE * size * size)
+            && let Some((i, j)) = self_intersection(Polygon::new(&v, n.normalize()).vertices_2d())
+        {
+            return Err(bad(
+                &vp,
+                format!("must form a simple polygon: edges {i} and {j} cross"),
+            ));
+        }
+        return Err(bad(
+            &vp,
+            "must enclose a non-zero area (the vertices are collinear or coincide)",
+        ));
     }
     let n = nrm.normalize();
     let c = crate::geometry::centroid(&v);
     for (i, x) in v.iter().enumerate() {
         let off = (*x - c).dot(n);
         if off.abs() > SHAPE_TOLERANCE * size.max(f64::MIN_POSITIVE) * 1e3 {
-            return Err(bad(&format!("{vp}[{i}]"), format!("must lie in the polygon's plane (it is {off:.3e} off it)")));
+            return Err(bad(
+                &format!("{vp}[{i}]"),
+                format!("must lie in the polygon's plane (it is {off:.3e} off it)"),
+            ));
         }
     }
     let poly = Polygon::new(&v, n);
     if let Some((i, j)) = self_intersection(poly.vertices_2d()) {
-        return Err(bad(&vp, format!("must form a simple polygon: edges {i} and {j} cross")));
+        return Err(bad(
+            &vp,
+            format!("must form a simple polygon: edges {i} and {j} cross"),
+        ));
     }
     Ok(poly)
 }
@@ -536,7 +744,9 @@ fn polygon(path: &str, pg: &PolygonDesc) -> R<Polygon> {
 /// Two non-adjacent edges of the closed 2-D polyline that touch or cross, if any.
 fn self_intersection(p: &[[f64; 2]]) -> Option<(usize, usize)> {
     let n = p.len();
-    let orient = |a: [f64; 2], b: [f64; 2], c: [f64; 2]| (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
+    let orient = |a: [f64; 2], b: [f64; 2], c: [f64; 2]| {
+        (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0])
+    };
     for i in 0..n {
         let (a, b) = (p[i], p[(i + 1) % n]);
         for j in i + 1..n {
@@ -546,7 +756,13 @@ fn self_intersection(p: &[[f64; 2]]) -> Option<(usize, usize)> {
             let (c, d) = (p[j], p[(j + 1) % n]);
             let (o1, o2) = (orient(a, b, c), orient(a, b, d));
             let (o3, o4) = (orient(c, d, a), orient(c, d, b));
-            if (o1 > 0.0) != (o2 > 0.0) && (o3 > 0.0) != (o4 > 0.0) && o1 != 0.0 && o2 != 0.0 && o3 != 0.0 && o4 != 0.0 {
+            if (o1 > 0.0) != (o2 > 0.0)
+                && (o3 > 0.0) != (o4 > 0.0)
+                && o1 != 0.0
+                && o2 != 0.0
+                && o3 != 0.0
+                && o4 != 0.0
+            {
                 return Some((i, j));
             }
         }

@@ -11,7 +11,10 @@ pub type Color = [f64; 3];
 /// A scene, generic over the form of its tagged lists so that parsing can first read them as
 /// raw JSON (keeping the JSON path of every error inside them) and then type each entry.
 #[derive(Clone, Debug, Serialize, Deserialize, JsonSchema, PartialEq)]
-#[serde(deny_unknown_fields)]
+#[serde(
+    deny_unknown_fields,
+    bound(deserialize = "L: Deserialize<'de>, O: Deserialize<'de>")
+)]
 #[schemars(title = "raytree scene v1")]
 pub struct SceneOf<L, O> {
     pub camera: CameraDesc,
@@ -48,7 +51,14 @@ pub struct CameraDesc {
 
 impl Default for CameraDesc {
     fn default() -> Self {
-        CameraDesc { eye: [0.0, 2.0, -8.0], look_at: [0.0, 1.0, 0.0], up: [0.0, 1.0, 0.0], fov_y: 40.0, width: 640, height: 480 }
+        CameraDesc {
+            eye: [0.0, 2.0, -8.0],
+            look_at: [0.0, 1.0, 0.0],
+            up: [0.0, 1.0, 0.0],
+            fov_y: 40.0,
+            width: 640,
+            height: 480,
+        }
     }
 }
 
@@ -69,7 +79,13 @@ pub struct RenderDesc {
 
 impl Default for RenderDesc {
     fn default() -> Self {
-        RenderDesc { max_depth: 5, min_weight: 0.001, samples: 1, adaptive: None, seed: 0 }
+        RenderDesc {
+            max_depth: 5,
+            min_weight: 0.001,
+            samples: 1,
+            adaptive: None,
+            seed: 0,
+        }
     }
 }
 
@@ -111,7 +127,10 @@ pub enum LightDesc {
 impl LightDesc {
     pub const TYPES: &'static [&'static str] = &["point", "directional"];
 
-    pub(crate) fn from_tagged(tag: &str, rest: serde_json::Value) -> Option<Result<Self, serde_path_to_error::Error<serde_json::Error>>> {
+    pub(crate) fn from_tagged(
+        tag: &str,
+        rest: serde_json::Value,
+    ) -> Option<Result<Self, serde_path_to_error::Error<serde_json::Error>>> {
         Some(match tag {
             "point" => serde_path_to_error::deserialize(rest).map(LightDesc::Point),
             "directional" => serde_path_to_error::deserialize(rest).map(LightDesc::Directional),
@@ -300,4 +319,3 @@ object_structs! {
         normals: Option<Vec<Vec3>>
     }
 }
-

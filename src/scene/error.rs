@@ -23,9 +23,17 @@ pub struct SceneError {
 
 impl SceneError {
     pub fn invalid(path: impl Into<String>, message: impl Into<String>) -> Self {
-        SceneError { kind: SceneErrorKind::Invalid, path: path.into(), message: message.into() }
+        SceneError {
+            kind: SceneErrorKind::Invalid,
+            path: path.into(),
+            message: message.into(),
+        }
     }
     pub fn limit(path: impl Into<String>, message: impl Into<String>) -> Self {
-        SceneError { kind: SceneErrorKind::Limit, path: path.into(), message: message.into() }
+        SceneError {
+            kind: SceneErrorKind::Limit,
+            path: path.into(),
+            message: message.into(),
+        }
     }
 }

@@ -22,8 +22,18 @@ pub fn from_value(v: Value) -> Result<SceneDesc, SceneError> {
 }
 
 fn from_raw(raw: RawScene) -> Result<SceneDesc, SceneError> {
-    let lights = typed_list(raw.lights, "lights", LightDesc::TYPES, LightDesc::from_tagged)?;
-    let objects = typed_list(raw.objects, "objects", ObjectDesc::TYPES, ObjectDesc::from_tagged)?;
+    let lights = typed_list(
+        raw.lights,
+        "lights",
+        LightDesc::TYPES,
+        LightDesc::from_tagged,
+    )?;
+    let objects = typed_list(
+        raw.objects,
+        "objects",
+        ObjectDesc::TYPES,
+        ObjectDesc::from_tagged,
+    )?;
     Ok(SceneOf {
         camera: raw.camera,
         render: raw.render,
@@ -35,23 +45,40 @@ fn from_raw(raw: RawScene) -> Result<SceneDesc, SceneError> {
     })
 }
 
-type Tagged<T> = fn(&str, Value) -> Option<Result<T, serde_path_to_error::Error<serde_json::Error>>>;
+type Tagged<T> =
+    fn(&str, Value) -> Option<Result<T, serde_path_to_error::Error<serde_json::Error>>>;
 
-fn typed_list<T>(items: Vec<Value>, list: &str, types: &[&str], from_tagged: Tagged<T>) -> Result<Vec<T>, SceneError> {
+fn typed_list<T>(
+    items: Vec<Value>,
+    list: &str,
+    types: &[&str],
+    from_tagged: Tagged<T>,
+) -> Result<Vec<T>, SceneError> {
     items
         .into_iter()
         .enumerate()
         .map(|(i, v)| {
             let at = format!("{list}[{i}]");
             let Value::Object(mut map) = v else {
-                return Err(SceneError::invalid(at, format!("must be an object (got {})", json_kind(&v))));
+                return Err(SceneError::invalid(
+                    at,
+                    format!("must be an object (got {})", json_kind(&v)),
+                ));
             };
             let tag = match map.remove("type") {
                 Some(Value::String(s)) => s,
                 Some(other) => {
-                    return Err(SceneError::invalid(format!("{at}.type"), format!("must be a string (got {})", json_kind(&other))));
+                    return Err(SceneError::invalid(
+                        format!("{at}.type"),
+                        format!("must be a string (got {})", json_kind(&other)),
+                    ));
                 }
-                None => return Err(SceneError::invalid(format!("{at}.type"), format!("is required: one of {}", types.join(", ")))),
+                None => {
+                    return Err(SceneError::invalid(
+                        format!("{at}.type"),
+                        format!("is required: one of {}", types.join(", ")),
+                    ));
+                }
             };
             match from_tagged(&tag, Value::Object(map)) {
                 Some(r) => r.map_err(|e| path_error(&at, e)),
@@ -79,7 +106,12 @@ fn syntax(e: &serde_json::Error) -> SceneError {
     SceneError {
         kind: SceneErrorKind::Syntax,
         path: String::new(),
-        message: format!("malformed JSON at line {} column {}: {}", e.line(), e.column(), strip_position(&e.to_string())),
+        message: format!(
+            "malformed JSON at line {} column {}: {}",
+            e.line(),
+            e.column(),
+            strip_position(&e.to_string())
+        ),
     }
 }
 
@@ -108,14 +140,29 @@ fn path_error(prefix: &str, e: serde_path_to_error::Error<serde_json::Error>) ->
     }
     let message = strip_position(&inner.to_string());
     if out_of_range {
-        return SceneError::invalid(path, "must be a finite number (got one beyond the f64 range)");
+        return SceneError::invalid(
+            path,
+            "must be a finite number (got one beyond the f64 range)",
+        );
     }
-    if let Some(field) = message.strip_prefix("unknown field `").and_then(|r| r.split('`').next()) {
-        push_key(&mut path, field);
-        let expected = message.split_once(", expected ").map(|(_, x)| format!(" (expected {x})")).unwrap_or_default();
+    if let Some(field) = message
+        .strip_prefix("unknown field `")
+        .and_then(|r| r.split('`').next())
+    {
+        // serde_path_to_error has usually recorded the key already.
+        if path != field && !path.ends_with(&format!(".{field}")) {
+            push_key(&mut path, field);
+        }
+        let expected = message
+            .split_once(", expected ")
+            .map(|(_, x)| format!(" (expected {x})"))
+            .unwrap_or_default();
         return SceneError::invalid(path, format!("unknown field{expected}"));
     }
-    if let Some(field) = message.strip_prefix("missing field `").and_then(|r| r.split('`').next()) {
+    if let Some(field) = message
+        .strip_prefix("missing field `")
+        .and_then(|r| r.split('`').next())
+    {
         push_key(&mut path, field);
         return SceneError::invalid(path, "is required");
     }
@@ -123,7 +170,10 @@ fn path_error(prefix: &str, e: serde_path_to_error::Error<serde_json::Error>) ->
 }
 
 fn push_key(path: &mut String, key: &str) {
-    let plain = !key.is_empty() && key.chars().all(|c| c.is_ascii_alphanumeric() || c == '_' || c == '-');
+    let plain = !key.is_empty()
+        && key
+            .chars()
+            .all(|c| c.is_ascii_alphanumeric() || c == '_' || c == '-');
     if plain {
         if !path.is_empty() {
             path.push('.');
@@ -170,7 +220,9 @@ mod tests {
 
     #[test]
     fn missing_field_is_named() {
-        let e = err(r#"{"camera": {}, "objects": [{"type": "sphere", "center": [0,0,0], "material": "m"}]}"#);
+        let e = err(
+            r#"{"camera": {}, "objects": [{"type": "sphere", "center": [0,0,0], "material": "m"}]}"#,
+        );
         assert_eq!(e.path, "objects[0].radius");
         assert_eq!(e.message, "is required");
     }
@@ -203,6 +255,9 @@ mod tests {
     #[test]
     fn ior_accepts_a_number_or_a_triple() {
         let s = parse(r#"{"camera": {}, "objects": [], "materials": {"a": {"ior": 1.3}, "b": {"ior": [1.5, 1.52, 1.54]}}}"#).unwrap();
-        assert_eq!(s.materials["a"].ior, super::super::desc::IorDesc::Single(1.3));
+        assert_eq!(
+            s.materials["a"].ior,
+            super::super::desc::IorDesc::Single(1.3)
+        );
     }
 }

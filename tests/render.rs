@@ -1,0 +1,111 @@
+//! Properties of the render loop: determinism across thread counts, the ray-tree path equal
+//! to the render path, and the BVH equal to brute force, bit for bit.
+
+use raytree::render::pixel_color;
+use raytree::{Scene, render, trace_pixel};
+use std::path::Path;
+
+fn small(name: &str, w: u32, h: u32) -> Scene {
+    let text = std::fs::read_to_string(Path::new("scenes").join(name)).unwrap();
+    let mut desc: raytree::scene::SceneDesc = serde_json::from_str(&text).unwrap();
+    desc.camera.width = w;
+    desc.camera.height = h;
+    Scene::from_desc(desc, &Default::default()).unwrap()
+}
+
+const SCENES: &[&str] = &[
+    "whitted.json",
+    "quadrics.json",
+    "polyhedra.json",
+    "dispersion.json",
+    "mesh.json",
+];
+
+#[test]
+fn one_thread_and_many_threads_give_bit_identical_images() {
+    for name in SCENES {
+        let s = small(name, 64, 48);
+        let one = rayon::ThreadPoolBuilder::new()
+            .num_threads(1)
+            .build()
+            .unwrap()
+            .install(|| render(&s.world, Default::default()).unwrap());
+        let many = rayon::ThreadPoolBuilder::new()
+            .num_threads(5)
+            .build()
+            .unwrap()
+            .install(|| render(&s.world, Default::default()).unwrap());
+        assert!(one.pixels == many.pixels, "{name}");
+        assert_eq!(one.stats, many.stats, "{name}");
+    }
+}
+
+#[test]
+fn the_ray_tree_colour_equals_the_rendered_colour_of_every_pixel() {
+    for name in SCENES {
+        let s = small(name, 24, 18);
+        let img = render(&s.world, Default::default()).unwrap();
+        for y in 0..18 {
+            for x in 0..24 {
+                let tree = trace_pixel(&s.world, x, y);
+                assert_eq!(
+                    tree.color,
+                    img.pixels[(y * 24 + x) as usize],
+                    "{name} ({x}, {y})"
+                );
+                assert_eq!(pixel_color(&s.world, x, y), tree.color);
+                let mean = tree
+                    .samples
+                    .iter()
+                    .map(|s| s.color)
+                    .fold(raytree::math::Rgb::BLACK, |a, b| a + b);
+                assert_eq!(mean * (1.0 / tree.samples.len() as f64), tree.color);
+            }
+        }
+    }
+}
+
+#[test]
+fn the_bvh_changes_no_pixel() {
+    for name in SCENES {
+        let s = small(name, 48, 36);
+        let fast = render(&s.world, Default::default()).unwrap();
+        let mut brute = s.world.clone();
+        brute.geometry.use_bvh = false;
+        let slow = render(&brute, Default::default()).unwrap();
+        assert!(fast.pixels == slow.pixels, "{name}");
+    }
+}
+
+#[test]
+fn a_cancelled_render_stops_with_an_error() {
+    let s = small("whitted.json", 64, 48);
+    let flag = std::sync::atomic::AtomicBool::new(true);
+    let r = render(
+        &s.world,
+        raytree::RenderControl {
+            cancel: Some(&flag),
+            progress: None,
+        },
+    );
+    assert!(r.is_err());
+}
+
+#[test]
+fn progress_reaches_one() {
+    let s = small("whitted.json", 64, 48);
+    let last = std::sync::Mutex::new(0.0f64);
+    let cb = |f: f64| {
+        let mut l = last.lock().unwrap();
+        *l = l.max(f);
+    };
+    render(
+        &s.world,
+        raytree::RenderControl {
+            cancel: None,
+            progress: Some(&cb),
+        },
+    )
+    .unwrap();
+    assert_eq!(*last.lock().unwrap(), 1.0);
+}
