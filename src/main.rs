@@ -1,5 +1,6 @@
 use clap::{Parser, Subcommand};
 use raytree::film::BitDepth;
+use raytree::server::ServerConfig;
 use std::path::PathBuf;
 
 #[derive(Parser)]
@@ -15,6 +16,8 @@ struct Cli {
 
 #[derive(Subcommand)]
 enum Command {
+    /// Serve the HTTP API (the default).
+    Serve(ServerConfig),
     /// Render a scene to a PNG.
     Render {
         scene: PathBuf,
@@ -43,6 +46,8 @@ fn main() {
         }
     };
     let result = match cli.command {
+        None => serve(ServerConfig::default()),
+        Some(Command::Serve(config)) => serve(config),
         Some(Command::Render {
             scene,
             output,
@@ -57,10 +62,25 @@ fn main() {
             },
         ),
         Some(Command::Trace { scene, pixel }) => raytree::cli::trace_command(&scene, &pixel),
-        None => Ok(()),
     };
     if let Err(e) = result {
         eprintln!("error: {e}");
         std::process::exit(e.exit_code());
     }
+}
+
+fn serve(config: ServerConfig) -> Result<(), raytree::cli::CliError> {
+    tracing_subscriber::fmt()
+        .with_env_filter(
+            tracing_subscriber::EnvFilter::try_from_env("RAYTREE_LOG")
+                .unwrap_or_else(|_| "info,tower_http=info".into()),
+        )
+        .with_writer(std::io::stderr)
+        .init();
+    let rt = tokio::runtime::Builder::new_multi_thread()
+        .enable_all()
+        .build()
+        .map_err(|e| raytree::cli::CliError::Other(e.to_string()))?;
+    rt.block_on(raytree::server::serve(config))
+        .map_err(|e| raytree::cli::CliError::Other(format!("server: {e}")))
 }

@@ -1,1 +1,9 @@
+//! Render jobs: a bounded FIFO queue, job states, cancellation, and a result store with a
+//! memory bound and a TTL. Renders run on a dedicated rayon pool; results come back to tokio
+//! through a oneshot channel, so no render ever runs on a tokio worker thread.
 
+mod manager;
+mod state;
+
+pub use manager::{JobConfig, JobError, JobManager, Metrics, WALL_TIME_EXCEEDED};
+pub use state::{JobSnapshot, JobState, Timings};

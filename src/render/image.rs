@@ -54,6 +54,10 @@ pub fn render(world: &World, control: RenderControl<'_>) -> Result<Rendered, Can
             let mut scratch = Vec::new();
             let mut out = Vec::with_capacity(((x1 - x0) * (y1 - y0)) as usize);
             for y in y0..y1 {
+                // Checked per row as well, so that a heavy tile cannot hold up a cancel.
+                if control.cancel.is_some_and(|c| c.load(Ordering::Relaxed)) {
+                    return Err(Cancelled);
+                }
                 for x in x0..x1 {
                     out.push(shade_pixel(
                         &mut tracer,
@@ -135,8 +139,42 @@ pub struct PixelTree {
 
 /// Trace one pixel with the recording recorder. `x < width`, `y < height` (checked by the caller).
 pub fn trace_pixel(world: &World, x: u32, y: u32) -> PixelTree {
+    trace_with(world, x, y, RayTree::default())
+}
+
+#[derive(Debug, thiserror::Error, PartialEq, Eq)]
+#[error(
+    "the ray tree of this pixel has more than {max_nodes} nodes; lower render.max_depth or raise render.min_weight"
+)]
+pub struct TreeTooLarge {
+    pub max_nodes: usize,
+}
+
+/// `trace_pixel`, refusing trees of more than `max_nodes` nodes (all samples together).
+pub fn trace_pixel_limited(
+    world: &World,
+    x: u32,
+    y: u32,
+    max_nodes: usize,
+) -> Result<PixelTree, TreeTooLarge> {
+    let t = trace_with(world, x, y, RayTree::with_budget(max_nodes + 1));
+    let nodes = count_nodes_of(&t);
+    if nodes > max_nodes {
+        Err(TreeTooLarge { max_nodes })
+    } else {
+        Ok(t)
+    }
+}
+
+fn count_nodes_of(t: &PixelTree) -> usize {
+    fn count(n: &Node) -> usize {
+        1 + n.children.iter().map(count).sum::<usize>()
+    }
+    t.samples.iter().map(|s| count(&s.ray)).sum()
+}
+
+fn trace_with(world: &World, x: u32, y: u32, mut tree: RayTree) -> PixelTree {
     let mut tracer = Tracer::new(world);
-    let mut tree = RayTree::default();
     let mut samples = Vec::new();
     let color = shade_pixel(
         &mut tracer,

@@ -7,7 +7,8 @@ mod tracer;
 pub mod world;
 
 pub use image::{
-    Cancelled, PixelTree, RenderControl, Rendered, SampleTree, pixel_color, render, trace_pixel,
+    Cancelled, PixelTree, RenderControl, Rendered, SampleTree, TreeTooLarge, pixel_color, render,
+    trace_pixel, trace_pixel_limited,
 };
 pub use record::{NoRecord, Node, RayTree, Recorder};
 pub use stats::Stats;

@@ -65,6 +65,11 @@ pub trait Recorder {
     fn shadow(&mut self, shadow: ShadowRecord);
     fn local(&mut self, local: Rgb);
     fn end(&mut self, color: Rgb, terminated: Option<Termination>);
+    /// True once the recorder will keep no more nodes; the tracer then stops recursing.
+    #[inline(always)]
+    fn exhausted(&self) -> bool {
+        false
+    }
 }
 
 /// The render path's recorder: nothing, at no cost.
@@ -141,18 +146,34 @@ pub struct Node {
 pub struct RayTree {
     open: Vec<Node>,
     root: Option<Node>,
+    nodes: usize,
+    max_nodes: Option<usize>,
 }
 
 impl RayTree {
+    /// A tree that stops growing after `max_nodes` nodes (a ray tree is exponential in depth).
+    pub fn with_budget(max_nodes: usize) -> Self {
+        RayTree {
+            max_nodes: Some(max_nodes),
+            ..Default::default()
+        }
+    }
     pub fn take_root(&mut self) -> Option<Node> {
         self.open.clear();
         self.root.take()
+    }
+    pub fn node_count(&self) -> usize {
+        self.nodes
     }
 }
 
 impl Recorder for RayTree {
     const RECORDS: bool = true;
+    fn exhausted(&self) -> bool {
+        self.max_nodes.is_some_and(|m| self.nodes >= m)
+    }
     fn begin(&mut self, s: NodeStart<'_>) {
+        self.nodes += 1;
         self.open.push(Node {
             kind: s.kind,
             channel: s.channel,

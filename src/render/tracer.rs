@@ -94,6 +94,9 @@ impl<'w> Tracer<'w> {
     pub fn trace<R: Recorder>(&mut self, ray: &Ray, st: RayState, rec: &mut R) -> Rgb {
         let world = self.world;
         let s = &world.settings;
+        if rec.exhausted() {
+            return world.background;
+        }
         rec.begin(NodeStart {
             kind: st.kind,
             channel: st.channel,

@@ -323,3 +323,27 @@ impl World {
         self.geometry.tris.len()
     }
 }
+
+impl World {
+    /// Rough heap size of the compiled scene, for the result store's memory bound.
+    pub fn approx_bytes(&self) -> usize {
+        use std::mem::size_of;
+        let g = &self.geometry;
+        g.tris.len() * size_of::<Tri>()
+            + (g.positions.len() + g.normals.len()) * size_of::<DVec3>()
+            + g.spheres.len() * size_of::<(Sphere, u32)>()
+            + g.quadrics.len() * size_of::<(Quadric, u32)>()
+            + g.polyhedra
+                .iter()
+                .map(|p| p.0.planes.len() * size_of::<Plane>() + 64)
+                .sum::<usize>()
+            + g.polygons
+                .iter()
+                .map(|p| p.0.vertices_2d().len() * 16 + 96)
+                .sum::<usize>()
+            + g.prims.len() * 4
+            + g.bvh.memory_bytes()
+            + self.objects.len() * size_of::<ObjectInfo>()
+            + 4096
+    }
+}

@@ -1,1 +1,90 @@
+//! The HTTP layer: a thin axum router over `jobs` and the library. `router()` is separate
+//! from `serve()` so tests can mount it on any listener.
 
+mod config;
+mod error;
+mod extract;
+mod routes;
+
+pub use config::ServerConfig;
+pub use error::ApiError;
+
+use crate::jobs::JobManager;
+use crate::scene::Limits;
+use axum::Router;
+use std::sync::Arc;
+use std::time::Duration;
+use tokio::net::TcpListener;
+
+/// Shared by every handler: cheap to clone.
+#[derive(Clone)]
+pub struct AppState {
+    pub jobs: JobManager,
+    pub limits: Arc<Limits>,
+    pub config: Arc<ServerConfig>,
+}
+
+impl AppState {
+    /// Start the job manager on the current runtime.
+    pub fn new(config: ServerConfig) -> std::io::Result<Self> {
+        let jobs = JobManager::start(config.job_config())?;
+        Ok(AppState {
+            jobs,
+            limits: Arc::new(config.limits()),
+            config: Arc::new(config),
+        })
+    }
+}
+
+pub fn router(state: AppState) -> Router {
+    routes::router(state)
+}
+
+/// Serve on `listener` until `shutdown` resolves, then stop accepting, let running jobs
+/// finish or cancel them within the configured deadline, and return.
+pub async fn serve_on(
+    listener: TcpListener,
+    state: AppState,
+    shutdown: impl std::future::Future<Output = ()> + Send + 'static,
+) -> std::io::Result<()> {
+    let jobs = state.jobs.clone();
+    let deadline = Duration::from_secs_f64(state.config.shutdown_secs);
+    let app = router(state);
+    axum::serve(listener, app)
+        .with_graceful_shutdown(shutdown)
+        .await?;
+    jobs.shutdown(deadline).await;
+    Ok(())
+}
+
+/// `raytree serve`: bind, log, serve until SIGTERM or Ctrl-C.
+pub async fn serve(config: ServerConfig) -> std::io::Result<()> {
+    let listener = TcpListener::bind(&config.addr).await?;
+    tracing::info!(addr = %listener.local_addr()?, "raytree listening");
+    let state = AppState::new(config)?;
+    serve_on(listener, state, shutdown_signal()).await?;
+    tracing::info!("raytree stopped");
+    Ok(())
+}
+
+async fn shutdown_signal() {
+    let ctrl_c = async {
+        let _ = tokio::signal::ctrl_c().await;
+    };
+    #[cfg(unix)]
+    let term = async {
+        match tokio::signal::unix::signal(tokio::signal::unix::SignalKind::terminate()) {
+            Ok(mut s) => {
+                s.recv().await;
+            }
+            Err(_) => std::future::pending::<()>().await,
+        }
+    };
+    #[cfg(not(unix))]
+    let term = std::future::pending::<()>();
+    tokio::select! {
+        _ = ctrl_c => {},
+        _ = term => {},
+    }
+    tracing::info!("shutdown signal received");
+}

@@ -1,0 +1,297 @@
+openapi: 3.1.0
+info:
+  title: raytree
+  version: 0.1.0
+  description: |
+    A recursive (Whitted-style) ray tracer as a render service. POST a scene (scene v1, see
+    `scene.schema.json`) to render it to a PNG, or ask for the ray tree of any pixel
+    (`raytree.schema.json`): every primary, reflected, refracted and shadow ray with what it
+    hit and what it contributed.
+servers:
+  - url: http://127.0.0.1:8080
+paths:
+  /v1/renders:
+    post:
+      summary: Queue a render of a scene
+      operationId: renders_create
+      parameters:
+        - name: wait
+          in: query
+          description: Wait for the render (bounded by RAYTREE_WAIT_SECS) and answer with the PNG.
+          schema: {type: boolean, default: false}
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema: {$ref: "#/components/schemas/Scene"}
+      responses:
+        "200":
+          description: "With wait=true: the rendered image."
+          content:
+            image/png: {schema: {type: string, format: binary}}
+        "202":
+          description: The job was queued (or wait=true timed out); poll the Location.
+          headers:
+            Location: {schema: {type: string}, description: The job's URL.}
+          content:
+            application/json:
+              schema: {$ref: "#/components/schemas/Job"}
+        "400": {$ref: "#/components/responses/BadRequest"}
+        "409": {$ref: "#/components/responses/Conflict"}
+        "413": {$ref: "#/components/responses/TooLarge"}
+        "415": {$ref: "#/components/responses/Unsupported"}
+        "422": {$ref: "#/components/responses/Invalid"}
+        "429":
+          description: The queue is full; retry after the given seconds.
+          headers:
+            Retry-After: {schema: {type: integer}}
+          content:
+            application/json:
+              schema: {$ref: "#/components/schemas/Error"}
+        "500": {$ref: "#/components/responses/Failed"}
+        "503": {$ref: "#/components/responses/ShuttingDown"}
+  /v1/renders/{id}:
+    parameters:
+      - {$ref: "#/components/parameters/JobId"}
+    get:
+      summary: The status of a job
+      operationId: renders_get
+      responses:
+        "200":
+          description: The job.
+          content:
+            application/json:
+              schema: {$ref: "#/components/schemas/Job"}
+        "404": {$ref: "#/components/responses/NotFound"}
+        "410": {$ref: "#/components/responses/Gone"}
+    delete:
+      summary: Cancel a queued or running job, or forget a finished one
+      operationId: renders_delete
+      responses:
+        "200":
+          description: The job after cancellation (a running render stops within about 100 ms).
+          content:
+            application/json:
+              schema: {$ref: "#/components/schemas/Job"}
+        "204": {description: A finished job was forgotten.}
+        "404": {$ref: "#/components/responses/NotFound"}
+        "410": {$ref: "#/components/responses/Gone"}
+  /v1/renders/{id}/image:
+    parameters:
+      - {$ref: "#/components/parameters/JobId"}
+    get:
+      summary: The rendered PNG
+      operationId: renders_image
+      responses:
+        "200":
+          description: sRGB-encoded 8-bit RGB PNG, top row first.
+          content:
+            image/png: {schema: {type: string, format: binary}}
+        "404": {$ref: "#/components/responses/NotFound"}
+        "409": {$ref: "#/components/responses/Conflict"}
+        "410": {$ref: "#/components/responses/Gone"}
+  /v1/renders/{id}/trace:
+    parameters:
+      - {$ref: "#/components/parameters/JobId"}
+      - {name: x, in: query, required: true, schema: {type: integer, minimum: 0}}
+      - {name: y, in: query, required: true, schema: {type: integer, minimum: 0}}
+    get:
+      summary: The ray tree of one pixel of the job's scene (computed on demand, any time)
+      operationId: renders_trace
+      responses:
+        "200":
+          description: The ray tree.
+          content:
+            application/json:
+              schema: {$ref: "#/components/schemas/RayTree"}
+        "400": {$ref: "#/components/responses/BadRequest"}
+        "404": {$ref: "#/components/responses/NotFound"}
+        "410": {$ref: "#/components/responses/Gone"}
+        "422": {$ref: "#/components/responses/Invalid"}
+  /v1/renders/{id}/events:
+    parameters:
+      - {$ref: "#/components/parameters/JobId"}
+    get:
+      summary: Server-sent events of a job
+      description: |
+        `progress` events (`{"id", "status", "progress", "queue_position"}`) while the job waits
+        and renders, then one `status` event carrying the final Job; then the stream ends.
+      operationId: renders_events
+      responses:
+        "200":
+          description: An event stream.
+          content:
+            text/event-stream: {schema: {type: string}}
+        "404": {$ref: "#/components/responses/NotFound"}
+        "410": {$ref: "#/components/responses/Gone"}
+  /v1/trace:
+    post:
+      summary: The ray tree of one pixel of a scene
+      operationId: trace_create
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema:
+              type: object
+              additionalProperties: false
+              required: [scene, pixel]
+              properties:
+                scene: {$ref: "#/components/schemas/Scene"}
+                pixel:
+                  type: array
+                  items: {type: integer, minimum: 0}
+                  minItems: 2
+                  maxItems: 2
+      responses:
+        "200":
+          description: The ray tree.
+          content:
+            application/json:
+              schema: {$ref: "#/components/schemas/RayTree"}
+        "400": {$ref: "#/components/responses/BadRequest"}
+        "413": {$ref: "#/components/responses/TooLarge"}
+        "415": {$ref: "#/components/responses/Unsupported"}
+        "422": {$ref: "#/components/responses/Invalid"}
+  /healthz:
+    get:
+      summary: Liveness
+      operationId: health_get
+      responses:
+        "200":
+          description: The server is up.
+          content:
+            application/json:
+              schema:
+                type: object
+                required: [status]
+                properties:
+                  status: {type: string, const: ok}
+                  version: {type: string}
+  /metrics:
+    get:
+      summary: Prometheus metrics
+      description: Queue depth, jobs by state, render seconds, rays by kind, rays per second, branch terminations.
+      operationId: metrics_get
+      responses:
+        "200":
+          description: Prometheus text exposition format.
+          content:
+            text/plain: {schema: {type: string}}
+  /openapi.json:
+    get:
+      summary: This document, as JSON
+      operationId: openapi_get
+      responses:
+        "200":
+          description: The OpenAPI document.
+          content:
+            application/json: {schema: {type: object}}
+components:
+  parameters:
+    JobId:
+      name: id
+      in: path
+      required: true
+      schema: {type: string, format: uuid}
+  responses:
+    BadRequest:
+      description: Malformed JSON or query parameters.
+      content: {application/json: {schema: {$ref: "#/components/schemas/Error"}}}
+    Invalid:
+      description: A scene or request that breaks a rule or a limit; `path` names the JSON path.
+      content: {application/json: {schema: {$ref: "#/components/schemas/Error"}}}
+    TooLarge:
+      description: The request body is over the size limit.
+      content: {application/json: {schema: {$ref: "#/components/schemas/Error"}}}
+    Unsupported:
+      description: The body is not JSON.
+      content: {application/json: {schema: {$ref: "#/components/schemas/Error"}}}
+    NotFound:
+      description: No such job.
+      content: {application/json: {schema: {$ref: "#/components/schemas/Error"}}}
+    Gone:
+      description: The job's result expired (TTL or memory bound) and was discarded.
+      content: {application/json: {schema: {$ref: "#/components/schemas/Error"}}}
+    Conflict:
+      description: The job has not finished (or did not finish with an image).
+      content: {application/json: {schema: {$ref: "#/components/schemas/Error"}}}
+    Failed:
+      description: The render failed inside the server (not caused by the input).
+      content: {application/json: {schema: {$ref: "#/components/schemas/Error"}}}
+    ShuttingDown:
+      description: The server is shutting down.
+      content: {application/json: {schema: {$ref: "#/components/schemas/Error"}}}
+  schemas:
+    Scene:
+      description: Scene v1; the full schema is api/scene.schema.json.
+      type: object
+      required: [camera, objects]
+    Error:
+      type: object
+      additionalProperties: false
+      required: [error]
+      properties:
+        error:
+          type: object
+          additionalProperties: false
+          required: [code, message, path]
+          properties:
+            code: {type: string, description: "A stable machine-readable code, e.g. invalid_scene, queue_full."}
+            message: {type: string}
+            path: {type: [string, "null"], description: The JSON path of the offending value, for scene errors.}
+    RayCounts:
+      type: object
+      required: [primary, shadow, reflection, refraction]
+      properties:
+        primary: {type: integer, minimum: 0}
+        shadow: {type: integer, minimum: 0}
+        reflection: {type: integer, minimum: 0}
+        refraction: {type: integer, minimum: 0}
+    Stats:
+      type: object
+      required: [rays, terminated]
+      properties:
+        rays: {$ref: "#/components/schemas/RayCounts"}
+        terminated:
+          type: object
+          required: [miss, max_depth, min_weight, total_internal_reflection]
+          properties:
+            miss: {type: integer, minimum: 0}
+            max_depth: {type: integer, minimum: 0}
+            min_weight: {type: integer, minimum: 0}
+            total_internal_reflection: {type: integer, minimum: 0}
+    Job:
+      type: object
+      required: [id, status, progress, queue_position, timings, stats, error, links]
+      properties:
+        id: {type: string, format: uuid}
+        status: {type: string, enum: [queued, running, done, failed, cancelled]}
+        progress: {type: number, minimum: 0, maximum: 1}
+        queue_position: {type: [integer, "null"], minimum: 1, description: "1 = next to start; null unless queued."}
+        timings:
+          type: object
+          required: [queued_ms, render_ms]
+          properties:
+            queued_ms: {type: integer, minimum: 0}
+            render_ms: {type: [integer, "null"], minimum: 0}
+        stats: {$ref: "#/components/schemas/Stats"}
+        error: {type: [string, "null"]}
+        width: {type: integer, minimum: 1}
+        height: {type: integer, minimum: 1}
+        links:
+          type: object
+          required: [self, image, trace]
+          properties:
+            self: {type: string}
+            image: {type: string}
+            trace: {type: string}
+            events: {type: string}
+    RayTree:
+      description: The ray tree of one pixel; the full schema is api/raytree.schema.json.
+      type: object
+      required: [pixel, color, samples]
+      properties:
+        pixel: {type: array, items: {type: integer}, minItems: 2, maxItems: 2}
+        color: {type: array, items: {type: number}, minItems: 3, maxItems: 3}
+        samples: {type: array}

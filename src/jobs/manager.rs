@@ -1,0 +1,559 @@
+use super::state::{JobSnapshot, JobState, Timings};
+use crate::film::{BitDepth, encode_png};
+use crate::render::{RenderControl, Stats, render};
+use crate::scene::Scene;
+use std::collections::{HashMap, HashSet, VecDeque};
+use std::panic::{AssertUnwindSafe, catch_unwind};
+use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
+use std::sync::{Arc, Mutex, MutexGuard};
+use std::time::{Duration, Instant};
+use tokio::sync::{Notify, oneshot, watch};
+use uuid::Uuid;
+
+#[derive(Clone, Debug)]
+pub struct JobConfig {
+    /// Jobs waiting to start (running ones not counted).
+    pub queue_capacity: usize,
+    /// Jobs rendering at once.
+    pub max_concurrent: usize,
+    /// Threads of the render pool (0 = one per core).
+    pub threads: usize,
+    /// Finished jobs are forgotten this long after they finish.
+    pub result_ttl: Duration,
+    /// Bound on the bytes kept by finished jobs (PNG and scene); the oldest go first.
+    pub result_memory: usize,
+    /// A render running longer than this is stopped and fails.
+    pub max_render_time: Duration,
+}
+
+impl Default for JobConfig {
+    fn default() -> Self {
+        JobConfig {
+            queue_capacity: 64,
+            max_concurrent: 1,
+            threads: 0,
+            result_ttl: Duration::from_secs(3600),
+            result_memory: 512 << 20,
+            max_render_time: Duration::from_secs(300),
+        }
+    }
+}
+
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+pub enum JobError {
+    #[error("the queue is full ({capacity} jobs waiting)")]
+    QueueFull { capacity: usize },
+    #[error("the server is shutting down")]
+    ShuttingDown,
+    #[error("no job with id {0}")]
+    NotFound(Uuid),
+    #[error("job {0} has expired and its result was discarded")]
+    Gone(Uuid),
+    #[error("job {id} is {state}, not done")]
+    NotFinished { id: Uuid, state: &'static str },
+}
+
+/// Totals for `/metrics`.
+#[derive(Clone, Debug, Default)]
+pub struct Metrics {
+    pub queue_depth: usize,
+    pub jobs_by_state: Vec<(JobState, usize)>,
+    pub submitted: u64,
+    pub completed: u64,
+    pub failed: u64,
+    pub cancelled: u64,
+    pub evicted: u64,
+    pub render_seconds: f64,
+    pub stats: Stats,
+    pub last_rays_per_second: f64,
+    pub stored_bytes: usize,
+}
+
+struct Control {
+    cancel: AtomicBool,
+    /// f64 bits of the fraction done.
+    progress: AtomicU64,
+}
+
+struct Job {
+    scene: Arc<Scene>,
+    state: JobState,
+    submitted: Instant,
+    started: Option<Instant>,
+    finished: Option<Instant>,
+    control: Arc<Control>,
+    png: Option<Arc<Vec<u8>>>,
+    stats: Stats,
+    error: Option<String>,
+    bytes: usize,
+    notify: watch::Sender<JobState>,
+}
+
+#[derive(Default)]
+struct Inner {
+    jobs: HashMap<Uuid, Job>,
+    queue: VecDeque<Uuid>,
+    /// Finished jobs in the order they finished, for eviction.
+    finished: VecDeque<Uuid>,
+    gone: HashSet<Uuid>,
+    gone_order: VecDeque<Uuid>,
+    stored_bytes: usize,
+    running: usize,
+    shutting_down: bool,
+    totals: Metrics,
+}
+
+/// How the error of a job stopped by the wall-time limit begins.
+pub const WALL_TIME_EXCEEDED: &str = "the render exceeded the wall-time limit";
+
+/// Remember at most this many evicted ids (to answer 410 rather than 404).
+const GONE_MEMORY: usize = 100_000;
+
+/// The job service: cheap to clone, shared by every request handler.
+#[derive(Clone)]
+pub struct JobManager {
+    inner: Arc<Mutex<Inner>>,
+    wake: Arc<Notify>,
+    pool: Arc<rayon::ThreadPool>,
+    config: Arc<JobConfig>,
+}
+
+impl JobManager {
+    /// Create the manager and start its dispatcher and sweeper on the current tokio runtime.
+    pub fn start(config: JobConfig) -> std::io::Result<Self> {
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(config.threads)
+            .thread_name(|i| format!("render-{i}"))
+            .build()
+            .map_err(std::io::Error::other)?;
+        let m = JobManager {
+            inner: Default::default(),
+            wake: Arc::new(Notify::new()),
+            pool: Arc::new(pool),
+            config: Arc::new(config),
+        };
+        tokio::spawn(m.clone().dispatch());
+        tokio::spawn(m.clone().sweep());
+        Ok(m)
+    }
+
+    pub fn config(&self) -> &JobConfig {
+        &self.config
+    }
+
+    fn lock(&self) -> MutexGuard<'_, Inner> {
+        // A panic while holding the lock cannot leave the maps half-updated in a way that
+        // matters more than refusing all further service, so keep going with the data.
+        self.inner.lock().unwrap_or_else(|e| e.into_inner())
+    }
+
+    pub fn submit(&self, scene: Scene) -> Result<JobSnapshot, JobError> {
+        let mut g = self.lock();
+        if g.shutting_down {
+            return Err(JobError::ShuttingDown);
+        }
+        if g.queue.len() >= self.config.queue_capacity {
+            return Err(JobError::QueueFull {
+                capacity: self.config.queue_capacity,
+            });
+        }
+        let id = Uuid::new_v4();
+        let (notify, _) = watch::channel(JobState::Queued);
+        let bytes = scene.world.approx_bytes();
+        g.jobs.insert(
+            id,
+            Job {
+                scene: Arc::new(scene),
+                state: JobState::Queued,
+                submitted: Instant::now(),
+                started: None,
+                finished: None,
+                control: Arc::new(Control {
+                    cancel: AtomicBool::new(false),
+                    progress: AtomicU64::new(0f64.to_bits()),
+                }),
+                png: None,
+                stats: Stats::default(),
+                error: None,
+                bytes,
+                notify,
+            },
+        );
+        g.queue.push_back(id);
+        g.totals.submitted += 1;
+        let snap = snapshot(&g, id).ok_or(JobError::NotFound(id));
+        drop(g);
+        self.wake.notify_one();
+        snap
+    }
+
+    pub fn status(&self, id: Uuid) -> Result<JobSnapshot, JobError> {
+        let g = self.lock();
+        snapshot(&g, id).ok_or_else(|| missing(&g, id))
+    }
+
+    /// A receiver that changes whenever the job's state does.
+    pub fn subscribe(&self, id: Uuid) -> Result<watch::Receiver<JobState>, JobError> {
+        let g = self.lock();
+        g.jobs
+            .get(&id)
+            .map(|j| j.notify.subscribe())
+            .ok_or_else(|| missing(&g, id))
+    }
+
+    pub fn scene(&self, id: Uuid) -> Result<Arc<Scene>, JobError> {
+        let g = self.lock();
+        g.jobs
+            .get(&id)
+            .map(|j| j.scene.clone())
+            .ok_or_else(|| missing(&g, id))
+    }
+
+    pub fn image(&self, id: Uuid) -> Result<Arc<Vec<u8>>, JobError> {
+        let g = self.lock();
+        let j = g.jobs.get(&id).ok_or_else(|| missing(&g, id))?;
+        j.png.clone().ok_or(JobError::NotFinished {
+            id,
+            state: j.state.as_str(),
+        })
+    }
+
+    /// Cancel a queued or running job (a running render stops at its next tile row), or
+    /// forget a finished one. Returns the job's state afterwards (None when forgotten).
+    pub fn cancel(&self, id: Uuid) -> Result<Option<JobSnapshot>, JobError> {
+        let mut g = self.lock();
+        let state = g
+            .jobs
+            .get(&id)
+            .map(|j| j.state)
+            .ok_or_else(|| missing(&g, id))?;
+        match state {
+            JobState::Queued => {
+                g.queue.retain(|q| *q != id);
+                finish(
+                    &mut g,
+                    id,
+                    JobState::Cancelled,
+                    None,
+                    None,
+                    Stats::default(),
+                );
+            }
+            JobState::Running => {
+                if let Some(j) = g.jobs.get(&id) {
+                    j.control.cancel.store(true, Ordering::Relaxed);
+                }
+            }
+            _ => {
+                forget(&mut g, id, false);
+                return Ok(None);
+            }
+        }
+        Ok(snapshot(&g, id))
+    }
+
+    pub fn metrics(&self) -> Metrics {
+        let g = self.lock();
+        let mut m = g.totals.clone();
+        m.queue_depth = g.queue.len();
+        m.stored_bytes = g.stored_bytes;
+        m.jobs_by_state = JobState::ALL
+            .iter()
+            .map(|s| (*s, g.jobs.values().filter(|j| j.state == *s).count()))
+            .collect();
+        m
+    }
+
+    /// Stop taking jobs, cancel the queued ones, give running ones until `deadline` to
+    /// finish, then cancel them and wait for them to stop.
+    pub async fn shutdown(&self, deadline: Duration) {
+        let running: Vec<watch::Receiver<JobState>> = {
+            let mut g = self.lock();
+            g.shutting_down = true;
+            while let Some(id) = g.queue.pop_front() {
+                finish(
+                    &mut g,
+                    id,
+                    JobState::Cancelled,
+                    Some("cancelled: the server is shutting down".into()),
+                    None,
+                    Stats::default(),
+                );
+            }
+            g.jobs
+                .values()
+                .filter(|j| j.state == JobState::Running)
+                .map(|j| j.notify.subscribe())
+                .collect()
+        };
+        let wait_all = async {
+            for mut rx in running {
+                let _ = rx.wait_for(|s| s.is_terminal()).await;
+            }
+        };
+        if tokio::time::timeout(deadline, wait_all).await.is_err() {
+            let rxs: Vec<_> = {
+                let g = self.lock();
+                g.jobs
+                    .values()
+                    .filter(|j| j.state == JobState::Running)
+                    .map(|j| {
+                        j.control.cancel.store(true, Ordering::Relaxed);
+                        j.notify.subscribe()
+                    })
+                    .collect()
+            };
+            for mut rx in rxs {
+                let _ =
+                    tokio::time::timeout(Duration::from_secs(5), rx.wait_for(|s| s.is_terminal()))
+                        .await;
+            }
+        }
+    }
+
+    async fn dispatch(self) {
+        loop {
+            let next = {
+                let mut g = self.lock();
+                if g.running < self.config.max_concurrent.max(1) {
+                    g.queue.pop_front()
+                } else {
+                    None
+                }
+            };
+            match next {
+                Some(id) => {
+                    let m = self.clone();
+                    tokio::spawn(async move { m.run(id).await });
+                }
+                None => self.wake.notified().await,
+            }
+        }
+    }
+
+    async fn run(&self, id: Uuid) {
+        let (scene, control) = {
+            let mut g = self.lock();
+            let Some(j) = g.jobs.get_mut(&id) else { return };
+            j.state = JobState::Running;
+            j.started = Some(Instant::now());
+            j.notify.send_replace(JobState::Running);
+            let r = (j.scene.clone(), j.control.clone());
+            g.running += 1;
+            r
+        };
+        let (tx, rx) = oneshot::channel();
+        let ctl = control.clone();
+        self.pool.spawn(move || {
+            let outcome = catch_unwind(AssertUnwindSafe(|| {
+                let progress = |f: f64| ctl.progress.store(f.to_bits(), Ordering::Relaxed);
+                let control = RenderControl {
+                    cancel: Some(&ctl.cancel),
+                    progress: Some(&progress),
+                };
+                let img = render(&scene.world, control)?;
+                let png = encode_png(&img.pixels, img.width, img.height, BitDepth::Eight)
+                    .map_err(|e| RunError::Failed(e.to_string()))?;
+                Ok::<_, RunError>((png, img.stats))
+            }));
+            let _ = tx.send(match outcome {
+                Ok(r) => r,
+                Err(panic) => Err(RunError::Failed(format!(
+                    "render panicked: {}",
+                    panic_message(&panic)
+                ))),
+            });
+        });
+        let limit = self.config.max_render_time;
+        let mut timed_out = false;
+        let mut rx = rx;
+        let result = match tokio::time::timeout(limit, &mut rx).await {
+            Ok(r) => r,
+            Err(_) => {
+                timed_out = true;
+                control.cancel.store(true, Ordering::Relaxed);
+                rx.await
+            }
+        };
+        let mut g = self.lock();
+        g.running -= 1;
+        match result {
+            Ok(Ok((png, stats))) => finish(&mut g, id, JobState::Done, None, Some(png), stats),
+            Ok(Err(RunError::Cancelled)) if timed_out => finish(
+                &mut g,
+                id,
+                JobState::Failed,
+                Some(format!("{WALL_TIME_EXCEEDED} of {} s", limit.as_secs_f64())),
+                None,
+                Stats::default(),
+            ),
+            Ok(Err(RunError::Cancelled)) => finish(
+                &mut g,
+                id,
+                JobState::Cancelled,
+                None,
+                None,
+                Stats::default(),
+            ),
+            Ok(Err(RunError::Failed(msg))) => finish(
+                &mut g,
+                id,
+                JobState::Failed,
+                Some(msg),
+                None,
+                Stats::default(),
+            ),
+            Err(_) => finish(
+                &mut g,
+                id,
+                JobState::Failed,
+                Some("the render worker stopped".into()),
+                None,
+                Stats::default(),
+            ),
+        }
+        self.enforce_memory(&mut g);
+        drop(g);
+        self.wake.notify_one();
+    }
+
+    fn enforce_memory(&self, g: &mut Inner) {
+        while g.stored_bytes > self.config.result_memory {
+            let Some(old) = g.finished.pop_front() else {
+                break;
+            };
+            forget(g, old, true);
+        }
+    }
+
+    async fn sweep(self) {
+        let mut tick = tokio::time::interval(Duration::from_millis(500));
+        loop {
+            tick.tick().await;
+            let mut g = self.lock();
+            let ttl = self.config.result_ttl;
+            while let Some(&old) = g.finished.front() {
+                let expired = g
+                    .jobs
+                    .get(&old)
+                    .and_then(|j| j.finished)
+                    .is_none_or(|t| t.elapsed() >= ttl);
+                if !expired {
+                    break;
+                }
+                g.finished.pop_front();
+                forget(&mut g, old, true);
+            }
+        }
+    }
+}
+
+enum RunError {
+    Cancelled,
+    Failed(String),
+}
+
+impl From<crate::render::Cancelled> for RunError {
+    fn from(_: crate::render::Cancelled) -> Self {
+        RunError::Cancelled
+    }
+}
+
+fn panic_message(p: &Box<dyn std::any::Any + Send>) -> String {
+    p.downcast_ref::<&str>()
+        .map(|s| s.to_string())
+        .or_else(|| p.downcast_ref::<String>().cloned())
+        .unwrap_or_else(|| "unknown panic".into())
+}
+
+fn missing(g: &Inner, id: Uuid) -> JobError {
+    if g.gone.contains(&id) {
+        JobError::Gone(id)
+    } else {
+        JobError::NotFound(id)
+    }
+}
+
+fn finish(
+    g: &mut Inner,
+    id: Uuid,
+    state: JobState,
+    error: Option<String>,
+    png: Option<Vec<u8>>,
+    stats: Stats,
+) {
+    let Some(j) = g.jobs.get_mut(&id) else { return };
+    j.state = state;
+    j.finished = Some(Instant::now());
+    j.error = error;
+    j.stats = stats;
+    if let Some(png) = png {
+        j.bytes += png.len();
+        j.png = Some(Arc::new(png));
+    }
+    let render_s = j.started.map(|s| s.elapsed().as_secs_f64()).unwrap_or(0.0);
+    let bytes = j.bytes;
+    j.notify.send_replace(state);
+    g.stored_bytes += bytes;
+    g.finished.push_back(id);
+    match state {
+        JobState::Done => {
+            g.totals.completed += 1;
+            g.totals.render_seconds += render_s;
+            g.totals.stats += stats;
+            if render_s > 0.0 {
+                g.totals.last_rays_per_second = stats.rays.total() as f64 / render_s;
+            }
+        }
+        JobState::Failed => g.totals.failed += 1,
+        JobState::Cancelled => g.totals.cancelled += 1,
+        _ => {}
+    }
+}
+
+/// Drop a finished job and its memory; `evicted` ones answer 410 from now on.
+fn forget(g: &mut Inner, id: Uuid, evicted: bool) {
+    if let Some(j) = g.jobs.remove(&id) {
+        g.stored_bytes = g.stored_bytes.saturating_sub(j.bytes);
+    }
+    g.finished.retain(|f| *f != id);
+    if evicted {
+        g.totals.evicted += 1;
+    }
+    g.gone.insert(id);
+    g.gone_order.push_back(id);
+    while g.gone_order.len() > GONE_MEMORY {
+        if let Some(old) = g.gone_order.pop_front() {
+            g.gone.remove(&old);
+        }
+    }
+}
+
+fn snapshot(g: &Inner, id: Uuid) -> Option<JobSnapshot> {
+    let j = g.jobs.get(&id)?;
+    let now = Instant::now();
+    let queued_until = j.started.or(j.finished).unwrap_or(now);
+    let render_ms = j
+        .started
+        .map(|s| j.finished.unwrap_or(now).duration_since(s).as_millis() as u64);
+    let progress = match j.state {
+        JobState::Done => 1.0,
+        _ => f64::from_bits(j.control.progress.load(Ordering::Relaxed)),
+    };
+    Some(JobSnapshot {
+        id,
+        status: j.state,
+        progress,
+        queue_position: (j.state == JobState::Queued)
+            .then(|| g.queue.iter().position(|q| *q == id).map(|p| p + 1))
+            .flatten(),
+        timings: Timings {
+            queued_ms: queued_until.duration_since(j.submitted).as_millis() as u64,
+            render_ms,
+        },
+        stats: j.stats,
+        error: j.error.clone(),
+        width: j.scene.world.camera.width,
+        height: j.scene.world.camera.height,
+    })
+}

@@ -1,0 +1,104 @@
+use crate::jobs::JobConfig;
+use crate::scene::Limits;
+use std::time::Duration;
+
+/// Service configuration: every option is a flag and a `RAYTREE_*` environment variable.
+#[derive(Clone, Debug, clap::Args)]
+pub struct ServerConfig {
+    /// Address to listen on.
+    #[arg(long, env = "RAYTREE_ADDR", default_value = "127.0.0.1:8080")]
+    pub addr: String,
+    /// Jobs that may wait in the queue; beyond this a submit gets 429.
+    #[arg(long, env = "RAYTREE_QUEUE_CAPACITY", default_value_t = 64)]
+    pub queue_capacity: usize,
+    /// Jobs rendering at once (one render already uses every core).
+    #[arg(long, env = "RAYTREE_MAX_CONCURRENT", default_value_t = 1)]
+    pub max_concurrent: usize,
+    /// Render threads (0 = one per core).
+    #[arg(long, env = "RAYTREE_THREADS", default_value_t = 0)]
+    pub threads: usize,
+    /// Seconds a finished job's result is kept.
+    #[arg(long, env = "RAYTREE_RESULT_TTL_SECS", default_value_t = 3600.0)]
+    pub result_ttl_secs: f64,
+    /// Memory for finished jobs' results and scenes, in MiB; the oldest are evicted first.
+    #[arg(long, env = "RAYTREE_RESULT_MEMORY_MB", default_value_t = 512)]
+    pub result_memory_mb: usize,
+    /// Largest request body, in bytes.
+    #[arg(long, env = "RAYTREE_MAX_BODY_BYTES", default_value_t = 64 << 20)]
+    pub max_body_bytes: usize,
+    /// Largest width or height.
+    #[arg(long, env = "RAYTREE_MAX_DIMENSION", default_value_t = 8192)]
+    pub max_dimension: u32,
+    /// Largest width × height.
+    #[arg(long, env = "RAYTREE_MAX_PIXELS", default_value_t = 16_777_216)]
+    pub max_pixels: u64,
+    /// Most samples per pixel.
+    #[arg(long, env = "RAYTREE_MAX_SAMPLES", default_value_t = 256)]
+    pub max_samples: u32,
+    /// Deepest render.max_depth.
+    #[arg(long, env = "RAYTREE_MAX_DEPTH", default_value_t = 16)]
+    pub max_depth: u32,
+    /// Most objects in a scene.
+    #[arg(long, env = "RAYTREE_MAX_OBJECTS", default_value_t = 100_000)]
+    pub max_objects: usize,
+    /// Most triangles in a scene, over all meshes.
+    #[arg(long, env = "RAYTREE_MAX_TRIANGLES", default_value_t = 2_000_000)]
+    pub max_triangles: usize,
+    /// Most lights in a scene.
+    #[arg(long, env = "RAYTREE_MAX_LIGHTS", default_value_t = 256)]
+    pub max_lights: usize,
+    /// Wall-time limit of one render, in seconds.
+    #[arg(long, env = "RAYTREE_MAX_RENDER_SECS", default_value_t = 300.0)]
+    pub max_render_secs: f64,
+    /// Longest a `?wait=true` request waits before answering 202 instead.
+    #[arg(long, env = "RAYTREE_WAIT_SECS", default_value_t = 120.0)]
+    pub wait_secs: f64,
+    /// Most nodes in one ray-tree response.
+    #[arg(long, env = "RAYTREE_MAX_TREE_NODES", default_value_t = 200_000)]
+    pub max_tree_nodes: usize,
+    /// On shutdown, how long running jobs may take to finish before they are cancelled.
+    #[arg(long, env = "RAYTREE_SHUTDOWN_SECS", default_value_t = 10.0)]
+    pub shutdown_secs: f64,
+}
+
+impl Default for ServerConfig {
+    fn default() -> Self {
+        use clap::Parser;
+        #[derive(clap::Parser)]
+        struct Wrap {
+            #[command(flatten)]
+            c: ServerConfig,
+        }
+        // Defaults only: no arguments, and no environment unless the caller set it.
+        Wrap::parse_from(["raytree"]).c
+    }
+}
+
+impl ServerConfig {
+    pub fn limits(&self) -> Limits {
+        Limits {
+            max_dimension: self.max_dimension,
+            max_pixels: self.max_pixels,
+            max_samples: self.max_samples,
+            max_depth: self.max_depth,
+            max_objects: self.max_objects,
+            max_triangles: self.max_triangles,
+            max_lights: self.max_lights,
+        }
+    }
+
+    pub fn job_config(&self) -> JobConfig {
+        JobConfig {
+            queue_capacity: self.queue_capacity,
+            max_concurrent: self.max_concurrent,
+            threads: self.threads,
+            result_ttl: secs(self.result_ttl_secs),
+            result_memory: self.result_memory_mb.saturating_mul(1 << 20),
+            max_render_time: secs(self.max_render_secs),
+        }
+    }
+}
+
+fn secs(s: f64) -> Duration {
+    Duration::try_from_secs_f64(s.max(0.0)).unwrap_or(Duration::MAX)
+}

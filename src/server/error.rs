@@ -1,0 +1,125 @@
+//! The one place HTTP status codes are decided.
+
+use crate::jobs::JobError;
+use crate::scene::{SceneError, SceneErrorKind};
+use axum::http::{HeaderValue, StatusCode, header};
+use axum::response::{IntoResponse, Response};
+use serde_json::json;
+
+#[derive(Debug, thiserror::Error)]
+pub enum ApiError {
+    /// A scene that does not parse or breaks a rule; `prefix` locates the scene in the body.
+    #[error("{0}")]
+    Scene(SceneError, &'static str),
+    #[error("{0}")]
+    Job(#[from] JobError),
+    #[error("{message}")]
+    BadRequest {
+        message: String,
+        path: Option<String>,
+    },
+    #[error("{message}")]
+    Unprocessable {
+        message: String,
+        path: Option<String>,
+    },
+    #[error("the request body is larger than the limit of {limit} bytes")]
+    BodyTooLarge { limit: usize },
+    #[error("request body must be JSON (Content-Type: application/json)")]
+    UnsupportedMediaType,
+    #[error("{0}")]
+    RenderFailed(String),
+    #[error("not found")]
+    RouteNotFound,
+    #[error("internal error: {0}")]
+    Internal(String),
+}
+
+impl From<SceneError> for ApiError {
+    fn from(e: SceneError) -> Self {
+        ApiError::Scene(e, "")
+    }
+}
+
+impl ApiError {
+    fn parts(&self) -> (StatusCode, &'static str, Option<String>) {
+        match self {
+            ApiError::Scene(e, prefix) => {
+                let path = Some(join_path(prefix, &e.path));
+                match e.kind {
+                    SceneErrorKind::Syntax => (StatusCode::BAD_REQUEST, "malformed_json", path),
+                    SceneErrorKind::Invalid => {
+                        (StatusCode::UNPROCESSABLE_ENTITY, "invalid_scene", path)
+                    }
+                    SceneErrorKind::Limit => {
+                        (StatusCode::UNPROCESSABLE_ENTITY, "limit_exceeded", path)
+                    }
+                }
+            }
+            ApiError::Job(JobError::QueueFull { .. }) => {
+                (StatusCode::TOO_MANY_REQUESTS, "queue_full", None)
+            }
+            ApiError::Job(JobError::ShuttingDown) => {
+                (StatusCode::SERVICE_UNAVAILABLE, "shutting_down", None)
+            }
+            ApiError::Job(JobError::NotFound(_)) => (StatusCode::NOT_FOUND, "not_found", None),
+            ApiError::Job(JobError::Gone(_)) => (StatusCode::GONE, "expired", None),
+            ApiError::Job(JobError::NotFinished { .. }) => {
+                (StatusCode::CONFLICT, "not_finished", None)
+            }
+            ApiError::BadRequest { path, .. } => {
+                (StatusCode::BAD_REQUEST, "bad_request", path.clone())
+            }
+            ApiError::Unprocessable { path, .. } => (
+                StatusCode::UNPROCESSABLE_ENTITY,
+                "invalid_request",
+                path.clone(),
+            ),
+            ApiError::BodyTooLarge { .. } => {
+                (StatusCode::PAYLOAD_TOO_LARGE, "body_too_large", None)
+            }
+            ApiError::UnsupportedMediaType => (
+                StatusCode::UNSUPPORTED_MEDIA_TYPE,
+                "unsupported_media_type",
+                None,
+            ),
+            ApiError::RenderFailed(_) => (StatusCode::INTERNAL_SERVER_ERROR, "render_failed", None),
+            ApiError::RouteNotFound => (StatusCode::NOT_FOUND, "not_found", None),
+            ApiError::Internal(_) => (StatusCode::INTERNAL_SERVER_ERROR, "internal", None),
+        }
+    }
+
+    pub fn status(&self) -> StatusCode {
+        self.parts().0
+    }
+}
+
+fn join_path(prefix: &str, path: &str) -> String {
+    match (prefix.is_empty(), path.is_empty()) {
+        (true, _) => path.to_owned(),
+        (false, true) => prefix.to_owned(),
+        (false, false) if path.starts_with('[') => format!("{prefix}{path}"),
+        (false, false) => format!("{prefix}.{path}"),
+    }
+}
+
+impl IntoResponse for ApiError {
+    fn into_response(self) -> Response {
+        let (status, code, path) = self.parts();
+        let message = match (&self, &path) {
+            (ApiError::Scene(e, _), Some(p)) if !p.is_empty() => format!("{p}: {}", e.message),
+            (ApiError::Scene(e, _), _) => e.message.clone(),
+            (other, _) => other.to_string(),
+        };
+        if status.is_server_error() {
+            tracing::error!(%status, code, %message, "request failed");
+        }
+        let body = json!({"error": {"code": code, "message": message, "path": path}});
+        let mut resp = (status, axum::Json(body)).into_response();
+        if status == StatusCode::TOO_MANY_REQUESTS || status == StatusCode::SERVICE_UNAVAILABLE {
+            resp.headers_mut()
+                .insert(header::RETRY_AFTER, HeaderValue::from_static("1"));
+        }
+        resp
+    }
+}

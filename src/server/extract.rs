@@ -1,0 +1,37 @@
+//! Request extractors whose rejections use the service's error format.
+
+use super::error::ApiError;
+use axum::body::Bytes;
+use axum::extract::{FromRequest, Request};
+use axum::http::header;
+
+/// A JSON request body as text, under the configured size limit (the layer set in `routes`).
+pub struct JsonText(pub String);
+
+impl<S: Send + Sync> FromRequest<S> for JsonText {
+    type Rejection = ApiError;
+
+    async fn from_request(req: Request, state: &S) -> Result<Self, ApiError> {
+        if let Some(ct) = req.headers().get(header::CONTENT_TYPE) {
+            let ct = ct.to_str().unwrap_or("").to_ascii_lowercase();
+            if !(ct.starts_with("application/json") || ct.contains("+json")) {
+                return Err(ApiError::UnsupportedMediaType);
+            }
+        }
+        let bytes = Bytes::from_request(req, state).await.map_err(|e| {
+            if e.status() == axum::http::StatusCode::PAYLOAD_TOO_LARGE {
+                ApiError::BodyTooLarge { limit: 0 }
+            } else {
+                ApiError::BadRequest {
+                    message: format!("could not read the request body: {e}"),
+                    path: None,
+                }
+            }
+        })?;
+        let text = String::from_utf8(bytes.to_vec()).map_err(|_| ApiError::BadRequest {
+            message: "the request body is not UTF-8".into(),
+            path: None,
+        })?;
+        Ok(JsonText(text))
+    }
+}

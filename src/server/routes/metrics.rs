@@ -1,0 +1,114 @@
+use crate::server::AppState;
+use axum::extract::State;
+use axum::http::header;
+use axum::response::IntoResponse;
+use std::fmt::Write;
+
+/// Prometheus text exposition format.
+pub async fn metrics_get(State(state): State<AppState>) -> impl IntoResponse {
+    let m = state.jobs.metrics();
+    let mut s = String::new();
+    let mut metric = |name: &str, kind: &str, help: &str, lines: &[(String, String)]| {
+        let _ = writeln!(s, "# HELP {name} {help}\n# TYPE {name} {kind}");
+        for (labels, value) in lines {
+            let _ = writeln!(s, "{name}{labels} {value}");
+        }
+    };
+    metric(
+        "raytree_queue_depth",
+        "gauge",
+        "Jobs waiting to start.",
+        &[(String::new(), m.queue_depth.to_string())],
+    );
+    let by_state: Vec<(String, String)> = m
+        .jobs_by_state
+        .iter()
+        .map(|(st, n)| (format!("{{state=\"{}\"}}", st.as_str()), n.to_string()))
+        .collect();
+    metric(
+        "raytree_jobs",
+        "gauge",
+        "Jobs known to the server, by state.",
+        &by_state,
+    );
+    metric(
+        "raytree_jobs_submitted_total",
+        "counter",
+        "Jobs accepted.",
+        &[(String::new(), m.submitted.to_string())],
+    );
+    let ended = [
+        ("done", m.completed),
+        ("failed", m.failed),
+        ("cancelled", m.cancelled),
+    ];
+    let ended: Vec<(String, String)> = ended
+        .iter()
+        .map(|(k, v)| (format!("{{state=\"{k}\"}}"), v.to_string()))
+        .collect();
+    metric(
+        "raytree_jobs_finished_total",
+        "counter",
+        "Jobs that ended, by final state.",
+        &ended,
+    );
+    metric(
+        "raytree_jobs_evicted_total",
+        "counter",
+        "Finished jobs dropped by TTL or the memory bound.",
+        &[(String::new(), m.evicted.to_string())],
+    );
+    metric(
+        "raytree_render_seconds_total",
+        "counter",
+        "Wall time spent rendering finished jobs.",
+        &[(String::new(), format!("{:.6}", m.render_seconds))],
+    );
+    let r = m.stats.rays;
+    let rays = [
+        ("primary", r.primary),
+        ("shadow", r.shadow),
+        ("reflection", r.reflection),
+        ("refraction", r.refraction),
+    ];
+    let rays: Vec<(String, String)> = rays
+        .iter()
+        .map(|(k, v)| (format!("{{kind=\"{k}\"}}"), v.to_string()))
+        .collect();
+    metric(
+        "raytree_rays_total",
+        "counter",
+        "Rays cast by finished jobs, by kind.",
+        &rays,
+    );
+    let t = m.stats.terminated;
+    let term = [
+        ("miss", t.miss),
+        ("max_depth", t.max_depth),
+        ("min_weight", t.min_weight),
+        ("total_internal_reflection", t.total_internal_reflection),
+    ];
+    let term: Vec<(String, String)> = term
+        .iter()
+        .map(|(k, v)| (format!("{{reason=\"{k}\"}}"), v.to_string()))
+        .collect();
+    metric(
+        "raytree_branches_terminated_total",
+        "counter",
+        "Ray-tree branches ended, by reason.",
+        &term,
+    );
+    metric(
+        "raytree_rays_per_second",
+        "gauge",
+        "Rays per second of the last finished render.",
+        &[(String::new(), format!("{:.1}", m.last_rays_per_second))],
+    );
+    metric(
+        "raytree_stored_bytes",
+        "gauge",
+        "Bytes held by finished jobs.",
+        &[(String::new(), m.stored_bytes.to_string())],
+    );
+    ([(header::CONTENT_TYPE, "text/plain; version=0.0.4")], s)
+}

@@ -1,0 +1,61 @@
+mod health;
+mod metrics;
+mod renders;
+mod trace;
+
+use super::AppState;
+use super::error::ApiError;
+use axum::Router;
+use axum::extract::DefaultBodyLimit;
+use axum::routing::{get, post};
+use tower_http::trace::TraceLayer;
+
+pub fn router(state: AppState) -> Router {
+    let limit = state.config.max_body_bytes;
+    Router::new()
+        .route("/v1/renders", post(renders::renders_create))
+        .route(
+            "/v1/renders/{id}",
+            get(renders::renders_get).delete(renders::renders_delete),
+        )
+        .route("/v1/renders/{id}/image", get(renders::renders_image))
+        .route("/v1/renders/{id}/trace", get(renders::renders_trace))
+        .route("/v1/renders/{id}/events", get(renders::renders_events))
+        .route("/v1/trace", post(trace::trace_create))
+        .route("/healthz", get(health::health_get))
+        .route("/metrics", get(metrics::metrics_get))
+        .route("/openapi.json", get(health::openapi_get))
+        .fallback(|| async { ApiError::RouteNotFound })
+        .layer(DefaultBodyLimit::max(limit))
+        .layer(axum::middleware::map_response_with_state(
+            limit,
+            body_limit_message,
+        ))
+        .layer(TraceLayer::new_for_http())
+        .with_state(state)
+}
+
+/// Put the configured limit into 413 answers (the extractor does not know it).
+async fn body_limit_message(
+    axum::extract::State(limit): axum::extract::State<usize>,
+    resp: axum::response::Response,
+) -> axum::response::Response {
+    use axum::response::IntoResponse;
+    if resp.status() == axum::http::StatusCode::PAYLOAD_TOO_LARGE {
+        return ApiError::BodyTooLarge { limit }.into_response();
+    }
+    resp
+}
+
+/// Run CPU work (parsing, compiling, tracing one pixel) off the async workers.
+pub(crate) async fn blocking<T: Send + 'static>(
+    f: impl FnOnce() -> T + Send + 'static,
+) -> Result<T, ApiError> {
+    tokio::task::spawn_blocking(f).await.map_err(|e| {
+        if e.is_panic() {
+            ApiError::Internal("the request's worker panicked".into())
+        } else {
+            ApiError::Internal(e.to_string())
+        }
+    })
+}

@@ -1,0 +1,220 @@
+use super::blocking;
+use crate::jobs::{JobSnapshot, JobState, WALL_TIME_EXCEEDED};
+use crate::render::trace_pixel_limited;
+use crate::scene::Scene;
+use crate::server::AppState;
+use crate::server::error::ApiError;
+use crate::server::extract::JsonText;
+use axum::extract::{Path, Query, State};
+use axum::http::{HeaderValue, StatusCode, header};
+use axum::response::sse::{Event, KeepAlive, Sse};
+use axum::response::{IntoResponse, Response};
+use serde_json::{Value, json};
+use std::collections::HashMap;
+use std::convert::Infallible;
+use std::time::Duration;
+use uuid::Uuid;
+
+fn job_json(s: &JobSnapshot) -> Value {
+    let mut v = serde_json::to_value(s).unwrap_or_else(|_| json!({}));
+    let base = format!("/v1/renders/{}", s.id);
+    v["links"] = json!({"self": base, "image": format!("{base}/image"), "trace": format!("{base}/trace?x={{x}}&y={{y}}"), "events": format!("{base}/events")});
+    v
+}
+
+fn parse_id(id: &str) -> Result<Uuid, ApiError> {
+    // An id that is not a UUID names no job.
+    Uuid::parse_str(id).map_err(|_| ApiError::RouteNotFound)
+}
+
+fn flag(q: &HashMap<String, String>, name: &str) -> Result<bool, ApiError> {
+    match q.get(name).map(String::as_str) {
+        None | Some("false") | Some("0") => Ok(false),
+        Some("true") | Some("1") | Some("") => Ok(true),
+        Some(other) => Err(ApiError::BadRequest {
+            message: format!("query parameter {name} must be true or false (got {other:?})"),
+            path: Some(name.into()),
+        }),
+    }
+}
+
+pub async fn renders_create(
+    State(state): State<AppState>,
+    Query(q): Query<HashMap<String, String>>,
+    JsonText(body): JsonText,
+) -> Result<Response, ApiError> {
+    let wait = flag(&q, "wait")?;
+    let limits = state.limits.clone();
+    let scene = blocking(move || Scene::from_json_with_limits(&body, &limits)).await??;
+    let snap = state.jobs.submit(scene)?;
+    tracing::info!(job = %snap.id, width = snap.width, height = snap.height, "job queued");
+    if wait {
+        let mut rx = state.jobs.subscribe(snap.id)?;
+        let limit = Duration::from_secs_f64(state.config.wait_secs.max(0.0));
+        if tokio::time::timeout(limit, rx.wait_for(|s| s.is_terminal()))
+            .await
+            .is_ok()
+        {
+            let done = state.jobs.status(snap.id)?;
+            return match done.status {
+                JobState::Done => {
+                    let png = state.jobs.image(snap.id)?;
+                    Ok(png_response(&png, snap.id))
+                }
+                JobState::Failed => {
+                    let msg = done.error.unwrap_or_default();
+                    if msg.starts_with(WALL_TIME_EXCEEDED) {
+                        Err(ApiError::Unprocessable {
+                            message: msg,
+                            path: None,
+                        })
+                    } else {
+                        Err(ApiError::RenderFailed(msg))
+                    }
+                }
+                _ => Err(ApiError::Job(crate::jobs::JobError::NotFinished {
+                    id: snap.id,
+                    state: done.status.as_str(),
+                })),
+            };
+        }
+    }
+    let snap = state.jobs.status(snap.id)?;
+    let mut resp = (StatusCode::ACCEPTED, axum::Json(job_json(&snap))).into_response();
+    if let Ok(loc) = HeaderValue::from_str(&format!("/v1/renders/{}", snap.id)) {
+        resp.headers_mut().insert(header::LOCATION, loc);
+    }
+    Ok(resp)
+}
+
+fn png_response(png: &[u8], id: Uuid) -> Response {
+    let mut resp = ([(header::CONTENT_TYPE, "image/png")], png.to_vec()).into_response();
+    if let Ok(v) = HeaderValue::from_str(&id.to_string()) {
+        resp.headers_mut().insert("x-raytree-job", v);
+    }
+    resp
+}
+
+pub async fn renders_get(
+    State(state): State<AppState>,
+    Path(id): Path<String>,
+) -> Result<impl IntoResponse, ApiError> {
+    let snap = state.jobs.status(parse_id(&id)?)?;
+    Ok(axum::Json(job_json(&snap)))
+}
+
+pub async fn renders_image(
+    State(state): State<AppState>,
+    Path(id): Path<String>,
+) -> Result<Response, ApiError> {
+    let id = parse_id(&id)?;
+    let png = state.jobs.image(id)?;
+    Ok(png_response(&png, id))
+}
+
+pub async fn renders_delete(
+    State(state): State<AppState>,
+    Path(id): Path<String>,
+) -> Result<Response, ApiError> {
+    match state.jobs.cancel(parse_id(&id)?)? {
+        Some(snap) => Ok((StatusCode::OK, axum::Json(job_json(&snap))).into_response()),
+        None => Ok(StatusCode::NO_CONTENT.into_response()),
+    }
+}
+
+/// A pixel coordinate from the query string.
+fn coord(q: &HashMap<String, String>, name: &str, size: u32) -> Result<u32, ApiError> {
+    let raw = q.get(name).ok_or_else(|| ApiError::BadRequest {
+        message: format!("query parameter {name} is required"),
+        path: Some(name.into()),
+    })?;
+    let v: u32 = raw.parse().map_err(|_| ApiError::BadRequest {
+        message: format!("query parameter {name} must be a non-negative integer (got {raw:?})"),
+        path: Some(name.into()),
+    })?;
+    if v >= size {
+        return Err(ApiError::Unprocessable {
+            message: format!("{name} must be < {size}, the image's size (got {v})"),
+            path: Some(name.into()),
+        });
+    }
+    Ok(v)
+}
+
+pub(crate) async fn trace_response(
+    state: &AppState,
+    scene: std::sync::Arc<Scene>,
+    x: u32,
+    y: u32,
+) -> Result<Response, ApiError> {
+    let max = state.config.max_tree_nodes;
+    let tree = blocking(move || trace_pixel_limited(&scene.world, x, y, max)).await?;
+    let tree = tree.map_err(|e| ApiError::Unprocessable {
+        message: e.to_string(),
+        path: None,
+    })?;
+    let body = blocking(move || serde_json::to_vec(&tree))
+        .await?
+        .map_err(|e| ApiError::Internal(e.to_string()))?;
+    Ok(([(header::CONTENT_TYPE, "application/json")], body).into_response())
+}
+
+pub async fn renders_trace(
+    State(state): State<AppState>,
+    Path(id): Path<String>,
+    Query(q): Query<HashMap<String, String>>,
+) -> Result<Response, ApiError> {
+    let scene = state.jobs.scene(parse_id(&id)?)?;
+    let cam = &scene.world.camera;
+    let x = coord(&q, "x", cam.width)?;
+    let y = coord(&q, "y", cam.height)?;
+    trace_response(&state, scene, x, y).await
+}
+
+/// Server-sent events: `progress` while the job runs (at most every 100 ms, when it
+/// changes), then one `status` event with the final job and the stream ends.
+pub async fn renders_events(
+    State(state): State<AppState>,
+    Path(id): Path<String>,
+) -> Result<impl IntoResponse, ApiError> {
+    let id = parse_id(&id)?;
+    let mut rx = state.jobs.subscribe(id)?;
+    let jobs = state.jobs.clone();
+    let stream = async_stream(move |tx| async move {
+        let mut last: Option<(JobState, u64)> = None;
+        while let Ok(snap) = jobs.status(id) {
+            let key = (snap.status, (snap.progress * 1000.0) as u64);
+            if snap.status.is_terminal() {
+                let _ = tx
+                    .send(
+                        Event::default()
+                            .event("status")
+                            .json_data(job_json(&snap))
+                            .unwrap_or_default(),
+                    )
+                    .await;
+                break;
+            }
+            if last != Some(key) {
+                last = Some(key);
+                let ev = Event::default().event("progress").json_data(json!({"id": id, "status": snap.status, "progress": snap.progress, "queue_position": snap.queue_position}));
+                if tx.send(ev.unwrap_or_default()).await.is_err() {
+                    break;
+                }
+            }
+            let _ = tokio::time::timeout(Duration::from_millis(100), rx.changed()).await;
+        }
+    });
+    Ok(Sse::new(stream).keep_alive(KeepAlive::default()))
+}
+
+/// A stream fed by a task through a small channel (the task ends when the client goes).
+fn async_stream<F, Fut>(f: F) -> impl futures_util::Stream<Item = Result<Event, Infallible>>
+where
+    F: FnOnce(tokio::sync::mpsc::Sender<Event>) -> Fut,
+    Fut: std::future::Future<Output = ()> + Send + 'static,
+{
+    let (tx, rx) = tokio::sync::mpsc::channel(16);
+    tokio::spawn(f(tx));
+    futures_util::StreamExt::map(tokio_stream::wrappers::ReceiverStream::new(rx), Ok)
+}

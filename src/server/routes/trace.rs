@@ -1,0 +1,79 @@
+use super::blocking;
+use super::renders::trace_response;
+use crate::scene::Scene;
+use crate::server::AppState;
+use crate::server::error::ApiError;
+use crate::server::extract::JsonText;
+use axum::extract::State;
+use axum::response::Response;
+use serde_json::Value;
+use std::sync::Arc;
+
+/// `POST /v1/trace` with `{"scene": SCENE, "pixel": [x, y]}`: the ray tree of that pixel.
+pub async fn trace_create(
+    State(state): State<AppState>,
+    JsonText(body): JsonText,
+) -> Result<Response, ApiError> {
+    let limits = state.limits.clone();
+    let (scene, x, y) = blocking(move || -> Result<(Scene, u32, u32), ApiError> {
+        let v: Value = serde_json::from_str(&body).map_err(|e| ApiError::BadRequest {
+            message: format!("malformed JSON: {e}"),
+            path: None,
+        })?;
+        let Value::Object(mut map) = v else {
+            return Err(ApiError::Unprocessable {
+                message: "the body must be an object {\"scene\": ..., \"pixel\": [x, y]}".into(),
+                path: Some(String::new()),
+            });
+        };
+        if let Some(k) = map.keys().find(|k| *k != "scene" && *k != "pixel") {
+            return Err(ApiError::Unprocessable {
+                message: format!("{k}: unknown field (expected scene, pixel)"),
+                path: Some(k.clone()),
+            });
+        }
+        let pixel = map.remove("pixel").ok_or_else(|| ApiError::Unprocessable {
+            message: "pixel: is required".into(),
+            path: Some("pixel".into()),
+        })?;
+        let scene = map.remove("scene").ok_or_else(|| ApiError::Unprocessable {
+            message: "scene: is required".into(),
+            path: Some("scene".into()),
+        })?;
+        let (x, y) = pixel_of(&pixel)?;
+        let scene = Scene::from_value(scene, &limits).map_err(|e| ApiError::Scene(e, "scene"))?;
+        let cam = &scene.world.camera;
+        for (i, (v, size)) in [(x, cam.width), (y, cam.height)].into_iter().enumerate() {
+            if v >= size {
+                return Err(ApiError::Unprocessable {
+                    message: format!(
+                        "pixel[{i}]: must be < {size}, the image's {} (got {v})",
+                        if i == 0 { "width" } else { "height" }
+                    ),
+                    path: Some(format!("pixel[{i}]")),
+                });
+            }
+        }
+        Ok((scene, x, y))
+    })
+    .await??;
+    trace_response(&state, Arc::new(scene), x, y).await
+}
+
+fn pixel_of(v: &Value) -> Result<(u32, u32), ApiError> {
+    let bad = |path: String| ApiError::Unprocessable {
+        message: format!("{path}: must be [x, y], two non-negative integers"),
+        path: Some(path),
+    };
+    let arr = v
+        .as_array()
+        .filter(|a| a.len() == 2)
+        .ok_or_else(|| bad("pixel".into()))?;
+    let get = |i: usize| {
+        arr[i]
+            .as_u64()
+            .and_then(|n| u32::try_from(n).ok())
+            .ok_or_else(|| bad(format!("pixel[{i}]")))
+    };
+    Ok((get(0)?, get(1)?))
+}
