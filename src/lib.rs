@@ -23,3 +23,12 @@ pub mod server;
 
 pub use render::{PixelTree, RenderControl, Rendered, Stats, World, render, trace_pixel};
 pub use scene::{Limits, Scene, SceneError, SceneErrorKind};
+
+/// The JSON Schemas of `api/`: scene v1 and the ray-tree response, from the serde types.
+pub fn schemas() -> [(&'static str, String); 2] {
+    let pretty = |s: schemars::Schema| serde_json::to_string_pretty(&s).unwrap_or_default() + "\n";
+    [
+        ("scene.schema.json", pretty(schemars::schema_for!(scene::SceneDesc))),
+        ("raytree.schema.json", pretty(schemars::schema_for!(render::PixelTree))),
+    ]
+}

@@ -1,6 +1,6 @@
 use super::state::{JobSnapshot, JobState, Timings};
 use crate::film::{BitDepth, encode_png};
-use crate::render::{RenderControl, Stats, render};
+use crate::render::{Cancelled, RenderControl, Rendered, Stats, World, render};
 use crate::scene::Scene;
 use std::collections::{HashMap, HashSet, VecDeque};
 use std::panic::{AssertUnwindSafe, catch_unwind};
@@ -109,6 +109,9 @@ pub const WALL_TIME_EXCEEDED: &str = "the render exceeded the wall-time limit";
 /// Remember at most this many evicted ids (to answer 410 rather than 404).
 const GONE_MEMORY: usize = 100_000;
 
+/// What a job runs: `render` in production; tests substitute one that panics or blocks.
+pub type Renderer = Arc<dyn Fn(&World, RenderControl<'_>) -> Result<Rendered, Cancelled> + Send + Sync>;
+
 /// The job service: cheap to clone, shared by every request handler.
 #[derive(Clone)]
 pub struct JobManager {
@@ -116,11 +119,16 @@ pub struct JobManager {
     wake: Arc<Notify>,
     pool: Arc<rayon::ThreadPool>,
     config: Arc<JobConfig>,
+    renderer: Renderer,
 }
 
 impl JobManager {
     /// Create the manager and start its dispatcher and sweeper on the current tokio runtime.
     pub fn start(config: JobConfig) -> std::io::Result<Self> {
+        Self::start_with_renderer(config, Arc::new(|w: &World, c: RenderControl<'_>| render(w, c)))
+    }
+
+    pub fn start_with_renderer(config: JobConfig, renderer: Renderer) -> std::io::Result<Self> {
         let pool = rayon::ThreadPoolBuilder::new()
             .num_threads(config.threads)
             .thread_name(|i| format!("render-{i}"))
@@ -131,6 +139,7 @@ impl JobManager {
             wake: Arc::new(Notify::new()),
             pool: Arc::new(pool),
             config: Arc::new(config),
+            renderer,
         };
         tokio::spawn(m.clone().dispatch());
         tokio::spawn(m.clone().sweep());
@@ -342,8 +351,10 @@ impl JobManager {
             g.running += 1;
             r
         };
+        let started = Instant::now();
         let (tx, rx) = oneshot::channel();
         let ctl = control.clone();
+        let renderer = self.renderer.clone();
         self.pool.spawn(move || {
             let outcome = catch_unwind(AssertUnwindSafe(|| {
                 let progress = |f: f64| ctl.progress.store(f.to_bits(), Ordering::Relaxed);
@@ -351,7 +362,7 @@ impl JobManager {
                     cancel: Some(&ctl.cancel),
                     progress: Some(&progress),
                 };
-                let img = render(&scene.world, control)?;
+                let img = renderer(&scene.world, control)?;
                 let png = encode_png(&img.pixels, img.width, img.height, BitDepth::Eight)
                     .map_err(|e| RunError::Failed(e.to_string()))?;
                 Ok::<_, RunError>((png, img.stats))
@@ -377,6 +388,12 @@ impl JobManager {
         };
         let mut g = self.lock();
         g.running -= 1;
+        match &result {
+            Ok(Ok((png, stats))) => tracing::info!(job = %id, bytes = png.len(), render_ms = started.elapsed().as_millis() as u64, rays = stats.rays.total(), "job done"),
+            Ok(Err(RunError::Cancelled)) => tracing::info!(job = %id, timed_out, "job stopped"),
+            Ok(Err(RunError::Failed(msg))) => tracing::warn!(job = %id, error = %msg, "job failed"),
+            Err(_) => tracing::warn!(job = %id, "job worker vanished"),
+        }
         match result {
             Ok(Ok((png, stats))) => finish(&mut g, id, JobState::Done, None, Some(png), stats),
             Ok(Err(RunError::Cancelled)) if timed_out => finish(
@@ -453,8 +470,8 @@ enum RunError {
     Failed(String),
 }
 
-impl From<crate::render::Cancelled> for RunError {
-    fn from(_: crate::render::Cancelled) -> Self {
+impl From<Cancelled> for RunError {
+    fn from(_: Cancelled) -> Self {
         RunError::Cancelled
     }
 }

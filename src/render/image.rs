@@ -120,7 +120,7 @@ fn shade_pixel<R: Recorder>(
     sum * (1.0 / s.samples.count() as f64)
 }
 
-#[derive(Clone, Debug, Serialize)]
+#[derive(Clone, Debug, Serialize, schemars::JsonSchema)]
 pub struct SampleTree {
     pub position: [f64; 2],
     pub color: Rgb,
@@ -128,7 +128,7 @@ pub struct SampleTree {
 }
 
 /// The ray tree of one pixel: the response of the trace endpoint.
-#[derive(Clone, Debug, Serialize)]
+#[derive(Clone, Debug, Serialize, schemars::JsonSchema)]
 pub struct PixelTree {
     pub pixel: [u32; 2],
     pub color: Rgb,

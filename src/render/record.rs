@@ -5,7 +5,7 @@
 use crate::math::{DVec3, Ray, Rgb};
 use serde::Serialize;
 
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, schemars::JsonSchema)]
 #[serde(rename_all = "snake_case")]
 pub enum RayKind {
     Primary,
@@ -13,7 +13,7 @@ pub enum RayKind {
     Refraction,
 }
 
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, schemars::JsonSchema)]
 #[serde(rename_all = "snake_case")]
 pub enum Termination {
     Miss,
@@ -90,13 +90,13 @@ impl Recorder for NoRecord {
     fn end(&mut self, _: Rgb, _: Option<Termination>) {}
 }
 
-#[derive(Clone, Debug, Serialize, PartialEq)]
+#[derive(Clone, Debug, Serialize, PartialEq, schemars::JsonSchema)]
 pub struct IorPair {
     pub from: f64,
     pub to: f64,
 }
 
-#[derive(Clone, Debug, Serialize, PartialEq)]
+#[derive(Clone, Debug, Serialize, PartialEq, schemars::JsonSchema)]
 pub struct HitJson {
     pub object: u32,
     pub name: Option<String>,
@@ -109,7 +109,7 @@ pub struct HitJson {
     pub material: String,
 }
 
-#[derive(Clone, Debug, Serialize, PartialEq)]
+#[derive(Clone, Debug, Serialize, PartialEq, schemars::JsonSchema)]
 pub struct ShadowJson {
     pub light: usize,
     pub direction: [f64; 3],
@@ -122,7 +122,7 @@ pub struct ShadowJson {
 /// One NODE of the contract's ray tree. `coefficient` and `ior` are additions: the factor
 /// this node's colour is multiplied by in its parent's, and the indices of refraction on
 /// both sides for refraction rays, so a client can check the colour sum and Snell's law.
-#[derive(Clone, Debug, Serialize, PartialEq)]
+#[derive(Clone, Debug, Serialize, PartialEq, schemars::JsonSchema)]
 pub struct Node {
     pub kind: RayKind,
     pub channel: Option<u8>,

@@ -3,7 +3,7 @@
 use serde::Serialize;
 use std::ops::AddAssign;
 
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, schemars::JsonSchema)]
 pub struct RayCounts {
     pub primary: u64,
     pub shadow: u64,
@@ -18,7 +18,7 @@ impl RayCounts {
 }
 
 /// Why branches of the ray tree ended.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, schemars::JsonSchema)]
 pub struct Terminations {
     pub miss: u64,
     pub max_depth: u64,
@@ -26,7 +26,7 @@ pub struct Terminations {
     pub total_internal_reflection: u64,
 }
 
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, schemars::JsonSchema)]
 pub struct Stats {
     pub rays: RayCounts,
     pub terminated: Terminations,

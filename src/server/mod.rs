@@ -34,6 +34,12 @@ impl AppState {
             config: Arc::new(config),
         })
     }
+
+    /// With another renderer in place of `render::render` (for tests of failure handling).
+    pub fn with_renderer(config: ServerConfig, renderer: crate::jobs::Renderer) -> std::io::Result<Self> {
+        let jobs = JobManager::start_with_renderer(config.job_config(), renderer)?;
+        Ok(AppState { jobs, limits: Arc::new(config.limits()), config: Arc::new(config) })
+    }
 }
 
 pub fn router(state: AppState) -> Router {

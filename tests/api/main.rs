@@ -1,0 +1,9 @@
+//! HTTP integration tests: the real router on a random port, spoken to through reqwest.
+
+mod helpers;
+
+mod bad_input;
+mod lifecycle;
+mod limits;
+mod robustness;
+mod traces;
