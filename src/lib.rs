@@ -28,7 +28,13 @@ pub use scene::{Limits, Scene, SceneError, SceneErrorKind};
 pub fn schemas() -> [(&'static str, String); 2] {
     let pretty = |s: schemars::Schema| serde_json::to_string_pretty(&s).unwrap_or_default() + "\n";
     [
-        ("scene.schema.json", pretty(schemars::schema_for!(scene::SceneDesc))),
-        ("raytree.schema.json", pretty(schemars::schema_for!(render::PixelTree))),
+        (
+            "scene.schema.json",
+            pretty(schemars::schema_for!(scene::SceneDesc)),
+        ),
+        (
+            "raytree.schema.json",
+            pretty(schemars::schema_for!(render::PixelTree)),
+        ),
     ]
 }

@@ -14,12 +14,16 @@ fn committed_schemas_match_the_serde_types() {
             continue;
         }
         let committed = std::fs::read_to_string(&path).unwrap_or_default();
-        assert!(committed == fresh, "api/{name} is stale: run UPDATE_SCHEMA=1 cargo test --release --test schema");
+        assert!(
+            committed == fresh,
+            "api/{name} is stale: run UPDATE_SCHEMA=1 cargo test --release --test schema"
+        );
     }
 }
 
 fn scene_schema() -> jsonschema::Validator {
-    let schema: serde_json::Value = serde_json::from_str(&std::fs::read_to_string("api/scene.schema.json").unwrap()).unwrap();
+    let schema: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string("api/scene.schema.json").unwrap()).unwrap();
     jsonschema::validator_for(&schema).expect("the scene schema is a valid JSON Schema")
 }
 
@@ -30,8 +34,13 @@ fn every_example_scene_validates_against_the_scene_schema() {
     for e in std::fs::read_dir("scenes").unwrap() {
         let p = e.unwrap().path();
         if p.extension().is_some_and(|x| x == "json") {
-            let scene: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&p).unwrap()).unwrap();
-            let errors: Vec<String> = v.iter_errors(&scene).map(|e| format!("{} at {}", e, e.instance_path)).take(5).collect();
+            let scene: serde_json::Value =
+                serde_json::from_str(&std::fs::read_to_string(&p).unwrap()).unwrap();
+            let errors: Vec<String> = v
+                .iter_errors(&scene)
+                .map(|e| format!("{} at {}", e, e.instance_path))
+                .take(5)
+                .collect();
             assert!(errors.is_empty(), "{}: {errors:?}", p.display());
             n += 1;
         }
@@ -50,14 +59,26 @@ fn the_scene_schema_refuses_what_the_parser_refuses() {
 
 #[test]
 fn the_openapi_spec_parses_and_names_every_endpoint() {
-    let spec: serde_json::Value = serde_yaml::from_str(&std::fs::read_to_string("api/openapi.yaml").unwrap()).unwrap();
+    let spec: serde_json::Value =
+        serde_yaml::from_str(&std::fs::read_to_string("api/openapi.yaml").unwrap()).unwrap();
     assert_eq!(spec["openapi"], "3.1.0");
-    for p in ["/v1/renders", "/v1/renders/{id}", "/v1/renders/{id}/image", "/v1/renders/{id}/trace", "/v1/renders/{id}/events", "/v1/trace", "/healthz", "/metrics", "/openapi.json"] {
+    for p in [
+        "/v1/renders",
+        "/v1/renders/{id}",
+        "/v1/renders/{id}/image",
+        "/v1/renders/{id}/trace",
+        "/v1/renders/{id}/events",
+        "/v1/trace",
+        "/healthz",
+        "/metrics",
+        "/openapi.json",
+    ] {
         assert!(spec["paths"].get(p).is_some(), "{p} is documented");
     }
     for (name, _) in spec["components"]["schemas"].as_object().unwrap() {
         let mut doc = spec.clone();
         doc["$ref"] = serde_json::json!(format!("#/components/schemas/{name}"));
-        jsonschema::validator_for(&doc).unwrap_or_else(|e| panic!("components.schemas.{name}: {e}"));
+        jsonschema::validator_for(&doc)
+            .unwrap_or_else(|e| panic!("components.schemas.{name}: {e}"));
     }
 }

@@ -110,7 +110,8 @@ pub const WALL_TIME_EXCEEDED: &str = "the render exceeded the wall-time limit";
 const GONE_MEMORY: usize = 100_000;
 
 /// What a job runs: `render` in production; tests substitute one that panics or blocks.
-pub type Renderer = Arc<dyn Fn(&World, RenderControl<'_>) -> Result<Rendered, Cancelled> + Send + Sync>;
+pub type Renderer =
+    Arc<dyn Fn(&World, RenderControl<'_>) -> Result<Rendered, Cancelled> + Send + Sync>;
 
 /// The job service: cheap to clone, shared by every request handler.
 #[derive(Clone)]
@@ -125,7 +126,10 @@ pub struct JobManager {
 impl JobManager {
     /// Create the manager and start its dispatcher and sweeper on the current tokio runtime.
     pub fn start(config: JobConfig) -> std::io::Result<Self> {
-        Self::start_with_renderer(config, Arc::new(|w: &World, c: RenderControl<'_>| render(w, c)))
+        Self::start_with_renderer(
+            config,
+            Arc::new(|w: &World, c: RenderControl<'_>| render(w, c)),
+        )
     }
 
     pub fn start_with_renderer(config: JobConfig, renderer: Renderer) -> std::io::Result<Self> {
@@ -389,7 +393,9 @@ impl JobManager {
         let mut g = self.lock();
         g.running -= 1;
         match &result {
-            Ok(Ok((png, stats))) => tracing::info!(job = %id, bytes = png.len(), render_ms = started.elapsed().as_millis() as u64, rays = stats.rays.total(), "job done"),
+            Ok(Ok((png, stats))) => {
+                tracing::info!(job = %id, bytes = png.len(), render_ms = started.elapsed().as_millis() as u64, rays = stats.rays.total(), "job done")
+            }
             Ok(Err(RunError::Cancelled)) => tracing::info!(job = %id, timed_out, "job stopped"),
             Ok(Err(RunError::Failed(msg))) => tracing::warn!(job = %id, error = %msg, "job failed"),
             Err(_) => tracing::warn!(job = %id, "job worker vanished"),

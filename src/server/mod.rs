@@ -22,23 +22,37 @@ pub struct AppState {
     pub jobs: JobManager,
     pub limits: Arc<Limits>,
     pub config: Arc<ServerConfig>,
+    /// Scenes being parsed and compiled at once: each may take a few times its body size in
+    /// memory, so this bounds the memory of a burst of large requests.
+    pub compile_slots: Arc<tokio::sync::Semaphore>,
 }
+
+/// Concurrent scene compilations (see `AppState::compile_slots`).
+const COMPILE_SLOTS: usize = 2;
 
 impl AppState {
     /// Start the job manager on the current runtime.
     pub fn new(config: ServerConfig) -> std::io::Result<Self> {
         let jobs = JobManager::start(config.job_config())?;
-        Ok(AppState {
+        Ok(AppState::from_parts(jobs, config))
+    }
+
+    fn from_parts(jobs: JobManager, config: ServerConfig) -> Self {
+        AppState {
             jobs,
             limits: Arc::new(config.limits()),
             config: Arc::new(config),
-        })
+            compile_slots: Arc::new(tokio::sync::Semaphore::new(COMPILE_SLOTS)),
+        }
     }
 
     /// With another renderer in place of `render::render` (for tests of failure handling).
-    pub fn with_renderer(config: ServerConfig, renderer: crate::jobs::Renderer) -> std::io::Result<Self> {
+    pub fn with_renderer(
+        config: ServerConfig,
+        renderer: crate::jobs::Renderer,
+    ) -> std::io::Result<Self> {
         let jobs = JobManager::start_with_renderer(config.job_config(), renderer)?;
-        Ok(AppState { jobs, limits: Arc::new(config.limits()), config: Arc::new(config) })
+        Ok(AppState::from_parts(jobs, config))
     }
 }
 

@@ -11,22 +11,49 @@ async fn invalid_scene_returns_422_with_json_path() {
     assert_eq!(status, 422);
     assert_eq!(err["code"], "invalid_scene");
     assert_eq!(err["path"], "objects[2].radius");
-    assert_eq!(err["message"], "objects[2].radius: must be a finite number > 0 (got -1)");
+    assert_eq!(
+        err["message"],
+        "objects[2].radius: must be a finite number > 0 (got -1)"
+    );
     app.stop().await;
 }
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn each_class_of_bad_scene_gets_its_path() {
     let app = spawn_app().await;
-    let cases: Vec<(Box<dyn Fn(&mut serde_json::Value)>, &str)> = vec![
-        (Box::new(|s| s["objects"][1]["radius"] = json!("wide")), "objects[1].radius"),
+    type Edit = Box<dyn Fn(&mut serde_json::Value)>;
+    let cases: Vec<(Edit, &str)> = vec![
+        (
+            Box::new(|s| s["objects"][1]["radius"] = json!("wide")),
+            "objects[1].radius",
+        ),
         (Box::new(|s| s["camera"]["zoom"] = json!(2)), "camera.zoom"),
-        (Box::new(|s| s["camera"]["up"] = json!([0, 0, 0])), "camera.up"),
-        (Box::new(|s| s["objects"][0]["material"] = json!("nope")), "objects[0].material"),
-        (Box::new(|s| s["objects"][0]["type"] = json!("torus")), "objects[0].type"),
-        (Box::new(|s| s["lights"][0]["position"] = json!([1, 2])), "lights[0].position"),
-        (Box::new(|s| s["materials"]["glass"]["ior"] = json!(-1)), "materials.glass.ior"),
-        (Box::new(|s| s["objects"] = json!([{"type": "mesh", "positions": [[0,0,0],[1,0,0],[0,1,0]], "triangles": [[0,1,7]], "material": "glass"}])), "objects[0].triangles[0][2]"),
+        (
+            Box::new(|s| s["camera"]["up"] = json!([0, 0, 0])),
+            "camera.up",
+        ),
+        (
+            Box::new(|s| s["objects"][0]["material"] = json!("nope")),
+            "objects[0].material",
+        ),
+        (
+            Box::new(|s| s["objects"][0]["type"] = json!("torus")),
+            "objects[0].type",
+        ),
+        (
+            Box::new(|s| s["lights"][0]["position"] = json!([1, 2])),
+            "lights[0].position",
+        ),
+        (
+            Box::new(|s| s["materials"]["glass"]["ior"] = json!(-1)),
+            "materials.glass.ior",
+        ),
+        (
+            Box::new(
+                |s| s["objects"] = json!([{"type": "mesh", "positions": [[0,0,0],[1,0,0],[0,1,0]], "triangles": [[0,1,7]], "material": "glass"}]),
+            ),
+            "objects[0].triangles[0][2]",
+        ),
     ];
     for (edit, path) in cases {
         let mut s = scene(8, 6);
@@ -41,11 +68,25 @@ async fn each_class_of_bad_scene_gets_its_path() {
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn malformed_json_is_400_and_a_non_json_body_is_415() {
     let app = spawn_app().await;
-    let r = app.client.post(app.url("/v1/renders")).header("content-type", "application/json").body("{broken").send().await.unwrap();
+    let r = app
+        .client
+        .post(app.url("/v1/renders"))
+        .header("content-type", "application/json")
+        .body("{broken")
+        .send()
+        .await
+        .unwrap();
     let (status, err) = error_of(r).await;
     assert_eq!(status, 400);
     assert_eq!(err["code"], "malformed_json");
-    let r = app.client.post(app.url("/v1/renders")).header("content-type", "text/plain").body("hello").send().await.unwrap();
+    let r = app
+        .client
+        .post(app.url("/v1/renders"))
+        .header("content-type", "text/plain")
+        .body("hello")
+        .send()
+        .await
+        .unwrap();
     let (status, _) = error_of(r).await;
     assert_eq!(status, 415);
     app.stop().await;
@@ -53,17 +94,42 @@ async fn malformed_json_is_400_and_a_non_json_body_is_415() {
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn unknown_and_expired_jobs_are_404_and_410() {
-    let app = spawn_with(raytree::server::ServerConfig { result_ttl_secs: 0.2, ..config() }).await;
-    let (status, err) = error_of(app.client.get(app.url("/v1/renders/00000000-0000-0000-0000-000000000000")).send().await.unwrap()).await;
+    let app = spawn_with(raytree::server::ServerConfig {
+        result_ttl_secs: 0.2,
+        ..config()
+    })
+    .await;
+    let (status, err) = error_of(
+        app.client
+            .get(app.url("/v1/renders/00000000-0000-0000-0000-000000000000"))
+            .send()
+            .await
+            .unwrap(),
+    )
+    .await;
     assert_eq!((status, err["code"].as_str()), (404, Some("not_found")));
-    let (status, _) = error_of(app.client.get(app.url("/v1/renders/not-a-uuid/image")).send().await.unwrap()).await;
+    let (status, _) = error_of(
+        app.client
+            .get(app.url("/v1/renders/not-a-uuid/image"))
+            .send()
+            .await
+            .unwrap(),
+    )
+    .await;
     assert_eq!(status, 404);
     let (status, _) = error_of(app.client.get(app.url("/v1/nothing")).send().await.unwrap()).await;
     assert_eq!(status, 404);
     let id = app.submit(&scene(8, 6)).await;
     app.wait_for_job(&id, Duration::from_secs(10)).await;
     tokio::time::sleep(Duration::from_millis(1500)).await;
-    let (status, err) = error_of(app.client.get(app.url(&format!("/v1/renders/{id}/image"))).send().await.unwrap()).await;
+    let (status, err) = error_of(
+        app.client
+            .get(app.url(&format!("/v1/renders/{id}/image")))
+            .send()
+            .await
+            .unwrap(),
+    )
+    .await;
     assert_eq!((status, err["code"].as_str()), (410, Some("expired")));
     app.stop().await;
 }
@@ -80,20 +146,42 @@ async fn bad_trace_requests_name_what_is_wrong() {
     ];
     for (url, want, path) in cases {
         let (status, err) = error_of(app.client.get(app.url(&url)).send().await.unwrap()).await;
-        assert_eq!((status, err["path"].as_str()), (want, Some(path)), "{url}: {err}");
+        assert_eq!(
+            (status, err["path"].as_str()),
+            (want, Some(path)),
+            "{url}: {err}"
+        );
     }
     let post = |body: serde_json::Value| app.client.post(app.url("/v1/trace")).json(&body).send();
-    let (status, err) = error_of(post(json!({"scene": scene(8, 6), "pixel": [9, 0]})).await.unwrap()).await;
+    let (status, err) = error_of(
+        post(json!({"scene": scene(8, 6), "pixel": [9, 0]}))
+            .await
+            .unwrap(),
+    )
+    .await;
     assert_eq!((status, err["path"].as_str()), (422, Some("pixel[0]")));
-    let (status, err) = error_of(post(json!({"scene": scene(8, 6), "pixel": [1]})).await.unwrap()).await;
+    let (status, err) = error_of(
+        post(json!({"scene": scene(8, 6), "pixel": [1]}))
+            .await
+            .unwrap(),
+    )
+    .await;
     assert_eq!((status, err["path"].as_str()), (422, Some("pixel")));
     let (status, err) = error_of(post(json!({"scene": scene(8, 6)})).await.unwrap()).await;
     assert_eq!((status, err["path"].as_str()), (422, Some("pixel")));
     let mut bad = scene(8, 6);
     bad["objects"][1]["radius"] = json!(0);
     let (status, err) = error_of(post(json!({"scene": bad, "pixel": [1, 1]})).await.unwrap()).await;
-    assert_eq!((status, err["path"].as_str()), (422, Some("scene.objects[1].radius")));
-    let (status, err) = error_of(post(json!({"scene": scene(8, 6), "pixel": [1, 1], "extra": 1})).await.unwrap()).await;
+    assert_eq!(
+        (status, err["path"].as_str()),
+        (422, Some("scene.objects[1].radius"))
+    );
+    let (status, err) = error_of(
+        post(json!({"scene": scene(8, 6), "pixel": [1, 1], "extra": 1}))
+            .await
+            .unwrap(),
+    )
+    .await;
     assert_eq!((status, err["path"].as_str()), (422, Some("extra")));
     app.stop().await;
 }

@@ -1,5 +1,5 @@
-use raytree::server::{serve_on, AppState, ServerConfig};
-use serde_json::{json, Value};
+use raytree::server::{AppState, ServerConfig, serve_on};
+use serde_json::{Value, json};
 use std::time::{Duration, Instant};
 use tokio::sync::oneshot;
 
@@ -12,7 +12,10 @@ pub struct TestApp {
 
 /// The defaults with a small pool, so tests leave a core for the client.
 pub fn config() -> ServerConfig {
-    ServerConfig { threads: 2, ..ServerConfig::default() }
+    ServerConfig {
+        threads: 2,
+        ..ServerConfig::default()
+    }
 }
 
 pub async fn spawn_app() -> TestApp {
@@ -25,13 +28,20 @@ pub async fn spawn_with(config: ServerConfig) -> TestApp {
 }
 
 pub async fn spawn_state(state: AppState) -> TestApp {
-    let listener = tokio::net::TcpListener::bind("127.0.0.1:0").await.expect("bind");
+    let listener = tokio::net::TcpListener::bind("127.0.0.1:0")
+        .await
+        .expect("bind");
     let addr = listener.local_addr().unwrap();
     let (tx, rx) = oneshot::channel::<()>();
     let server = tokio::spawn(serve_on(listener, state, async {
         let _ = rx.await;
     }));
-    TestApp { base: format!("http://{addr}"), client: reqwest::Client::new(), shutdown: Some(tx), server: Some(server) }
+    TestApp {
+        base: format!("http://{addr}"),
+        client: reqwest::Client::new(),
+        shutdown: Some(tx),
+        server: Some(server),
+    }
 }
 
 impl TestApp {
@@ -40,11 +50,21 @@ impl TestApp {
     }
 
     pub async fn post_scene(&self, scene: &Value) -> reqwest::Response {
-        self.client.post(self.url("/v1/renders")).json(scene).send().await.expect("request")
+        self.client
+            .post(self.url("/v1/renders"))
+            .json(scene)
+            .send()
+            .await
+            .expect("request")
     }
 
     pub async fn get_json(&self, path: &str) -> (u16, Value) {
-        let r = self.client.get(self.url(path)).send().await.expect("request");
+        let r = self
+            .client
+            .get(self.url(path))
+            .send()
+            .await
+            .expect("request");
         let status = r.status().as_u16();
         (status, r.json().await.unwrap_or(Value::Null))
     }
@@ -66,7 +86,10 @@ impl TestApp {
             if matches!(v["status"].as_str(), Some("done" | "failed" | "cancelled")) {
                 return v;
             }
-            assert!(start.elapsed() < limit, "job {id} did not finish in {limit:?}: {v}");
+            assert!(
+                start.elapsed() < limit,
+                "job {id} did not finish in {limit:?}: {v}"
+            );
             tokio::time::sleep(Duration::from_millis(20)).await;
         }
     }
@@ -90,7 +113,11 @@ impl TestApp {
             let _ = tx.send(());
         }
         if let Some(h) = self.server.take() {
-            tokio::time::timeout(Duration::from_secs(30), h).await.expect("server stops").expect("join").expect("serve ok");
+            tokio::time::timeout(Duration::from_secs(30), h)
+                .await
+                .expect("server stops")
+                .expect("join")
+                .expect("serve ok");
         }
         start.elapsed()
     }
@@ -125,14 +152,18 @@ pub fn slow_scene() -> Value {
 
 /// The OpenAPI document with `$ref` set to one of its component schemas, as a validator.
 pub fn spec_validator(component: &str) -> jsonschema::Validator {
-    let mut spec: Value = serde_yaml::from_str(&std::fs::read_to_string("api/openapi.yaml").unwrap()).unwrap();
+    let mut spec: Value =
+        serde_yaml::from_str(&std::fs::read_to_string("api/openapi.yaml").unwrap()).unwrap();
     spec["$ref"] = json!(format!("#/components/schemas/{component}"));
     jsonschema::validator_for(&spec).unwrap()
 }
 
 pub fn assert_valid(component: &str, v: &Value) {
     let val = spec_validator(component);
-    let errs: Vec<String> = val.iter_errors(v).map(|e| format!("{e} at {}", e.instance_path)).collect();
+    let errs: Vec<String> = val
+        .iter_errors(v)
+        .map(|e| format!("{e} at {}", e.instance_path))
+        .collect();
     assert!(errs.is_empty(), "{component}: {errs:?} in {v}");
 }
 

@@ -7,18 +7,31 @@ async fn submit_poll_and_fetch_gives_a_decodable_png() {
     let app = spawn_app().await;
     let r = app.post_scene(&scene(40, 30)).await;
     assert_eq!(r.status().as_u16(), 202);
-    let loc = r.headers().get("location").expect("Location").to_str().unwrap().to_owned();
+    let loc = r
+        .headers()
+        .get("location")
+        .expect("Location")
+        .to_str()
+        .unwrap()
+        .to_owned();
     let job: Value = r.json().await.unwrap();
     assert_valid("Job", &job);
     assert_eq!(loc, format!("/v1/renders/{}", job["id"].as_str().unwrap()));
     assert_eq!(job["links"]["self"], loc);
-    let done = app.wait_for_job(job["id"].as_str().unwrap(), Duration::from_secs(30)).await;
+    let done = app
+        .wait_for_job(job["id"].as_str().unwrap(), Duration::from_secs(30))
+        .await;
     assert_eq!(done["status"], "done");
     assert_eq!(done["progress"], 1.0);
     assert!(done["stats"]["rays"]["primary"].as_u64().unwrap() == 1200);
     assert!(done["timings"]["render_ms"].is_u64());
     assert_valid("Job", &done);
-    let img = app.client.get(app.url(done["links"]["image"].as_str().unwrap())).send().await.unwrap();
+    let img = app
+        .client
+        .get(app.url(done["links"]["image"].as_str().unwrap()))
+        .send()
+        .await
+        .unwrap();
     assert_eq!(img.headers()["content-type"], "image/png");
     let png = image::load_from_memory(&img.bytes().await.unwrap()).unwrap();
     assert_eq!((png.width(), png.height()), (40, 30));
@@ -28,10 +41,18 @@ async fn submit_poll_and_fetch_gives_a_decodable_png() {
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn wait_true_answers_with_the_png() {
     let app = spawn_app().await;
-    let r = app.client.post(app.url("/v1/renders?wait=true")).json(&scene(32, 24)).send().await.unwrap();
+    let r = app
+        .client
+        .post(app.url("/v1/renders?wait=true"))
+        .json(&scene(32, 24))
+        .send()
+        .await
+        .unwrap();
     assert_eq!(r.status().as_u16(), 200);
     assert_eq!(r.headers()["content-type"], "image/png");
-    let png = image::load_from_memory(&r.bytes().await.unwrap()).unwrap().to_rgb8();
+    let png = image::load_from_memory(&r.bytes().await.unwrap())
+        .unwrap()
+        .to_rgb8();
     assert_eq!(png.dimensions(), (32, 24));
     // The same scene rendered by the library gives the same bytes.
     let s = raytree::Scene::from_json(&scene(32, 24).to_string()).unwrap();
@@ -46,10 +67,23 @@ async fn server_sent_events_report_progress_then_the_final_status() {
     let mut s = scene(400, 300);
     s["render"]["samples"] = serde_json::json!(4);
     let id = app.submit(&s).await;
-    let r = app.client.get(app.url(&format!("/v1/renders/{id}/events"))).send().await.unwrap();
+    let r = app
+        .client
+        .get(app.url(&format!("/v1/renders/{id}/events")))
+        .send()
+        .await
+        .unwrap();
     assert_eq!(r.status().as_u16(), 200);
-    assert!(r.headers()["content-type"].to_str().unwrap().starts_with("text/event-stream"));
-    let text = tokio::time::timeout(Duration::from_secs(60), r.text()).await.expect("stream ends").unwrap();
+    assert!(
+        r.headers()["content-type"]
+            .to_str()
+            .unwrap()
+            .starts_with("text/event-stream")
+    );
+    let text = tokio::time::timeout(Duration::from_secs(60), r.text())
+        .await
+        .expect("stream ends")
+        .unwrap();
     let events: Vec<(&str, Value)> = text
         .split("\n\n")
         .filter_map(|block| {
@@ -61,9 +95,16 @@ async fn server_sent_events_report_progress_then_the_final_status() {
     let (last_ev, last) = events.last().expect("some events");
     assert_eq!(*last_ev, "status");
     assert_eq!(last["status"], "done");
-    let progress: Vec<f64> = events.iter().filter(|(e, _)| *e == "progress").map(|(_, v)| v["progress"].as_f64().unwrap()).collect();
+    let progress: Vec<f64> = events
+        .iter()
+        .filter(|(e, _)| *e == "progress")
+        .map(|(_, v)| v["progress"].as_f64().unwrap())
+        .collect();
     assert!(!progress.is_empty());
-    assert!(progress.windows(2).all(|w| w[0] <= w[1]), "progress never goes back: {progress:?}");
+    assert!(
+        progress.windows(2).all(|w| w[0] <= w[1]),
+        "progress never goes back: {progress:?}"
+    );
     app.stop().await;
 }
 
@@ -71,16 +112,33 @@ async fn server_sent_events_report_progress_then_the_final_status() {
 async fn deleting_a_running_job_stops_it_within_a_fraction_of_a_second() {
     let app = spawn_app().await;
     let id = app.submit(&slow_scene()).await;
-    app.wait_for_status(&id, "running", Duration::from_secs(10)).await;
+    app.wait_for_status(&id, "running", Duration::from_secs(10))
+        .await;
     tokio::time::sleep(Duration::from_millis(200)).await;
     let t = Instant::now();
-    let r = app.client.delete(app.url(&format!("/v1/renders/{id}"))).send().await.unwrap();
+    let r = app
+        .client
+        .delete(app.url(&format!("/v1/renders/{id}")))
+        .send()
+        .await
+        .unwrap();
     assert_eq!(r.status().as_u16(), 200);
     let v = app.wait_for_job(&id, Duration::from_secs(5)).await;
     assert_eq!(v["status"], "cancelled");
     // The contract says about 100 ms; allow scheduling noise on a loaded CI machine.
-    assert!(t.elapsed() < Duration::from_millis(1000), "took {:?}", t.elapsed());
-    let (status, err) = error_of(app.client.get(app.url(&format!("/v1/renders/{id}/image"))).send().await.unwrap()).await;
+    assert!(
+        t.elapsed() < Duration::from_millis(1000),
+        "took {:?}",
+        t.elapsed()
+    );
+    let (status, err) = error_of(
+        app.client
+            .get(app.url(&format!("/v1/renders/{id}/image")))
+            .send()
+            .await
+            .unwrap(),
+    )
+    .await;
     assert_eq!(status, 409);
     assert_eq!(err["code"], "not_finished");
     app.stop().await;
@@ -88,24 +146,43 @@ async fn deleting_a_running_job_stops_it_within_a_fraction_of_a_second() {
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn a_full_queue_answers_429_with_retry_after_and_queued_jobs_can_be_cancelled() {
-    let app = spawn_with(raytree::server::ServerConfig { queue_capacity: 1, ..config() }).await;
+    let app = spawn_with(raytree::server::ServerConfig {
+        queue_capacity: 1,
+        ..config()
+    })
+    .await;
     let running = app.submit(&slow_scene()).await;
-    app.wait_for_status(&running, "running", Duration::from_secs(10)).await;
+    app.wait_for_status(&running, "running", Duration::from_secs(10))
+        .await;
     let queued = app.submit(&slow_scene()).await;
     let (_, q) = app.get_json(&format!("/v1/renders/{queued}")).await;
     assert_eq!(q["status"], "queued");
     assert_eq!(q["queue_position"], 1);
     let r = app.post_scene(&slow_scene()).await;
-    assert_eq!(r.headers().get("retry-after").map(|v| v.to_str().unwrap().to_owned()), Some("1".into()));
+    assert_eq!(
+        r.headers()
+            .get("retry-after")
+            .map(|v| v.to_str().unwrap().to_owned()),
+        Some("1".into())
+    );
     let (status, err) = error_of(r).await;
     assert_eq!(status, 429);
     assert_eq!(err["code"], "queue_full");
     // Cancel the queued job: it never runs.
-    let r = app.client.delete(app.url(&format!("/v1/renders/{queued}"))).send().await.unwrap();
+    let r = app
+        .client
+        .delete(app.url(&format!("/v1/renders/{queued}")))
+        .send()
+        .await
+        .unwrap();
     let v: Value = r.json().await.unwrap();
     assert_eq!(v["status"], "cancelled");
     assert!(v["timings"]["render_ms"].is_null());
-    app.client.delete(app.url(&format!("/v1/renders/{running}"))).send().await.unwrap();
+    app.client
+        .delete(app.url(&format!("/v1/renders/{running}")))
+        .send()
+        .await
+        .unwrap();
     app.wait_for_job(&running, Duration::from_secs(5)).await;
     // Room again.
     let r = app.post_scene(&scene(8, 6)).await;
@@ -118,7 +195,12 @@ async fn deleting_a_finished_job_forgets_it() {
     let app = spawn_app().await;
     let id = app.submit(&scene(8, 6)).await;
     app.wait_for_job(&id, Duration::from_secs(10)).await;
-    let r = app.client.delete(app.url(&format!("/v1/renders/{id}"))).send().await.unwrap();
+    let r = app
+        .client
+        .delete(app.url(&format!("/v1/renders/{id}")))
+        .send()
+        .await
+        .unwrap();
     assert_eq!(r.status().as_u16(), 204);
     let (status, _) = app.get_json(&format!("/v1/renders/{id}")).await;
     assert_eq!(status, 410);
@@ -127,9 +209,14 @@ async fn deleting_a_finished_job_forgets_it() {
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn graceful_shutdown_cancels_queued_work_and_returns_within_the_deadline() {
-    let app = spawn_with(raytree::server::ServerConfig { shutdown_secs: 0.3, ..config() }).await;
+    let app = spawn_with(raytree::server::ServerConfig {
+        shutdown_secs: 0.3,
+        ..config()
+    })
+    .await;
     let running = app.submit(&slow_scene()).await;
-    app.wait_for_status(&running, "running", Duration::from_secs(10)).await;
+    app.wait_for_status(&running, "running", Duration::from_secs(10))
+        .await;
     let _queued = app.submit(&slow_scene()).await;
     let took = app.stop().await;
     assert!(took < Duration::from_secs(5), "shutdown took {took:?}");
@@ -140,7 +227,15 @@ async fn metrics_count_jobs_and_rays() {
     let app = spawn_app().await;
     let id = app.submit(&scene(16, 12)).await;
     app.wait_for_job(&id, Duration::from_secs(10)).await;
-    let text = app.client.get(app.url("/metrics")).send().await.unwrap().text().await.unwrap();
+    let text = app
+        .client
+        .get(app.url("/metrics"))
+        .send()
+        .await
+        .unwrap()
+        .text()
+        .await
+        .unwrap();
     for needle in [
         "raytree_queue_depth 0",
         "raytree_jobs{state=\"done\"} 1",
@@ -161,7 +256,8 @@ async fn health_and_openapi_are_served() {
     assert_eq!((status, v["status"].as_str()), (200, Some("ok")));
     let (status, spec) = app.get_json("/openapi.json").await;
     assert_eq!(status, 200);
-    let yaml: Value = serde_yaml::from_str(&std::fs::read_to_string("api/openapi.yaml").unwrap()).unwrap();
+    let yaml: Value =
+        serde_yaml::from_str(&std::fs::read_to_string("api/openapi.yaml").unwrap()).unwrap();
     assert_eq!(spec, yaml);
     app.stop().await;
 }

@@ -5,13 +5,46 @@ use std::time::Duration;
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn scenes_over_a_limit_get_422_naming_the_limit_and_its_value() {
-    let app = spawn_with(ServerConfig { max_pixels: 10_000, max_samples: 8, max_depth: 6, max_objects: 3, max_dimension: 500, ..config() }).await;
+    let app = spawn_with(ServerConfig {
+        max_pixels: 10_000,
+        max_samples: 8,
+        max_depth: 6,
+        max_objects: 3,
+        max_dimension: 500,
+        ..config()
+    })
+    .await;
     let cases: Vec<(serde_json::Value, &str, &str)> = vec![
         (scene(200, 100), "camera", "10000"),
         (scene(600, 1), "camera.width", "500"),
-        ({ let mut s = scene(8, 6); s["render"]["samples"] = json!(9); s }, "render.samples", "8"),
-        ({ let mut s = scene(8, 6); s["render"]["max_depth"] = json!(7); s }, "render.max_depth", "6"),
-        ({ let mut s = scene(8, 6); let extra = s["objects"][1].clone(); s["objects"].as_array_mut().unwrap().push(extra); s }, "objects", "3"),
+        (
+            {
+                let mut s = scene(8, 6);
+                s["render"]["samples"] = json!(9);
+                s
+            },
+            "render.samples",
+            "8",
+        ),
+        (
+            {
+                let mut s = scene(8, 6);
+                s["render"]["max_depth"] = json!(7);
+                s
+            },
+            "render.max_depth",
+            "6",
+        ),
+        (
+            {
+                let mut s = scene(8, 6);
+                let extra = s["objects"][1].clone();
+                s["objects"].as_array_mut().unwrap().push(extra);
+                s
+            },
+            "objects",
+            "3",
+        ),
     ];
     for (s, path, value) in cases {
         let (status, err) = error_of(app.post_scene(&s).await).await;
@@ -25,7 +58,11 @@ async fn scenes_over_a_limit_get_422_naming_the_limit_and_its_value() {
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn a_body_over_the_size_limit_gets_413() {
-    let app = spawn_with(ServerConfig { max_body_bytes: 1000, ..config() }).await;
+    let app = spawn_with(ServerConfig {
+        max_body_bytes: 1000,
+        ..config()
+    })
+    .await;
     let mut s = scene(8, 6);
     s["padding"] = json!("x".repeat(2000));
     let (status, err) = error_of(app.post_scene(&s).await).await;
@@ -36,13 +73,26 @@ async fn a_body_over_the_size_limit_gets_413() {
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn a_render_over_the_wall_time_limit_fails_with_a_message() {
-    let app = spawn_with(ServerConfig { max_render_secs: 0.2, ..config() }).await;
+    let app = spawn_with(ServerConfig {
+        max_render_secs: 0.2,
+        ..config()
+    })
+    .await;
     let id = app.submit(&slow_scene()).await;
     let v = app.wait_for_job(&id, Duration::from_secs(10)).await;
     assert_eq!(v["status"], "failed");
-    assert!(v["error"].as_str().unwrap().contains("wall-time limit"), "{v}");
+    assert!(
+        v["error"].as_str().unwrap().contains("wall-time limit"),
+        "{v}"
+    );
     // And with wait=true the client hears it as a 422.
-    let r = app.client.post(app.url("/v1/renders?wait=true")).json(&slow_scene()).send().await.unwrap();
+    let r = app
+        .client
+        .post(app.url("/v1/renders?wait=true"))
+        .json(&slow_scene())
+        .send()
+        .await
+        .unwrap();
     let (status, _) = error_of(r).await;
     assert_eq!(status, 422);
     app.stop().await;
@@ -50,7 +100,11 @@ async fn a_render_over_the_wall_time_limit_fails_with_a_message() {
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn finished_results_are_evicted_oldest_first_under_the_memory_bound() {
-    let app = spawn_with(ServerConfig { result_memory_mb: 1, ..config() }).await;
+    let app = spawn_with(ServerConfig {
+        result_memory_mb: 1,
+        ..config()
+    })
+    .await;
     // Each job keeps its PNG and scene; 1 MiB holds only a handful of 800×600 results.
     let mut ids = Vec::new();
     loop {
@@ -64,20 +118,45 @@ async fn finished_results_are_evicted_oldest_first_under_the_memory_bound() {
         assert!(ids.len() < 40, "nothing was ever evicted");
     }
     assert!(ids.len() >= 2);
-    let (last, _) = app.get_json(&format!("/v1/renders/{}", ids.last().unwrap())).await;
+    let (last, _) = app
+        .get_json(&format!("/v1/renders/{}", ids.last().unwrap()))
+        .await;
     assert_eq!(last, 200, "the newest result is kept");
-    let text = app.client.get(app.url("/metrics")).send().await.unwrap().text().await.unwrap();
-    let stored: usize = text.lines().find_map(|l| l.strip_prefix("raytree_stored_bytes ")).unwrap().parse().unwrap();
+    let text = app
+        .client
+        .get(app.url("/metrics"))
+        .send()
+        .await
+        .unwrap()
+        .text()
+        .await
+        .unwrap();
+    let stored: usize = text
+        .lines()
+        .find_map(|l| l.strip_prefix("raytree_stored_bytes "))
+        .unwrap()
+        .parse()
+        .unwrap();
     assert!(stored <= 1 << 20, "{stored}");
     app.stop().await;
 }
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn a_ray_tree_over_the_node_budget_is_refused() {
-    let app = spawn_with(ServerConfig { max_tree_nodes: 50, ..config() }).await;
+    let app = spawn_with(ServerConfig {
+        max_tree_nodes: 50,
+        ..config()
+    })
+    .await;
     let mut s = scene(8, 6);
     s["render"]["samples"] = json!(64);
-    let r = app.client.post(app.url("/v1/trace")).json(&json!({"scene": s, "pixel": [4, 3]})).send().await.unwrap();
+    let r = app
+        .client
+        .post(app.url("/v1/trace"))
+        .json(&json!({"scene": s, "pixel": [4, 3]}))
+        .send()
+        .await
+        .unwrap();
     let (status, err) = error_of(r).await;
     assert_eq!(status, 422);
     assert!(err["message"].as_str().unwrap().contains("50"), "{err}");

@@ -17,7 +17,10 @@ async fn a_panic_inside_a_render_fails_that_job_only() {
     let bad = app.submit(&scene(8, 6)).await;
     let v = app.wait_for_job(&bad, Duration::from_secs(10)).await;
     assert_eq!(v["status"], "failed");
-    assert!(v["error"].as_str().unwrap().contains("boom in the tracer"), "{v}");
+    assert!(
+        v["error"].as_str().unwrap().contains("boom in the tracer"),
+        "{v}"
+    );
     let good = app.submit(&scene(8, 6)).await;
     let v = app.wait_for_job(&good, Duration::from_secs(10)).await;
     assert_eq!(v["status"], "done");
@@ -36,7 +39,10 @@ async fn many_concurrent_clients_all_get_answers() {
             let mut s = scene(16, 12);
             s["render"]["seed"] = serde_json::json!(i);
             let id = app.submit(&s).await;
-            app.wait_for_job(&id, Duration::from_secs(60)).await["status"].as_str().unwrap().to_owned()
+            app.wait_for_job(&id, Duration::from_secs(60)).await["status"]
+                .as_str()
+                .unwrap()
+                .to_owned()
         }));
     }
     for t in tasks {

@@ -59,3 +59,16 @@ pub(crate) async fn blocking<T: Send + 'static>(
         }
     })
 }
+
+/// Parse and compile off the async workers, at most `COMPILE_SLOTS` at a time.
+pub(crate) async fn compiling<T: Send + 'static>(
+    state: &AppState,
+    f: impl FnOnce() -> T + Send + 'static,
+) -> Result<T, ApiError> {
+    let _permit = state
+        .compile_slots
+        .acquire()
+        .await
+        .map_err(|e| ApiError::Internal(e.to_string()))?;
+    blocking(f).await
+}

@@ -1,4 +1,4 @@
-use super::blocking;
+use super::{blocking, compiling};
 use crate::jobs::{JobSnapshot, JobState, WALL_TIME_EXCEEDED};
 use crate::render::trace_pixel_limited;
 use crate::scene::Scene;
@@ -45,7 +45,7 @@ pub async fn renders_create(
 ) -> Result<Response, ApiError> {
     let wait = flag(&q, "wait")?;
     let limits = state.limits.clone();
-    let scene = blocking(move || Scene::from_json_with_limits(&body, &limits)).await??;
+    let scene = compiling(&state, move || Scene::from_json_with_limits(&body, &limits)).await??;
     let snap = state.jobs.submit(scene)?;
     tracing::info!(job = %snap.id, width = snap.width, height = snap.height, "job queued");
     if wait {

@@ -1,4 +1,4 @@
-use super::blocking;
+use super::compiling;
 use super::renders::trace_response;
 use crate::scene::Scene;
 use crate::server::AppState;
@@ -15,7 +15,7 @@ pub async fn trace_create(
     JsonText(body): JsonText,
 ) -> Result<Response, ApiError> {
     let limits = state.limits.clone();
-    let (scene, x, y) = blocking(move || -> Result<(Scene, u32, u32), ApiError> {
+    let (scene, x, y) = compiling(&state, move || -> Result<(Scene, u32, u32), ApiError> {
         let v: Value = serde_json::from_str(&body).map_err(|e| ApiError::BadRequest {
             message: format!("malformed JSON: {e}"),
             path: None,
