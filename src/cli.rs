@@ -133,3 +133,20 @@ pub fn parse_pixel(s: &str) -> Result<(u32, u32), CliError> {
         b.trim().parse().map_err(|_| bad())?,
     ))
 }
+
+/// `raytree stress`: the numerical stress table; fails when any count is non-zero.
+pub fn stress_command(mesh_rays: u64) -> Result<(), CliError> {
+    let start = Instant::now();
+    let rows = crate::stress::run_all(mesh_rays);
+    print!("{}", crate::stress::table(&rows));
+    let failures: u64 = rows.iter().map(|r| r.failures()).sum();
+    eprintln!(
+        "stress suite: {} cases in {:.1} s, {failures} failures",
+        rows.len(),
+        start.elapsed().as_secs_f64()
+    );
+    if failures > 0 {
+        return Err(CliError::Other(format!("{failures} stress failures")));
+    }
+    Ok(())
+}

@@ -20,6 +20,7 @@ pub mod math;
 pub mod render;
 pub mod scene;
 pub mod server;
+pub mod stress;
 
 pub use render::{PixelTree, RenderControl, Rendered, Stats, World, render, trace_pixel};
 pub use scene::{Limits, Scene, SceneError, SceneErrorKind};

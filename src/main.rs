@@ -27,6 +27,12 @@ enum Command {
         #[arg(long)]
         sixteen_bit: bool,
     },
+    /// Run the numerical stress suite and print its table (every count should be 0).
+    Stress {
+        /// Rays shot at the closed icosphere's vertices and edges.
+        #[arg(long, default_value_t = 1_000_000)]
+        mesh_rays: u64,
+    },
     /// Print the ray tree of one pixel as JSON.
     Trace {
         scene: PathBuf,
@@ -62,6 +68,7 @@ fn main() {
             },
         ),
         Some(Command::Trace { scene, pixel }) => raytree::cli::trace_command(&scene, &pixel),
+        Some(Command::Stress { mesh_rays }) => raytree::cli::stress_command(mesh_rays),
     };
     if let Err(e) = result {
         eprintln!("error: {e}");
