@@ -197,7 +197,8 @@ proptest! {
         let mut p = || DVec3::new(rng.next_f64(), rng.next_f64(), rng.next_f64());
         let tris: Vec<[DVec3; 3]> = (0..n).map(|_| { let c = p() * 20.0 - 10.0; [c, c + p() - 0.5, c + p() - 0.5] }).collect();
         let bounds: Vec<Aabb> = tris.iter().map(|t| Aabb::from_points(t.iter().copied())).collect();
-        let bvh = Bvh::build(&bounds);
+        let (bvh, order) = Bvh::build(&bounds);
+        let tris: Vec<[DVec3; 3]> = order.iter().map(|&i| tris[i as usize]).collect();
         for _ in 0..50 {
             let o = p() * 30.0 - 15.0;
             let d = (p() - 0.5).normalize();

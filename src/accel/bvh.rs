@@ -1,5 +1,8 @@
-//! A bounding volume hierarchy built with the binned surface-area heuristic, flattened
-//! depth-first (the left child follows its parent), traversed near child first.
+//! A bounding volume hierarchy built with the binned surface-area heuristic (in parallel over
+//! rayon), flattened depth-first (the left child follows its parent), traversed near child
+//! first. Node boxes are stored in f32, rounded outward, so a node is 32 bytes; the slab test
+//! itself runs in f64 on the widened box, so the tree can only ever visit more, never fewer,
+//! primitives than an exact f64 box would — it cannot change a hit.
 
 use crate::math::{Aabb, DVec3, Ray};
 
@@ -7,19 +10,44 @@ const BINS: usize = 16;
 const MAX_LEAF: usize = 4;
 /// Cost of one node visit relative to one primitive test, for the SAH.
 const TRAVERSAL_COST: f64 = 1.0;
-/// Deep enough for any tree this builder makes: it splits until leaves hold ≤ MAX_LEAF
-/// primitives and falls back to median splits, so depth ≤ log₂(n) + a few SAH imbalances;
-/// the builder caps depth at this so traversal stacks never overflow.
+/// Traversal stack depth. The builder stops splitting at MAX_DEPTH − 2 levels, so no
+/// traversal ever needs more.
 const MAX_DEPTH: usize = 64;
+/// Below this many primitives a subtree is built on the current thread.
+const PARALLEL_MIN: usize = 4096;
 
 #[derive(Clone, Copy, Debug)]
 struct Node {
-    bounds: Aabb,
-    /// Leaf: first index into `order`. Interior: index of the right child.
+    min: [f32; 3],
+    max: [f32; 3],
+    /// Leaf: first primitive slot. Interior: index of the right child.
     offset: u32,
     /// Leaf: number of primitives (> 0). Interior: 0.
     count: u16,
     axis: u16,
+}
+
+impl Node {
+    #[inline]
+    fn bounds(&self) -> Aabb {
+        Aabb::new(
+            DVec3::new(self.min[0] as f64, self.min[1] as f64, self.min[2] as f64),
+            DVec3::new(self.max[0] as f64, self.max[1] as f64, self.max[2] as f64),
+        )
+    }
+}
+
+/// f32 bounds containing the f64 box: each coordinate rounded outward.
+fn widen(b: &Aabb) -> ([f32; 3], [f32; 3]) {
+    let down = |v: f64| {
+        let f = v as f32;
+        if (f as f64) > v { f.next_down() } else { f }
+    };
+    let up = |v: f64| {
+        let f = v as f32;
+        if (f as f64) < v { f.next_up() } else { f }
+    };
+    ([down(b.min.x), down(b.min.y), down(b.min.z)], [up(b.max.x), up(b.max.y), up(b.max.z)])
 }
 
 /// What an any-hit callback tells the traversal.
@@ -28,42 +56,62 @@ pub enum Visit {
     Stop,
 }
 
+/// The tree over primitive *slots*: slot i is the i-th primitive of `Bvh::build`'s returned
+/// order, so callers store their primitives in that order and leaves index them directly.
 #[derive(Clone, Debug, Default)]
 pub struct Bvh {
     nodes: Vec<Node>,
-    /// Primitive indices in leaf order.
-    order: Vec<u32>,
 }
 
-struct BuildItem {
+#[derive(Clone, Copy)]
+struct Item {
     bounds: Aabb,
     centroid: DVec3,
     index: u32,
 }
 
+/// A subtree under construction (before flattening).
+enum Build {
+    Leaf { bounds: Aabb, items: Vec<u32> },
+    Interior { bounds: Aabb, axis: u16, children: Box<(Build, Build)> },
+}
+
 impl Bvh {
-    pub fn build(bounds: &[Aabb]) -> Self {
-        let mut items: Vec<BuildItem> = bounds
-            .iter()
-            .enumerate()
-            .map(|(i, b)| BuildItem {
-                bounds: *b,
-                centroid: b.centroid(),
-                index: i as u32,
-            })
-            .collect();
-        let mut bvh = Bvh {
-            nodes: Vec::with_capacity(2 * bounds.len().max(1)),
-            order: Vec::with_capacity(bounds.len()),
-        };
-        if !items.is_empty() {
-            bvh.build_node(&mut items, 0);
+    /// Build over `bounds`; returns the tree and the slot order (slot → input index).
+    pub fn build(bounds: &[Aabb]) -> (Self, Vec<u32>) {
+        let mut items: Vec<Item> =
+            bounds.iter().enumerate().map(|(i, b)| Item { bounds: *b, centroid: b.centroid(), index: i as u32 }).collect();
+        if items.is_empty() {
+            return (Bvh::default(), Vec::new());
         }
-        bvh
+        let tree = build_rec(&mut items, 0);
+        let mut bvh = Bvh { nodes: Vec::with_capacity(2 * bounds.len() / MAX_LEAF + 1) };
+        let mut order = Vec::with_capacity(bounds.len());
+        bvh.flatten(tree, &mut order);
+        (bvh, order)
+    }
+
+    fn flatten(&mut self, b: Build, order: &mut Vec<u32>) {
+        match b {
+            Build::Leaf { bounds, items } => {
+                let (min, max) = widen(&bounds);
+                self.nodes.push(Node { min, max, offset: order.len() as u32, count: items.len() as u16, axis: 0 });
+                order.extend(items);
+            }
+            Build::Interior { bounds, axis, children } => {
+                let (min, max) = widen(&bounds);
+                let idx = self.nodes.len();
+                self.nodes.push(Node { min, max, offset: 0, count: 0, axis });
+                let (l, r) = *children;
+                self.flatten(l, order);
+                self.nodes[idx].offset = self.nodes.len() as u32;
+                self.flatten(r, order);
+            }
+        }
     }
 
     pub fn is_empty(&self) -> bool {
-        self.order.is_empty()
+        self.nodes.is_empty()
     }
 
     pub fn node_count(&self) -> usize {
@@ -71,75 +119,13 @@ impl Bvh {
     }
 
     pub fn memory_bytes(&self) -> usize {
-        self.nodes.len() * std::mem::size_of::<Node>() + self.order.len() * 4
+        self.nodes.len() * std::mem::size_of::<Node>()
     }
 
-    fn build_node(&mut self, items: &mut [BuildItem], depth: usize) -> usize {
-        let bounds = items.iter().fold(Aabb::EMPTY, |b, it| b.union(it.bounds));
-        let idx = self.nodes.len();
-        self.nodes.push(Node {
-            bounds,
-            offset: 0,
-            count: 0,
-            axis: 0,
-        });
-        let n = items.len();
-        let split = if n <= MAX_LEAF || depth >= MAX_DEPTH - 2 {
-            None
-        } else {
-            sah_split(items, &bounds)
-        };
-        let Some((axis, mid)) = split else {
-            // A leaf; MAX_DEPTH is only reached by degenerate inputs (all centroids equal).
-            if n > u16::MAX as usize {
-                // Too many coincident primitives for one leaf: split them by count.
-                self.nodes.pop();
-                return self.build_forced(items, depth);
-            }
-            let start = self.order.len() as u32;
-            self.order.extend(items.iter().map(|it| it.index));
-            self.nodes[idx] = Node {
-                bounds,
-                offset: start,
-                count: n as u16,
-                axis: 0,
-            };
-            return idx;
-        };
-        let (left, right) = items.split_at_mut(mid);
-        self.build_node(left, depth + 1);
-        let r = self.build_node(right, depth + 1);
-        self.nodes[idx].offset = r as u32;
-        self.nodes[idx].axis = axis as u16;
-        idx
-    }
-
-    fn build_forced(&mut self, items: &mut [BuildItem], depth: usize) -> usize {
-        let bounds = items.iter().fold(Aabb::EMPTY, |b, it| b.union(it.bounds));
-        let idx = self.nodes.len();
-        self.nodes.push(Node {
-            bounds,
-            offset: 0,
-            count: 0,
-            axis: 0,
-        });
-        let mid = items.len() / 2;
-        let (left, right) = items.split_at_mut(mid);
-        self.build_node(left, depth + 1);
-        let r = self.build_node(right, depth + 1);
-        self.nodes[idx].offset = r as u32;
-        idx
-    }
-
-    /// Closest hit: `hit(prim, t_max)` tests one primitive and returns its t when it is hit
+    /// Closest hit: `hit(slot, t_max)` tests one primitive and returns its t when it is hit
     /// nearer than `t_max`. Returns the nearest t found (or `t_max` if none).
     #[inline]
-    pub fn closest(
-        &self,
-        ray: &Ray,
-        mut t_max: f64,
-        mut hit: impl FnMut(u32, f64) -> Option<f64>,
-    ) -> f64 {
+    pub fn closest(&self, ray: &Ray, mut t_max: f64, mut hit: impl FnMut(u32, f64) -> Option<f64>) -> f64 {
         if self.nodes.is_empty() {
             return t_max;
         }
@@ -149,21 +135,18 @@ impl Bvh {
         let mut node = 0usize;
         loop {
             let n = &self.nodes[node];
-            if n.bounds.intersect(ray, 0.0, t_max).is_some() {
+            if n.bounds().intersect(ray, 0.0, t_max).is_some() {
                 if n.count > 0 {
-                    let start = n.offset as usize;
-                    for &p in &self.order[start..start + n.count as usize] {
-                        if let Some(t) = hit(p, t_max) {
+                    let start = n.offset;
+                    for slot in start..start + n.count as u32 {
+                        if let Some(t) = hit(slot, t_max) {
                             t_max = t;
                         }
                     }
                 } else {
                     // Near child first: the left child holds the smaller coordinates.
-                    let (first, second) = if neg[n.axis as usize] {
-                        (n.offset as usize, node + 1)
-                    } else {
-                        (node + 1, n.offset as usize)
-                    };
+                    let (first, second) =
+                        if neg[n.axis as usize] { (n.offset as usize, node + 1) } else { (node + 1, n.offset as usize) };
                     stack[sp] = second as u32;
                     sp += 1;
                     node = first;
@@ -178,7 +161,7 @@ impl Bvh {
         }
     }
 
-    /// Every primitive whose bounds the segment (0, t_max) touches, until `visit` says stop.
+    /// Every slot whose leaf box the segment (0, t_max) touches, until `visit` says stop.
     /// Returns true if it stopped early.
     #[inline]
     pub fn any(&self, ray: &Ray, t_max: f64, mut visit: impl FnMut(u32) -> Visit) -> bool {
@@ -190,11 +173,10 @@ impl Bvh {
         let mut node = 0usize;
         loop {
             let n = &self.nodes[node];
-            if n.bounds.intersect(ray, 0.0, t_max).is_some() {
+            if n.bounds().intersect(ray, 0.0, t_max).is_some() {
                 if n.count > 0 {
-                    let start = n.offset as usize;
-                    for &p in &self.order[start..start + n.count as usize] {
-                        if let Visit::Stop = visit(p) {
+                    for slot in n.offset..n.offset + n.count as u32 {
+                        if let Visit::Stop = visit(slot) {
                             return true;
                         }
                     }
@@ -214,9 +196,31 @@ impl Bvh {
     }
 }
 
+fn build_rec(items: &mut [Item], depth: usize) -> Build {
+    let bounds = items.iter().fold(Aabb::EMPTY, |b, it| b.union(it.bounds));
+    let n = items.len();
+    let split = if n <= MAX_LEAF || depth >= MAX_DEPTH - 2 { None } else { sah_split(items, &bounds) };
+    let split = match split {
+        Some(s) => Some(s),
+        // Too many for one leaf (u16 count) and no SAH split (coincident centroids): halve.
+        None if n > u16::MAX as usize => Some((0, n / 2)),
+        None => None,
+    };
+    let Some((axis, mid)) = split else {
+        return Build::Leaf { bounds, items: items.iter().map(|it| it.index).collect() };
+    };
+    let (left, right) = items.split_at_mut(mid);
+    let (l, r) = if n >= PARALLEL_MIN {
+        rayon::join(|| build_rec(left, depth + 1), || build_rec(right, depth + 1))
+    } else {
+        (build_rec(left, depth + 1), build_rec(right, depth + 1))
+    };
+    Build::Interior { bounds, axis: axis as u16, children: Box::new((l, r)) }
+}
+
 /// Best binned-SAH split of `items` (reordered in place): the axis and the index where the
 /// right half starts. None when a leaf is cheaper or all centroids coincide.
-fn sah_split(items: &mut [BuildItem], bounds: &Aabb) -> Option<(usize, usize)> {
+fn sah_split(items: &mut [Item], bounds: &Aabb) -> Option<(usize, usize)> {
     let cb = items.iter().fold(Aabb::EMPTY, |b, it| b.grow(it.centroid));
     let ext = cb.extent();
     let axis = if ext.x >= ext.y && ext.x >= ext.z {
@@ -241,9 +245,8 @@ fn sah_split(items: &mut [BuildItem], bounds: &Aabb) -> Option<(usize, usize)> {
     }
     // Sweep from the right for suffix areas, then from the left choosing the cheapest plane.
     let mut right_area = [0.0; BINS];
-    let mut acc = Aabb::EMPTY;
     let mut right_count = [0usize; BINS];
-    let mut cnt = 0;
+    let (mut acc, mut cnt) = (Aabb::EMPTY, 0);
     for i in (1..BINS).rev() {
         acc = acc.union(bin_bounds[i]);
         cnt += bin_count[i];
@@ -251,8 +254,7 @@ fn sah_split(items: &mut [BuildItem], bounds: &Aabb) -> Option<(usize, usize)> {
         right_count[i] = cnt;
     }
     let mut best = (f64::INFINITY, 0usize);
-    let mut acc = Aabb::EMPTY;
-    let mut cnt = 0;
+    let (mut acc, mut cnt) = (Aabb::EMPTY, 0);
     for i in 0..BINS - 1 {
         acc = acc.union(bin_bounds[i]);
         cnt += bin_count[i];
@@ -266,16 +268,10 @@ fn sah_split(items: &mut [BuildItem], bounds: &Aabb) -> Option<(usize, usize)> {
     }
     let parent_area = bounds.surface_area();
     let n = items.len();
-    let leaf_cost = n as f64;
-    let split_cost = TRAVERSAL_COST
-        + if parent_area > 0.0 {
-            best.0 / parent_area
-        } else {
-            n as f64
-        };
+    let split_cost = TRAVERSAL_COST + if parent_area > 0.0 { best.0 / parent_area } else { n as f64 };
     // A leaf when splitting does not pay, but only for small sets: big leaves cost more in
     // practice than the SAH's linear model says.
-    if best.0.is_infinite() || (split_cost >= leaf_cost && n <= MAX_LEAF * 4) {
+    if best.0.is_infinite() || (split_cost >= n as f64 && n <= MAX_LEAF * 4) {
         return None;
     }
     let mut mid = 0;
@@ -304,23 +300,22 @@ mod tests {
             .collect()
     }
 
+    fn build(s: &[Sphere]) -> (Bvh, Vec<Sphere>) {
+        let (bvh, order) = Bvh::build(&s.iter().map(|s| s.bounds()).collect::<Vec<_>>());
+        (bvh, order.iter().map(|&i| s[i as usize]).collect())
+    }
+
     #[test]
     fn closest_hit_matches_brute_force_on_random_rays() {
-        let s = spheres(500);
-        let bvh = Bvh::build(&s.iter().map(|s| s.bounds()).collect::<Vec<_>>());
+        let s = spheres(20_000);
+        let (bvh, slots) = build(&s);
         let mut rng = Rng::for_pixel(9, 9, 9);
         for _ in 0..2000 {
             let o = DVec3::new(rng.next_f64(), rng.next_f64(), rng.next_f64()) * 30.0 - 15.0;
             let d = (DVec3::new(rng.next_f64(), rng.next_f64(), rng.next_f64()) - 0.5).normalize();
             let r = Ray::new(o, d);
-            let brute = s
-                .iter()
-                .filter_map(|s| s.intersect(&r, f64::INFINITY))
-                .map(|h| h.t)
-                .fold(f64::INFINITY, f64::min);
-            let fast = bvh.closest(&r, f64::INFINITY, |i, tm| {
-                s[i as usize].intersect(&r, tm).map(|h| h.t)
-            });
+            let brute = s.iter().filter_map(|s| s.intersect(&r, f64::INFINITY)).map(|h| h.t).fold(f64::INFINITY, f64::min);
+            let fast = bvh.closest(&r, f64::INFINITY, |i, tm| slots[i as usize].intersect(&r, tm).map(|h| h.t));
             assert_eq!(brute, fast);
         }
     }
@@ -328,15 +323,12 @@ mod tests {
     #[test]
     fn any_hit_visits_every_candidate_until_stopped() {
         let s = spheres(200);
-        let bvh = Bvh::build(&s.iter().map(|s| s.bounds()).collect::<Vec<_>>());
+        let (bvh, slots) = build(&s);
         let r = Ray::new(DVec3::new(-15.0, 0.0, 0.0), DVec3::X);
-        let brute = s
-            .iter()
-            .filter(|s| s.intersect(&r, f64::INFINITY).is_some())
-            .count();
+        let brute = s.iter().filter(|s| s.intersect(&r, f64::INFINITY).is_some()).count();
         let mut seen = 0;
         bvh.any(&r, f64::INFINITY, |i| {
-            seen += s[i as usize].intersect(&r, f64::INFINITY).is_some() as usize;
+            seen += slots[i as usize].intersect(&r, f64::INFINITY).is_some() as usize;
             Visit::Continue
         });
         assert_eq!(seen, brute);
@@ -344,14 +336,24 @@ mod tests {
 
     #[test]
     fn coincident_primitives_build_a_valid_tree() {
-        let b = vec![Aabb::new(DVec3::ZERO, DVec3::ONE); 100];
-        let bvh = Bvh::build(&b);
+        let b = vec![Aabb::new(DVec3::ZERO, DVec3::ONE); 100_000];
+        let (bvh, order) = Bvh::build(&b);
+        assert_eq!(order.len(), 100_000);
         let r = Ray::new(DVec3::new(0.5, 0.5, -1.0), DVec3::Z);
         let mut seen = 0;
         bvh.any(&r, f64::INFINITY, |_| {
             seen += 1;
             Visit::Continue
         });
-        assert_eq!(seen, 100);
+        assert_eq!(seen, 100_000);
+    }
+
+    #[test]
+    fn f32_boxes_contain_their_f64_boxes() {
+        let b = Aabb::new(DVec3::new(1e6 + 0.1, -0.3, 1e-30), DVec3::new(1e6 + 0.2, 0.7, 3.0));
+        let (min, max) = widen(&b);
+        for i in 0..3 {
+            assert!((min[i] as f64) <= b.min[i] && (max[i] as f64) >= b.max[i]);
+        }
     }
 }

@@ -66,6 +66,13 @@ pub struct Tri {
     pub index: u32,
 }
 
+/// Where a smooth mesh's normals are: vertex k's normal is `normals[k − vertex_base + normal_base]`.
+#[derive(Clone, Copy, Debug)]
+pub struct SmoothMesh {
+    pub vertex_base: u32,
+    pub normal_base: u32,
+}
+
 /// Kinds of bounded primitive, packed into the top bits of a `PrimRef`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 #[repr(u8)]
@@ -128,10 +135,11 @@ pub struct Geometry {
     pub planes: Vec<(Plane, u32)>,
     pub tris: Vec<Tri>,
     pub positions: Vec<DVec3>,
-    /// Per-vertex normals, parallel to `positions`; only read for meshes that have them.
+    /// Per-vertex normals of the meshes that have them, each mesh's run contiguous.
     pub normals: Vec<DVec3>,
-    pub has_normals: Vec<bool>,
-    /// Bounded primitives in BVH index order.
+    /// Per object: where its normals start, for smooth-shaded meshes.
+    pub smooth: Vec<Option<SmoothMesh>>,
+    /// Bounded primitives in the BVH's slot order.
     pub prims: Vec<PrimRef>,
     pub bvh: Bvh,
     /// When false, the BVH is ignored and every primitive is tested (the reference path).
@@ -154,8 +162,9 @@ impl Geometry {
             prims.extend((0..n).map(|i| PrimRef::new(k, i)));
         }
         let bounds: Vec<Aabb> = prims.iter().map(|&p| self.bounds(p)).collect();
-        self.bvh = Bvh::build(&bounds);
-        self.prims = prims;
+        let (bvh, order) = Bvh::build(&bounds);
+        self.bvh = bvh;
+        self.prims = order.iter().map(|&i| prims[i as usize]).collect();
         self.use_bvh = true;
     }
 
@@ -290,8 +299,9 @@ impl Geometry {
             PrimKind::Triangle => {
                 let t = &self.tris[i];
                 let v = self.tri_vertices(i);
-                let normals = self.has_normals[t.object as usize]
-                    .then(|| t.v.map(|k| self.normals[k as usize]));
+                let normals = self.smooth.get(t.object as usize).copied().flatten().map(|m| {
+                    t.v.map(|k| self.normals[(k - m.vertex_base + m.normal_base) as usize])
+                });
                 triangle_surface(v, h.uv, normals)
             }
         }

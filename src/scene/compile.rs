@@ -11,7 +11,7 @@ use crate::geometry::{AxisBox, Plane, Polygon, Polyhedron, Quadric, Sphere};
 use crate::material::{Checker, Ior, Material};
 use crate::math::{Aabb, DVec3, Rgb, SamplePattern, gamma};
 use crate::render::world::{
-    Geometry, Light, LightKind, MAX_PRIMS_PER_KIND, ObjectInfo, Settings, Tri, World,
+    Geometry, Light, LightKind, MAX_PRIMS_PER_KIND, ObjectInfo, Settings, SmoothMesh, Tri, World,
 };
 use std::collections::HashMap;
 
@@ -522,16 +522,13 @@ fn add_mesh(
         ));
     }
     geo.positions.extend_from_slice(pos);
-    match normals {
-        Some(n) => geo.normals.extend_from_slice(n),
-        None => geo
-            .normals
-            .extend(std::iter::repeat_n(DVec3::ZERO, pos.len())),
+    if let Some(n) = normals {
+        if geo.smooth.len() <= id as usize {
+            geo.smooth.resize(id as usize + 1, None);
+        }
+        geo.smooth[id as usize] = Some(SmoothMesh { vertex_base: base as u32, normal_base: geo.normals.len() as u32 });
+        geo.normals.extend_from_slice(n);
     }
-    while geo.has_normals.len() <= id as usize {
-        geo.has_normals.push(false);
-    }
-    geo.has_normals[id as usize] = normals.is_some();
     for (i, t) in tris.iter().enumerate() {
         // Zero-area triangles are kept (a generated mesh may have them) but can never be hit:
         // the watertight test's determinant is zero for them.
