@@ -150,3 +150,24 @@ pub fn stress_command(mesh_rays: u64) -> Result<(), CliError> {
     }
     Ok(())
 }
+
+/// `raytree bench`: the benchmark tables on stdout.
+pub fn bench_command(quick: bool, repeat: u32) -> Result<(), CliError> {
+    let opts = crate::bench::BenchOptions { quick, repeat: if quick { 1 } else { repeat } };
+    print!("{}", crate::bench::run(&opts));
+    Ok(())
+}
+
+/// `raytree generate`: the sphereflake scene as JSON, and optionally for POV-Ray.
+pub fn generate_command(level: u32, width: u32, height: u32, out: &Path, pov: Option<&Path>) -> Result<(), CliError> {
+    if level > 6 {
+        return Err(CliError::Usage(format!("--level must be <= 6 (got {level})")));
+    }
+    let scene = crate::bench::sphereflake(level, width, height);
+    let write = |p: &Path, text: String| std::fs::write(p, text).map_err(|source| CliError::Io { path: p.display().to_string(), source });
+    write(out, serde_json::to_string(&scene).map_err(|e| CliError::Other(e.to_string()))? + "\n")?;
+    if let Some(p) = pov {
+        write(p, crate::bench::to_pov(&scene).map_err(CliError::Other)?)?;
+    }
+    Ok(())
+}

@@ -33,6 +33,29 @@ enum Command {
         #[arg(long, default_value_t = 1_000_000)]
         mesh_rays: u64,
     },
+    /// Run the benchmarks and print their tables (the figures of BENCHMARKS.md).
+    Bench {
+        /// Small sizes and one repetition: a smoke run.
+        #[arg(long)]
+        quick: bool,
+        #[arg(long, default_value_t = 3)]
+        repeat: u32,
+    },
+    /// Write a generated benchmark scene: the SPD sphereflake of the given level.
+    Generate {
+        #[arg(long, default_value_t = 4)]
+        level: u32,
+        #[arg(long, default_value_t = 640)]
+        width: u32,
+        #[arg(long, default_value_t = 480)]
+        height: u32,
+        /// Scene v1 JSON output.
+        #[arg(short, long)]
+        output: PathBuf,
+        /// Also write the same scene for POV-Ray 3.7.
+        #[arg(long)]
+        pov: Option<PathBuf>,
+    },
     /// Print the ray tree of one pixel as JSON.
     Trace {
         scene: PathBuf,
@@ -69,6 +92,10 @@ fn main() {
         ),
         Some(Command::Trace { scene, pixel }) => raytree::cli::trace_command(&scene, &pixel),
         Some(Command::Stress { mesh_rays }) => raytree::cli::stress_command(mesh_rays),
+        Some(Command::Bench { quick, repeat }) => raytree::cli::bench_command(quick, repeat),
+        Some(Command::Generate { level, width, height, output, pov }) => {
+            raytree::cli::generate_command(level, width, height, &output, pov.as_deref())
+        }
     };
     if let Err(e) = result {
         eprintln!("error: {e}");

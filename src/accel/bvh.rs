@@ -4,7 +4,7 @@
 //! itself runs in f64 on the widened box, so the tree can only ever visit more, never fewer,
 //! primitives than an exact f64 box would — it cannot change a hit.
 
-use crate::math::{Aabb, DVec3, Ray};
+use crate::math::{gamma, Aabb, DVec3, Ray};
 
 const BINS: usize = 16;
 const MAX_LEAF: usize = 4;
@@ -18,22 +18,45 @@ const PARALLEL_MIN: usize = 4096;
 
 #[derive(Clone, Copy, Debug)]
 struct Node {
-    min: [f32; 3],
-    max: [f32; 3],
+    /// [min, max], rounded outward from the f64 bounds.
+    b: [[f32; 3]; 2],
     /// Leaf: first primitive slot. Interior: index of the right child.
     offset: u32,
     /// Leaf: number of primitives (> 0). Interior: 0.
-    count: u16,
-    axis: u16,
+    count: u32,
+}
+
+/// A ray prepared for slab tests: per axis, which of [min, max] is the near plane.
+struct SlabRay {
+    o: [f64; 3],
+    inv: [f64; 3],
+    near: [usize; 3],
+}
+
+impl SlabRay {
+    #[inline]
+    fn new(r: &Ray) -> Self {
+        let inv = r.inv_dir.to_array();
+        SlabRay { o: r.origin.to_array(), inv, near: inv.map(|v| v.is_sign_negative() as usize) }
+    }
 }
 
 impl Node {
-    #[inline]
-    fn bounds(&self) -> Aabb {
-        Aabb::new(
-            DVec3::new(self.min[0] as f64, self.min[1] as f64, self.min[2] as f64),
-            DVec3::new(self.max[0] as f64, self.max[1] as f64, self.max[2] as f64),
-        )
+    /// Entry distance of the ray into the box if it meets it within (0, t_max). The far
+    /// distances are enlarged by 1 + 2γ₃ (pbrt-v4's robust slab test); a ray lying in a slab
+    /// plane gives 0·∞ = NaN there, which f64::max/min ignore, keeping it inside that slab.
+    #[inline(always)]
+    fn enter(&self, r: &SlabRay, t_max: f64) -> Option<f64> {
+        const GROW: f64 = 1.0 + 2.0 * gamma(3);
+        let mut t0 = 0.0f64;
+        let mut t1 = t_max;
+        for a in 0..3 {
+            let n = (self.b[r.near[a]][a] as f64 - r.o[a]) * r.inv[a];
+            let f = (self.b[1 - r.near[a]][a] as f64 - r.o[a]) * r.inv[a] * GROW;
+            t0 = t0.max(n);
+            t1 = t1.min(f);
+        }
+        (t0 <= t1).then_some(t0)
     }
 }
 
@@ -73,7 +96,7 @@ struct Item {
 /// A subtree under construction (before flattening).
 enum Build {
     Leaf { bounds: Aabb, items: Vec<u32> },
-    Interior { bounds: Aabb, axis: u16, children: Box<(Build, Build)> },
+    Interior { bounds: Aabb, children: Box<(Build, Build)> },
 }
 
 impl Bvh {
@@ -95,13 +118,13 @@ impl Bvh {
         match b {
             Build::Leaf { bounds, items } => {
                 let (min, max) = widen(&bounds);
-                self.nodes.push(Node { min, max, offset: order.len() as u32, count: items.len() as u16, axis: 0 });
+                self.nodes.push(Node { b: [min, max], offset: order.len() as u32, count: items.len() as u32 });
                 order.extend(items);
             }
-            Build::Interior { bounds, axis, children } => {
+            Build::Interior { bounds, children } => {
                 let (min, max) = widen(&bounds);
                 let idx = self.nodes.len();
-                self.nodes.push(Node { min, max, offset: 0, count: 0, axis });
+                self.nodes.push(Node { b: [min, max], offset: 0, count: 0 });
                 let (l, r) = *children;
                 self.flatten(l, order);
                 self.nodes[idx].offset = self.nodes.len() as u32;
@@ -123,41 +146,60 @@ impl Bvh {
     }
 
     /// Closest hit: `hit(slot, t_max)` tests one primitive and returns its t when it is hit
-    /// nearer than `t_max`. Returns the nearest t found (or `t_max` if none).
+    /// nearer than `t_max`. Returns the nearest t found (or `t_max` if none). Both children's
+    /// boxes are tested before descending: the nearer is visited first and a missed one is
+    /// never fetched again; a popped node whose entry is beyond the current hit is skipped.
     #[inline]
     pub fn closest(&self, ray: &Ray, mut t_max: f64, mut hit: impl FnMut(u32, f64) -> Option<f64>) -> f64 {
-        if self.nodes.is_empty() {
+        let Some(root) = self.nodes.first() else { return t_max };
+        let r = SlabRay::new(ray);
+        if root.enter(&r, t_max).is_none() {
             return t_max;
         }
-        let neg = [ray.dir.x < 0.0, ray.dir.y < 0.0, ray.dir.z < 0.0];
-        let mut stack = [0u32; MAX_DEPTH];
+        let mut stack = [(0u32, 0f64); MAX_DEPTH];
         let mut sp = 0usize;
         let mut node = 0usize;
         loop {
             let n = &self.nodes[node];
-            if n.bounds().intersect(ray, 0.0, t_max).is_some() {
-                if n.count > 0 {
-                    let start = n.offset;
-                    for slot in start..start + n.count as u32 {
-                        if let Some(t) = hit(slot, t_max) {
-                            t_max = t;
-                        }
+            if n.count > 0 {
+                for slot in n.offset..n.offset + n.count {
+                    if let Some(t) = hit(slot, t_max) {
+                        t_max = t;
                     }
-                } else {
-                    // Near child first: the left child holds the smaller coordinates.
-                    let (first, second) =
-                        if neg[n.axis as usize] { (n.offset as usize, node + 1) } else { (node + 1, n.offset as usize) };
-                    stack[sp] = second as u32;
-                    sp += 1;
-                    node = first;
-                    continue;
+                }
+            } else {
+                let (a, b) = (node + 1, n.offset as usize);
+                let (ta, tb) = (self.nodes[a].enter(&r, t_max), self.nodes[b].enter(&r, t_max));
+                match (ta, tb) {
+                    (Some(x), Some(y)) => {
+                        let (near, far, tf) = if x <= y { (a, b, y) } else { (b, a, x) };
+                        stack[sp] = (far as u32, tf);
+                        sp += 1;
+                        node = near;
+                        continue;
+                    }
+                    (Some(_), None) => {
+                        node = a;
+                        continue;
+                    }
+                    (None, Some(_)) => {
+                        node = b;
+                        continue;
+                    }
+                    (None, None) => {}
                 }
             }
-            if sp == 0 {
-                return t_max;
+            loop {
+                if sp == 0 {
+                    return t_max;
+                }
+                sp -= 1;
+                let (next, t_enter) = stack[sp];
+                if t_enter <= t_max {
+                    node = next as usize;
+                    break;
+                }
             }
-            sp -= 1;
-            node = stack[sp] as usize;
         }
     }
 
@@ -168,14 +210,15 @@ impl Bvh {
         if self.nodes.is_empty() {
             return false;
         }
+        let r = SlabRay::new(ray);
         let mut stack = [0u32; MAX_DEPTH];
         let mut sp = 0usize;
         let mut node = 0usize;
         loop {
             let n = &self.nodes[node];
-            if n.bounds().intersect(ray, 0.0, t_max).is_some() {
+            if n.enter(&r, t_max).is_some() {
                 if n.count > 0 {
-                    for slot in n.offset..n.offset + n.count as u32 {
+                    for slot in n.offset..n.offset + n.count {
                         if let Visit::Stop = visit(slot) {
                             return true;
                         }
@@ -202,11 +245,12 @@ fn build_rec(items: &mut [Item], depth: usize) -> Build {
     let split = if n <= MAX_LEAF || depth >= MAX_DEPTH - 2 { None } else { sah_split(items, &bounds) };
     let split = match split {
         Some(s) => Some(s),
-        // Too many for one leaf (u16 count) and no SAH split (coincident centroids): halve.
-        None if n > u16::MAX as usize => Some((0, n / 2)),
+        // Many primitives with coincident centroids (no SAH split exists): halve by count so
+        // leaves stay small.
+        None if n > MAX_LEAF * 64 => Some((0, n / 2)),
         None => None,
     };
-    let Some((axis, mid)) = split else {
+    let Some((_, mid)) = split else {
         return Build::Leaf { bounds, items: items.iter().map(|it| it.index).collect() };
     };
     let (left, right) = items.split_at_mut(mid);
@@ -215,7 +259,7 @@ fn build_rec(items: &mut [Item], depth: usize) -> Build {
     } else {
         (build_rec(left, depth + 1), build_rec(right, depth + 1))
     };
-    Build::Interior { bounds, axis: axis as u16, children: Box::new((l, r)) }
+    Build::Interior { bounds, children: Box::new((l, r)) }
 }
 
 /// Best binned-SAH split of `items` (reordered in place): the axis and the index where the

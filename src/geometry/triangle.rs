@@ -16,9 +16,10 @@ pub fn intersect_triangle(
 ) -> Option<LocalHit> {
     let [kx, ky, kz] = ray.perm.map(usize::from);
     let s = ray.shear;
-    let a = v0 - ray.origin;
-    let b = v1 - ray.origin;
-    let c = v2 - ray.origin;
+    // Arrays, not DVec3, so the permuted axes are plain indexed loads.
+    let a = (v0 - ray.origin).to_array();
+    let b = (v1 - ray.origin).to_array();
+    let c = (v2 - ray.origin).to_array();
     let (ax, ay) = (a[kx] - s.x * a[kz], a[ky] - s.y * a[kz]);
     let (bx, by) = (b[kx] - s.x * b[kz], b[ky] - s.y * b[kz]);
     let (cx, cy) = (c[kx] - s.x * c[kz], c[ky] - s.y * c[kz]);

@@ -36,6 +36,11 @@ pub struct RenderControl<'a> {
 
 /// Render the whole image on the current rayon pool.
 pub fn render(world: &World, control: RenderControl<'_>) -> Result<Rendered, Cancelled> {
+    render_with::<NoRecord>(world, control)
+}
+
+/// `render` with another recorder per pixel (the benchmark uses this to price the hooks).
+pub fn render_with<R: Recorder + Default>(world: &World, control: RenderControl<'_>) -> Result<Rendered, Cancelled> {
     let (w, h) = (world.camera.width, world.camera.height);
     let tiles_x = w.div_ceil(TILE);
     let tiles_y = h.div_ceil(TILE);
@@ -53,6 +58,7 @@ pub fn render(world: &World, control: RenderControl<'_>) -> Result<Rendered, Can
             let mut tracer = Tracer::new(world);
             let mut scratch = Vec::new();
             let mut out = Vec::with_capacity(((x1 - x0) * (y1 - y0)) as usize);
+            let mut rec = R::default();
             for y in y0..y1 {
                 // Checked per row as well, so that a heavy tile cannot hold up a cancel.
                 if control.cancel.is_some_and(|c| c.load(Ordering::Relaxed)) {
@@ -64,7 +70,7 @@ pub fn render(world: &World, control: RenderControl<'_>) -> Result<Rendered, Can
                         x,
                         y,
                         &mut scratch,
-                        &mut NoRecord,
+                        &mut rec,
                         |_, _, _| {},
                     ));
                 }

@@ -8,7 +8,7 @@ pub mod world;
 
 pub use image::{
     Cancelled, PixelTree, RenderControl, Rendered, SampleTree, TreeTooLarge, pixel_color, render,
-    trace_pixel, trace_pixel_limited,
+    trace_pixel, trace_pixel_limited, render_with,
 };
 pub use record::{NoRecord, Node, RayTree, Recorder};
 pub use stats::Stats;

@@ -2,7 +2,7 @@
 
 use super::record::{HitRecord, NodeStart, RayKind, Recorder, ShadowRecord, Termination};
 use super::stats::Stats;
-use super::world::{LightKind, World};
+use super::world::{LightKind, PrimRef, World};
 use crate::accel::Visit;
 use crate::material::{Material, fresnel_dielectric, reflect, refract};
 use crate::math::{DVec3, Ray, Rgb, gamma, offset_origin};
@@ -80,14 +80,14 @@ impl RayState {
 pub struct Tracer<'w> {
     pub world: &'w World,
     pub stats: Stats,
+    /// Per light, the last opaque primitive that blocked a shadow ray to it: neighbouring
+    /// shadow rays are usually blocked by the same one, so it is tried before the BVH.
+    shadow_cache: Vec<Option<PrimRef>>,
 }
 
 impl<'w> Tracer<'w> {
     pub fn new(world: &'w World) -> Self {
-        Tracer {
-            world,
-            stats: Stats::default(),
-        }
+        Tracer { world, stats: Stats::default(), shadow_cache: vec![None; world.lights.len()] }
     }
 
     /// The colour seen along `ray`: step 1–5 of the contract's `intensity`.
@@ -359,7 +359,7 @@ impl<'w> Tracer<'w> {
                 _ => (to_light, f64::INFINITY),
             };
             self.stats.rays.shadow += 1;
-            let (vis, occluder) = self.transmittance::<R>(&Ray::new(origin, dir), t_max);
+            let (vis, occluder) = self.transmittance::<R>(li, &Ray::new(origin, dir), t_max);
             if R::RECORDS {
                 rec.shadow(ShadowRecord {
                     light: li,
@@ -388,8 +388,18 @@ impl<'w> Tracer<'w> {
     /// of transmission × colour of each transparent object passed (each object once). With
     /// a recording recorder the nearest opaque occluder is found, for the ray tree.
     #[inline]
-    fn transmittance<R: Recorder>(&self, ray: &Ray, t_max: f64) -> (Rgb, Option<u32>) {
+    fn transmittance<R: Recorder>(&mut self, light: usize, ray: &Ray, t_max: f64) -> (Rgb, Option<u32>) {
         let world = self.world;
+        // Any opaque occluder gives the same answer, so the cached one may answer first
+        // (not when recording: the tree names the nearest).
+        if !R::RECORDS {
+            if let Some(p) = self.shadow_cache[light] {
+                if world.geometry.intersect(p, ray, t_max).is_some() {
+                    return (Rgb::BLACK, Some(world.geometry.object(p)));
+                }
+            }
+        }
+        let mut blocker: Option<PrimRef> = None;
         let mut vis = Rgb::WHITE;
         let mut seen = [u32::MAX; 8];
         let mut n_seen = 0usize;
@@ -400,6 +410,7 @@ impl<'w> Tracer<'w> {
             if !mat.is_transparent() {
                 if !R::RECORDS {
                     nearest_opaque = Some((t, object));
+                    blocker = Some(prim);
                     return Visit::Stop;
                 }
                 if nearest_opaque.is_none_or(|(t0, _)| t < t0) {
@@ -417,6 +428,9 @@ impl<'w> Tracer<'w> {
             vis *= mat.shadow_filter();
             Visit::Continue
         });
+        if blocker.is_some() {
+            self.shadow_cache[light] = blocker;
+        }
         match nearest_opaque {
             Some((_, o)) => (Rgb::BLACK, Some(o)),
             None => (vis, None),

@@ -191,7 +191,7 @@ impl Geometry {
     }
 
     #[inline]
-    fn intersect(&self, p: PrimRef, ray: &Ray, t_max: f64) -> Option<LocalHit> {
+    pub fn intersect(&self, p: PrimRef, ray: &Ray, t_max: f64) -> Option<LocalHit> {
         let i = p.index();
         match p.kind() {
             PrimKind::Sphere => self.spheres[i].0.intersect(ray, t_max),

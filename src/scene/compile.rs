@@ -63,6 +63,18 @@ fn vec3(path: &str, v: Vec3) -> R<DVec3> {
     Ok(DVec3::from_array(v))
 }
 
+/// `vec3` for long lists: the path is only built when the value is bad.
+fn vec3_lazy(path: impl FnOnce() -> String, v: Vec3) -> R<DVec3> {
+    if v.iter().all(|c| c.is_finite() && c.abs() <= MAX_MAGNITUDE) { Ok(DVec3::from_array(v)) } else { vec3(&path(), v) }
+}
+
+/// `direction` for long lists: the path is only built when the value is bad.
+fn direction_lazy(path: impl Fn() -> String, v: Vec3) -> R<DVec3> {
+    let d = vec3_lazy(&path, v)?;
+    let len = d.length();
+    if len > 0.0 && len.is_finite() { Ok(d / len) } else { direction(&path(), v) }
+}
+
 fn direction(path: &str, v: Vec3) -> R<DVec3> {
     let d = vec3(path, v)?;
     let len = d.length();
@@ -446,7 +458,7 @@ fn object(path: &str, o: &ObjectDesc, id: u32, geo: &mut Geometry) -> R<()> {
                 .vertices
                 .iter()
                 .enumerate()
-                .map(|(i, v)| vec3(&format!("{}[{i}]", p("vertices")), *v))
+                .map(|(i, v)| vec3_lazy(|| format!("{}[{i}]", p("vertices")), *v))
                 .collect::<R<Vec<_>>>()?;
             if degenerate(v[0], v[1], v[2]) {
                 return Err(bad(
@@ -464,7 +476,7 @@ fn object(path: &str, o: &ObjectDesc, id: u32, geo: &mut Geometry) -> R<()> {
                 .positions
                 .iter()
                 .enumerate()
-                .map(|(i, v)| vec3(&format!("{}[{i}]", p("positions")), *v))
+                .map(|(i, v)| vec3_lazy(|| format!("{}[{i}]", p("positions")), *v))
                 .collect::<R<Vec<_>>>()?;
             for (i, t) in m.triangles.iter().enumerate() {
                 for (k, &ix) in t.iter().enumerate() {
@@ -495,7 +507,7 @@ fn object(path: &str, o: &ObjectDesc, id: u32, geo: &mut Geometry) -> R<()> {
                     Some(
                         ns.iter()
                             .enumerate()
-                            .map(|(i, n)| direction(&format!("{}[{i}]", p("normals")), *n))
+                            .map(|(i, n)| direction_lazy(|| format!("{}[{i}]", p("normals")), *n))
                             .collect::<R<Vec<_>>>()?,
                     )
                 }

@@ -1,0 +1,10 @@
+//! Benchmark scenes (the SPD sphereflake, a generated million-triangle mesh), their POV-Ray
+//! twins, and `raytree bench`: the figures of BENCHMARKS.md.
+
+mod pov;
+mod run;
+mod scenes;
+
+pub use pov::to_pov;
+pub use run::{run, BenchOptions};
+pub use scenes::{bumpy_sphere_mesh, sphereflake, sphereflake_count};
