@@ -153,21 +153,56 @@ pub fn stress_command(mesh_rays: u64) -> Result<(), CliError> {
 
 /// `raytree bench`: the benchmark tables on stdout.
 pub fn bench_command(quick: bool, repeat: u32) -> Result<(), CliError> {
-    let opts = crate::bench::BenchOptions { quick, repeat: if quick { 1 } else { repeat } };
+    let opts = crate::bench::BenchOptions {
+        quick,
+        repeat: if quick { 1 } else { repeat },
+    };
     print!("{}", crate::bench::run(&opts));
     Ok(())
 }
 
 /// `raytree generate`: the sphereflake scene as JSON, and optionally for POV-Ray.
-pub fn generate_command(level: u32, width: u32, height: u32, out: &Path, pov: Option<&Path>) -> Result<(), CliError> {
+pub fn generate_command(
+    level: u32,
+    width: u32,
+    height: u32,
+    out: &Path,
+    pov: Option<&Path>,
+) -> Result<(), CliError> {
     if level > 6 {
-        return Err(CliError::Usage(format!("--level must be <= 6 (got {level})")));
+        return Err(CliError::Usage(format!(
+            "--level must be <= 6 (got {level})"
+        )));
     }
     let scene = crate::bench::sphereflake(level, width, height);
-    let write = |p: &Path, text: String| std::fs::write(p, text).map_err(|source| CliError::Io { path: p.display().to_string(), source });
-    write(out, serde_json::to_string(&scene).map_err(|e| CliError::Other(e.to_string()))? + "\n")?;
+    let write = |p: &Path, text: String| {
+        std::fs::write(p, text).map_err(|source| CliError::Io {
+            path: p.display().to_string(),
+            source,
+        })
+    };
+    write(
+        out,
+        serde_json::to_string(&scene).map_err(|e| CliError::Other(e.to_string()))? + "\n",
+    )?;
     if let Some(p) = pov {
         write(p, crate::bench::to_pov(&scene).map_err(CliError::Other)?)?;
     }
     Ok(())
+}
+
+/// `raytree pov SCENE -o OUT.pov`: the scene for POV-Ray (after validating it).
+pub fn pov_command(scene: &Path, out: &Path) -> Result<(), CliError> {
+    load_scene(scene)?;
+    let text = std::fs::read_to_string(scene).map_err(|source| CliError::Io {
+        path: scene.display().to_string(),
+        source,
+    })?;
+    let v: serde_json::Value =
+        serde_json::from_str(&text).map_err(|e| CliError::Other(e.to_string()))?;
+    let pov = crate::bench::to_pov(&v).map_err(CliError::Other)?;
+    std::fs::write(out, pov).map_err(|source| CliError::Io {
+        path: out.display().to_string(),
+        source,
+    })
 }

@@ -56,6 +56,12 @@ enum Command {
         #[arg(long)]
         pov: Option<PathBuf>,
     },
+    /// Write a scene (spheres, planes, boxes, point lights) in POV-Ray 3.7's language.
+    Pov {
+        scene: PathBuf,
+        #[arg(short, long)]
+        output: PathBuf,
+    },
     /// Print the ray tree of one pixel as JSON.
     Trace {
         scene: PathBuf,
@@ -92,10 +98,15 @@ fn main() {
         ),
         Some(Command::Trace { scene, pixel }) => raytree::cli::trace_command(&scene, &pixel),
         Some(Command::Stress { mesh_rays }) => raytree::cli::stress_command(mesh_rays),
+        Some(Command::Pov { scene, output }) => raytree::cli::pov_command(&scene, &output),
         Some(Command::Bench { quick, repeat }) => raytree::cli::bench_command(quick, repeat),
-        Some(Command::Generate { level, width, height, output, pov }) => {
-            raytree::cli::generate_command(level, width, height, &output, pov.as_deref())
-        }
+        Some(Command::Generate {
+            level,
+            width,
+            height,
+            output,
+            pov,
+        }) => raytree::cli::generate_command(level, width, height, &output, pov.as_deref()),
     };
     if let Err(e) = result {
         eprintln!("error: {e}");

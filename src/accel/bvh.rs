@@ -4,7 +4,7 @@
 //! itself runs in f64 on the widened box, so the tree can only ever visit more, never fewer,
 //! primitives than an exact f64 box would — it cannot change a hit.
 
-use crate::math::{gamma, Aabb, DVec3, Ray};
+use crate::math::{Aabb, DVec3, Ray, gamma};
 
 const BINS: usize = 16;
 const MAX_LEAF: usize = 4;
@@ -37,7 +37,11 @@ impl SlabRay {
     #[inline]
     fn new(r: &Ray) -> Self {
         let inv = r.inv_dir.to_array();
-        SlabRay { o: r.origin.to_array(), inv, near: inv.map(|v| v.is_sign_negative() as usize) }
+        SlabRay {
+            o: r.origin.to_array(),
+            inv,
+            near: inv.map(|v| v.is_sign_negative() as usize),
+        }
     }
 }
 
@@ -70,7 +74,10 @@ fn widen(b: &Aabb) -> ([f32; 3], [f32; 3]) {
         let f = v as f32;
         if (f as f64) < v { f.next_up() } else { f }
     };
-    ([down(b.min.x), down(b.min.y), down(b.min.z)], [up(b.max.x), up(b.max.y), up(b.max.z)])
+    (
+        [down(b.min.x), down(b.min.y), down(b.min.z)],
+        [up(b.max.x), up(b.max.y), up(b.max.z)],
+    )
 }
 
 /// What an any-hit callback tells the traversal.
@@ -95,20 +102,35 @@ struct Item {
 
 /// A subtree under construction (before flattening).
 enum Build {
-    Leaf { bounds: Aabb, items: Vec<u32> },
-    Interior { bounds: Aabb, children: Box<(Build, Build)> },
+    Leaf {
+        bounds: Aabb,
+        items: Vec<u32>,
+    },
+    Interior {
+        bounds: Aabb,
+        children: Box<(Build, Build)>,
+    },
 }
 
 impl Bvh {
     /// Build over `bounds`; returns the tree and the slot order (slot → input index).
     pub fn build(bounds: &[Aabb]) -> (Self, Vec<u32>) {
-        let mut items: Vec<Item> =
-            bounds.iter().enumerate().map(|(i, b)| Item { bounds: *b, centroid: b.centroid(), index: i as u32 }).collect();
+        let mut items: Vec<Item> = bounds
+            .iter()
+            .enumerate()
+            .map(|(i, b)| Item {
+                bounds: *b,
+                centroid: b.centroid(),
+                index: i as u32,
+            })
+            .collect();
         if items.is_empty() {
             return (Bvh::default(), Vec::new());
         }
         let tree = build_rec(&mut items, 0);
-        let mut bvh = Bvh { nodes: Vec::with_capacity(2 * bounds.len() / MAX_LEAF + 1) };
+        let mut bvh = Bvh {
+            nodes: Vec::with_capacity(2 * bounds.len() / MAX_LEAF + 1),
+        };
         let mut order = Vec::with_capacity(bounds.len());
         bvh.flatten(tree, &mut order);
         (bvh, order)
@@ -118,13 +140,21 @@ impl Bvh {
         match b {
             Build::Leaf { bounds, items } => {
                 let (min, max) = widen(&bounds);
-                self.nodes.push(Node { b: [min, max], offset: order.len() as u32, count: items.len() as u32 });
+                self.nodes.push(Node {
+                    b: [min, max],
+                    offset: order.len() as u32,
+                    count: items.len() as u32,
+                });
                 order.extend(items);
             }
             Build::Interior { bounds, children } => {
                 let (min, max) = widen(&bounds);
                 let idx = self.nodes.len();
-                self.nodes.push(Node { b: [min, max], offset: 0, count: 0 });
+                self.nodes.push(Node {
+                    b: [min, max],
+                    offset: 0,
+                    count: 0,
+                });
                 let (l, r) = *children;
                 self.flatten(l, order);
                 self.nodes[idx].offset = self.nodes.len() as u32;
@@ -150,8 +180,15 @@ impl Bvh {
     /// boxes are tested before descending: the nearer is visited first and a missed one is
     /// never fetched again; a popped node whose entry is beyond the current hit is skipped.
     #[inline]
-    pub fn closest(&self, ray: &Ray, mut t_max: f64, mut hit: impl FnMut(u32, f64) -> Option<f64>) -> f64 {
-        let Some(root) = self.nodes.first() else { return t_max };
+    pub fn closest(
+        &self,
+        ray: &Ray,
+        mut t_max: f64,
+        mut hit: impl FnMut(u32, f64) -> Option<f64>,
+    ) -> f64 {
+        let Some(root) = self.nodes.first() else {
+            return t_max;
+        };
         let r = SlabRay::new(ray);
         if root.enter(&r, t_max).is_none() {
             return t_max;
@@ -169,7 +206,10 @@ impl Bvh {
                 }
             } else {
                 let (a, b) = (node + 1, n.offset as usize);
-                let (ta, tb) = (self.nodes[a].enter(&r, t_max), self.nodes[b].enter(&r, t_max));
+                let (ta, tb) = (
+                    self.nodes[a].enter(&r, t_max),
+                    self.nodes[b].enter(&r, t_max),
+                );
                 match (ta, tb) {
                     (Some(x), Some(y)) => {
                         let (near, far, tf) = if x <= y { (a, b, y) } else { (b, a, x) };
@@ -204,29 +244,44 @@ impl Bvh {
     }
 
     /// Every slot whose leaf box the segment (0, t_max) touches, until `visit` says stop.
-    /// Returns true if it stopped early.
+    /// Returns true if it stopped early. Children's boxes are tested before descending, so
+    /// a missed subtree is never fetched.
     #[inline]
     pub fn any(&self, ray: &Ray, t_max: f64, mut visit: impl FnMut(u32) -> Visit) -> bool {
-        if self.nodes.is_empty() {
+        let Some(root) = self.nodes.first() else {
+            return false;
+        };
+        let r = SlabRay::new(ray);
+        if root.enter(&r, t_max).is_none() {
             return false;
         }
-        let r = SlabRay::new(ray);
         let mut stack = [0u32; MAX_DEPTH];
         let mut sp = 0usize;
         let mut node = 0usize;
         loop {
             let n = &self.nodes[node];
-            if n.enter(&r, t_max).is_some() {
-                if n.count > 0 {
-                    for slot in n.offset..n.offset + n.count {
-                        if let Visit::Stop = visit(slot) {
-                            return true;
-                        }
+            if n.count > 0 {
+                for slot in n.offset..n.offset + n.count {
+                    if let Visit::Stop = visit(slot) {
+                        return true;
                     }
-                } else {
-                    stack[sp] = n.offset;
-                    sp += 1;
-                    node += 1;
+                }
+            } else {
+                let (a, b) = (node + 1, n.offset as usize);
+                let (ha, hb) = (
+                    self.nodes[a].enter(&r, t_max).is_some(),
+                    self.nodes[b].enter(&r, t_max).is_some(),
+                );
+                if ha {
+                    if hb {
+                        stack[sp] = b as u32;
+                        sp += 1;
+                    }
+                    node = a;
+                    continue;
+                }
+                if hb {
+                    node = b;
                     continue;
                 }
             }
@@ -242,7 +297,11 @@ impl Bvh {
 fn build_rec(items: &mut [Item], depth: usize) -> Build {
     let bounds = items.iter().fold(Aabb::EMPTY, |b, it| b.union(it.bounds));
     let n = items.len();
-    let split = if n <= MAX_LEAF || depth >= MAX_DEPTH - 2 { None } else { sah_split(items, &bounds) };
+    let split = if n <= MAX_LEAF || depth >= MAX_DEPTH - 2 {
+        None
+    } else {
+        sah_split(items, &bounds)
+    };
     let split = match split {
         Some(s) => Some(s),
         // Many primitives with coincident centroids (no SAH split exists): halve by count so
@@ -251,15 +310,24 @@ fn build_rec(items: &mut [Item], depth: usize) -> Build {
         None => None,
     };
     let Some((_, mid)) = split else {
-        return Build::Leaf { bounds, items: items.iter().map(|it| it.index).collect() };
+        return Build::Leaf {
+            bounds,
+            items: items.iter().map(|it| it.index).collect(),
+        };
     };
     let (left, right) = items.split_at_mut(mid);
     let (l, r) = if n >= PARALLEL_MIN {
-        rayon::join(|| build_rec(left, depth + 1), || build_rec(right, depth + 1))
+        rayon::join(
+            || build_rec(left, depth + 1),
+            || build_rec(right, depth + 1),
+        )
     } else {
         (build_rec(left, depth + 1), build_rec(right, depth + 1))
     };
-    Build::Interior { bounds, children: Box::new((l, r)) }
+    Build::Interior {
+        bounds,
+        children: Box::new((l, r)),
+    }
 }
 
 /// Best binned-SAH split of `items` (reordered in place): the axis and the index where the
@@ -312,7 +380,12 @@ fn sah_split(items: &mut [Item], bounds: &Aabb) -> Option<(usize, usize)> {
     }
     let parent_area = bounds.surface_area();
     let n = items.len();
-    let split_cost = TRAVERSAL_COST + if parent_area > 0.0 { best.0 / parent_area } else { n as f64 };
+    let split_cost = TRAVERSAL_COST
+        + if parent_area > 0.0 {
+            best.0 / parent_area
+        } else {
+            n as f64
+        };
     // A leaf when splitting does not pay, but only for small sets: big leaves cost more in
     // practice than the SAH's linear model says.
     if best.0.is_infinite() || (split_cost >= n as f64 && n <= MAX_LEAF * 4) {
@@ -358,8 +431,14 @@ mod tests {
             let o = DVec3::new(rng.next_f64(), rng.next_f64(), rng.next_f64()) * 30.0 - 15.0;
             let d = (DVec3::new(rng.next_f64(), rng.next_f64(), rng.next_f64()) - 0.5).normalize();
             let r = Ray::new(o, d);
-            let brute = s.iter().filter_map(|s| s.intersect(&r, f64::INFINITY)).map(|h| h.t).fold(f64::INFINITY, f64::min);
-            let fast = bvh.closest(&r, f64::INFINITY, |i, tm| slots[i as usize].intersect(&r, tm).map(|h| h.t));
+            let brute = s
+                .iter()
+                .filter_map(|s| s.intersect(&r, f64::INFINITY))
+                .map(|h| h.t)
+                .fold(f64::INFINITY, f64::min);
+            let fast = bvh.closest(&r, f64::INFINITY, |i, tm| {
+                slots[i as usize].intersect(&r, tm).map(|h| h.t)
+            });
             assert_eq!(brute, fast);
         }
     }
@@ -369,7 +448,10 @@ mod tests {
         let s = spheres(200);
         let (bvh, slots) = build(&s);
         let r = Ray::new(DVec3::new(-15.0, 0.0, 0.0), DVec3::X);
-        let brute = s.iter().filter(|s| s.intersect(&r, f64::INFINITY).is_some()).count();
+        let brute = s
+            .iter()
+            .filter(|s| s.intersect(&r, f64::INFINITY).is_some())
+            .count();
         let mut seen = 0;
         bvh.any(&r, f64::INFINITY, |i| {
             seen += slots[i as usize].intersect(&r, f64::INFINITY).is_some() as usize;
@@ -394,7 +476,10 @@ mod tests {
 
     #[test]
     fn f32_boxes_contain_their_f64_boxes() {
-        let b = Aabb::new(DVec3::new(1e6 + 0.1, -0.3, 1e-30), DVec3::new(1e6 + 0.2, 0.7, 3.0));
+        let b = Aabb::new(
+            DVec3::new(1e6 + 0.1, -0.3, 1e-30),
+            DVec3::new(1e6 + 0.2, 0.7, 3.0),
+        );
         let (min, max) = widen(&b);
         for i in 0..3 {
             assert!((min[i] as f64) <= b.min[i] && (max[i] as f64) >= b.max[i]);

@@ -6,5 +6,5 @@ mod run;
 mod scenes;
 
 pub use pov::to_pov;
-pub use run::{run, BenchOptions};
+pub use run::{BenchOptions, run};
 pub use scenes::{bumpy_sphere_mesh, sphereflake, sphereflake_count};

@@ -24,13 +24,19 @@ pub fn to_pov(scene: &Value) -> Result<String, String> {
     let aspect = w / h;
     let fov_y = num(cam, "fov_y", 40.0);
     // POV-Ray's `angle` is the horizontal field of view.
-    let angle = 2.0 * (aspect * (fov_y.to_radians() / 2.0).tan()).atan().to_degrees();
+    let angle = 2.0
+        * (aspect * (fov_y.to_radians() / 2.0).tan())
+            .atan()
+            .to_degrees();
     let render = &scene["render"];
     let max_depth = render.get("max_depth").and_then(Value::as_u64).unwrap_or(5);
     let min_weight = num(render, "min_weight", 0.001);
     let ambient = scene.get("ambient").map(v3).unwrap_or([0.1; 3]);
     let background = scene.get("background").map(v3).unwrap_or([0.0; 3]);
-    let _ = writeln!(s, "// Generated from a raytree scene (raytree generate --pov).\n#version 3.7;");
+    let _ = writeln!(
+        s,
+        "// Generated from a raytree scene (raytree generate --pov).\n#version 3.7;"
+    );
     let _ = writeln!(
         s,
         "global_settings {{ assumed_gamma 1.0 max_trace_level {} adc_bailout {} ambient_light rgb {} }}",
@@ -53,12 +59,22 @@ pub fn to_pov(scene: &Value) -> Result<String, String> {
         let color = l.get("color").map(v3).unwrap_or([1.0; 3]);
         match l["type"].as_str() {
             Some("point") => {
-                let _ = writeln!(s, "light_source {{ {} color rgb {} }}", vec(v3(&l["position"])), vec(color));
+                let _ = writeln!(
+                    s,
+                    "light_source {{ {} color rgb {} }}",
+                    vec(v3(&l["position"])),
+                    vec(color)
+                );
             }
             Some("directional") => {
                 let d = v3(&l["direction"]);
                 let far = [-d[0] * 1e6, -d[1] * 1e6, -d[2] * 1e6];
-                let _ = writeln!(s, "light_source {{ {} color rgb {} parallel point_at <0, 0, 0> }}", vec(far), vec(color));
+                let _ = writeln!(
+                    s,
+                    "light_source {{ {} color rgb {} parallel point_at <0, 0, 0> }}",
+                    vec(far),
+                    vec(color)
+                );
             }
             other => return Err(format!("light type {other:?} is not supported")),
         }
@@ -72,7 +88,10 @@ pub fn to_pov(scene: &Value) -> Result<String, String> {
             Some(t) => {
                 let size = num(t, "size", 1.0);
                 let c = t["colors"].as_array().cloned().unwrap_or_default();
-                let (a, b) = (c.first().map(v3).unwrap_or([1.0; 3]), c.get(1).map(v3).unwrap_or([0.0; 3]));
+                let (a, b) = (
+                    c.first().map(v3).unwrap_or([1.0; 3]),
+                    c.get(1).map(v3).unwrap_or([0.0; 3]),
+                );
                 let mul = |x: [f64; 3]| [x[0] * color[0], x[1] * color[1], x[2] * color[2]];
                 // Nudged so a plane on a cell boundary reads the cell below, as raytree does.
                 format!(
@@ -82,7 +101,10 @@ pub fn to_pov(scene: &Value) -> Result<String, String> {
                     size * 1e-4
                 )
             }
-            None if kt > 0.0 => format!("pigment {{ rgbt <{}, {}, {}, {kt}> }}", color[0], color[1], color[2]),
+            None if kt > 0.0 => format!(
+                "pigment {{ rgbt <{}, {}, {}, {kt}> }}",
+                color[0], color[1], color[2]
+            ),
             None => format!("pigment {{ rgb {} }}", vec(color)),
         };
         let ks = num(m, "specular", 0.0);
@@ -105,29 +127,62 @@ pub fn to_pov(scene: &Value) -> Result<String, String> {
         } else {
             String::new()
         };
-        let _ = writeln!(s, "#declare M_{} = material {{ texture {{ {pigment} finish {{ {finish} }} }}{interior} }}", ident(name));
+        let _ = writeln!(
+            s,
+            "#declare M_{} = material {{ texture {{ {pigment} finish {{ {finish} }} }}{interior} }}",
+            ident(name)
+        );
     }
-    for (i, o) in scene["objects"].as_array().into_iter().flatten().enumerate() {
-        let mat = format!("material {{ M_{} }}", ident(o["material"].as_str().unwrap_or("")));
+    for (i, o) in scene["objects"]
+        .as_array()
+        .into_iter()
+        .flatten()
+        .enumerate()
+    {
+        let mat = format!(
+            "material {{ M_{} }}",
+            ident(o["material"].as_str().unwrap_or(""))
+        );
         match o["type"].as_str() {
             Some("sphere") => {
-                let _ = writeln!(s, "sphere {{ {}, {} {mat} }}", vec(v3(&o["center"])), num(o, "radius", 1.0));
+                let _ = writeln!(
+                    s,
+                    "sphere {{ {}, {} {mat} }}",
+                    vec(v3(&o["center"])),
+                    num(o, "radius", 1.0)
+                );
             }
             Some("plane") => {
                 let n = v3(&o["normal"]);
                 let len = (n[0] * n[0] + n[1] * n[1] + n[2] * n[2]).sqrt();
                 let un = [n[0] / len, n[1] / len, n[2] / len];
-                let _ = writeln!(s, "plane {{ {}, {} {mat} }}", vec(un), -num(o, "offset", 0.0) / len);
+                let _ = writeln!(
+                    s,
+                    "plane {{ {}, {} {mat} }}",
+                    vec(un),
+                    -num(o, "offset", 0.0) / len
+                );
             }
             Some("box") => {
-                let _ = writeln!(s, "box {{ {}, {} {mat} }}", vec(v3(&o["min"])), vec(v3(&o["max"])));
+                let _ = writeln!(
+                    s,
+                    "box {{ {}, {} {mat} }}",
+                    vec(v3(&o["min"])),
+                    vec(v3(&o["max"]))
+                );
             }
-            other => return Err(format!("objects[{i}]: type {other:?} is not supported by the POV-Ray writer")),
+            other => {
+                return Err(format!(
+                    "objects[{i}]: type {other:?} is not supported by the POV-Ray writer"
+                ));
+            }
         }
     }
     Ok(s)
 }
 
 fn ident(name: &str) -> String {
-    name.chars().map(|c| if c.is_ascii_alphanumeric() { c } else { '_' }).collect()
+    name.chars()
+        .map(|c| if c.is_ascii_alphanumeric() { c } else { '_' })
+        .collect()
 }

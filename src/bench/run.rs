@@ -2,12 +2,12 @@
 
 use super::{bumpy_sphere_mesh, sphereflake, sphereflake_count};
 use crate::accel::{Bvh, Visit};
+use crate::math::Rgb;
 use crate::math::{Aabb, DVec3, Ray, Rng};
 use crate::render::record::{HitRecord, NodeStart, Recorder, ShadowRecord, Termination};
-use crate::render::{render, render_with, World};
+use crate::render::{World, render, render_with};
 use crate::scene::desc::{MeshDesc, ObjectDesc, SceneDesc};
 use crate::scene::{Limits, Scene};
-use crate::math::Rgb;
 use rayon::prelude::*;
 use std::fmt::Write;
 use std::time::Instant;
@@ -71,7 +71,11 @@ impl Recorder for OpaqueRecorder {
 pub fn run(opts: &BenchOptions) -> String {
     let mut out = String::new();
     let threads = rayon::current_num_threads();
-    let _ = writeln!(out, "raytree bench: {threads} threads, best of {}\n", opts.repeat);
+    let _ = writeln!(
+        out,
+        "raytree bench: {threads} threads, best of {}\n",
+        opts.repeat
+    );
     mesh_section(opts, &mut out);
     scenes_section(opts, &mut out);
     scaling_section(opts, &mut out);
@@ -89,11 +93,21 @@ fn mesh_section(opts: &BenchOptions, out: &mut String) {
         "objects": []
     }))
     .expect("bench scene");
-    desc.objects.push(ObjectDesc::Mesh(MeshDesc { positions: pos, triangles: tris, normals: None, material: "m".into(), name: None }));
-    let (compile_s, scene) = best_of(1, || Scene::from_desc(desc.clone(), &Limits::default()).expect("mesh scene"));
+    desc.objects.push(ObjectDesc::Mesh(MeshDesc {
+        positions: pos,
+        triangles: tris,
+        normals: None,
+        material: "m".into(),
+        name: None,
+    }));
+    let (compile_s, scene) = best_of(1, || {
+        Scene::from_desc(desc.clone(), &Limits::default()).expect("mesh scene")
+    });
     let w = &scene.world;
     let g = &w.geometry;
-    let bounds: Vec<Aabb> = (0..g.tris.len()).map(|i| Aabb::from_points(g.tri_vertices(i))).collect();
+    let bounds: Vec<Aabb> = (0..g.tris.len())
+        .map(|i| Aabb::from_points(g.tri_vertices(i)))
+        .collect();
     let (build_s, _) = best_of(opts.repeat, || Bvh::build(&bounds));
     let bytes = g.tris.len() * std::mem::size_of::<crate::render::world::Tri>()
         + g.positions.len() * std::mem::size_of::<DVec3>()
@@ -101,28 +115,79 @@ fn mesh_section(opts: &BenchOptions, out: &mut String) {
         + g.prims.len() * 4;
     let _ = writeln!(out, "## Mesh: {ntri} triangles (bumpy sphere)\n");
     let _ = writeln!(out, "| figure | value |\n| --- | --- |");
-    let _ = writeln!(out, "| BVH build (binned SAH, parallel) | {:.3} s |", build_s);
-    let _ = writeln!(out, "| whole scene compile (validation + BVH) | {:.3} s |", compile_s);
-    let _ = writeln!(out, "| BVH nodes | {} ({} bytes each) |", g.bvh.node_count(), g.bvh.memory_bytes() / g.bvh.node_count().max(1));
-    let _ = writeln!(out, "| mesh + BVH memory | {:.1} bytes/triangle |", bytes as f64 / ntri as f64);
+    let _ = writeln!(
+        out,
+        "| BVH build (binned SAH, parallel) | {:.3} s |",
+        build_s
+    );
+    let _ = writeln!(
+        out,
+        "| whole scene compile (validation + BVH) | {:.3} s |",
+        compile_s
+    );
+    let _ = writeln!(
+        out,
+        "| BVH nodes | {} ({} bytes each) |",
+        g.bvh.node_count(),
+        g.bvh.memory_bytes() / g.bvh.node_count().max(1)
+    );
+    let _ = writeln!(
+        out,
+        "| mesh + BVH memory | {:.1} bytes/triangle |",
+        bytes as f64 / ntri as f64
+    );
 
     let side = if opts.quick { 256 } else { 1024 };
-    let cam = crate::camera::Camera::new(DVec3::new(0.0, 0.4, -3.2), DVec3::ZERO, DVec3::Y, 40.0, side, side);
+    let cam = crate::camera::Camera::new(
+        DVec3::new(0.0, 0.4, -3.2),
+        DVec3::ZERO,
+        DVec3::Y,
+        40.0,
+        side,
+        side,
+    );
     let (coh_s, hits) = best_of(opts.repeat, || {
         (0..side)
             .into_par_iter()
-            .map(|y| (0..side).filter(|&x| g.closest(&cam.ray(x as f64 + 0.5, y as f64 + 0.5), f64::INFINITY).is_some()).count())
+            .map(|y| {
+                (0..side)
+                    .filter(|&x| {
+                        g.closest(&cam.ray(x as f64 + 0.5, y as f64 + 0.5), f64::INFINITY)
+                            .is_some()
+                    })
+                    .count()
+            })
             .sum::<usize>()
     });
     let coherent = (side * side) as f64;
-    let _ = writeln!(out, "| closest hit, coherent camera rays | {:.2} M rays/s ({} of {} hit) |", coherent / coh_s / 1e6, hits, side * side);
+    let _ = writeln!(
+        out,
+        "| closest hit, coherent camera rays | {:.2} M rays/s ({} of {} hit) |",
+        coherent / coh_s / 1e6,
+        hits,
+        side * side
+    );
     let rays = random_rays(if opts.quick { 100_000 } else { 1_000_000 });
-    let (inc_s, _) = best_of(opts.repeat, || rays.par_iter().filter(|r| g.closest(r, f64::INFINITY).is_some()).count());
-    let _ = writeln!(out, "| closest hit, incoherent random rays | {:.2} M rays/s |", rays.len() as f64 / inc_s / 1e6);
-    let (any_s, _) = best_of(opts.repeat, || {
-        rays.par_iter().filter(|r| g.each_hit(r, f64::INFINITY, |_, _| Visit::Stop)).count()
+    let (inc_s, _) = best_of(opts.repeat, || {
+        rays.par_iter()
+            .filter(|r| g.closest(r, f64::INFINITY).is_some())
+            .count()
     });
-    let _ = writeln!(out, "| any hit, incoherent random rays | {:.2} M rays/s |\n", rays.len() as f64 / any_s / 1e6);
+    let _ = writeln!(
+        out,
+        "| closest hit, incoherent random rays | {:.2} M rays/s |",
+        rays.len() as f64 / inc_s / 1e6
+    );
+    let (any_s, _) = best_of(opts.repeat, || {
+        rays.par_iter()
+            .filter(|r| g.each_hit(r, f64::INFINITY, |_, _| Visit::Stop))
+            .count()
+    });
+    let _ = writeln!(
+        out,
+        "| any hit, incoherent random rays | {:.2} M rays/s |\n",
+        rays.len() as f64 / any_s / 1e6
+    );
 }
 
 /// Rays from a sphere of radius 3 towards random points within the unit ball.
@@ -144,50 +209,88 @@ fn random_rays(n: usize) -> Vec<Ray> {
 }
 
 fn render_figure(opts: &BenchOptions, w: &World) -> (f64, u64) {
-    let (s, img) = best_of(opts.repeat, || render(w, Default::default()).expect("not cancelled"));
+    let (s, img) = best_of(opts.repeat, || {
+        render(w, Default::default()).expect("not cancelled")
+    });
     (s, img.stats.rays.total())
 }
 
 fn scenes_section(opts: &BenchOptions, out: &mut String) {
-    let _ = writeln!(out, "## Scenes\n\n| scene | primitives | size | time | rays | M rays/s |\n| --- | --- | --- | --- | --- | --- |");
-    let sizes: &[(u32, u32)] = if opts.quick { &[(160, 120)] } else { &[(640, 480), (1280, 960)] };
+    let _ = writeln!(
+        out,
+        "## Scenes\n\n| scene | primitives | size | time | rays | M rays/s |\n| --- | --- | --- | --- | --- | --- |"
+    );
+    let sizes: &[(u32, u32)] = if opts.quick {
+        &[(160, 120)]
+    } else {
+        &[(640, 480), (1280, 960)]
+    };
     let levels: &[u32] = if opts.quick { &[3] } else { &[3, 4, 5] };
     for &level in levels {
         for &(w, h) in sizes {
             let s = compile(&sphereflake(level, w, h));
             let (t, rays) = render_figure(opts, &s.world);
-            let _ = writeln!(out, "| sphereflake {level} | {} | {w}×{h} | {t:.3} s | {rays} | {:.2} |", sphereflake_count(level) + 1, rays as f64 / t / 1e6);
+            let _ = writeln!(
+                out,
+                "| sphereflake {level} | {} | {w}×{h} | {t:.3} s | {rays} | {:.2} |",
+                sphereflake_count(level) + 1,
+                rays as f64 / t / 1e6
+            );
         }
     }
     let text = std::fs::read_to_string("scenes/whitted.json").unwrap_or_default();
     if let Ok(mut desc) = serde_json::from_str::<SceneDesc>(&text) {
-        (desc.camera.width, desc.camera.height) = if opts.quick { (192, 108) } else { (1920, 1080) };
+        (desc.camera.width, desc.camera.height) =
+            if opts.quick { (192, 108) } else { (1920, 1080) };
         let (w, h) = (desc.camera.width, desc.camera.height);
         if let Ok(s) = Scene::from_desc(desc, &Limits::default()) {
             let (t, rays) = render_figure(opts, &s.world);
-            let _ = writeln!(out, "| whitted | 3 | {w}×{h} | {t:.3} s | {rays} | {:.2} |", rays as f64 / t / 1e6);
+            let _ = writeln!(
+                out,
+                "| whitted | 3 | {w}×{h} | {t:.3} s | {rays} | {:.2} |",
+                rays as f64 / t / 1e6
+            );
         }
     }
     let _ = writeln!(out);
 }
 
 fn scaling_section(opts: &BenchOptions, out: &mut String) {
-    let _ = writeln!(out, "## Time against primitive count (sphereflake, 320×240)\n\n| level | spheres | time | µs per ray |\n| --- | --- | --- | --- |");
+    let _ = writeln!(
+        out,
+        "## Time against primitive count (sphereflake, 320×240)\n\n| level | spheres | time | µs per ray |\n| --- | --- | --- | --- |"
+    );
     let top = if opts.quick { 3 } else { 5 };
     for level in 0..=top {
         let s = compile(&sphereflake(level, 320, 240));
         let (t, rays) = render_figure(opts, &s.world);
-        let _ = writeln!(out, "| {level} | {} | {t:.4} s | {:.3} |", sphereflake_count(level), t / rays as f64 * 1e6 * rayon::current_num_threads() as f64);
+        let _ = writeln!(
+            out,
+            "| {level} | {} | {t:.4} s | {:.3} |",
+            sphereflake_count(level),
+            t / rays as f64 * 1e6 * rayon::current_num_threads() as f64
+        );
     }
     let _ = writeln!(out);
 }
 
 fn recorder_section(opts: &BenchOptions, out: &mut String) {
     let s = compile(&sphereflake(if opts.quick { 2 } else { 4 }, 640, 480));
-    let (t_no, _) = best_of(opts.repeat, || render(&s.world, Default::default()).expect("not cancelled"));
-    let (t_op, _) = best_of(opts.repeat, || render_with::<OpaqueRecorder>(&s.world, Default::default()).expect("not cancelled"));
-    let _ = writeln!(out, "## The cost of ray-tree recording on the render path (sphereflake 4, 640×480)\n");
+    let (t_no, _) = best_of(opts.repeat, || {
+        render(&s.world, Default::default()).expect("not cancelled")
+    });
+    let (t_op, _) = best_of(opts.repeat, || {
+        render_with::<OpaqueRecorder>(&s.world, Default::default()).expect("not cancelled")
+    });
+    let _ = writeln!(
+        out,
+        "## The cost of ray-tree recording on the render path (sphereflake 4, 640×480)\n"
+    );
     let _ = writeln!(out, "| recorder | time |\n| --- | --- |");
     let _ = writeln!(out, "| `NoRecord` (the render path) | {t_no:.3} s |");
-    let _ = writeln!(out, "| hooks as real calls that do nothing | {t_op:.3} s ({:+.1}%) |\n", (t_op / t_no - 1.0) * 100.0);
+    let _ = writeln!(
+        out,
+        "| hooks as real calls that do nothing | {t_op:.3} s ({:+.1}%) |\n",
+        (t_op / t_no - 1.0) * 100.0
+    );
 }

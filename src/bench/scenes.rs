@@ -1,4 +1,4 @@
-use serde_json::{json, Value};
+use serde_json::{Value, json};
 
 /// Spheres in the SPD "balls" (sphereflake) of `level`: 1 + 9 + … + 9^level.
 pub fn sphereflake_count(level: u32) -> usize {
@@ -13,7 +13,8 @@ pub fn sphereflake(level: u32, width: u32, height: u32) -> Value {
     spheres.push(json!({"type": "sphere", "center": root, "radius": 0.5, "material": "ball"}));
     let up = [0.0, 1.0, 0.0];
     grow(&mut spheres, root, 0.5, up, level);
-    let mut objects = vec![json!({"type": "plane", "normal": [0, 1, 0], "offset": 0, "material": "ground"})];
+    let mut objects =
+        vec![json!({"type": "plane", "normal": [0, 1, 0], "offset": 0, "material": "ground"})];
     objects.extend(spheres);
     json!({
         "camera": {"eye": [2.1, 1.7, -1.3], "look_at": [0, 0.45, 0], "up": [0, 1, 0], "fov_y": 45, "width": width, "height": height},
@@ -41,7 +42,11 @@ fn norm(a: [f64; 3]) -> [f64; 3] {
     [a[0] / l, a[1] / l, a[2] / l]
 }
 fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
-    [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
+    [
+        a[1] * b[2] - a[2] * b[1],
+        a[2] * b[0] - a[0] * b[2],
+        a[0] * b[1] - a[1] * b[0],
+    ]
 }
 
 /// Nine children of a sphere at `c` with radius `r`, pointing along `axis`.
@@ -50,7 +55,11 @@ fn grow(out: &mut Vec<Value>, c: [f64; 3], r: f64, axis: [f64; 3], level: u32) {
         return;
     }
     let cr = r / 3.0;
-    let helper = if axis[0].abs() < 0.9 { [1.0, 0.0, 0.0] } else { [0.0, 0.0, 1.0] };
+    let helper = if axis[0].abs() < 0.9 {
+        [1.0, 0.0, 0.0]
+    } else {
+        [0.0, 0.0, 1.0]
+    };
     let u = norm(cross(axis, helper));
     let v = cross(axis, u);
     let mut dirs = Vec::with_capacity(9);
@@ -80,8 +89,14 @@ pub fn bumpy_sphere_mesh(rings: u32, segments: u32) -> (Vec<[f64; 3]>, Vec<[u32;
         let th = std::f64::consts::PI * i as f64 / rings as f64;
         for j in 0..segments {
             let ph = std::f64::consts::TAU * j as f64 / segments as f64;
-            let r = 1.0 + 0.04 * (7.0 * th).sin() * (9.0 * ph).cos() + 0.015 * (31.0 * th + 3.0 * ph).sin();
-            pos.push([r * th.sin() * ph.cos(), r * th.cos(), r * th.sin() * ph.sin()]);
+            let r = 1.0
+                + 0.04 * (7.0 * th).sin() * (9.0 * ph).cos()
+                + 0.015 * (31.0 * th + 3.0 * ph).sin();
+            pos.push([
+                r * th.sin() * ph.cos(),
+                r * th.cos(),
+                r * th.sin() * ph.sin(),
+            ]);
         }
     }
     let mut tris = Vec::with_capacity((rings * segments * 2) as usize);

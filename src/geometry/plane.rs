@@ -25,7 +25,12 @@ impl Plane {
         if dn == 0.0 {
             return None;
         }
-        let t = -(ray.origin.dot(self.n) + self.c) / dn;
+        // 0 < num/dn < t_max decided without the division, which only a hit pays for.
+        let num = -(ray.origin.dot(self.n) + self.c);
+        if !(num * dn > 0.0 && num.abs() < t_max * dn.abs()) {
+            return None;
+        }
+        let t = num / dn;
         (t > 0.0 && t < t_max).then(|| LocalHit::at(t))
     }
 

@@ -40,7 +40,10 @@ pub fn render(world: &World, control: RenderControl<'_>) -> Result<Rendered, Can
 }
 
 /// `render` with another recorder per pixel (the benchmark uses this to price the hooks).
-pub fn render_with<R: Recorder + Default>(world: &World, control: RenderControl<'_>) -> Result<Rendered, Cancelled> {
+pub fn render_with<R: Recorder + Default>(
+    world: &World,
+    control: RenderControl<'_>,
+) -> Result<Rendered, Cancelled> {
     let (w, h) = (world.camera.width, world.camera.height);
     let tiles_x = w.div_ceil(TILE);
     let tiles_y = h.div_ceil(TILE);

@@ -8,7 +8,7 @@ pub mod world;
 
 pub use image::{
     Cancelled, PixelTree, RenderControl, Rendered, SampleTree, TreeTooLarge, pixel_color, render,
-    trace_pixel, trace_pixel_limited, render_with,
+    render_with, trace_pixel, trace_pixel_limited,
 };
 pub use record::{NoRecord, Node, RayTree, Recorder};
 pub use stats::Stats;

@@ -87,7 +87,11 @@ pub struct Tracer<'w> {
 
 impl<'w> Tracer<'w> {
     pub fn new(world: &'w World) -> Self {
-        Tracer { world, stats: Stats::default(), shadow_cache: vec![None; world.lights.len()] }
+        Tracer {
+            world,
+            stats: Stats::default(),
+            shadow_cache: vec![None; world.lights.len()],
+        }
     }
 
     /// The colour seen along `ray`: step 1–5 of the contract's `intensity`.
@@ -388,7 +392,12 @@ impl<'w> Tracer<'w> {
     /// of transmission × colour of each transparent object passed (each object once). With
     /// a recording recorder the nearest opaque occluder is found, for the ray tree.
     #[inline]
-    fn transmittance<R: Recorder>(&mut self, light: usize, ray: &Ray, t_max: f64) -> (Rgb, Option<u32>) {
+    fn transmittance<R: Recorder>(
+        &mut self,
+        light: usize,
+        ray: &Ray,
+        t_max: f64,
+    ) -> (Rgb, Option<u32>) {
         let world = self.world;
         // Any opaque occluder gives the same answer, so the cached one may answer first
         // (not when recording: the tree names the nearest).
@@ -398,6 +407,22 @@ impl<'w> Tracer<'w> {
                     return (Rgb::BLACK, Some(world.geometry.object(p)));
                 }
             }
+        }
+        // Nothing in the scene lets light through: the first hit decides, with no material
+        // lookups (the specialised path for opaque scenes).
+        if !R::RECORDS && !world.features.transmissive {
+            let mut blocker: Option<PrimRef> = None;
+            world.geometry.each_hit(ray, t_max, |prim, _| {
+                blocker = Some(prim);
+                Visit::Stop
+            });
+            return match blocker {
+                Some(p) => {
+                    self.shadow_cache[light] = Some(p);
+                    (Rgb::BLACK, Some(world.geometry.object(p)))
+                }
+                None => (Rgb::WHITE, None),
+            };
         }
         let mut blocker: Option<PrimRef> = None;
         let mut vis = Rgb::WHITE;

@@ -299,9 +299,14 @@ impl Geometry {
             PrimKind::Triangle => {
                 let t = &self.tris[i];
                 let v = self.tri_vertices(i);
-                let normals = self.smooth.get(t.object as usize).copied().flatten().map(|m| {
-                    t.v.map(|k| self.normals[(k - m.vertex_base + m.normal_base) as usize])
-                });
+                let normals = self
+                    .smooth
+                    .get(t.object as usize)
+                    .copied()
+                    .flatten()
+                    .map(|m| {
+                        t.v.map(|k| self.normals[(k - m.vertex_base + m.normal_base) as usize])
+                    });
                 triangle_surface(v, h.uv, normals)
             }
         }

@@ -65,14 +65,22 @@ fn vec3(path: &str, v: Vec3) -> R<DVec3> {
 
 /// `vec3` for long lists: the path is only built when the value is bad.
 fn vec3_lazy(path: impl FnOnce() -> String, v: Vec3) -> R<DVec3> {
-    if v.iter().all(|c| c.is_finite() && c.abs() <= MAX_MAGNITUDE) { Ok(DVec3::from_array(v)) } else { vec3(&path(), v) }
+    if v.iter().all(|c| c.is_finite() && c.abs() <= MAX_MAGNITUDE) {
+        Ok(DVec3::from_array(v))
+    } else {
+        vec3(&path(), v)
+    }
 }
 
 /// `direction` for long lists: the path is only built when the value is bad.
 fn direction_lazy(path: impl Fn() -> String, v: Vec3) -> R<DVec3> {
     let d = vec3_lazy(&path, v)?;
     let len = d.length();
-    if len > 0.0 && len.is_finite() { Ok(d / len) } else { direction(&path(), v) }
+    if len > 0.0 && len.is_finite() {
+        Ok(d / len)
+    } else {
+        direction(&path(), v)
+    }
 }
 
 fn direction(path: &str, v: Vec3) -> R<DVec3> {
@@ -538,7 +546,10 @@ fn add_mesh(
         if geo.smooth.len() <= id as usize {
             geo.smooth.resize(id as usize + 1, None);
         }
-        geo.smooth[id as usize] = Some(SmoothMesh { vertex_base: base as u32, normal_base: geo.normals.len() as u32 });
+        geo.smooth[id as usize] = Some(SmoothMesh {
+            vertex_base: base as u32,
+            normal_base: geo.normals.len() as u32,
+        });
         geo.normals.extend_from_slice(n);
     }
     for (i, t) in tris.iter().enumerate() {
