@@ -401,12 +401,11 @@ impl<'w> Tracer<'w> {
         let world = self.world;
         // Any opaque occluder gives the same answer, so the cached one may answer first
         // (not when recording: the tree names the nearest).
-        if !R::RECORDS {
-            if let Some(p) = self.shadow_cache[light] {
-                if world.geometry.intersect(p, ray, t_max).is_some() {
-                    return (Rgb::BLACK, Some(world.geometry.object(p)));
-                }
-            }
+        if !R::RECORDS
+            && let Some(p) = self.shadow_cache[light]
+            && world.geometry.intersect(p, ray, t_max).is_some()
+        {
+            return (Rgb::BLACK, Some(world.geometry.object(p)));
         }
         // Nothing in the scene lets light through: the first hit decides, with no material
         // lookups (the specialised path for opaque scenes).
