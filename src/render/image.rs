@@ -4,7 +4,7 @@
 use super::record::{NoRecord, Node, RayTree, Recorder};
 use super::stats::Stats;
 use super::tracer::{RayState, Tracer};
-use super::world::World;
+use super::world::{Adaptive, World};
 use crate::math::{Rgb, pixel_samples};
 use rayon::prelude::*;
 use serde::Serialize;
@@ -62,20 +62,27 @@ pub fn render_with<R: Recorder + Default>(
             let mut scratch = Vec::new();
             let mut out = Vec::with_capacity(((x1 - x0) * (y1 - y0)) as usize);
             let mut rec = R::default();
+            // Adaptive sampling shares each pixel corner with its neighbours: the tile's
+            // corner grid is traced once up front.
+            let cw = (x1 - x0 + 1) as usize;
+            let grid: Vec<Rgb> = match world.settings.adaptive {
+                Some(_) => (y0..=y1)
+                    .flat_map(|y| (x0..=x1).map(move |x| (x, y)))
+                    .map(|(x, y)| sample(&mut tracer, &mut rec, &mut |_, _, _| {}, x as f64, y as f64))
+                    .collect(),
+                None => Vec::new(),
+            };
             for y in y0..y1 {
                 // Checked per row as well, so that a heavy tile cannot hold up a cancel.
                 if control.cancel.is_some_and(|c| c.load(Ordering::Relaxed)) {
                     return Err(Cancelled);
                 }
                 for x in x0..x1 {
-                    out.push(shade_pixel(
-                        &mut tracer,
-                        x,
-                        y,
-                        &mut scratch,
-                        &mut rec,
-                        |_, _, _| {},
-                    ));
+                    let corners = (!grid.is_empty()).then(|| {
+                        let (i, j) = ((x - x0) as usize, (y - y0) as usize);
+                        [grid[j * cw + i], grid[j * cw + i + 1], grid[(j + 1) * cw + i], grid[(j + 1) * cw + i + 1]]
+                    });
+                    out.push(shade_pixel(&mut tracer, x, y, &mut scratch, &mut rec, corners, |_, _, _| {}));
                 }
             }
             let k = done.fetch_add(1, Ordering::Relaxed) + 1;
@@ -106,8 +113,10 @@ pub fn render_with<R: Recorder + Default>(
     })
 }
 
-/// The mean of the samples of pixel (x, y). `after_sample(px, py, colour)` runs after each
-/// sample so a recorder can collect it; the render path passes a no-op.
+/// The colour of pixel (x, y). `after_sample(position, colour)` runs after each sample so a
+/// recorder can collect it; the render path passes a no-op. Uniform sampling: the mean of
+/// the samples. Adaptive: `corners` are the pixel's corner samples when the caller already
+/// has them (shared with the neighbours in the render loop); otherwise they are traced here.
 #[inline]
 fn shade_pixel<R: Recorder>(
     tracer: &mut Tracer<'_>,
@@ -115,18 +124,81 @@ fn shade_pixel<R: Recorder>(
     y: u32,
     scratch: &mut Vec<u32>,
     rec: &mut R,
+    corners: Option<[Rgb; 4]>,
     mut after_sample: impl FnMut(&mut R, [f64; 2], Rgb),
 ) -> Rgb {
     let world = tracer.world;
     let s = world.settings;
+    if let Some(a) = s.adaptive {
+        let (fx, fy) = (x as f64, y as f64);
+        let c = match corners {
+            Some(c) => c,
+            None => [(0.0, 0.0), (1.0, 0.0), (0.0, 1.0), (1.0, 1.0)]
+                .map(|(dx, dy)| sample(tracer, rec, &mut after_sample, fx + dx, fy + dy)),
+        };
+        return refine(tracer, rec, &mut after_sample, a, (fx, fy, 1.0), c, 0);
+    }
     let mut sum = Rgb::BLACK;
     pixel_samples(s.samples, s.seed, x, y, scratch, |px, py| {
-        let ray = world.camera.ray(px, py);
-        let c = tracer.trace(&ray, RayState::primary(), rec);
-        after_sample(rec, [px, py], c);
-        sum += c;
+        sum += sample(tracer, rec, &mut after_sample, px, py);
     });
     sum * (1.0 / s.samples.count() as f64)
+}
+
+/// One primary ray through film position (px, py): a pure function of the position.
+#[inline]
+fn sample<R: Recorder>(
+    tracer: &mut Tracer<'_>,
+    rec: &mut R,
+    after_sample: &mut impl FnMut(&mut R, [f64; 2], Rgb),
+    px: f64,
+    py: f64,
+) -> Rgb {
+    let ray = tracer.world.camera.ray(px, py);
+    let c = tracer.trace(&ray, RayState::primary(), rec);
+    after_sample(rec, [px, py], c);
+    c
+}
+
+/// Largest difference between the corners in any sRGB-encoded channel (what a viewer sees).
+fn contrast(c: &[Rgb; 4]) -> f64 {
+    let mut worst = 0.0f64;
+    for k in 0..3 {
+        let v = c.map(|x| crate::film::srgb_encode(x.0[k].clamp(0.0, 1.0)));
+        let (lo, hi) = v.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), x| (lo.min(*x), hi.max(*x)));
+        worst = worst.max(hi - lo);
+    }
+    worst
+}
+
+/// The mean colour over the square (x0, y0, size) whose corner colours are `c` (top-left,
+/// top-right, bottom-left, bottom-right): the corners' mean where they agree, else the mean
+/// of its four quarters, each refined the same way (Whitted's and POV-Ray's method 2).
+fn refine<R: Recorder>(
+    tracer: &mut Tracer<'_>,
+    rec: &mut R,
+    after_sample: &mut impl FnMut(&mut R, [f64; 2], Rgb),
+    a: Adaptive,
+    (x0, y0, size): (f64, f64, f64),
+    c: [Rgb; 4],
+    level: u32,
+) -> Rgb {
+    if level >= a.levels || contrast(&c) <= a.threshold {
+        return (c[0] + c[1] + c[2] + c[3]) * 0.25;
+    }
+    let h = size * 0.5;
+    let top = sample(tracer, rec, after_sample, x0 + h, y0);
+    let left = sample(tracer, rec, after_sample, x0, y0 + h);
+    let mid = sample(tracer, rec, after_sample, x0 + h, y0 + h);
+    let right = sample(tracer, rec, after_sample, x0 + size, y0 + h);
+    let bottom = sample(tracer, rec, after_sample, x0 + h, y0 + size);
+    let q = [
+        refine(tracer, rec, after_sample, a, (x0, y0, h), [c[0], top, left, mid], level + 1),
+        refine(tracer, rec, after_sample, a, (x0 + h, y0, h), [top, c[1], mid, right], level + 1),
+        refine(tracer, rec, after_sample, a, (x0, y0 + h, h), [left, mid, c[2], bottom], level + 1),
+        refine(tracer, rec, after_sample, a, (x0 + h, y0 + h, h), [mid, right, bottom, c[3]], level + 1),
+    ];
+    (q[0] + q[1] + q[2] + q[3]) * 0.25
 }
 
 #[derive(Clone, Debug, Serialize, schemars::JsonSchema)]
@@ -191,6 +263,7 @@ fn trace_with(world: &World, x: u32, y: u32, mut tree: RayTree) -> PixelTree {
         y,
         &mut Vec::new(),
         &mut tree,
+        None,
         |t, position, color| {
             if let Some(ray) = t.take_root() {
                 samples.push(SampleTree {
@@ -218,6 +291,7 @@ pub fn pixel_color(world: &World, x: u32, y: u32) -> Rgb {
         y,
         &mut Vec::new(),
         &mut NoRecord,
+        None,
         |_, _, _| {},
     )
 }

@@ -16,6 +16,17 @@ pub struct Settings {
     pub min_weight: f64,
     pub samples: SamplePattern,
     pub seed: u64,
+    /// Contrast-driven refinement instead of uniform sampling.
+    pub adaptive: Option<Adaptive>,
+}
+
+/// Adaptive supersampling: a pixel is a square whose corners are sampled (and shared with
+/// its neighbours); a square whose corners differ by more than `threshold` (largest sRGB
+/// channel difference) is split in four, down to `levels` splits (4^levels sub-squares).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Adaptive {
+    pub threshold: f64,
+    pub levels: u32,
 }
 
 #[derive(Clone, Copy, Debug)]

@@ -11,7 +11,7 @@ use crate::geometry::{AxisBox, Plane, Polygon, Polyhedron, Quadric, Sphere};
 use crate::material::{Checker, Ior, Material};
 use crate::math::{Aabb, DVec3, Rgb, SamplePattern, gamma};
 use crate::render::world::{
-    Geometry, Light, LightKind, MAX_PRIMS_PER_KIND, ObjectInfo, Settings, SmoothMesh, Tri, World,
+    Adaptive, Geometry, Light, LightKind, MAX_PRIMS_PER_KIND, ObjectInfo, Settings, SmoothMesh, Tri, World,
 };
 use std::collections::HashMap;
 
@@ -305,7 +305,7 @@ fn settings(r: &RenderDesc, limits: &Limits) -> R<Settings> {
             format!("must be <= {} (got {})", limits.max_samples, r.samples),
         ));
     }
-    if let Some(a) = &r.adaptive {
+    let adaptive = if let Some(a) = &r.adaptive {
         positive("render.adaptive.threshold", a.threshold)?;
         if a.max_samples == 0 {
             return Err(bad(
@@ -319,12 +319,21 @@ fn settings(r: &RenderDesc, limits: &Limits) -> R<Settings> {
                 format!("must be <= {} (got {})", limits.max_samples, a.max_samples),
             ));
         }
-    }
+        // 4^levels sub-squares at most: the largest power of four within max_samples.
+        let mut levels = 0;
+        while 4u64.pow(levels + 1) <= a.max_samples as u64 {
+            levels += 1;
+        }
+        Some(Adaptive { threshold: a.threshold, levels })
+    } else {
+        None
+    };
     Ok(Settings {
         max_depth: r.max_depth,
         min_weight: r.min_weight,
         samples: SamplePattern::for_count(r.samples),
         seed: r.seed,
+        adaptive,
     })
 }
 
