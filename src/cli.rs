@@ -206,3 +206,48 @@ pub fn pov_command(scene: &Path, out: &Path) -> Result<(), CliError> {
         source,
     })
 }
+
+/// `raytree bench-error`: the error-against-time tables, CSV and plot.
+pub fn bench_error_command(quick: bool, out_dir: &Path) -> Result<(), CliError> {
+    use crate::bench::error;
+    let opts = if quick {
+        error::ErrorOptions {
+            width: 64,
+            height: 48,
+            reference_samples: 16,
+        }
+    } else {
+        error::ErrorOptions {
+            width: 200,
+            height: 150,
+            reference_samples: 256,
+        }
+    };
+    let start = Instant::now();
+    let runs = error::run(&opts);
+    let io = |p: std::path::PathBuf| {
+        move |source| CliError::Io {
+            path: p.display().to_string(),
+            source,
+        }
+    };
+    std::fs::create_dir_all(out_dir).map_err(io(out_dir.to_path_buf()))?;
+    let csv = out_dir.join("error.csv");
+    std::fs::write(&csv, error::csv(&runs)).map_err(io(csv.clone()))?;
+    let svg = out_dir.join("error.svg");
+    error::plot(&runs, &svg).map_err(CliError::Other)?;
+    println!(
+        "Reference: uniform {} samples per pixel (stratified), min_weight 0, max_depth >= 10; images {}x{}.\n",
+        opts.reference_samples, opts.width, opts.height
+    );
+    println!("{}", error::adaptive_verdict(&runs));
+    println!("{}", error::table(&runs));
+    eprintln!(
+        "{} runs in {:.1} s -> {} and {}",
+        runs.len(),
+        start.elapsed().as_secs_f64(),
+        csv.display(),
+        svg.display()
+    );
+    Ok(())
+}

@@ -41,6 +41,14 @@ enum Command {
         #[arg(long, default_value_t = 3)]
         repeat: u32,
     },
+    /// Run time against error: setting ladders against a high-sample reference; writes
+    /// OUT_DIR/error.csv and OUT_DIR/error.svg and prints the tables.
+    BenchError {
+        #[arg(long)]
+        quick: bool,
+        #[arg(long, default_value = "bench")]
+        out_dir: PathBuf,
+    },
     /// Write a generated benchmark scene: the SPD sphereflake of the given level.
     Generate {
         #[arg(long, default_value_t = 4)]
@@ -99,6 +107,9 @@ fn main() {
         Some(Command::Trace { scene, pixel }) => raytree::cli::trace_command(&scene, &pixel),
         Some(Command::Stress { mesh_rays }) => raytree::cli::stress_command(mesh_rays),
         Some(Command::Pov { scene, output }) => raytree::cli::pov_command(&scene, &output),
+        Some(Command::BenchError { quick, out_dir }) => {
+            raytree::cli::bench_error_command(quick, &out_dir)
+        }
         Some(Command::Bench { quick, repeat }) => raytree::cli::bench_command(quick, repeat),
         Some(Command::Generate {
             level,

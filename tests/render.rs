@@ -115,22 +115,37 @@ fn adaptive(name: &str, w: u32, h: u32, threshold: f64, max_samples: u32) -> Sce
     let mut desc: raytree::scene::SceneDesc = serde_json::from_str(&text).unwrap();
     desc.camera.width = w;
     desc.camera.height = h;
-    desc.render.adaptive = Some(raytree::scene::desc::AdaptiveDesc { threshold, max_samples });
+    desc.render.adaptive = Some(raytree::scene::desc::AdaptiveDesc {
+        threshold,
+        max_samples,
+    });
     Scene::from_desc(desc, &Default::default()).unwrap()
 }
 
 #[test]
 fn adaptive_sampling_is_deterministic_and_the_ray_tree_matches_it() {
     let s = adaptive("whitted.json", 40, 30, 0.05, 16);
-    let one = rayon::ThreadPoolBuilder::new().num_threads(1).build().unwrap().install(|| render(&s.world, Default::default()).unwrap());
-    let many = rayon::ThreadPoolBuilder::new().num_threads(4).build().unwrap().install(|| render(&s.world, Default::default()).unwrap());
+    let one = rayon::ThreadPoolBuilder::new()
+        .num_threads(1)
+        .build()
+        .unwrap()
+        .install(|| render(&s.world, Default::default()).unwrap());
+    let many = rayon::ThreadPoolBuilder::new()
+        .num_threads(4)
+        .build()
+        .unwrap()
+        .install(|| render(&s.world, Default::default()).unwrap());
     assert!(one.pixels == many.pixels);
     for y in 0..30 {
         for x in 0..40 {
             let t = trace_pixel(&s.world, x, y);
             assert_eq!(t.color, one.pixels[(y * 40 + x) as usize], "({x}, {y})");
             // 4 corners, plus 5 per split square: 1 split at level 0, up to 4 at level 1.
-            assert!([4, 9, 14, 19, 24, 29].contains(&t.samples.len()), "{}", t.samples.len());
+            assert!(
+                [4, 9, 14, 19, 24, 29].contains(&t.samples.len()),
+                "{}",
+                t.samples.len()
+            );
         }
     }
 }
@@ -146,5 +161,12 @@ fn adaptive_sampling_refines_only_where_the_picture_changes() {
     assert!(primary > corners && primary < 64 * 48 * 16, "{primary}");
     // With a threshold no contrast exceeds, nothing is refined: the corners alone.
     let flat = adaptive("whitted.json", 64, 48, 1.0, 16);
-    assert_eq!(render(&flat.world, Default::default()).unwrap().stats.rays.primary, corners);
+    assert_eq!(
+        render(&flat.world, Default::default())
+            .unwrap()
+            .stats
+            .rays
+            .primary,
+        corners
+    );
 }

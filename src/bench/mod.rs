@@ -1,6 +1,8 @@
 //! Benchmark scenes (the SPD sphereflake, a generated million-triangle mesh), their POV-Ray
 //! twins, and `raytree bench`: the figures of BENCHMARKS.md.
 
+pub mod error;
+pub mod metrics;
 mod pov;
 mod run;
 mod scenes;

@@ -80,7 +80,68 @@ pub fn run(opts: &BenchOptions) -> String {
     scenes_section(opts, &mut out);
     scaling_section(opts, &mut out);
     recorder_section(opts, &mut out);
+    specialised_section(opts, &mut out);
     out
+}
+
+/// The tracer's per-scene shortcuts against the general path (identical images, see
+/// tests/specialised.rs): shadow feelers not cast, and time.
+fn specialised_section(opts: &BenchOptions, out: &mut String) {
+    let _ = writeln!(
+        out,
+        "## Specialised paths against the general one (640×480)\n"
+    );
+    let _ = writeln!(
+        out,
+        "| scene | what is skipped | shadow rays general → specialised | time general → specialised |\n| --- | --- | --- | --- |"
+    );
+    let ball_and_box = serde_json::json!({
+        "camera": {"eye": [0, 2, -6], "look_at": [0, 0.8, 0], "up": [0, 1, 0], "fov_y": 45, "width": 640, "height": 480},
+        "lights": [{"type": "point", "position": [0, 8, -2]}, {"type": "point", "position": [-6, 3, -4], "color": [0.4, 0.4, 0.4]}],
+        "materials": {"m": {"color": [0.8, 0.3, 0.2], "specular": 0.3}, "floor": {"color": [0.8, 0.8, 0.8]}},
+        "objects": [
+            {"type": "plane", "normal": [0, 1, 0], "material": "floor"},
+            {"type": "sphere", "center": [-1, 1.01, 0], "radius": 1, "material": "m"},
+            {"type": "box", "min": [1.5, 0.01, -0.5], "max": [2.5, 1, 0.5], "material": "m"}
+        ]
+    });
+    let text = std::fs::read_to_string("scenes/polyhedra.json").unwrap_or_default();
+    let mut cases: Vec<(&str, &str, serde_json::Value)> = vec![
+        (
+            "ball and box over a floor",
+            "feelers from surfaces nothing can shadow; opaque shadow test",
+            ball_and_box,
+        ),
+        (
+            "sphereflake 3",
+            "opaque shadow test (no material lookups)",
+            sphereflake(3, 640, 480),
+        ),
+    ];
+    if let Ok(mut v) = serde_json::from_str::<serde_json::Value>(&text) {
+        v["render"]["samples"] = serde_json::json!(1);
+        cases.push(("polyhedra", "feelers from surfaces nothing can shadow", v));
+    }
+    for (name, what, v) in cases {
+        let s = compile(&v);
+        let mut general = s.world.clone();
+        general.features = crate::render::world::Features::general(general.objects.len());
+        let (tg, ig) = best_of(opts.repeat, || {
+            render(&general, Default::default()).expect("not cancelled")
+        });
+        let (ts, is) = best_of(opts.repeat, || {
+            render(&s.world, Default::default()).expect("not cancelled")
+        });
+        let _ = writeln!(
+            out,
+            "| {name} | {what} | {} → {} ({:+.0}%) | {tg:.3} s → {ts:.3} s ({:+.0}%) |",
+            ig.stats.rays.shadow,
+            is.stats.rays.shadow,
+            (is.stats.rays.shadow as f64 / ig.stats.rays.shadow.max(1) as f64 - 1.0) * 100.0,
+            (ts / tg - 1.0) * 100.0
+        );
+    }
+    let _ = writeln!(out);
 }
 
 fn mesh_section(opts: &BenchOptions, out: &mut String) {

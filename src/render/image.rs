@@ -5,7 +5,7 @@ use super::record::{NoRecord, Node, RayTree, Recorder};
 use super::stats::Stats;
 use super::tracer::{RayState, Tracer};
 use super::world::{Adaptive, World};
-use crate::math::{Rgb, pixel_samples};
+use crate::math::{Rgb, Rng, pixel_samples};
 use rayon::prelude::*;
 use serde::Serialize;
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
@@ -68,7 +68,20 @@ pub fn render_with<R: Recorder + Default>(
             let grid: Vec<Rgb> = match world.settings.adaptive {
                 Some(_) => (y0..=y1)
                     .flat_map(|y| (x0..=x1).map(move |x| (x, y)))
-                    .map(|(x, y)| sample(&mut tracer, &mut rec, &mut |_, _, _| {}, x as f64, y as f64))
+                    .map(|(x, y)| {
+                        let a = world.settings.adaptive.unwrap_or(Adaptive {
+                            threshold: 0.0,
+                            levels: 0,
+                        });
+                        adaptive_sample(
+                            &mut tracer,
+                            &mut rec,
+                            &mut |_, _, _| {},
+                            a,
+                            x as f64,
+                            y as f64,
+                        )
+                    })
                     .collect(),
                 None => Vec::new(),
             };
@@ -80,9 +93,22 @@ pub fn render_with<R: Recorder + Default>(
                 for x in x0..x1 {
                     let corners = (!grid.is_empty()).then(|| {
                         let (i, j) = ((x - x0) as usize, (y - y0) as usize);
-                        [grid[j * cw + i], grid[j * cw + i + 1], grid[(j + 1) * cw + i], grid[(j + 1) * cw + i + 1]]
+                        [
+                            grid[j * cw + i],
+                            grid[j * cw + i + 1],
+                            grid[(j + 1) * cw + i],
+                            grid[(j + 1) * cw + i + 1],
+                        ]
                     });
-                    out.push(shade_pixel(&mut tracer, x, y, &mut scratch, &mut rec, corners, |_, _, _| {}));
+                    out.push(shade_pixel(
+                        &mut tracer,
+                        x,
+                        y,
+                        &mut scratch,
+                        &mut rec,
+                        corners,
+                        |_, _, _| {},
+                    ));
                 }
             }
             let k = done.fetch_add(1, Ordering::Relaxed) + 1;
@@ -133,8 +159,9 @@ fn shade_pixel<R: Recorder>(
         let (fx, fy) = (x as f64, y as f64);
         let c = match corners {
             Some(c) => c,
-            None => [(0.0, 0.0), (1.0, 0.0), (0.0, 1.0), (1.0, 1.0)]
-                .map(|(dx, dy)| sample(tracer, rec, &mut after_sample, fx + dx, fy + dy)),
+            None => [(0.0, 0.0), (1.0, 0.0), (0.0, 1.0), (1.0, 1.0)].map(|(dx, dy)| {
+                adaptive_sample(tracer, rec, &mut after_sample, a, fx + dx, fy + dy)
+            }),
         };
         return refine(tracer, rec, &mut after_sample, a, (fx, fy, 1.0), c, 0);
     }
@@ -160,12 +187,47 @@ fn sample<R: Recorder>(
     c
 }
 
+/// The sample for lattice point (lx, ly) of the adaptive pattern. Each point is jittered
+/// within a quarter of the spacing of the level that created it, by a generator keyed by the
+/// point itself: neighbours sharing a corner see the same sample, and the regular lattice
+/// does not alias (a checkerboard at the horizon turns to noise, not moiré).
+#[inline]
+fn adaptive_sample<R: Recorder>(
+    tracer: &mut Tracer<'_>,
+    rec: &mut R,
+    after_sample: &mut impl FnMut(&mut R, [f64; 2], Rgb),
+    a: Adaptive,
+    lx: f64,
+    ly: f64,
+) -> Rgb {
+    let scale = (1u64 << a.levels) as f64;
+    // Exact: lattice coordinates are dyadic and well inside f64's integers.
+    let (ix, iy) = ((lx * scale) as u64, (ly * scale) as u64);
+    let tz = (ix | (1 << 40))
+        .trailing_zeros()
+        .min((iy | (1 << 40)).trailing_zeros())
+        .min(a.levels);
+    let spacing = (1u64 << tz) as f64 / scale;
+    let mut rng = Rng::for_pixel(
+        tracer.world.settings.seed ^ 0xADA9_71BE,
+        ix as u32,
+        iy as u32,
+    );
+    let jx = (rng.next_f64() - 0.5) * 0.5 * spacing;
+    let jy = (rng.next_f64() - 0.5) * 0.5 * spacing;
+    sample(tracer, rec, after_sample, lx + jx, ly + jy)
+}
+
 /// Largest difference between the corners in any sRGB-encoded channel (what a viewer sees).
 fn contrast(c: &[Rgb; 4]) -> f64 {
     let mut worst = 0.0f64;
     for k in 0..3 {
         let v = c.map(|x| crate::film::srgb_encode(x.0[k].clamp(0.0, 1.0)));
-        let (lo, hi) = v.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), x| (lo.min(*x), hi.max(*x)));
+        let (lo, hi) = v
+            .iter()
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), x| {
+                (lo.min(*x), hi.max(*x))
+            });
         worst = worst.max(hi - lo);
     }
     worst
@@ -187,16 +249,48 @@ fn refine<R: Recorder>(
         return (c[0] + c[1] + c[2] + c[3]) * 0.25;
     }
     let h = size * 0.5;
-    let top = sample(tracer, rec, after_sample, x0 + h, y0);
-    let left = sample(tracer, rec, after_sample, x0, y0 + h);
-    let mid = sample(tracer, rec, after_sample, x0 + h, y0 + h);
-    let right = sample(tracer, rec, after_sample, x0 + size, y0 + h);
-    let bottom = sample(tracer, rec, after_sample, x0 + h, y0 + size);
+    let top = adaptive_sample(tracer, rec, after_sample, a, x0 + h, y0);
+    let left = adaptive_sample(tracer, rec, after_sample, a, x0, y0 + h);
+    let mid = adaptive_sample(tracer, rec, after_sample, a, x0 + h, y0 + h);
+    let right = adaptive_sample(tracer, rec, after_sample, a, x0 + size, y0 + h);
+    let bottom = adaptive_sample(tracer, rec, after_sample, a, x0 + h, y0 + size);
     let q = [
-        refine(tracer, rec, after_sample, a, (x0, y0, h), [c[0], top, left, mid], level + 1),
-        refine(tracer, rec, after_sample, a, (x0 + h, y0, h), [top, c[1], mid, right], level + 1),
-        refine(tracer, rec, after_sample, a, (x0, y0 + h, h), [left, mid, c[2], bottom], level + 1),
-        refine(tracer, rec, after_sample, a, (x0 + h, y0 + h, h), [mid, right, bottom, c[3]], level + 1),
+        refine(
+            tracer,
+            rec,
+            after_sample,
+            a,
+            (x0, y0, h),
+            [c[0], top, left, mid],
+            level + 1,
+        ),
+        refine(
+            tracer,
+            rec,
+            after_sample,
+            a,
+            (x0 + h, y0, h),
+            [top, c[1], mid, right],
+            level + 1,
+        ),
+        refine(
+            tracer,
+            rec,
+            after_sample,
+            a,
+            (x0, y0 + h, h),
+            [left, mid, c[2], bottom],
+            level + 1,
+        ),
+        refine(
+            tracer,
+            rec,
+            after_sample,
+            a,
+            (x0 + h, y0 + h, h),
+            [mid, right, bottom, c[3]],
+            level + 1,
+        ),
     ];
     (q[0] + q[1] + q[2] + q[3]) * 0.25
 }

@@ -174,7 +174,17 @@ impl<'w> Tracer<'w> {
             None => mat.color,
         };
 
-        let local = self.local(ray, &surf.p, surf.p_err, ng, ns, mat, base, rec);
+        let local = self.local(
+            ray,
+            &surf.p,
+            surf.p_err,
+            ng,
+            ns,
+            mat,
+            base,
+            (!inside).then_some(object),
+            rec,
+        );
         rec.local(local);
         let mut color = local;
 
@@ -332,6 +342,9 @@ impl<'w> Tracer<'w> {
         ns: DVec3,
         mat: &Material,
         base: Rgb,
+        // The object hit from outside (None from inside: a solid can shadow its own inner
+        // surface, so the per-object shortcut below does not apply there).
+        outside_of: Option<u32>,
         rec: &mut R,
     ) -> Rgb {
         let world = self.world;
@@ -350,6 +363,16 @@ impl<'w> Tracer<'w> {
             if n_dot_l <= 0.0 {
                 continue;
             }
+            // Nothing can stand between this surface and this light (see scene::features):
+            // the feeler's answer is known without casting it.
+            let unshadowed = outside_of.is_some_and(|o| world.features.unshadowed(o, li));
+            if unshadowed && !R::RECORDS {
+                // WHITE × colour is the colour exactly: the same bits as the cast path.
+                local += Rgb::WHITE
+                    * light.color
+                    * self.diffuse_and_highlight(mat, base, n_dot_l, to_light, ns, view);
+                continue;
+            }
             let origin = offset_origin(*p, p_err, ng, to_light);
             let (dir, t_max) = match (light.kind, distance) {
                 (LightKind::Point { position }, Some(_)) => {
@@ -362,8 +385,12 @@ impl<'w> Tracer<'w> {
                 }
                 _ => (to_light, f64::INFINITY),
             };
-            self.stats.rays.shadow += 1;
-            let (vis, occluder) = self.transmittance::<R>(li, &Ray::new(origin, dir), t_max);
+            let (vis, occluder) = if unshadowed {
+                (Rgb::WHITE, None)
+            } else {
+                self.stats.rays.shadow += 1;
+                self.transmittance::<R>(li, &Ray::new(origin, dir), t_max)
+            };
             if R::RECORDS {
                 rec.shadow(ShadowRecord {
                     light: li,
@@ -376,16 +403,35 @@ impl<'w> Tracer<'w> {
             if vis.is_black() {
                 continue;
             }
-            let diffuse = base * (mat.diffuse * n_dot_l);
-            let r_l = reflect(-to_light, ns);
-            let highlight = if mat.specular > 0.0 {
-                mat.specular * r_l.dot(view).max(0.0).powf(mat.shininess)
-            } else {
-                0.0
-            };
-            local += vis * light.color * (diffuse + Rgb::splat(highlight));
+            local += vis
+                * light.color
+                * self.diffuse_and_highlight(mat, base, n_dot_l, to_light, ns, view);
         }
         local
+    }
+
+    /// Kd·base·(N·L) + Ks·max(0, R_L·V)^S for one light.
+    #[inline]
+    fn diffuse_and_highlight(
+        &self,
+        mat: &Material,
+        base: Rgb,
+        n_dot_l: f64,
+        to_light: DVec3,
+        ns: DVec3,
+        view: DVec3,
+    ) -> Rgb {
+        let diffuse = base * (mat.diffuse * n_dot_l);
+        let highlight = if mat.specular > 0.0 {
+            mat.specular
+                * reflect(-to_light, ns)
+                    .dot(view)
+                    .max(0.0)
+                    .powf(mat.shininess)
+        } else {
+            0.0
+        };
+        diffuse + Rgb::splat(highlight)
     }
 
     /// Shadow-ray transmittance over (0, t_max): zero at an opaque occluder, else the product

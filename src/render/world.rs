@@ -57,7 +57,7 @@ pub struct ObjectInfo {
 }
 
 /// What the scene uses, so the tracer can skip what it does not need.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+#[derive(Clone, Debug, Default, PartialEq, Eq)]
 pub struct Features {
     pub reflective: bool,
     pub transmissive: bool,
@@ -66,6 +66,33 @@ pub struct Features {
     pub fresnel: bool,
     /// Some directional light has a disc a missing ray can see.
     pub visible_lights: bool,
+    /// Per object, a bit per light (lights 0..64) that nothing in the scene can shadow
+    /// from that object's surface: those shadow feelers are known unoccluded without casting.
+    pub unshadowed: Vec<u64>,
+}
+
+impl Features {
+    /// Everything on: the general path, which the specialised ones must equal bit for bit.
+    pub fn general(objects: usize) -> Self {
+        Features {
+            reflective: true,
+            transmissive: true,
+            dispersive: true,
+            textured: true,
+            fresnel: true,
+            visible_lights: true,
+            unshadowed: vec![0; objects],
+        }
+    }
+
+    #[inline]
+    pub fn unshadowed(&self, object: u32, light: usize) -> bool {
+        light < 64
+            && self
+                .unshadowed
+                .get(object as usize)
+                .is_some_and(|m| m >> light & 1 == 1)
+    }
 }
 
 /// A triangle of a mesh: vertex indices into `Geometry::positions`.

@@ -11,7 +11,8 @@ use crate::geometry::{AxisBox, Plane, Polygon, Polyhedron, Quadric, Sphere};
 use crate::material::{Checker, Ior, Material};
 use crate::math::{Aabb, DVec3, Rgb, SamplePattern, gamma};
 use crate::render::world::{
-    Adaptive, Geometry, Light, LightKind, MAX_PRIMS_PER_KIND, ObjectInfo, Settings, SmoothMesh, Tri, World,
+    Adaptive, Geometry, Light, LightKind, MAX_PRIMS_PER_KIND, ObjectInfo, Settings, SmoothMesh,
+    Tri, World,
 };
 use std::collections::HashMap;
 
@@ -324,7 +325,10 @@ fn settings(r: &RenderDesc, limits: &Limits) -> R<Settings> {
         while 4u64.pow(levels + 1) <= a.max_samples as u64 {
             levels += 1;
         }
-        Some(Adaptive { threshold: a.threshold, levels })
+        Some(Adaptive {
+            threshold: a.threshold,
+            levels,
+        })
     } else {
         None
     };

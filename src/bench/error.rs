@@ -1,0 +1,339 @@
+//! Run time against error: ladders of render settings on the benchmark scenes, each image
+//! compared with a high-sample reference, with the Pareto frontier of time and error.
+
+use super::metrics::{ImageError, compare};
+use super::sphereflake;
+use crate::render::render;
+use crate::render::stats::RayCounts;
+use crate::scene::desc::{AdaptiveDesc, SceneDesc};
+use crate::scene::{Limits, Scene};
+use std::fmt::Write;
+use std::time::Instant;
+
+#[derive(Clone, Debug)]
+pub struct ErrorOptions {
+    pub width: u32,
+    pub height: u32,
+    /// Uniform samples of the reference image.
+    pub reference_samples: u32,
+}
+
+#[derive(Clone, Debug)]
+pub struct ErrorRun {
+    pub scene: String,
+    pub family: &'static str,
+    pub setting: String,
+    pub seconds: f64,
+    pub rays: RayCounts,
+    pub error: ImageError,
+}
+
+fn scenes(opts: &ErrorOptions) -> Vec<(String, SceneDesc)> {
+    let mut out = Vec::new();
+    for name in ["whitted", "dispersion", "mesh", "quadrics"] {
+        let path = format!("scenes/{name}.json");
+        if let Ok(text) = std::fs::read_to_string(&path)
+            && let Ok(d) = serde_json::from_str::<SceneDesc>(&text)
+        {
+            out.push((name.to_owned(), d));
+        }
+    }
+    if let Ok(d) = serde_json::from_value::<SceneDesc>(sphereflake(4, opts.width, opts.height)) {
+        out.push(("sphereflake-4".to_owned(), d));
+    }
+    for (_, d) in &mut out {
+        d.camera.width = opts.width;
+        d.camera.height = opts.height;
+        d.render.adaptive = None;
+        d.render.samples = 1;
+    }
+    out
+}
+
+/// One rung of a ladder: (family, label, edit of the scene's render settings).
+type Rung = (&'static str, String, Box<dyn Fn(&mut SceneDesc)>);
+
+/// The settings ladders.
+fn ladder() -> Vec<Rung> {
+    let mut v: Vec<Rung> = Vec::new();
+    for n in [1u32, 4, 16, 64] {
+        v.push((
+            "uniform",
+            format!("samples {n}"),
+            Box::new(move |d| d.render.samples = n),
+        ));
+    }
+    for (t, m) in [
+        (0.2, 16u32),
+        (0.1, 16),
+        (0.05, 16),
+        (0.02, 16),
+        (0.05, 64),
+        (0.02, 64),
+    ] {
+        v.push((
+            "adaptive",
+            format!("threshold {t}, max {m}"),
+            Box::new(move |d| {
+                d.render.adaptive = Some(AdaptiveDesc {
+                    threshold: t,
+                    max_samples: m,
+                })
+            }),
+        ));
+    }
+    for w in [0.0, 1e-3, 1e-2, 0.1] {
+        v.push((
+            "min_weight",
+            format!("min_weight {w}, samples 4"),
+            Box::new(move |d| {
+                d.render.samples = 4;
+                d.render.min_weight = w;
+            }),
+        ));
+    }
+    for depth in 1..=10u32 {
+        v.push((
+            "max_depth",
+            format!("max_depth {depth}, samples 4"),
+            Box::new(move |d| {
+                d.render.samples = 4;
+                d.render.max_depth = depth;
+            }),
+        ));
+    }
+    v
+}
+
+fn render_timed(desc: &SceneDesc) -> Option<(f64, crate::render::Rendered)> {
+    let scene = Scene::from_desc(desc.clone(), &Limits::default()).ok()?;
+    let t = Instant::now();
+    let img = render(&scene.world, Default::default()).ok()?;
+    Some((t.elapsed().as_secs_f64(), img))
+}
+
+pub fn run(opts: &ErrorOptions) -> Vec<ErrorRun> {
+    let mut runs = Vec::new();
+    let (w, h) = (opts.width as usize, opts.height as usize);
+    for (name, base) in scenes(opts) {
+        let mut reference = base.clone();
+        reference.render.samples = opts.reference_samples;
+        reference.render.min_weight = 0.0;
+        reference.render.max_depth = reference.render.max_depth.max(10);
+        // Independent samples: the same seed would share its first samples with the ladder.
+        reference.render.seed ^= 0x5EED_5EED;
+        let Some((_, ref_img)) = render_timed(&reference) else {
+            continue;
+        };
+        for (family, setting, edit) in ladder() {
+            let mut d = base.clone();
+            edit(&mut d);
+            let Some((seconds, img)) = render_timed(&d) else {
+                continue;
+            };
+            let error = compare(&img.pixels, &ref_img.pixels, w, h);
+            runs.push(ErrorRun {
+                scene: name.clone(),
+                family,
+                setting,
+                seconds,
+                rays: img.stats.rays,
+                error,
+            });
+        }
+    }
+    runs
+}
+
+pub fn csv(runs: &[ErrorRun]) -> String {
+    let mut s = String::from(
+        "scene,family,setting,seconds,rays_primary,rays_shadow,rays_reflection,rays_refraction,rmse_linear,psnr_linear,rmse_srgb,psnr_srgb,ssim\n",
+    );
+    for r in runs {
+        let _ = writeln!(
+            s,
+            "{},{},\"{}\",{:.6},{},{},{},{},{:.6e},{:.3},{:.6e},{:.3},{:.6}",
+            r.scene,
+            r.family,
+            r.setting,
+            r.seconds,
+            r.rays.primary,
+            r.rays.shadow,
+            r.rays.reflection,
+            r.rays.refraction,
+            r.error.rmse_linear,
+            r.error.psnr_linear,
+            r.error.rmse_srgb,
+            r.error.psnr_srgb,
+            r.error.ssim
+        );
+    }
+    s
+}
+
+/// Runs of one scene on the Pareto frontier of (time, sRGB RMSE): nothing is both faster
+/// and more accurate.
+pub fn pareto(runs: &[&ErrorRun]) -> Vec<usize> {
+    let mut idx: Vec<usize> = (0..runs.len()).collect();
+    idx.sort_by(|&a, &b| runs[a].seconds.total_cmp(&runs[b].seconds));
+    let mut best = f64::INFINITY;
+    let mut out = Vec::new();
+    for i in idx {
+        if runs[i].error.rmse_srgb < best {
+            best = runs[i].error.rmse_srgb;
+            out.push(i);
+        }
+    }
+    out
+}
+
+pub fn table(runs: &[ErrorRun]) -> String {
+    let mut s = String::from(
+        "| scene | setting | time (s) | rays | RMSE sRGB | PSNR sRGB (dB) | PSNR linear (dB) | SSIM | Pareto |\n| --- | --- | --- | --- | --- | --- | --- | --- | --- |\n",
+    );
+    let mut names: Vec<&str> = runs.iter().map(|r| r.scene.as_str()).collect();
+    names.dedup();
+    for name in names {
+        let rs: Vec<&ErrorRun> = runs.iter().filter(|r| r.scene == name).collect();
+        let front = pareto(&rs);
+        for (i, r) in rs.iter().enumerate() {
+            let _ = writeln!(
+                s,
+                "| {} | {} | {:.3} | {} | {:.4} | {:.2} | {:.2} | {:.4} | {} |",
+                r.scene,
+                r.setting,
+                r.seconds,
+                r.rays.total(),
+                r.error.rmse_srgb,
+                r.error.psnr_srgb,
+                r.error.psnr_linear,
+                r.error.ssim,
+                if front.contains(&i) { "●" } else { "" }
+            );
+        }
+    }
+    s
+}
+
+/// Per scene: uniform 16 samples against the cheapest adaptive run at least as accurate.
+pub fn adaptive_verdict(runs: &[ErrorRun]) -> String {
+    let mut s = String::from(
+        "| scene | uniform 16: time, RMSE | cheapest adaptive as accurate | time ratio |\n| --- | --- | --- | --- |\n",
+    );
+    let mut names: Vec<&str> = runs.iter().map(|r| r.scene.as_str()).collect();
+    names.dedup();
+    for name in names {
+        let Some(u) = runs
+            .iter()
+            .find(|r| r.scene == name && r.setting == "samples 16")
+        else {
+            continue;
+        };
+        let best = runs
+            .iter()
+            .filter(|r| {
+                r.scene == name && r.family == "adaptive" && r.error.rmse_srgb <= u.error.rmse_srgb
+            })
+            .min_by(|a, b| a.seconds.total_cmp(&b.seconds));
+        match best {
+            Some(a) => {
+                let _ = writeln!(
+                    s,
+                    "| {name} | {:.3} s, {:.4} | {}: {:.3} s, {:.4} | {:.2} |",
+                    u.seconds,
+                    u.error.rmse_srgb,
+                    a.setting,
+                    a.seconds,
+                    a.error.rmse_srgb,
+                    a.seconds / u.seconds
+                );
+            }
+            None => {
+                let _ = writeln!(
+                    s,
+                    "| {name} | {:.3} s, {:.4} | none as accurate | – |",
+                    u.seconds, u.error.rmse_srgb
+                );
+            }
+        }
+    }
+    s
+}
+
+/// Log-log plot of sRGB RMSE against time, one panel per scene, frontier drawn as a line.
+pub fn plot(runs: &[ErrorRun], path: &std::path::Path) -> Result<(), String> {
+    use plotters::prelude::*;
+    let mut names: Vec<&str> = runs.iter().map(|r| r.scene.as_str()).collect();
+    names.dedup();
+    let root = SVGBackend::new(path, (1500, 900)).into_drawing_area();
+    root.fill(&WHITE).map_err(|e| e.to_string())?;
+    let panels = root.split_evenly((2, 3));
+    let colour = |f: &str| match f {
+        "uniform" => RGBColor(31, 119, 180),
+        "adaptive" => RGBColor(214, 39, 40),
+        "min_weight" => RGBColor(44, 160, 44),
+        _ => RGBColor(148, 103, 189),
+    };
+    for (panel, name) in panels.iter().zip(names) {
+        let rs: Vec<&ErrorRun> = runs.iter().filter(|r| r.scene == name).collect();
+        let (tmin, tmax) = rs.iter().fold((f64::INFINITY, 0.0f64), |(a, b), r| {
+            (a.min(r.seconds), b.max(r.seconds))
+        });
+        let (emin, emax) = rs.iter().fold((f64::INFINITY, 0.0f64), |(a, b), r| {
+            (a.min(r.error.rmse_srgb.max(1e-5)), b.max(r.error.rmse_srgb))
+        });
+        let mut chart = ChartBuilder::on(panel)
+            .caption(
+                format!("{name}: sRGB RMSE against time"),
+                ("sans-serif", 18),
+            )
+            .margin(10)
+            .x_label_area_size(35)
+            .y_label_area_size(55)
+            .build_cartesian_2d(
+                (tmin * 0.8..tmax * 1.25).log_scale(),
+                (emin * 0.8..emax * 1.25).log_scale(),
+            )
+            .map_err(|e| e.to_string())?;
+        chart
+            .configure_mesh()
+            .x_desc("seconds")
+            .y_desc("RMSE (sRGB)")
+            .x_labels(6)
+            .y_labels(6)
+            .light_line_style(TRANSPARENT)
+            .x_label_formatter(&|v| format!("{v:.3}"))
+            .y_label_formatter(&|v| format!("{v:.4}"))
+            .draw()
+            .map_err(|e| e.to_string())?;
+        for family in ["uniform", "adaptive", "min_weight", "max_depth"] {
+            let c = colour(family);
+            chart
+                .draw_series(
+                    rs.iter().filter(|r| r.family == family).map(|r| {
+                        Circle::new((r.seconds, r.error.rmse_srgb.max(1e-5)), 4, c.filled())
+                    }),
+                )
+                .map_err(|e| e.to_string())?
+                .label(family)
+                .legend(move |(x, y)| Circle::new((x, y), 4, c.filled()));
+        }
+        let mut front: Vec<(f64, f64)> = pareto(&rs)
+            .iter()
+            .map(|&i| (rs[i].seconds, rs[i].error.rmse_srgb.max(1e-5)))
+            .collect();
+        front.sort_by(|a, b| a.0.total_cmp(&b.0));
+        chart
+            .draw_series(LineSeries::new(front, &BLACK))
+            .map_err(|e| e.to_string())?
+            .label("Pareto frontier")
+            .legend(|(x, y)| PathElement::new(vec![(x - 8, y), (x + 8, y)], BLACK));
+        chart
+            .configure_series_labels()
+            .background_style(WHITE.mix(0.8))
+            .border_style(BLACK)
+            .draw()
+            .map_err(|e| e.to_string())?;
+    }
+    root.present().map_err(|e| e.to_string())
+}
