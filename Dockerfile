@@ -4,8 +4,6 @@ WORKDIR /src
 COPY Cargo.toml Cargo.lock ./
 COPY src ./src
 COPY api ./api
-COPY benches ./benches
-COPY examples ./examples
 RUN cargo build --release --locked --bin raytree
 
 # Run: a slim image with the binary, the example scenes and a non-root user.

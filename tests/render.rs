@@ -140,12 +140,8 @@ fn adaptive_sampling_is_deterministic_and_the_ray_tree_matches_it() {
         for x in 0..40 {
             let t = trace_pixel(&s.world, x, y);
             assert_eq!(t.color, one.pixels[(y * 40 + x) as usize], "({x}, {y})");
-            // 4 corners, plus 5 per split square: 1 split at level 0, up to 4 at level 1.
-            assert!(
-                [4, 9, 14, 19, 24, 29].contains(&t.samples.len()),
-                "{}",
-                t.samples.len()
-            );
+            // The pixel's 4 corners, and 16 stratified samples where the corners around differ.
+            assert!([4, 20].contains(&t.samples.len()), "{}", t.samples.len());
         }
     }
 }
@@ -155,9 +151,9 @@ fn adaptive_sampling_refines_only_where_the_picture_changes() {
     let s = adaptive("whitted.json", 64, 48, 0.05, 16);
     let img = render(&s.world, Default::default()).unwrap();
     let primary = img.stats.rays.primary;
-    // Corners are shared (within a 16×16 tile: 17×17 of them); refinement adds 5 rays per
-    // split square: fewer than uniform 16 samples even on this tiny, edge-dense image.
-    let corners = 12 * 17 * 17;
+    // Corners are shared: a 16×16 tile traces its 17×17 and the ring around them (19×19);
+    // a refined pixel adds 16: fewer than uniform 16 even on this tiny, edge-dense image.
+    let corners = 12 * 19 * 19;
     assert!(primary > corners && primary < 64 * 48 * 16, "{primary}");
     // With a threshold no contrast exceeds, nothing is refined: the corners alone.
     let flat = adaptive("whitted.json", 64, 48, 1.0, 16);

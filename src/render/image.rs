@@ -4,8 +4,8 @@
 use super::record::{NoRecord, Node, RayTree, Recorder};
 use super::stats::Stats;
 use super::tracer::{RayState, Tracer};
-use super::world::{Adaptive, World};
-use crate::math::{Rgb, Rng, pixel_samples};
+use super::world::World;
+use crate::math::{Rgb, pixel_samples};
 use rayon::prelude::*;
 use serde::Serialize;
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
@@ -64,23 +64,14 @@ pub fn render_with<R: Recorder + Default>(
             let mut rec = R::default();
             // Adaptive sampling shares each pixel corner with its neighbours: the tile's
             // corner grid is traced once up front.
-            let cw = (x1 - x0 + 1) as usize;
+            // The grid reaches one corner beyond the tile on every side, for the neighbours'
+            // contrast.
+            let cw = (x1 - x0 + 3) as usize;
             let grid: Vec<Rgb> = match world.settings.adaptive {
-                Some(_) => (y0..=y1)
-                    .flat_map(|y| (x0..=x1).map(move |x| (x, y)))
+                Some(_) => (y0 as i64 - 1..=y1 as i64 + 1)
+                    .flat_map(|y| (x0 as i64 - 1..=x1 as i64 + 1).map(move |x| (x, y)))
                     .map(|(x, y)| {
-                        let a = world.settings.adaptive.unwrap_or(Adaptive {
-                            threshold: 0.0,
-                            levels: 0,
-                        });
-                        adaptive_sample(
-                            &mut tracer,
-                            &mut rec,
-                            &mut |_, _, _| {},
-                            a,
-                            x as f64,
-                            y as f64,
-                        )
+                        sample(&mut tracer, &mut rec, &mut |_, _, _| {}, x as f64, y as f64)
                     })
                     .collect(),
                 None => Vec::new(),
@@ -93,12 +84,7 @@ pub fn render_with<R: Recorder + Default>(
                 for x in x0..x1 {
                     let corners = (!grid.is_empty()).then(|| {
                         let (i, j) = ((x - x0) as usize, (y - y0) as usize);
-                        [
-                            grid[j * cw + i],
-                            grid[j * cw + i + 1],
-                            grid[(j + 1) * cw + i],
-                            grid[(j + 1) * cw + i + 1],
-                        ]
+                        std::array::from_fn(|k| grid[(j + k / 4) * cw + i + k % 4])
                     });
                     out.push(shade_pixel(
                         &mut tracer,
@@ -150,26 +136,47 @@ fn shade_pixel<R: Recorder>(
     y: u32,
     scratch: &mut Vec<u32>,
     rec: &mut R,
-    corners: Option<[Rgb; 4]>,
+    corners: Option<[Rgb; 16]>,
     mut after_sample: impl FnMut(&mut R, [f64; 2], Rgb),
 ) -> Rgb {
     let world = tracer.world;
     let s = world.settings;
+    let mut pattern = s.samples;
     if let Some(a) = s.adaptive {
         let (fx, fy) = (x as f64, y as f64);
-        let c = match corners {
+        // The 4×4 corners around the pixel, row by row; the pixel's own are 5, 6, 9, 10.
+        let c: [Rgb; 16] = match corners {
             Some(c) => c,
-            None => [(0.0, 0.0), (1.0, 0.0), (0.0, 1.0), (1.0, 1.0)].map(|(dx, dy)| {
-                adaptive_sample(tracer, rec, &mut after_sample, a, fx + dx, fy + dy)
-            }),
+            None => {
+                let mut c = [Rgb::BLACK; 16];
+                for (k, v) in c.iter_mut().enumerate() {
+                    let (px, py) = (fx + (k % 4) as f64 - 1.0, fy + (k / 4) as f64 - 1.0);
+                    *v = if matches!(k, 5 | 6 | 9 | 10) {
+                        sample(tracer, rec, &mut after_sample, px, py)
+                    } else {
+                        // Neighbours' corners only steer the decision: not in this pixel's tree.
+                        tracer.trace(
+                            &world.camera.ray(px, py),
+                            RayState::primary(),
+                            &mut NoRecord,
+                        )
+                    };
+                }
+                c
+            }
         };
-        return refine(tracer, rec, &mut after_sample, a, (fx, fy, 1.0), c, 0);
+        // Refine where this pixel's or a neighbour's corners differ: a pixel whose own
+        // corners agree by chance in a busy region (a checkerboard at the horizon) still is.
+        if contrast(&c) <= a.threshold {
+            return (c[5] + c[6] + c[9] + c[10]) * 0.25;
+        }
+        pattern = a.refine;
     }
     let mut sum = Rgb::BLACK;
-    pixel_samples(s.samples, s.seed, x, y, scratch, |px, py| {
+    pixel_samples(pattern, s.seed, x, y, scratch, |px, py| {
         sum += sample(tracer, rec, &mut after_sample, px, py);
     });
-    sum * (1.0 / s.samples.count() as f64)
+    sum * (1.0 / pattern.count() as f64)
 }
 
 /// One primary ray through film position (px, py): a pure function of the position.
@@ -187,112 +194,19 @@ fn sample<R: Recorder>(
     c
 }
 
-/// The sample for lattice point (lx, ly) of the adaptive pattern. Each point is jittered
-/// within a quarter of the spacing of the level that created it, by a generator keyed by the
-/// point itself: neighbours sharing a corner see the same sample, and the regular lattice
-/// does not alias (a checkerboard at the horizon turns to noise, not moiré).
-#[inline]
-fn adaptive_sample<R: Recorder>(
-    tracer: &mut Tracer<'_>,
-    rec: &mut R,
-    after_sample: &mut impl FnMut(&mut R, [f64; 2], Rgb),
-    a: Adaptive,
-    lx: f64,
-    ly: f64,
-) -> Rgb {
-    let scale = (1u64 << a.levels) as f64;
-    // Exact: lattice coordinates are dyadic and well inside f64's integers.
-    let (ix, iy) = ((lx * scale) as u64, (ly * scale) as u64);
-    let tz = (ix | (1 << 40))
-        .trailing_zeros()
-        .min((iy | (1 << 40)).trailing_zeros())
-        .min(a.levels);
-    let spacing = (1u64 << tz) as f64 / scale;
-    let mut rng = Rng::for_pixel(
-        tracer.world.settings.seed ^ 0xADA9_71BE,
-        ix as u32,
-        iy as u32,
-    );
-    let jx = (rng.next_f64() - 0.5) * 0.5 * spacing;
-    let jy = (rng.next_f64() - 0.5) * 0.5 * spacing;
-    sample(tracer, rec, after_sample, lx + jx, ly + jy)
-}
-
 /// Largest difference between the corners in any sRGB-encoded channel (what a viewer sees).
-fn contrast(c: &[Rgb; 4]) -> f64 {
+fn contrast(c: &[Rgb]) -> f64 {
     let mut worst = 0.0f64;
     for k in 0..3 {
-        let v = c.map(|x| crate::film::srgb_encode(x.0[k].clamp(0.0, 1.0)));
-        let (lo, hi) = v
+        let (lo, hi) = c
             .iter()
+            .map(|x| crate::film::srgb_encode(x.0[k].clamp(0.0, 1.0)))
             .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), x| {
-                (lo.min(*x), hi.max(*x))
+                (lo.min(x), hi.max(x))
             });
         worst = worst.max(hi - lo);
     }
     worst
-}
-
-/// The mean colour over the square (x0, y0, size) whose corner colours are `c` (top-left,
-/// top-right, bottom-left, bottom-right): the corners' mean where they agree, else the mean
-/// of its four quarters, each refined the same way (Whitted's and POV-Ray's method 2).
-fn refine<R: Recorder>(
-    tracer: &mut Tracer<'_>,
-    rec: &mut R,
-    after_sample: &mut impl FnMut(&mut R, [f64; 2], Rgb),
-    a: Adaptive,
-    (x0, y0, size): (f64, f64, f64),
-    c: [Rgb; 4],
-    level: u32,
-) -> Rgb {
-    if level >= a.levels || contrast(&c) <= a.threshold {
-        return (c[0] + c[1] + c[2] + c[3]) * 0.25;
-    }
-    let h = size * 0.5;
-    let top = adaptive_sample(tracer, rec, after_sample, a, x0 + h, y0);
-    let left = adaptive_sample(tracer, rec, after_sample, a, x0, y0 + h);
-    let mid = adaptive_sample(tracer, rec, after_sample, a, x0 + h, y0 + h);
-    let right = adaptive_sample(tracer, rec, after_sample, a, x0 + size, y0 + h);
-    let bottom = adaptive_sample(tracer, rec, after_sample, a, x0 + h, y0 + size);
-    let q = [
-        refine(
-            tracer,
-            rec,
-            after_sample,
-            a,
-            (x0, y0, h),
-            [c[0], top, left, mid],
-            level + 1,
-        ),
-        refine(
-            tracer,
-            rec,
-            after_sample,
-            a,
-            (x0 + h, y0, h),
-            [top, c[1], mid, right],
-            level + 1,
-        ),
-        refine(
-            tracer,
-            rec,
-            after_sample,
-            a,
-            (x0, y0 + h, h),
-            [left, mid, c[2], bottom],
-            level + 1,
-        ),
-        refine(
-            tracer,
-            rec,
-            after_sample,
-            a,
-            (x0 + h, y0 + h, h),
-            [mid, right, bottom, c[3]],
-            level + 1,
-        ),
-    ];
-    (q[0] + q[1] + q[2] + q[3]) * 0.25
 }
 
 #[derive(Clone, Debug, Serialize, schemars::JsonSchema)]

@@ -20,13 +20,14 @@ pub struct Settings {
     pub adaptive: Option<Adaptive>,
 }
 
-/// Adaptive supersampling: a pixel is a square whose corners are sampled (and shared with
-/// its neighbours); a square whose corners differ by more than `threshold` (largest sRGB
-/// channel difference) is split in four, down to `levels` splits (4^levels sub-squares).
+/// Adaptive supersampling (Mitchell's scheme): every pixel corner is sampled once, shared by
+/// the four pixels around it; a pixel whose corners agree within `threshold` (largest sRGB
+/// channel difference) takes their mean, one whose corners differ is supersampled with the
+/// stratified `refine` pattern.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Adaptive {
     pub threshold: f64,
-    pub levels: u32,
+    pub refine: SamplePattern,
 }
 
 #[derive(Clone, Copy, Debug)]

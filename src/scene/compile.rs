@@ -320,14 +320,10 @@ fn settings(r: &RenderDesc, limits: &Limits) -> R<Settings> {
                 format!("must be <= {} (got {})", limits.max_samples, a.max_samples),
             ));
         }
-        // 4^levels sub-squares at most: the largest power of four within max_samples.
-        let mut levels = 0;
-        while 4u64.pow(levels + 1) <= a.max_samples as u64 {
-            levels += 1;
-        }
+        // Pixels whose corners differ get max_samples stratified samples.
         Some(Adaptive {
             threshold: a.threshold,
-            levels,
+            refine: SamplePattern::for_count(a.max_samples),
         })
     } else {
         None
