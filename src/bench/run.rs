@@ -81,7 +81,85 @@ pub fn run(opts: &BenchOptions) -> String {
     scaling_section(opts, &mut out);
     recorder_section(opts, &mut out);
     specialised_section(opts, &mut out);
+    precision_section(opts, &mut out);
     out
+}
+
+/// f32 against f64 for the ray–sphere test (the most common primitive): speed on the same
+/// rays, and the error of the hit point far from the origin, where the stress suite works.
+fn precision_section(opts: &BenchOptions, out: &mut String) {
+    let n = if opts.quick { 200_000 } else { 2_000_000 };
+    let _ = writeln!(
+        out,
+        "## Precision: the ray–sphere test in f32 and f64 ({n} rays)\n"
+    );
+    let _ = writeln!(
+        out,
+        "| scene offset | f64 Mrays/s | f32 Mrays/s | f64 worst hit error / radius | f32 worst hit error / radius |\n| --- | --- | --- | --- | --- |"
+    );
+    for offset in [0.0, 1e4, 1e6] {
+        let c = DVec3::splat(offset);
+        let r = 0.5;
+        let mut rng = Rng::for_pixel(77, 0, 0);
+        let rays: Vec<(DVec3, DVec3)> = (0..n)
+            .map(|_| {
+                let o = c + DVec3::new(rng.next_f64() - 0.5, rng.next_f64() - 0.5, -5.0);
+                let target =
+                    c + (DVec3::new(rng.next_f64(), rng.next_f64(), rng.next_f64()) - 0.5) * 0.6;
+                (o, (target - o).normalize())
+            })
+            .collect();
+        let s64 = crate::geometry::Sphere {
+            center: c,
+            radius: r,
+        };
+        let (t64, hits64) = best_of(opts.repeat, || {
+            rays.iter()
+                .map(|(o, d)| s64.intersect(&Ray::new(*o, *d), f64::INFINITY).map(|h| h.t))
+                .collect::<Vec<_>>()
+        });
+        let cf = c.as_vec3();
+        let (t32, hits32) = best_of(opts.repeat, || {
+            rays.iter()
+                .map(|(o, d)| {
+                    // The same stable formulation, in f32.
+                    let (o, d) = (o.as_vec3(), d.as_vec3());
+                    let f = o - cf;
+                    let b = -f.dot(d);
+                    let l = f + d * b;
+                    let disc = (r as f32 - l.length()) * (r as f32 + l.length());
+                    if disc < 0.0 {
+                        return None;
+                    }
+                    let cc = (f.length() - r as f32) * (f.length() + r as f32);
+                    let q = b + disc.sqrt().copysign(b);
+                    let t = (cc / q).min(q);
+                    (t > 0.0).then_some(t)
+                })
+                .collect::<Vec<Option<f32>>>()
+        });
+        // Error of each hit point's distance from the sphere, relative to the radius.
+        let err = |o: DVec3, d: DVec3, t: f64| (((o + d * t) - c).length() - r).abs() / r;
+        let mut worst64: f64 = 0.0;
+        let mut worst32: f64 = 0.0;
+        for (i, (o, d)) in rays.iter().enumerate() {
+            if let Some(t) = hits64[i] {
+                worst64 = worst64.max(err(*o, *d, t));
+            }
+            match (hits32[i], hits64[i]) {
+                (Some(t), _) => worst32 = worst32.max(err(*o, *d, t as f64)),
+                (None, Some(_)) => worst32 = worst32.max(1.0),
+                _ => {}
+            }
+        }
+        let _ = writeln!(
+            out,
+            "| {offset:e} | {:.1} | {:.1} | {worst64:.1e} | {worst32:.1e} |",
+            n as f64 / t64 / 1e6,
+            n as f64 / t32 / 1e6
+        );
+    }
+    let _ = writeln!(out);
 }
 
 /// The tracer's per-scene shortcuts against the general path (identical images, see
