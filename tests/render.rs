@@ -111,10 +111,7 @@ fn progress_reaches_one() {
 }
 
 fn adaptive(name: &str, w: u32, h: u32, threshold: f64, max_samples: u32) -> Scene {
-    let text = std::fs::read_to_string(Path::new("scenes").join(name)).unwrap();
-    let mut desc: raytree::scene::SceneDesc = serde_json::from_str(&text).unwrap();
-    desc.camera.width = w;
-    desc.camera.height = h;
+    let mut desc = small(name, w, h).desc;
     desc.render.adaptive = Some(raytree::scene::desc::AdaptiveDesc {
         threshold,
         max_samples,
@@ -140,8 +137,9 @@ fn adaptive_sampling_is_deterministic_and_the_ray_tree_matches_it() {
         for x in 0..40 {
             let t = trace_pixel(&s.world, x, y);
             assert_eq!(t.color, one.pixels[(y * 40 + x) as usize], "({x}, {y})");
-            // The pixel's 4 corners, and 16 stratified samples where the corners around differ.
-            assert!([4, 20].contains(&t.samples.len()), "{}", t.samples.len());
+            // The pixel's 4 corners; 4 more where the corners around differ; 16 more where
+            // those still differ.
+            assert!([4, 8, 24].contains(&t.samples.len()), "{}", t.samples.len());
         }
     }
 }
@@ -152,7 +150,7 @@ fn adaptive_sampling_refines_only_where_the_picture_changes() {
     let img = render(&s.world, Default::default()).unwrap();
     let primary = img.stats.rays.primary;
     // Corners are shared: a 16×16 tile traces its 17×17 and the ring around them (19×19);
-    // a refined pixel adds 16: fewer than uniform 16 even on this tiny, edge-dense image.
+    // a refined pixel adds 4, then 16 if still needed: fewer than uniform 16 here too.
     let corners = 12 * 19 * 19;
     assert!(primary > corners && primary < 64 * 48 * 16, "{primary}");
     // With a threshold no contrast exceeds, nothing is refined: the corners alone.

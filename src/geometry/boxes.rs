@@ -1,4 +1,4 @@
-use super::{LocalHit, Surface};
+use super::{LocalHit, Surface, entry_or_exit};
 use crate::math::{Aabb, DVec3, Ray, gamma};
 
 /// An axis-aligned solid box. Faces are numbered 0..6 as (axis, side): 2·axis + (max side).
@@ -43,21 +43,7 @@ impl AxisBox {
         if t0 > t1 {
             return None;
         }
-        if t0 > 0.0 && t0 < t_max {
-            Some(LocalHit {
-                t: t0,
-                face: f0,
-                uv: [0.0; 2],
-            })
-        } else if t1 > 0.0 && t1 < t_max {
-            Some(LocalHit {
-                t: t1,
-                face: f1,
-                uv: [0.0; 2],
-            })
-        } else {
-            None
-        }
+        entry_or_exit(t0, f0, t1, f1, t_max)
     }
 
     /// The hit point is snapped onto its face plane (exact), the other two coordinates carry

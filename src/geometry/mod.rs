@@ -59,6 +59,27 @@ impl Surface {
     }
 }
 
+/// The hit of a convex solid whose ray interval is [t0, t1], entering through face f0 and
+/// leaving through f1: the entry when it lies ahead, else the exit (a ray from inside).
+#[inline]
+pub(crate) fn entry_or_exit(t0: f64, f0: u32, t1: f64, f1: u32, t_max: f64) -> Option<LocalHit> {
+    if t0 > 0.0 && t0 < t_max {
+        Some(LocalHit {
+            t: t0,
+            face: f0,
+            uv: [0.0; 2],
+        })
+    } else if t1 > 0.0 && t1 < t_max {
+        Some(LocalHit {
+            t: t1,
+            face: f1,
+            uv: [0.0; 2],
+        })
+    } else {
+        None
+    }
+}
+
 /// Bound on the distance from `p` to the plane `x·n + c = 0` (n unit): the evaluated
 /// residual plus the rounding error of evaluating it (a 3-term dot product and one add: γ₄).
 #[inline]

@@ -1,4 +1,4 @@
-use super::{LocalHit, Plane, Surface, plane_distance_bound};
+use super::{LocalHit, Plane, Surface, entry_or_exit, plane_distance_bound};
 use crate::math::{Aabb, DVec3, Ray};
 
 /// A convex polyhedron: the intersection of the half-spaces p·nᵢ + cᵢ <= 0 (nᵢ unit, outward).
@@ -39,21 +39,7 @@ impl Polyhedron {
                 return None;
             }
         }
-        if t0 > 0.0 && t0 < t_max {
-            Some(LocalHit {
-                t: t0,
-                face: f0,
-                uv: [0.0; 2],
-            })
-        } else if t1 > 0.0 && t1 < t_max && t1 < f64::INFINITY {
-            Some(LocalHit {
-                t: t1,
-                face: f1,
-                uv: [0.0; 2],
-            })
-        } else {
-            None
-        }
+        entry_or_exit(t0, f0, t1, f1, t_max)
     }
 
     pub fn surface(&self, ray: &Ray, hit: &LocalHit) -> Surface {

@@ -5,7 +5,7 @@ use super::record::{NoRecord, Node, RayTree, Recorder};
 use super::stats::Stats;
 use super::tracer::{RayState, Tracer};
 use super::world::World;
-use crate::math::{Rgb, pixel_samples};
+use crate::math::{Rgb, SamplePattern, pixel_samples};
 use rayon::prelude::*;
 use serde::Serialize;
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
@@ -141,7 +141,7 @@ fn shade_pixel<R: Recorder>(
 ) -> Rgb {
     let world = tracer.world;
     let s = world.settings;
-    let mut pattern = s.samples;
+    let pattern = s.samples;
     if let Some(a) = s.adaptive {
         let (fx, fy) = (x as f64, y as f64);
         // The 4×4 corners around the pixel, row by row; the pixel's own are 5, 6, 9, 10.
@@ -170,7 +170,43 @@ fn shade_pixel<R: Recorder>(
         if contrast(&c) <= a.threshold {
             return (c[5] + c[6] + c[9] + c[10]) * 0.25;
         }
-        pattern = a.refine;
+        // Stage one: a 2×2 jittered grid inside the pixel. Where it agrees with the pixel's
+        // corners (often the neighbours of an edge, refined only by the rule above), four
+        // samples are enough.
+        let mut first = [
+            c[5],
+            c[6],
+            c[9],
+            c[10],
+            Rgb::BLACK,
+            Rgb::BLACK,
+            Rgb::BLACK,
+            Rgb::BLACK,
+        ];
+        let mut k = 4;
+        let mut sum1 = Rgb::BLACK;
+        pixel_samples(
+            SamplePattern::Grid(2),
+            s.seed ^ STAGE_ONE_SEED,
+            x,
+            y,
+            scratch,
+            |px, py| {
+                let v = sample(tracer, rec, &mut after_sample, px, py);
+                first[k] = v;
+                k += 1;
+                sum1 += v;
+            },
+        );
+        if contrast(&first) <= a.threshold {
+            return sum1 * 0.25;
+        }
+        // Stage two: the full stratified pattern; the pixel is the mean of both stages.
+        let mut sum = sum1;
+        pixel_samples(a.refine, s.seed, x, y, scratch, |px, py| {
+            sum += sample(tracer, rec, &mut after_sample, px, py);
+        });
+        return sum * (1.0 / (4 + a.refine.count()) as f64);
     }
     let mut sum = Rgb::BLACK;
     pixel_samples(pattern, s.seed, x, y, scratch, |px, py| {
@@ -178,6 +214,9 @@ fn shade_pixel<R: Recorder>(
     });
     sum * (1.0 / pattern.count() as f64)
 }
+
+/// Decorrelates the adaptive first stage from the final pattern of the same pixel.
+const STAGE_ONE_SEED: u64 = 0x51A6_E0E1_5EED_0001;
 
 /// One primary ray through film position (px, py): a pure function of the position.
 #[inline]

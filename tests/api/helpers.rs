@@ -69,6 +69,14 @@ impl TestApp {
         (status, r.json().await.unwrap_or(Value::Null))
     }
 
+    pub async fn delete(&self, id: &str) -> reqwest::Response {
+        self.client
+            .delete(self.url(&format!("/v1/renders/{id}")))
+            .send()
+            .await
+            .expect("request")
+    }
+
     /// Submit and return the job id.
     pub async fn submit(&self, scene: &Value) -> String {
         let r = self.post_scene(scene).await;

@@ -116,12 +116,7 @@ async fn deleting_a_running_job_stops_it_within_a_fraction_of_a_second() {
         .await;
     tokio::time::sleep(Duration::from_millis(200)).await;
     let t = Instant::now();
-    let r = app
-        .client
-        .delete(app.url(&format!("/v1/renders/{id}")))
-        .send()
-        .await
-        .unwrap();
+    let r = app.delete(&id).await;
     assert_eq!(r.status().as_u16(), 200);
     let v = app.wait_for_job(&id, Duration::from_secs(5)).await;
     assert_eq!(v["status"], "cancelled");
@@ -169,20 +164,11 @@ async fn a_full_queue_answers_429_with_retry_after_and_queued_jobs_can_be_cancel
     assert_eq!(status, 429);
     assert_eq!(err["code"], "queue_full");
     // Cancel the queued job: it never runs.
-    let r = app
-        .client
-        .delete(app.url(&format!("/v1/renders/{queued}")))
-        .send()
-        .await
-        .unwrap();
+    let r = app.delete(&queued).await;
     let v: Value = r.json().await.unwrap();
     assert_eq!(v["status"], "cancelled");
     assert!(v["timings"]["render_ms"].is_null());
-    app.client
-        .delete(app.url(&format!("/v1/renders/{running}")))
-        .send()
-        .await
-        .unwrap();
+    app.delete(&running).await;
     app.wait_for_job(&running, Duration::from_secs(5)).await;
     // Room again.
     let r = app.post_scene(&scene(8, 6)).await;
@@ -195,12 +181,7 @@ async fn deleting_a_finished_job_forgets_it() {
     let app = spawn_app().await;
     let id = app.submit(&scene(8, 6)).await;
     app.wait_for_job(&id, Duration::from_secs(10)).await;
-    let r = app
-        .client
-        .delete(app.url(&format!("/v1/renders/{id}")))
-        .send()
-        .await
-        .unwrap();
+    let r = app.delete(&id).await;
     assert_eq!(r.status().as_u16(), 204);
     let (status, _) = app.get_json(&format!("/v1/renders/{id}")).await;
     assert_eq!(status, 410);

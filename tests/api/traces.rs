@@ -230,10 +230,6 @@ async fn a_trace_answers_promptly_while_a_big_render_runs_and_before_it_finishes
     let (_, v) = app.get_json(&format!("/v1/renders/{id}")).await;
     assert_eq!(v["status"], "running");
     assert!(v["progress"].as_f64().unwrap() < 1.0);
-    app.client
-        .delete(app.url(&format!("/v1/renders/{id}")))
-        .send()
-        .await
-        .unwrap();
+    app.delete(&id).await;
     app.stop().await;
 }
