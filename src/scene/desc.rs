@@ -71,7 +71,8 @@ pub struct RenderDesc {
     pub min_weight: f64,
     /// Samples per pixel: 1 = the pixel centre; n > 1 = stratified jittered.
     pub samples: u32,
-    /// Supersample only where needed (accepted; uniform sampling is used for now).
+    /// Supersample only where needed: pixels whose corners (or their neighbours' corners)
+    /// differ by more than `threshold` get more samples, up to `max_samples`; replaces `samples`.
     pub adaptive: Option<AdaptiveDesc>,
     /// Sampling is deterministic for a given seed.
     pub seed: u64,
@@ -92,7 +93,9 @@ impl Default for RenderDesc {
 #[derive(Clone, Debug, Serialize, Deserialize, JsonSchema, PartialEq)]
 #[serde(deny_unknown_fields)]
 pub struct AdaptiveDesc {
+    /// Largest sRGB channel difference between corner samples that still counts as flat.
     pub threshold: f64,
+    /// Samples of a pixel that needs the most refinement (besides its corners and the 2×2 stage).
     pub max_samples: u32,
 }
 
