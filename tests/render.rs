@@ -21,20 +21,20 @@ const SCENES: &[&str] = &[
     "mesh.json",
 ];
 
+/// Render on a pool of its own with `threads` threads.
+fn render_on(threads: usize, world: &raytree::World) -> raytree::Rendered {
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(threads)
+        .build()
+        .unwrap();
+    pool.install(|| render(world, Default::default()).unwrap())
+}
+
 #[test]
 fn one_thread_and_many_threads_give_bit_identical_images() {
     for name in SCENES {
         let s = small(name, 64, 48);
-        let one = rayon::ThreadPoolBuilder::new()
-            .num_threads(1)
-            .build()
-            .unwrap()
-            .install(|| render(&s.world, Default::default()).unwrap());
-        let many = rayon::ThreadPoolBuilder::new()
-            .num_threads(5)
-            .build()
-            .unwrap()
-            .install(|| render(&s.world, Default::default()).unwrap());
+        let (one, many) = (render_on(1, &s.world), render_on(5, &s.world));
         assert!(one.pixels == many.pixels, "{name}");
         assert_eq!(one.stats, many.stats, "{name}");
     }
@@ -122,16 +122,7 @@ fn adaptive(name: &str, w: u32, h: u32, threshold: f64, max_samples: u32) -> Sce
 #[test]
 fn adaptive_sampling_is_deterministic_and_the_ray_tree_matches_it() {
     let s = adaptive("whitted.json", 40, 30, 0.05, 16);
-    let one = rayon::ThreadPoolBuilder::new()
-        .num_threads(1)
-        .build()
-        .unwrap()
-        .install(|| render(&s.world, Default::default()).unwrap());
-    let many = rayon::ThreadPoolBuilder::new()
-        .num_threads(4)
-        .build()
-        .unwrap()
-        .install(|| render(&s.world, Default::default()).unwrap());
+    let (one, many) = (render_on(1, &s.world), render_on(4, &s.world));
     assert!(one.pixels == many.pixels);
     for y in 0..30 {
         for x in 0..40 {
