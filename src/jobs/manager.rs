@@ -243,14 +243,7 @@ impl JobManager {
         match state {
             JobState::Queued => {
                 g.queue.retain(|q| *q != id);
-                finish(
-                    &mut g,
-                    id,
-                    JobState::Cancelled,
-                    None,
-                    None,
-                    Stats::default(),
-                );
+                finish(&mut g, id, Outcome::Cancelled(None));
             }
             JobState::Running => {
                 if let Some(j) = g.jobs.get(&id) {
@@ -287,10 +280,7 @@ impl JobManager {
                 finish(
                     &mut g,
                     id,
-                    JobState::Cancelled,
-                    Some("cancelled: the server is shutting down".into()),
-                    None,
-                    Stats::default(),
+                    Outcome::Cancelled(Some("cancelled: the server is shutting down".into())),
                 );
             }
             g.jobs
@@ -401,38 +391,18 @@ impl JobManager {
             Err(_) => tracing::warn!(job = %id, "job worker vanished"),
         }
         match result {
-            Ok(Ok((png, stats))) => finish(&mut g, id, JobState::Done, None, Some(png), stats),
+            Ok(Ok((png, stats))) => finish(&mut g, id, Outcome::Done(png, stats)),
             Ok(Err(RunError::Cancelled)) if timed_out => finish(
                 &mut g,
                 id,
-                JobState::Failed,
-                Some(format!("{WALL_TIME_EXCEEDED} of {} s", limit.as_secs_f64())),
-                None,
-                Stats::default(),
+                Outcome::Failed(format!("{WALL_TIME_EXCEEDED} of {} s", limit.as_secs_f64())),
             ),
-            Ok(Err(RunError::Cancelled)) => finish(
-                &mut g,
-                id,
-                JobState::Cancelled,
-                None,
-                None,
-                Stats::default(),
-            ),
-            Ok(Err(RunError::Failed(msg))) => finish(
-                &mut g,
-                id,
-                JobState::Failed,
-                Some(msg),
-                None,
-                Stats::default(),
-            ),
+            Ok(Err(RunError::Cancelled)) => finish(&mut g, id, Outcome::Cancelled(None)),
+            Ok(Err(RunError::Failed(msg))) => finish(&mut g, id, Outcome::Failed(msg)),
             Err(_) => finish(
                 &mut g,
                 id,
-                JobState::Failed,
-                Some("the render worker stopped".into()),
-                None,
-                Stats::default(),
+                Outcome::Failed("the render worker stopped".into()),
             ),
         }
         self.enforce_memory(&mut g);
@@ -497,14 +467,19 @@ fn missing(g: &Inner, id: Uuid) -> JobError {
     }
 }
 
-fn finish(
-    g: &mut Inner,
-    id: Uuid,
-    state: JobState,
-    error: Option<String>,
-    png: Option<Vec<u8>>,
-    stats: Stats,
-) {
+/// How a job ended.
+enum Outcome {
+    Done(Vec<u8>, Stats),
+    Failed(String),
+    Cancelled(Option<String>),
+}
+
+fn finish(g: &mut Inner, id: Uuid, outcome: Outcome) {
+    let (state, error, png, stats) = match outcome {
+        Outcome::Done(png, stats) => (JobState::Done, None, Some(png), stats),
+        Outcome::Failed(msg) => (JobState::Failed, Some(msg), None, Stats::default()),
+        Outcome::Cancelled(why) => (JobState::Cancelled, why, None, Stats::default()),
+    };
     let Some(j) = g.jobs.get_mut(&id) else { return };
     j.state = state;
     j.finished = Some(Instant::now());

@@ -196,7 +196,13 @@ impl<'w> Tracer<'w> {
             Rgb::splat(mat.specular)
         };
         let v = ray.dir;
-        let refl_dir = reflect(v, ns).normalize();
+        // Only a specular or transmissive material can spawn a reflected ray (Ks, Fresnel or
+        // TIR); a diffuse hit skips the mirror direction.
+        let refl_dir = if mat.specular > 0.0 || mat.transmission > 0.0 {
+            reflect(v, ns).normalize()
+        } else {
+            v
+        };
 
         if mat.transmission > 0.0 {
             let dispersive = st.channel.is_none() && mat.ior.is_dispersive();

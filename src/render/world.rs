@@ -60,11 +60,10 @@ pub struct ObjectInfo {
 /// What the scene uses, so the tracer can skip what it does not need.
 #[derive(Clone, Debug, Default, PartialEq, Eq)]
 pub struct Features {
-    pub reflective: bool,
+    /// Some object lets light through: otherwise a shadow feeler's first hit decides.
+    /// (Reflection, refraction, dispersion and textures are skipped per material, where the
+    /// tracer already looks; only what needs a scene-wide answer is recorded here.)
     pub transmissive: bool,
-    pub dispersive: bool,
-    pub textured: bool,
-    pub fresnel: bool,
     /// Some directional light has a disc a missing ray can see.
     pub visible_lights: bool,
     /// Per object, a bit per light (lights 0..64) that nothing in the scene can shadow
@@ -76,11 +75,7 @@ impl Features {
     /// Everything on: the general path, which the specialised ones must equal bit for bit.
     pub fn general(objects: usize) -> Self {
         Features {
-            reflective: true,
             transmissive: true,
-            dispersive: true,
-            textured: true,
-            fresnel: true,
             visible_lights: true,
             unshadowed: vec![0; objects],
         }

@@ -203,7 +203,8 @@ fn audit(n: &Node, row: &mut StressRow) {
     }
     if let Some(h) = &n.hit {
         for s in &n.shadow_rays {
-            if s.occluded_by == Some(h.object) && !is_concave_mesh(h) {
+            // The suite's objects are all convex: any self-occlusion is acne.
+            if s.occluded_by == Some(h.object) {
                 row.self_shadow += 1;
             }
         }
@@ -225,11 +226,6 @@ fn audit(n: &Node, row: &mut StressRow) {
     for c in &n.children {
         audit(c, row);
     }
-}
-
-/// Self-shadowing is legitimate on a concave mesh; the suite's meshes are convex.
-fn is_concave_mesh(_: &crate::render::record::HitJson) -> bool {
-    false
 }
 
 /// Distance from the hit to its surface, against the surface's error bound.
