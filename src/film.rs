@@ -75,7 +75,8 @@ pub fn encode_png(
                         .0
                         .map(|v| (srgb_encode(v) * 65535.0).round() as u16)
                 })
-                .flat_map(u16::to_be_bytes)
+                // The encoder takes native-endian samples and writes PNG's big-endian itself.
+                .flat_map(u16::to_ne_bytes)
                 .collect();
             enc.write_image(&bytes, width, height, image::ExtendedColorType::Rgb16)
                 .map_err(|e| EncodeError(e.to_string()))?;
@@ -105,5 +106,16 @@ mod tests {
         let img = image::load_from_memory(&png).unwrap().to_rgb8();
         assert_eq!(img.get_pixel(0, 0).0, [255, 0, 188]);
         assert_eq!(img.get_pixel(1, 0).0, [255, 0, 0]);
+    }
+
+    #[test]
+    fn sixteen_bit_png_decodes_to_the_encoded_values() {
+        let px = vec![Rgb::new(0.2, 0.0, 0.5), Rgb::new(1.0, 0.001, 0.9)];
+        let png = encode_png(&px, 2, 1, BitDepth::Sixteen).unwrap();
+        let img = image::load_from_memory(&png).unwrap().to_rgb16();
+        for (i, p) in px.iter().enumerate() {
+            let want = p.0.map(|v| (srgb_encode(v) * 65535.0).round() as u16);
+            assert_eq!(img.get_pixel(i as u32, 0).0, want);
+        }
     }
 }
