@@ -124,15 +124,23 @@ fn adaptive_sampling_is_deterministic_and_the_ray_tree_matches_it() {
     let s = adaptive("whitted.json", 40, 30, 0.05, 16);
     let (one, many) = (render_on(1, &s.world), render_on(4, &s.world));
     assert!(one.pixels == many.pixels);
+    let mut kinds = std::collections::BTreeMap::new();
     for y in 0..30 {
         for x in 0..40 {
             let t = trace_pixel(&s.world, x, y);
             assert_eq!(t.color, one.pixels[(y * 40 + x) as usize], "({x}, {y})");
-            // The pixel's 4 corners; 4 more where the corners around differ; 16 more where
-            // those still differ.
-            assert!([4, 8, 24].contains(&t.samples.len()), "{}", t.samples.len());
+            // Corners and centre; 4 more next to a busy pixel; the whole pattern of 16 in a
+            // busy pixel, or in its neighbour when the 4 see a change.
+            let n = t.samples.len();
+            assert!([5, 9, 21].contains(&n), "({x}, {y}): {n} samples");
+            assert_eq!(t.stats.rays.primary, n as u64);
+            let (fx, fy) = (x as f64, y as f64);
+            assert_eq!(t.samples[0].position, [fx, fy]);
+            assert_eq!(t.samples[4].position, [fx + 0.5, fy + 0.5]);
+            *kinds.entry(n).or_insert(0) += 1;
         }
     }
+    assert_eq!(kinds.len(), 3, "every kind of pixel occurs: {kinds:?}");
 }
 
 #[test]
@@ -140,11 +148,12 @@ fn adaptive_sampling_refines_only_where_the_picture_changes() {
     let s = adaptive("whitted.json", 64, 48, 0.05, 16);
     let img = render(&s.world, Default::default()).unwrap();
     let primary = img.stats.rays.primary;
-    // Corners are shared: a 16×16 tile traces its 17×17 and the ring around them (19×19);
-    // a refined pixel adds 4, then 16 if still needed: fewer than uniform 16 here too.
-    let corners = 12 * 19 * 19;
+    // Corners are shared: a tile of w×h pixels traces the corners and centres of its pixels
+    // and of a one-pixel ring, (w + 3)(h + 3) + (w + 2)(h + 2); here one 64×48 tile.
+    // Refined pixels add 4 or 16: fewer than uniform 16 here too.
+    let corners = 67 * 51 + 66 * 50;
     assert!(primary > corners && primary < 64 * 48 * 16, "{primary}");
-    // With a threshold no contrast exceeds, nothing is refined: the corners alone.
+    // With a threshold no contrast exceeds, nothing is refined: the base samples alone.
     let flat = adaptive("whitted.json", 64, 48, 1.0, 16);
     assert_eq!(
         render(&flat.world, Default::default())

@@ -1,16 +1,20 @@
 //! The parallel render loop: tiles over rayon, a progress callback, a cancellation flag
 //! checked per tile, and the per-pixel sample loop shared with the ray-tree endpoint.
 
+use super::adaptive::{self, Base, BaseGrid, Scratch};
 use super::record::{NoRecord, Node, RayTree, Recorder};
 use super::stats::Stats;
 use super::tracer::{RayState, Tracer};
 use super::world::World;
-use crate::math::{Rgb, SamplePattern, pixel_samples};
+use crate::math::{Rgb, pixel_samples};
 use rayon::prelude::*;
 use serde::Serialize;
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 
+/// Tile side. Adaptive tiles are larger: each traces a one-pixel ring of base samples
+/// around itself for its edge pixels' decisions (64: 8% more base samples, 16: 34%).
 const TILE: u32 = 16;
+const ADAPTIVE_TILE: u32 = 64;
 
 /// A finished render: linear colours, top row first.
 #[derive(Clone, Debug)]
@@ -45,8 +49,12 @@ pub fn render_with<R: Recorder + Default>(
     control: RenderControl<'_>,
 ) -> Result<Rendered, Cancelled> {
     let (w, h) = (world.camera.width, world.camera.height);
-    let tiles_x = w.div_ceil(TILE);
-    let tiles_y = h.div_ceil(TILE);
+    let tile = match world.settings.adaptive {
+        Some(_) => ADAPTIVE_TILE,
+        None => TILE,
+    };
+    let tiles_x = w.div_ceil(tile);
+    let tiles_y = h.div_ceil(tile);
     let n_tiles = (tiles_x * tiles_y) as usize;
     let done = AtomicUsize::new(0);
     let tiles: Vec<(Vec<Rgb>, Stats)> = (0..n_tiles)
@@ -56,43 +64,29 @@ pub fn render_with<R: Recorder + Default>(
                 return Err(Cancelled);
             }
             let (tx, ty) = (i as u32 % tiles_x, i as u32 / tiles_x);
-            let (x0, y0) = (tx * TILE, ty * TILE);
-            let (x1, y1) = ((x0 + TILE).min(w), (y0 + TILE).min(h));
+            let (x0, y0) = (tx * tile, ty * tile);
+            let (x1, y1) = ((x0 + tile).min(w), (y0 + tile).min(h));
             let mut tracer = Tracer::new(world);
-            let mut scratch = Vec::new();
+            let mut scratch = Scratch::default();
             let mut out = Vec::with_capacity(((x1 - x0) * (y1 - y0)) as usize);
             let mut rec = R::default();
-            // Adaptive sampling shares each pixel corner with its neighbours: the tile's
-            // corner grid is traced once up front.
-            // The grid reaches one corner beyond the tile on every side, for the neighbours'
-            // contrast.
-            let cw = (x1 - x0 + 3) as usize;
-            let grid: Vec<Rgb> = match world.settings.adaptive {
-                Some(_) => (y0 as i64 - 1..=y1 as i64 + 1)
-                    .flat_map(|y| (x0 as i64 - 1..=x1 as i64 + 1).map(move |x| (x, y)))
-                    .map(|(x, y)| {
-                        sample(&mut tracer, &mut rec, &mut |_, _, _| {}, x as f64, y as f64)
-                    })
-                    .collect(),
-                None => Vec::new(),
-            };
+            let grid = world
+                .settings
+                .adaptive
+                .map(|a| BaseGrid::trace(&mut tracer, a.threshold, x0, y0, x1, y1));
             for y in y0..y1 {
                 // Checked per row as well, so that a heavy tile cannot hold up a cancel.
                 if control.cancel.is_some_and(|c| c.load(Ordering::Relaxed)) {
                     return Err(Cancelled);
                 }
                 for x in x0..x1 {
-                    let corners = (!grid.is_empty()).then(|| {
-                        let (i, j) = ((x - x0) as usize, (y - y0) as usize);
-                        std::array::from_fn(|k| grid[(j + k / 4) * cw + i + k % 4])
-                    });
                     out.push(shade_pixel(
                         &mut tracer,
                         x,
                         y,
                         &mut scratch,
                         &mut rec,
-                        corners,
+                        grid.as_ref().map(|g| g.pixel(x, y)),
                         |_, _, _| {},
                     ));
                 }
@@ -107,12 +101,12 @@ pub fn render_with<R: Recorder + Default>(
 
     let mut pixels = vec![Rgb::BLACK; (w * h) as usize];
     let mut stats = Stats::default();
-    for (i, (tile, st)) in tiles.into_iter().enumerate() {
+    for (i, (block, st)) in tiles.into_iter().enumerate() {
         stats += st;
         let (tx, ty) = (i as u32 % tiles_x, i as u32 / tiles_x);
-        let (x0, y0) = (tx * TILE, ty * TILE);
-        let tw = (x0 + TILE).min(w) - x0;
-        for (j, row) in tile.chunks(tw as usize).enumerate() {
+        let (x0, y0) = (tx * tile, ty * tile);
+        let tw = (x0 + tile).min(w) - x0;
+        for (j, row) in block.chunks(tw as usize).enumerate() {
             let start = ((y0 + j as u32) * w + x0) as usize;
             pixels[start..start + tw as usize].copy_from_slice(row);
         }
@@ -127,96 +121,41 @@ pub fn render_with<R: Recorder + Default>(
 
 /// The colour of pixel (x, y). `after_sample(position, colour)` runs after each sample so a
 /// recorder can collect it; the render path passes a no-op. Uniform sampling: the mean of
-/// the samples. Adaptive: `corners` are the pixel's corner samples when the caller already
-/// has them (shared with the neighbours in the render loop); otherwise they are traced here.
+/// the samples. Adaptive: `base` holds the pixel's base samples when the caller already has
+/// them (shared with the neighbours in the render loop); otherwise they are traced here.
 #[inline]
 fn shade_pixel<R: Recorder>(
     tracer: &mut Tracer<'_>,
     x: u32,
     y: u32,
-    scratch: &mut Vec<u32>,
+    scratch: &mut Scratch,
     rec: &mut R,
-    corners: Option<[Rgb; 16]>,
+    base: Option<Base>,
     mut after_sample: impl FnMut(&mut R, [f64; 2], Rgb),
 ) -> Rgb {
     let world = tracer.world;
     let s = world.settings;
-    let pattern = s.samples;
     if let Some(a) = s.adaptive {
-        let (fx, fy) = (x as f64, y as f64);
-        // The 4×4 corners around the pixel, row by row; the pixel's own are 5, 6, 9, 10.
-        let c: [Rgb; 16] = match corners {
-            Some(c) => c,
-            None => {
-                let mut c = [Rgb::BLACK; 16];
-                for (k, v) in c.iter_mut().enumerate() {
-                    let (px, py) = (fx + (k % 4) as f64 - 1.0, fy + (k / 4) as f64 - 1.0);
-                    *v = if matches!(k, 5 | 6 | 9 | 10) {
-                        sample(tracer, rec, &mut after_sample, px, py)
-                    } else {
-                        // Neighbours' corners only steer the decision: not in this pixel's tree.
-                        tracer.trace(
-                            &world.camera.ray(px, py),
-                            RayState::primary(),
-                            &mut NoRecord,
-                        )
-                    };
-                }
-                c
+        let base = base.unwrap_or_else(|| {
+            // The neighbourhood only steers the decision: traced apart, so that this pixel's
+            // tree and stats hold its own samples alone, which are traced again to record them.
+            let grid = BaseGrid::trace(&mut Tracer::new(world), a.threshold, x, y, x + 1, y + 1);
+            for [px, py] in Base::positions(x, y) {
+                sample(tracer, rec, &mut after_sample, px, py);
             }
-        };
-        // Refine where this pixel's or a neighbour's corners differ: a pixel whose own
-        // corners agree by chance in a busy region (a checkerboard at the horizon) still is.
-        if contrast(&c) <= a.threshold {
-            return (c[5] + c[6] + c[9] + c[10]) * 0.25;
-        }
-        // Stage one: a 2×2 jittered grid inside the pixel. Where it agrees with the pixel's
-        // corners (often the neighbours of an edge, refined only by the rule above), four
-        // samples are enough.
-        let mut first = [
-            c[5],
-            c[6],
-            c[9],
-            c[10],
-            Rgb::BLACK,
-            Rgb::BLACK,
-            Rgb::BLACK,
-            Rgb::BLACK,
-        ];
-        let mut k = 4;
-        let mut sum1 = Rgb::BLACK;
-        pixel_samples(
-            SamplePattern::Grid(2),
-            s.seed ^ STAGE_ONE_SEED,
-            x,
-            y,
-            scratch,
-            |px, py| {
-                let v = sample(tracer, rec, &mut after_sample, px, py);
-                first[k] = v;
-                k += 1;
-                sum1 += v;
-            },
-        );
-        if contrast(&first) <= a.threshold {
-            return sum1 * 0.25;
-        }
-        // Stage two: the full stratified pattern; the pixel is the mean of both stages.
-        let mut sum = sum1;
-        pixel_samples(a.refine, s.seed, x, y, scratch, |px, py| {
-            sum += sample(tracer, rec, &mut after_sample, px, py);
+            grid.pixel(x, y)
         });
-        return sum * (1.0 / (4 + a.refine.count()) as f64);
+        return adaptive::shade(&a, s.seed, x, y, &base, scratch, |px, py| {
+            sample(tracer, rec, &mut after_sample, px, py)
+        });
     }
+    let pattern = s.samples;
     let mut sum = Rgb::BLACK;
-    pixel_samples(pattern, s.seed, x, y, scratch, |px, py| {
+    pixel_samples(pattern, s.seed, x, y, scratch.permutation(), |px, py| {
         sum += sample(tracer, rec, &mut after_sample, px, py);
     });
     sum * (1.0 / pattern.count() as f64)
 }
-
-/// Decorrelates the adaptive first stage from the final pattern of the same pixel.
-const STAGE_ONE_SEED: u64 = 0x51A6_E0E1_5EED_0001;
 
 /// One primary ray through film position (px, py): a pure function of the position.
 #[inline]
@@ -231,21 +170,6 @@ fn sample<R: Recorder>(
     let c = tracer.trace(&ray, RayState::primary(), rec);
     after_sample(rec, [px, py], c);
     c
-}
-
-/// Largest difference between the corners in any sRGB-encoded channel (what a viewer sees).
-fn contrast(c: &[Rgb]) -> f64 {
-    let mut worst = 0.0f64;
-    for k in 0..3 {
-        let (lo, hi) = c
-            .iter()
-            .map(|x| crate::film::srgb_encode(x.0[k].clamp(0.0, 1.0)))
-            .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), x| {
-                (lo.min(x), hi.max(x))
-            });
-        worst = worst.max(hi - lo);
-    }
-    worst
 }
 
 #[derive(Clone, Debug, Serialize, schemars::JsonSchema)]
@@ -308,7 +232,7 @@ fn trace_with(world: &World, x: u32, y: u32, mut tree: RayTree) -> PixelTree {
         &mut tracer,
         x,
         y,
-        &mut Vec::new(),
+        &mut Scratch::default(),
         &mut tree,
         None,
         |t, position, color| {
@@ -336,7 +260,7 @@ pub fn pixel_color(world: &World, x: u32, y: u32) -> Rgb {
         &mut tracer,
         x,
         y,
-        &mut Vec::new(),
+        &mut Scratch::default(),
         &mut NoRecord,
         None,
         |_, _, _| {},

@@ -1,5 +1,6 @@
 //! The tracer and the render loop. Knows nothing of JSON or HTTP: it runs on a compiled `World`.
 
+mod adaptive;
 mod image;
 pub mod record;
 pub mod stats;

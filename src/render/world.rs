@@ -20,10 +20,9 @@ pub struct Settings {
     pub adaptive: Option<Adaptive>,
 }
 
-/// Adaptive supersampling (Mitchell's scheme): every pixel corner is sampled once, shared by
-/// the four pixels around it; a pixel whose corners agree within `threshold` (largest sRGB
-/// channel difference) takes their mean, one whose corners differ is supersampled with the
-/// stratified `refine` pattern.
+/// Adaptive supersampling (see `render::adaptive`): pixels whose corner and centre samples
+/// differ by more than `threshold` (largest sRGB channel difference), and their neighbours,
+/// are supersampled with the stratified `refine` pattern.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Adaptive {
     pub threshold: f64,

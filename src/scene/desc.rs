@@ -71,8 +71,9 @@ pub struct RenderDesc {
     pub min_weight: f64,
     /// Samples per pixel: 1 = the pixel centre; n > 1 = stratified jittered.
     pub samples: u32,
-    /// Supersample only where needed: pixels whose corners (or their neighbours' corners)
-    /// differ by more than `threshold` get more samples, up to `max_samples`; replaces `samples`.
+    /// Supersample only where needed: every pixel traces its corners (shared) and centre;
+    /// pixels where these differ by more than `threshold`, and their neighbours, get up to
+    /// `max_samples` more; replaces `samples`.
     pub adaptive: Option<AdaptiveDesc>,
     /// Sampling is deterministic for a given seed.
     pub seed: u64,
@@ -93,9 +94,9 @@ impl Default for RenderDesc {
 #[derive(Clone, Debug, Serialize, Deserialize, JsonSchema, PartialEq)]
 #[serde(deny_unknown_fields)]
 pub struct AdaptiveDesc {
-    /// Largest sRGB channel difference between corner samples that still counts as flat.
+    /// Largest sRGB channel difference between a pixel's samples that still counts as flat.
     pub threshold: f64,
-    /// Samples of a pixel that needs the most refinement (besides its corners and the 2×2 stage).
+    /// Stratified samples of a pixel that needs refinement (besides its corners and centre).
     pub max_samples: u32,
 }
 

@@ -1,0 +1,368 @@
+//! Adaptive supersampling, after Mitchell ("Generating antialiased images at low sampling
+//! densities", SIGGRAPH 1987): every pixel corner is traced once and shared by the four pixels
+//! that meet there, every pixel adds its centre, and only pixels whose samples differ, or that
+//! touch one that does, are supersampled.
+
+use super::record::NoRecord;
+use super::tracer::{RayState, Tracer};
+use super::world::Adaptive;
+use crate::math::{Rgb, Rng, pixel_samples};
+
+/// A sample's colour and its sRGB encoding, which the contrast test reads.
+#[derive(Clone, Copy, Debug)]
+pub(super) struct Probe {
+    linear: Rgb,
+    seen: [f32; 3],
+}
+
+impl Probe {
+    fn new(linear: Rgb) -> Self {
+        Probe {
+            linear,
+            seen: std::array::from_fn(|k| {
+                crate::film::srgb_encode(linear.0[k].clamp(0.0, 1.0)) as f32
+            }),
+        }
+    }
+}
+
+/// Per-channel range of a set of probes.
+#[derive(Clone, Copy)]
+struct Range {
+    lo: [f32; 3],
+    hi: [f32; 3],
+}
+
+impl Range {
+    const EMPTY: Range = Range {
+        lo: [f32::INFINITY; 3],
+        hi: [f32::NEG_INFINITY; 3],
+    };
+    #[inline]
+    fn add(&mut self, p: &Probe) {
+        for k in 0..3 {
+            self.lo[k] = self.lo[k].min(p.seen[k]);
+            self.hi[k] = self.hi[k].max(p.seen[k]);
+        }
+    }
+    /// Largest difference in any sRGB channel: what a viewer would see.
+    #[inline]
+    fn contrast(&self) -> f64 {
+        (0..3)
+            .map(|k| self.hi[k] - self.lo[k])
+            .fold(0.0f32, f32::max) as f64
+    }
+}
+
+/// The samples every pixel gets before any refinement.
+#[derive(Clone, Copy, Debug)]
+pub(super) struct Base {
+    /// Top left, top right, bottom left, bottom right.
+    corners: [Probe; 4],
+    centre: Probe,
+    /// Its own base samples differ by more than the threshold.
+    busy: bool,
+    /// It or one of its eight neighbours is busy.
+    near_busy: bool,
+}
+
+impl Base {
+    /// Film positions of the base samples of pixel (x, y), in the order they are recorded.
+    pub fn positions(x: u32, y: u32) -> [[f64; 2]; 5] {
+        let (fx, fy) = (x as f64, y as f64);
+        [
+            [fx, fy],
+            [fx + 1.0, fy],
+            [fx, fy + 1.0],
+            [fx + 1.0, fy + 1.0],
+            [fx + 0.5, fy + 0.5],
+        ]
+    }
+
+    /// The pixel's mean where it is smooth: Simpson's weights on the centre and the corners
+    /// (2/3 and 1/12 each) integrate every quadratic over the square exactly, where the
+    /// corners' plain mean would carry the curvature of every highlight as error.
+    fn smooth_mean(&self) -> Rgb {
+        let c = self.corners.map(|c| c.linear);
+        self.centre.linear * (2.0 / 3.0) + (c[0] + c[1] + c[2] + c[3]) * (1.0 / 12.0)
+    }
+}
+
+/// The base samples of a block of pixels and of a one-pixel ring around it (the ring only
+/// steers the decision of the block's edge pixels).
+pub(super) struct BaseGrid {
+    /// Pixel coordinates of the ring's first pixel.
+    x0: i64,
+    y0: i64,
+    /// Pixels across and down, ring included.
+    w: usize,
+    h: usize,
+    /// (w + 1) × (h + 1) corners, row by row.
+    corners: Vec<Probe>,
+    /// w × h centres.
+    centres: Vec<Probe>,
+    busy: Vec<bool>,
+}
+
+impl BaseGrid {
+    /// Traces the base samples of pixels x0..x1 × y0..y1 and their ring (not recorded: the
+    /// caller records a pixel's own samples when it wants its ray tree).
+    pub fn trace(
+        tracer: &mut Tracer<'_>,
+        threshold: f64,
+        x0: u32,
+        y0: u32,
+        x1: u32,
+        y1: u32,
+    ) -> Self {
+        let world = tracer.world;
+        let (gx, gy) = (x0 as i64 - 1, y0 as i64 - 1);
+        let (w, h) = ((x1 - x0 + 2) as usize, (y1 - y0 + 2) as usize);
+        let mut shoot = |px: f64, py: f64| {
+            Probe::new(tracer.trace(
+                &world.camera.ray(px, py),
+                RayState::primary(),
+                &mut NoRecord,
+            ))
+        };
+        let mut corners = Vec::with_capacity((w + 1) * (h + 1));
+        for j in 0..=h as i64 {
+            for i in 0..=w as i64 {
+                corners.push(shoot((gx + i) as f64, (gy + j) as f64));
+            }
+        }
+        let mut centres = Vec::with_capacity(w * h);
+        for j in 0..h as i64 {
+            for i in 0..w as i64 {
+                centres.push(shoot((gx + i) as f64 + 0.5, (gy + j) as f64 + 0.5));
+            }
+        }
+        let cw = w + 1;
+        let busy = (0..w * h)
+            .map(|k| {
+                let (i, j) = (k % w, k / w);
+                let mut r = Range::EMPTY;
+                r.add(&centres[k]);
+                for c in [
+                    j * cw + i,
+                    j * cw + i + 1,
+                    (j + 1) * cw + i,
+                    (j + 1) * cw + i + 1,
+                ] {
+                    r.add(&corners[c]);
+                }
+                r.contrast() > threshold
+            })
+            .collect();
+        BaseGrid {
+            x0: gx,
+            y0: gy,
+            w,
+            h,
+            corners,
+            centres,
+            busy,
+        }
+    }
+
+    /// The base of pixel (x, y), one of the block's (not the ring's).
+    pub fn pixel(&self, x: u32, y: u32) -> Base {
+        let (i, j) = ((x as i64 - self.x0) as usize, (y as i64 - self.y0) as usize);
+        debug_assert!(i >= 1 && j >= 1 && i + 1 < self.w && j + 1 < self.h);
+        let cw = self.w + 1;
+        let k = j * self.w + i;
+        Base {
+            corners: [
+                self.corners[j * cw + i],
+                self.corners[j * cw + i + 1],
+                self.corners[(j + 1) * cw + i],
+                self.corners[(j + 1) * cw + i + 1],
+            ],
+            centre: self.centres[k],
+            busy: self.busy[k],
+            near_busy: (j - 1..=j + 1)
+                .any(|jj| (i - 1..=i + 1).any(|ii| self.busy[jj * self.w + ii])),
+        }
+    }
+}
+
+/// Reused buffers of the refinement: sample positions and the n-rooks permutation.
+#[derive(Default)]
+pub(super) struct Scratch {
+    positions: Vec<[f64; 2]>,
+    permutation: Vec<u32>,
+}
+
+impl Scratch {
+    /// The n-rooks permutation buffer, for uniform sampling.
+    pub fn permutation(&mut self) -> &mut Vec<u32> {
+        &mut self.permutation
+    }
+}
+
+/// Decorrelates the choice of the first refinement samples from their jitter.
+const FIRST_PICK_SEED: u64 = 0x51A6_E0E1_5EED_0001;
+
+/// The colour of pixel (x, y) from its base samples, supersampling it where they differ.
+/// `shoot(px, py)` traces one sample.
+///
+/// A busy pixel gets the whole `refine` pattern. A pixel that is only next to a busy one
+/// first gets four of the pattern's samples, one per quadrant: if they agree with its base it
+/// stops there, otherwise the rest of the pattern follows (the first four are reused, so a
+/// pixel that goes on pays for the pattern once). Neighbours are refined too because a
+/// feature thinner than a pixel (a checkerboard towards the horizon) can slip between all
+/// five base samples of one pixel but rarely between those of three in a row.
+pub(super) fn shade(
+    a: &Adaptive,
+    seed: u64,
+    x: u32,
+    y: u32,
+    base: &Base,
+    scratch: &mut Scratch,
+    mut shoot: impl FnMut(f64, f64) -> Rgb,
+) -> Rgb {
+    if !base.near_busy {
+        return base.smooth_mean();
+    }
+    let Scratch {
+        positions,
+        permutation,
+    } = scratch;
+    positions.clear();
+    pixel_samples(a.refine, seed, x, y, permutation, |px, py| {
+        positions.push([px, py])
+    });
+    let n = positions.len();
+    // Move one sample of each quadrant to the front, starting the search at a random place
+    // so that the first four are not always the same strata of their quadrants.
+    let (fx, fy) = (x as f64 + 0.5, y as f64 + 0.5);
+    let quadrant = |p: &[f64; 2]| (p[0] >= fx) as usize + 2 * (p[1] >= fy) as usize;
+    let start = Rng::for_pixel(seed ^ FIRST_PICK_SEED, x, y).below(n as u32) as usize;
+    let mut first = 0;
+    for q in 0..4 {
+        if let Some(i) = (0..n)
+            .map(|o| (start + o) % n)
+            .find(|&i| i >= first && quadrant(&positions[i]) == q)
+        {
+            positions.swap(first, i);
+            first += 1;
+        }
+    }
+    let mut range = Range::EMPTY;
+    for p in base.corners.iter().chain([&base.centre]) {
+        range.add(p);
+    }
+    let mut sum = Rgb::BLACK;
+    for p in &positions[..first] {
+        let c = shoot(p[0], p[1]);
+        range.add(&Probe::new(c));
+        sum += c;
+    }
+    if !base.busy && first < n && range.contrast() <= a.threshold {
+        return (base.smooth_mean() + sum * (1.0 / first as f64)) * 0.5;
+    }
+    for p in &positions[first..] {
+        sum += shoot(p[0], p[1]);
+    }
+    // Every sample traced for the pixel counts: the pattern and the centre at full weight,
+    // each corner at a quarter (it belongs to four pixels), so one sample's worth in all.
+    let c = base.corners.map(|c| c.linear);
+    (sum + base.centre.linear + (c[0] + c[1] + c[2] + c[3]) * 0.25) * (1.0 / (n + 2) as f64)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::math::SamplePattern;
+
+    fn base_of(f: impl Fn(f64, f64) -> f64, busy: bool, near_busy: bool) -> Base {
+        let p = |x: f64, y: f64| Probe::new(Rgb([f(x, y); 3]));
+        Base {
+            corners: [p(0.0, 0.0), p(1.0, 0.0), p(0.0, 1.0), p(1.0, 1.0)],
+            centre: p(0.5, 0.5),
+            busy,
+            near_busy,
+        }
+    }
+
+    #[test]
+    fn the_smooth_mean_integrates_quadratics_exactly() {
+        let (a, b, c, d, e, f) = (0.1, 0.2, -0.15, 0.3, 0.25, -0.2);
+        let q = |x: f64, y: f64| a + b * x + c * y + d * x * x + e * x * y + f * y * y;
+        let integral = a + b / 2.0 + c / 2.0 + d / 3.0 + e / 4.0 + f / 3.0;
+        let m = base_of(q, false, false).smooth_mean();
+        assert!(
+            (m.0[0] - integral).abs() < 1e-15,
+            "{} vs {integral}",
+            m.0[0]
+        );
+        // The corners' plain mean is off by the curvature terms.
+        let corners = (q(0.0, 0.0) + q(1.0, 0.0) + q(0.0, 1.0) + q(1.0, 1.0)) / 4.0;
+        assert!((corners - integral).abs() > 0.01);
+    }
+
+    fn shot(base: &Base, refine: SamplePattern, colour: impl Fn(f64, f64) -> f64) -> Vec<[f64; 2]> {
+        let a = Adaptive {
+            threshold: 0.05,
+            refine,
+        };
+        let mut v = Vec::new();
+        shade(&a, 7, 0, 0, base, &mut Scratch::default(), |x, y| {
+            v.push([x, y]);
+            Rgb([colour(x, y); 3])
+        });
+        v
+    }
+
+    #[test]
+    fn flat_pixels_are_not_refined() {
+        assert!(
+            shot(
+                &base_of(|_, _| 0.5, false, false),
+                SamplePattern::Grid(4),
+                |_, _| 0.5
+            )
+            .is_empty()
+        );
+    }
+
+    #[test]
+    fn a_quiet_neighbour_of_a_busy_pixel_stops_after_one_sample_per_quadrant() {
+        let s = shot(
+            &base_of(|_, _| 0.5, false, true),
+            SamplePattern::Grid(4),
+            |_, _| 0.5,
+        );
+        assert_eq!(s.len(), 4);
+        let mut quadrants: Vec<_> = s.iter().map(|p| (p[0] >= 0.5, p[1] >= 0.5)).collect();
+        quadrants.sort();
+        quadrants.dedup();
+        assert_eq!(quadrants.len(), 4);
+    }
+
+    #[test]
+    fn busy_pixels_get_the_whole_pattern_once() {
+        let mut pattern = Vec::new();
+        pixel_samples(SamplePattern::Grid(4), 7, 0, 0, &mut Vec::new(), |x, y| {
+            pattern.push([x, y])
+        });
+        let sort = |mut v: Vec<[f64; 2]>| {
+            v.sort_by(|a, b| a.partial_cmp(b).unwrap());
+            v
+        };
+        let busy = shot(
+            &base_of(|_, _| 0.5, true, true),
+            SamplePattern::Grid(4),
+            |_, _| 0.5,
+        );
+        assert_eq!(sort(busy), sort(pattern.clone()));
+        // A neighbour whose first four samples see an edge goes on to the whole pattern.
+        let edge = |x: f64, _: f64| if x > 0.5 { 1.0 } else { 0.0 };
+        let near = shot(
+            &base_of(|_, _| 0.0, false, true),
+            SamplePattern::Grid(4),
+            edge,
+        );
+        assert_eq!(sort(near), sort(pattern));
+    }
+}
