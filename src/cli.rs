@@ -208,21 +208,15 @@ pub fn pov_command(scene: &Path, out: &Path) -> Result<(), CliError> {
 }
 
 /// `raytree bench-error`: the error-against-time tables, CSV and plot.
-pub fn bench_error_command(quick: bool, out_dir: &Path) -> Result<(), CliError> {
+pub fn bench_error_command(
+    mut opts: crate::bench::error::ErrorOptions,
+    quick: bool,
+    out_dir: &Path,
+) -> Result<(), CliError> {
     use crate::bench::error;
-    let opts = if quick {
-        error::ErrorOptions {
-            width: 64,
-            height: 48,
-            reference_samples: 16,
-        }
-    } else {
-        error::ErrorOptions {
-            width: 200,
-            height: 150,
-            reference_samples: 256,
-        }
-    };
+    if quick {
+        (opts.width, opts.height, opts.reference_samples) = (64, 48, 16);
+    }
     let start = Instant::now();
     let runs = error::run(&opts);
     let io = |p: std::path::PathBuf| {

@@ -44,10 +44,27 @@ enum Command {
     /// Run time against error: setting ladders against a high-sample reference; writes
     /// OUT_DIR/error.csv and OUT_DIR/error.svg and prints the tables.
     BenchError {
+        /// 64×48 images against a 16-sample reference: a smoke test of the pipeline.
         #[arg(long)]
         quick: bool,
         #[arg(long, default_value = "bench")]
         out_dir: PathBuf,
+        #[arg(long, default_value_t = 640)]
+        width: u32,
+        #[arg(long, default_value_t = 480)]
+        height: u32,
+        /// Uniform samples per pixel of the reference images.
+        #[arg(long, default_value_t = 256)]
+        reference_samples: u32,
+        /// Only these scenes (comma-separated: whitted, dispersion, mesh, quadrics, sphereflake-4).
+        #[arg(long, value_delimiter = ',')]
+        scenes: Vec<String>,
+        /// Only these setting families (comma-separated: uniform, adaptive, min_weight, max_depth).
+        #[arg(long, value_delimiter = ',')]
+        families: Vec<String>,
+        /// Keeps reference images between runs; they are most of the run time.
+        #[arg(long, default_value = "bench/out/reference")]
+        cache: PathBuf,
     },
     /// Write a generated benchmark scene: the SPD sphereflake of the given level.
     Generate {
@@ -107,9 +124,27 @@ fn main() {
         Some(Command::Trace { scene, pixel }) => raytree::cli::trace_command(&scene, &pixel),
         Some(Command::Stress { mesh_rays }) => raytree::cli::stress_command(mesh_rays),
         Some(Command::Pov { scene, output }) => raytree::cli::pov_command(&scene, &output),
-        Some(Command::BenchError { quick, out_dir }) => {
-            raytree::cli::bench_error_command(quick, &out_dir)
-        }
+        Some(Command::BenchError {
+            quick,
+            out_dir,
+            width,
+            height,
+            reference_samples,
+            scenes,
+            families,
+            cache,
+        }) => raytree::cli::bench_error_command(
+            raytree::bench::error::ErrorOptions {
+                width,
+                height,
+                reference_samples,
+                scenes,
+                families,
+                cache: Some(cache),
+            },
+            quick,
+            &out_dir,
+        ),
         Some(Command::Bench { quick, repeat }) => raytree::cli::bench_command(quick, repeat),
         Some(Command::Generate {
             level,

@@ -3,6 +3,7 @@
 
 use super::metrics::{ImageError, compare};
 use super::sphereflake;
+use crate::math::Rgb;
 use crate::render::render;
 use crate::render::stats::RayCounts;
 use crate::scene::desc::{AdaptiveDesc, SceneDesc};
@@ -16,6 +17,12 @@ pub struct ErrorOptions {
     pub height: u32,
     /// Uniform samples of the reference image.
     pub reference_samples: u32,
+    /// Only these scenes (all when empty).
+    pub scenes: Vec<String>,
+    /// Only these setting families: uniform, adaptive, min_weight, max_depth (all when empty).
+    pub families: Vec<String>,
+    /// Where reference images are kept between runs (they are most of the run time).
+    pub cache: Option<std::path::PathBuf>,
 }
 
 #[derive(Clone, Debug)]
@@ -41,6 +48,7 @@ fn scenes(opts: &ErrorOptions) -> Vec<(String, SceneDesc)> {
     if let Ok(d) = serde_json::from_value::<SceneDesc>(sphereflake(4, opts.width, opts.height)) {
         out.push(("sphereflake-4".to_owned(), d));
     }
+    out.retain(|(name, _)| opts.scenes.is_empty() || opts.scenes.contains(name));
     for (_, d) in &mut out {
         d.camera.width = opts.width;
         d.camera.height = opts.height;
@@ -68,6 +76,11 @@ fn ladder() -> Vec<Rung> {
         (0.1, 16),
         (0.05, 16),
         (0.02, 16),
+        (0.2, 25),
+        (0.1, 25),
+        (0.05, 25),
+        (0.1, 36),
+        (0.05, 36),
         (0.05, 64),
         (0.02, 64),
     ] {
@@ -105,11 +118,22 @@ fn ladder() -> Vec<Rung> {
     v
 }
 
+/// Wall time of a render: the best of three when it is short (below two seconds the spread
+/// between runs on a shared two-core machine is ±15%), a single run otherwise.
 fn render_timed(desc: &SceneDesc) -> Option<(f64, crate::render::Rendered)> {
     let scene = Scene::from_desc(desc.clone(), &Limits::default()).ok()?;
-    let t = Instant::now();
-    let img = render(&scene.world, Default::default()).ok()?;
-    Some((t.elapsed().as_secs_f64(), img))
+    let mut best = f64::INFINITY;
+    let mut image = None;
+    for _ in 0..3 {
+        let t = Instant::now();
+        let img = render(&scene.world, Default::default()).ok()?;
+        best = best.min(t.elapsed().as_secs_f64());
+        image = Some(img);
+        if best >= 2.0 {
+            break;
+        }
+    }
+    Some((best, image?))
 }
 
 pub fn run(opts: &ErrorOptions) -> Vec<ErrorRun> {
@@ -122,16 +146,19 @@ pub fn run(opts: &ErrorOptions) -> Vec<ErrorRun> {
         reference.render.max_depth = reference.render.max_depth.max(10);
         // Independent samples: the same seed would share its first samples with the ladder.
         reference.render.seed ^= 0x5EED_5EED;
-        let Some((_, ref_img)) = render_timed(&reference) else {
+        let Some(ref_pixels) = reference_image(&reference, opts.cache.as_deref()) else {
             continue;
         };
         for (family, setting, edit) in ladder() {
+            if !opts.families.is_empty() && !opts.families.iter().any(|f| f == family) {
+                continue;
+            }
             let mut d = base.clone();
             edit(&mut d);
             let Some((seconds, img)) = render_timed(&d) else {
                 continue;
             };
-            let error = compare(&img.pixels, &ref_img.pixels, w, h);
+            let error = compare(&img.pixels, &ref_pixels, w, h);
             runs.push(ErrorRun {
                 scene: name.clone(),
                 family,
@@ -143,6 +170,41 @@ pub fn run(opts: &ErrorOptions) -> Vec<ErrorRun> {
         }
     }
     runs
+}
+
+/// The reference render of `desc`, from the cache when it holds one for exactly this scene.
+fn reference_image(desc: &SceneDesc, cache: Option<&std::path::Path>) -> Option<Vec<Rgb>> {
+    let n = (desc.camera.width * desc.camera.height) as usize;
+    let file = cache.map(|dir| {
+        // FNV-1a of the scene's JSON: stable across runs and builds, unlike std's hasher.
+        let text = serde_json::to_string(desc).unwrap_or_default();
+        let key = text.bytes().fold(0xcbf2_9ce4_8422_2325u64, |h, b| {
+            (h ^ b as u64).wrapping_mul(0x0100_0000_01b3)
+        });
+        dir.join(format!("reference-{key:016x}.f64"))
+    });
+    if let Some(bytes) = file.as_ref().and_then(|f| std::fs::read(f).ok())
+        && bytes.len() == n * 24
+    {
+        let v: Vec<f64> = bytes
+            .chunks_exact(8)
+            .map(|c| f64::from_le_bytes(c.try_into().unwrap_or_default()))
+            .collect();
+        return Some(v.chunks_exact(3).map(|c| Rgb([c[0], c[1], c[2]])).collect());
+    }
+    let (_, img) = render_timed(desc)?;
+    if let Some(f) = &file {
+        let bytes: Vec<u8> = img
+            .pixels
+            .iter()
+            .flat_map(|p| p.0)
+            .flat_map(f64::to_le_bytes)
+            .collect();
+        // A cache that cannot be written only costs the next run time.
+        let _ = f.parent().map(std::fs::create_dir_all);
+        let _ = std::fs::write(f, bytes);
+    }
+    Some(img.pixels)
 }
 
 pub fn csv(runs: &[ErrorRun]) -> String {
