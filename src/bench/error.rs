@@ -192,7 +192,9 @@ fn reference_image(desc: &SceneDesc, cache: Option<&std::path::Path>) -> Option<
             .collect();
         return Some(v.chunks_exact(3).map(|c| Rgb([c[0], c[1], c[2]])).collect());
     }
-    let (_, img) = render_timed(desc)?;
+    // Rendered once: its time is not reported.
+    let scene = Scene::from_desc(desc.clone(), &Limits::default()).ok()?;
+    let img = render(&scene.world, Default::default()).ok()?;
     if let Some(f) = &file {
         let bytes: Vec<u8> = img
             .pixels

@@ -233,33 +233,36 @@ pub(super) fn shade(
         positions.push([px, py])
     });
     let n = positions.len();
-    // Move one sample of each quadrant to the front, starting the search at a random place
-    // so that the first four are not always the same strata of their quadrants.
-    let (fx, fy) = (x as f64 + 0.5, y as f64 + 0.5);
-    let quadrant = |p: &[f64; 2]| (p[0] >= fx) as usize + 2 * (p[1] >= fy) as usize;
-    let start = Rng::for_pixel(seed ^ FIRST_PICK_SEED, x, y).below(n as u32) as usize;
-    let mut first = 0;
-    for q in 0..4 {
-        if let Some(i) = (0..n)
-            .map(|o| (start + o) % n)
-            .find(|&i| i >= first && quadrant(&positions[i]) == q)
-        {
-            positions.swap(first, i);
-            first += 1;
-        }
-    }
-    let mut range = Range::EMPTY;
-    for p in base.corners.iter().chain([&base.centre]) {
-        range.add(p);
-    }
     let mut sum = Rgb::BLACK;
-    for p in &positions[..first] {
-        let c = shoot(p[0], p[1]);
-        range.add(&Probe::new(c));
-        sum += c;
-    }
-    if !base.busy && first < n && range.contrast() <= a.threshold {
-        return (base.smooth_mean() + sum * (1.0 / first as f64)) * 0.5;
+    let mut first = 0;
+    // A busy pixel takes the whole pattern in its own order: no first four to test.
+    if !base.busy {
+        // Move one sample of each quadrant to the front, starting the search at a random
+        // place so that the first four are not always the same strata of their quadrants.
+        let (fx, fy) = (x as f64 + 0.5, y as f64 + 0.5);
+        let quadrant = |p: &[f64; 2]| (p[0] >= fx) as usize + 2 * (p[1] >= fy) as usize;
+        let start = Rng::for_pixel(seed ^ FIRST_PICK_SEED, x, y).below(n as u32) as usize;
+        for q in 0..4 {
+            if let Some(i) = (0..n)
+                .map(|o| (start + o) % n)
+                .find(|&i| i >= first && quadrant(&positions[i]) == q)
+            {
+                positions.swap(first, i);
+                first += 1;
+            }
+        }
+        let mut range = Range::EMPTY;
+        for p in base.corners.iter().chain([&base.centre]) {
+            range.add(p);
+        }
+        for p in &positions[..first] {
+            let c = shoot(p[0], p[1]);
+            range.add(&Probe::new(c));
+            sum += c;
+        }
+        if first < n && range.contrast() <= a.threshold {
+            return (base.smooth_mean() + sum * (1.0 / first as f64)) * 0.5;
+        }
     }
     for p in &positions[first..] {
         sum += shoot(p[0], p[1]);
