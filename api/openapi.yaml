@@ -250,9 +250,17 @@ components:
         refraction: {type: integer, minimum: 0}
     Stats:
       type: object
-      required: [rays, terminated]
+      required: [rays, terminated, pixels]
       properties:
         rays: {$ref: "#/components/schemas/RayCounts"}
+        pixels:
+          type: object
+          description: "Adaptive sampling's decisions (all 0 for uniform sampling): smooth = base samples only; checked = four more samples, which agreed; refined = the whole max_samples pattern."
+          required: [smooth, checked, refined]
+          properties:
+            smooth: {type: integer, minimum: 0}
+            checked: {type: integer, minimum: 0}
+            refined: {type: integer, minimum: 0}
         terminated:
           type: object
           required: [miss, max_depth, min_weight, total_internal_reflection]

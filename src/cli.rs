@@ -97,6 +97,13 @@ pub fn render_command(scene: &Path, out: &Path, depth: BitDepth) -> Result<(), C
         t.total_internal_reflection,
         out.display()
     );
+    let p = img.stats.pixels;
+    if p.smooth + p.checked + p.refined > 0 {
+        eprintln!(
+            "adaptive sampling: {} pixels smooth, {} checked, {} refined",
+            p.smooth, p.checked, p.refined
+        );
+    }
     Ok(())
 }
 

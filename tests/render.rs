@@ -125,6 +125,7 @@ fn adaptive_sampling_is_deterministic_and_the_ray_tree_matches_it() {
     let (one, many) = (render_on(1, &s.world), render_on(4, &s.world));
     assert!(one.pixels == many.pixels);
     let mut kinds = std::collections::BTreeMap::new();
+    let mut counted = raytree::render::stats::PixelCounts::default();
     for y in 0..30 {
         for x in 0..40 {
             let t = trace_pixel(&s.world, x, y);
@@ -138,9 +139,23 @@ fn adaptive_sampling_is_deterministic_and_the_ray_tree_matches_it() {
             assert_eq!(t.samples[0].position, [fx, fy]);
             assert_eq!(t.samples[4].position, [fx + 0.5, fy + 0.5]);
             *kinds.entry(n).or_insert(0) += 1;
+            // The pixel's stats say which it was.
+            let p = t.stats.pixels;
+            assert_eq!(
+                [p.smooth, p.checked, p.refined],
+                [(n == 5) as u64, (n == 9) as u64, (n == 21) as u64],
+                "({x}, {y})"
+            );
+            counted.smooth += p.smooth;
+            counted.checked += p.checked;
+            counted.refined += p.refined;
         }
     }
     assert_eq!(kinds.len(), 3, "every kind of pixel occurs: {kinds:?}");
+    assert_eq!(
+        one.stats.pixels, counted,
+        "the render counts what the trees show"
+    );
 }
 
 #[test]
@@ -153,14 +168,12 @@ fn adaptive_sampling_refines_only_where_the_picture_changes() {
     // Refined pixels add 4 or 16: fewer than uniform 16 here too.
     let corners = 67 * 51 + 66 * 50;
     assert!(primary > corners && primary < 64 * 48 * 16, "{primary}");
+    let p = img.stats.pixels;
+    assert_eq!(p.smooth + p.checked + p.refined, 64 * 48);
+    assert_eq!(primary, corners + 4 * p.checked + 16 * p.refined);
     // With a threshold no contrast exceeds, nothing is refined: the base samples alone.
     let flat = adaptive("whitted.json", 64, 48, 1.0, 16);
-    assert_eq!(
-        render(&flat.world, Default::default())
-            .unwrap()
-            .stats
-            .rays
-            .primary,
-        corners
-    );
+    let st = render(&flat.world, Default::default()).unwrap().stats;
+    assert_eq!(st.rays.primary, corners);
+    assert_eq!(st.pixels.smooth, 64 * 48);
 }

@@ -4,6 +4,7 @@
 //! touch one that does, are supersampled.
 
 use super::record::NoRecord;
+use super::stats::PixelCounts;
 use super::tracer::{RayState, Tracer};
 use super::world::Adaptive;
 use crate::math::{Rgb, Rng, pixel_samples};
@@ -203,8 +204,26 @@ impl Scratch {
 /// Decorrelates the choice of the first refinement samples from their jitter.
 const FIRST_PICK_SEED: u64 = 0x51A6_E0E1_5EED_0001;
 
-/// The colour of pixel (x, y) from its base samples, supersampling it where they differ.
-/// `shoot(px, py)` traces one sample.
+/// What `shade` did with a pixel.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(super) enum Treatment {
+    Smooth,
+    Checked,
+    Refined,
+}
+
+impl Treatment {
+    pub fn count(self, p: &mut PixelCounts) {
+        match self {
+            Treatment::Smooth => p.smooth += 1,
+            Treatment::Checked => p.checked += 1,
+            Treatment::Refined => p.refined += 1,
+        }
+    }
+}
+
+/// The colour of pixel (x, y) from its base samples, supersampling it where they differ,
+/// and what was done. `shoot(px, py)` traces one sample.
 ///
 /// A busy pixel gets the whole `refine` pattern. A pixel that is only next to a busy one
 /// first gets four of the pattern's samples, one per quadrant: if they agree with its base it
@@ -220,9 +239,9 @@ pub(super) fn shade(
     base: &Base,
     scratch: &mut Scratch,
     mut shoot: impl FnMut(f64, f64) -> Rgb,
-) -> Rgb {
+) -> (Rgb, Treatment) {
     if !base.near_busy {
-        return base.smooth_mean();
+        return (base.smooth_mean(), Treatment::Smooth);
     }
     let Scratch {
         positions,
@@ -261,7 +280,10 @@ pub(super) fn shade(
             sum += c;
         }
         if first < n && range.contrast() <= a.threshold {
-            return (base.smooth_mean() + sum * (1.0 / first as f64)) * 0.5;
+            return (
+                (base.smooth_mean() + sum * (1.0 / first as f64)) * 0.5,
+                Treatment::Checked,
+            );
         }
     }
     for p in &positions[first..] {
@@ -270,7 +292,9 @@ pub(super) fn shade(
     // Every sample traced for the pixel counts: the pattern and the centre at full weight,
     // each corner at a quarter (it belongs to four pixels), so one sample's worth in all.
     let c = base.corners.map(|c| c.linear);
-    (sum + base.centre.linear + (c[0] + c[1] + c[2] + c[3]) * 0.25) * (1.0 / (n + 2) as f64)
+    let mean =
+        (sum + base.centre.linear + (c[0] + c[1] + c[2] + c[3]) * 0.25) * (1.0 / (n + 2) as f64);
+    (mean, Treatment::Refined)
 }
 
 #[cfg(test)]
@@ -304,16 +328,23 @@ mod tests {
         assert!((corners - integral).abs() > 0.01);
     }
 
+    /// The samples `shade` traced, after checking that it reports what it did.
     fn shot(base: &Base, refine: SamplePattern, colour: impl Fn(f64, f64) -> f64) -> Vec<[f64; 2]> {
         let a = Adaptive {
             threshold: 0.05,
             refine,
         };
         let mut v = Vec::new();
-        shade(&a, 7, 0, 0, base, &mut Scratch::default(), |x, y| {
+        let (_, treatment) = shade(&a, 7, 0, 0, base, &mut Scratch::default(), |x, y| {
             v.push([x, y]);
             Rgb([colour(x, y); 3])
         });
+        let expected = match v.len() {
+            0 => Treatment::Smooth,
+            n if n == refine.count() as usize => Treatment::Refined,
+            _ => Treatment::Checked,
+        };
+        assert_eq!(treatment, expected, "{} samples", v.len());
         v
     }
 

@@ -145,9 +145,11 @@ fn shade_pixel<R: Recorder>(
             }
             grid.pixel(x, y)
         });
-        return adaptive::shade(&a, s.seed, x, y, &base, scratch, |px, py| {
+        let (colour, treatment) = adaptive::shade(&a, s.seed, x, y, &base, scratch, |px, py| {
             sample(tracer, rec, &mut after_sample, px, py)
         });
+        treatment.count(&mut tracer.stats.pixels);
+        return colour;
     }
     let pattern = s.samples;
     let mut sum = Rgb::BLACK;

@@ -26,10 +26,23 @@ pub struct Terminations {
     pub total_internal_reflection: u64,
 }
 
+/// How adaptive sampling treated the pixels (all zero for uniform sampling).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, schemars::JsonSchema)]
+pub struct PixelCounts {
+    /// Corners and centre agreed, and so did the neighbours': the base samples alone.
+    pub smooth: u64,
+    /// Next to a busy pixel: four more samples, which agreed.
+    pub checked: u64,
+    /// Supersampled with the whole `max_samples` pattern.
+    pub refined: u64,
+}
+
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, schemars::JsonSchema)]
 pub struct Stats {
     pub rays: RayCounts,
     pub terminated: Terminations,
+    /// Adaptive sampling's decisions, pixel by pixel.
+    pub pixels: PixelCounts,
 }
 
 impl AddAssign for Stats {
@@ -42,5 +55,8 @@ impl AddAssign for Stats {
         self.terminated.max_depth += o.terminated.max_depth;
         self.terminated.min_weight += o.terminated.min_weight;
         self.terminated.total_internal_reflection += o.terminated.total_internal_reflection;
+        self.pixels.smooth += o.pixels.smooth;
+        self.pixels.checked += o.pixels.checked;
+        self.pixels.refined += o.pixels.refined;
     }
 }

@@ -207,7 +207,22 @@ async fn graceful_shutdown_cancels_queued_work_and_returns_within_the_deadline()
 async fn metrics_count_jobs_and_rays() {
     let app = spawn_app().await;
     let id = app.submit(&scene(16, 12)).await;
-    app.wait_for_job(&id, Duration::from_secs(10)).await;
+    let job = app.wait_for_job(&id, Duration::from_secs(10)).await;
+    assert_eq!(
+        job["stats"]["pixels"]["smooth"], 0,
+        "uniform sampling: {job}"
+    );
+    let mut adaptive = scene(20, 10);
+    adaptive["render"]["adaptive"] = serde_json::json!({"threshold": 0.05, "max_samples": 16});
+    let id = app.submit(&adaptive).await;
+    let job = app.wait_for_job(&id, Duration::from_secs(10)).await;
+    let p = &job["stats"]["pixels"];
+    let counts: Vec<u64> = ["smooth", "checked", "refined"]
+        .iter()
+        .map(|k| p[k].as_u64().unwrap())
+        .collect();
+    assert_eq!(counts.iter().sum::<u64>(), 200, "{job}");
+    assert!(counts[2] > 0, "the sphere edges are refined: {job}");
     let text = app
         .client
         .get(app.url("/metrics"))
@@ -218,14 +233,22 @@ async fn metrics_count_jobs_and_rays() {
         .await
         .unwrap();
     for needle in [
-        "raytree_queue_depth 0",
-        "raytree_jobs{state=\"done\"} 1",
-        "raytree_rays_total{kind=\"primary\"} 192",
-        "# TYPE raytree_render_seconds_total counter",
-        "raytree_rays_per_second",
-        "raytree_branches_terminated_total{reason=\"miss\"}",
+        "raytree_queue_depth 0".to_string(),
+        "raytree_jobs{state=\"done\"} 2".to_string(),
+        "raytree_rays_total{kind=\"primary\"}".to_string(),
+        format!(
+            "raytree_adaptive_pixels_total{{treatment=\"smooth\"}} {}",
+            counts[0]
+        ),
+        format!(
+            "raytree_adaptive_pixels_total{{treatment=\"refined\"}} {}",
+            counts[2]
+        ),
+        "# TYPE raytree_render_seconds_total counter".to_string(),
+        "raytree_rays_per_second".to_string(),
+        "raytree_branches_terminated_total{reason=\"miss\"}".to_string(),
     ] {
-        assert!(text.contains(needle), "{needle} in\n{text}");
+        assert!(text.contains(needle.as_str()), "{needle} in\n{text}");
     }
     app.stop().await;
 }

@@ -98,6 +98,21 @@ pub async fn metrics_get(State(state): State<AppState>) -> impl IntoResponse {
         "Ray-tree branches ended, by reason.",
         &term,
     );
+    let p = m.stats.pixels;
+    let pixels: Vec<(String, String)> = [
+        ("smooth", p.smooth),
+        ("checked", p.checked),
+        ("refined", p.refined),
+    ]
+    .iter()
+    .map(|(k, v)| (format!("{{treatment=\"{k}\"}}"), v.to_string()))
+    .collect();
+    metric(
+        "raytree_adaptive_pixels_total",
+        "counter",
+        "Pixels of finished adaptive renders, by what adaptive sampling did with them.",
+        &pixels,
+    );
     metric(
         "raytree_rays_per_second",
         "gauge",
