@@ -5,7 +5,7 @@ use super::metrics::{ImageError, compare};
 use super::sphereflake;
 use crate::math::Rgb;
 use crate::render::render;
-use crate::render::stats::RayCounts;
+use crate::render::stats::{PixelCounts, RayCounts};
 use crate::scene::desc::{AdaptiveDesc, SceneDesc};
 use crate::scene::{Limits, Scene};
 use std::fmt::Write;
@@ -32,6 +32,8 @@ pub struct ErrorRun {
     pub setting: String,
     pub seconds: f64,
     pub rays: RayCounts,
+    /// What adaptive sampling did with the pixels (zero for the other families).
+    pub pixels: PixelCounts,
     pub error: ImageError,
 }
 
@@ -165,6 +167,7 @@ pub fn run(opts: &ErrorOptions) -> Vec<ErrorRun> {
                 setting,
                 seconds,
                 rays: img.stats.rays,
+                pixels: img.stats.pixels,
                 error,
             });
         }
@@ -211,12 +214,12 @@ fn reference_image(desc: &SceneDesc, cache: Option<&std::path::Path>) -> Option<
 
 pub fn csv(runs: &[ErrorRun]) -> String {
     let mut s = String::from(
-        "scene,family,setting,seconds,rays_primary,rays_shadow,rays_reflection,rays_refraction,rmse_linear,psnr_linear,rmse_srgb,psnr_srgb,ssim\n",
+        "scene,family,setting,seconds,rays_primary,rays_shadow,rays_reflection,rays_refraction,rmse_linear,psnr_linear,rmse_srgb,psnr_srgb,ssim,pixels_smooth,pixels_checked,pixels_refined\n",
     );
     for r in runs {
         let _ = writeln!(
             s,
-            "{},{},\"{}\",{:.6},{},{},{},{},{:.6e},{:.3},{:.6e},{:.3},{:.6}",
+            "{},{},\"{}\",{:.6},{},{},{},{},{:.6e},{:.3},{:.6e},{:.3},{:.6},{},{},{}",
             r.scene,
             r.family,
             r.setting,
@@ -229,7 +232,10 @@ pub fn csv(runs: &[ErrorRun]) -> String {
             r.error.psnr_linear,
             r.error.rmse_srgb,
             r.error.psnr_srgb,
-            r.error.ssim
+            r.error.ssim,
+            r.pixels.smooth,
+            r.pixels.checked,
+            r.pixels.refined
         );
     }
     s
@@ -282,7 +288,7 @@ pub fn table(runs: &[ErrorRun]) -> String {
 /// Per scene: uniform 16 samples against the cheapest adaptive run at least as accurate.
 pub fn adaptive_verdict(runs: &[ErrorRun]) -> String {
     let mut s = String::from(
-        "| scene | uniform 16: time, RMSE | cheapest adaptive as accurate | time ratio |\n| --- | --- | --- | --- |\n",
+        "| scene | uniform 16: time, RMSE | cheapest adaptive as accurate | pixels refined | time ratio |\n| --- | --- | --- | --- | --- |\n",
     );
     let mut names: Vec<&str> = runs.iter().map(|r| r.scene.as_str()).collect();
     names.dedup();
@@ -301,21 +307,24 @@ pub fn adaptive_verdict(runs: &[ErrorRun]) -> String {
             .min_by(|a, b| a.seconds.total_cmp(&b.seconds));
         match best {
             Some(a) => {
+                let p = a.pixels;
+                let all = (p.smooth + p.checked + p.refined).max(1);
                 let _ = writeln!(
                     s,
-                    "| {name} | {:.3} s, {:.4} | {}: {:.3} s, {:.4} | {:.2} |",
+                    "| {name} | {:.3} s, {:.4} | {}: {:.3} s, {:.4} | {:.1}% | {:.2} |",
                     u.seconds,
                     u.error.rmse_srgb,
                     a.setting,
                     a.seconds,
                     a.error.rmse_srgb,
+                    100.0 * p.refined as f64 / all as f64,
                     a.seconds / u.seconds
                 );
             }
             None => {
                 let _ = writeln!(
                     s,
-                    "| {name} | {:.3} s, {:.4} | none as accurate | – |",
+                    "| {name} | {:.3} s, {:.4} | none as accurate | – | – |",
                     u.seconds, u.error.rmse_srgb
                 );
             }
