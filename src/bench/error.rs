@@ -151,6 +151,8 @@ pub fn run(opts: &ErrorOptions) -> Vec<ErrorRun> {
         let Some(ref_pixels) = reference_image(&reference, opts.cache.as_deref()) else {
             continue;
         };
+        let first = runs.len();
+        let mut descs = Vec::new();
         for (family, setting, edit) in ladder() {
             if !opts.families.is_empty() && !opts.families.iter().any(|f| f == family) {
                 continue;
@@ -161,6 +163,7 @@ pub fn run(opts: &ErrorOptions) -> Vec<ErrorRun> {
                 continue;
             };
             let error = compare(&img.pixels, &ref_pixels, w, h);
+            descs.push(d);
             runs.push(ErrorRun {
                 scene: name.clone(),
                 family,
@@ -171,8 +174,47 @@ pub fn run(opts: &ErrorOptions) -> Vec<ErrorRun> {
                 error,
             });
         }
+        retime_verdict(&mut runs[first..], &descs);
     }
     runs
+}
+
+/// Times uniform 16 again, alternating with the fastest adaptive runs at least as accurate,
+/// and keeps each one's best: the machine's speed drifts over a run of the ladder (by up to
+/// a factor of two here), and the verdict's ratio must compare renders timed side by side.
+fn retime_verdict(runs: &mut [ErrorRun], descs: &[SceneDesc]) {
+    const CANDIDATES: usize = 3;
+    const ROUNDS: usize = 3;
+    let Some(u) = runs.iter().position(|r| r.setting == "samples 16") else {
+        return;
+    };
+    let mut candidates: Vec<usize> = (0..runs.len())
+        .filter(|&i| {
+            runs[i].family == "adaptive" && runs[i].error.rmse_srgb <= runs[u].error.rmse_srgb
+        })
+        .collect();
+    candidates.sort_by(|&a, &b| runs[a].seconds.total_cmp(&runs[b].seconds));
+    candidates.truncate(CANDIDATES);
+    if candidates.is_empty() {
+        return;
+    }
+    let scenes: Vec<(usize, Scene)> = std::iter::once(u)
+        .chain(candidates)
+        .filter_map(|i| {
+            Some((
+                i,
+                Scene::from_desc(descs[i].clone(), &Limits::default()).ok()?,
+            ))
+        })
+        .collect();
+    for _ in 0..ROUNDS {
+        for (i, scene) in &scenes {
+            let t = Instant::now();
+            if render(&scene.world, Default::default()).is_ok() {
+                runs[*i].seconds = runs[*i].seconds.min(t.elapsed().as_secs_f64());
+            }
+        }
+    }
 }
 
 /// The reference render of `desc`, from the cache when it holds one for exactly this scene.

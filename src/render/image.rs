@@ -67,29 +67,42 @@ pub fn render_with<R: Recorder + Default>(
             let (x0, y0) = (tx * tile, ty * tile);
             let (x1, y1) = ((x0 + tile).min(w), (y0 + tile).min(h));
             let mut tracer = Tracer::new(world);
-            let mut scratch = Scratch::default();
-            let mut out = Vec::with_capacity(((x1 - x0) * (y1 - y0)) as usize);
-            let mut rec = R::default();
             let grid = world
                 .settings
                 .adaptive
                 .map(|a| BaseGrid::trace(&mut tracer, a.threshold, x0, y0, x1, y1));
-            for y in y0..y1 {
-                // Checked per row as well, so that a heavy tile cannot hold up a cancel.
-                if control.cancel.is_some_and(|c| c.load(Ordering::Relaxed)) {
-                    return Err(Cancelled);
-                }
-                for x in x0..x1 {
-                    out.push(shade_pixel(
-                        &mut tracer,
-                        x,
-                        y,
-                        &mut scratch,
-                        &mut rec,
-                        grid.as_ref().map(|g| g.pixel(x, y)),
-                        |_, _, _| {},
-                    ));
-                }
+            // The rows of a tile in parallel too: an adaptive tile's cost follows the picture,
+            // and without this the last heavy tile of a render runs on one thread alone.
+            let rows: Vec<(Vec<Rgb>, Stats)> = (y0..y1)
+                .into_par_iter()
+                .map(|y| {
+                    // Checked per row as well, so that a heavy tile cannot hold up a cancel.
+                    if control.cancel.is_some_and(|c| c.load(Ordering::Relaxed)) {
+                        return Err(Cancelled);
+                    }
+                    let mut tracer = Tracer::new(world);
+                    let mut scratch = Scratch::default();
+                    let mut rec = R::default();
+                    let row = (x0..x1)
+                        .map(|x| {
+                            shade_pixel(
+                                &mut tracer,
+                                x,
+                                y,
+                                &mut scratch,
+                                &mut rec,
+                                grid.as_ref().map(|g| g.pixel(x, y)),
+                                |_, _, _| {},
+                            )
+                        })
+                        .collect();
+                    Ok((row, tracer.stats))
+                })
+                .collect::<Result<_, _>>()?;
+            let mut out = Vec::with_capacity(((x1 - x0) * (y1 - y0)) as usize);
+            for (row, st) in rows {
+                out.extend(row);
+                tracer.stats += st;
             }
             let k = done.fetch_add(1, Ordering::Relaxed) + 1;
             if let Some(p) = control.progress {
