@@ -246,6 +246,38 @@ fn fresnel_splits_reflection_and_transmission_by_the_exact_reflectance() {
 }
 
 #[test]
+fn an_opaque_fresnel_surface_reflects_ks_times_the_reflectance() {
+    // Kt = 0: Ks + Kt = Ks, reflected by F; nothing is refracted. An ior triple gives F per
+    // channel.
+    for (ior, f) in [
+        (json!(1.5), [0.04; 3]),
+        (json!([1.5, 2.0, 3.0]), [0.04, 1.0 / 9.0, 0.25]),
+    ] {
+        let s = scene(json!({
+            "camera": {"eye": [0, 0, -5], "look_at": [0, 0, 0], "up": [0, 1, 0], "fov_y": 10, "width": 1, "height": 1},
+            "materials": {"m": {"diffuse": 0.5, "specular": 0.5, "ior": ior, "fresnel": true}},
+            "objects": [{"type": "sphere", "center": [0, 0, 0], "radius": 1, "material": "m"}]
+        }));
+        let t = trace_pixel(&s.world, 0, 0);
+        let root = &t.samples[0].ray;
+        assert_eq!(
+            root.children.len(),
+            1,
+            "{ior}: one reflected ray, no refraction"
+        );
+        let refl = &root.children[0];
+        assert_eq!(refl.kind, RayKind::Reflection);
+        for c in 0..3 {
+            assert!(
+                (refl.coefficient.0[c] - 0.5 * f[c]).abs() < 1e-12,
+                "{ior}: {:?}",
+                refl.coefficient
+            );
+        }
+    }
+}
+
+#[test]
 fn depth_limit_and_weight_cutoff_terminate_with_the_background() {
     let mirror = |depth: u32, min_weight: f64| {
         scene(json!({

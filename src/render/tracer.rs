@@ -204,6 +204,27 @@ impl<'w> Tracer<'w> {
             v
         };
 
+        if mat.fresnel && mat.transmission == 0.0 && mat.specular > 0.0 {
+            // An opaque Fresnel surface: Ks + Kt = Ks, reflected by F (nothing refracts, Kt
+            // being 0); F per channel for an ior triple.
+            let reflectance = |c: usize| {
+                let (n1, n2) = if inside {
+                    (mat.ior.channel(c), st.media.left(mat_index).ior(world, c))
+                } else {
+                    (st.media.ior(world, c), mat.ior.channel(c))
+                };
+                match refract(v, ns, n1, n2) {
+                    Some((_, cos_t)) => fresnel_dielectric(-v.dot(ns), cos_t, n1, n2),
+                    None => 1.0,
+                }
+            };
+            refl_coef = match st.channel {
+                Some(c) => Rgb::splat(reflectance(c as usize)),
+                None if mat.ior.is_dispersive() => Rgb(std::array::from_fn(reflectance)),
+                None => Rgb::splat(reflectance(0)),
+            } * mat.specular;
+        }
+
         if mat.transmission > 0.0 {
             let dispersive = st.channel.is_none() && mat.ior.is_dispersive();
             let media_after = if inside {
