@@ -255,7 +255,7 @@ components:
         rays: {$ref: "#/components/schemas/RayCounts"}
         pixels:
           type: object
-          description: "Adaptive sampling's decisions (all 0 for uniform sampling): smooth = base samples only; checked = four more samples, which agreed; refined = the whole max_samples pattern."
+          description: "Adaptive sampling's decisions (all 0 for uniform sampling): smooth = the centre sample only (corners as probes); checked = four more samples, which agreed; refined = the whole max_samples pattern."
           required: [smooth, checked, refined]
           properties:
             smooth: {type: integer, minimum: 0}
@@ -302,4 +302,5 @@ components:
       properties:
         pixel: {type: array, items: {type: integer}, minItems: 2, maxItems: 2}
         color: {type: array, items: {type: number}, minItems: 3, maxItems: 3}
-        samples: {type: array}
+        samples: {type: array, description: "The samples whose mean is color."}
+        probes: {type: array, description: "Adaptive sampling only: the pixel's four corners, traced to decide where to supersample, not part of its colour (empty otherwise)."}

@@ -130,20 +130,28 @@ fn adaptive_sampling_is_deterministic_and_the_ray_tree_matches_it() {
         for x in 0..40 {
             let t = trace_pixel(&s.world, x, y);
             assert_eq!(t.color, one.pixels[(y * 40 + x) as usize], "({x}, {y})");
-            // Corners and centre; 4 more next to a busy pixel; the whole pattern of 16 in a
-            // busy pixel, or in its neighbour when the 4 see a change.
+            // The centre; 4 more next to a busy pixel; the centre and the whole pattern of 16
+            // in a busy pixel, or in its neighbour when the 4 see a change. The four corners
+            // are probes, traced but not averaged.
             let n = t.samples.len();
-            assert!([5, 9, 21].contains(&n), "({x}, {y}): {n} samples");
-            assert_eq!(t.stats.rays.primary, n as u64);
+            assert!([1, 5, 17].contains(&n), "({x}, {y}): {n} samples");
+            assert_eq!(t.probes.len(), 4);
+            assert_eq!(t.stats.rays.primary, n as u64 + 4);
             let (fx, fy) = (x as f64, y as f64);
-            assert_eq!(t.samples[0].position, [fx, fy]);
-            assert_eq!(t.samples[4].position, [fx + 0.5, fy + 0.5]);
+            assert_eq!(t.probes[0].position, [fx, fy]);
+            assert_eq!(t.probes[3].position, [fx + 1.0, fy + 1.0]);
+            assert_eq!(t.samples[0].position, [fx + 0.5, fy + 0.5]);
+            // The contract: a pixel's colour is the mean of its samples' colours.
+            for c in 0..3 {
+                let mean = t.samples.iter().map(|s| s.color.0[c]).sum::<f64>() / n as f64;
+                assert!((mean - t.color.0[c]).abs() <= 1e-12, "({x}, {y})");
+            }
             *kinds.entry(n).or_insert(0) += 1;
             // The pixel's stats say which it was.
             let p = t.stats.pixels;
             assert_eq!(
                 [p.smooth, p.checked, p.refined],
-                [(n == 5) as u64, (n == 9) as u64, (n == 21) as u64],
+                [(n == 1) as u64, (n == 5) as u64, (n == 17) as u64],
                 "({x}, {y})"
             );
             counted.smooth += p.smooth;

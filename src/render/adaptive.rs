@@ -2,6 +2,11 @@
 //! densities", SIGGRAPH 1987): every pixel corner is traced once and shared by the four pixels
 //! that meet there, every pixel adds its centre, and only pixels whose samples differ, or that
 //! touch one that does, are supersampled.
+//!
+//! A pixel's colour is the plain mean of its samples, as the contract has it: the centre and
+//! whatever the refinement traced. The corners are probes: they only steer the decision (a
+//! corner lies on the boundary of four pixels, and counting it in full would weight the
+//! boundary over the inside; measured, that costs 10-50% more error than leaving it out).
 
 use super::record::NoRecord;
 use super::stats::PixelCounts;
@@ -68,6 +73,9 @@ pub(super) struct Base {
 }
 
 impl Base {
+    /// How many of `positions` are corners (they come first).
+    pub const CORNERS: usize = 4;
+
     /// Film positions of the base samples of pixel (x, y), in the order they are recorded.
     pub fn positions(x: u32, y: u32) -> [[f64; 2]; 5] {
         let (fx, fy) = (x as f64, y as f64);
@@ -78,14 +86,6 @@ impl Base {
             [fx + 1.0, fy + 1.0],
             [fx + 0.5, fy + 0.5],
         ]
-    }
-
-    /// The pixel's mean where it is smooth: Simpson's weights on the centre and the corners
-    /// (2/3 and 1/12 each) integrate every quadratic over the square exactly, where the
-    /// corners' plain mean would carry the curvature of every highlight as error.
-    fn smooth_mean(&self) -> Rgb {
-        let c = self.corners.map(|c| c.linear);
-        self.centre.linear * (2.0 / 3.0) + (c[0] + c[1] + c[2] + c[3]) * (1.0 / 12.0)
     }
 }
 
@@ -223,7 +223,8 @@ impl Treatment {
 }
 
 /// The colour of pixel (x, y) from its base samples, supersampling it where they differ,
-/// and what was done. `shoot(px, py)` traces one sample.
+/// and what was done. `shoot(px, py)` traces one sample. The colour is the mean of the centre
+/// and the samples `shoot` traced.
 ///
 /// A busy pixel gets the whole `refine` pattern. A pixel that is only next to a busy one
 /// first gets four of the pattern's samples, one per quadrant: if they agree with its base it
@@ -241,7 +242,7 @@ pub(super) fn shade(
     mut shoot: impl FnMut(f64, f64) -> Rgb,
 ) -> (Rgb, Treatment) {
     if !base.near_busy {
-        return (base.smooth_mean(), Treatment::Smooth);
+        return (base.centre.linear, Treatment::Smooth);
     }
     let Scratch {
         positions,
@@ -281,7 +282,7 @@ pub(super) fn shade(
         }
         if first < n && range.contrast() <= a.threshold {
             return (
-                (base.smooth_mean() + sum * (1.0 / first as f64)) * 0.5,
+                (base.centre.linear + sum) * (1.0 / (first + 1) as f64),
                 Treatment::Checked,
             );
         }
@@ -289,12 +290,10 @@ pub(super) fn shade(
     for p in &positions[first..] {
         sum += shoot(p[0], p[1]);
     }
-    // Every sample traced for the pixel counts: the pattern and the centre at full weight,
-    // each corner at a quarter (it belongs to four pixels), so one sample's worth in all.
-    let c = base.corners.map(|c| c.linear);
-    let mean =
-        (sum + base.centre.linear + (c[0] + c[1] + c[2] + c[3]) * 0.25) * (1.0 / (n + 2) as f64);
-    (mean, Treatment::Refined)
+    (
+        (sum + base.centre.linear) * (1.0 / (n + 1) as f64),
+        Treatment::Refined,
+    )
 }
 
 #[cfg(test)]
@@ -312,33 +311,22 @@ mod tests {
         }
     }
 
-    #[test]
-    fn the_smooth_mean_integrates_quadratics_exactly() {
-        let (a, b, c, d, e, f) = (0.1, 0.2, -0.15, 0.3, 0.25, -0.2);
-        let q = |x: f64, y: f64| a + b * x + c * y + d * x * x + e * x * y + f * y * y;
-        let integral = a + b / 2.0 + c / 2.0 + d / 3.0 + e / 4.0 + f / 3.0;
-        let m = base_of(q, false, false).smooth_mean();
-        assert!(
-            (m.0[0] - integral).abs() < 1e-15,
-            "{} vs {integral}",
-            m.0[0]
-        );
-        // The corners' plain mean is off by the curvature terms.
-        let corners = (q(0.0, 0.0) + q(1.0, 0.0) + q(0.0, 1.0) + q(1.0, 1.0)) / 4.0;
-        assert!((corners - integral).abs() > 0.01);
-    }
-
-    /// The samples `shade` traced, after checking that it reports what it did.
+    /// The samples `shade` traced, after checking that it reports what it did and that its
+    /// colour is the plain mean of the centre and those samples.
     fn shot(base: &Base, refine: SamplePattern, colour: impl Fn(f64, f64) -> f64) -> Vec<[f64; 2]> {
         let a = Adaptive {
             threshold: 0.05,
             refine,
         };
         let mut v = Vec::new();
-        let (_, treatment) = shade(&a, 7, 0, 0, base, &mut Scratch::default(), |x, y| {
+        let mut sum = base.centre.linear.0[0];
+        let (mean, treatment) = shade(&a, 7, 0, 0, base, &mut Scratch::default(), |x, y| {
             v.push([x, y]);
+            sum += colour(x, y);
             Rgb([colour(x, y); 3])
         });
+        let plain = sum / (v.len() + 1) as f64;
+        assert!((mean.0[0] - plain).abs() <= 1e-15, "{mean:?} vs {plain}");
         let expected = match v.len() {
             0 => Treatment::Smooth,
             n if n == refine.count() as usize => Treatment::Refined,

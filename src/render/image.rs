@@ -199,8 +199,12 @@ pub struct SampleTree {
 pub struct PixelTree {
     pub pixel: [u32; 2],
     pub color: Rgb,
+    /// The samples whose mean is `color`.
     pub samples: Vec<SampleTree>,
-    /// Rays cast for this pixel.
+    /// Adaptive sampling only: the pixel's four corners (top left, top right, bottom left,
+    /// bottom right), traced to decide where to supersample, not part of its colour.
+    pub probes: Vec<SampleTree>,
+    /// Rays cast for this pixel, probes included.
     pub stats: Stats,
 }
 
@@ -237,7 +241,11 @@ fn count_nodes_of(t: &PixelTree) -> usize {
     fn count(n: &Node) -> usize {
         1 + n.children.iter().map(count).sum::<usize>()
     }
-    t.samples.iter().map(|s| count(&s.ray)).sum()
+    t.samples
+        .iter()
+        .chain(&t.probes)
+        .map(|s| count(&s.ray))
+        .sum()
 }
 
 fn trace_with(world: &World, x: u32, y: u32, mut tree: RayTree) -> PixelTree {
@@ -260,10 +268,17 @@ fn trace_with(world: &World, x: u32, y: u32, mut tree: RayTree) -> PixelTree {
             }
         },
     );
+    // Adaptive sampling records the pixel's corners first (`Base::positions`): they steer
+    // the decision but are not among the samples its colour is the mean of.
+    let probes = match world.settings.adaptive {
+        Some(_) => samples.drain(..Base::CORNERS.min(samples.len())).collect(),
+        None => Vec::new(),
+    };
     PixelTree {
         pixel: [x, y],
         color,
         samples,
+        probes,
         stats: tracer.stats,
     }
 }
