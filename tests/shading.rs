@@ -246,6 +246,28 @@ fn fresnel_splits_reflection_and_transmission_by_the_exact_reflectance() {
 }
 
 #[test]
+fn a_shadow_ray_through_many_glass_spheres_counts_each_once() {
+    // Ten spheres between the lit point and the light: each crossed twice, counted once.
+    let spheres: Vec<_> = (1..=10)
+        .map(
+            |k| json!({"type": "sphere", "center": [0, k, -k], "radius": 0.3, "material": "glass"}),
+        )
+        .chain([json!({"type": "plane", "normal": [0, 0, -1], "offset": 0, "material": "wall"})])
+        .collect();
+    let s = scene(json!({
+        "camera": {"eye": [0, 0, -5], "look_at": [0, 0, 0], "up": [0, 1, 0], "fov_y": 1, "width": 1, "height": 1},
+        "lights": [{"type": "point", "position": [0, 15, -15]}],
+        "materials": {"glass": {"diffuse": 0, "transmission": 0.9}, "wall": {}},
+        "objects": spheres
+    }));
+    let t = trace_pixel(&s.world, 0, 0);
+    let root = &t.samples[0].ray;
+    assert_eq!(root.hit.as_ref().unwrap().object, 10);
+    let v = root.shadow_rays[0].transmittance.0[0];
+    assert!((v - 0.9f64.powi(10)).abs() < 1e-12, "{v}");
+}
+
+#[test]
 fn an_opaque_fresnel_surface_reflects_ks_times_the_reflectance() {
     // Kt = 0: Ks + Kt = Ks, reflected by F; nothing is refracted. An ior triple gives F per
     // channel.
@@ -267,12 +289,8 @@ fn an_opaque_fresnel_surface_reflects_ks_times_the_reflectance() {
         );
         let refl = &root.children[0];
         assert_eq!(refl.kind, RayKind::Reflection);
-        for c in 0..3 {
-            assert!(
-                (refl.coefficient.0[c] - 0.5 * f[c]).abs() < 1e-12,
-                "{ior}: {:?}",
-                refl.coefficient
-            );
+        for (k, f) in refl.coefficient.0.iter().zip(f) {
+            assert!((k - 0.5 * f).abs() < 1e-12, "{ior}: {:?}", refl.coefficient);
         }
     }
 }

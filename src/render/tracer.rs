@@ -83,6 +83,8 @@ pub struct Tracer<'w> {
     /// Per light, the last opaque primitive that blocked a shadow ray to it: neighbouring
     /// shadow rays are usually blocked by the same one, so it is tried before the BVH.
     shadow_cache: Vec<Option<PrimRef>>,
+    /// Scratch of `transmittance`.
+    seen_transparent: Vec<u32>,
 }
 
 impl<'w> Tracer<'w> {
@@ -91,6 +93,7 @@ impl<'w> Tracer<'w> {
             world,
             stats: Stats::default(),
             shadow_cache: vec![None; world.lights.len()],
+            seen_transparent: Vec::new(),
         }
     }
 
@@ -498,8 +501,10 @@ impl<'w> Tracer<'w> {
         }
         let mut blocker: Option<PrimRef> = None;
         let mut vis = Rgb::WHITE;
-        let mut seen = [u32::MAX; 8];
-        let mut n_seen = 0usize;
+        // Transparent objects already counted (a solid is crossed twice); a buffer kept by
+        // the tracer, so after the first rays it never allocates.
+        let seen = &mut self.seen_transparent;
+        seen.clear();
         let mut nearest_opaque: Option<(f64, u32)> = None;
         world.geometry.each_hit(ray, t_max, |prim, t| {
             let object = world.geometry.object(prim);
@@ -515,13 +520,10 @@ impl<'w> Tracer<'w> {
                 }
                 return Visit::Continue;
             }
-            if seen[..n_seen].contains(&object) {
+            if seen.contains(&object) {
                 return Visit::Continue;
             }
-            if n_seen < seen.len() {
-                seen[n_seen] = object;
-                n_seen += 1;
-            }
+            seen.push(object);
             vis *= mat.shadow_filter();
             Visit::Continue
         });

@@ -390,7 +390,7 @@ fn material(path: &str, m: &MaterialDesc) -> R<Material> {
             let a = reflectance(&p("texture.colors[0]"), t.colors[0])?;
             let b = reflectance(&p("texture.colors[1]"), t.colors[1])?;
             Some(Checker {
-                inv_size: 1.0 / size,
+                size,
                 colors: [a, b],
             })
         }

@@ -71,9 +71,10 @@ pub struct RenderDesc {
     pub min_weight: f64,
     /// Samples per pixel: 1 = the pixel centre; n > 1 = stratified jittered.
     pub samples: u32,
-    /// Supersample only where needed: every pixel traces its corners (shared) and centre;
-    /// pixels where these differ by more than `threshold`, and their neighbours, get up to
-    /// `max_samples` more; replaces `samples`.
+    /// Supersample only where needed: every pixel traces its corners (shared probes) and
+    /// centre; pixels where these differ by more than `threshold`, and their neighbours, get
+    /// up to `max_samples` more; replaces `samples`. The colour is the mean of the centre and
+    /// those samples.
     pub adaptive: Option<AdaptiveDesc>,
     /// Sampling is deterministic for a given seed.
     pub seed: u64,
@@ -95,9 +96,19 @@ impl Default for RenderDesc {
 #[serde(deny_unknown_fields)]
 pub struct AdaptiveDesc {
     /// Largest sRGB channel difference between a pixel's samples that still counts as flat.
+    #[serde(default = "default_threshold")]
     pub threshold: f64,
-    /// Stratified samples of a pixel that needs refinement (besides its corners and centre).
+    /// Stratified samples of a pixel that needs refinement (besides its centre).
+    #[serde(default = "default_max_samples")]
     pub max_samples: u32,
+}
+
+fn default_threshold() -> f64 {
+    0.05
+}
+
+fn default_max_samples() -> u32 {
+    16
 }
 
 #[derive(Clone, Debug, Serialize, Deserialize, JsonSchema, PartialEq)]
@@ -235,7 +246,7 @@ fn one() -> f64 {
 }
 
 fn checker_colors() -> [Color; 2] {
-    [[1.0; 3], [0.0; 3]]
+    [[1.0, 0.0, 0.0], [1.0, 1.0, 0.0]]
 }
 
 #[derive(Clone, Copy, Debug, Serialize, Deserialize, JsonSchema, PartialEq, Eq)]
@@ -255,8 +266,13 @@ pub struct BoundsDesc {
 #[serde(deny_unknown_fields)]
 pub struct HalfSpaceDesc {
     pub normal: Vec3,
-    #[serde(default)]
+    /// The contract's default: the half-space p·normal − 1 <= 0.
+    #[serde(default = "minus_one")]
     pub offset: f64,
+}
+
+fn minus_one() -> f64 {
+    -1.0
 }
 
 macro_rules! object_structs {

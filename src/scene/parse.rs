@@ -102,7 +102,7 @@ fn json_kind(v: &Value) -> &'static str {
     }
 }
 
-fn syntax(e: &serde_json::Error) -> SceneError {
+pub(crate) fn syntax(e: &serde_json::Error) -> SceneError {
     SceneError {
         kind: SceneErrorKind::Syntax,
         path: String::new(),
@@ -216,6 +216,27 @@ mod tests {
         let e = err(r#"{"camera": {}, "objects": [{"type": "torus", "material": "m"}]}"#);
         assert_eq!(e.path, "objects[0].type");
         assert!(e.message.contains("torus"));
+    }
+
+    #[test]
+    fn omitted_fields_take_the_contract_s_shown_defaults() {
+        let d = parse(
+            r#"{"camera": {}, "render": {"adaptive": {}},
+                "materials": {"m": {"texture": {"type": "checker"}}},
+                "objects": [{"type": "polyhedron", "planes": [{"normal": [0, 1, 0]}], "material": "m"}]}"#,
+        )
+        .unwrap();
+        let a = d.render.adaptive.unwrap();
+        assert_eq!((a.threshold, a.max_samples), (0.05, 16));
+        let t = d.materials["m"].texture.clone().unwrap();
+        assert_eq!(
+            (t.size, t.colors),
+            (1.0, [[1.0, 0.0, 0.0], [1.0, 1.0, 0.0]])
+        );
+        let crate::scene::desc::ObjectDesc::Polyhedron(p) = &d.objects[0] else {
+            panic!("{:?}", d.objects[0]);
+        };
+        assert_eq!(p.planes[0].offset, -1.0);
     }
 
     #[test]

@@ -79,6 +79,21 @@ async fn malformed_json_is_400_and_a_non_json_body_is_415() {
     let (status, err) = error_of(r).await;
     assert_eq!(status, 400);
     assert_eq!(err["code"], "malformed_json");
+    // The trace endpoint's body too.
+    let r = app
+        .client
+        .post(app.url("/v1/trace"))
+        .header("content-type", "application/json")
+        .body("{\"scene\": ")
+        .send()
+        .await
+        .unwrap();
+    let (status, err) = error_of(r).await;
+    assert_eq!(
+        (status, err["code"].as_str()),
+        (400, Some("malformed_json")),
+        "{err}"
+    );
     let r = app
         .client
         .post(app.url("/v1/renders"))

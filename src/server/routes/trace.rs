@@ -1,6 +1,6 @@
 use super::compiling;
 use super::renders::trace_response;
-use crate::scene::Scene;
+use crate::scene::{Scene, SceneError};
 use crate::server::AppState;
 use crate::server::error::ApiError;
 use crate::server::extract::JsonText;
@@ -16,10 +16,9 @@ pub async fn trace_create(
 ) -> Result<Response, ApiError> {
     let limits = state.limits.clone();
     let (scene, x, y) = compiling(&state, move || -> Result<(Scene, u32, u32), ApiError> {
-        let v: Value = serde_json::from_str(&body).map_err(|e| ApiError::BadRequest {
-            message: format!("malformed JSON: {e}"),
-            path: None,
-        })?;
+        // The same 400 malformed_json as a scene body gets.
+        let v: Value = serde_json::from_str(&body)
+            .map_err(|e| ApiError::from(SceneError::malformed_json(&e)))?;
         let Value::Object(mut map) = v else {
             return Err(ApiError::Unprocessable {
                 message: "the body must be an object {\"scene\": ..., \"pixel\": [x, y]}".into(),
