@@ -268,6 +268,35 @@ fn a_shadow_ray_through_many_glass_spheres_counts_each_once() {
 }
 
 #[test]
+fn a_thin_glass_pane_bends_the_ray_without_the_ray_staying_in_glass() {
+    // A polygon encloses no volume: past it the ray is in air again, so the sphere behind
+    // refracts from 1 to 1.5 (it used to stay "inside" the pane's glass: 1.5 to 1.5).
+    let pane = json!({"type": "polygon", "vertices": [[-3, -3, -2], [3, -3, -2], [3, 3, -2], [-3, 3, -2]], "material": "glass"});
+    let s = scene(json!({
+        "camera": {"eye": [0, 0, -5], "look_at": [0, 0, 0], "up": [0, 1, 0], "fov_y": 1, "width": 1, "height": 1},
+        "materials": {"glass": {"diffuse": 0, "transmission": 1, "ior": 1.5}},
+        "objects": [pane, {"type": "sphere", "center": [0, 0, 0], "radius": 1, "material": "glass"}]
+    }));
+    let t = trace_pixel(&s.world, 0, 0);
+    let refracted = |n: &raytree::render::Node| {
+        n.children
+            .iter()
+            .find(|c| c.kind == RayKind::Refraction)
+            .cloned()
+            .unwrap()
+    };
+    let into_pane = refracted(&t.samples[0].ray);
+    assert_eq!(
+        into_pane.hit.as_ref().unwrap().object,
+        1,
+        "the sphere is hit next"
+    );
+    let into_sphere = refracted(&into_pane);
+    let ior = into_sphere.ior.unwrap();
+    assert_eq!((ior.from, ior.to), (1.0, 1.5));
+}
+
+#[test]
 fn an_opaque_fresnel_surface_reflects_ks_times_the_reflectance() {
     // Kt = 0: Ks + Kt = Ks, reflected by F; nothing is refracted. An ior triple gives F per
     // channel.

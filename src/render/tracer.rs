@@ -230,7 +230,9 @@ impl<'w> Tracer<'w> {
 
         if mat.transmission > 0.0 {
             let dispersive = st.channel.is_none() && mat.ior.is_dispersive();
-            let media_after = if inside {
+            let media_after = if !info.encloses {
+                st.media
+            } else if inside {
                 st.media.left(mat_index)
             } else {
                 st.media.entered(mat_index)

@@ -54,6 +54,9 @@ pub struct ObjectInfo {
     pub material: u32,
     /// Meshes report the triangle index of a hit.
     pub is_mesh: bool,
+    /// It bounds a volume (see `scene::compile`): a ray refracted into it is inside its
+    /// medium until it leaves. A thin surface only bends the ray: its medium is not entered.
+    pub encloses: bool,
 }
 
 /// What the scene uses, so the tracer can skip what it does not need.

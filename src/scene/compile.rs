@@ -201,6 +201,7 @@ pub fn compile(desc: &SceneDesc, limits: &Limits) -> R<World> {
             name: o.name().map(str::to_owned),
             material: mat,
             is_mesh,
+            encloses: encloses(o),
         });
     }
     geo.finish();
@@ -419,6 +420,25 @@ fn check_count(path: &str, n: usize) -> R<()> {
         ));
     }
     Ok(())
+}
+
+/// Whether the object bounds a volume a ray can be inside of: solids and half-spaces do, a
+/// polygon or a lone triangle does not, and a mesh does when it is closed (every edge shared
+/// by exactly two of its triangles).
+fn encloses(o: &ObjectDesc) -> bool {
+    match o {
+        ObjectDesc::Polygon(_) | ObjectDesc::Triangle(_) => false,
+        ObjectDesc::Mesh(m) => {
+            let mut edges = std::collections::HashMap::new();
+            for t in &m.triangles {
+                for (a, b) in [(t[0], t[1]), (t[1], t[2]), (t[2], t[0])] {
+                    *edges.entry((a.min(b), a.max(b))).or_insert(0u32) += 1;
+                }
+            }
+            !edges.is_empty() && edges.values().all(|&n| n == 2)
+        }
+        _ => true,
+    }
 }
 
 fn object(path: &str, o: &ObjectDesc, id: u32, geo: &mut Geometry) -> R<()> {
@@ -797,4 +817,33 @@ fn self_intersection(p: &[[f64; 2]]) -> Option<(usize, usize)> {
         }
     }
     None
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn mesh(triangles: serde_json::Value) -> ObjectDesc {
+        serde_json::from_value(serde_json::json!({
+            "type": "mesh",
+            "positions": [[0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1]],
+            "triangles": triangles,
+            "material": "m"
+        }))
+        .unwrap()
+    }
+
+    #[test]
+    fn closed_meshes_enclose_and_open_ones_do_not() {
+        let tetrahedron = mesh(serde_json::json!([
+            [0, 2, 1],
+            [0, 1, 3],
+            [0, 3, 2],
+            [1, 2, 3]
+        ]));
+        assert!(encloses(&tetrahedron));
+        let open = mesh(serde_json::json!([[0, 2, 1], [0, 1, 3], [0, 3, 2]]));
+        assert!(!encloses(&open));
+        assert!(!encloses(&mesh(serde_json::json!([[0, 1, 2]]))));
+    }
 }
