@@ -1,4 +1,4 @@
-use std::ops::{Add, AddAssign, Mul, MulAssign, Sub};
+use std::ops::{Add, AddAssign, Mul, MulAssign};
 
 /// A linear RGB triple in f64 (colours, weights and transmittances alike).
 #[derive(Clone, Copy, Debug, PartialEq, Default, serde::Serialize, schemars::JsonSchema)]
@@ -42,13 +42,6 @@ impl Add for Rgb {
     #[inline]
     fn add(self, o: Rgb) -> Rgb {
         Rgb([self.0[0] + o.0[0], self.0[1] + o.0[1], self.0[2] + o.0[2]])
-    }
-}
-impl Sub for Rgb {
-    type Output = Rgb;
-    #[inline]
-    fn sub(self, o: Rgb) -> Rgb {
-        Rgb([self.0[0] - o.0[0], self.0[1] - o.0[1], self.0[2] - o.0[2]])
     }
 }
 impl AddAssign for Rgb {

@@ -29,11 +29,11 @@ pub struct Terminations {
 /// How adaptive sampling treated the pixels (all zero for uniform sampling).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, schemars::JsonSchema)]
 pub struct PixelCounts {
-    /// Corners and centre agreed, and so did the neighbours': the base samples alone.
+    /// Corners and centre agreed, and so did the neighbours': the centre alone.
     pub smooth: u64,
     /// Next to a busy pixel: four more samples, which agreed.
     pub checked: u64,
-    /// Supersampled with the whole `max_samples` pattern.
+    /// Supersampled with the whole `max_samples` pattern, besides the centre.
     pub refined: u64,
 }
 

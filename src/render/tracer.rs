@@ -207,15 +207,32 @@ impl<'w> Tracer<'w> {
             v
         };
 
+        // The medium past the surface: a volume is entered or left, a thin surface only bends
+        // the ray. Worked out only for the materials that need it.
+        let media_after = || {
+            if !info.encloses {
+                st.media
+            } else if inside {
+                st.media.left(mat_index)
+            } else {
+                st.media.entered(mat_index)
+            }
+        };
+        // Indices of refraction on this side and the far side, for channel c.
+        let iors = |c: usize, after: &Media| {
+            if inside {
+                (mat.ior.channel(c), after.ior(world, c))
+            } else {
+                (st.media.ior(world, c), mat.ior.channel(c))
+            }
+        };
+
         if mat.fresnel && mat.transmission == 0.0 && mat.specular > 0.0 {
             // An opaque Fresnel surface: Ks + Kt = Ks, reflected by F (nothing refracts, Kt
             // being 0); F per channel for an ior triple.
+            let after = media_after();
             let reflectance = |c: usize| {
-                let (n1, n2) = if inside {
-                    (mat.ior.channel(c), st.media.left(mat_index).ior(world, c))
-                } else {
-                    (st.media.ior(world, c), mat.ior.channel(c))
-                };
+                let (n1, n2) = iors(c, &after);
                 match refract(v, ns, n1, n2) {
                     Some((_, cos_t)) => fresnel_dielectric(-v.dot(ns), cos_t, n1, n2),
                     None => 1.0,
@@ -230,13 +247,7 @@ impl<'w> Tracer<'w> {
 
         if mat.transmission > 0.0 {
             let dispersive = st.channel.is_none() && mat.ior.is_dispersive();
-            let media_after = if !info.encloses {
-                st.media
-            } else if inside {
-                st.media.left(mat_index)
-            } else {
-                st.media.entered(mat_index)
-            };
+            let media_after = media_after();
             let channels: &[usize] = if dispersive {
                 &[0, 1, 2]
             } else {
@@ -247,16 +258,7 @@ impl<'w> Tracer<'w> {
                 }
             };
             for &c in channels {
-                let n1 = if inside {
-                    mat.ior.channel(c)
-                } else {
-                    st.media.ior(world, c)
-                };
-                let n2 = if inside {
-                    media_after.ior(world, c)
-                } else {
-                    mat.ior.channel(c)
-                };
+                let (n1, n2) = iors(c, &media_after);
                 // The channels this refracted ray carries: one for a split, all otherwise.
                 let mask = |x: Rgb| {
                     if dispersive || st.channel.is_some() {
