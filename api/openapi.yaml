@@ -303,4 +303,4 @@ components:
         pixel: {type: array, items: {type: integer}, minItems: 2, maxItems: 2}
         color: {type: array, items: {type: number}, minItems: 3, maxItems: 3}
         samples: {type: array, description: "The samples whose mean is color."}
-        probes: {type: array, description: "Adaptive sampling only: the pixel's four corners, traced to decide where to supersample, not part of its colour (empty otherwise)."}
+        probes: {type: array, description: "Adaptive sampling only: probes near the pixel's four corners (each within a quarter pixel of it, shared with the neighbours), traced to decide where to supersample, not part of its colour (empty otherwise)."}

@@ -138,8 +138,28 @@ fn adaptive_sampling_is_deterministic_and_the_ray_tree_matches_it() {
             assert_eq!(t.probes.len(), 4);
             assert_eq!(t.stats.rays.primary, n as u64 + 4);
             let (fx, fy) = (x as f64, y as f64);
-            assert_eq!(t.probes[0].position, [fx, fy]);
-            assert_eq!(t.probes[3].position, [fx + 1.0, fy + 1.0]);
+            // Each probe within a quarter pixel of its corner (jittered against moiré).
+            for (p, c) in t
+                .probes
+                .iter()
+                .zip([[0.0, 0.0], [1.0, 0.0], [0.0, 1.0], [1.0, 1.0]])
+            {
+                assert!(
+                    (p.position[0] - fx - c[0]).abs() <= 0.25,
+                    "({x}, {y}) {p:?}"
+                );
+                assert!(
+                    (p.position[1] - fy - c[1]).abs() <= 0.25,
+                    "({x}, {y}) {p:?}"
+                );
+            }
+            if x > 0 {
+                let left = trace_pixel(&s.world, x - 1, y);
+                assert_eq!(
+                    left.probes[1].position, t.probes[0].position,
+                    "shared corner"
+                );
+            }
             assert_eq!(t.samples[0].position, [fx + 0.5, fy + 0.5]);
             // The contract: a pixel's colour is the mean of its samples' colours.
             for c in 0..3 {

@@ -1,7 +1,7 @@
 //! Adaptive supersampling, after Mitchell ("Generating antialiased images at low sampling
-//! densities", SIGGRAPH 1987): every pixel corner is traced once and shared by the four pixels
-//! that meet there, every pixel adds its centre, and only pixels whose samples differ, or that
-//! touch one that does, are supersampled.
+//! densities", SIGGRAPH 1987): every pixel corner is probed once (a little off the corner, see
+//! `CORNER_JITTER`) and shared by the four pixels that meet there, every pixel adds its
+//! centre, and only pixels whose samples differ, or that touch one that does, are supersampled.
 //!
 //! A pixel's colour is the plain mean of its samples, as the contract has it: the centre and
 //! whatever the refinement traced. The corners are probes: they only steer the decision (a
@@ -68,8 +68,8 @@ pub(super) struct Base {
     centre: Probe,
     /// Its own base samples differ by more than the threshold.
     busy: bool,
-    /// It or one of its eight neighbours is busy.
-    near_busy: bool,
+    /// How many of its eight neighbours are busy.
+    busy_neighbours: u8,
 }
 
 impl Base {
@@ -77,17 +77,50 @@ impl Base {
     pub const CORNERS: usize = 4;
 
     /// Film positions of the base samples of pixel (x, y), in the order they are recorded.
-    pub fn positions(x: u32, y: u32) -> [[f64; 2]; 5] {
-        let (fx, fy) = (x as f64, y as f64);
+    pub fn positions(seed: u64, x: u32, y: u32) -> [[f64; 2]; 5] {
+        let (i, j) = (x as i64, y as i64);
         [
-            [fx, fy],
-            [fx + 1.0, fy],
-            [fx, fy + 1.0],
-            [fx + 1.0, fy + 1.0],
-            [fx + 0.5, fy + 0.5],
+            corner(seed, i, j),
+            corner(seed, i + 1, j),
+            corner(seed, i, j + 1),
+            corner(seed, i + 1, j + 1),
+            [x as f64 + 0.5, y as f64 + 0.5],
         ]
     }
 }
+
+/// Decorrelates the corner probes' jitter from the pixels' sample patterns.
+const CORNER_SEED: u64 = 0xC0E2_4E25_5EED_0002;
+
+/// How far a corner probe may move from its corner, in pixels, along each axis.
+///
+/// A regular lattice of probes aliases with detail near its own frequency: a checker floor
+/// towards the horizon draws moiré bands in which every probe of a pixel and of its
+/// neighbours lands on one colour, so nothing looks busy. Jitter turns the bands into noise,
+/// which the contrast test sees. A quarter keeps the probe in the quarter of each of its four
+/// pixels nearest the corner. Measured (bench-error, threshold 0.05, max 16): whitted,
+/// quadrics and mesh gain 0.04-0.06 dB PSNR over no jitter; ±1/2 loses 0.07-0.2 dB.
+pub const CORNER_JITTER: f64 = 0.25;
+
+/// Film position of the probe at pixel corner (i, j): a function of the corner alone, so the
+/// four pixels that meet there share it.
+fn corner(seed: u64, i: i64, j: i64) -> [f64; 2] {
+    // Wrapping the ring's corner −1 to u32::MAX only picks another seed.
+    let mut r = Rng::for_pixel(seed ^ CORNER_SEED, i as u32, j as u32);
+    let (u, v) = (r.next_f64() - 0.5, r.next_f64() - 0.5);
+    [
+        i as f64 + 2.0 * CORNER_JITTER * u,
+        j as f64 + 2.0 * CORNER_JITTER * v,
+    ]
+}
+
+/// A pixel with at least this many busy neighbours (of eight) is refined whether or not its
+/// own base samples differ: it lies in detail finer than the probes, whose agreement is then
+/// more likely aliasing than smoothness. Before this rule, the checked pixels of whitted with
+/// seven or eight refined neighbours (0.3% of its pixels) held two thirds of the error of all
+/// checked pixels. Five, a majority: four costs 4% more rays for less than 4% more uniform
+/// samples gain (measured with bench-error, threshold 0.05, max 16).
+const SURROUNDED: u8 = 5;
 
 /// The base samples of a block of pixels and of a one-pixel ring around it (the ring only
 /// steers the decision of the block's edge pixels).
@@ -117,6 +150,7 @@ impl BaseGrid {
         y1: u32,
     ) -> Self {
         let world = tracer.world;
+        let seed = world.settings.seed;
         let (gx, gy) = (x0 as i64 - 1, y0 as i64 - 1);
         let (w, h) = ((x1 - x0 + 2) as usize, (y1 - y0 + 2) as usize);
         let mut shoot = |px: f64, py: f64| {
@@ -129,7 +163,8 @@ impl BaseGrid {
         let mut corners = Vec::with_capacity((w + 1) * (h + 1));
         for j in 0..=h as i64 {
             for i in 0..=w as i64 {
-                corners.push(shoot((gx + i) as f64, (gy + j) as f64));
+                let [px, py] = corner(seed, gx + i, gy + j);
+                corners.push(shoot(px, py));
             }
         }
         let mut centres = Vec::with_capacity(w * h);
@@ -181,8 +216,10 @@ impl BaseGrid {
             ],
             centre: self.centres[k],
             busy: self.busy[k],
-            near_busy: (j - 1..=j + 1)
-                .any(|jj| (i - 1..=i + 1).any(|ii| self.busy[jj * self.w + ii])),
+            busy_neighbours: (j - 1..=j + 1)
+                .flat_map(|jj| (i - 1..=i + 1).map(move |ii| (ii, jj)))
+                .filter(|&(ii, jj)| (ii, jj) != (i, j) && self.busy[jj * self.w + ii])
+                .count() as u8,
         }
     }
 }
@@ -241,7 +278,7 @@ pub(super) fn shade(
     scratch: &mut Scratch,
     mut shoot: impl FnMut(f64, f64) -> Rgb,
 ) -> (Rgb, Treatment) {
-    if !base.near_busy {
+    if !base.busy && base.busy_neighbours == 0 {
         return (base.centre.linear, Treatment::Smooth);
     }
     let Scratch {
@@ -256,7 +293,7 @@ pub(super) fn shade(
     let mut sum = Rgb::BLACK;
     let mut first = 0;
     // A busy pixel takes the whole pattern in its own order: no first four to test.
-    if !base.busy {
+    if !base.busy && base.busy_neighbours < SURROUNDED {
         // Move one sample of each quadrant to the front, starting the search at a random
         // place so that the first four are not always the same strata of their quadrants.
         let (fx, fy) = (x as f64 + 0.5, y as f64 + 0.5);
@@ -301,13 +338,13 @@ mod tests {
     use super::*;
     use crate::math::SamplePattern;
 
-    fn base_of(f: impl Fn(f64, f64) -> f64, busy: bool, near_busy: bool) -> Base {
+    fn base_of(f: impl Fn(f64, f64) -> f64, busy: bool, busy_neighbours: u8) -> Base {
         let p = |x: f64, y: f64| Probe::new(Rgb([f(x, y); 3]));
         Base {
             corners: [p(0.0, 0.0), p(1.0, 0.0), p(0.0, 1.0), p(1.0, 1.0)],
             centre: p(0.5, 0.5),
             busy,
-            near_busy,
+            busy_neighbours,
         }
     }
 
@@ -340,7 +377,7 @@ mod tests {
     fn flat_pixels_are_not_refined() {
         assert!(
             shot(
-                &base_of(|_, _| 0.5, false, false),
+                &base_of(|_, _| 0.5, false, 0),
                 SamplePattern::Grid(4),
                 |_, _| 0.5
             )
@@ -351,7 +388,7 @@ mod tests {
     #[test]
     fn a_quiet_neighbour_of_a_busy_pixel_stops_after_one_sample_per_quadrant() {
         let s = shot(
-            &base_of(|_, _| 0.5, false, true),
+            &base_of(|_, _| 0.5, false, 1),
             SamplePattern::Grid(4),
             |_, _| 0.5,
         );
@@ -373,18 +410,44 @@ mod tests {
             v
         };
         let busy = shot(
-            &base_of(|_, _| 0.5, true, true),
+            &base_of(|_, _| 0.5, true, 1),
             SamplePattern::Grid(4),
             |_, _| 0.5,
         );
         assert_eq!(sort(busy), sort(pattern.clone()));
         // A neighbour whose first four samples see an edge goes on to the whole pattern.
         let edge = |x: f64, _: f64| if x > 0.5 { 1.0 } else { 0.0 };
-        let near = shot(
-            &base_of(|_, _| 0.0, false, true),
+        let near = shot(&base_of(|_, _| 0.0, false, 1), SamplePattern::Grid(4), edge);
+        assert_eq!(sort(near), sort(pattern.clone()));
+        // A flat pixel among mostly busy ones is taken for aliasing and refined in full.
+        let surrounded = shot(
+            &base_of(|_, _| 0.5, false, SURROUNDED),
             SamplePattern::Grid(4),
-            edge,
+            |_, _| 0.5,
         );
-        assert_eq!(sort(near), sort(pattern));
+        assert_eq!(sort(surrounded), sort(pattern));
+    }
+
+    #[test]
+    fn corner_probes_are_shared_and_stay_within_their_jitter() {
+        let mut moved = false;
+        for (x, y) in [(0, 0), (5, 9), (639, 479)] {
+            let p = Base::positions(3, x, y);
+            // Top right of (x, y) is top left of (x + 1, y); bottom left is top left of (x, y + 1).
+            assert_eq!(p[1], Base::positions(3, x + 1, y)[0]);
+            assert_eq!(p[2], Base::positions(3, x, y + 1)[0]);
+            let corners = [(0, 0), (1, 0), (0, 1), (1, 1)];
+            for (q, (dx, dy)) in p.iter().zip(corners) {
+                let c = [(x + dx) as f64, (y + dy) as f64];
+                for k in 0..2 {
+                    assert!((q[k] - c[k]).abs() <= CORNER_JITTER, "{q:?} from {c:?}");
+                    moved |= q[k] != c[k];
+                }
+            }
+            assert_eq!(p[4], [x as f64 + 0.5, y as f64 + 0.5]);
+        }
+        assert!(moved);
+        // The seed moves them: a render's probes follow its seed like its samples.
+        assert_ne!(Base::positions(3, 5, 9)[0], Base::positions(4, 5, 9)[0]);
     }
 }

@@ -153,7 +153,7 @@ fn shade_pixel<R: Recorder>(
             // The neighbourhood only steers the decision: traced apart, so that this pixel's
             // tree and stats hold its own samples alone, which are traced again to record them.
             let grid = BaseGrid::trace(&mut Tracer::new(world), a.threshold, x, y, x + 1, y + 1);
-            for [px, py] in Base::positions(x, y) {
+            for [px, py] in Base::positions(s.seed, x, y) {
                 sample(tracer, rec, &mut after_sample, px, py);
             }
             grid.pixel(x, y)
@@ -201,8 +201,9 @@ pub struct PixelTree {
     pub color: Rgb,
     /// The samples whose mean is `color`.
     pub samples: Vec<SampleTree>,
-    /// Adaptive sampling only: the pixel's four corners (top left, top right, bottom left,
-    /// bottom right), traced to decide where to supersample, not part of its colour.
+    /// Adaptive sampling only: probes near the pixel's four corners (top left, top right,
+    /// bottom left, bottom right; each within a quarter pixel of its corner and shared with
+    /// the pixels that meet there), traced to decide where to supersample, not part of its colour.
     pub probes: Vec<SampleTree>,
     /// Rays cast for this pixel, probes included.
     pub stats: Stats,

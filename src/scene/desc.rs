@@ -71,10 +71,10 @@ pub struct RenderDesc {
     pub min_weight: f64,
     /// Samples per pixel: 1 = the pixel centre; n > 1 = stratified jittered.
     pub samples: u32,
-    /// Supersample only where needed: every pixel traces its corners (shared probes) and
-    /// centre; pixels where these differ by more than `threshold`, and their neighbours, get
-    /// up to `max_samples` more; replaces `samples`. The colour is the mean of the centre and
-    /// those samples.
+    /// Supersample only where needed: every pixel traces probes near its corners (shared
+    /// with its neighbours) and its centre; pixels where these differ by more than
+    /// `threshold`, and their neighbours, get up to `max_samples` more; replaces `samples`.
+    /// The colour is the mean of the centre and those samples.
     pub adaptive: Option<AdaptiveDesc>,
     /// Sampling is deterministic for a given seed.
     pub seed: u64,
