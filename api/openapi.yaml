@@ -255,7 +255,7 @@ components:
         rays: {$ref: "#/components/schemas/RayCounts"}
         pixels:
           type: object
-          description: "Adaptive sampling's decisions (all 0 for uniform sampling): smooth = the centre sample only (corners as probes); checked = four more samples, which agreed; refined = the whole max_samples pattern."
+          description: "Adaptive sampling's decisions (all 0 for uniform sampling): smooth = the mean of its four corner samples; checked = four more samples inside, which agreed (mean of eight); refined = the mean of the whole max_samples pattern (the corners then probes)."
           required: [smooth, checked, refined]
           properties:
             smooth: {type: integer, minimum: 0}
@@ -303,4 +303,4 @@ components:
         pixel: {type: array, items: {type: integer}, minItems: 2, maxItems: 2}
         color: {type: array, items: {type: number}, minItems: 3, maxItems: 3}
         samples: {type: array, description: "The samples whose mean is color."}
-        probes: {type: array, description: "Adaptive sampling only: probes near the pixel's four corners (each within a quarter pixel of it, shared with the neighbours), traced to decide where to supersample, not part of its colour (empty otherwise)."}
+        probes: {type: array, description: "Adaptive sampling, refined pixels only: the samples near the pixel's four corners (each within a quarter pixel of it, shared with the neighbours), which decided to supersample it and are not part of its colour (empty otherwise: other adaptive pixels list their corners first among samples)."}

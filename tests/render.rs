@@ -130,37 +130,32 @@ fn adaptive_sampling_is_deterministic_and_the_ray_tree_matches_it() {
         for x in 0..40 {
             let t = trace_pixel(&s.world, x, y);
             assert_eq!(t.color, one.pixels[(y * 40 + x) as usize], "({x}, {y})");
-            // The centre; 4 more next to a busy pixel; the centre and the whole pattern of 16
-            // in a busy pixel, or in its neighbour when the 4 see a change. The four corners
-            // are probes, traced but not averaged.
+            // The four corners; 4 more next to a busy pixel; the whole pattern of 16 in a busy
+            // pixel, or in its neighbour when the 4 see a change, and then the corners are
+            // probes, traced but not averaged.
             let n = t.samples.len();
-            assert!([1, 5, 17].contains(&n), "({x}, {y}): {n} samples");
-            assert_eq!(t.probes.len(), 4);
-            assert_eq!(t.stats.rays.primary, n as u64 + 4);
+            assert!([4, 8, 16].contains(&n), "({x}, {y}): {n} samples");
+            let refined = n == 16;
+            assert_eq!(t.probes.len(), if refined { 4 } else { 0 });
+            assert_eq!(t.stats.rays.primary, n as u64 + t.probes.len() as u64);
+            let corners = if refined { &t.probes } else { &t.samples[..4] };
             let (fx, fy) = (x as f64, y as f64);
-            // Each probe within a quarter pixel of its corner (jittered against moiré).
-            for (p, c) in t
-                .probes
-                .iter()
-                .zip([[0.0, 0.0], [1.0, 0.0], [0.0, 1.0], [1.0, 1.0]])
-            {
-                assert!(
-                    (p.position[0] - fx - c[0]).abs() <= 0.25,
-                    "({x}, {y}) {p:?}"
-                );
-                assert!(
-                    (p.position[1] - fy - c[1]).abs() <= 0.25,
-                    "({x}, {y}) {p:?}"
-                );
+            // Each corner within a quarter pixel of it (jittered against moiré), and the same
+            // ray for the pixels that share it.
+            let offsets = [[0.0, 0.0], [1.0, 0.0], [0.0, 1.0], [1.0, 1.0]];
+            for (p, c) in corners.iter().zip(offsets) {
+                let d = [p.position[0] - fx - c[0], p.position[1] - fy - c[1]];
+                assert!(d[0].abs() <= 0.25 && d[1].abs() <= 0.25, "({x}, {y}) {p:?}");
             }
             if x > 0 {
                 let left = trace_pixel(&s.world, x - 1, y);
-                assert_eq!(
-                    left.probes[1].position, t.probes[0].position,
-                    "shared corner"
-                );
+                let left = match left.probes.is_empty() {
+                    true => &left.samples,
+                    false => &left.probes,
+                };
+                assert_eq!(left[1].position, corners[0].position, "shared corner");
+                assert_eq!(left[1].color, corners[0].color, "shared corner");
             }
-            assert_eq!(t.samples[0].position, [fx + 0.5, fy + 0.5]);
             // The contract: a pixel's colour is the mean of its samples' colours.
             for c in 0..3 {
                 let mean = t.samples.iter().map(|s| s.color.0[c]).sum::<f64>() / n as f64;
@@ -171,7 +166,7 @@ fn adaptive_sampling_is_deterministic_and_the_ray_tree_matches_it() {
             let p = t.stats.pixels;
             assert_eq!(
                 [p.smooth, p.checked, p.refined],
-                [(n == 1) as u64, (n == 5) as u64, (n == 17) as u64],
+                [(n == 4) as u64, (n == 8) as u64, refined as u64],
                 "({x}, {y})"
             );
             counted.smooth += p.smooth;
@@ -191,15 +186,15 @@ fn adaptive_sampling_refines_only_where_the_picture_changes() {
     let s = adaptive("whitted.json", 64, 48, 0.05, 16);
     let img = render(&s.world, Default::default()).unwrap();
     let primary = img.stats.rays.primary;
-    // Corners are shared: a tile of w×h pixels traces the corners and centres of its pixels
-    // and of a one-pixel ring, (w + 3)(h + 3) + (w + 2)(h + 2); here one 64×48 tile.
-    // Refined pixels add 4 or 16: fewer than uniform 16 here too.
-    let corners = 67 * 51 + 66 * 50;
+    // Corners are shared: a tile of w×h pixels traces the corners of its pixels and of a
+    // one-pixel ring, (w + 3)(h + 3); here one 64×48 tile. Refined pixels add 4 or 16:
+    // fewer than uniform 16 here too.
+    let corners = 67 * 51;
     assert!(primary > corners && primary < 64 * 48 * 16, "{primary}");
     let p = img.stats.pixels;
     assert_eq!(p.smooth + p.checked + p.refined, 64 * 48);
     assert_eq!(primary, corners + 4 * p.checked + 16 * p.refined);
-    // With a threshold no contrast exceeds, nothing is refined: the base samples alone.
+    // With a threshold no contrast exceeds, nothing is refined: the corners alone.
     let flat = adaptive("whitted.json", 64, 48, 1.0, 16);
     let st = render(&flat.world, Default::default()).unwrap().stats;
     assert_eq!(st.rays.primary, corners);

@@ -1,12 +1,13 @@
 //! Adaptive supersampling, after Mitchell ("Generating antialiased images at low sampling
-//! densities", SIGGRAPH 1987): every pixel corner is probed once (a little off the corner, see
-//! `CORNER_JITTER`) and shared by the four pixels that meet there, every pixel adds its
-//! centre, and only pixels whose samples differ, or that touch one that does, are supersampled.
+//! densities", SIGGRAPH 1987): every pixel corner is traced once (a little off the corner, see
+//! `CORNER_JITTER`) and shared by the four pixels that meet there, and only pixels whose
+//! corners differ, or that touch one whose corners do, are supersampled.
 //!
-//! A pixel's colour is the plain mean of its samples, as the contract has it: the centre and
-//! whatever the refinement traced. The corners are probes: they only steer the decision (a
-//! corner lies on the boundary of four pixels, and counting it in full would weight the
-//! boundary over the inside; measured, that costs 10-50% more error than leaving it out).
+//! A pixel's colour is the plain mean of its samples, as the contract has it. A smooth pixel's
+//! samples are its four corners, so one ray per pixel renders the flat parts of a picture; a
+//! checked pixel adds four inside; a refined pixel is the `max_samples` pattern alone, its
+//! corners then only probes (they lie on the boundary of four pixels, and counting them next
+//! to the pattern would weight the boundary over the inside).
 
 use super::record::NoRecord;
 use super::stats::PixelCounts;
@@ -65,41 +66,44 @@ impl Range {
 pub(super) struct Base {
     /// Top left, top right, bottom left, bottom right.
     corners: [Probe; 4],
-    centre: Probe,
-    /// Its own base samples differ by more than the threshold.
+    /// Its corners differ by more than the threshold.
     busy: bool,
     /// How many of its eight neighbours are busy.
     busy_neighbours: u8,
 }
 
 impl Base {
-    /// How many of `positions` are corners (they come first).
+    /// How many base samples a pixel has (they are recorded first).
     pub const CORNERS: usize = 4;
 
-    /// Film positions of the base samples of pixel (x, y), in the order they are recorded.
-    pub fn positions(seed: u64, x: u32, y: u32) -> [[f64; 2]; 5] {
+    /// Film positions of the corners of pixel (x, y), in the order they are recorded.
+    pub fn positions(seed: u64, x: u32, y: u32) -> [[f64; 2]; Self::CORNERS] {
         let (i, j) = (x as i64, y as i64);
         [
             corner(seed, i, j),
             corner(seed, i + 1, j),
             corner(seed, i, j + 1),
             corner(seed, i + 1, j + 1),
-            [x as f64 + 0.5, y as f64 + 0.5],
         ]
+    }
+
+    fn mean(&self) -> Rgb {
+        self.corners.iter().fold(Rgb::BLACK, |s, p| s + p.linear) * 0.25
     }
 }
 
 /// Decorrelates the corner probes' jitter from the pixels' sample patterns.
 const CORNER_SEED: u64 = 0xC0E2_4E25_5EED_0002;
 
-/// How far a corner probe may move from its corner, in pixels, along each axis.
+/// How far a corner sample may move from its corner, in pixels, along each axis.
 ///
 /// A regular lattice of probes aliases with detail near its own frequency: a checker floor
 /// towards the horizon draws moiré bands in which every probe of a pixel and of its
 /// neighbours lands on one colour, so nothing looks busy. Jitter turns the bands into noise,
-/// which the contrast test sees. A quarter keeps the probe in the quarter of each of its four
-/// pixels nearest the corner. Measured (bench-error, threshold 0.05, max 16): whitted,
-/// quadrics and mesh gain 0.04-0.06 dB PSNR over no jitter; ±1/2 loses 0.07-0.2 dB.
+/// which the contrast test sees. A quarter keeps the sample in the quarter of each of its four
+/// pixels nearest the corner. Measured (bench-error, threshold 0.05, max 16): without jitter
+/// whitted, quadrics and mesh lose 1.0-1.5 dB PSNR (±1/2, tried with an earlier base that
+/// added pixel centres, did 0.07-0.2 dB worse than ±1/4).
 pub const CORNER_JITTER: f64 = 0.25;
 
 /// Film position of the probe at pixel corner (i, j): a function of the corner alone, so the
@@ -115,15 +119,16 @@ fn corner(seed: u64, i: i64, j: i64) -> [f64; 2] {
 }
 
 /// A pixel with at least this many busy neighbours (of eight) is refined whether or not its
-/// own base samples differ: it lies in detail finer than the probes, whose agreement is then
+/// own corners differ: it lies in detail finer than the corners, whose agreement is then
 /// more likely aliasing than smoothness. Before this rule, the checked pixels of whitted with
 /// seven or eight refined neighbours (0.3% of its pixels) held two thirds of the error of all
 /// checked pixels. Five, a majority: four costs 4% more rays for less than 4% more uniform
-/// samples gain (measured with bench-error, threshold 0.05, max 16).
+/// samples gain (measured with bench-error, threshold 0.05, max 16, on an earlier base that
+/// added pixel centres).
 const SURROUNDED: u8 = 5;
 
-/// The base samples of a block of pixels and of a one-pixel ring around it (the ring only
-/// steers the decision of the block's edge pixels).
+/// The corners of a block of pixels and of a one-pixel ring around it (the ring only steers
+/// the decision of the block's edge pixels).
 pub(super) struct BaseGrid {
     /// Pixel coordinates of the ring's first pixel.
     x0: i64,
@@ -133,14 +138,12 @@ pub(super) struct BaseGrid {
     h: usize,
     /// (w + 1) × (h + 1) corners, row by row.
     corners: Vec<Probe>,
-    /// w × h centres.
-    centres: Vec<Probe>,
     busy: Vec<bool>,
 }
 
 impl BaseGrid {
-    /// Traces the base samples of pixels x0..x1 × y0..y1 and their ring (not recorded: the
-    /// caller records a pixel's own samples when it wants its ray tree).
+    /// Traces the corners of pixels x0..x1 × y0..y1 and their ring (not recorded: the caller
+    /// records a pixel's own samples when it wants its ray tree).
     pub fn trace(
         tracer: &mut Tracer<'_>,
         threshold: f64,
@@ -167,18 +170,11 @@ impl BaseGrid {
                 corners.push(shoot(px, py));
             }
         }
-        let mut centres = Vec::with_capacity(w * h);
-        for j in 0..h as i64 {
-            for i in 0..w as i64 {
-                centres.push(shoot((gx + i) as f64 + 0.5, (gy + j) as f64 + 0.5));
-            }
-        }
         let cw = w + 1;
         let busy = (0..w * h)
             .map(|k| {
                 let (i, j) = (k % w, k / w);
                 let mut r = Range::EMPTY;
-                r.add(&centres[k]);
                 for c in [
                     j * cw + i,
                     j * cw + i + 1,
@@ -196,7 +192,6 @@ impl BaseGrid {
             w,
             h,
             corners,
-            centres,
             busy,
         }
     }
@@ -214,7 +209,6 @@ impl BaseGrid {
                 self.corners[(j + 1) * cw + i],
                 self.corners[(j + 1) * cw + i + 1],
             ],
-            centre: self.centres[k],
             busy: self.busy[k],
             busy_neighbours: (j - 1..=j + 1)
                 .flat_map(|jj| (i - 1..=i + 1).map(move |ii| (ii, jj)))
@@ -260,15 +254,15 @@ impl Treatment {
 }
 
 /// The colour of pixel (x, y) from its base samples, supersampling it where they differ,
-/// and what was done. `shoot(px, py)` traces one sample. The colour is the mean of the centre
-/// and the samples `shoot` traced.
+/// and what was done. `shoot(px, py)` traces one sample. The colour is the mean of the corners
+/// and the samples `shoot` traced, or of the latter alone when the whole pattern was traced.
 ///
 /// A busy pixel gets the whole `refine` pattern. A pixel that is only next to a busy one
 /// first gets four of the pattern's samples, one per quadrant: if they agree with its base it
 /// stops there, otherwise the rest of the pattern follows (the first four are reused, so a
 /// pixel that goes on pays for the pattern once). Neighbours are refined too because a
 /// feature thinner than a pixel (a checkerboard towards the horizon) can slip between all
-/// five base samples of one pixel but rarely between those of three in a row.
+/// four corners of one pixel but rarely between those of three in a row.
 pub(super) fn shade(
     a: &Adaptive,
     seed: u64,
@@ -279,7 +273,7 @@ pub(super) fn shade(
     mut shoot: impl FnMut(f64, f64) -> Rgb,
 ) -> (Rgb, Treatment) {
     if !base.busy && base.busy_neighbours == 0 {
-        return (base.centre.linear, Treatment::Smooth);
+        return (base.mean(), Treatment::Smooth);
     }
     let Scratch {
         positions,
@@ -309,7 +303,7 @@ pub(super) fn shade(
             }
         }
         let mut range = Range::EMPTY;
-        for p in base.corners.iter().chain([&base.centre]) {
+        for p in &base.corners {
             range.add(p);
         }
         for p in &positions[..first] {
@@ -318,8 +312,9 @@ pub(super) fn shade(
             sum += c;
         }
         if first < n && range.contrast() <= a.threshold {
+            let k = Base::CORNERS as f64;
             return (
-                (base.centre.linear + sum) * (1.0 / (first + 1) as f64),
+                (base.mean() * k + sum) * (1.0 / (k + first as f64)),
                 Treatment::Checked,
             );
         }
@@ -327,10 +322,7 @@ pub(super) fn shade(
     for p in &positions[first..] {
         sum += shoot(p[0], p[1]);
     }
-    (
-        (sum + base.centre.linear) * (1.0 / (n + 1) as f64),
-        Treatment::Refined,
-    )
+    (sum * (1.0 / n as f64), Treatment::Refined)
 }
 
 #[cfg(test)]
@@ -342,31 +334,36 @@ mod tests {
         let p = |x: f64, y: f64| Probe::new(Rgb([f(x, y); 3]));
         Base {
             corners: [p(0.0, 0.0), p(1.0, 0.0), p(0.0, 1.0), p(1.0, 1.0)],
-            centre: p(0.5, 0.5),
             busy,
             busy_neighbours,
         }
     }
 
     /// The samples `shade` traced, after checking that it reports what it did and that its
-    /// colour is the plain mean of the centre and those samples.
+    /// colour is the plain mean of its samples: the corners and those, or those alone when
+    /// they are the whole pattern.
     fn shot(base: &Base, refine: SamplePattern, colour: impl Fn(f64, f64) -> f64) -> Vec<[f64; 2]> {
         let a = Adaptive {
             threshold: 0.05,
             refine,
         };
         let mut v = Vec::new();
-        let mut sum = base.centre.linear.0[0];
+        let mut sum = 0.0;
         let (mean, treatment) = shade(&a, 7, 0, 0, base, &mut Scratch::default(), |x, y| {
             v.push([x, y]);
             sum += colour(x, y);
             Rgb([colour(x, y); 3])
         });
-        let plain = sum / (v.len() + 1) as f64;
+        let refined = v.len() == refine.count() as usize;
+        let corners: f64 = base.corners.iter().map(|p| p.linear.0[0]).sum();
+        let plain = match refined {
+            true => sum / v.len() as f64,
+            false => (corners + sum) / (v.len() + 4) as f64,
+        };
         assert!((mean.0[0] - plain).abs() <= 1e-15, "{mean:?} vs {plain}");
         let expected = match v.len() {
             0 => Treatment::Smooth,
-            n if n == refine.count() as usize => Treatment::Refined,
+            _ if refined => Treatment::Refined,
             _ => Treatment::Checked,
         };
         assert_eq!(treatment, expected, "{} samples", v.len());
@@ -444,7 +441,6 @@ mod tests {
                     moved |= q[k] != c[k];
                 }
             }
-            assert_eq!(p[4], [x as f64 + 0.5, y as f64 + 0.5]);
         }
         assert!(moved);
         // The seed moves them: a render's probes follow its seed like its samples.

@@ -11,8 +11,8 @@ use rayon::prelude::*;
 use serde::Serialize;
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 
-/// Tile side. Adaptive tiles are larger: each traces a one-pixel ring of base samples
-/// around itself for its edge pixels' decisions (64: 8% more base samples, 16: 34%).
+/// Tile side. Adaptive tiles are larger: each traces a one-pixel ring of corners around
+/// itself for its edge pixels' decisions ((w + 3)² for w² pixels: 64, 10% more; 16, 41%).
 const TILE: u32 = 16;
 const ADAPTIVE_TILE: u32 = 64;
 
@@ -134,7 +134,7 @@ pub fn render_with<R: Recorder + Default>(
 
 /// The colour of pixel (x, y). `after_sample(position, colour)` runs after each sample so a
 /// recorder can collect it; the render path passes a no-op. Uniform sampling: the mean of
-/// the samples. Adaptive: `base` holds the pixel's base samples when the caller already has
+/// the samples. Adaptive: `base` holds the pixel's corners when the caller already has
 /// them (shared with the neighbours in the render loop); otherwise they are traced here.
 #[inline]
 fn shade_pixel<R: Recorder>(
@@ -201,9 +201,10 @@ pub struct PixelTree {
     pub color: Rgb,
     /// The samples whose mean is `color`.
     pub samples: Vec<SampleTree>,
-    /// Adaptive sampling only: probes near the pixel's four corners (top left, top right,
-    /// bottom left, bottom right; each within a quarter pixel of its corner and shared with
-    /// the pixels that meet there), traced to decide where to supersample, not part of its colour.
+    /// Adaptive sampling, refined pixels only: the samples near the pixel's four corners (top
+    /// left, top right, bottom left, bottom right; each within a quarter pixel of its corner
+    /// and shared with the pixels that meet there), which decided to supersample it and are
+    /// not part of its colour. Other pixels list their corners first among `samples`.
     pub probes: Vec<SampleTree>,
     /// Rays cast for this pixel, probes included.
     pub stats: Stats,
@@ -269,11 +270,11 @@ fn trace_with(world: &World, x: u32, y: u32, mut tree: RayTree) -> PixelTree {
             }
         },
     );
-    // Adaptive sampling records the pixel's corners first (`Base::positions`): they steer
-    // the decision but are not among the samples its colour is the mean of.
-    let probes = match world.settings.adaptive {
-        Some(_) => samples.drain(..Base::CORNERS.min(samples.len())).collect(),
-        None => Vec::new(),
+    // Adaptive sampling records the pixel's corners first (`Base::positions`). A refined pixel
+    // is the mean of its pattern alone: there they only steered the decision.
+    let probes = match tracer.stats.pixels.refined > 0 {
+        true => samples.drain(..Base::CORNERS.min(samples.len())).collect(),
+        false => Vec::new(),
     };
     PixelTree {
         pixel: [x, y],

@@ -71,10 +71,11 @@ pub struct RenderDesc {
     pub min_weight: f64,
     /// Samples per pixel: 1 = the pixel centre; n > 1 = stratified jittered.
     pub samples: u32,
-    /// Supersample only where needed: every pixel traces probes near its corners (shared
-    /// with its neighbours) and its centre; pixels where these differ by more than
-    /// `threshold`, and their neighbours, get up to `max_samples` more; replaces `samples`.
-    /// The colour is the mean of the centre and those samples.
+    /// Supersample only where needed: every pixel corner is traced once (shared by the four
+    /// pixels that meet there); a pixel is the mean of its corners unless they, or its
+    /// neighbours', differ by more than `threshold`; then it gets four more samples, and
+    /// where those differ too, or most neighbours do, the mean of `max_samples`
+    /// stratified samples. Replaces `samples`.
     pub adaptive: Option<AdaptiveDesc>,
     /// Sampling is deterministic for a given seed.
     pub seed: u64,
