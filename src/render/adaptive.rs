@@ -92,7 +92,7 @@ impl Base {
     }
 }
 
-/// Decorrelates the corner probes' jitter from the pixels' sample patterns.
+/// Decorrelates the corners' jitter from the pixels' sample patterns.
 const CORNER_SEED: u64 = 0xC0E2_4E25_5EED_0002;
 
 /// How far a corner sample may move from its corner, in pixels, along each axis.
@@ -104,9 +104,9 @@ const CORNER_SEED: u64 = 0xC0E2_4E25_5EED_0002;
 /// pixels nearest the corner. Measured (bench-error, threshold 0.05, max 16): without jitter
 /// whitted, quadrics and mesh lose 1.0-1.5 dB PSNR (±1/2, tried with an earlier base that
 /// added pixel centres, did 0.07-0.2 dB worse than ±1/4).
-pub const CORNER_JITTER: f64 = 0.25;
+const CORNER_JITTER: f64 = 0.25;
 
-/// Film position of the probe at pixel corner (i, j): a function of the corner alone, so the
+/// Film position of the sample at pixel corner (i, j): a function of the corner alone, so the
 /// four pixels that meet there share it.
 fn corner(seed: u64, i: i64, j: i64) -> [f64; 2] {
     // Wrapping the ring's corner −1 to u32::MAX only picks another seed.
@@ -426,7 +426,7 @@ mod tests {
     }
 
     #[test]
-    fn corner_probes_are_shared_and_stay_within_their_jitter() {
+    fn corners_are_shared_and_stay_within_their_jitter() {
         let mut moved = false;
         for (x, y) in [(0, 0), (5, 9), (639, 479)] {
             let p = Base::positions(3, x, y);
@@ -443,7 +443,7 @@ mod tests {
             }
         }
         assert!(moved);
-        // The seed moves them: a render's probes follow its seed like its samples.
+        // The seed moves them, as it moves every other sample.
         assert_ne!(Base::positions(3, 5, 9)[0], Base::positions(4, 5, 9)[0]);
     }
 }
