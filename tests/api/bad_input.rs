@@ -68,32 +68,23 @@ async fn each_class_of_bad_scene_gets_its_path() {
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn malformed_json_is_400_and_a_non_json_body_is_415() {
     let app = spawn_app().await;
-    let r = app
-        .client
-        .post(app.url("/v1/renders"))
-        .header("content-type", "application/json")
-        .body("{broken")
-        .send()
-        .await
-        .unwrap();
-    let (status, err) = error_of(r).await;
-    assert_eq!(status, 400);
-    assert_eq!(err["code"], "malformed_json");
-    // The trace endpoint's body too.
-    let r = app
-        .client
-        .post(app.url("/v1/trace"))
-        .header("content-type", "application/json")
-        .body("{\"scene\": ")
-        .send()
-        .await
-        .unwrap();
-    let (status, err) = error_of(r).await;
-    assert_eq!(
-        (status, err["code"].as_str()),
-        (400, Some("malformed_json")),
-        "{err}"
-    );
+    // Both endpoints that take a JSON body.
+    for (path, body) in [("/v1/renders", "{broken"), ("/v1/trace", "{\"scene\": ")] {
+        let r = app
+            .client
+            .post(app.url(path))
+            .header("content-type", "application/json")
+            .body(body)
+            .send()
+            .await
+            .unwrap();
+        let (status, err) = error_of(r).await;
+        assert_eq!(
+            (status, err["code"].as_str()),
+            (400, Some("malformed_json")),
+            "{path}: {err}"
+        );
+    }
     let r = app
         .client
         .post(app.url("/v1/renders"))
