@@ -5,12 +5,14 @@ mod error;
 mod ray;
 mod rgb;
 mod sampling;
+mod sequence;
 
 pub use bounds::Aabb;
 pub use error::{UNIT_ROUNDOFF, gamma, offset_origin};
 pub use ray::Ray;
 pub use rgb::Rgb;
 pub use sampling::{Rng, SamplePattern, pixel_samples};
+pub use sequence::Progressive;
 
 pub use glam::DVec3;
 

@@ -1,6 +1,8 @@
 //! Deterministic sample patterns: every pixel seeds its own generator from (seed, x, y), so a
 //! pixel's samples never depend on which thread renders it or in what order.
 
+use super::Progressive;
+
 /// SplitMix64: tiny, fast, and good enough to jitter samples (passes BigCrush as a stream).
 #[derive(Clone, Debug)]
 pub struct Rng(u64);
@@ -38,7 +40,11 @@ impl Rng {
 pub enum SamplePattern {
     /// One sample at the pixel centre.
     Centre,
-    /// k×k jittered grid (n a perfect square).
+    /// The first n points (n a power of two) of the pixel's scrambled (0,2)-sequence: a net,
+    /// stratified like the k×k grid when n = k² and like n-rooks, and in every other box of
+    /// area 1/n as well (see `Progressive`).
+    Net(u32),
+    /// k×k jittered grid (n a perfect square, not a power of two).
     Grid(u32),
     /// n-rooks (Latin hypercube): one sample per row and per column stratum of an n×n grid.
     Rooks(u32),
@@ -49,6 +55,7 @@ impl SamplePattern {
         let k = (n as f64).sqrt().round() as u32;
         match n {
             0 | 1 => SamplePattern::Centre,
+            _ if n.is_power_of_two() => SamplePattern::Net(n),
             _ if k * k == n => SamplePattern::Grid(k),
             _ => SamplePattern::Rooks(n),
         }
@@ -56,6 +63,7 @@ impl SamplePattern {
     pub fn count(self) -> u32 {
         match self {
             SamplePattern::Centre => 1,
+            SamplePattern::Net(n) => n,
             SamplePattern::Grid(k) => k * k,
             SamplePattern::Rooks(n) => n,
         }
@@ -76,6 +84,13 @@ pub fn pixel_samples(
     let (fx, fy) = (x as f64, y as f64);
     match pattern {
         SamplePattern::Centre => f(fx + 0.5, fy + 0.5),
+        SamplePattern::Net(n) => {
+            let sequence = Progressive::for_pixel(seed, x, y, n);
+            for i in 0..n {
+                let [u, v] = sequence.point(i);
+                f(fx + u, fy + v);
+            }
+        }
         SamplePattern::Grid(k) => {
             let mut rng = Rng::for_pixel(seed, x, y);
             let inv = 1.0 / k as f64;
@@ -127,25 +142,50 @@ mod tests {
         assert_eq!(collect(1), vec![(3.5, 4.5)]);
     }
 
+    /// Which of the `nx` × `ny` cells of pixel (3, 4) each sample is in, sorted.
+    fn cells(s: &[(f64, f64)], nx: u32, ny: u32) -> Vec<u32> {
+        let mut c: Vec<u32> = s
+            .iter()
+            .map(|(px, py)| {
+                let (i, j) = ((px - 3.0) * nx as f64, (py - 4.0) * ny as f64);
+                j.floor() as u32 * nx + i.floor() as u32
+            })
+            .collect();
+        c.sort();
+        c
+    }
+
     #[test]
     fn square_counts_give_one_sample_per_grid_cell() {
-        let s = collect(16);
-        assert_eq!(s.len(), 16);
-        for (idx, (px, py)) in s.iter().enumerate() {
-            let (i, j) = ((px - 3.0) * 4.0, (py - 4.0) * 4.0);
-            assert_eq!((i.floor() as usize, j.floor() as usize), (idx % 4, idx / 4));
+        for k in [2u32, 3, 4, 5, 8] {
+            let s = collect(k * k);
+            assert_eq!(cells(&s, k, k), (0..k * k).collect::<Vec<_>>(), "{k}×{k}");
+        }
+        // The grid's samples come row by row.
+        for (idx, (px, py)) in collect(9).iter().enumerate() {
+            let (i, j) = ((px - 3.0) * 3.0, (py - 4.0) * 3.0);
+            assert_eq!((i.floor() as usize, j.floor() as usize), (idx % 3, idx / 3));
         }
     }
 
     #[test]
     fn other_counts_are_latin_hypercube_stratified() {
-        let s = collect(5);
-        let mut rows: Vec<usize> = s
-            .iter()
-            .map(|(_, py)| ((py - 4.0) * 5.0).floor() as usize)
-            .collect();
-        rows.sort();
-        assert_eq!(rows, vec![0, 1, 2, 3, 4]);
+        for n in [2u32, 5, 8, 12, 32] {
+            let s = collect(n);
+            assert_eq!(s.len(), n as usize);
+            let all: Vec<u32> = (0..n).collect();
+            assert_eq!(cells(&s, 1, n), all, "rows of {n}");
+            assert_eq!(cells(&s, n, 1), all, "columns of {n}");
+        }
+    }
+
+    #[test]
+    fn powers_of_two_are_stratified_in_every_box_of_their_area() {
+        let s = collect(32);
+        for i in 0..=5 {
+            let (nx, ny) = (1 << i, 1 << (5 - i));
+            assert_eq!(cells(&s, nx, ny), (0..32).collect::<Vec<_>>(), "{nx}×{ny}");
+        }
     }
 
     #[test]
