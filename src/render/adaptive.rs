@@ -13,7 +13,7 @@ use super::record::NoRecord;
 use super::stats::PixelCounts;
 use super::tracer::{RayState, Tracer};
 use super::world::Adaptive;
-use crate::math::{Rgb, Rng, pixel_samples};
+use crate::math::{Progressive, Rgb, Rng};
 
 /// A sample's colour and its sRGB encoding, which the contrast test reads.
 #[derive(Clone, Copy, Debug)]
@@ -218,23 +218,6 @@ impl BaseGrid {
     }
 }
 
-/// Reused buffers of the refinement: sample positions and the n-rooks permutation.
-#[derive(Default)]
-pub(super) struct Scratch {
-    positions: Vec<[f64; 2]>,
-    permutation: Vec<u32>,
-}
-
-impl Scratch {
-    /// The n-rooks permutation buffer, for uniform sampling.
-    pub fn permutation(&mut self) -> &mut Vec<u32> {
-        &mut self.permutation
-    }
-}
-
-/// Decorrelates the choice of the first refinement samples from their jitter.
-const FIRST_PICK_SEED: u64 = 0x51A6_E0E1_5EED_0001;
-
 /// What `shade` did with a pixel.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub(super) enum Treatment {
@@ -253,82 +236,66 @@ impl Treatment {
     }
 }
 
+/// Samples a pixel that is only next to a busy one takes first: the sequence's first four,
+/// one per quadrant.
+const QUADRANT_PROBES: u32 = 4;
+
 /// The colour of pixel (x, y) from its base samples, supersampling it where they differ,
 /// and what was done. `shoot(px, py)` traces one sample. The colour is the mean of the corners
-/// and the samples `shoot` traced, or of the latter alone when the whole pattern was traced.
+/// and the samples `shoot` traced, or of the latter alone when the pixel was refined.
 ///
-/// A busy pixel gets the whole `refine` pattern. A pixel that is only next to a busy one
-/// first gets four of the pattern's samples, one per quadrant: if they agree with its base it
-/// stops there, otherwise the rest of the pattern follows (the first four are reused, so a
-/// pixel that goes on pays for the pattern once). Neighbours are refined too because a
-/// feature thinner than a pixel (a checkerboard towards the horizon) can slip between all
-/// four corners of one pixel but rarely between those of three in a row.
+/// Supersamples are the pixel's progressive sequence, in order. A pixel that is only next to
+/// a busy one first takes four, one per quadrant: if they agree with its corners it stops
+/// there. Otherwise, and for a busy pixel, it goes on along the sequence (the first four
+/// reused). Neighbours are checked because a feature thinner than a pixel (a checkerboard
+/// towards the horizon) can slip between all four corners of one pixel but rarely between
+/// those of three in a row.
 pub(super) fn shade(
     a: &Adaptive,
     seed: u64,
     x: u32,
     y: u32,
     base: &Base,
-    scratch: &mut Scratch,
     mut shoot: impl FnMut(f64, f64) -> Rgb,
 ) -> (Rgb, Treatment) {
     if !base.busy && base.busy_neighbours == 0 {
         return (base.mean(), Treatment::Smooth);
     }
-    let Scratch {
-        positions,
-        permutation,
-    } = scratch;
-    positions.clear();
-    pixel_samples(a.refine, seed, x, y, permutation, |px, py| {
-        positions.push([px, py])
-    });
-    let n = positions.len();
+    let m = a.max_samples;
+    let sequence = Progressive::for_pixel(seed, x, y, m);
+    let (fx, fy) = (x as f64, y as f64);
+    let mut shoot = |i: u32| {
+        let [u, v] = sequence.point(i);
+        shoot(fx + u, fy + v)
+    };
     let mut sum = Rgb::BLACK;
-    let mut first = 0;
-    // A busy pixel takes the whole pattern in its own order: no first four to test.
-    if !base.busy && base.busy_neighbours < SURROUNDED {
-        // Move one sample of each quadrant to the front, starting the search at a random
-        // place so that the first four are not always the same strata of their quadrants.
-        let (fx, fy) = (x as f64 + 0.5, y as f64 + 0.5);
-        let quadrant = |p: &[f64; 2]| (p[0] >= fx) as usize + 2 * (p[1] >= fy) as usize;
-        let start = Rng::for_pixel(seed ^ FIRST_PICK_SEED, x, y).below(n as u32) as usize;
-        for q in 0..4 {
-            if let Some(i) = (0..n)
-                .map(|o| (start + o) % n)
-                .find(|&i| i >= first && quadrant(&positions[i]) == q)
-            {
-                positions.swap(first, i);
-                first += 1;
-            }
-        }
-        let mut range = Range::EMPTY;
-        for p in &base.corners {
-            range.add(p);
-        }
-        for p in &positions[..first] {
-            let c = shoot(p[0], p[1]);
-            range.add(&Probe::new(c));
-            sum += c;
-        }
-        if first < n && range.contrast() <= a.threshold {
-            let k = Base::CORNERS as f64;
-            return (
-                (base.mean() * k + sum) * (1.0 / (k + first as f64)),
-                Treatment::Checked,
-            );
-        }
+    let probes = QUADRANT_PROBES.min(m);
+    let mut range = Range::EMPTY;
+    for p in &base.corners {
+        range.add(p);
     }
-    for p in &positions[first..] {
-        sum += shoot(p[0], p[1]);
+    for i in 0..probes {
+        let c = shoot(i);
+        range.add(&Probe::new(c));
+        sum += c;
     }
-    (sum * (1.0 / n as f64), Treatment::Refined)
+    let refine = base.busy || base.busy_neighbours >= SURROUNDED || range.contrast() > a.threshold;
+    if !refine && probes < m {
+        let k = Base::CORNERS as f64;
+        return (
+            (base.mean() * k + sum) * (1.0 / (k + probes as f64)),
+            Treatment::Checked,
+        );
+    }
+    for i in probes..m {
+        sum += shoot(i);
+    }
+    (sum * (1.0 / m as f64), Treatment::Refined)
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::math::SamplePattern;
 
     fn base_of(f: impl Fn(f64, f64) -> f64, busy: bool, busy_neighbours: u8) -> Base {
         let p = |x: f64, y: f64| Probe::new(Rgb([f(x, y); 3]));
@@ -342,19 +309,19 @@ mod tests {
     /// The samples `shade` traced, after checking that it reports what it did and that its
     /// colour is the plain mean of its samples: the corners and those, or those alone when
     /// they are the whole pattern.
-    fn shot(base: &Base, refine: SamplePattern, colour: impl Fn(f64, f64) -> f64) -> Vec<[f64; 2]> {
+    fn shot(base: &Base, max_samples: u32, colour: impl Fn(f64, f64) -> f64) -> Vec<[f64; 2]> {
         let a = Adaptive {
             threshold: 0.05,
-            refine,
+            max_samples,
         };
         let mut v = Vec::new();
         let mut sum = 0.0;
-        let (mean, treatment) = shade(&a, 7, 0, 0, base, &mut Scratch::default(), |x, y| {
+        let (mean, treatment) = shade(&a, 7, 0, 0, base, |x, y| {
             v.push([x, y]);
             sum += colour(x, y);
             Rgb([colour(x, y); 3])
         });
-        let refined = v.len() == refine.count() as usize;
+        let refined = v.len() == max_samples as usize;
         let corners: f64 = base.corners.iter().map(|p| p.linear.0[0]).sum();
         let plain = match refined {
             true => sum / v.len() as f64,
@@ -372,23 +339,12 @@ mod tests {
 
     #[test]
     fn flat_pixels_are_not_refined() {
-        assert!(
-            shot(
-                &base_of(|_, _| 0.5, false, 0),
-                SamplePattern::Grid(4),
-                |_, _| 0.5
-            )
-            .is_empty()
-        );
+        assert!(shot(&base_of(|_, _| 0.5, false, 0), 16, |_, _| 0.5).is_empty());
     }
 
     #[test]
     fn a_quiet_neighbour_of_a_busy_pixel_stops_after_one_sample_per_quadrant() {
-        let s = shot(
-            &base_of(|_, _| 0.5, false, 1),
-            SamplePattern::Grid(4),
-            |_, _| 0.5,
-        );
+        let s = shot(&base_of(|_, _| 0.5, false, 1), 16, |_, _| 0.5);
         assert_eq!(s.len(), 4);
         let mut quadrants: Vec<_> = s.iter().map(|p| (p[0] >= 0.5, p[1] >= 0.5)).collect();
         quadrants.sort();
@@ -398,31 +354,39 @@ mod tests {
 
     #[test]
     fn busy_pixels_get_the_whole_pattern_once() {
-        let mut pattern = Vec::new();
-        pixel_samples(SamplePattern::Grid(4), 7, 0, 0, &mut Vec::new(), |x, y| {
-            pattern.push([x, y])
-        });
+        let sequence = Progressive::for_pixel(7, 0, 0, 16);
+        let pattern: Vec<_> = (0..16).map(|i| sequence.point(i)).collect();
         let sort = |mut v: Vec<[f64; 2]>| {
             v.sort_by(|a, b| a.partial_cmp(b).unwrap());
             v
         };
-        let busy = shot(
-            &base_of(|_, _| 0.5, true, 1),
-            SamplePattern::Grid(4),
-            |_, _| 0.5,
-        );
+        let busy = shot(&base_of(|_, _| 0.5, true, 1), 16, |_, _| 0.5);
         assert_eq!(sort(busy), sort(pattern.clone()));
         // A neighbour whose first four samples see an edge goes on to the whole pattern.
         let edge = |x: f64, _: f64| if x > 0.5 { 1.0 } else { 0.0 };
-        let near = shot(&base_of(|_, _| 0.0, false, 1), SamplePattern::Grid(4), edge);
+        let near = shot(&base_of(|_, _| 0.0, false, 1), 16, edge);
         assert_eq!(sort(near), sort(pattern.clone()));
         // A flat pixel among mostly busy ones is taken for aliasing and refined in full.
-        let surrounded = shot(
-            &base_of(|_, _| 0.5, false, SURROUNDED),
-            SamplePattern::Grid(4),
-            |_, _| 0.5,
-        );
+        let surrounded = shot(&base_of(|_, _| 0.5, false, SURROUNDED), 16, |_, _| 0.5);
         assert_eq!(sort(surrounded), sort(pattern));
+    }
+
+    #[test]
+    fn refinement_follows_the_sequence_up_to_max_samples() {
+        let sequence = Progressive::for_pixel(7, 0, 0, 25);
+        let busy = shot(&base_of(|_, _| 0.5, true, 0), 25, |_, _| 0.5);
+        assert_eq!(busy, (0..25).map(|i| sequence.point(i)).collect::<Vec<_>>());
+        // Below five samples there is nothing between the probes and the whole pattern.
+        for m in [1, 3, 4] {
+            assert_eq!(
+                shot(&base_of(|_, _| 0.5, true, 0), m, |_, _| 0.5).len(),
+                m as usize
+            );
+            assert_eq!(
+                shot(&base_of(|_, _| 0.5, false, 1), m, |_, _| 0.5).len(),
+                m as usize
+            );
+        }
     }
 
     #[test]

@@ -1,7 +1,7 @@
 //! The parallel render loop: tiles over rayon, a progress callback, a cancellation flag
 //! checked per tile, and the per-pixel sample loop shared with the ray-tree endpoint.
 
-use super::adaptive::{self, Base, BaseGrid, Scratch};
+use super::adaptive::{self, Base, BaseGrid};
 use super::record::{NoRecord, Node, RayTree, Recorder};
 use super::stats::Stats;
 use super::tracer::{RayState, Tracer};
@@ -81,7 +81,7 @@ pub fn render_with<R: Recorder + Default>(
                         return Err(Cancelled);
                     }
                     let mut tracer = Tracer::new(world);
-                    let mut scratch = Scratch::default();
+                    let mut permutation = Vec::new();
                     let mut rec = R::default();
                     let row = (x0..x1)
                         .map(|x| {
@@ -89,7 +89,7 @@ pub fn render_with<R: Recorder + Default>(
                                 &mut tracer,
                                 x,
                                 y,
-                                &mut scratch,
+                                &mut permutation,
                                 &mut rec,
                                 grid.as_ref().map(|g| g.pixel(x, y)),
                                 |_, _, _| {},
@@ -141,7 +141,7 @@ fn shade_pixel<R: Recorder>(
     tracer: &mut Tracer<'_>,
     x: u32,
     y: u32,
-    scratch: &mut Scratch,
+    permutation: &mut Vec<u32>,
     rec: &mut R,
     base: Option<Base>,
     mut after_sample: impl FnMut(&mut R, [f64; 2], Rgb),
@@ -158,7 +158,7 @@ fn shade_pixel<R: Recorder>(
             }
             grid.pixel(x, y)
         });
-        let (colour, treatment) = adaptive::shade(&a, s.seed, x, y, &base, scratch, |px, py| {
+        let (colour, treatment) = adaptive::shade(&a, s.seed, x, y, &base, |px, py| {
             sample(tracer, rec, &mut after_sample, px, py)
         });
         treatment.count(&mut tracer.stats.pixels);
@@ -166,7 +166,7 @@ fn shade_pixel<R: Recorder>(
     }
     let pattern = s.samples;
     let mut sum = Rgb::BLACK;
-    pixel_samples(pattern, s.seed, x, y, scratch.permutation(), |px, py| {
+    pixel_samples(pattern, s.seed, x, y, permutation, |px, py| {
         sum += sample(tracer, rec, &mut after_sample, px, py);
     });
     sum * (1.0 / pattern.count() as f64)
@@ -257,7 +257,7 @@ fn trace_with(world: &World, x: u32, y: u32, mut tree: RayTree) -> PixelTree {
         &mut tracer,
         x,
         y,
-        &mut Scratch::default(),
+        &mut Vec::new(),
         &mut tree,
         None,
         |t, position, color| {
@@ -292,7 +292,7 @@ pub fn pixel_color(world: &World, x: u32, y: u32) -> Rgb {
         &mut tracer,
         x,
         y,
-        &mut Scratch::default(),
+        &mut Vec::new(),
         &mut NoRecord,
         None,
         |_, _, _| {},

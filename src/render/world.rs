@@ -20,13 +20,13 @@ pub struct Settings {
     pub adaptive: Option<Adaptive>,
 }
 
-/// Adaptive supersampling (see `render::adaptive`): pixels whose corner and centre samples
-/// differ by more than `threshold` (largest sRGB channel difference), and their neighbours,
-/// are supersampled with the stratified `refine` pattern.
+/// Adaptive supersampling (see `render::adaptive`): pixels whose corner samples differ by more
+/// than `threshold` (largest sRGB channel difference), and their neighbours, are supersampled
+/// along a progressive sequence, up to `max_samples` samples.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Adaptive {
     pub threshold: f64,
-    pub refine: SamplePattern,
+    pub max_samples: u32,
 }
 
 #[derive(Clone, Copy, Debug)]

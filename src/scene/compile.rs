@@ -324,7 +324,7 @@ fn settings(r: &RenderDesc, limits: &Limits) -> R<Settings> {
         // Pixels whose corners differ get max_samples stratified samples.
         Some(Adaptive {
             threshold: a.threshold,
-            refine: SamplePattern::for_count(a.max_samples),
+            max_samples: a.max_samples,
         })
     } else {
         None

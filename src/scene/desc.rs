@@ -69,13 +69,16 @@ pub struct RenderDesc {
     pub max_depth: u32,
     /// A branch whose accumulated weight (largest channel) is below this is not traced.
     pub min_weight: f64,
-    /// Samples per pixel: 1 = the pixel centre; n > 1 = stratified jittered.
+    /// Samples per pixel: 1 = the pixel centre; n > 1 = stratified jittered. A power of two
+    /// takes the first n points of the pixel's scrambled Sobol (0,2)-sequence, stratified in
+    /// every box of area 1/n of the pixel (one per cell of a k×k grid, one per row and per
+    /// column of n); other squares a jittered k×k grid; other counts n-rooks.
     pub samples: u32,
     /// Supersample only where needed: every pixel corner is traced once (shared by the four
     /// pixels that meet there); a pixel is the mean of its corners unless they, or its
     /// neighbours', differ by more than `threshold`; then it gets four more samples, and
-    /// where those differ too, or most neighbours do, the mean of `max_samples`
-    /// stratified samples. Replaces `samples`.
+    /// where those differ too, or most neighbours do, the mean of the first `max_samples`
+    /// points of its scrambled Sobol sequence (those four are its first). Replaces `samples`.
     pub adaptive: Option<AdaptiveDesc>,
     /// Sampling is deterministic for a given seed.
     pub seed: u64,
@@ -99,7 +102,7 @@ pub struct AdaptiveDesc {
     /// Largest sRGB channel difference between a pixel's samples that still counts as flat.
     #[serde(default = "default_threshold")]
     pub threshold: f64,
-    /// Stratified samples of a pixel that needs refinement (besides its centre).
+    /// Samples of a pixel that needs refinement (its corners are not among them).
     #[serde(default = "default_max_samples")]
     pub max_samples: u32,
 }
