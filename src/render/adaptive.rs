@@ -5,7 +5,7 @@
 //!
 //! A pixel's colour is the plain mean of its samples, as the contract has it. A smooth pixel's
 //! samples are its four corners, so one ray per pixel renders the flat parts of a picture; a
-//! checked pixel adds four inside; a refined pixel is the `max_samples` pattern alone, its
+//! checked pixel adds four inside; a refined pixel is its first `max_samples` alone, its
 //! corners then only probes (they lie on the boundary of four pixels, and counting them next
 //! to the pattern would weight the boundary over the inside).
 
@@ -244,10 +244,10 @@ const QUADRANT_PROBES: u32 = 4;
 /// and what was done. `shoot(px, py)` traces one sample. The colour is the mean of the corners
 /// and the samples `shoot` traced, or of the latter alone when the pixel was refined.
 ///
-/// Supersamples are the pixel's progressive sequence, in order. A pixel that is only next to
-/// a busy one first takes four, one per quadrant: if they agree with its corners it stops
-/// there. Otherwise, and for a busy pixel, it goes on along the sequence (the first four
-/// reused). Neighbours are checked because a feature thinner than a pixel (a checkerboard
+/// Supersamples are the points of the pixel's `Progressive` sequence, in order (every prefix
+/// is well spread, the first four lie one per quadrant). A pixel that is only next to a busy
+/// one first takes those four: if they agree with its corners it stops there. Otherwise, and
+/// for a busy or surrounded pixel, it goes on to the first `max_samples` (the four reused). Neighbours are checked because a feature thinner than a pixel (a checkerboard
 /// towards the horizon) can slip between all four corners of one pixel but rarely between
 /// those of three in a row.
 pub(super) fn shade(

@@ -134,8 +134,9 @@ pub fn render_with<R: Recorder + Default>(
 
 /// The colour of pixel (x, y). `after_sample(position, colour)` runs after each sample so a
 /// recorder can collect it; the render path passes a no-op. Uniform sampling: the mean of
-/// the samples. Adaptive: `base` holds the pixel's corners when the caller already has
-/// them (shared with the neighbours in the render loop); otherwise they are traced here.
+/// the samples (`permutation` is the n-rooks pattern's buffer, reused between pixels).
+/// Adaptive: `base` holds the pixel's corners when the caller already has them (shared with
+/// the neighbours in the render loop); otherwise they are traced here.
 #[inline]
 fn shade_pixel<R: Recorder>(
     tracer: &mut Tracer<'_>,
