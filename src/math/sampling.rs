@@ -3,13 +3,25 @@
 
 use super::Progressive;
 
+/// SplitMix64's increment: 2⁶⁴ / golden ratio, odd, so that consecutive inputs spread over
+/// all bits.
+pub(super) const GOLDEN: u64 = 0x9E37_79B9_7F4A_7C15;
+
+/// SplitMix64's finaliser: a bijective mix of 64 bits.
+#[inline]
+pub(super) fn mix(mut z: u64) -> u64 {
+    z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+    z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+    z ^ (z >> 31)
+}
+
 /// SplitMix64: tiny, fast, and good enough to jitter samples (passes BigCrush as a stream).
 #[derive(Clone, Debug)]
 pub struct Rng(u64);
 
 impl Rng {
     pub fn for_pixel(seed: u64, x: u32, y: u32) -> Self {
-        let mut r = Rng(seed ^ 0x9E37_79B9_7F4A_7C15);
+        let mut r = Rng(seed ^ GOLDEN);
         let a = r.next_u64();
         let mut r = Rng(a ^ ((x as u64) << 32 | y as u64).wrapping_mul(0xD1B5_4A32_D192_ED03));
         r.next_u64();
@@ -17,11 +29,8 @@ impl Rng {
     }
     #[inline]
     pub fn next_u64(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
+        self.0 = self.0.wrapping_add(GOLDEN);
+        mix(self.0)
     }
     /// Uniform in [0, 1) with 53 random bits.
     #[inline]

@@ -8,6 +8,8 @@
 //! would have gone on with. The scramble keeps that structure and makes each point uniform
 //! over the pixel, so the plain mean of any prefix is an unbiased estimate of the pixel.
 
+use super::sampling::{GOLDEN, mix};
+
 /// One pixel's scrambled sequence.
 #[derive(Clone, Copy, Debug)]
 pub struct Progressive {
@@ -32,17 +34,6 @@ const DIRECTIONS: [u32; 32] = {
     }
     v
 };
-
-/// Spreads node numbers over the seed's bits before mixing (2⁶⁴ / golden ratio, odd).
-const GOLDEN: u64 = 0x9E37_79B9_7F4A_7C15;
-
-/// SplitMix64's finaliser: a bijective mix, enough to draw one flip bit per tree node.
-#[inline]
-fn mix(mut z: u64) -> u64 {
-    z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-    z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-    z ^ (z >> 31)
-}
 
 impl Progressive {
     /// The sequence of pixel (x, y) for at most `n` points (n ≥ 1).

@@ -270,17 +270,20 @@ pub(super) fn shade(
     };
     let mut sum = Rgb::BLACK;
     let probes = QUADRANT_PROBES.min(m);
+    // Busy and surrounded pixels are refined whatever their probes show: no test for them.
+    let tested = !base.busy && base.busy_neighbours < SURROUNDED && probes < m;
     let mut range = Range::EMPTY;
     for p in &base.corners {
         range.add(p);
     }
     for i in 0..probes {
         let c = shoot(i);
-        range.add(&Probe::new(c));
+        if tested {
+            range.add(&Probe::new(c));
+        }
         sum += c;
     }
-    let refine = base.busy || base.busy_neighbours >= SURROUNDED || range.contrast() > a.threshold;
-    if !refine && probes < m {
+    if tested && range.contrast() <= a.threshold {
         let k = Base::CORNERS as f64;
         return (
             (base.mean() * k + sum) * (1.0 / (k + probes as f64)),

@@ -321,7 +321,7 @@ fn settings(r: &RenderDesc, limits: &Limits) -> R<Settings> {
                 format!("must be <= {} (got {})", limits.max_samples, a.max_samples),
             ));
         }
-        // Pixels whose corners differ get max_samples stratified samples.
+        // Pixels whose corners differ get the first max_samples points of their sequence.
         Some(Adaptive {
             threshold: a.threshold,
             max_samples: a.max_samples,
