@@ -73,11 +73,19 @@ fn ladder() -> Vec<Rung> {
             Box::new(move |d| d.render.samples = n),
         ));
     }
+    // Maxima between 16 and 24 are 16 + 4 (the next four points lie one per quadrant) and
+    // 16 + 4 + 2: where the sequence's prefix stays balanced (21, one point more, measured
+    // worse than 20 on mesh and quadrics).
     for (t, m) in [
         (0.2, 16u32),
         (0.1, 16),
         (0.05, 16),
         (0.02, 16),
+        (0.1, 20),
+        (0.07, 20),
+        (0.05, 20),
+        (0.07, 22),
+        (0.05, 22),
         (0.1, 24),
         (0.07, 24),
         (0.05, 24),
