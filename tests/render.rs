@@ -194,8 +194,9 @@ fn adaptive_sampling_refines_only_where_the_picture_changes() {
     let p = img.stats.pixels;
     assert_eq!(p.smooth + p.checked + p.refined, 64 * 48);
     assert_eq!(primary, corners + 4 * p.checked + 16 * p.refined);
-    // With a threshold no contrast exceeds, nothing is refined: the corners alone.
-    let flat = adaptive("whitted.json", 64, 48, 1.0, 16);
+    // With a threshold whose quarter no contrast exceeds (sRGB differences are at most 1),
+    // nothing is refined or checked: the corners alone.
+    let flat = adaptive("whitted.json", 64, 48, 4.0, 16);
     let st = render(&flat.world, Default::default()).unwrap().stats;
     assert_eq!(st.rays.primary, corners);
     assert_eq!(st.pixels.smooth, 64 * 48);

@@ -1,7 +1,7 @@
 //! Adaptive supersampling, after Mitchell ("Generating antialiased images at low sampling
 //! densities", SIGGRAPH 1987): every pixel corner is traced once (a little off the corner, see
 //! `CORNER_JITTER`) and shared by the four pixels that meet there, and only pixels whose
-//! corners differ, or that touch one whose corners do, are supersampled.
+//! corners differ, even faintly, or that touch one whose corners do, are supersampled.
 //!
 //! A pixel's colour is the plain mean of its samples, as the contract has it. A smooth pixel's
 //! samples are its four corners, so one ray per pixel renders the flat parts of a picture; a
@@ -70,6 +70,8 @@ pub(super) struct Base {
     busy: bool,
     /// How many of its eight neighbours are busy.
     busy_neighbours: u8,
+    /// Its corners differ by more than `FAINT` of the threshold.
+    faint: bool,
 }
 
 impl Base {
@@ -139,7 +141,18 @@ pub(super) struct BaseGrid {
     /// (w + 1) × (h + 1) corners, row by row.
     corners: Vec<Probe>,
     busy: Vec<bool>,
+    faint: Vec<bool>,
 }
+
+/// A pixel whose corners differ by more than this fraction of the threshold, but not by the
+/// threshold, takes the four probes a busy pixel's neighbour takes: an edge of low contrast
+/// (a reflected checker, a silhouette against a surface of a similar shade) can pass between
+/// its corners, and four rays check it where lowering the threshold would refine it in full.
+/// Measured with bench-error against the build without it: at threshold 0.1, max 24, quadrics
+/// gains 1.06 dB for 3.1% more rays, mesh 0.48 dB for 1.7%, whitted 0.18 dB for 3.5%; less at
+/// lower thresholds, where fewer edges are faint. Fractions 0.2, 0.3 and 0.5 (one-off runs)
+/// came within 0.1 dB and 1.5% of the rays of one another.
+const FAINT: f64 = 0.25;
 
 impl BaseGrid {
     /// Traces the corners of pixels x0..x1 × y0..y1 and their ring (not recorded: the caller
@@ -171,7 +184,7 @@ impl BaseGrid {
             }
         }
         let cw = w + 1;
-        let busy = (0..w * h)
+        let (busy, faint) = (0..w * h)
             .map(|k| {
                 let (i, j) = (k % w, k / w);
                 let mut r = Range::EMPTY;
@@ -183,9 +196,10 @@ impl BaseGrid {
                 ] {
                     r.add(&corners[c]);
                 }
-                r.contrast() > threshold
+                let c = r.contrast();
+                (c > threshold, c > FAINT * threshold)
             })
-            .collect();
+            .unzip();
         BaseGrid {
             x0: gx,
             y0: gy,
@@ -193,6 +207,7 @@ impl BaseGrid {
             h,
             corners,
             busy,
+            faint,
         }
     }
 
@@ -210,6 +225,7 @@ impl BaseGrid {
                 self.corners[(j + 1) * cw + i + 1],
             ],
             busy: self.busy[k],
+            faint: self.faint[k],
             busy_neighbours: (j - 1..=j + 1)
                 .flat_map(|jj| (i - 1..=i + 1).map(move |ii| (ii, jj)))
                 .filter(|&(ii, jj)| (ii, jj) != (i, j) && self.busy[jj * self.w + ii])
@@ -246,7 +262,8 @@ const QUADRANT_PROBES: u32 = 4;
 ///
 /// Supersamples are the points of the pixel's `Progressive` sequence, in order (every prefix
 /// is well spread, the first four lie one per quadrant). A pixel that is only next to a busy
-/// one first takes those four: if they agree with its corners it stops there. Otherwise, and
+/// one, or whose corners differ faintly, first takes those four: if they agree with its corners
+/// it stops there. Otherwise, and
 /// for a busy or surrounded pixel, it goes on to the first `max_samples` (the four reused). Neighbours are checked because a feature thinner than a pixel (a checkerboard
 /// towards the horizon) can slip between all four corners of one pixel but rarely between
 /// those of three in a row.
@@ -258,7 +275,7 @@ pub(super) fn shade(
     base: &Base,
     mut shoot: impl FnMut(f64, f64) -> Rgb,
 ) -> (Rgb, Treatment) {
-    if !base.busy && base.busy_neighbours == 0 {
+    if !base.busy && base.busy_neighbours == 0 && !base.faint {
         return (base.mean(), Treatment::Smooth);
     }
     let m = a.max_samples;
@@ -306,6 +323,7 @@ mod tests {
             corners: [p(0.0, 0.0), p(1.0, 0.0), p(0.0, 1.0), p(1.0, 1.0)],
             busy,
             busy_neighbours,
+            faint: false,
         }
     }
 
@@ -343,6 +361,18 @@ mod tests {
     #[test]
     fn flat_pixels_are_not_refined() {
         assert!(shot(&base_of(|_, _| 0.5, false, 0), 16, |_, _| 0.5).is_empty());
+    }
+
+    #[test]
+    fn faint_corners_are_checked_by_four_probes() {
+        let faint = Base {
+            faint: true,
+            ..base_of(|_, _| 0.5, false, 0)
+        };
+        assert_eq!(shot(&faint, 16, |_, _| 0.5).len(), 4);
+        // An edge the corners only hinted at is refined in full.
+        let edge = |x: f64, _: f64| if x > 0.5 { 1.0 } else { 0.5 };
+        assert_eq!(shot(&faint, 16, edge).len(), 16);
     }
 
     #[test]

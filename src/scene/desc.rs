@@ -75,10 +75,11 @@ pub struct RenderDesc {
     /// column of n); other squares a jittered k×k grid; other counts n-rooks.
     pub samples: u32,
     /// Supersample only where needed: every pixel corner is traced once (shared by the four
-    /// pixels that meet there); a pixel is the mean of its corners unless they, or its
-    /// neighbours', differ by more than `threshold`; then it gets four more samples, and
-    /// where those differ too, or most neighbours do, the mean of the first `max_samples`
-    /// points of its scrambled Sobol sequence (those four are its first). Replaces `samples`.
+    /// pixels that meet there); a pixel is the mean of its corners unless they differ by more
+    /// than a quarter of `threshold`, or a neighbour's by more than `threshold`; then it gets
+    /// four more samples, and where its samples then differ by more than `threshold`, or most
+    /// neighbours' corners do, the mean of the first `max_samples` points of its scrambled
+    /// Sobol sequence (those four are its first). Replaces `samples`.
     pub adaptive: Option<AdaptiveDesc>,
     /// Sampling is deterministic for a given seed.
     pub seed: u64,
