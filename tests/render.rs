@@ -194,8 +194,18 @@ fn adaptive_sampling_refines_only_where_the_picture_changes() {
     let p = img.stats.pixels;
     assert_eq!(p.smooth + p.checked + p.refined, 64 * 48);
     assert_eq!(primary, corners + 4 * p.checked + 16 * p.refined);
-    // With a threshold whose quarter no contrast exceeds (sRGB differences are at most 1),
-    // nothing is refined or checked: the corners alone.
+    // With a threshold no contrast exceeds (sRGB differences are at most 1), nothing is busy:
+    // only faint pixels, corners apart by more than a quarter of it, take their four probes,
+    // and as those cannot disagree by more than the threshold either, none is refined.
+    let faint = adaptive("whitted.json", 64, 48, 1.0, 16);
+    let st = render(&faint.world, Default::default()).unwrap().stats;
+    assert!(
+        st.pixels.checked > 0 && st.pixels.refined == 0,
+        "{:?}",
+        st.pixels
+    );
+    assert_eq!(st.rays.primary, corners + 4 * st.pixels.checked);
+    // With one whose quarter no contrast exceeds, nothing is checked: the corners alone.
     let flat = adaptive("whitted.json", 64, 48, 4.0, 16);
     let st = render(&flat.world, Default::default()).unwrap().stats;
     assert_eq!(st.rays.primary, corners);

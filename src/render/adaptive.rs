@@ -262,11 +262,11 @@ const QUADRANT_PROBES: u32 = 4;
 ///
 /// Supersamples are the points of the pixel's `Progressive` sequence, in order (every prefix
 /// is well spread, the first four lie one per quadrant). A pixel that is only next to a busy
-/// one, or whose corners differ faintly, first takes those four: if they agree with its corners
-/// it stops there. Otherwise, and
-/// for a busy or surrounded pixel, it goes on to the first `max_samples` (the four reused). Neighbours are checked because a feature thinner than a pixel (a checkerboard
-/// towards the horizon) can slip between all four corners of one pixel but rarely between
-/// those of three in a row.
+/// one, or whose corners differ faintly, first takes those four: if they agree with its
+/// corners within the threshold it stops there. Otherwise, and for a busy or surrounded pixel,
+/// it goes on to the first `max_samples` (the four reused). Neighbours are checked because a
+/// feature thinner than a pixel (a checkerboard towards the horizon) can slip between all four
+/// corners of one pixel but rarely between those of three in a row.
 pub(super) fn shade(
     a: &Adaptive,
     seed: u64,
