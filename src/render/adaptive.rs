@@ -126,7 +126,9 @@ fn corner(seed: u64, i: i64, j: i64) -> [f64; 2] {
 /// seven or eight refined neighbours (0.3% of its pixels) held two thirds of the error of all
 /// checked pixels. Five, a majority: four costs 4% more rays for less than 4% more uniform
 /// samples gain (measured with bench-error, threshold 0.05, max 16, on an earlier base that
-/// added pixel centres).
+/// added pixel centres); six, with the corner base and faint pixels, saves 2% of quadrics'
+/// rays at threshold 0.1, max 24 for 0.18 dB less, a worse trade than the ladder's (a one-off
+/// run).
 const SURROUNDED: u8 = 5;
 
 /// The corners of a block of pixels and of a one-pixel ring around it (the ring only steers
