@@ -29,9 +29,11 @@ pub struct Terminations {
 /// How adaptive sampling treated the pixels (all zero for uniform sampling).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, schemars::JsonSchema)]
 pub struct PixelCounts {
-    /// Its corners agreed, and so did its neighbours': the mean of its four corners.
+    /// Its corners agreed within a quarter of the threshold, its neighbours' within the
+    /// threshold: the mean of its four corners.
     pub smooth: u64,
-    /// Next to a busy pixel: four more samples, which agreed; the mean of all eight.
+    /// Next to a busy pixel, or its corners faintly apart: four more samples, which agreed;
+    /// the mean of all eight.
     pub checked: u64,
     /// Supersampled: the mean of the whole `max_samples` pattern, the corners only probes.
     pub refined: u64,

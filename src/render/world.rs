@@ -22,7 +22,8 @@ pub struct Settings {
 
 /// Adaptive supersampling (see `render::adaptive`): pixels whose corner samples differ by more
 /// than `threshold` (largest sRGB channel difference), and their neighbours, are supersampled
-/// along a progressive sequence, up to `max_samples` samples.
+/// along a progressive sequence, up to `max_samples` samples; pixels whose corners differ by
+/// more than a quarter of it are checked first.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Adaptive {
     pub threshold: f64,
