@@ -152,8 +152,8 @@ impl LightDesc {
         rest: serde_json::Value,
     ) -> Option<Result<Self, serde_path_to_error::Error<serde_json::Error>>> {
         Some(match tag {
-            "point" => serde_path_to_error::deserialize(rest).map(LightDesc::Point),
-            "directional" => serde_path_to_error::deserialize(rest).map(LightDesc::Directional),
+            "point" => super::strict::typed(rest).map(LightDesc::Point),
+            "directional" => super::strict::typed(rest).map(LightDesc::Directional),
             _ => return None,
         })
     }
@@ -316,7 +316,7 @@ macro_rules! object_structs {
             /// any error inside it.
             pub(crate) fn from_tagged(tag: &str, rest: serde_json::Value) -> Option<Result<Self, serde_path_to_error::Error<serde_json::Error>>> {
                 Some(match tag {
-                    $( $tag => serde_path_to_error::deserialize(rest).map(ObjectDesc::$variant), )*
+                    $( $tag => super::strict::typed(rest).map(ObjectDesc::$variant), )*
                     _ => return None,
                 })
             }
@@ -342,5 +342,40 @@ object_structs! {
         /// Per-vertex normals for smooth shading.
         #[serde(default)]
         normals: Option<Vec<Vec3>>
+    }
+}
+
+impl SceneDesc {
+    /// Rough heap size of the description (kept beside the compiled world while a job's result
+    /// is stored): the structs, their vectors and every string, names included.
+    pub fn approx_bytes(&self) -> usize {
+        use std::mem::size_of;
+        let objects: usize = self
+            .objects
+            .iter()
+            .map(|o| {
+                let vectors = match o {
+                    ObjectDesc::Polyhedron(p) => p.planes.len() * size_of::<HalfSpaceDesc>(),
+                    ObjectDesc::Polygon(p) => p.vertices.len() * size_of::<Vec3>(),
+                    ObjectDesc::Mesh(m) => {
+                        (m.positions.len() + m.normals.as_ref().map_or(0, Vec::len))
+                            * size_of::<Vec3>()
+                            + m.triangles.len() * size_of::<[u32; 3]>()
+                    }
+                    _ => 0,
+                };
+                size_of::<ObjectDesc>()
+                    + vectors
+                    + o.material().len()
+                    + o.name().map_or(0, str::len)
+            })
+            .sum();
+        // A B-tree entry costs about its key, its value and a few words of node.
+        let materials: usize = self
+            .materials
+            .keys()
+            .map(|k| k.len() + size_of::<String>() + size_of::<MaterialDesc>() + 16)
+            .sum();
+        size_of::<Self>() + objects + materials + self.lights.len() * size_of::<LightDesc>()
     }
 }

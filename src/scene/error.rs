@@ -22,10 +22,6 @@ pub struct SceneError {
 }
 
 impl SceneError {
-    /// A body that is not JSON at all (the position is in the message; there is no path).
-    pub fn malformed_json(e: &serde_json::Error) -> Self {
-        super::parse::syntax(e)
-    }
     pub fn invalid(path: impl Into<String>, message: impl Into<String>) -> Self {
         SceneError {
             kind: SceneErrorKind::Invalid,

@@ -7,6 +7,7 @@ mod error;
 mod features;
 mod limits;
 mod parse;
+mod strict;
 
 pub use compile::MAX_POLYHEDRON_PLANES;
 pub use desc::SceneDesc;
@@ -32,8 +33,20 @@ impl Scene {
         Scene::from_desc(parse::parse(json)?, limits)
     }
 
+    /// A scene inside a larger JSON body read with `read_json`.
     pub fn from_value(v: serde_json::Value, limits: &Limits) -> Result<Scene, SceneError> {
         Scene::from_desc(parse::from_value(v)?, limits)
+    }
+
+    /// Read JSON text as scenes are read: a repeated key or a number beyond f64 is an error
+    /// at its path. For bodies that carry a scene inside (`{"scene": ..., "pixel": ...}`).
+    pub fn read_json(json: &str) -> Result<serde_json::Value, SceneError> {
+        strict::read(json)
+    }
+
+    /// Rough heap size of the scene: its description and its compiled world.
+    pub fn approx_bytes(&self) -> usize {
+        self.desc.approx_bytes() + self.world.approx_bytes()
     }
 
     pub fn from_desc(desc: SceneDesc, limits: &Limits) -> Result<Scene, SceneError> {

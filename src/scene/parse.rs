@@ -1,23 +1,22 @@
 //! JSON text → `SceneDesc`, with the JSON path of every error. Serde alone loses the path
 //! inside internally tagged enums, so tagged lists (lights, objects) are read as raw JSON
-//! first and each entry is typed by its `type` afterwards.
+//! first and each entry is typed by its `type` afterwards. The JSON itself is read strictly
+//! (`strict`): no repeated keys, no arrays standing for objects.
 
 use super::desc::{LightDesc, ObjectDesc, SceneDesc, SceneOf};
 use super::error::{SceneError, SceneErrorKind};
+use super::strict::{self, DUPLICATE_KEY, json_kind};
 use serde_json::Value;
 
 type RawScene = SceneOf<Value, Value>;
 
 pub fn parse(json: &str) -> Result<SceneDesc, SceneError> {
-    let mut de = serde_json::Deserializer::from_str(json);
-    let raw: RawScene = serde_path_to_error::deserialize(&mut de).map_err(|e| path_error("", e))?;
-    de.end().map_err(|e| syntax(&e))?;
-    from_raw(raw)
+    from_value(strict::read(json)?)
 }
 
-/// A scene already parsed as JSON (the HTTP layer's body extractor gives one).
+/// A scene already parsed as JSON (by `strict::read`, as the trace endpoint's body is).
 pub fn from_value(v: Value) -> Result<SceneDesc, SceneError> {
-    let raw: RawScene = serde_path_to_error::deserialize(v).map_err(|e| path_error("", e))?;
+    let raw: RawScene = strict::typed(v).map_err(|e| path_error("", e))?;
     from_raw(raw)
 }
 
@@ -91,17 +90,6 @@ fn typed_list<T>(
         .collect()
 }
 
-fn json_kind(v: &Value) -> &'static str {
-    match v {
-        Value::Null => "null",
-        Value::Bool(_) => "a boolean",
-        Value::Number(_) => "a number",
-        Value::String(_) => "a string",
-        Value::Array(_) => "an array",
-        Value::Object(_) => "an object",
-    }
-}
-
 pub(crate) fn syntax(e: &serde_json::Error) -> SceneError {
     SceneError {
         kind: SceneErrorKind::Syntax,
@@ -123,7 +111,10 @@ fn strip_position(msg: &str) -> String {
 }
 
 /// Join a prefix and serde's path as `a.b[2].c`, and point unknown-field errors at the field.
-fn path_error(prefix: &str, e: serde_path_to_error::Error<serde_json::Error>) -> SceneError {
+pub(crate) fn path_error(
+    prefix: &str,
+    e: serde_path_to_error::Error<serde_json::Error>,
+) -> SceneError {
     use serde_path_to_error::Segment;
     let inner = e.inner();
     let out_of_range = inner.to_string().starts_with("number out of range");
@@ -144,6 +135,13 @@ fn path_error(prefix: &str, e: serde_path_to_error::Error<serde_json::Error>) ->
             path,
             "must be a finite number (got one beyond the f64 range)",
         );
+    }
+    if let Some(key) = message
+        .strip_prefix(DUPLICATE_KEY)
+        .and_then(|r| r.split('`').next())
+    {
+        push_key(&mut path, key);
+        return SceneError::invalid(path, "appears more than once in its object");
     }
     if let Some(field) = message
         .strip_prefix("unknown field `")

@@ -47,7 +47,8 @@ impl ApiError {
             ApiError::Scene(e, prefix) => {
                 let path = Some(join_path(prefix, &e.path));
                 match e.kind {
-                    SceneErrorKind::Syntax => (StatusCode::BAD_REQUEST, "malformed_json", path),
+                    // Not JSON at all: the position is in the message, there is no path.
+                    SceneErrorKind::Syntax => (StatusCode::BAD_REQUEST, "malformed_json", None),
                     SceneErrorKind::Invalid => {
                         (StatusCode::UNPROCESSABLE_ENTITY, "invalid_scene", path)
                     }

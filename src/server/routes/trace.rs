@@ -1,6 +1,6 @@
 use super::compiling;
 use super::renders::trace_response;
-use crate::scene::{Scene, SceneError};
+use crate::scene::Scene;
 use crate::server::AppState;
 use crate::server::error::ApiError;
 use crate::server::extract::JsonText;
@@ -16,9 +16,9 @@ pub async fn trace_create(
 ) -> Result<Response, ApiError> {
     let limits = state.limits.clone();
     let (scene, x, y) = compiling(&state, move || -> Result<(Scene, u32, u32), ApiError> {
-        // The same 400 malformed_json as a scene body gets.
-        let v: Value = serde_json::from_str(&body)
-            .map_err(|e| ApiError::from(SceneError::malformed_json(&e)))?;
+        // Read as a scene body is: malformed JSON is a 400, a repeated key or a number
+        // beyond f64 a 422 at its path.
+        let v = Scene::read_json(&body)?;
         let Value::Object(mut map) = v else {
             return Err(ApiError::Unprocessable {
                 message: "the body must be an object {\"scene\": ..., \"pixel\": [x, y]}".into(),
