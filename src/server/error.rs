@@ -31,6 +31,8 @@ pub enum ApiError {
     RenderFailed(String),
     #[error("not found")]
     RouteNotFound,
+    #[error("this method is not allowed on this path (the Allow header lists those that are)")]
+    MethodNotAllowed,
     #[error("internal error: {0}")]
     Internal(String),
 }
@@ -86,6 +88,9 @@ impl ApiError {
             ),
             ApiError::RenderFailed(_) => (StatusCode::INTERNAL_SERVER_ERROR, "render_failed", None),
             ApiError::RouteNotFound => (StatusCode::NOT_FOUND, "not_found", None),
+            ApiError::MethodNotAllowed => {
+                (StatusCode::METHOD_NOT_ALLOWED, "method_not_allowed", None)
+            }
             ApiError::Internal(_) => (StatusCode::INTERNAL_SERVER_ERROR, "internal", None),
         }
     }

@@ -12,11 +12,10 @@ impl<S: Send + Sync> FromRequest<S> for JsonText {
     type Rejection = ApiError;
 
     async fn from_request(req: Request, state: &S) -> Result<Self, ApiError> {
-        if let Some(ct) = req.headers().get(header::CONTENT_TYPE) {
-            let ct = ct.to_str().unwrap_or("").to_ascii_lowercase();
-            if !(ct.starts_with("application/json") || ct.contains("+json")) {
-                return Err(ApiError::UnsupportedMediaType);
-            }
+        if let Some(ct) = req.headers().get(header::CONTENT_TYPE)
+            && !is_json(ct.to_str().unwrap_or(""))
+        {
+            return Err(ApiError::UnsupportedMediaType);
         }
         let bytes = Bytes::from_request(req, state).await.map_err(|e| {
             if e.status() == axum::http::StatusCode::PAYLOAD_TOO_LARGE {
@@ -33,5 +32,43 @@ impl<S: Send + Sync> FromRequest<S> for JsonText {
             path: None,
         })?;
         Ok(JsonText(text))
+    }
+}
+
+/// `application/json` or a `+json` type, parameters (`; charset=utf-8`) aside.
+fn is_json(content_type: &str) -> bool {
+    let essence = content_type
+        .split(';')
+        .next()
+        .unwrap_or("")
+        .trim()
+        .to_ascii_lowercase();
+    essence == "application/json"
+        || essence
+            .strip_suffix("+json")
+            .is_some_and(|t| t.starts_with("application/") && t.len() > "application/".len())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::is_json;
+
+    #[test]
+    fn json_content_types_by_their_essence() {
+        for ok in [
+            "application/json",
+            "Application/JSON; charset=utf-8",
+            "application/scene+json",
+        ] {
+            assert!(is_json(ok), "{ok}");
+        }
+        for bad in [
+            "application/jsonx",
+            "text/json",
+            "application/+json",
+            "text/plain",
+        ] {
+            assert!(!is_json(bad), "{bad}");
+        }
     }
 }

@@ -191,3 +191,146 @@ async fn bad_trace_requests_name_what_is_wrong() {
     assert_eq!((status, err["path"].as_str()), (422, Some("extra")));
     app.stop().await;
 }
+
+/// POST raw text as JSON to `path`.
+async fn post_text(app: &TestApp, path: &str, body: &str) -> (u16, serde_json::Value) {
+    let r = app
+        .client
+        .post(app.url(path))
+        .header("content-type", "application/json")
+        .body(body.to_owned())
+        .send()
+        .await
+        .unwrap();
+    error_of(r).await
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn repeated_keys_arrays_for_objects_and_huge_numbers_are_422_at_their_path() {
+    let app = spawn_app().await;
+    let base = scene(8, 6).to_string();
+    let sphere = r#"{"type": "sphere", "center": [0, 1, 0], "radius": 1, "material": "glass"}"#;
+    let with_object = |o: &str| base.replacen(r#""objects":["#, &format!(r#""objects":[{o},"#), 1);
+    assert!(
+        with_object(sphere).contains(sphere),
+        "the scene's text changed shape"
+    );
+    let cases = [
+        (
+            with_object(&sphere.replace(r#""radius": 1"#, r#""radius": -1, "radius": 1"#)),
+            "objects[0].radius",
+            "more than once",
+        ),
+        (
+            with_object(&sphere.replace(
+                r#""type": "sphere""#,
+                r#""type": "sphere", "type": "plane""#,
+            )),
+            "objects[0].type",
+            "more than once",
+        ),
+        (
+            with_object(&sphere.replace(r#""radius": 1"#, r#""radius": 1e400"#)),
+            "objects[0].radius",
+            "finite",
+        ),
+        (
+            base.replacen(
+                r#""camera":{"#,
+                r#""camera":[[0,0,5],[0,0,0],[0,1,0],45,8,6],"unused":{"#,
+                1,
+            ),
+            "camera",
+            "must be an object",
+        ),
+        (
+            base.replacen(r#""render":{"#, r#""render":null,"unused":{"#, 1),
+            "render",
+            "must be an object",
+        ),
+    ];
+    for (body, path, words) in cases {
+        let (status, err) = post_text(&app, "/v1/renders", &body).await;
+        assert_eq!((status, err["path"].as_str()), (422, Some(path)), "{err}");
+        assert!(err["message"].as_str().unwrap().contains(words), "{err}");
+        // The trace endpoint reads its body the same way; paths start at its "scene".
+        let (status, err) = post_text(
+            &app,
+            "/v1/trace",
+            &format!(r#"{{"scene": {body}, "pixel": [0, 0]}}"#),
+        )
+        .await;
+        let scene_path = format!("scene.{path}");
+        assert_eq!(
+            (status, err["path"].as_str()),
+            (422, Some(&*scene_path)),
+            "{err}"
+        );
+    }
+    let (status, err) = post_text(&app, "/v1/renders", "[1, 2]").await;
+    assert_eq!((status, err["path"].as_str()), (422, Some("")), "{err}");
+    let (status, err) = post_text(&app, "/v1/renders", "{broken").await;
+    assert_eq!(status, 400);
+    assert!(
+        err["path"].is_null(),
+        "no path for text that is not JSON: {err}"
+    );
+    app.stop().await;
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_wrong_method_is_405_in_the_error_shape_with_allow() {
+    let app = spawn_app().await;
+    for (method, path) in [
+        (reqwest::Method::GET, "/v1/renders"),
+        (
+            reqwest::Method::PUT,
+            "/v1/renders/00000000-0000-4000-8000-000000000000",
+        ),
+        (reqwest::Method::GET, "/v1/trace"),
+        (reqwest::Method::POST, "/healthz"),
+    ] {
+        let r = app
+            .client
+            .request(method.clone(), app.url(path))
+            .send()
+            .await
+            .unwrap();
+        let allow = r
+            .headers()
+            .get("allow")
+            .map(|v| v.to_str().unwrap().to_owned());
+        let (status, err) = error_of(r).await;
+        assert_eq!(
+            (status, err["code"].as_str()),
+            (405, Some("method_not_allowed")),
+            "{method} {path}"
+        );
+        assert!(
+            allow.is_some_and(|a| !a.is_empty()),
+            "{method} {path}: no Allow header"
+        );
+    }
+    app.stop().await;
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_content_type_that_only_starts_like_json_is_415() {
+    let app = spawn_app().await;
+    for (ct, want) in [
+        ("application/jsonx", 415),
+        ("application/json; charset=utf-8", 202),
+        ("application/vnd.scene+json", 202),
+    ] {
+        let r = app
+            .client
+            .post(app.url("/v1/renders"))
+            .header("content-type", ct)
+            .body(scene(8, 6).to_string())
+            .send()
+            .await
+            .unwrap();
+        assert_eq!(r.status().as_u16(), want, "{ct}");
+    }
+    app.stop().await;
+}

@@ -8,7 +8,8 @@ use super::error::ApiError;
 use axum::Router;
 use axum::extract::DefaultBodyLimit;
 use axum::routing::{get, post};
-use tower_http::trace::TraceLayer;
+use tower_http::trace::{DefaultMakeSpan, DefaultOnResponse, TraceLayer};
+use tracing::Level;
 
 pub fn router(state: AppState) -> Router {
     let limit = state.config.max_body_bytes;
@@ -29,22 +30,31 @@ pub fn router(state: AppState) -> Router {
         .layer(DefaultBodyLimit::max(limit))
         .layer(axum::middleware::map_response_with_state(
             limit,
-            body_limit_message,
+            error_bodies,
         ))
-        .layer(TraceLayer::new_for_http())
+        // One line per request at the default level (tower-http's default is debug).
+        .layer(
+            TraceLayer::new_for_http()
+                .make_span_with(DefaultMakeSpan::new().level(Level::INFO))
+                .on_response(DefaultOnResponse::new().level(Level::INFO)),
+        )
         .with_state(state)
 }
 
-/// Put the configured limit into 413 answers (the extractor does not know it).
-async fn body_limit_message(
+/// Give the answers axum makes itself the service's error shape: 413 with the configured
+/// limit (the extractor does not know it), and 405.
+async fn error_bodies(
     axum::extract::State(limit): axum::extract::State<usize>,
     resp: axum::response::Response,
 ) -> axum::response::Response {
+    use axum::http::StatusCode;
     use axum::response::IntoResponse;
-    if resp.status() == axum::http::StatusCode::PAYLOAD_TOO_LARGE {
-        return ApiError::BodyTooLarge { limit }.into_response();
+    match resp.status() {
+        StatusCode::PAYLOAD_TOO_LARGE => ApiError::BodyTooLarge { limit }.into_response(),
+        // axum adds the Allow header outside this layer.
+        StatusCode::METHOD_NOT_ALLOWED => ApiError::MethodNotAllowed.into_response(),
+        _ => resp,
     }
-    resp
 }
 
 /// Run CPU work (parsing, compiling, tracing one pixel) off the async workers.
