@@ -130,6 +130,63 @@ fn empty_polyhedron_is_refused() {
 }
 
 #[test]
+fn flat_polyhedron_is_refused() {
+    // x <= -1 and x >= -1: a square of no thickness.
+    let (path, msg, _) = refuse(|v| v["objects"][4]["planes"][0]["offset"] = json!(1));
+    assert_eq!(path, "objects[4].planes");
+    assert!(
+        msg.contains("non-zero volume") && msg.contains("planes[0]"),
+        "{msg}"
+    );
+}
+
+#[test]
+fn thin_tiny_and_distant_polyhedra_are_solids() {
+    let accepted = |edit: &dyn Fn(&mut Value)| {
+        let mut v = base();
+        edit(&mut v);
+        Scene::from_json(&v.to_string())
+            .map(|_| ())
+            .map_err(|e| e.to_string())
+    };
+    // A slab 1e-6 thick at unit scale.
+    accepted(&|v| v["objects"][4]["planes"][0]["offset"] = json!(1.0 - 1e-6)).unwrap();
+    // The cube at 1e-12 scale, and at unit size 1e6 away.
+    for (size, shift) in [(1e-12, 0.0), (1.0, 1e6)] {
+        accepted(&|v| {
+            for p in v["objects"][4]["planes"].as_array_mut().unwrap() {
+                let n: Vec<f64> = serde_json::from_value(p["normal"].clone()).unwrap();
+                let toward = n.iter().sum::<f64>() * shift;
+                p["offset"] = json!(-size - toward);
+            }
+        })
+        .unwrap();
+    }
+}
+
+#[test]
+fn mesh_without_a_hittable_triangle_is_refused() {
+    let (path, msg, _) = refuse(|v| v["objects"][2]["triangles"] = json!([]));
+    assert_eq!(path, "objects[2].triangles");
+    assert!(msg.contains("at least one"), "{msg}");
+    let (path, msg, _) = refuse(|v| {
+        v["objects"][2]["positions"] = json!([[0, 0, 0], [1, 0, 0], [2, 0, 0]]);
+    });
+    assert_eq!(path, "objects[2].triangles");
+    assert!(msg.contains("non-zero area"), "{msg}");
+}
+
+#[test]
+fn a_direction_too_short_to_normalise_says_so() {
+    let (path, msg, _) = refuse(|v| v["lights"][1]["direction"] = json!([1e-300, 0, 0]));
+    assert_eq!(path, "lights[1].direction");
+    assert!(msg.contains("length of at least"), "{msg}");
+    let mut v = base();
+    v["lights"][1]["direction"] = json!([1e-150, 0, 0]);
+    Scene::from_json(&v.to_string()).unwrap();
+}
+
+#[test]
 fn non_planar_polygon_is_refused() {
     let (path, msg, _) = refuse(|v| v["objects"][3]["vertices"][2] = json!([1, 1, 2.5]));
     assert!(path.starts_with("objects[3].vertices["), "{path}");

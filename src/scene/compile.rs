@@ -77,7 +77,7 @@ fn vec3_lazy(path: impl FnOnce() -> String, v: Vec3) -> R<DVec3> {
 fn direction_lazy(path: impl Fn() -> String, v: Vec3) -> R<DVec3> {
     let d = vec3_lazy(&path, v)?;
     let len = d.length();
-    if len > 0.0 && len.is_finite() {
+    if len >= f64::MIN_POSITIVE.sqrt() && len.is_finite() {
         Ok(d / len)
     } else {
         direction(&path(), v)
@@ -87,8 +87,16 @@ fn direction_lazy(path: impl Fn() -> String, v: Vec3) -> R<DVec3> {
 fn direction(path: &str, v: Vec3) -> R<DVec3> {
     let d = vec3(path, v)?;
     let len = d.length();
-    if !(len > 0.0 && len.is_finite()) {
+    if d == DVec3::ZERO {
         return Err(bad(path, format!("must be a non-zero vector (got {v:?})")));
+    }
+    // Below √(smallest normal f64) the squares underflow and the length loses its digits.
+    let min = f64::MIN_POSITIVE.sqrt();
+    if !(len >= min && len.is_finite()) {
+        return Err(bad(
+            path,
+            format!("must have a length of at least {min:.1e} to be normalised (got {v:?})"),
+        ));
     }
     Ok(d / len)
 }
@@ -509,6 +517,9 @@ fn object(path: &str, o: &ObjectDesc, id: u32, geo: &mut Geometry) -> R<()> {
             if m.positions.is_empty() {
                 return Err(bad(&p("positions"), "must have at least 3 positions"));
             }
+            if m.triangles.is_empty() {
+                return Err(bad(&p("triangles"), "must have at least one triangle"));
+            }
             let pos = m
                 .positions
                 .iter()
@@ -527,6 +538,17 @@ fn object(path: &str, o: &ObjectDesc, id: u32, geo: &mut Geometry) -> R<()> {
                         ));
                     }
                 }
+            }
+            // Zero-area triangles are allowed (generated meshes have them), not a mesh of
+            // nothing else: it could never be hit.
+            if m.triangles.iter().all(|t| {
+                let [a, b, c] = t.map(|k| pos[k as usize]);
+                degenerate(a, b, c)
+            }) {
+                return Err(bad(
+                    &p("triangles"),
+                    "must have a triangle with a non-zero area (all are collinear or coincide)",
+                ));
             }
             let normals = match &m.normals {
                 None => None,
@@ -657,6 +679,24 @@ fn polyhedron(path: &str, ph: &PolyhedronDesc) -> R<Polyhedron> {
             "must enclose a non-empty solid (the half-spaces do not intersect)",
         ));
     }
+    // A polyhedron of zero volume (x <= 0 and x >= 0, say) has an implicit equality: one of
+    // its planes holds every vertex. A ray would enter it and never find the way out. The
+    // tolerance is relative to the offsets themselves (no floor of 1 as in the solve), so a
+    // tiny solid is not taken for a flat one.
+    let offsets = planes.iter().map(|p| p.c.abs()).fold(0.0, f64::max);
+    if let Some(i) = planes.iter().position(|pl| {
+        verts
+            .iter()
+            .all(|&v| (pl.n.dot(v) + pl.c).abs() <= vertex_tolerance(offsets, v))
+    }) {
+        return Err(bad(
+            &format!("{path}.planes"),
+            format!(
+                "must enclose a solid of non-zero volume: every vertex lies on planes[{i}] (it \
+                 is flat)"
+            ),
+        ));
+    }
     let b = Aabb::from_points(verts.iter().copied());
     let scale = b
         .min
@@ -708,6 +748,12 @@ fn recession_direction(planes: &[Plane]) -> Option<DVec3> {
     None
 }
 
+/// How far from a plane a solved vertex p may lie and still be on it: the solve's tolerance
+/// at the scale of the offsets and of p, and the rounding of evaluating n·p + c.
+fn vertex_tolerance(scale: f64, p: DVec3) -> f64 {
+    SHAPE_TOLERANCE * (scale + p.abs().max_element()) + gamma(8) * p.abs().max_element()
+}
+
 fn vertices(planes: &[Plane]) -> Vec<DVec3> {
     let n = planes.len();
     let scale = planes.iter().map(|p| p.c.abs()).fold(1.0, f64::max);
@@ -722,8 +768,7 @@ fn vertices(planes: &[Plane]) -> Vec<DVec3> {
                 }
                 let (a, b, c) = (planes[i], planes[j], planes[k]);
                 let p = (b.n.cross(c.n) * -a.c + c.n.cross(a.n) * -b.c + nij * -c.c) / det;
-                let tol = SHAPE_TOLERANCE * (scale + p.abs().max_element())
-                    + gamma(8) * p.abs().max_element();
+                let tol = vertex_tolerance(scale, p);
                 if planes.iter().all(|pl| pl.n.dot(p) + pl.c <= tol) {
                     out.push(p);
                 }
