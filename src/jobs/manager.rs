@@ -49,6 +49,11 @@ pub enum JobError {
     NotFound(Uuid),
     #[error("job {0} has expired and its result was discarded")]
     Gone(Uuid),
+    #[error(
+        "the scene takes about {need} bytes, more than the server keeps for finished jobs \
+         ({limit} bytes)"
+    )]
+    TooLarge { need: usize, limit: usize },
     #[error("job {id} is {state}, not done")]
     NotFinished { id: Uuid, state: &'static str },
 }
@@ -170,9 +175,16 @@ impl JobManager {
                 capacity: self.config.queue_capacity,
             });
         }
+        // A scene that alone overflows the store could not be kept once done.
+        let bytes = scene.approx_bytes();
+        if bytes > self.config.result_memory {
+            return Err(JobError::TooLarge {
+                need: bytes,
+                limit: self.config.result_memory,
+            });
+        }
         let id = Uuid::new_v4();
         let (notify, _) = watch::channel(JobState::Queued);
-        let bytes = scene.world.approx_bytes();
         g.jobs.insert(
             id,
             Job {
@@ -410,8 +422,11 @@ impl JobManager {
         self.wake.notify_one();
     }
 
+    /// Evict the oldest finished jobs until the store fits, but never the newest: a result
+    /// larger than the bound on its own (its image, as a scene that large is refused) is kept
+    /// until the next one finishes rather than lost as it is made.
     fn enforce_memory(&self, g: &mut Inner) {
-        while g.stored_bytes > self.config.result_memory {
+        while g.stored_bytes > self.config.result_memory && g.finished.len() > 1 {
             let Some(old) = g.finished.pop_front() else {
                 break;
             };
@@ -509,15 +524,17 @@ fn finish(g: &mut Inner, id: Uuid, outcome: Outcome) {
     }
 }
 
-/// Drop a finished job and its memory; `evicted` ones answer 410 from now on.
+/// Drop a finished job and its memory. Evicted ones (TTL, memory bound) answer 410 from now
+/// on; a deleted one is simply unknown (404), as the client asked.
 fn forget(g: &mut Inner, id: Uuid, evicted: bool) {
     if let Some(j) = g.jobs.remove(&id) {
         g.stored_bytes = g.stored_bytes.saturating_sub(j.bytes);
     }
     g.finished.retain(|f| *f != id);
-    if evicted {
-        g.totals.evicted += 1;
+    if !evicted {
+        return;
     }
+    g.totals.evicted += 1;
     g.gone.insert(id);
     g.gone_order.push_back(id);
     while g.gone_order.len() > GONE_MEMORY {

@@ -67,6 +67,9 @@ impl ApiError {
             }
             ApiError::Job(JobError::NotFound(_)) => (StatusCode::NOT_FOUND, "not_found", None),
             ApiError::Job(JobError::Gone(_)) => (StatusCode::GONE, "expired", None),
+            ApiError::Job(JobError::TooLarge { .. }) => {
+                (StatusCode::UNPROCESSABLE_ENTITY, "limit_exceeded", None)
+            }
             ApiError::Job(JobError::NotFinished { .. }) => {
                 (StatusCode::CONFLICT, "not_finished", None)
             }
@@ -117,7 +120,8 @@ impl IntoResponse for ApiError {
             (ApiError::Scene(e, _), _) => e.message.clone(),
             (other, _) => other.to_string(),
         };
-        if status.is_server_error() {
+        // A fault of the server; 503 (shutting down) is not one.
+        if status.is_server_error() && status != StatusCode::SERVICE_UNAVAILABLE {
             tracing::error!(%status, code, %message, "request failed");
         }
         let body = json!({"error": {"code": code, "message": message, "path": path}});

@@ -60,8 +60,10 @@ pub fn router(state: AppState) -> Router {
     routes::router(state)
 }
 
-/// Serve on `listener` until `shutdown` resolves, then stop accepting, let running jobs
-/// finish or cancel them within the configured deadline, and return.
+/// Serve on `listener` until `shutdown` resolves; then refuse new jobs (503) and cancel the
+/// queued ones while still answering, so clients can follow the running jobs as they finish
+/// or are cancelled at the configured deadline; then stop accepting and return once the
+/// requests in flight are answered.
 pub async fn serve_on(
     listener: TcpListener,
     state: AppState,
@@ -69,12 +71,20 @@ pub async fn serve_on(
 ) -> std::io::Result<()> {
     let jobs = state.jobs.clone();
     let deadline = Duration::from_secs_f64(state.config.shutdown_secs);
+    let (drained_tx, drained_rx) = tokio::sync::oneshot::channel::<()>();
+    let drain = tokio::spawn(async move {
+        shutdown.await;
+        jobs.shutdown(deadline).await;
+        let _ = drained_tx.send(());
+    });
     let app = router(state);
-    axum::serve(listener, app)
-        .with_graceful_shutdown(shutdown)
-        .await?;
-    jobs.shutdown(deadline).await;
-    Ok(())
+    let served = axum::serve(listener, app)
+        .with_graceful_shutdown(async {
+            let _ = drained_rx.await;
+        })
+        .await;
+    drain.abort();
+    served
 }
 
 /// `raytree serve`: bind, log, serve until SIGTERM or Ctrl-C.

@@ -114,12 +114,17 @@ impl TestApp {
         }
     }
 
-    /// Stop the server gracefully and wait for it (bounded).
-    pub async fn stop(mut self) -> Duration {
-        let start = Instant::now();
+    /// Send the shutdown signal without waiting for the server to stop.
+    pub fn signal_stop(&mut self) {
         if let Some(tx) = self.shutdown.take() {
             let _ = tx.send(());
         }
+    }
+
+    /// Stop the server gracefully and wait for it (bounded).
+    pub async fn stop(mut self) -> Duration {
+        let start = Instant::now();
+        self.signal_stop();
         if let Some(h) = self.server.take() {
             tokio::time::timeout(Duration::from_secs(30), h)
                 .await

@@ -183,8 +183,16 @@ async fn deleting_a_finished_job_forgets_it() {
     app.wait_for_job(&id, Duration::from_secs(10)).await;
     let r = app.delete(&id).await;
     assert_eq!(r.status().as_u16(), 204);
-    let (status, _) = app.get_json(&format!("/v1/renders/{id}")).await;
-    assert_eq!(status, 410);
+    // Deleted, not expired: the job is unknown from now on, and deleting it again is too.
+    for _ in 0..2 {
+        let (status, err) = error_of(app.delete(&id).await).await;
+        assert_eq!((status, err["code"].as_str()), (404, Some("not_found")));
+    }
+    let (status, v) = app.get_json(&format!("/v1/renders/{id}")).await;
+    assert_eq!(
+        (status, v["error"]["code"].as_str()),
+        (404, Some("not_found"))
+    );
     app.stop().await;
 }
 
@@ -199,6 +207,36 @@ async fn graceful_shutdown_cancels_queued_work_and_returns_within_the_deadline()
     app.wait_for_status(&running, "running", Duration::from_secs(10))
         .await;
     let _queued = app.submit(&slow_scene()).await;
+    let took = app.stop().await;
+    assert!(took < Duration::from_secs(5), "shutdown took {took:?}");
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn while_shutting_down_new_jobs_get_503_and_running_ones_can_be_followed() {
+    let mut app = spawn_with(raytree::server::ServerConfig {
+        shutdown_secs: 1.0,
+        ..config()
+    })
+    .await;
+    let running = app.submit(&slow_scene()).await;
+    app.wait_for_status(&running, "running", Duration::from_secs(10))
+        .await;
+    let queued = app.submit(&slow_scene()).await;
+    app.signal_stop();
+    // The queued job is cancelled at once; the server still answers.
+    let job = app
+        .wait_for_status(&queued, "cancelled", Duration::from_secs(5))
+        .await;
+    assert!(
+        job["error"].as_str().unwrap().contains("shutting down"),
+        "{job}"
+    );
+    let r = app.post_scene(&scene(8, 6)).await;
+    assert!(r.headers().contains_key("retry-after"));
+    let (status, err) = error_of(r).await;
+    assert_eq!((status, err["code"].as_str()), (503, Some("shutting_down")));
+    let (status, _) = app.get_json(&format!("/v1/renders/{running}")).await;
+    assert_eq!(status, 200);
     let took = app.stop().await;
     assert!(took < Duration::from_secs(5), "shutdown took {took:?}");
 }

@@ -162,3 +162,53 @@ async fn a_ray_tree_over_the_node_budget_is_refused() {
     assert!(err["message"].as_str().unwrap().contains("50"), "{err}");
     app.stop().await;
 }
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_scene_that_could_never_be_kept_is_refused_at_submit_and_names_count() {
+    let app = spawn_with(ServerConfig {
+        result_memory_mb: 1,
+        ..config()
+    })
+    .await;
+    // A scene that alone is over the bound: refused up front, rather than accepted and
+    // evicted the moment it finished.
+    let mut s = scene(8, 6);
+    s["objects"][1]["name"] = json!("n".repeat(1 << 20));
+    let (status, err) = error_of(app.post_scene(&s).await).await;
+    assert_eq!(
+        (status, err["code"].as_str()),
+        (422, Some("limit_exceeded")),
+        "{err}"
+    );
+    let r = app
+        .client
+        .post(app.url("/v1/renders?wait=true"))
+        .json(&s)
+        .send()
+        .await
+        .unwrap();
+    assert_eq!(r.status().as_u16(), 422);
+    // Names count toward the stored bytes of a job that fits.
+    s["objects"][1]["name"] = json!("n".repeat(100_000));
+    let id = app.submit(&s).await;
+    app.wait_for_job(&id, Duration::from_secs(10)).await;
+    let text = app
+        .client
+        .get(app.url("/metrics"))
+        .send()
+        .await
+        .unwrap()
+        .text()
+        .await
+        .unwrap();
+    let stored: f64 = text
+        .lines()
+        .find_map(|l| l.strip_prefix("raytree_stored_bytes "))
+        .and_then(|v| v.trim().parse().ok())
+        .expect("raytree_stored_bytes in /metrics");
+    assert!(
+        stored >= 100_000.0,
+        "stored bytes {stored} leave out the name"
+    );
+    app.stop().await;
+}
