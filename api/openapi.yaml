@@ -7,6 +7,9 @@ info:
     `scene.schema.json`) to render it to a PNG, or ask for the ray tree of any pixel
     (`raytree.schema.json`): every primary, reflected, refracted and shadow ray with what it
     hit and what it contributed.
+
+    Every error has the `Error` shape. A method a path does not take answers 405
+    (`method_not_allowed`) with an `Allow` header.
 servers:
   - url: http://127.0.0.1:8080
 paths:
@@ -73,7 +76,7 @@ paths:
           content:
             application/json:
               schema: {$ref: "#/components/schemas/Job"}
-        "204": {description: A finished job was forgotten.}
+        "204": {description: "A finished job was forgotten: from now on it is unknown (404)."}
         "404": {$ref: "#/components/responses/NotFound"}
         "410": {$ref: "#/components/responses/Gone"}
   /v1/renders/{id}/image:
@@ -199,7 +202,11 @@ components:
       description: Malformed JSON or query parameters.
       content: {application/json: {schema: {$ref: "#/components/schemas/Error"}}}
     Invalid:
-      description: A scene or request that breaks a rule or a limit; `path` names the JSON path.
+      description: >-
+        A scene or request that breaks a rule or a limit; `path` names the JSON path. Scene
+        JSON is read strictly: a key repeated in one object, an array where an object belongs
+        and a number beyond the f64 range are errors at their path. A scene larger on its own
+        than the server keeps for finished jobs is `limit_exceeded` with no path.
       content: {application/json: {schema: {$ref: "#/components/schemas/Error"}}}
     TooLarge:
       description: The request body is over the size limit.
@@ -208,7 +215,7 @@ components:
       description: The body is not JSON.
       content: {application/json: {schema: {$ref: "#/components/schemas/Error"}}}
     NotFound:
-      description: No such job.
+      description: No such job (never created, or deleted).
       content: {application/json: {schema: {$ref: "#/components/schemas/Error"}}}
     Gone:
       description: The job's result expired (TTL or memory bound) and was discarded.
@@ -237,15 +244,30 @@ components:
           additionalProperties: false
           required: [code, message, path]
           properties:
-            code: {type: string, description: "A stable machine-readable code, e.g. invalid_scene, queue_full."}
+            code:
+              type: string
+              description: >-
+                A stable machine-readable code: malformed_json, invalid_scene, limit_exceeded,
+                invalid_request, bad_request, body_too_large, unsupported_media_type,
+                not_found, expired, not_finished, queue_full, shutting_down,
+                method_not_allowed, render_failed, internal.
             message: {type: string}
-            path: {type: [string, "null"], description: The JSON path of the offending value, for scene errors.}
+            path:
+              type: [string, "null"]
+              description: >-
+                The JSON path of the offending value ("" for the body itself), for errors about
+                a value of the body; null otherwise, malformed JSON included.
     RayCounts:
       type: object
       required: [primary, shadow, reflection, refraction]
       properties:
         primary: {type: integer, minimum: 0}
-        shadow: {type: integer, minimum: 0}
+        shadow:
+          type: integer
+          minimum: 0
+          description: >-
+            Shadow feelers cast. Toward a light that nothing in the scene can occlude none is
+            cast; the ray tree still lists that light under `shadow_rays`, unoccluded.
         reflection: {type: integer, minimum: 0}
         refraction: {type: integer, minimum: 0}
     Stats:

@@ -20,7 +20,8 @@ pub struct ServerConfig {
     /// Seconds a finished job's result is kept.
     #[arg(long, env = "RAYTREE_RESULT_TTL_SECS", default_value_t = 3600.0)]
     pub result_ttl_secs: f64,
-    /// Memory for finished jobs' results and scenes, in MiB; the oldest are evicted first.
+    /// Memory for finished jobs' results and scenes, in MiB; the oldest are evicted first (never
+    /// the newest), and a scene larger than this on its own is refused.
     #[arg(long, env = "RAYTREE_RESULT_MEMORY_MB", default_value_t = 512)]
     pub result_memory_mb: usize,
     /// Largest request body, in bytes.
@@ -56,7 +57,8 @@ pub struct ServerConfig {
     /// Most nodes in one ray-tree response.
     #[arg(long, env = "RAYTREE_MAX_TREE_NODES", default_value_t = 200_000)]
     pub max_tree_nodes: usize,
-    /// On shutdown, how long running jobs may take to finish before they are cancelled.
+    /// On shutdown, how long running jobs may take to finish before they are cancelled (the
+    /// server answers meanwhile; new jobs get 503).
     #[arg(long, env = "RAYTREE_SHUTDOWN_SECS", default_value_t = 10.0)]
     pub shutdown_secs: f64,
 }
