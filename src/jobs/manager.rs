@@ -111,6 +111,9 @@ struct Inner {
 /// How the error of a job stopped by the wall-time limit begins.
 pub const WALL_TIME_EXCEEDED: &str = "the render exceeded the wall-time limit";
 
+/// The error of a job the shutdown cancelled, queued or running.
+pub const SHUTDOWN_CANCELLED: &str = "cancelled: the server is shutting down";
+
 /// Remember at most this many evicted ids (to answer 410 rather than 404).
 const GONE_MEMORY: usize = 100_000;
 
@@ -292,7 +295,7 @@ impl JobManager {
                 finish(
                     &mut g,
                     id,
-                    Outcome::Cancelled(Some("cancelled: the server is shutting down".into())),
+                    Outcome::Cancelled(Some(SHUTDOWN_CANCELLED.into())),
                 );
             }
             g.jobs
@@ -331,7 +334,11 @@ impl JobManager {
             let next = {
                 let mut g = self.lock();
                 if g.running < self.config.max_concurrent.max(1) {
-                    g.queue.pop_front()
+                    // Counted here, under the lock that pops it: counted in the spawned task,
+                    // the loop would pop the whole queue before the first count landed.
+                    let next = g.queue.pop_front();
+                    g.running += next.is_some() as usize;
+                    next
                 } else {
                     None
                 }
@@ -349,13 +356,16 @@ impl JobManager {
     async fn run(&self, id: Uuid) {
         let (scene, control) = {
             let mut g = self.lock();
-            let Some(j) = g.jobs.get_mut(&id) else { return };
+            let Some(j) = g.jobs.get_mut(&id) else {
+                g.running -= 1;
+                drop(g);
+                self.wake.notify_one();
+                return;
+            };
             j.state = JobState::Running;
             j.started = Some(Instant::now());
             j.notify.send_replace(JobState::Running);
-            let r = (j.scene.clone(), j.control.clone());
-            g.running += 1;
-            r
+            (j.scene.clone(), j.control.clone())
         };
         let started = Instant::now();
         let (tx, rx) = oneshot::channel();
@@ -409,7 +419,10 @@ impl JobManager {
                 id,
                 Outcome::Failed(format!("{WALL_TIME_EXCEEDED} of {} s", limit.as_secs_f64())),
             ),
-            Ok(Err(RunError::Cancelled)) => finish(&mut g, id, Outcome::Cancelled(None)),
+            Ok(Err(RunError::Cancelled)) => {
+                let why = g.shutting_down.then(|| SHUTDOWN_CANCELLED.to_owned());
+                finish(&mut g, id, Outcome::Cancelled(why))
+            }
             Ok(Err(RunError::Failed(msg))) => finish(&mut g, id, Outcome::Failed(msg)),
             Err(_) => finish(
                 &mut g,

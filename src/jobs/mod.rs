@@ -5,5 +5,7 @@
 mod manager;
 mod state;
 
-pub use manager::{JobConfig, JobError, JobManager, Metrics, Renderer, WALL_TIME_EXCEEDED};
+pub use manager::{
+    JobConfig, JobError, JobManager, Metrics, Renderer, SHUTDOWN_CANCELLED, WALL_TIME_EXCEEDED,
+};
 pub use state::{JobSnapshot, JobState, Timings};

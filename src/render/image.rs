@@ -1,5 +1,6 @@
 //! The parallel render loop: tiles over rayon, a progress callback, a cancellation flag
-//! checked per tile, and the per-pixel sample loop shared with the ray-tree endpoint.
+//! (checked per tile, per pixel, and by the tracer per sample), and the per-pixel sample loop
+//! shared with the ray-tree endpoint.
 
 use super::adaptive::{self, Base, BaseGrid};
 use super::record::{NoRecord, Node, RayTree, Recorder};
@@ -32,9 +33,9 @@ pub struct Cancelled;
 /// Hooks a caller can give a render.
 #[derive(Default, Clone, Copy)]
 pub struct RenderControl<'a> {
-    /// Checked before each tile: once set, the render stops and returns `Cancelled`.
+    /// Once set, the render stops within about one sample's time and returns `Cancelled`.
     pub cancel: Option<&'a AtomicBool>,
-    /// Called with the fraction of tiles done, from worker threads.
+    /// Called with the fraction of rows done (per tile column), from worker threads.
     pub progress: Option<&'a (dyn Fn(f64) + Sync)>,
 }
 
@@ -56,7 +57,10 @@ pub fn render_with<R: Recorder + Default>(
     let tiles_x = w.div_ceil(tile);
     let tiles_y = h.div_ceil(tile);
     let n_tiles = (tiles_x * tiles_y) as usize;
-    let done = AtomicUsize::new(0);
+    // Progress counts rows of tiles (every tile column has all h rows): finer than tiles, so
+    // a small image of heavy pixels still reports it.
+    let n_rows = tiles_x as usize * h as usize;
+    let rows_done = AtomicUsize::new(0);
     let tiles: Vec<(Vec<Rgb>, Stats)> = (0..n_tiles)
         .into_par_iter()
         .map(|i| {
@@ -66,36 +70,42 @@ pub fn render_with<R: Recorder + Default>(
             let (tx, ty) = (i as u32 % tiles_x, i as u32 / tiles_x);
             let (x0, y0) = (tx * tile, ty * tile);
             let (x1, y1) = ((x0 + tile).min(w), (y0 + tile).min(h));
-            let mut tracer = Tracer::new(world);
+            let mut tracer = Tracer::cancellable(world, control.cancel);
             let grid = world
                 .settings
                 .adaptive
                 .map(|a| BaseGrid::trace(&mut tracer, a.threshold, x0, y0, x1, y1));
+            if tracer.cancelled() {
+                return Err(Cancelled);
+            }
             // The rows of a tile in parallel too: an adaptive tile's cost follows the picture,
             // and without this the last heavy tile of a render runs on one thread alone.
             let rows: Vec<(Vec<Rgb>, Stats)> = (y0..y1)
                 .into_par_iter()
                 .map(|y| {
-                    // Checked per row as well, so that a heavy tile cannot hold up a cancel.
-                    if control.cancel.is_some_and(|c| c.load(Ordering::Relaxed)) {
-                        return Err(Cancelled);
-                    }
-                    let mut tracer = Tracer::new(world);
+                    let mut tracer = Tracer::cancellable(world, control.cancel);
                     let mut permutation = Vec::new();
                     let mut rec = R::default();
-                    let row = (x0..x1)
-                        .map(|x| {
-                            shade_pixel(
-                                &mut tracer,
-                                x,
-                                y,
-                                &mut permutation,
-                                &mut rec,
-                                grid.as_ref().map(|g| g.pixel(x, y)),
-                                |_, _, _| {},
-                            )
-                        })
-                        .collect();
+                    let mut row = Vec::with_capacity((x1 - x0) as usize);
+                    for x in x0..x1 {
+                        row.push(shade_pixel(
+                            &mut tracer,
+                            x,
+                            y,
+                            &mut permutation,
+                            &mut rec,
+                            grid.as_ref().map(|g| g.pixel(x, y)),
+                            |_, _, _| {},
+                        ));
+                        // Once cancelled, the samples since came back black: drop the image.
+                        if tracer.cancelled() {
+                            return Err(Cancelled);
+                        }
+                    }
+                    let k = rows_done.fetch_add(1, Ordering::Relaxed) + 1;
+                    if let Some(p) = control.progress {
+                        p(k as f64 / n_rows as f64);
+                    }
                     Ok((row, tracer.stats))
                 })
                 .collect::<Result<_, _>>()?;
@@ -103,10 +113,6 @@ pub fn render_with<R: Recorder + Default>(
             for (row, st) in rows {
                 out.extend(row);
                 tracer.stats += st;
-            }
-            let k = done.fetch_add(1, Ordering::Relaxed) + 1;
-            if let Some(p) = control.progress {
-                p(k as f64 / n_tiles as f64);
             }
             Ok((out, tracer.stats))
         })

@@ -6,6 +6,7 @@ use super::world::{LightKind, PrimRef, World};
 use crate::accel::Visit;
 use crate::material::{Material, fresnel_dielectric, reflect, refract};
 use crate::math::{DVec3, Ray, Rgb, gamma, offset_origin};
+use std::sync::atomic::{AtomicBool, Ordering};
 
 /// Nested transparent media the ray is inside, innermost last (material indices). Fixed
 /// size so spawning a ray allocates nothing; deeper nesting than this is treated as leaving
@@ -85,6 +86,9 @@ pub struct Tracer<'w> {
     shadow_cache: Vec<Option<PrimRef>>,
     /// Scratch of `transmittance`.
     seen_transparent: Vec<u32>,
+    /// A render's cancel flag: once set, primary rays return black at once (the caller then
+    /// throws the image away), so a cancel waits for one sample, not for a row of them.
+    cancel: Option<&'w AtomicBool>,
 }
 
 impl<'w> Tracer<'w> {
@@ -94,7 +98,22 @@ impl<'w> Tracer<'w> {
             stats: Stats::default(),
             shadow_cache: vec![None; world.lights.len()],
             seen_transparent: Vec::new(),
+            cancel: None,
         }
+    }
+
+    /// A tracer that stops tracing once `cancel` is set (see `Tracer::cancel`).
+    pub fn cancellable(world: &'w World, cancel: Option<&'w AtomicBool>) -> Self {
+        Tracer {
+            cancel,
+            ..Tracer::new(world)
+        }
+    }
+
+    /// Whether the render this tracer works for was cancelled.
+    #[inline]
+    pub fn cancelled(&self) -> bool {
+        self.cancel.is_some_and(|c| c.load(Ordering::Relaxed))
     }
 
     /// The colour seen along `ray`: step 1–5 of the contract's `intensity`.
@@ -103,6 +122,9 @@ impl<'w> Tracer<'w> {
         let s = &world.settings;
         if rec.exhausted() {
             return world.background;
+        }
+        if st.depth == 0 && self.cancelled() {
+            return Rgb::BLACK;
         }
         rec.begin(NodeStart {
             kind: st.kind,

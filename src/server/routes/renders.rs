@@ -1,5 +1,5 @@
 use super::{blocking, compiling};
-use crate::jobs::{JobSnapshot, JobState, WALL_TIME_EXCEEDED};
+use crate::jobs::{JobError, JobSnapshot, JobState, SHUTDOWN_CANCELLED, WALL_TIME_EXCEEDED};
 use crate::render::trace_pixel_limited;
 use crate::scene::Scene;
 use crate::server::AppState;
@@ -72,7 +72,10 @@ pub async fn renders_create(
                         Err(ApiError::RenderFailed(msg))
                     }
                 }
-                _ => Err(ApiError::Job(crate::jobs::JobError::NotFinished {
+                JobState::Cancelled if done.error.as_deref() == Some(SHUTDOWN_CANCELLED) => {
+                    Err(ApiError::Job(JobError::ShuttingDown))
+                }
+                _ => Err(ApiError::Job(JobError::NotFinished {
                     id: snap.id,
                     state: done.status.as_str(),
                 })),
@@ -112,11 +115,23 @@ pub async fn renders_image(
     Ok(png_response(&png, id))
 }
 
+/// How long a DELETE waits for a running render to stop before answering.
+const CANCEL_WAIT: Duration = Duration::from_secs(2);
+
 pub async fn renders_delete(
     State(state): State<AppState>,
     Path(id): Path<String>,
 ) -> Result<Response, ApiError> {
-    match state.jobs.cancel(parse_id(&id)?)? {
+    let id = parse_id(&id)?;
+    match state.jobs.cancel(id)? {
+        Some(snap) if snap.status == JobState::Running => {
+            // A running render stops within a sample's time: answer with the job after it,
+            // as documented, unless it takes longer than CANCEL_WAIT.
+            let mut rx = state.jobs.subscribe(id)?;
+            let _ = tokio::time::timeout(CANCEL_WAIT, rx.wait_for(|s| s.is_terminal())).await;
+            let snap = state.jobs.status(id)?;
+            Ok((StatusCode::OK, axum::Json(job_json(&snap))).into_response())
+        }
         Some(snap) => Ok((StatusCode::OK, axum::Json(job_json(&snap))).into_response()),
         None => Ok(StatusCode::NO_CONTENT.into_response()),
     }
