@@ -45,7 +45,9 @@ paths:
         "415": {$ref: "#/components/responses/Unsupported"}
         "422": {$ref: "#/components/responses/Invalid"}
         "429":
-          description: The queue is full; retry after the given seconds.
+          description: >-
+            The queue is full (its job count, or the memory its scenes may take); retry after
+            the given seconds.
           headers:
             Retry-After: {schema: {type: integer}}
           content:

@@ -43,6 +43,11 @@ impl Default for JobConfig {
 pub enum JobError {
     #[error("the queue is full ({capacity} jobs waiting)")]
     QueueFull { capacity: usize },
+    #[error(
+        "the queued and running jobs' scenes already take what the server allows ({limit} \
+         bytes); retry when some have finished"
+    )]
+    QueueMemoryFull { limit: usize },
     #[error("the server is shutting down")]
     ShuttingDown,
     #[error("no job with id {0}")]
@@ -72,6 +77,7 @@ pub struct Metrics {
     pub stats: Stats,
     pub last_rays_per_second: f64,
     pub stored_bytes: usize,
+    pub pending_bytes: usize,
 }
 
 struct Control {
@@ -103,6 +109,9 @@ struct Inner {
     gone: HashSet<Uuid>,
     gone_order: VecDeque<Uuid>,
     stored_bytes: usize,
+    /// Scene bytes of queued and running jobs, bounded like the store (a burst of large
+    /// scenes would otherwise wait in memory up to the queue's capacity).
+    pending_bytes: usize,
     running: usize,
     shutting_down: bool,
     totals: Metrics,
@@ -186,6 +195,12 @@ impl JobManager {
                 limit: self.config.result_memory,
             });
         }
+        if g.pending_bytes + bytes > self.config.result_memory {
+            return Err(JobError::QueueMemoryFull {
+                limit: self.config.result_memory,
+            });
+        }
+        g.pending_bytes += bytes;
         let id = Uuid::new_v4();
         let (notify, _) = watch::channel(JobState::Queued);
         g.jobs.insert(
@@ -278,6 +293,7 @@ impl JobManager {
         let mut m = g.totals.clone();
         m.queue_depth = g.queue.len();
         m.stored_bytes = g.stored_bytes;
+        m.pending_bytes = g.pending_bytes;
         m.jobs_by_state = JobState::ALL
             .iter()
             .map(|s| (*s, g.jobs.values().filter(|j| j.state == *s).count()))
@@ -509,6 +525,7 @@ fn finish(g: &mut Inner, id: Uuid, outcome: Outcome) {
         Outcome::Cancelled(why) => (JobState::Cancelled, why, None, Stats::default()),
     };
     let Some(j) = g.jobs.get_mut(&id) else { return };
+    let scene_bytes = j.bytes;
     j.state = state;
     j.finished = Some(Instant::now());
     j.error = error;
@@ -520,6 +537,7 @@ fn finish(g: &mut Inner, id: Uuid, outcome: Outcome) {
     let render_s = j.started.map(|s| s.elapsed().as_secs_f64()).unwrap_or(0.0);
     let bytes = j.bytes;
     j.notify.send_replace(state);
+    g.pending_bytes = g.pending_bytes.saturating_sub(scene_bytes);
     g.stored_bytes += bytes;
     g.finished.push_back(id);
     match state {

@@ -21,7 +21,8 @@ pub struct ServerConfig {
     #[arg(long, env = "RAYTREE_RESULT_TTL_SECS", default_value_t = 3600.0)]
     pub result_ttl_secs: f64,
     /// Memory for finished jobs' results and scenes, in MiB; the oldest are evicted first (never
-    /// the newest), and a scene larger than this on its own is refused.
+    /// the newest), and a scene larger than this on its own is refused. The scenes of queued
+    /// and running jobs get as much again (beyond it a submit gets 429).
     #[arg(long, env = "RAYTREE_RESULT_MEMORY_MB", default_value_t = 512)]
     pub result_memory_mb: usize,
     /// Largest request body, in bytes.

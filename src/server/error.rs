@@ -59,7 +59,7 @@ impl ApiError {
                     }
                 }
             }
-            ApiError::Job(JobError::QueueFull { .. }) => {
+            ApiError::Job(JobError::QueueFull { .. } | JobError::QueueMemoryFull { .. }) => {
                 (StatusCode::TOO_MANY_REQUESTS, "queue_full", None)
             }
             ApiError::Job(JobError::ShuttingDown) => {

@@ -22,8 +22,9 @@ pub struct AppState {
     pub jobs: JobManager,
     pub limits: Arc<Limits>,
     pub config: Arc<ServerConfig>,
-    /// Scenes being parsed and compiled at once: each may take a few times its body size in
-    /// memory, so this bounds the memory of a burst of large requests.
+    /// Scenes being parsed and compiled, and ray trees being built, at once: each may take a
+    /// few times its body size (a tree near the node limit, a few hundred MB) in memory, so
+    /// this bounds the memory of a burst of large requests.
     pub compile_slots: Arc<tokio::sync::Semaphore>,
 }
 

@@ -212,3 +212,38 @@ async fn a_scene_that_could_never_be_kept_is_refused_at_submit_and_names_count()
     );
     app.stop().await;
 }
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn queued_scenes_are_bounded_in_memory_too() {
+    let app = spawn_with(ServerConfig {
+        result_memory_mb: 1,
+        ..config()
+    })
+    .await;
+    // Each scene carries 400 KB of names: two fit in 1 MiB, a third waits for room.
+    let mut heavy = slow_scene();
+    heavy["objects"][1]["name"] = json!("n".repeat(400_000));
+    let running = app.submit(&heavy).await;
+    let queued = app.submit(&heavy).await;
+    let r = app.post_scene(&heavy).await;
+    assert!(r.headers().contains_key("retry-after"));
+    let (status, err) = error_of(r).await;
+    assert_eq!(
+        (status, err["code"].as_str()),
+        (429, Some("queue_full")),
+        "{err}"
+    );
+    assert!(err["message"].as_str().unwrap().contains("scenes"), "{err}");
+    // A small scene still fits beside them.
+    let small = app.submit(&scene(8, 6)).await;
+    for id in [&running, &queued] {
+        app.delete(id).await;
+        app.wait_for_status(id, "cancelled", Duration::from_secs(10))
+            .await;
+    }
+    app.wait_for_job(&small, Duration::from_secs(10)).await;
+    // Room again once they ended.
+    let again = app.submit(&heavy).await;
+    app.delete(&again).await;
+    app.stop().await;
+}

@@ -125,5 +125,11 @@ pub async fn metrics_get(State(state): State<AppState>) -> impl IntoResponse {
         "Bytes held by finished jobs.",
         &[(String::new(), m.stored_bytes.to_string())],
     );
+    metric(
+        "raytree_pending_bytes",
+        "gauge",
+        "Bytes held by the scenes of queued and running jobs.",
+        &[(String::new(), m.pending_bytes.to_string())],
+    );
     ([(header::CONTENT_TYPE, "text/plain; version=0.0.4")], s)
 }

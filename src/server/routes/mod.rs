@@ -70,7 +70,8 @@ pub(crate) async fn blocking<T: Send + 'static>(
     })
 }
 
-/// Parse and compile off the async workers, at most `COMPILE_SLOTS` at a time.
+/// Parse and compile, or build a ray tree, off the async workers, at most `COMPILE_SLOTS` at
+/// a time.
 pub(crate) async fn compiling<T: Send + 'static>(
     state: &AppState,
     f: impl FnOnce() -> T + Send + 'static,

@@ -1,4 +1,4 @@
-use super::{blocking, compiling};
+use super::compiling;
 use crate::jobs::{JobError, JobSnapshot, JobState, SHUTDOWN_CANCELLED, WALL_TIME_EXCEEDED};
 use crate::render::trace_pixel_limited;
 use crate::scene::Scene;
@@ -163,14 +163,17 @@ pub(crate) async fn trace_response(
     y: u32,
 ) -> Result<Response, ApiError> {
     let max = state.config.max_tree_nodes;
-    let tree = blocking(move || trace_pixel_limited(&scene.world, x, y, max)).await?;
-    let tree = tree.map_err(|e| ApiError::Unprocessable {
-        message: e.to_string(),
-        path: None,
-    })?;
-    let body = blocking(move || serde_json::to_vec(&tree))
-        .await?
-        .map_err(|e| ApiError::Internal(e.to_string()))?;
+    // In the compile slots: a tree near the node limit and its JSON take a few hundred MB,
+    // so trace requests, like scene compiles, are bounded in how many build at once.
+    let body = compiling(state, move || {
+        let tree =
+            trace_pixel_limited(&scene.world, x, y, max).map_err(|e| ApiError::Unprocessable {
+                message: e.to_string(),
+                path: None,
+            })?;
+        serde_json::to_vec(&tree).map_err(|e| ApiError::Internal(e.to_string()))
+    })
+    .await??;
     Ok(([(header::CONTENT_TYPE, "application/json")], body).into_response())
 }
 
