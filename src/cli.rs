@@ -1,7 +1,7 @@
 //! The command-line layer: read a scene file, call the library, write the result.
 
 use crate::film::{BitDepth, encode_png};
-use crate::render::{RenderControl, render, trace_pixel};
+use crate::render::{RenderControl, render, trace_pixel_limited};
 use crate::scene::{Scene, SceneError};
 use std::io::{IsTerminal, Write};
 use std::path::Path;
@@ -107,8 +107,9 @@ pub fn render_command(scene: &Path, out: &Path, depth: BitDepth) -> Result<(), C
     Ok(())
 }
 
-/// `raytree trace SCENE --pixel X,Y`: the pixel's ray tree as JSON on stdout.
-pub fn trace_command(scene: &Path, pixel: &str) -> Result<(), CliError> {
+/// `raytree trace SCENE --pixel X,Y`: the pixel's ray tree as JSON on stdout, refused past
+/// `max_nodes` nodes.
+pub fn trace_command(scene: &Path, pixel: &str, max_nodes: usize) -> Result<(), CliError> {
     let (x, y) = parse_pixel(pixel)?;
     let scene = load_scene(scene)?;
     let cam = &scene.world.camera;
@@ -118,7 +119,8 @@ pub fn trace_command(scene: &Path, pixel: &str) -> Result<(), CliError> {
             cam.width, cam.height
         )));
     }
-    let tree = trace_pixel(&scene.world, x, y);
+    let tree = trace_pixel_limited(&scene.world, x, y, max_nodes)
+        .map_err(|e| CliError::Usage(format!("{e} (or pass a larger --max-nodes)")))?;
     let mut out = std::io::stdout().lock();
     serde_json::to_writer_pretty(&mut out, &tree).map_err(|e| CliError::Other(e.to_string()))?;
     writeln!(out).map_err(|source| CliError::Io {

@@ -93,6 +93,10 @@ enum Command {
         /// The pixel as X,Y (x to the right, y down from the top row).
         #[arg(long)]
         pixel: String,
+        /// Refuse a tree of more nodes than this (all samples together): deep dispersive
+        /// trees grow exponentially, and their JSON with them.
+        #[arg(long, default_value_t = 1_000_000)]
+        max_nodes: usize,
     },
 }
 
@@ -121,7 +125,11 @@ fn main() {
                 BitDepth::Eight
             },
         ),
-        Some(Command::Trace { scene, pixel }) => raytree::cli::trace_command(&scene, &pixel),
+        Some(Command::Trace {
+            scene,
+            pixel,
+            max_nodes,
+        }) => raytree::cli::trace_command(&scene, &pixel, max_nodes),
         Some(Command::Stress { mesh_rays }) => raytree::cli::stress_command(mesh_rays),
         Some(Command::Pov { scene, output }) => raytree::cli::pov_command(&scene, &output),
         Some(Command::BenchError {
