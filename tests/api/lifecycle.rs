@@ -261,15 +261,7 @@ async fn metrics_count_jobs_and_rays() {
         .collect();
     assert_eq!(counts.iter().sum::<u64>(), 200, "{job}");
     assert!(counts[2] > 0, "the sphere edges are refined: {job}");
-    let text = app
-        .client
-        .get(app.url("/metrics"))
-        .send()
-        .await
-        .unwrap()
-        .text()
-        .await
-        .unwrap();
+    let text = app.metrics_text().await;
     for needle in [
         "raytree_queue_depth 0".to_string(),
         "raytree_jobs{state=\"done\"} 2".to_string(),

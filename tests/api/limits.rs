@@ -122,22 +122,8 @@ async fn finished_results_are_evicted_oldest_first_under_the_memory_bound() {
         .get_json(&format!("/v1/renders/{}", ids.last().unwrap()))
         .await;
     assert_eq!(last, 200, "the newest result is kept");
-    let text = app
-        .client
-        .get(app.url("/metrics"))
-        .send()
-        .await
-        .unwrap()
-        .text()
-        .await
-        .unwrap();
-    let stored: usize = text
-        .lines()
-        .find_map(|l| l.strip_prefix("raytree_stored_bytes "))
-        .unwrap()
-        .parse()
-        .unwrap();
-    assert!(stored <= 1 << 20, "{stored}");
+    let stored = app.metric("raytree_stored_bytes").await;
+    assert!(stored <= (1 << 20) as f64, "{stored}");
     app.stop().await;
 }
 
@@ -192,20 +178,7 @@ async fn a_scene_that_could_never_be_kept_is_refused_at_submit_and_names_count()
     s["objects"][1]["name"] = json!("n".repeat(100_000));
     let id = app.submit(&s).await;
     app.wait_for_job(&id, Duration::from_secs(10)).await;
-    let text = app
-        .client
-        .get(app.url("/metrics"))
-        .send()
-        .await
-        .unwrap()
-        .text()
-        .await
-        .unwrap();
-    let stored: f64 = text
-        .lines()
-        .find_map(|l| l.strip_prefix("raytree_stored_bytes "))
-        .and_then(|v| v.trim().parse().ok())
-        .expect("raytree_stored_bytes in /metrics");
+    let stored = app.metric("raytree_stored_bytes").await;
     assert!(
         stored >= 100_000.0,
         "stored bytes {stored} leave out the name"
@@ -234,6 +207,7 @@ async fn queued_scenes_are_bounded_in_memory_too() {
         "{err}"
     );
     assert!(err["message"].as_str().unwrap().contains("scenes"), "{err}");
+    assert!(app.metric("raytree_pending_bytes").await >= 800_000.0);
     // A small scene still fits beside them.
     let small = app.submit(&scene(8, 6)).await;
     for id in [&running, &queued] {
@@ -245,5 +219,8 @@ async fn queued_scenes_are_bounded_in_memory_too() {
     // Room again once they ended.
     let again = app.submit(&heavy).await;
     app.delete(&again).await;
+    app.wait_for_status(&again, "cancelled", Duration::from_secs(10))
+        .await;
+    assert_eq!(app.metric("raytree_pending_bytes").await, 0.0);
     app.stop().await;
 }
