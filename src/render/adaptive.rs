@@ -11,7 +11,7 @@
 
 use super::record::NoRecord;
 use super::stats::PixelCounts;
-use super::tracer::{RayState, Tracer};
+use super::tracer::Tracer;
 use super::world::Adaptive;
 use crate::math::{Progressive, Rgb, Rng};
 
@@ -171,13 +171,7 @@ impl BaseGrid {
         let seed = world.settings.seed;
         let (gx, gy) = (x0 as i64 - 1, y0 as i64 - 1);
         let (w, h) = ((x1 - x0 + 2) as usize, (y1 - y0 + 2) as usize);
-        let mut shoot = |px: f64, py: f64| {
-            Probe::new(tracer.trace(
-                &world.camera.ray(px, py),
-                RayState::primary(),
-                &mut NoRecord,
-            ))
-        };
+        let mut shoot = |px: f64, py: f64| Probe::new(tracer.primary(px, py, &mut NoRecord));
         let mut corners = Vec::with_capacity((w + 1) * (h + 1));
         for j in 0..=h as i64 {
             for i in 0..=w as i64 {

@@ -5,7 +5,7 @@
 use super::adaptive::{self, Base, BaseGrid};
 use super::record::{NoRecord, Node, RayTree, Recorder};
 use super::stats::Stats;
-use super::tracer::{RayState, Tracer};
+use super::tracer::Tracer;
 use super::world::World;
 use crate::math::{Rgb, pixel_samples};
 use rayon::prelude::*;
@@ -188,8 +188,7 @@ fn sample<R: Recorder>(
     px: f64,
     py: f64,
 ) -> Rgb {
-    let ray = tracer.world.camera.ray(px, py);
-    let c = tracer.trace(&ray, RayState::primary(), rec);
+    let c = tracer.primary(px, py, rec);
     after_sample(rec, [px, py], c);
     c
 }

@@ -86,7 +86,7 @@ pub struct Tracer<'w> {
     shadow_cache: Vec<Option<PrimRef>>,
     /// Scratch of `transmittance`.
     seen_transparent: Vec<u32>,
-    /// A render's cancel flag: once set, primary rays return black at once (the caller then
+    /// A render's cancel flag: once set, `primary` returns black at once (the caller then
     /// throws the image away), so a cancel waits for one sample, not for a row of them.
     cancel: Option<&'w AtomicBool>,
 }
@@ -102,7 +102,7 @@ impl<'w> Tracer<'w> {
         }
     }
 
-    /// A tracer that stops tracing once `cancel` is set (see `Tracer::cancel`).
+    /// A tracer whose `primary` stops tracing once `cancel` is set.
     pub fn cancellable(world: &'w World, cancel: Option<&'w AtomicBool>) -> Self {
         Tracer {
             cancel,
@@ -116,15 +116,23 @@ impl<'w> Tracer<'w> {
         self.cancel.is_some_and(|c| c.load(Ordering::Relaxed))
     }
 
+    /// The colour of the primary ray through film position (px, py). Once the render is
+    /// cancelled this is black without tracing (checked here, per sample, not per ray).
+    #[inline]
+    pub fn primary<R: Recorder>(&mut self, px: f64, py: f64, rec: &mut R) -> Rgb {
+        if self.cancelled() {
+            return Rgb::BLACK;
+        }
+        let ray = self.world.camera.ray(px, py);
+        self.trace(&ray, RayState::primary(), rec)
+    }
+
     /// The colour seen along `ray`: step 1–5 of the contract's `intensity`.
     pub fn trace<R: Recorder>(&mut self, ray: &Ray, st: RayState, rec: &mut R) -> Rgb {
         let world = self.world;
         let s = &world.settings;
         if rec.exhausted() {
             return world.background;
-        }
-        if st.depth == 0 && self.cancelled() {
-            return Rgb::BLACK;
         }
         rec.begin(NodeStart {
             kind: st.kind,

@@ -77,11 +77,17 @@ fn vec3_lazy(path: impl FnOnce() -> String, v: Vec3) -> R<DVec3> {
 fn direction_lazy(path: impl Fn() -> String, v: Vec3) -> R<DVec3> {
     let d = vec3_lazy(&path, v)?;
     let len = d.length();
-    if len >= f64::MIN_POSITIVE.sqrt() && len.is_finite() {
+    if len >= min_length() && len.is_finite() {
         Ok(d / len)
     } else {
         direction(&path(), v)
     }
+}
+
+/// The shortest direction that normalises exactly: below √(smallest normal f64) the squares
+/// underflow and the length loses its digits.
+fn min_length() -> f64 {
+    f64::MIN_POSITIVE.sqrt()
 }
 
 fn direction(path: &str, v: Vec3) -> R<DVec3> {
@@ -90,8 +96,7 @@ fn direction(path: &str, v: Vec3) -> R<DVec3> {
     if d == DVec3::ZERO {
         return Err(bad(path, format!("must be a non-zero vector (got {v:?})")));
     }
-    // Below √(smallest normal f64) the squares underflow and the length loses its digits.
-    let min = f64::MIN_POSITIVE.sqrt();
+    let min = min_length();
     if !(len >= min && len.is_finite()) {
         return Err(bad(
             path,

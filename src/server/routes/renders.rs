@@ -123,18 +123,17 @@ pub async fn renders_delete(
     Path(id): Path<String>,
 ) -> Result<Response, ApiError> {
     let id = parse_id(&id)?;
-    match state.jobs.cancel(id)? {
-        Some(snap) if snap.status == JobState::Running => {
-            // A running render stops within a sample's time: answer with the job after it,
-            // as documented, unless it takes longer than CANCEL_WAIT.
-            let mut rx = state.jobs.subscribe(id)?;
-            let _ = tokio::time::timeout(CANCEL_WAIT, rx.wait_for(|s| s.is_terminal())).await;
-            let snap = state.jobs.status(id)?;
-            Ok((StatusCode::OK, axum::Json(job_json(&snap))).into_response())
-        }
-        Some(snap) => Ok((StatusCode::OK, axum::Json(job_json(&snap))).into_response()),
-        None => Ok(StatusCode::NO_CONTENT.into_response()),
+    let Some(mut snap) = state.jobs.cancel(id)? else {
+        return Ok(StatusCode::NO_CONTENT.into_response());
+    };
+    if snap.status == JobState::Running {
+        // A running render stops within a sample's time: answer with the job after it, as
+        // documented, unless it takes longer than CANCEL_WAIT.
+        let mut rx = state.jobs.subscribe(id)?;
+        let _ = tokio::time::timeout(CANCEL_WAIT, rx.wait_for(|s| s.is_terminal())).await;
+        snap = state.jobs.status(id)?;
     }
+    Ok((StatusCode::OK, axum::Json(job_json(&snap))).into_response())
 }
 
 /// A pixel coordinate from the query string.
