@@ -19,6 +19,7 @@ const SCENES: &[&str] = &[
     "polyhedra.json",
     "dispersion.json",
     "mesh.json",
+    "spectral.json",
 ];
 
 /// Render on a pool of its own with `threads` threads.

@@ -268,8 +268,8 @@ fn a_shadow_ray_through_many_glass_spheres_counts_each_once() {
 }
 
 #[test]
-fn a_thin_glass_pane_bends_the_ray_without_the_ray_staying_in_glass() {
-    // A polygon encloses no volume: past it the ray is in air again, so the sphere behind
+fn a_thin_glass_pane_passes_the_ray_on_undeviated_in_air() {
+    // A polygon encloses no volume: past it the ray is in air still, so the sphere behind
     // refracts from 1 to 1.5 (it used to stay "inside" the pane's glass: 1.5 to 1.5).
     let pane = json!({"type": "polygon", "vertices": [[-3, -3, -2], [3, -3, -2], [3, 3, -2], [-3, 3, -2]], "material": "glass"});
     let s = scene(json!({
@@ -290,6 +290,16 @@ fn a_thin_glass_pane_bends_the_ray_without_the_ray_staying_in_glass() {
         into_pane.hit.as_ref().unwrap().object,
         1,
         "the sphere is hit next"
+    );
+    assert_eq!(
+        into_pane.direction, t.samples[0].ray.direction,
+        "undeviated"
+    );
+    let ior = into_pane.ior.as_ref().unwrap();
+    assert_eq!(
+        (ior.from, ior.to),
+        (1.0, 1.0),
+        "a sheet does not change the medium"
     );
     let into_sphere = refracted(&into_pane);
     let ior = into_sphere.ior.unwrap();

@@ -43,6 +43,39 @@ impl Polygon {
         }
     }
 
+    /// The polygon through `vertices` (planar, simple, checked by the scene compiler) with
+    /// the normal of their winding, built from them in a canonical order: from the smallest
+    /// vertex (by x, then y, then z) towards its smaller neighbour. Both windings and every
+    /// rotation of the list then give the same plane sums and the same edge tests, the
+    /// winding kept only as the sign of the normal.
+    pub fn canonical(vertices: &[DVec3]) -> Self {
+        let n = vertices.len();
+        let less = |a: DVec3, b: DVec3| {
+            a.x.total_cmp(&b.x)
+                .then(a.y.total_cmp(&b.y))
+                .then(a.z.total_cmp(&b.z))
+                .is_lt()
+        };
+        let start = (0..n).fold(0, |m, i| if less(vertices[i], vertices[m]) { i } else { m });
+        let (next, prev) = (vertices[(start + 1) % n], vertices[(start + n - 1) % n]);
+        let backwards = less(prev, next);
+        let canon: Vec<DVec3> = (0..n)
+            .map(|k| {
+                let i = if backwards { start + n - k } else { start + k };
+                vertices[i % n]
+            })
+            .collect();
+        let normal = newell_normal(&canon).normalize();
+        let mut p = Polygon::new(&canon, normal);
+        if backwards {
+            p.plane = Plane {
+                n: -p.plane.n,
+                c: -p.plane.c,
+            };
+        }
+        p
+    }
+
     pub fn vertices_2d(&self) -> &[[f64; 2]] {
         &self.pts
     }
@@ -152,6 +185,36 @@ mod tests {
             let hits = pa.intersect(&r, f64::INFINITY).is_some() as u32
                 + pb.intersect(&r, f64::INFINITY).is_some() as u32;
             assert_eq!(hits, 1, "y = {y}");
+        }
+    }
+
+    #[test]
+    fn both_windings_and_every_rotation_give_the_same_polygon_but_the_normal() {
+        let v: Vec<DVec3> = [
+            [0.1, 0.3, 0.7],
+            [2.2, 0.1, 0.9],
+            [2.0, 1.3, 1.1],
+            [1.1, 0.9, 0.4],
+            [0.3, 2.1, 1.9],
+        ]
+        .iter()
+        .map(|p| DVec3::from_array(*p))
+        .collect();
+        let a = Polygon::canonical(&v);
+        assert!(
+            a.plane.n.dot(newell_normal(&v)) > 0.0,
+            "the normal follows the winding"
+        );
+        for k in 0..v.len() {
+            let mut w = v.clone();
+            w.rotate_left(k);
+            let b = Polygon::canonical(&w);
+            assert_eq!((b.plane.n, b.plane.c), (a.plane.n, a.plane.c));
+            assert_eq!(b.pts, a.pts);
+            w.reverse();
+            let r = Polygon::canonical(&w);
+            assert_eq!((r.plane.n, r.plane.c), (-a.plane.n, -a.plane.c));
+            assert_eq!(r.pts, a.pts);
         }
     }
 }

@@ -38,6 +38,25 @@ pub fn intersect_triangle(
     if !(t > 0.0 && t < t_max) {
         return None;
     }
+    // t itself carries rounding error, of the order of the sheared coordinates' magnitude
+    // times u: a ray leaving this very triangle (its origin one ulp off the plane, as
+    // `offset_origin` puts it when the plane is axis-aligned and the hit point exact) can
+    // find it again at a t of 1e-16. Only a t above its own error bound is a hit. The bound
+    // follows pbrt-v4's for this test (Pharr, Jakob & Humphreys, 4th ed., 6.5.3): errors of
+    // the translated and sheared x, y (γ₅), of z (γ₄ here: translate, then the product with
+    // Sz after the sum), through the edge functions and the sum for t.
+    let max_z = a[kz].abs().max(b[kz].abs()).max(c[kz].abs()) * s.z.abs();
+    let max_x = ax.abs().max(bx.abs()).max(cx.abs());
+    let max_y = ay.abs().max(by.abs()).max(cy.abs());
+    let dz = gamma(4) * max_z;
+    let dx = gamma(5) * (max_x + max_z);
+    let dy = gamma(5) * (max_y + max_z);
+    let de = 2.0 * (gamma(2) * max_x * max_y + dy * max_x + dx * max_y);
+    let max_e = u.abs().max(v.abs()).max(w.abs());
+    let dt = 3.0 * (gamma(3) * max_e * max_z + de * max_z + dz * max_e) / det.abs();
+    if !(t > dt) {
+        return None;
+    }
     let inv = 1.0 / det;
     Some(LocalHit {
         t,
@@ -47,15 +66,24 @@ pub fn intersect_triangle(
 }
 
 /// The hit point from the barycentrics (not from o + t·d): its error is bounded by
-/// γ₇·Σ|bᵢ·vᵢ| (pbrt-v4). `n` follows the winding, flipped to agree with the interpolated
-/// shading normal when vertex normals are given.
+/// γ₇·Σ|bᵢ·vᵢ| (pbrt-v4). `n` follows the winding (the right-hand normal of `v`, reversed
+/// when `flipped`), turned to agree with the interpolated shading normal when vertex normals
+/// are given.
 #[inline]
-pub fn triangle_surface(v: [DVec3; 3], uv: [f64; 2], normals: Option<[DVec3; 3]>) -> Surface {
+pub fn triangle_surface(
+    v: [DVec3; 3],
+    uv: [f64; 2],
+    normals: Option<[DVec3; 3]>,
+    flipped: bool,
+) -> Surface {
     let b0 = 1.0 - uv[0] - uv[1];
     let (t0, t1, t2) = (v[0] * b0, v[1] * uv[0], v[2] * uv[1]);
     let p = t0 + t1 + t2;
     let p_err = (t0.abs() + t1.abs() + t2.abs()) * gamma(7);
     let mut n = (v[1] - v[0]).cross(v[2] - v[0]).normalize();
+    if flipped {
+        n = -n;
+    }
     let ns = match normals {
         Some(nv) => {
             let ns = (nv[0] * b0 + nv[1] * uv[0] + nv[2] * uv[1]).normalize_or_zero();
@@ -92,7 +120,7 @@ mod tests {
         let h = intersect_triangle(&down(0.25, 0.25), V[0], V[1], V[2], f64::INFINITY).unwrap();
         assert_eq!(h.t, 3.0);
         assert_eq!(h.uv, [0.25, 0.25]);
-        let s = triangle_surface(V, h.uv, None);
+        let s = triangle_surface(V, h.uv, None, false);
         assert_eq!(s.n, DVec3::Z);
         assert!((s.p - DVec3::new(0.25, 0.25, 0.0)).length() < 1e-15);
     }

@@ -32,6 +32,18 @@ pub fn fresnel_dielectric(cos_i: f64, cos_t: f64, n1: f64, n2: f64) -> f64 {
     0.5 * (rs * rs + rp * rp)
 }
 
+/// Reflectance of a thin sheet (a surface with no inside) at incidence cos θi between the
+/// media of indices n1 and n2: the dielectric F from the lower index to the higher, whichever
+/// side the ray comes from, so a sheet never totally reflects and both faces agree.
+#[inline]
+pub fn fresnel_sheet(cos_i: f64, n1: f64, n2: f64) -> f64 {
+    let (lo, hi) = if n1 <= n2 { (n1, n2) } else { (n2, n1) };
+    let eta = lo / hi;
+    let sin2_i = ((1.0 - cos_i) * (1.0 + cos_i)).max(0.0);
+    let cos_t = (1.0 - eta * eta * sin2_i).max(0.0).sqrt();
+    fresnel_dielectric(cos_i, cos_t, lo, hi)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -73,5 +85,16 @@ mod tests {
         let (_, cos_t) =
             refract(DVec3::new(1.0, -1e-9, 0.0).normalize(), DVec3::Y, 1.0, 1.5).unwrap();
         assert!(fresnel_dielectric(1e-9, cos_t, 1.0, 1.5) > 0.999_999);
+    }
+
+    #[test]
+    fn a_sheet_reflects_the_same_from_either_side_and_never_totally() {
+        for cos_i in [1.0, 0.7, 0.2, 1e-3] {
+            let a = fresnel_sheet(cos_i, 1.0, 1.5);
+            let b = fresnel_sheet(cos_i, 1.5, 1.0);
+            assert_eq!(a, b);
+            assert!((0.04 - 1e-15..1.0).contains(&a));
+        }
+        assert_eq!(fresnel_sheet(0.5, 1.3, 1.3), 0.0);
     }
 }

@@ -1,4 +1,4 @@
-use crate::math::{DVec3, Rgb};
+use crate::math::{DVec3, Rgb, gamma, offset_origin};
 
 /// A 3-D checkerboard: `colors[k]`, k the parity of ⌊x/s⌋ + ⌊y/s⌋ + ⌊z/s⌋.
 #[derive(Clone, Copy, Debug)]
@@ -8,12 +8,21 @@ pub struct Checker {
 }
 
 impl Checker {
-    /// `p` must already be nudged inside the surface (see the tracer), so a plane lying on a
-    /// cell boundary reads one cell consistently instead of flickering between two.
+    /// The colour at the hit point `p` (true surface within `p_err` of it, per axis), read just
+    /// inside the surface, against the unit normal `outward`: a plane lying on a cell boundary
+    /// then reads one cell consistently instead of flickering between two.
+    ///
+    /// The nudge is made in cell coordinates q = p / size, after the division: a point nudged
+    /// before it by one ulp at 0 (5e-324) would divide back to 0 for any size >= 2 and land
+    /// in the cell above again.
     #[inline]
-    pub fn at(&self, p: DVec3) -> Rgb {
-        // p / size as the contract writes it: a reciprocal would move a cell boundary by an ulp.
-        let c = (p / self.size).floor();
+    pub fn at(&self, p: DVec3, p_err: DVec3, outward: DVec3) -> Rgb {
+        // p / size as the contract writes it (a reciprocal would move a boundary by an ulp).
+        let q = p / self.size;
+        // Where the true surface is in q: p_err / size (itself rounded: one more γ₁), plus
+        // the rounding of q's own division (γ₁·|q|).
+        let q_err = p_err / self.size * (1.0 + gamma(1)) + q.abs() * gamma(1);
+        let c = offset_origin(q, q_err, outward, -outward).floor();
         let k = (c.x as i64)
             .wrapping_add(c.y as i64)
             .wrapping_add(c.z as i64);
@@ -25,25 +34,54 @@ impl Checker {
 mod tests {
     use super::*;
 
+    fn checker(size: f64) -> Checker {
+        Checker {
+            size,
+            colors: [Rgb::BLACK, Rgb::WHITE],
+        }
+    }
+
     #[test]
     fn neighbouring_cells_alternate() {
-        let ch = Checker {
-            size: 1.0,
-            colors: [Rgb::BLACK, Rgb::WHITE],
-        };
-        assert_eq!(ch.at(DVec3::new(0.5, -0.5, 0.5)), Rgb::WHITE);
-        assert_eq!(ch.at(DVec3::new(1.5, -0.5, 0.5)), Rgb::BLACK);
-        assert_eq!(ch.at(DVec3::new(-0.5, -0.5, 0.5)), Rgb::BLACK);
+        let ch = checker(1.0);
+        let at = |x, y, z| ch.at(DVec3::new(x, y, z), DVec3::ZERO, DVec3::Y);
+        assert_eq!(at(0.5, -0.5, 0.5), Rgb::WHITE);
+        assert_eq!(at(1.5, -0.5, 0.5), Rgb::BLACK);
+        assert_eq!(at(-0.5, -0.5, 0.5), Rgb::BLACK);
     }
 
     #[test]
     fn cells_are_counted_by_division() {
         // 0.3 · (1 / 0.1) rounds to 3 and lands in cell 3; 0.3 / 0.1 is 2.9999999999999996.
-        let ch = Checker {
-            size: 0.1,
-            colors: [Rgb::BLACK, Rgb::WHITE],
-        };
         assert_eq!((0.3f64 / 0.1).floor(), 2.0);
-        assert_eq!(ch.at(DVec3::new(0.3, 0.05, 0.05)), Rgb::BLACK);
+        let ch = checker(0.1);
+        assert_eq!(
+            ch.at(DVec3::new(0.3, 0.05, 0.05), DVec3::ZERO, DVec3::Y),
+            Rgb::BLACK
+        );
+    }
+
+    #[test]
+    fn a_point_on_a_cell_boundary_reads_the_cell_behind_its_normal_at_every_size() {
+        for size in [0.5, 1.0, 2.0, 3.0, 1e3, 1e-3, 1e300, 1e-300] {
+            let ch = checker(size);
+            for k in [-3.0, 0.0, 2.0] {
+                // The boundary y = k·size, exactly representable for these k.
+                let y = k * size;
+                let p = DVec3::new(0.25 * size, y, 0.25 * size);
+                for err in [0.0, y.abs() * 1e-15] {
+                    let up = ch.at(p, DVec3::splat(err), DVec3::Y);
+                    let down = ch.at(p, DVec3::splat(err), -DVec3::Y);
+                    // Behind +y is cell k − 1, behind −y cell k.
+                    let want_up = if (k as i64 - 1) & 1 == 0 {
+                        Rgb::BLACK
+                    } else {
+                        Rgb::WHITE
+                    };
+                    assert_eq!(up, want_up, "size {size}, y {y}, err {err}");
+                    assert_ne!(up, down, "size {size}, y {y}, err {err}");
+                }
+            }
+        }
     }
 }

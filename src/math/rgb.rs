@@ -27,6 +27,11 @@ impl Rgb {
     pub fn max_channel(self) -> f64 {
         self.0[0].max(self.0[1]).max(self.0[2])
     }
+    /// The largest channel in magnitude (a spectral weight can be negative in a channel).
+    #[inline]
+    pub fn max_abs_channel(self) -> f64 {
+        self.0[0].abs().max(self.0[1].abs()).max(self.0[2].abs())
+    }
     #[inline]
     pub fn is_black(self) -> bool {
         self.0 == [0.0; 3]

@@ -27,6 +27,15 @@ impl Rng {
         r.next_u64();
         r
     }
+    /// A generator for one sample at film position (px, py): what a sample draws beyond its
+    /// position (its wavelengths) depends only on the seed and where the sample is.
+    pub fn for_sample(seed: u64, px: f64, py: f64) -> Self {
+        let mut r = Rng(seed ^ GOLDEN.rotate_left(17));
+        let a = r.next_u64();
+        let mut r = Rng(a ^ mix(px.to_bits()) ^ mix(py.to_bits()).rotate_left(32));
+        r.next_u64();
+        r
+    }
     #[inline]
     pub fn next_u64(&mut self) -> u64 {
         self.0 = self.0.wrapping_add(GOLDEN);

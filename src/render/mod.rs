@@ -2,6 +2,8 @@
 
 mod adaptive;
 mod image;
+mod local;
+pub mod media;
 pub mod record;
 pub mod stats;
 mod tracer;

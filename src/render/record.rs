@@ -2,6 +2,7 @@
 //! inline hooks, so the render path compiles to the tracer alone; `RayTree` builds the
 //! contract's NODE JSON.
 
+use crate::material::Band;
 use crate::math::{DVec3, Ray, Rgb};
 use serde::Serialize;
 
@@ -26,7 +27,8 @@ pub enum Termination {
 #[derive(Clone, Copy, Debug)]
 pub struct NodeStart<'a> {
     pub kind: RayKind,
-    pub channel: Option<u8>,
+    /// The channel and wavelength the ray carries.
+    pub band: Band,
     pub depth: u32,
     pub weight: Rgb,
     pub coefficient: Rgb,
@@ -126,6 +128,9 @@ pub struct ShadowJson {
 pub struct Node {
     pub kind: RayKind,
     pub channel: Option<u8>,
+    /// The wavelength in nm of a ray of a spectral split (absent otherwise).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub wavelength: Option<f64>,
     pub depth: u32,
     pub weight: Rgb,
     pub coefficient: Rgb,
@@ -176,7 +181,8 @@ impl Recorder for RayTree {
         self.nodes += 1;
         self.open.push(Node {
             kind: s.kind,
-            channel: s.channel,
+            channel: s.band.channel,
+            wavelength: s.band.wavelength,
             depth: s.depth,
             weight: s.weight,
             coefficient: s.coefficient,

@@ -1,62 +1,22 @@
 //! The one recursive tracer of the contract's Shading section, generic over a recorder.
+//! `trace` reads as the contract's steps: terminate, hit, local, then the recursive rays
+//! (the Fresnel split, refraction, reflection), each a method of its own below.
 
-use super::record::{HitRecord, NodeStart, RayKind, Recorder, ShadowRecord, Termination};
+use super::media::{Media, Split, SubRay};
+use super::record::{HitRecord, NodeStart, RayKind, Recorder, Termination};
 use super::stats::Stats;
 use super::world::{LightKind, PrimRef, World};
-use crate::accel::Visit;
-use crate::material::{Material, fresnel_dielectric, reflect, refract};
-use crate::math::{DVec3, Ray, Rgb, gamma, offset_origin};
+use crate::geometry::Surface;
+use crate::material::{Band, Material, fresnel_dielectric, fresnel_sheet, reflect, refract};
+use crate::math::{DVec3, Ray, Rgb, Rng, offset_origin};
 use std::sync::atomic::{AtomicBool, Ordering};
-
-/// Nested transparent media the ray is inside, innermost last (material indices). Fixed
-/// size so spawning a ray allocates nothing; deeper nesting than this is treated as leaving
-/// into the innermost medium still recorded.
-#[derive(Clone, Copy, Debug)]
-pub struct Media {
-    stack: [u32; Media::CAP],
-    len: u8,
-}
-
-impl Media {
-    const CAP: usize = 8;
-    pub const EMPTY: Media = Media {
-        stack: [0; Media::CAP],
-        len: 0,
-    };
-
-    #[inline]
-    fn ior(&self, world: &World, channel: usize) -> f64 {
-        match self.len {
-            0 => 1.0,
-            n => world.materials[self.stack[n as usize - 1] as usize]
-                .ior
-                .channel(channel),
-        }
-    }
-    #[inline]
-    fn entered(mut self, material: u32) -> Media {
-        if (self.len as usize) < Media::CAP {
-            self.stack[self.len as usize] = material;
-            self.len += 1;
-        }
-        self
-    }
-    #[inline]
-    fn left(mut self, material: u32) -> Media {
-        let n = self.len as usize;
-        if let Some(i) = self.stack[..n].iter().rposition(|&m| m == material) {
-            self.stack.copy_within(i + 1..n, i);
-            self.len -= 1;
-        }
-        self
-    }
-}
 
 /// Everything a ray inherits from its parent.
 #[derive(Clone, Copy, Debug)]
 pub struct RayState {
     pub kind: RayKind,
-    pub channel: Option<u8>,
+    /// The channel or wavelength the ray carries, after a dispersive split.
+    pub band: Band,
     pub depth: u32,
     pub weight: Rgb,
     pub coefficient: Rgb,
@@ -68,7 +28,7 @@ impl RayState {
     pub fn primary() -> Self {
         RayState {
             kind: RayKind::Primary,
-            channel: None,
+            band: Band::ALL,
             depth: 0,
             weight: Rgb::WHITE,
             coefficient: Rgb::WHITE,
@@ -76,6 +36,33 @@ impl RayState {
             ior: None,
         }
     }
+
+    fn start<'a>(&self, ray: &'a Ray) -> NodeStart<'a> {
+        NodeStart {
+            kind: self.kind,
+            band: self.band,
+            depth: self.depth,
+            weight: self.weight,
+            coefficient: self.coefficient,
+            ray,
+            ior: self.ior,
+        }
+    }
+}
+
+/// Where a ray met a surface, as the shading steps see it.
+#[derive(Clone, Copy, Debug)]
+pub(super) struct Site {
+    pub surf: Surface,
+    /// The geometric and the shading normal, both facing the ray.
+    pub ng: DVec3,
+    pub ns: DVec3,
+    /// The ray arrives from inside the volume the surface bounds (never at a thin sheet).
+    pub inside: bool,
+    /// A thin sheet (polygon, lone triangle, open mesh): no inside, no medium of its own.
+    pub sheet: bool,
+    pub object: u32,
+    pub material: u32,
 }
 
 pub struct Tracer<'w> {
@@ -83,12 +70,14 @@ pub struct Tracer<'w> {
     pub stats: Stats,
     /// Per light, the last opaque primitive that blocked a shadow ray to it: neighbouring
     /// shadow rays are usually blocked by the same one, so it is tried before the BVH.
-    shadow_cache: Vec<Option<PrimRef>>,
+    pub(super) shadow_cache: Vec<Option<PrimRef>>,
     /// Scratch of `transmittance`.
-    seen_transparent: Vec<u32>,
+    pub(super) seen_transparent: Vec<u32>,
     /// A render's cancel flag: once set, `primary` returns black at once (the caller then
     /// throws the image away), so a cancel waits for one sample, not for a row of them.
     cancel: Option<&'w AtomicBool>,
+    /// Where in its stratum each wavelength of the current sample lies (spectral scenes).
+    wavelength_jitter: f64,
 }
 
 impl<'w> Tracer<'w> {
@@ -99,6 +88,7 @@ impl<'w> Tracer<'w> {
             shadow_cache: vec![None; world.lights.len()],
             seen_transparent: Vec::new(),
             cancel: None,
+            wavelength_jitter: 0.5,
         }
     }
 
@@ -123,6 +113,10 @@ impl<'w> Tracer<'w> {
         if self.cancelled() {
             return Rgb::BLACK;
         }
+        if self.world.features.spectral {
+            // A function of the seed and the sample's position only, like the position.
+            self.wavelength_jitter = Rng::for_sample(self.world.settings.seed, px, py).next_f64();
+        }
         let ray = self.world.camera.ray(px, py);
         self.trace(&ray, RayState::primary(), rec)
     }
@@ -130,56 +124,79 @@ impl<'w> Tracer<'w> {
     /// The colour seen along `ray`: step 1–5 of the contract's `intensity`.
     pub fn trace<R: Recorder>(&mut self, ray: &Ray, st: RayState, rec: &mut R) -> Rgb {
         let world = self.world;
-        let s = &world.settings;
         if rec.exhausted() {
             return world.background;
         }
-        rec.begin(NodeStart {
-            kind: st.kind,
-            channel: st.channel,
-            depth: st.depth,
-            weight: st.weight,
-            coefficient: st.coefficient,
-            ray,
-            ior: st.ior,
-        });
-        if st.depth > s.max_depth {
-            self.stats.terminated.max_depth += 1;
-            rec.end(world.background, Some(Termination::MaxDepth));
+        rec.begin(st.start(ray));
+        if let Some(why) = self.terminated(&st) {
+            rec.end(world.background, Some(why));
             return world.background;
         }
-        if st.weight.max_channel() < s.min_weight {
+        let Some(site) = self.hit(ray, rec) else {
+            self.stats.terminated.miss += 1;
+            let c = self.escaped(ray.dir);
+            rec.end(c, Some(Termination::Miss));
+            return c;
+        };
+        let mat = &world.materials[site.material as usize];
+        let local = self.local(ray, &site, mat, rec);
+        rec.local(local);
+        let mut color = local;
+        if mat.specular > 0.0 || mat.transmission > 0.0 {
+            self.recurse(ray, &st, &site, mat, &mut color, rec);
+        }
+        rec.end(color, None);
+        color
+    }
+
+    /// Step 1: the depth limit and the weight cutoff (counted), else the ray is counted as cast.
+    #[inline]
+    fn terminated(&mut self, st: &RayState) -> Option<Termination> {
+        let s = &self.world.settings;
+        if st.depth > s.max_depth {
+            self.stats.terminated.max_depth += 1;
+            return Some(Termination::MaxDepth);
+        }
+        // The largest channel in magnitude: a spectral ray's weight can be negative in one.
+        if st.weight.max_abs_channel() < s.min_weight {
             self.stats.terminated.min_weight += 1;
-            rec.end(world.background, Some(Termination::MinWeight));
-            return world.background;
+            return Some(Termination::MinWeight);
         }
         match st.kind {
             RayKind::Primary => self.stats.rays.primary += 1,
             RayKind::Reflection => self.stats.rays.reflection += 1,
             RayKind::Refraction => self.stats.rays.refraction += 1,
         }
+        None
+    }
 
-        let Some(hit) = world.geometry.closest(ray, f64::INFINITY) else {
-            self.stats.terminated.miss += 1;
-            let c = self.escaped(ray.dir);
-            rec.end(c, Some(Termination::Miss));
-            return c;
-        };
-
+    /// Step 2: the closest hit and the surface there, normals turned to face the ray.
+    #[inline]
+    fn hit<R: Recorder>(&mut self, ray: &Ray, rec: &mut R) -> Option<Site> {
+        let world = self.world;
+        let hit = world.geometry.closest(ray, f64::INFINITY)?;
         let surf = world.geometry.surface(ray, &hit);
         let object = world.geometry.object(hit.prim);
         let info = &world.objects[object as usize];
-        let mat_index = info.material;
-        let mat = &world.materials[mat_index as usize];
-        let inside = ray.dir.dot(surf.n) > 0.0;
-        let (ng, ns) = if inside {
+        let sheet = !info.encloses;
+        let behind = ray.dir.dot(surf.n) > 0.0;
+        let (ng, ns) = if behind {
             (-surf.n, -surf.ns)
         } else {
             (surf.n, surf.ns)
         };
         // An interpolated normal can tilt away from the viewer at a silhouette; shade with
-        // the geometric one there, as refraction needs a normal facing the ray.
+        // the geometric one there (the contract's "Shading normals").
         let ns = if ray.dir.dot(ns) < 0.0 { ns } else { ng };
+        let site = Site {
+            surf,
+            ng,
+            ns,
+            inside: behind && !sheet,
+            sheet,
+            object,
+            material: info.material,
+        };
         if R::RECORDS {
             rec.hit(HitRecord {
                 object,
@@ -192,189 +209,14 @@ impl<'w> Tracer<'w> {
                 t: hit.local.t,
                 point: surf.p,
                 normal: ns,
-                inside,
-                material: &world.material_names[mat_index as usize],
+                inside: site.inside,
+                material: &world.material_names[info.material as usize],
             });
         }
-
-        let base = match &mat.texture {
-            Some(tex) => {
-                // Nudged inside the surface by the error bound, so a plane on a cell boundary
-                // reads one cell and never flickers.
-                let p_in = offset_origin(surf.p, surf.p_err, surf.n, -surf.n);
-                mat.color * tex.at(p_in)
-            }
-            None => mat.color,
-        };
-
-        let local = self.local(
-            ray,
-            &surf.p,
-            surf.p_err,
-            ng,
-            ns,
-            mat,
-            base,
-            (!inside).then_some(object),
-            rec,
-        );
-        rec.local(local);
-        let mut color = local;
-
-        // Coefficients of the recursive rays (the contract's Ks / Kt, or the Fresnel split).
-        let spec_total = mat.specular + mat.transmission;
-        let mut refl_coef = if mat.fresnel {
-            Rgb::BLACK
-        } else {
-            Rgb::splat(mat.specular)
-        };
-        let v = ray.dir;
-        // Only a specular or transmissive material can spawn a reflected ray (Ks, Fresnel or
-        // TIR); a diffuse hit skips the mirror direction.
-        let refl_dir = if mat.specular > 0.0 || mat.transmission > 0.0 {
-            reflect(v, ns).normalize()
-        } else {
-            v
-        };
-
-        // The medium past the surface: a volume is entered or left, a thin surface only bends
-        // the ray. Worked out only for the materials that need it.
-        let media_after = || {
-            if !info.encloses {
-                st.media
-            } else if inside {
-                st.media.left(mat_index)
-            } else {
-                st.media.entered(mat_index)
-            }
-        };
-        // Indices of refraction on this side and the far side, for channel c.
-        let iors = |c: usize, after: &Media| {
-            if inside {
-                (mat.ior.channel(c), after.ior(world, c))
-            } else {
-                (st.media.ior(world, c), mat.ior.channel(c))
-            }
-        };
-
-        if mat.fresnel && mat.transmission == 0.0 && mat.specular > 0.0 {
-            // An opaque Fresnel surface: Ks + Kt = Ks, reflected by F (nothing refracts, Kt
-            // being 0); F per channel for an ior triple.
-            let after = media_after();
-            let reflectance = |c: usize| {
-                let (n1, n2) = iors(c, &after);
-                match refract(v, ns, n1, n2) {
-                    Some((_, cos_t)) => fresnel_dielectric(-v.dot(ns), cos_t, n1, n2),
-                    None => 1.0,
-                }
-            };
-            refl_coef = match st.channel {
-                Some(c) => Rgb::splat(reflectance(c as usize)),
-                None if mat.ior.is_dispersive() => Rgb(std::array::from_fn(reflectance)),
-                None => Rgb::splat(reflectance(0)),
-            } * mat.specular;
-        }
-
-        if mat.transmission > 0.0 {
-            let dispersive = st.channel.is_none() && mat.ior.is_dispersive();
-            let media_after = media_after();
-            let channels: &[usize] = if dispersive {
-                &[0, 1, 2]
-            } else {
-                match st.channel {
-                    Some(0) | None => &[0],
-                    Some(1) => &[1],
-                    Some(_) => &[2],
-                }
-            };
-            for &c in channels {
-                let (n1, n2) = iors(c, &media_after);
-                // The channels this refracted ray carries: one for a split, all otherwise.
-                let mask = |x: Rgb| {
-                    if dispersive || st.channel.is_some() {
-                        x.only(c)
-                    } else {
-                        x
-                    }
-                };
-                match refract(v, ns, n1, n2) {
-                    None => {
-                        // Total internal reflection: the refracted weight goes to reflection.
-                        let add = mask(Rgb::splat(if mat.fresnel {
-                            spec_total
-                        } else {
-                            mat.transmission
-                        }));
-                        refl_coef += add;
-                        self.stats.terminated.total_internal_reflection += 1;
-                        if R::RECORDS {
-                            let r = Ray::new(surf.p, refl_dir);
-                            rec.begin(NodeStart {
-                                kind: RayKind::Refraction,
-                                channel: dispersive.then_some(c as u8).or(st.channel),
-                                depth: st.depth + 1,
-                                weight: Rgb::BLACK,
-                                coefficient: Rgb::BLACK,
-                                ray: &r,
-                                ior: Some((n1, n2)),
-                            });
-                            rec.end(Rgb::BLACK, Some(Termination::TotalInternalReflection));
-                        }
-                    }
-                    Some((t_dir, cos_t)) => {
-                        let kt = if mat.fresnel {
-                            let f = fresnel_dielectric(-v.dot(ns), cos_t, n1, n2);
-                            refl_coef += mask(Rgb::splat(spec_total * f));
-                            spec_total * (1.0 - f)
-                        } else {
-                            mat.transmission
-                        };
-                        let coef = mask(Rgb::splat(kt));
-                        let origin = offset_origin(surf.p, surf.p_err, ng, t_dir);
-                        let child = RayState {
-                            kind: RayKind::Refraction,
-                            channel: if dispersive {
-                                Some(c as u8)
-                            } else {
-                                st.channel
-                            },
-                            depth: st.depth + 1,
-                            weight: st.weight * coef,
-                            coefficient: coef,
-                            media: media_after,
-                            ior: Some((n1, n2)),
-                        };
-                        let c_col = self.trace(&Ray::new(origin, t_dir), child, rec);
-                        color += coef * c_col;
-                    }
-                }
-            }
-        }
-
-        if !refl_coef.is_black() {
-            let refl_coef = match st.channel {
-                Some(c) => refl_coef.only(c as usize),
-                None => refl_coef,
-            };
-            let origin = offset_origin(surf.p, surf.p_err, ng, refl_dir);
-            let child = RayState {
-                kind: RayKind::Reflection,
-                channel: st.channel,
-                depth: st.depth + 1,
-                weight: st.weight * refl_coef,
-                coefficient: refl_coef,
-                media: st.media,
-                ior: None,
-            };
-            let r_col = self.trace(&Ray::new(origin, refl_dir), child, rec);
-            color += refl_coef * r_col;
-        }
-
-        rec.end(color, None);
-        color
+        Some(site)
     }
 
-    /// A ray that left the scene: the first directional light whose disc holds its
+    /// Step 3: a ray that left the scene: the first directional light whose disc holds its
     /// direction, else the background.
     #[inline]
     fn escaped(&self, dir: DVec3) -> Rgb {
@@ -394,179 +236,278 @@ impl<'w> Tracer<'w> {
         world.background
     }
 
-    /// The Phong local term with shadow feelers.
+    /// Step 4's recursive rays: the Fresnel split, refraction and reflection, added to
+    /// `color` in that order (refracted rays first, as the tree lists them).
+    fn recurse<R: Recorder>(
+        &mut self,
+        ray: &Ray,
+        st: &RayState,
+        site: &Site,
+        mat: &Material,
+        color: &mut Rgb,
+        rec: &mut R,
+    ) {
+        let v = ray.dir;
+        let n = self.recursion_normal(v, st, site, mat);
+        let refl_dir = reflect(v, n).normalize();
+        // Ks, or with Fresnel what F gives reflection of Ks + Kt (added below by refraction,
+        // and by total internal reflection).
+        let mut refl_coef = if mat.fresnel {
+            Rgb::BLACK
+        } else {
+            Rgb::splat(mat.specular)
+        };
+        if site.sheet {
+            self.sheet(ray, st, site, mat, n, &mut refl_coef, color, rec);
+        } else {
+            if mat.fresnel && mat.transmission == 0.0 {
+                refl_coef = self.opaque_fresnel(v, st, site, mat, n) * mat.specular;
+            }
+            if mat.transmission > 0.0 {
+                self.refract_all(v, st, site, mat, n, &mut refl_coef, color, rec);
+            }
+        }
+        if !refl_coef.is_black() {
+            let refl_coef = match st.band.channel {
+                Some(c) => refl_coef.only(c as usize),
+                None => refl_coef,
+            };
+            let origin = offset_origin(site.surf.p, site.surf.p_err, site.ng, refl_dir);
+            let child = RayState {
+                kind: RayKind::Reflection,
+                band: st.band,
+                depth: st.depth + 1,
+                weight: st.weight * refl_coef,
+                coefficient: refl_coef,
+                media: st.media,
+                ior: None,
+            };
+            let r_col = self.trace(&Ray::new(origin, refl_dir), child, rec);
+            *color += refl_coef * r_col;
+        }
+    }
+
+    /// The normal the recursive rays use: the shading normal, unless (a smooth mesh) the
+    /// mirror direction about it lies on or below the geometric surface, or a refracted
+    /// direction about it on or above: then the geometric normal, for every recursive ray of
+    /// this hit (the contract's "Shading normals").
+    #[inline]
+    fn recursion_normal(&self, v: DVec3, st: &RayState, site: &Site, mat: &Material) -> DVec3 {
+        let (ng, ns) = (site.ng, site.ns);
+        if ns == ng {
+            return ns;
+        }
+        if reflect(v, ns).normalize().dot(ng) <= 0.0 {
+            return ng;
+        }
+        if mat.transmission > 0.0 && !site.sheet {
+            let split = self.split(st, mat);
+            let after = self.media_after(st, site);
+            for i in 0..split.count() {
+                let (n1, n2) = self.iors(st, site, mat, &after, split.get(i).band);
+                if let Some((t, _)) = refract(v, ns, n1, n2)
+                    && t.dot(ng) >= 0.0
+                {
+                    return ng;
+                }
+            }
+        }
+        ns
+    }
+
+    /// How the light of this ray divides when it refracts through `mat`.
+    #[inline]
+    fn split(&self, st: &RayState, mat: &Material) -> Split {
+        let s = &self.world.settings;
+        Split::of(st.band, mat.ior, s.wavelengths, self.wavelength_jitter)
+    }
+
+    /// The media past a volume's surface: entered from outside, left from inside.
+    #[inline]
+    fn media_after(&self, st: &RayState, site: &Site) -> Media {
+        if site.inside {
+            st.media.left(site.material)
+        } else {
+            st.media.entered(site.material)
+        }
+    }
+
+    /// Indices of refraction on this side and the far side of a volume's surface, for band b.
+    #[inline]
+    fn iors(
+        &self,
+        st: &RayState,
+        site: &Site,
+        mat: &Material,
+        after: &Media,
+        b: Band,
+    ) -> (f64, f64) {
+        if site.inside {
+            (mat.ior.at(b), after.ior(self.world, b))
+        } else {
+            (st.media.ior(self.world, b), mat.ior.at(b))
+        }
+    }
+
+    /// An opaque Fresnel volume (Kt = 0): the reflectance F of its surface, per channel for
+    /// a dispersive material (F for each sub-ray a refraction would make, in its share).
+    #[inline]
+    fn opaque_fresnel(
+        &self,
+        v: DVec3,
+        st: &RayState,
+        site: &Site,
+        mat: &Material,
+        n: DVec3,
+    ) -> Rgb {
+        let after = self.media_after(st, site);
+        self.split(st, mat).combine(|b| {
+            let (n1, n2) = self.iors(st, site, mat, &after, b);
+            match refract(v, n, n1, n2) {
+                Some((_, cos_t)) => fresnel_dielectric(-v.dot(n), cos_t, n1, n2),
+                None => 1.0,
+            }
+        })
+    }
+
+    /// Refraction through a volume's surface: one refracted ray per sub-ray of the split,
+    /// Snell's law with the indices of both sides; on total internal reflection, or with
+    /// Fresnel, the reflected share goes to `refl_coef`.
+    #[allow(clippy::too_many_arguments)]
+    fn refract_all<R: Recorder>(
+        &mut self,
+        v: DVec3,
+        st: &RayState,
+        site: &Site,
+        mat: &Material,
+        n: DVec3,
+        refl_coef: &mut Rgb,
+        color: &mut Rgb,
+        rec: &mut R,
+    ) {
+        let spec_total = mat.specular + mat.transmission;
+        let split = self.split(st, mat);
+        let after = self.media_after(st, site);
+        for i in 0..split.count() {
+            let sub = split.get(i);
+            let (n1, n2) = self.iors(st, site, mat, &after, sub.band);
+            match refract(v, n, n1, n2) {
+                None => {
+                    // Total internal reflection: the refracted weight goes to reflection.
+                    *refl_coef += sub.coefficient(if mat.fresnel {
+                        spec_total
+                    } else {
+                        mat.transmission
+                    });
+                    self.stats.terminated.total_internal_reflection += 1;
+                    if R::RECORDS {
+                        let r = Ray::new(site.surf.p, reflect(v, n).normalize());
+                        rec.begin(NodeStart {
+                            kind: RayKind::Refraction,
+                            band: sub.band,
+                            depth: st.depth + 1,
+                            weight: Rgb::BLACK,
+                            coefficient: Rgb::BLACK,
+                            ray: &r,
+                            ior: Some((n1, n2)),
+                        });
+                        rec.end(Rgb::BLACK, Some(Termination::TotalInternalReflection));
+                    }
+                }
+                Some((t_dir, cos_t)) => {
+                    let kt = if mat.fresnel {
+                        let f = fresnel_dielectric(-v.dot(n), cos_t, n1, n2);
+                        *refl_coef += sub.coefficient(spec_total * f);
+                        spec_total * (1.0 - f)
+                    } else {
+                        mat.transmission
+                    };
+                    let coef = sub.coefficient(kt);
+                    self.transmitted(st, site, &sub, t_dir, coef, after, (n1, n2), color, rec);
+                }
+            }
+        }
+    }
+
+    /// A thin sheet: the one transmitted ray goes on undeviated in the medium the ray is in;
+    /// the reflectance (with Fresnel) is F from the lower of the two indices to the higher,
+    /// per channel where the material disperses (the contract's "Volumes and thin surfaces").
+    #[allow(clippy::too_many_arguments)]
+    fn sheet<R: Recorder>(
+        &mut self,
+        ray: &Ray,
+        st: &RayState,
+        site: &Site,
+        mat: &Material,
+        n: DVec3,
+        refl_coef: &mut Rgb,
+        color: &mut Rgb,
+        rec: &mut R,
+    ) {
+        let spec_total = mat.specular + mat.transmission;
+        let cos_i = -ray.dir.dot(n);
+        let reflectance = || {
+            self.split(st, mat)
+                .combine(|b| fresnel_sheet(cos_i, st.media.ior(self.world, b), mat.ior.at(b)))
+        };
+        let kt = if mat.fresnel {
+            let f = reflectance();
+            *refl_coef = f * spec_total;
+            if mat.transmission == 0.0 {
+                return;
+            }
+            // The complement per channel: reflected and transmitted shares sum to Ks + Kt.
+            Rgb(f.0.map(|fc| spec_total * (1.0 - fc)))
+        } else if mat.transmission > 0.0 {
+            Rgb::splat(mat.transmission)
+        } else {
+            return;
+        };
+        let coef = match st.band.channel {
+            Some(c) => kt.only(c as usize),
+            None => kt,
+        };
+        let n1 = st.media.ior(self.world, st.band);
+        let sub = Split::One(st.band).get(0);
+        self.transmitted(
+            st,
+            site,
+            &sub,
+            ray.dir,
+            coef,
+            st.media,
+            (n1, n1),
+            color,
+            rec,
+        );
+    }
+
+    /// Trace one transmitted ray of coefficient `coef` into `media` and add its colour.
     #[allow(clippy::too_many_arguments)]
     #[inline]
-    fn local<R: Recorder>(
+    fn transmitted<R: Recorder>(
         &mut self,
-        ray: &Ray,
-        p: &DVec3,
-        p_err: DVec3,
-        ng: DVec3,
-        ns: DVec3,
-        mat: &Material,
-        base: Rgb,
-        // The object hit from outside (None from inside: a solid can shadow its own inner
-        // surface, so the per-object shortcut below does not apply there).
-        outside_of: Option<u32>,
+        st: &RayState,
+        site: &Site,
+        sub: &SubRay,
+        dir: DVec3,
+        coef: Rgb,
+        media: Media,
+        ior: (f64, f64),
+        color: &mut Rgb,
         rec: &mut R,
-    ) -> Rgb {
-        let world = self.world;
-        let mut local = base * world.ambient * mat.ambient;
-        let view = -ray.dir;
-        for (li, light) in world.lights.iter().enumerate() {
-            let (to_light, distance) = match light.kind {
-                LightKind::Point { position } => {
-                    let d = position - *p;
-                    let len = d.length();
-                    (d / len, Some(len))
-                }
-                LightKind::Directional { to_light, .. } => (to_light, None),
-            };
-            let n_dot_l = ns.dot(to_light);
-            if n_dot_l <= 0.0 {
-                continue;
-            }
-            // Nothing can stand between this surface and this light (see scene::features):
-            // the feeler's answer is known without casting it.
-            let unshadowed = outside_of.is_some_and(|o| world.features.unshadowed(o, li));
-            if unshadowed && !R::RECORDS {
-                // WHITE × colour is the colour exactly: the same bits as the cast path.
-                local += Rgb::WHITE
-                    * light.color
-                    * self.diffuse_and_highlight(mat, base, n_dot_l, to_light, ns, view);
-                continue;
-            }
-            let origin = offset_origin(*p, p_err, ng, to_light);
-            let (dir, t_max) = match (light.kind, distance) {
-                (LightKind::Point { position }, Some(_)) => {
-                    let d = position - origin;
-                    let len = d.length();
-                    // Stop short of the light by the rounding bound of |light − origin|
-                    // (subtract, square, sum, root: γ₄), so nothing at the light's own
-                    // position can count as an occluder.
-                    (d / len, len * (1.0 - gamma(4)))
-                }
-                _ => (to_light, f64::INFINITY),
-            };
-            let (vis, occluder) = if unshadowed {
-                (Rgb::WHITE, None)
-            } else {
-                self.stats.rays.shadow += 1;
-                self.transmittance::<R>(li, &Ray::new(origin, dir), t_max)
-            };
-            if R::RECORDS {
-                rec.shadow(ShadowRecord {
-                    light: li,
-                    direction: dir,
-                    distance,
-                    occluded_by: occluder,
-                    transmittance: vis,
-                });
-            }
-            if vis.is_black() {
-                continue;
-            }
-            local += vis
-                * light.color
-                * self.diffuse_and_highlight(mat, base, n_dot_l, to_light, ns, view);
-        }
-        local
-    }
-
-    /// Kd·base·(N·L) + Ks·max(0, R_L·V)^S for one light.
-    #[inline]
-    fn diffuse_and_highlight(
-        &self,
-        mat: &Material,
-        base: Rgb,
-        n_dot_l: f64,
-        to_light: DVec3,
-        ns: DVec3,
-        view: DVec3,
-    ) -> Rgb {
-        let diffuse = base * (mat.diffuse * n_dot_l);
-        let highlight = if mat.specular > 0.0 {
-            mat.specular
-                * reflect(-to_light, ns)
-                    .dot(view)
-                    .max(0.0)
-                    .powf(mat.shininess)
-        } else {
-            0.0
+    ) {
+        let origin = offset_origin(site.surf.p, site.surf.p_err, site.ng, dir);
+        let child = RayState {
+            kind: RayKind::Refraction,
+            band: sub.band,
+            depth: st.depth + 1,
+            weight: st.weight * coef,
+            coefficient: coef,
+            media,
+            ior: Some(ior),
         };
-        diffuse + Rgb::splat(highlight)
-    }
-
-    /// Shadow-ray transmittance over (0, t_max): zero at an opaque occluder, else the product
-    /// of transmission × colour of each transparent object passed (each object once). With
-    /// a recording recorder the nearest opaque occluder is found, for the ray tree.
-    #[inline]
-    fn transmittance<R: Recorder>(
-        &mut self,
-        light: usize,
-        ray: &Ray,
-        t_max: f64,
-    ) -> (Rgb, Option<u32>) {
-        let world = self.world;
-        // Any opaque occluder gives the same answer, so the cached one may answer first
-        // (not when recording: the tree names the nearest).
-        if !R::RECORDS
-            && let Some(p) = self.shadow_cache[light]
-            && world.geometry.intersect(p, ray, t_max).is_some()
-        {
-            return (Rgb::BLACK, Some(world.geometry.object(p)));
-        }
-        // Nothing in the scene lets light through: the first hit decides, with no material
-        // lookups (the specialised path for opaque scenes).
-        if !R::RECORDS && !world.features.transmissive {
-            let mut blocker: Option<PrimRef> = None;
-            world.geometry.each_hit(ray, t_max, |prim, _| {
-                blocker = Some(prim);
-                Visit::Stop
-            });
-            return match blocker {
-                Some(p) => {
-                    self.shadow_cache[light] = Some(p);
-                    (Rgb::BLACK, Some(world.geometry.object(p)))
-                }
-                None => (Rgb::WHITE, None),
-            };
-        }
-        let mut blocker: Option<PrimRef> = None;
-        let mut vis = Rgb::WHITE;
-        // Transparent objects already counted (a solid is crossed twice); a buffer kept by
-        // the tracer, so after the first rays it never allocates.
-        let seen = &mut self.seen_transparent;
-        seen.clear();
-        let mut nearest_opaque: Option<(f64, u32)> = None;
-        world.geometry.each_hit(ray, t_max, |prim, t| {
-            let object = world.geometry.object(prim);
-            let mat = world.material_of(object);
-            if !mat.is_transparent() {
-                if !R::RECORDS {
-                    nearest_opaque = Some((t, object));
-                    blocker = Some(prim);
-                    return Visit::Stop;
-                }
-                if nearest_opaque.is_none_or(|(t0, _)| t < t0) {
-                    nearest_opaque = Some((t, object));
-                }
-                return Visit::Continue;
-            }
-            if seen.contains(&object) {
-                return Visit::Continue;
-            }
-            seen.push(object);
-            vis *= mat.shadow_filter();
-            Visit::Continue
-        });
-        if blocker.is_some() {
-            self.shadow_cache[light] = blocker;
-        }
-        match nearest_opaque {
-            Some((_, o)) => (Rgb::BLACK, Some(o)),
-            None => (vis, None),
-        }
+        let c = self.trace(&Ray::new(origin, dir), child, rec);
+        *color += coef * c;
     }
 }

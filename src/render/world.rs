@@ -16,6 +16,8 @@ pub struct Settings {
     pub min_weight: f64,
     pub samples: SamplePattern,
     pub seed: u64,
+    /// Wavelengths per sample where a spectral material splits a refracted ray.
+    pub wavelengths: u32,
     /// Contrast-driven refinement instead of uniform sampling.
     pub adaptive: Option<Adaptive>,
 }
@@ -69,6 +71,8 @@ pub struct Features {
     pub transmissive: bool,
     /// Some directional light has a disc a missing ray can see.
     pub visible_lights: bool,
+    /// Some material's index is a function of wavelength: samples draw their wavelengths.
+    pub spectral: bool,
     /// Per object, a bit per light (lights 0..64) that nothing in the scene can shadow
     /// from that object's surface: those shadow feelers are known unoccluded without casting.
     pub unshadowed: Vec<u64>,
@@ -80,6 +84,7 @@ impl Features {
         Features {
             transmissive: true,
             visible_lights: true,
+            spectral: true,
             unshadowed: vec![0; objects],
         }
     }
@@ -94,13 +99,63 @@ impl Features {
     }
 }
 
-/// A triangle of a mesh: vertex indices into `Geometry::positions`.
+/// A triangle of a mesh: vertex indices into `Geometry::positions`, in a canonical order
+/// (see `Tri::new`), so that a triangle's hits and normal do not depend on how it was wound.
 #[derive(Clone, Copy, Debug)]
 pub struct Tri {
     pub v: [u32; 3],
     pub object: u32,
-    /// Index within its mesh (the ray tree's `primitive`).
-    pub index: u32,
+    /// Index within its mesh (the ray tree's `primitive`) in the low 31 bits; the top bit
+    /// says the outward normal is the reverse of `v`'s right-hand normal.
+    index_and_flip: u32,
+}
+
+const FLIP_BIT: u32 = 1 << 31;
+
+impl Tri {
+    /// The triangle `v` (indices into `positions`), number `index` of its mesh, stored with
+    /// its vertices sorted by position: its two windings, and the three rotations of each,
+    /// become the same three vertices in the same order (so the intersector computes the
+    /// very same sums), the winding kept as a flip of the normal.
+    pub fn new(v: [u32; 3], positions: &[DVec3], object: u32, index: u32) -> Tri {
+        let before = |a: u32, b: u32| {
+            let (pa, pb) = (positions[a as usize], positions[b as usize]);
+            pa.x.total_cmp(&pb.x)
+                .then(pa.y.total_cmp(&pb.y))
+                .then(pa.z.total_cmp(&pb.z))
+                .then(a.cmp(&b))
+                .is_gt()
+        };
+        let mut s = v;
+        let mut odd = false;
+        for (i, j) in [(0, 1), (1, 2), (0, 1)] {
+            if before(s[i], s[j]) {
+                s.swap(i, j);
+                odd = !odd;
+            }
+        }
+        debug_assert!(index < FLIP_BIT);
+        Tri {
+            v: s,
+            object,
+            index_and_flip: index | if odd { FLIP_BIT } else { 0 },
+        }
+    }
+    /// Index within its mesh.
+    #[inline]
+    pub fn index(&self) -> u32 {
+        self.index_and_flip & !FLIP_BIT
+    }
+    /// Whether the outward (wound) normal is −(v1 − v0) × (v2 − v0).
+    #[inline]
+    pub fn flipped(&self) -> bool {
+        self.index_and_flip & FLIP_BIT != 0
+    }
+    /// The same triangle wound the other way.
+    pub fn reversed(mut self) -> Tri {
+        self.index_and_flip ^= FLIP_BIT;
+        self
+    }
 }
 
 /// Where a smooth mesh's normals are: vertex k's normal is `normals[k − vertex_base + normal_base]`.
@@ -261,7 +316,7 @@ impl Geometry {
 
     /// The triangle's index within its mesh, for triangle primitives.
     pub fn mesh_triangle(&self, p: PrimRef) -> Option<u32> {
-        (p.kind() == PrimKind::Triangle).then(|| self.tris[p.index()].index)
+        (p.kind() == PrimKind::Triangle).then(|| self.tris[p.index()].index())
     }
 
     /// Nearest hit with 0 < t < t_max over the whole database.
@@ -344,7 +399,7 @@ impl Geometry {
                     .map(|m| {
                         t.v.map(|k| self.normals[(k - m.vertex_base + m.normal_base) as usize])
                     });
-                triangle_surface(v, h.uv, normals)
+                triangle_surface(v, h.uv, normals, t.flipped())
             }
         }
     }

@@ -8,7 +8,7 @@ use super::features::features;
 use super::limits::Limits;
 use crate::camera::Camera;
 use crate::geometry::{AxisBox, Plane, Polygon, Polyhedron, Quadric, Sphere};
-use crate::material::{Checker, Ior, Material};
+use crate::material::{Checker, Dispersion, Ior, Material};
 use crate::math::{Aabb, DVec3, Rgb, SamplePattern, gamma};
 use crate::render::world::{
     Adaptive, Geometry, Light, LightKind, MAX_PRIMS_PER_KIND, ObjectInfo, Settings, SmoothMesh,
@@ -209,12 +209,13 @@ pub fn compile(desc: &SceneDesc, limits: &Limits) -> R<World> {
         };
         let id = i as u32;
         let is_mesh = matches!(o, ObjectDesc::Mesh(_));
-        object(&path, o, id, &mut geo)?;
+        let closed = encloses(o);
+        object(&path, o, id, closed, &mut geo)?;
         objects.push(ObjectInfo {
             name: o.name().map(str::to_owned),
             material: mat,
             is_mesh,
-            encloses: encloses(o),
+            encloses: closed,
         });
     }
     geo.finish();
@@ -342,8 +343,21 @@ fn settings(r: &RenderDesc, limits: &Limits) -> R<Settings> {
     } else {
         None
     };
+    if r.wavelengths == 0 {
+        return Err(bad("render.wavelengths", "must be an integer >= 1 (got 0)"));
+    }
+    if r.wavelengths > limits.max_wavelengths {
+        return Err(SceneError::limit(
+            "render.wavelengths",
+            format!(
+                "must be <= {} (got {})",
+                limits.max_wavelengths, r.wavelengths
+            ),
+        ));
+    }
     Ok(Settings {
         max_depth: r.max_depth,
+        wavelengths: r.wavelengths,
         min_weight: r.min_weight,
         samples: SamplePattern::for_count(r.samples),
         seed: r.seed,
@@ -395,6 +409,7 @@ fn material(path: &str, m: &MaterialDesc) -> R<Material> {
             }
             Ior::PerChannel(v)
         }
+        IorDesc::Spectral(s) => Ior::Spectral(dispersion(&p("ior"), s)?),
     };
     let texture = match &m.texture {
         None => None,
@@ -420,6 +435,50 @@ fn material(path: &str, m: &MaterialDesc) -> R<Material> {
         fresnel: m.fresnel,
         texture,
     })
+}
+
+/// A dispersion formula whose index is real, finite and positive over the whole visible
+/// range, with each step of the argument below.
+fn dispersion(path: &str, s: SpectralIorDesc) -> R<Dispersion> {
+    use crate::material::spectrum::{LAMBDA_MAX, LAMBDA_MIN};
+    let (lo, hi) = (LAMBDA_MIN * 1e-3, LAMBDA_MAX * 1e-3);
+    let d = match s {
+        SpectralIorDesc::Cauchy([a, b]) => Dispersion::Cauchy {
+            a: num(&format!("{path}.cauchy[0]"), a)?,
+            b: num(&format!("{path}.cauchy[1]"), b)?,
+        },
+        SpectralIorDesc::Sellmeier(SellmeierDesc { b, c }) => {
+            for i in 0..3 {
+                non_negative(&format!("{path}.sellmeier.b[{i}]"), b[i])?;
+                let ci = non_negative(&format!("{path}.sellmeier.c[{i}]"), c[i])?;
+                if ci >= lo * lo && ci <= hi * hi {
+                    return Err(bad(
+                        &format!("{path}.sellmeier.c[{i}]"),
+                        format!(
+                            "must not put a resonance inside 380-780 nm (c is λ² in µm²: \
+                             outside [{:.4}, {:.4}], got {ci})",
+                            lo * lo,
+                            hi * hi
+                        ),
+                    ));
+                }
+            }
+            Dispersion::Sellmeier { b, c }
+        }
+    };
+    // Cauchy's n is monotonic in λ; with bᵢ, cᵢ >= 0 and no resonance in range every
+    // Sellmeier term falls as λ grows. So n over the range lies between its two ends, and
+    // checking them checks it all.
+    for lambda in [LAMBDA_MIN, LAMBDA_MAX] {
+        let n = d.at(lambda);
+        if !(n.is_finite() && n > 0.0 && n <= MAX_MAGNITUDE) {
+            return Err(bad(
+                path,
+                format!("must give a finite index > 0 over 380-780 nm (got {n} at {lambda} nm)"),
+            ));
+        }
+    }
+    Ok(d)
 }
 
 fn check_count(path: &str, n: usize) -> R<()> {
@@ -454,7 +513,7 @@ fn encloses(o: &ObjectDesc) -> bool {
     }
 }
 
-fn object(path: &str, o: &ObjectDesc, id: u32, geo: &mut Geometry) -> R<()> {
+fn object(path: &str, o: &ObjectDesc, id: u32, closed: bool, geo: &mut Geometry) -> R<()> {
     let p = |f: &str| format!("{path}.{f}");
     match o {
         ObjectDesc::Sphere(s) => {
@@ -516,7 +575,7 @@ fn object(path: &str, o: &ObjectDesc, id: u32, geo: &mut Geometry) -> R<()> {
                     "must not be collinear (the triangle has no area)",
                 ));
             }
-            add_mesh(geo, id, &v, None, &[[0, 1, 2]], path)?;
+            add_mesh(geo, id, &v, None, &[[0, 1, 2]], false, path)?;
         }
         ObjectDesc::Mesh(m) => {
             if m.positions.is_empty() {
@@ -576,18 +635,30 @@ fn object(path: &str, o: &ObjectDesc, id: u32, geo: &mut Geometry) -> R<()> {
                     )
                 }
             };
-            add_mesh(geo, id, &pos, normals.as_deref(), &m.triangles, path)?;
+            add_mesh(
+                geo,
+                id,
+                &pos,
+                normals.as_deref(),
+                &m.triangles,
+                closed,
+                path,
+            )?;
         }
     }
     Ok(())
 }
 
+/// Add a mesh's triangles. A closed mesh wound inside out (negative signed volume) is turned
+/// outward, so that its volume is the inside whichever way it was wound.
+#[allow(clippy::too_many_arguments)]
 fn add_mesh(
     geo: &mut Geometry,
     id: u32,
     pos: &[DVec3],
     normals: Option<&[DVec3]>,
     tris: &[[u32; 3]],
+    closed: bool,
     path: &str,
 ) -> R<()> {
     let base = geo.positions.len();
@@ -608,16 +679,33 @@ fn add_mesh(
         });
         geo.normals.extend_from_slice(n);
     }
+    let inside_out = closed && signed_volume(pos, tris) < 0.0;
     for (i, t) in tris.iter().enumerate() {
         // Zero-area triangles are kept (a generated mesh may have them) but can never be hit:
         // the watertight test's determinant is zero for them.
-        geo.tris.push(Tri {
-            v: t.map(|k| k + base as u32),
-            object: id,
-            index: i as u32,
-        });
+        let tri = Tri::new(t.map(|k| k + base as u32), &geo.positions, id, i as u32);
+        geo.tris.push(if inside_out { tri.reversed() } else { tri });
     }
     Ok(())
+}
+
+/// Six times the signed volume of a closed mesh (positive when wound outward), on positions
+/// scaled to at most 1 so that the triple products cannot overflow (only the sign is used).
+fn signed_volume(pos: &[DVec3], tris: &[[u32; 3]]) -> f64 {
+    let scale = pos
+        .iter()
+        .map(|p| p.abs().max_element())
+        .fold(0.0, f64::max);
+    if !(scale > 0.0) {
+        return 0.0;
+    }
+    let c = crate::geometry::centroid(pos) / scale;
+    tris.iter()
+        .map(|t| {
+            let [a, b, d] = t.map(|k| pos[k as usize] / scale - c);
+            a.dot(b.cross(d))
+        })
+        .sum()
 }
 
 fn degenerate(a: DVec3, b: DVec3, c: DVec3) -> bool {
@@ -837,7 +925,7 @@ fn polygon(path: &str, pg: &PolygonDesc) -> R<Polygon> {
             format!("must form a simple polygon: edges {i} and {j} cross"),
         ));
     }
-    Ok(poly)
+    Ok(Polygon::canonical(&v))
 }
 
 /// Two non-adjacent edges of the closed 2-D polyline that touch or cross, if any.

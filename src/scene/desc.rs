@@ -83,6 +83,10 @@ pub struct RenderDesc {
     pub adaptive: Option<AdaptiveDesc>,
     /// Sampling is deterministic for a given seed.
     pub seed: u64,
+    /// Wavelengths per sample where a spectral material (`ior` given as `cauchy` or
+    /// `sellmeier`) refracts a ray: the ray splits into this many, one in each equal stratum
+    /// of 380–780 nm, jittered per sample. Scenes without a spectral material ignore it.
+    pub wavelengths: u32,
 }
 
 impl Default for RenderDesc {
@@ -93,6 +97,7 @@ impl Default for RenderDesc {
             samples: 1,
             adaptive: None,
             seed: 0,
+            wavelengths: 16,
         }
     }
 }
@@ -178,7 +183,9 @@ pub struct MaterialDesc {
     pub shininess: f64,
     /// Kt: weight of the refracted ray.
     pub transmission: f64,
-    /// Index of refraction, or one per channel (dispersion).
+    /// Index of refraction: a number, one per channel (`[r, g, b]`: the refracted ray splits
+    /// in three), or a function of wavelength (`{"cauchy": [A, B]}` or
+    /// `{"sellmeier": {"b": [..], "c": [..]}}`: it splits into `render.wavelengths`).
     pub ior: IorDesc,
     /// Exact dielectric Fresnel splits Ks + Kt between reflection and transmission by angle.
     pub fresnel: bool,
@@ -201,12 +208,30 @@ impl Default for MaterialDesc {
     }
 }
 
-/// A number or an `[r, g, b]` triple.
+/// A number, an `[r, g, b]` triple, or a dispersion formula.
 #[derive(Clone, Copy, Debug, Serialize, JsonSchema, PartialEq)]
 #[serde(untagged)]
 pub enum IorDesc {
     Single(f64),
     PerChannel([f64; 3]),
+    Spectral(SpectralIorDesc),
+}
+
+/// An index of refraction as a function of wavelength λ (in µm), for spectral dispersion.
+#[derive(Clone, Copy, Debug, Serialize, Deserialize, JsonSchema, PartialEq)]
+#[serde(deny_unknown_fields, rename_all = "snake_case")]
+pub enum SpectralIorDesc {
+    /// `[A, B]`: n(λ) = A + B / λ², λ in µm.
+    Cauchy([f64; 2]),
+    /// n(λ)² = 1 + Σ bᵢ λ² / (λ² − cᵢ), λ in µm, cᵢ in µm² (a glass catalogue's B1..B3, C1..C3).
+    Sellmeier(SellmeierDesc),
+}
+
+#[derive(Clone, Copy, Debug, Serialize, Deserialize, JsonSchema, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct SellmeierDesc {
+    pub b: [f64; 3],
+    pub c: [f64; 3],
 }
 
 impl<'de> Deserialize<'de> for IorDesc {
@@ -215,7 +240,10 @@ impl<'de> Deserialize<'de> for IorDesc {
         impl<'de> serde::de::Visitor<'de> for V {
             type Value = IorDesc;
             fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
-                f.write_str("a number or an array of three numbers")
+                f.write_str(
+                    "a number, an array of three numbers, or {\"cauchy\": [A, B]} or \
+                     {\"sellmeier\": {\"b\": [..], \"c\": [..]}}",
+                )
             }
             fn visit_f64<E>(self, v: f64) -> Result<IorDesc, E> {
                 Ok(IorDesc::Single(v))
@@ -229,6 +257,12 @@ impl<'de> Deserialize<'de> for IorDesc {
             fn visit_seq<A: serde::de::SeqAccess<'de>>(self, seq: A) -> Result<IorDesc, A::Error> {
                 let v = <[f64; 3]>::deserialize(serde::de::value::SeqAccessDeserializer::new(seq))?;
                 Ok(IorDesc::PerChannel(v))
+            }
+            fn visit_map<A: serde::de::MapAccess<'de>>(self, map: A) -> Result<IorDesc, A::Error> {
+                let v = SpectralIorDesc::deserialize(
+                    serde::de::value::MapAccessDeserializer::new(map),
+                )?;
+                Ok(IorDesc::Spectral(v))
             }
         }
         d.deserialize_any(V)

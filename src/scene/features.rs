@@ -18,6 +18,7 @@ pub fn features(w: &World) -> Features {
         visible_lights: w.lights.iter().any(
             |l| matches!(l.kind, LightKind::Directional { cos_radius, .. } if cos_radius <= 1.0),
         ),
+        spectral: w.materials.iter().any(|m| m.ior.is_spectral()),
         unshadowed: unshadowed(w),
     }
 }

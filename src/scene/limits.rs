@@ -5,6 +5,8 @@ pub struct Limits {
     pub max_dimension: u32,
     pub max_pixels: u64,
     pub max_samples: u32,
+    /// Most wavelengths per sample (`render.wavelengths`).
+    pub max_wavelengths: u32,
     pub max_depth: u32,
     pub max_objects: usize,
     pub max_triangles: usize,
@@ -17,6 +19,7 @@ impl Default for Limits {
             max_dimension: 32_768,
             max_pixels: 1 << 28,
             max_samples: 4096,
+            max_wavelengths: 4096,
             // Deeper trees are exponential in work and recursion; 64 is far past any
             // visible contribution at the default min_weight.
             max_depth: 64,

@@ -37,6 +37,9 @@ pub struct ServerConfig {
     /// Most samples per pixel.
     #[arg(long, env = "RAYTREE_MAX_SAMPLES", default_value_t = 256)]
     pub max_samples: u32,
+    /// Most wavelengths per sample of a spectral scene (render.wavelengths).
+    #[arg(long, env = "RAYTREE_MAX_WAVELENGTHS", default_value_t = 256)]
+    pub max_wavelengths: u32,
     /// Deepest render.max_depth.
     #[arg(long, env = "RAYTREE_MAX_DEPTH", default_value_t = 16)]
     pub max_depth: u32,
@@ -83,6 +86,7 @@ impl ServerConfig {
             max_dimension: self.max_dimension,
             max_pixels: self.max_pixels,
             max_samples: self.max_samples,
+            max_wavelengths: self.max_wavelengths,
             max_depth: self.max_depth,
             max_objects: self.max_objects,
             max_triangles: self.max_triangles,

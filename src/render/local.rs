@@ -1,0 +1,211 @@
+//! The local term of the contract's step 4: ambient, and per light the diffuse and highlight
+//! terms weighted by the shadow feeler's transmittance.
+
+use super::record::{Recorder, ShadowRecord};
+use super::tracer::{Site, Tracer};
+use super::world::{LightKind, PrimRef};
+use crate::accel::Visit;
+use crate::material::{Material, reflect};
+use crate::math::{DVec3, Ray, Rgb, gamma, offset_origin};
+
+impl Tracer<'_> {
+    /// The base colour at the hit: the material's colour times its texture, read just inside
+    /// the surface (see `Checker::at`). A sheet has no inside: its cells are read behind the
+    /// orientation of its normal whose largest component is positive, whichever way it is
+    /// wound and from whichever side it is seen.
+    #[inline]
+    fn base(site: &Site, mat: &Material) -> Rgb {
+        match &mat.texture {
+            Some(tex) => {
+                let n = site.surf.n;
+                let outward = if site.sheet {
+                    let a = n.abs();
+                    let k = if a.x >= a.y && a.x >= a.z {
+                        0
+                    } else if a.y >= a.z {
+                        1
+                    } else {
+                        2
+                    };
+                    if n[k] < 0.0 { -n } else { n }
+                } else {
+                    n
+                };
+                mat.color * tex.at(site.surf.p, site.surf.p_err, outward)
+            }
+            None => mat.color,
+        }
+    }
+
+    /// The Phong local term with shadow feelers.
+    #[inline]
+    pub(super) fn local<R: Recorder>(
+        &mut self,
+        ray: &Ray,
+        site: &Site,
+        mat: &Material,
+        rec: &mut R,
+    ) -> Rgb {
+        let world = self.world;
+        let base = Self::base(site, mat);
+        let (p, p_err, ng, ns) = (site.surf.p, site.surf.p_err, site.ng, site.ns);
+        // The object hit from outside (not from inside: a solid can shadow its own inner
+        // surface, so the per-object shortcut below does not apply there).
+        let outside_of = (!site.inside).then_some(site.object);
+        let mut local = base * world.ambient * mat.ambient;
+        let view = -ray.dir;
+        for (li, light) in world.lights.iter().enumerate() {
+            let (to_light, distance) = match light.kind {
+                LightKind::Point { position } => {
+                    let d = position - p;
+                    let len = d.length();
+                    (d / len, Some(len))
+                }
+                LightKind::Directional { to_light, .. } => (to_light, None),
+            };
+            let n_dot_l = ns.dot(to_light);
+            if n_dot_l <= 0.0 {
+                continue;
+            }
+            // Nothing can stand between this surface and this light (see scene::features):
+            // the feeler's answer is known without casting it.
+            let unshadowed = outside_of.is_some_and(|o| world.features.unshadowed(o, li));
+            if unshadowed && !R::RECORDS {
+                // WHITE × colour is the colour exactly: the same bits as the cast path.
+                local += Rgb::WHITE
+                    * light.color
+                    * Self::diffuse_and_highlight(mat, base, n_dot_l, to_light, ns, view);
+                continue;
+            }
+            let origin = offset_origin(p, p_err, ng, to_light);
+            let (dir, t_max) = match (light.kind, distance) {
+                (LightKind::Point { position }, Some(_)) => {
+                    let d = position - origin;
+                    let len = d.length();
+                    // Stop short of the light by the rounding bound of |light − origin|
+                    // (subtract, square, sum, root: γ₄), so nothing at the light's own
+                    // position can count as an occluder.
+                    (d / len, len * (1.0 - gamma(4)))
+                }
+                _ => (to_light, f64::INFINITY),
+            };
+            let (vis, occluder) = if unshadowed {
+                (Rgb::WHITE, None)
+            } else {
+                self.stats.rays.shadow += 1;
+                self.transmittance::<R>(li, &Ray::new(origin, dir), t_max)
+            };
+            if R::RECORDS {
+                rec.shadow(ShadowRecord {
+                    light: li,
+                    direction: dir,
+                    distance,
+                    occluded_by: occluder,
+                    transmittance: vis,
+                });
+            }
+            if vis.is_black() {
+                continue;
+            }
+            local += vis
+                * light.color
+                * Self::diffuse_and_highlight(mat, base, n_dot_l, to_light, ns, view);
+        }
+        local
+    }
+
+    /// Kd·base·(N·L) + Ks·max(0, R_L·V)^S for one light.
+    #[inline]
+    fn diffuse_and_highlight(
+        mat: &Material,
+        base: Rgb,
+        n_dot_l: f64,
+        to_light: DVec3,
+        ns: DVec3,
+        view: DVec3,
+    ) -> Rgb {
+        let diffuse = base * (mat.diffuse * n_dot_l);
+        let highlight = if mat.specular > 0.0 {
+            mat.specular
+                * reflect(-to_light, ns)
+                    .dot(view)
+                    .max(0.0)
+                    .powf(mat.shininess)
+        } else {
+            0.0
+        };
+        diffuse + Rgb::splat(highlight)
+    }
+
+    /// Shadow-ray transmittance over (0, t_max): zero at an opaque occluder, else the product
+    /// of transmission × colour of each transparent object passed (each object once). With
+    /// a recording recorder the nearest opaque occluder is found, for the ray tree.
+    #[inline]
+    fn transmittance<R: Recorder>(
+        &mut self,
+        light: usize,
+        ray: &Ray,
+        t_max: f64,
+    ) -> (Rgb, Option<u32>) {
+        let world = self.world;
+        // Any opaque occluder gives the same answer, so the cached one may answer first
+        // (not when recording: the tree names the nearest).
+        if !R::RECORDS
+            && let Some(p) = self.shadow_cache[light]
+            && world.geometry.intersect(p, ray, t_max).is_some()
+        {
+            return (Rgb::BLACK, Some(world.geometry.object(p)));
+        }
+        // Nothing in the scene lets light through: the first hit decides, with no material
+        // lookups (the specialised path for opaque scenes).
+        if !R::RECORDS && !world.features.transmissive {
+            let mut blocker: Option<PrimRef> = None;
+            world.geometry.each_hit(ray, t_max, |prim, _| {
+                blocker = Some(prim);
+                Visit::Stop
+            });
+            return match blocker {
+                Some(p) => {
+                    self.shadow_cache[light] = Some(p);
+                    (Rgb::BLACK, Some(world.geometry.object(p)))
+                }
+                None => (Rgb::WHITE, None),
+            };
+        }
+        let mut blocker: Option<PrimRef> = None;
+        let mut vis = Rgb::WHITE;
+        // Transparent objects already counted (a solid is crossed twice); a buffer kept by
+        // the tracer, so after the first rays it never allocates.
+        let seen = &mut self.seen_transparent;
+        seen.clear();
+        let mut nearest_opaque: Option<(f64, u32)> = None;
+        world.geometry.each_hit(ray, t_max, |prim, t| {
+            let object = world.geometry.object(prim);
+            let mat = world.material_of(object);
+            if !mat.is_transparent() {
+                if !R::RECORDS {
+                    nearest_opaque = Some((t, object));
+                    blocker = Some(prim);
+                    return Visit::Stop;
+                }
+                if nearest_opaque.is_none_or(|(t0, _)| t < t0) {
+                    nearest_opaque = Some((t, object));
+                }
+                return Visit::Continue;
+            }
+            if seen.contains(&object) {
+                return Visit::Continue;
+            }
+            seen.push(object);
+            vis *= mat.shadow_filter();
+            Visit::Continue
+        });
+        if blocker.is_some() {
+            self.shadow_cache[light] = blocker;
+        }
+        match nearest_opaque {
+            Some((_, o)) => (Rgb::BLACK, Some(o)),
+            None => (vis, None),
+        }
+    }
+}
