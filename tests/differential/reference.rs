@@ -1,0 +1,790 @@
+//! A deliberately simple second renderer, written from the contract
+//! (`shared/design/scene-format.md`) and nothing else: it reads the scene JSON itself,
+//! intersects every object with every ray (no BVH), spawns rays off surfaces by a fixed
+//! relative epsilon (not the error bounds of the real tracer), uses the textbook formulas
+//! (Möller–Trumbore triangles, the plain quadratic for spheres and quadrics, slab clipping
+//! for convex solids), and traces one ray per pixel through its centre. It shares no code
+//! with the renderer under test beyond glam's vector type.
+//!
+//! Where the contract leaves a choice to the implementation, the choice it follows is the
+//! one the project documents in docs/scenes.md: a closed mesh with vertex normals takes its
+//! outside from them; a thin sheet's checker cells are read behind the orientation of its
+//! normal whose largest component is positive.
+
+use glam::DVec3;
+use serde_json::Value;
+
+/// How far a spawned ray starts off its surface, relative to the hit point's magnitude (the
+/// scenes are of unit scale).
+const EPS: f64 = 1e-9;
+
+type Rgb = [f64; 3];
+
+fn v3(v: &Value) -> DVec3 {
+    DVec3::new(
+        v[0].as_f64().unwrap(),
+        v[1].as_f64().unwrap(),
+        v[2].as_f64().unwrap(),
+    )
+}
+
+fn rgb(v: &Value) -> Rgb {
+    [0, 1, 2].map(|i| v[i].as_f64().unwrap())
+}
+
+fn num(v: &Value, key: &str, default: f64) -> f64 {
+    v.get(key).and_then(Value::as_f64).unwrap_or(default)
+}
+
+fn reflect(d: DVec3, n: DVec3) -> DVec3 {
+    d - 2.0 * d.dot(n) * n
+}
+
+/// Snell: the refracted direction of unit `d` through normal `n` (facing the ray) from `n1`
+/// into `n2`, and cos θt; None on total internal reflection.
+fn refract(d: DVec3, n: DVec3, n1: f64, n2: f64) -> Option<(DVec3, f64)> {
+    let eta = n1 / n2;
+    let cos_i = -d.dot(n);
+    let k = 1.0 - eta * eta * (1.0 - cos_i * cos_i);
+    if k < 0.0 {
+        return None;
+    }
+    let cos_t = k.sqrt();
+    Some(((eta * d + (eta * cos_i - cos_t) * n).normalize(), cos_t))
+}
+
+/// Fresnel's equations for unpolarised light.
+fn fresnel(cos_i: f64, cos_t: f64, n1: f64, n2: f64) -> f64 {
+    let rs = (n1 * cos_i - n2 * cos_t) / (n1 * cos_i + n2 * cos_t);
+    let rp = (n1 * cos_t - n2 * cos_i) / (n1 * cos_t + n2 * cos_i);
+    (rs * rs + rp * rp) / 2.0
+}
+
+#[derive(Clone, Copy)]
+enum Ior {
+    One(f64),
+    Three([f64; 3]),
+}
+
+impl Ior {
+    fn at(self, channel: Option<usize>) -> f64 {
+        match self {
+            Ior::One(v) => v,
+            Ior::Three(v) => v[channel.unwrap_or(0)],
+        }
+    }
+    fn splits(self) -> bool {
+        matches!(self, Ior::Three(v) if v[0] != v[1] || v[1] != v[2])
+    }
+}
+
+struct Material {
+    color: Rgb,
+    ka: f64,
+    kd: f64,
+    ks: f64,
+    shininess: f64,
+    kt: f64,
+    ior: Ior,
+    fresnel: bool,
+    checker: Option<(f64, [Rgb; 2])>,
+}
+
+enum Light {
+    Point(DVec3, Rgb),
+    /// Unit vector towards the light, colour, cos of the angular radius (None: invisible).
+    Directional(DVec3, Rgb, Option<f64>),
+}
+
+enum Shape {
+    Sphere(DVec3, f64),
+    /// p·n + d = 0, n unit.
+    Plane(DVec3, f64),
+    Quadric([f64; 10], DVec3, DVec3),
+    /// ∩ p·n + d <= 0 (n unit).
+    Convex(Vec<(DVec3, f64)>),
+    /// Vertices, unit normal of their winding.
+    Polygon(Vec<DVec3>, DVec3),
+    Triangles(Vec<[DVec3; 3]>, Option<Vec<[DVec3; 3]>>),
+}
+
+struct Object {
+    shape: Shape,
+    material: usize,
+    volume: bool,
+}
+
+pub struct Reference {
+    eye: DVec3,
+    f: DVec3,
+    r: DVec3,
+    u: DVec3,
+    tan: f64,
+    width: f64,
+    height: f64,
+    max_depth: u32,
+    min_weight: f64,
+    background: Rgb,
+    ambient: Rgb,
+    lights: Vec<Light>,
+    materials: Vec<Material>,
+    objects: Vec<Object>,
+}
+
+/// A hit: t, object, geometric and shading normals (outward).
+struct Hit {
+    t: f64,
+    object: usize,
+    ng: DVec3,
+    ns: DVec3,
+}
+
+impl Reference {
+    pub fn new(s: &Value) -> Reference {
+        let cam = &s["camera"];
+        let eye = v3(&cam["eye"]);
+        let f = (v3(&cam["look_at"]) - eye).normalize();
+        let r = f.cross(v3(&cam["up"])).normalize();
+        let u = r.cross(f);
+        let render = &s["render"];
+        let mut names = Vec::new();
+        let mut materials = Vec::new();
+        for (name, m) in s["materials"].as_object().unwrap() {
+            names.push(name.clone());
+            let ior = match &m.get("ior") {
+                None => Ior::One(1.5),
+                Some(Value::Array(_)) => Ior::Three(rgb(&m["ior"])),
+                Some(v) => Ior::One(v.as_f64().unwrap()),
+            };
+            let checker = m.get("texture").filter(|t| !t.is_null()).map(|t| {
+                let colors = t
+                    .get("colors")
+                    .map_or([[1.0, 0.0, 0.0], [1.0, 1.0, 0.0]], |c| {
+                        [rgb(&c[0]), rgb(&c[1])]
+                    });
+                (num(t, "size", 1.0), colors)
+            });
+            materials.push(Material {
+                color: m.get("color").map_or([1.0; 3], rgb),
+                ka: num(m, "ambient", 0.1),
+                kd: num(m, "diffuse", 0.7),
+                ks: num(m, "specular", 0.0),
+                shininess: num(m, "shininess", 50.0),
+                kt: num(m, "transmission", 0.0),
+                ior,
+                fresnel: m.get("fresnel").and_then(Value::as_bool).unwrap_or(false),
+                checker,
+            });
+        }
+        let lights = s["lights"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|l| {
+                let color = l.get("color").map_or([1.0; 3], rgb);
+                match l["type"].as_str().unwrap() {
+                    "point" => Light::Point(v3(&l["position"]), color),
+                    _ => {
+                        let radius = num(l, "angular_radius", 0.0);
+                        Light::Directional(
+                            -v3(&l["direction"]).normalize(),
+                            color,
+                            (radius > 0.0).then(|| radius.to_radians().cos()),
+                        )
+                    }
+                }
+            })
+            .collect();
+        let objects = s["objects"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|o| {
+                let material = names
+                    .iter()
+                    .position(|n| n == o["material"].as_str().unwrap())
+                    .unwrap();
+                let (shape, volume) = shape(o);
+                Object {
+                    shape,
+                    material,
+                    volume,
+                }
+            })
+            .collect();
+        Reference {
+            eye,
+            f,
+            r,
+            u,
+            tan: (num(cam, "fov_y", 40.0).to_radians() / 2.0).tan(),
+            width: num(cam, "width", 640.0),
+            height: num(cam, "height", 480.0),
+            max_depth: render.get("max_depth").and_then(Value::as_u64).unwrap_or(5) as u32,
+            min_weight: num(render, "min_weight", 0.001),
+            background: s.get("background").map_or([0.0; 3], rgb),
+            ambient: s.get("ambient").map_or([0.1; 3], rgb),
+            lights,
+            materials,
+            objects,
+        }
+    }
+
+    /// The colour of the ray through film position (px, py).
+    pub fn sample(&self, px: f64, py: f64) -> Rgb {
+        let a = self.width / self.height;
+        let d = (self.f
+            + (2.0 * px / self.width - 1.0) * a * self.tan * self.r
+            + (1.0 - 2.0 * py / self.height) * self.tan * self.u)
+            .normalize();
+        self.trace(self.eye, d, 0, [1.0; 3], None, &[])
+    }
+
+    fn closest(&self, o: DVec3, d: DVec3) -> Option<Hit> {
+        let mut best: Option<Hit> = None;
+        for (i, obj) in self.objects.iter().enumerate() {
+            if let Some((t, ng, ns)) = intersect(&obj.shape, o, d)
+                && best.as_ref().is_none_or(|b| t < b.t)
+            {
+                best = Some(Hit {
+                    t,
+                    object: i,
+                    ng,
+                    ns,
+                });
+            }
+        }
+        best
+    }
+
+    fn trace(
+        &self,
+        o: DVec3,
+        d: DVec3,
+        depth: u32,
+        weight: Rgb,
+        channel: Option<usize>,
+        media: &[usize],
+    ) -> Rgb {
+        if depth > self.max_depth {
+            return self.background;
+        }
+        if weight.iter().fold(0.0f64, |m, w| m.max(w.abs())) < self.min_weight {
+            return self.background;
+        }
+        let Some(hit) = self.closest(o, d) else {
+            for l in &self.lights {
+                if let Light::Directional(to, color, Some(cos_r)) = l
+                    && d.dot(*to) >= *cos_r
+                {
+                    return *color;
+                }
+            }
+            return self.background;
+        };
+        let obj = &self.objects[hit.object];
+        let m = &self.materials[obj.material];
+        let p = o + hit.t * d;
+        if std::env::var_os("REF_DEBUG").is_some() {
+            eprintln!(
+                "{:w$}depth {depth} ch {channel:?} hit {} t {} p {p:?} dir {d:?} w {weight:?}",
+                "",
+                hit.object,
+                hit.t,
+                w = 2 * depth as usize
+            );
+        }
+        let eps = EPS * (1.0 + p.abs().max_element());
+        let sheet = !obj.volume;
+        let behind = d.dot(hit.ng) > 0.0;
+        let (ng, mut ns) = if behind {
+            (-hit.ng, -hit.ns)
+        } else {
+            (hit.ng, hit.ns)
+        };
+        if d.dot(ns) >= 0.0 {
+            ns = ng;
+        }
+        let inside = behind && !sheet;
+
+        // Base colour: the checker read just inside the surface (a sheet: behind its normal
+        // oriented with its largest component positive).
+        let base = match m.checker {
+            None => m.color,
+            Some((size, colors)) => {
+                let mut out = hit.ng;
+                if sheet {
+                    let a = out.abs();
+                    let k = if a.x >= a.y && a.x >= a.z {
+                        0
+                    } else if a.y >= a.z {
+                        1
+                    } else {
+                        2
+                    };
+                    if out[k] < 0.0 {
+                        out = -out;
+                    }
+                }
+                let q = (p - out * eps) / size;
+                let k = q.x.floor() + q.y.floor() + q.z.floor();
+                let c = colors[(k as i64).rem_euclid(2) as usize];
+                [0, 1, 2].map(|i| m.color[i] * c[i])
+            }
+        };
+
+        // Local: ambient, and per light the diffuse term and the highlight, shadowed.
+        let mut color = [0, 1, 2].map(|i| base[i] * self.ambient[i] * m.ka);
+        let view = -d;
+        for l in &self.lights {
+            let (to, dist, lc) = match l {
+                Light::Point(pos, c) => {
+                    let v = *pos - p;
+                    (v.normalize(), v.length(), *c)
+                }
+                Light::Directional(to, c, _) => (*to, f64::INFINITY, *c),
+            };
+            let ndl = ns.dot(to);
+            if ndl <= 0.0 {
+                continue;
+            }
+            let from = p + if ng.dot(to) > 0.0 { ng } else { -ng } * eps;
+            let vis = self.transmittance(from, to, dist);
+            let highlight = if m.ks > 0.0 {
+                m.ks * reflect(-to, ns).dot(view).max(0.0).powf(m.shininess)
+            } else {
+                0.0
+            };
+            for i in 0..3 {
+                color[i] += vis[i] * lc[i] * (m.kd * base[i] * ndl + highlight);
+            }
+        }
+        if m.ks == 0.0 && m.kt == 0.0 {
+            return color;
+        }
+
+        // The recursive rays.
+        let medium = |media: &[usize], c: Option<usize>| {
+            media.last().map_or(1.0, |&k| self.materials[k].ior.at(c))
+        };
+        let after: Vec<usize> = if sheet {
+            media.to_vec()
+        } else if inside {
+            let mut v = media.to_vec();
+            if let Some(i) = v.iter().rposition(|&k| k == obj.material) {
+                v.remove(i);
+            }
+            v
+        } else {
+            let mut v = media.to_vec();
+            v.push(obj.material);
+            v
+        };
+        let iors = |c: Option<usize>| {
+            if inside {
+                (m.ior.at(c), medium(&after, c))
+            } else {
+                (medium(media, c), m.ior.at(c))
+            }
+        };
+        // The channels a refraction carries: one ray per channel of a splitting triple.
+        let subs: Vec<Option<usize>> = if channel.is_none() && m.ior.splits() {
+            vec![Some(0), Some(1), Some(2)]
+        } else {
+            vec![channel]
+        };
+        let mask = |c: Option<usize>, k: f64| -> Rgb {
+            match c {
+                Some(c) => {
+                    let mut v = [0.0; 3];
+                    v[c] = k;
+                    v
+                }
+                None => [k; 3],
+            }
+        };
+        // The normal of the recursive rays (the contract's "Shading normals").
+        let mut n = ns;
+        if ns != ng {
+            if reflect(d, ns).dot(ng) <= 0.0 {
+                n = ng;
+            } else if m.kt > 0.0 && !sheet {
+                for &c in &subs {
+                    let (n1, n2) = iors(c);
+                    if let Some((t, _)) = refract(d, ns, n1, n2)
+                        && t.dot(ng) >= 0.0
+                    {
+                        n = ng;
+                    }
+                }
+            }
+        }
+        let total = m.ks + m.kt;
+        let cos_i = -d.dot(n);
+        let mut refl = if m.fresnel { [0.0; 3] } else { [m.ks; 3] };
+        let add = |acc: &mut Rgb, v: Rgb| {
+            for i in 0..3 {
+                acc[i] += v[i];
+            }
+        };
+        let spawn = |color: &mut Rgb, coef: Rgb, dir: DVec3, c: Option<usize>, media: &[usize]| {
+            let side = if dir.dot(ng) > 0.0 { ng } else { -ng };
+            let w = [0, 1, 2].map(|i| weight[i] * coef[i]);
+            let col = self.trace(p + side * eps, dir, depth + 1, w, c, media);
+            for i in 0..3 {
+                color[i] += coef[i] * col[i];
+            }
+        };
+        if sheet {
+            // Thin: F from the lower index to the higher, per channel of a triple; the
+            // transmitted ray goes on undeviated in the same medium, not split.
+            let f_of = |c: Option<usize>| {
+                let (a, b) = (medium(media, c), m.ior.at(c));
+                let (lo, hi) = if a <= b { (a, b) } else { (b, a) };
+                let sin_t = lo / hi * (1.0 - cos_i * cos_i).max(0.0).sqrt();
+                fresnel(cos_i, (1.0 - sin_t * sin_t).sqrt(), lo, hi)
+            };
+            let f: Rgb = match channel {
+                None if m.ior.splits() => [0, 1, 2].map(|c| f_of(Some(c))),
+                c => [f_of(c); 3],
+            };
+            let trans = if m.fresnel {
+                refl = f.map(|x| x * total);
+                (m.kt > 0.0).then(|| f.map(|x| total * (1.0 - x)))
+            } else {
+                (m.kt > 0.0).then_some([m.kt; 3])
+            };
+            if let Some(mut t) = trans {
+                if let Some(c) = channel {
+                    t = mask(Some(c), t[c]);
+                }
+                spawn(&mut color, t, d, channel, media);
+            }
+        } else {
+            if m.fresnel && m.kt == 0.0 {
+                let mut f = [0.0; 3];
+                for &c in &subs {
+                    let (n1, n2) = iors(c);
+                    let r = match refract(d, n, n1, n2) {
+                        Some((_, cos_t)) => fresnel(cos_i, cos_t, n1, n2),
+                        None => 1.0,
+                    };
+                    add(&mut f, mask(c, r));
+                }
+                refl = f.map(|x| x * m.ks);
+            }
+            if m.kt > 0.0 {
+                for &c in &subs {
+                    let (n1, n2) = iors(c);
+                    match refract(d, n, n1, n2) {
+                        None => add(&mut refl, mask(c, if m.fresnel { total } else { m.kt })),
+                        Some((t, cos_t)) => {
+                            let kt = if m.fresnel {
+                                let f = fresnel(cos_i, cos_t, n1, n2);
+                                add(&mut refl, mask(c, total * f));
+                                total * (1.0 - f)
+                            } else {
+                                m.kt
+                            };
+                            spawn(&mut color, mask(c, kt), t, c, &after);
+                        }
+                    }
+                }
+            }
+        }
+        if refl != [0.0; 3] {
+            if let Some(c) = channel {
+                refl = mask(Some(c), refl[c]);
+            }
+            spawn(&mut color, refl, reflect(d, n).normalize(), channel, media);
+        }
+        if std::env::var_os("REF_DEBUG").is_some() {
+            eprintln!(
+                "{:w$}depth {depth} -> {color:?} (refl coef {refl:?})",
+                "",
+                w = 2 * depth as usize
+            );
+        }
+        color
+    }
+
+    /// Shadow feeler from `o` towards unit `to` over (0, dist): 0 past an opaque object,
+    /// else the product of transmission × colour of each transparent object it crosses.
+    fn transmittance(&self, o: DVec3, to: DVec3, dist: f64) -> Rgb {
+        let mut vis = [1.0; 3];
+        for obj in &self.objects {
+            if let Some((t, _, _)) = intersect(&obj.shape, o, to)
+                && t < dist
+            {
+                let m = &self.materials[obj.material];
+                if m.kt == 0.0 {
+                    return [0.0; 3];
+                }
+                for (v, c) in vis.iter_mut().zip(m.color) {
+                    *v *= m.kt * c;
+                }
+            }
+        }
+        vis
+    }
+}
+
+fn shape(o: &Value) -> (Shape, bool) {
+    match o["type"].as_str().unwrap() {
+        "sphere" => (Shape::Sphere(v3(&o["center"]), num(o, "radius", 1.0)), true),
+        "plane" => {
+            let n = v3(&o["normal"]);
+            let len = n.length();
+            (Shape::Plane(n / len, num(o, "offset", 0.0) / len), true)
+        }
+        "quadric" => {
+            let k: Vec<f64> = o["coefficients"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .map(|x| x.as_f64().unwrap())
+                .collect();
+            let b = &o["bounds"];
+            (
+                Shape::Quadric(k.try_into().unwrap(), v3(&b["min"]), v3(&b["max"])),
+                true,
+            )
+        }
+        "polyhedron" => {
+            let planes = o["planes"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .map(|h| {
+                    let n = v3(&h["normal"]);
+                    let len = n.length();
+                    (n / len, num(h, "offset", -1.0) / len)
+                })
+                .collect();
+            (Shape::Convex(planes), true)
+        }
+        "box" => {
+            let (lo, hi) = (v3(&o["min"]), v3(&o["max"]));
+            let mut planes = Vec::new();
+            for i in 0..3 {
+                let mut n = DVec3::ZERO;
+                n[i] = 1.0;
+                planes.push((n, -hi[i]));
+                planes.push((-n, lo[i]));
+            }
+            (Shape::Convex(planes), true)
+        }
+        "polygon" => {
+            let v: Vec<DVec3> = o["vertices"].as_array().unwrap().iter().map(v3).collect();
+            // Newell's normal.
+            let mut n = DVec3::ZERO;
+            for i in 0..v.len() {
+                let (a, b) = (v[i], v[(i + 1) % v.len()]);
+                n += DVec3::new(
+                    (a.y - b.y) * (a.z + b.z),
+                    (a.z - b.z) * (a.x + b.x),
+                    (a.x - b.x) * (a.y + b.y),
+                );
+            }
+            (Shape::Polygon(v, n.normalize()), false)
+        }
+        "triangle" => {
+            let v: Vec<DVec3> = o["vertices"].as_array().unwrap().iter().map(v3).collect();
+            (Shape::Triangles(vec![[v[0], v[1], v[2]]], None), false)
+        }
+        _ => {
+            let pos: Vec<DVec3> = o["positions"].as_array().unwrap().iter().map(v3).collect();
+            let tris: Vec<[usize; 3]> = o["triangles"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .map(|t| [0, 1, 2].map(|i| t[i].as_u64().unwrap() as usize))
+                .collect();
+            let mut edges = std::collections::HashMap::new();
+            for t in &tris {
+                for (a, b) in [(t[0], t[1]), (t[1], t[2]), (t[2], t[0])] {
+                    *edges.entry((a.min(b), a.max(b))).or_insert(0) += 1;
+                }
+            }
+            let closed = edges.values().all(|&n| n == 2);
+            let normals = o.get("normals").filter(|n| !n.is_null()).map(|n| {
+                // Directions: each made unit, then interpolated.
+                let ns: Vec<DVec3> = n
+                    .as_array()
+                    .unwrap()
+                    .iter()
+                    .map(|v| v3(v).normalize())
+                    .collect();
+                tris.iter().map(|t| t.map(|k| ns[k])).collect()
+            });
+            (
+                Shape::Triangles(tris.iter().map(|t| t.map(|k| pos[k])).collect(), normals),
+                closed,
+            )
+        }
+    }
+}
+
+/// The nearest t > 0 where the ray meets the shape, with the outward geometric and shading
+/// normals there.
+fn intersect(s: &Shape, o: DVec3, d: DVec3) -> Option<(f64, DVec3, DVec3)> {
+    match s {
+        Shape::Sphere(c, r) => {
+            let oc = o - *c;
+            let b = oc.dot(d);
+            let disc = b * b - (oc.dot(oc) - r * r);
+            if disc < 0.0 {
+                return None;
+            }
+            let sq = disc.sqrt();
+            let t = [-b - sq, -b + sq].into_iter().find(|&t| t > 0.0)?;
+            let n = (o + t * d - *c).normalize();
+            Some((t, n, n))
+        }
+        Shape::Plane(n, k) => {
+            let t = -(o.dot(*n) + k) / d.dot(*n);
+            (t > 0.0 && t.is_finite()).then_some((t, *n, *n))
+        }
+        Shape::Quadric(k, lo, hi) => {
+            let q = |p: DVec3| {
+                k[0] * p.x * p.x
+                    + k[1] * p.y * p.y
+                    + k[2] * p.z * p.z
+                    + k[3] * p.x * p.y
+                    + k[4] * p.x * p.z
+                    + k[5] * p.y * p.z
+                    + k[6] * p.x
+                    + k[7] * p.y
+                    + k[8] * p.z
+                    + k[9]
+            };
+            // Q(o + t d) = a t² + b t + c, from three values of the polynomial.
+            let c = q(o);
+            let q1 = q(o + d);
+            let qm = q(o - d);
+            let a = (q1 + qm) / 2.0 - c;
+            let b = (q1 - qm) / 2.0;
+            let roots: Vec<f64> = if a == 0.0 {
+                vec![-c / b]
+            } else {
+                let disc = b * b - 4.0 * a * c;
+                if disc < 0.0 {
+                    return None;
+                }
+                let sq = disc.sqrt();
+                let mut v = vec![(-b - sq) / (2.0 * a), (-b + sq) / (2.0 * a)];
+                v.sort_by(f64::total_cmp);
+                v
+            };
+            let t = roots.into_iter().find(|&t| {
+                let p = o + t * d;
+                t > 0.0 && (0..3).all(|i| p[i] >= lo[i] && p[i] <= hi[i])
+            })?;
+            let p = o + t * d;
+            let g = DVec3::new(
+                2.0 * k[0] * p.x + k[3] * p.y + k[4] * p.z + k[6],
+                2.0 * k[1] * p.y + k[3] * p.x + k[5] * p.z + k[7],
+                2.0 * k[2] * p.z + k[4] * p.x + k[5] * p.y + k[8],
+            )
+            .normalize();
+            Some((t, g, g))
+        }
+        Shape::Convex(planes) => {
+            let (mut t0, mut t1) = (f64::NEG_INFINITY, f64::INFINITY);
+            let (mut n0, mut n1) = (DVec3::ZERO, DVec3::ZERO);
+            for &(n, k) in planes {
+                let den = n.dot(d);
+                let dist = n.dot(o) + k;
+                if den == 0.0 {
+                    if dist > 0.0 {
+                        return None;
+                    }
+                    continue;
+                }
+                let t = -dist / den;
+                if den < 0.0 {
+                    if t > t0 {
+                        (t0, n0) = (t, n);
+                    }
+                } else if t < t1 {
+                    (t1, n1) = (t, n);
+                }
+            }
+            if t0 > t1 {
+                return None;
+            }
+            if t0 > 0.0 {
+                Some((t0, n0, n0))
+            } else if t1 > 0.0 {
+                Some((t1, n1, n1))
+            } else {
+                None
+            }
+        }
+        Shape::Polygon(v, n) => {
+            let t = -(o - v[0]).dot(*n) / d.dot(*n);
+            if !(t > 0.0 && t.is_finite()) {
+                return None;
+            }
+            let p = o + t * d;
+            // Even-odd rule in the plane of the two axes the normal is least along.
+            let a = n.abs();
+            let (i, j) = if a.x >= a.y && a.x >= a.z {
+                (1, 2)
+            } else if a.y >= a.z {
+                (2, 0)
+            } else {
+                (0, 1)
+            };
+            let mut inside = false;
+            for k in 0..v.len() {
+                let (p1, p2) = (v[k], v[(k + 1) % v.len()]);
+                if (p1[j] > p[j]) != (p2[j] > p[j]) {
+                    let x = p1[i] + (p[j] - p1[j]) / (p2[j] - p1[j]) * (p2[i] - p1[i]);
+                    if p[i] < x {
+                        inside = !inside;
+                    }
+                }
+            }
+            inside.then_some((t, *n, *n))
+        }
+        Shape::Triangles(tris, normals) => {
+            let mut best: Option<(f64, DVec3, DVec3)> = None;
+            for (k, [a, b, c]) in tris.iter().enumerate() {
+                // Möller–Trumbore.
+                let (e1, e2) = (*b - *a, *c - *a);
+                let pv = d.cross(e2);
+                let det = e1.dot(pv);
+                if det == 0.0 {
+                    continue;
+                }
+                let tv = o - *a;
+                let u = tv.dot(pv) / det;
+                let qv = tv.cross(e1);
+                let v = d.dot(qv) / det;
+                let t = e2.dot(qv) / det;
+                if u < 0.0 || v < 0.0 || u + v > 1.0 || t <= 0.0 {
+                    continue;
+                }
+                if best.as_ref().is_some_and(|h| h.0 <= t) {
+                    continue;
+                }
+                let mut ng = e1.cross(e2).normalize();
+                let ns = match normals {
+                    Some(ns) => {
+                        let [na, nb, nc] = ns[k];
+                        let s = (na * (1.0 - u - v) + nb * u + nc * v).normalize();
+                        // The vertex normals say which side is out.
+                        if s.dot(ng) < 0.0 {
+                            ng = -ng;
+                        }
+                        s
+                    }
+                    None => ng,
+                };
+                best = Some((t, ng, ns));
+            }
+            best
+        }
+    }
+}
