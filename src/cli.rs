@@ -240,8 +240,12 @@ pub fn bench_error_command(
     let svg = out_dir.join("error.svg");
     error::plot(&runs, &svg).map_err(CliError::Other)?;
     println!(
-        "Reference: uniform {} samples per pixel (stratified), min_weight 0, max_depth >= 10; images {}x{}.\n",
-        opts.reference_samples, opts.width, opts.height
+        "Reference: uniform {} samples per pixel (stratified), min_weight 0, max_depth >= 10; images {}x{}.\n\
+         The spectral scene: the same 4 samples per pixel as each run, {} wavelengths.\n",
+        opts.reference_samples,
+        opts.width,
+        opts.height,
+        error::REFERENCE_WAVELENGTHS
     );
     println!("{}", error::adaptive_verdict(&runs));
     println!("{}", error::table(&runs));

@@ -56,10 +56,12 @@ enum Command {
         /// Uniform samples per pixel of the reference images.
         #[arg(long, default_value_t = 256)]
         reference_samples: u32,
-        /// Only these scenes (comma-separated: whitted, dispersion, mesh, quadrics, sphereflake-4).
+        /// Only these scenes (comma-separated: whitted, dispersion, mesh, quadrics, spectral,
+        /// sphereflake-4).
         #[arg(long, value_delimiter = ',')]
         scenes: Vec<String>,
-        /// Only these setting families (comma-separated: uniform, adaptive, min_weight, max_depth).
+        /// Only these setting families (comma-separated: uniform, adaptive, min_weight, max_depth,
+        /// wavelengths).
         #[arg(long, value_delimiter = ',')]
         families: Vec<String>,
         /// Keeps reference images between runs; they are most of the run time.

@@ -39,7 +39,7 @@ pub struct ErrorRun {
 
 fn scenes(opts: &ErrorOptions) -> Vec<(String, SceneDesc)> {
     let mut out = Vec::new();
-    for name in ["whitted", "dispersion", "mesh", "quadrics"] {
+    for name in ["whitted", "dispersion", "mesh", "quadrics", "spectral"] {
         let path = format!("scenes/{name}.json");
         if let Ok(text) = std::fs::read_to_string(&path)
             && let Ok(d) = serde_json::from_str::<SceneDesc>(&text)
@@ -58,6 +58,18 @@ fn scenes(opts: &ErrorOptions) -> Vec<(String, SceneDesc)> {
         d.render.samples = 1;
     }
     out
+}
+
+/// Pixel samples of the `wavelengths` family and of its reference.
+const SPECTRAL_SAMPLES: u32 = 4;
+/// Wavelengths per sample of the spectral reference.
+pub const REFERENCE_WAVELENGTHS: u32 = 256;
+
+/// The spectral scene is measured for its wavelengths alone: against a reference with the
+/// very same pixel samples (same seed, same positions) and 256 wavelengths, so the error left
+/// is the spectral sampling's. Every other family runs on the other scenes.
+fn spectral(name: &str) -> bool {
+    name == "spectral"
 }
 
 /// One rung of a ladder: (family, label, edit of the scene's render settings).
@@ -117,6 +129,17 @@ fn ladder() -> Vec<Rung> {
             }),
         ));
     }
+    // Spectral sampling alone: the same pixel samples as the reference, fewer wavelengths.
+    for n in [1u32, 2, 4, 8, 16, 32, 64] {
+        v.push((
+            "wavelengths",
+            format!("wavelengths {n}, samples {SPECTRAL_SAMPLES}"),
+            Box::new(move |d| {
+                d.render.samples = SPECTRAL_SAMPLES;
+                d.render.wavelengths = n;
+            }),
+        ));
+    }
     for depth in 1..=10u32 {
         v.push((
             "max_depth",
@@ -153,11 +176,16 @@ pub fn run(opts: &ErrorOptions) -> Vec<ErrorRun> {
     let (w, h) = (opts.width as usize, opts.height as usize);
     for (name, base) in scenes(opts) {
         let mut reference = base.clone();
-        reference.render.samples = opts.reference_samples;
-        reference.render.min_weight = 0.0;
-        reference.render.max_depth = reference.render.max_depth.max(10);
-        // Independent samples: the same seed would share its first samples with the ladder.
-        reference.render.seed ^= 0x5EED_5EED;
+        if spectral(&name) {
+            reference.render.samples = SPECTRAL_SAMPLES;
+            reference.render.wavelengths = REFERENCE_WAVELENGTHS;
+        } else {
+            reference.render.samples = opts.reference_samples;
+            reference.render.min_weight = 0.0;
+            reference.render.max_depth = reference.render.max_depth.max(10);
+            // Independent samples: the same seed would share its first samples with the ladder.
+            reference.render.seed ^= 0x5EED_5EED;
+        }
         let Some(ref_pixels) = reference_image(&reference, opts.cache.as_deref()) else {
             continue;
         };
@@ -165,6 +193,9 @@ pub fn run(opts: &ErrorOptions) -> Vec<ErrorRun> {
         let mut descs = Vec::new();
         for (family, setting, edit) in ladder() {
             if !opts.families.is_empty() && !opts.families.iter().any(|f| f == family) {
+                continue;
+            }
+            if spectral(&name) != (family == "wavelengths") {
                 continue;
             }
             let mut d = base.clone();
@@ -397,6 +428,7 @@ pub fn plot(runs: &[ErrorRun], path: &std::path::Path) -> Result<(), String> {
         "uniform" => RGBColor(31, 119, 180),
         "adaptive" => RGBColor(214, 39, 40),
         "min_weight" => RGBColor(44, 160, 44),
+        "wavelengths" => RGBColor(255, 127, 14),
         _ => RGBColor(148, 103, 189),
     };
     for (panel, name) in panels.iter().zip(names) {
@@ -431,7 +463,13 @@ pub fn plot(runs: &[ErrorRun], path: &std::path::Path) -> Result<(), String> {
             .y_label_formatter(&|v| format!("{v:.4}"))
             .draw()
             .map_err(|e| e.to_string())?;
-        for family in ["uniform", "adaptive", "min_weight", "max_depth"] {
+        for family in [
+            "uniform",
+            "adaptive",
+            "min_weight",
+            "max_depth",
+            "wavelengths",
+        ] {
             let c = colour(family);
             chart
                 .draw_series(
