@@ -15,5 +15,5 @@ pub use image::{
 };
 pub use record::{NoRecord, Node, RayTree, Recorder};
 pub use stats::Stats;
-pub use tracer::{RayState, Tracer};
+pub use tracer::{RayState, Tracer, wavelength_jitter};
 pub use world::World;

@@ -50,6 +50,12 @@ impl RayState {
     }
 }
 
+/// Where in its stratum of 380–780 nm each wavelength of the sample at film position (px, py)
+/// lies, in [0, 1): a function of the seed and the sample's position only, like the position.
+pub fn wavelength_jitter(seed: u64, px: f64, py: f64) -> f64 {
+    Rng::for_sample(seed, px, py).next_f64()
+}
+
 /// Where a ray met a surface, as the shading steps see it.
 #[derive(Clone, Copy, Debug)]
 pub(super) struct Site {
@@ -114,8 +120,7 @@ impl<'w> Tracer<'w> {
             return Rgb::BLACK;
         }
         if self.world.features.spectral {
-            // A function of the seed and the sample's position only, like the position.
-            self.wavelength_jitter = Rng::for_sample(self.world.settings.seed, px, py).next_f64();
+            self.wavelength_jitter = wavelength_jitter(self.world.settings.seed, px, py);
         }
         let ray = self.world.camera.ray(px, py);
         self.trace(&ray, RayState::primary(), rec)

@@ -1,6 +1,7 @@
 //! Seeded random scenes: every object type, every kind of material, checker textures on
 //! cell boundaries and off them, one to three lights of both kinds, depths 1 to 6, ior
-//! triples. Small images (the test compares every pixel).
+//! triples and spectral (Cauchy, Sellmeier) materials at 1, 3 or 8 wavelengths. Small images
+//! (the test compares every pixel).
 
 use serde_json::{Value, json};
 
@@ -53,7 +54,7 @@ pub const WIDTH: u32 = 32;
 pub const HEIGHT: u32 = 24;
 
 fn material(r: &mut Rng) -> Value {
-    let kind = r.int(0, 6);
+    let kind = r.int(0, 7);
     let mut m = match kind {
         // matte
         0 => {
@@ -77,12 +78,27 @@ fn material(r: &mut Rng) -> Value {
                    "shininess": 100, "transmission": r.f(0.7, 0.95), "ior": [n, n + d1, n + d1 + d2],
                    "fresnel": r.chance(0.5)})
         }
+        // spectral glass: Cauchy or Sellmeier
+        6 => {
+            let ior = if r.chance(0.5) {
+                json!({"cauchy": [r.f(1.3, 1.7), r.f(0.002, 0.03)]})
+            } else {
+                json!({"sellmeier": {"b": [r.f(0.5, 1.8), r.f(0.1, 0.4), r.f(0.5, 1.5)],
+                                     "c": [r.f(0.0, 0.02), r.f(0.02, 0.07), r.f(90.0, 160.0)]}})
+            };
+            json!({"color": r.color(0.8, 1.0), "ambient": 0.0, "diffuse": r.f(0.0, 0.05), "specular": r.f(0.02, 0.2),
+                   "shininess": 100, "transmission": r.f(0.6, 0.95), "ior": ior, "fresnel": r.chance(0.5)})
+        }
         // opaque Fresnel
         _ => json!({"color": r.color(0.3, 1.0), "ambient": r.f(0.0, 0.2), "diffuse": r.f(0.0, 0.4),
                     "specular": r.f(0.4, 0.95), "shininess": r.f(10.0, 200.0), "ior": r.f(1.2, 2.6),
                     "fresnel": true}),
     };
-    if kind != 3 && kind != 4 && r.chance(0.35) {
+    if kind == 5 && r.chance(0.3) {
+        // An opaque Fresnel surface with a spectral index: F summed over the wavelengths.
+        m["ior"] = json!({"cauchy": [r.f(1.3, 2.0), r.f(0.002, 0.03)]});
+    }
+    if !matches!(kind, 3 | 4 | 6) && r.chance(0.35) {
         m["texture"] = json!({"type": "checker", "size": r.pick(&[0.25, 0.5, 1.0, 2.0, 3.0]),
                               "colors": [r.color(0.0, 1.0), r.color(0.0, 1.0)]});
     }
@@ -324,7 +340,8 @@ pub fn scene(seed: u64) -> Value {
         "camera": {"eye": [dist * ang.cos(), r.f(1.0, 4.0), dist * ang.sin()],
                    "look_at": [r.f(-0.3, 0.3), r.f(0.3, 0.9), r.f(-0.3, 0.3)], "up": [0, 1, 0],
                    "fov_y": r.f(35.0, 55.0), "width": WIDTH, "height": HEIGHT},
-        "render": {"max_depth": r.int(1, 7), "min_weight": r.pick(&[0.0, 0.001, 0.01, 0.03]), "samples": 1},
+        "render": {"max_depth": r.int(1, 7), "min_weight": r.pick(&[0.0, 0.001, 0.01, 0.03]), "samples": 1,
+                   "wavelengths": r.pick(&[1, 3, 8]), "seed": r.int(0, 1000)},
         "background": r.color(0.0, 0.6),
         "ambient": r.color(0.0, 0.3),
         "lights": lights,

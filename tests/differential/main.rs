@@ -59,10 +59,12 @@ fn compare(name: &str, scene: &Value) -> Outcome {
             if diff <= TOLERANCE {
                 continue;
             }
+            // Nudged, with the centre's wavelengths (the jitter is a function of position).
+            let xi = raytree::render::wavelength_jitter(reference.seed, px, py);
             let jump = [(NUDGE, 0.0), (-NUDGE, 0.0), (0.0, NUDGE), (0.0, -NUDGE)]
                 .iter()
                 .map(|(dx, dy)| {
-                    let near = reference.sample(px + dx, py + dy);
+                    let near = reference.sample_with(px + dx, py + dy, xi);
                     (0..3)
                         .map(|c| (near[c] - want[c]).abs() / want[c].abs().max(1.0))
                         .fold(0.0, f64::max)
@@ -169,6 +171,8 @@ fn the_generator_covers_every_object_and_material_kind() {
             let num = |k: &str| m.get(k).and_then(Value::as_f64).unwrap_or(0.0);
             let fresnel = m.get("fresnel").and_then(Value::as_bool).unwrap_or(false);
             kinds.insert(match () {
+                _ if m["ior"].is_object() && num("transmission") > 0.0 => "spectral",
+                _ if m["ior"].is_object() => "spectral opaque fresnel",
                 _ if m["ior"].is_array() => "dispersive",
                 _ if num("transmission") > 0.0 && fresnel => "fresnel glass",
                 _ if num("transmission") > 0.0 => "glass",
@@ -203,6 +207,8 @@ fn the_generator_covers_every_object_and_material_kind() {
         "glass",
         "fresnel glass",
         "dispersive",
+        "spectral",
+        "spectral opaque fresnel",
         "opaque fresnel",
         "textured",
     ] {

@@ -4,7 +4,8 @@
 //! relative epsilon (not the error bounds of the real tracer), uses the textbook formulas
 //! (Möller–Trumbore triangles, the plain quadratic for spheres and quadrics, slab clipping
 //! for convex solids), and traces one ray per pixel through its centre. It shares no code
-//! with the renderer under test beyond glam's vector type.
+//! with the renderer under test beyond glam's vector type and two inputs: the CIE 1931 table
+//! (standard data) and each sample's wavelength jitter (a random number, like a position).
 //!
 //! Where the contract leaves a choice to the implementation, the choice it follows is the
 //! one the project documents in docs/scenes.md: a closed mesh with vertex normals takes its
@@ -64,18 +65,95 @@ fn fresnel(cos_i: f64, cos_t: f64, n1: f64, n2: f64) -> f64 {
 enum Ior {
     One(f64),
     Three([f64; 3]),
+    /// n = A + B/λ², λ in µm.
+    Cauchy(f64, f64),
+    /// n² = 1 + Σ bᵢλ²/(λ² − cᵢ), λ in µm.
+    Sellmeier([f64; 3], [f64; 3]),
 }
 
+/// What part of the light a ray carries: a channel of a triple's split, a wavelength of a
+/// spectral split, both, or neither.
+#[derive(Clone, Copy, PartialEq)]
+struct Band {
+    channel: Option<usize>,
+    lambda: Option<f64>,
+}
+
+const ALL: Band = Band {
+    channel: None,
+    lambda: None,
+};
+
 impl Ior {
-    fn at(self, channel: Option<usize>) -> f64 {
+    fn at(self, b: Band) -> f64 {
         match self {
             Ior::One(v) => v,
-            Ior::Three(v) => v[channel.unwrap_or(0)],
+            Ior::Three(v) => match (b.channel, b.lambda) {
+                (Some(c), _) => v[c],
+                // A wavelength takes the channel it is strongest in.
+                (None, Some(l)) => {
+                    let c = rgb_of(l);
+                    v[if c[0] >= c[1] && c[0] >= c[2] {
+                        0
+                    } else if c[1] >= c[2] {
+                        1
+                    } else {
+                        2
+                    }]
+                }
+                (None, None) => v[0],
+            },
+            Ior::Cauchy(a, bb) => {
+                let l = b.lambda.unwrap_or(587.5618) / 1000.0;
+                a + bb / (l * l)
+            }
+            Ior::Sellmeier(bs, cs) => {
+                let l = b.lambda.unwrap_or(587.5618) / 1000.0;
+                let l2 = l * l;
+                (1.0 + (0..3).map(|i| bs[i] * l2 / (l2 - cs[i])).sum::<f64>()).sqrt()
+            }
         }
     }
     fn splits(self) -> bool {
         matches!(self, Ior::Three(v) if v[0] != v[1] || v[1] != v[2])
     }
+    fn spectral(self) -> bool {
+        matches!(self, Ior::Cauchy(..) | Ior::Sellmeier(..))
+    }
+}
+
+/// XYZ to linear sRGB, IEC 61966-2-1.
+const XYZ_TO_SRGB: [[f64; 3]; 3] = [
+    [3.2406, -1.5372, -0.4986],
+    [-0.9689, 1.8758, 0.0415],
+    [0.0557, -0.2040, 1.0570],
+];
+
+fn srgb_of_xyz(x: [f64; 3]) -> [f64; 3] {
+    XYZ_TO_SRGB.map(|r| r[0] * x[0] + r[1] * x[1] + r[2] * x[2])
+}
+
+/// The linear sRGB of unit power at λ nm, equal energy white. The CIE 1931 observer is the
+/// standard's table (the library's copy of it: data, not the renderer's logic); the
+/// normalisation is computed here, by Simpson's rule on each 5 nm step (exact for the
+/// table's linear interpolation).
+fn rgb_of(lambda: f64) -> Rgb {
+    use std::sync::OnceLock;
+    static WHITE: OnceLock<Rgb> = OnceLock::new();
+    let white = WHITE.get_or_init(|| {
+        let f = |l: f64| srgb_of_xyz(raytree::material::spectrum::cie_xyz(l));
+        let mut sum = [0.0; 3];
+        for k in 0..80 {
+            let a = 380.0 + 5.0 * k as f64;
+            let (fa, fm, fb) = (f(a), f(a + 2.5), f(a + 5.0));
+            for c in 0..3 {
+                sum[c] += (fa[c] + 4.0 * fm[c] + fb[c]) / 6.0 * 5.0;
+            }
+        }
+        sum.map(|s| s / 400.0)
+    });
+    let c = srgb_of_xyz(raytree::material::spectrum::cie_xyz(lambda));
+    [0, 1, 2].map(|i| c[i] / white[i])
 }
 
 struct Material {
@@ -124,6 +202,8 @@ pub struct Reference {
     height: f64,
     max_depth: u32,
     min_weight: f64,
+    pub seed: u64,
+    wavelengths: usize,
     background: Rgb,
     ambient: Rgb,
     lights: Vec<Light>,
@@ -154,6 +234,10 @@ impl Reference {
             let ior = match &m.get("ior") {
                 None => Ior::One(1.5),
                 Some(Value::Array(_)) => Ior::Three(rgb(&m["ior"])),
+                Some(Value::Object(f)) => match f.get("cauchy") {
+                    Some(c) => Ior::Cauchy(c[0].as_f64().unwrap(), c[1].as_f64().unwrap()),
+                    None => Ior::Sellmeier(rgb(&f["sellmeier"]["b"]), rgb(&f["sellmeier"]["c"])),
+                },
                 Some(v) => Ior::One(v.as_f64().unwrap()),
             };
             let checker = m.get("texture").filter(|t| !t.is_null()).map(|t| {
@@ -222,6 +306,11 @@ impl Reference {
             height: num(cam, "height", 480.0),
             max_depth: render.get("max_depth").and_then(Value::as_u64).unwrap_or(5) as u32,
             min_weight: num(render, "min_weight", 0.001),
+            seed: render.get("seed").and_then(Value::as_u64).unwrap_or(0),
+            wavelengths: render
+                .get("wavelengths")
+                .and_then(Value::as_u64)
+                .unwrap_or(16) as usize,
             background: s.get("background").map_or([0.0; 3], rgb),
             ambient: s.get("ambient").map_or([0.1; 3], rgb),
             lights,
@@ -232,12 +321,22 @@ impl Reference {
 
     /// The colour of the ray through film position (px, py).
     pub fn sample(&self, px: f64, py: f64) -> Rgb {
+        // The sample's wavelength jitter is an input, like its position.
+        self.sample_with(
+            px,
+            py,
+            raytree::render::wavelength_jitter(self.seed, px, py),
+        )
+    }
+
+    /// `sample` with the wavelength jitter given: the same wavelengths at a nudged position.
+    pub fn sample_with(&self, px: f64, py: f64, xi: f64) -> Rgb {
         let a = self.width / self.height;
         let d = (self.f
             + (2.0 * px / self.width - 1.0) * a * self.tan * self.r
             + (1.0 - 2.0 * py / self.height) * self.tan * self.u)
             .normalize();
-        self.trace(self.eye, d, 0, [1.0; 3], None, &[])
+        self.trace(self.eye, d, 0, [1.0; 3], ALL, &[], xi)
     }
 
     fn closest(&self, o: DVec3, d: DVec3) -> Option<Hit> {
@@ -257,15 +356,18 @@ impl Reference {
         best
     }
 
+    #[allow(clippy::too_many_arguments)]
     fn trace(
         &self,
         o: DVec3,
         d: DVec3,
         depth: u32,
         weight: Rgb,
-        channel: Option<usize>,
+        band: Band,
         media: &[usize],
+        xi: f64,
     ) -> Rgb {
+        let channel = band.channel;
         if depth > self.max_depth {
             return self.background;
         }
@@ -364,9 +466,8 @@ impl Reference {
         }
 
         // The recursive rays.
-        let medium = |media: &[usize], c: Option<usize>| {
-            media.last().map_or(1.0, |&k| self.materials[k].ior.at(c))
-        };
+        let medium =
+            |media: &[usize], b: Band| media.last().map_or(1.0, |&k| self.materials[k].ior.at(b));
         let after: Vec<usize> = if sheet {
             media.to_vec()
         } else if inside {
@@ -380,37 +481,65 @@ impl Reference {
             v.push(obj.material);
             v
         };
-        let iors = |c: Option<usize>| {
+        let iors = |b: Band| {
             if inside {
-                (m.ior.at(c), medium(&after, c))
+                (m.ior.at(b), medium(&after, b))
             } else {
-                (medium(media, c), m.ior.at(c))
+                (medium(media, b), m.ior.at(b))
             }
         };
-        // The channels a refraction carries: one ray per channel of a splitting triple.
-        let subs: Vec<Option<usize>> = if channel.is_none() && m.ior.splits() {
-            vec![Some(0), Some(1), Some(2)]
-        } else {
-            vec![channel]
-        };
-        let mask = |c: Option<usize>, k: f64| -> Rgb {
+        let mask = |c: Option<usize>, v: Rgb| -> Rgb {
             match c {
                 Some(c) => {
-                    let mut v = [0.0; 3];
-                    v[c] = k;
-                    v
+                    let mut o = [0.0; 3];
+                    o[c] = v[c];
+                    o
                 }
-                None => [k; 3],
+                None => v,
             }
         };
+        // The rays a refraction makes, with their share of the light: one per wavelength
+        // stratum for a spectral material met without a wavelength, one per channel of a
+        // splitting triple met with all channels, else the ray itself.
+        let subs: Vec<(Band, Rgb)> = if band.lambda.is_none() && m.ior.spectral() {
+            let n = self.wavelengths;
+            (0..n)
+                .map(|i| {
+                    let l = 380.0 + 400.0 * (i as f64 + xi) / n as f64;
+                    let w = rgb_of(l).map(|x| x / n as f64);
+                    (
+                        Band {
+                            channel,
+                            lambda: Some(l),
+                        },
+                        mask(channel, w),
+                    )
+                })
+                .collect()
+        } else if band == ALL && m.ior.splits() {
+            (0..3)
+                .map(|c| {
+                    (
+                        Band {
+                            channel: Some(c),
+                            lambda: None,
+                        },
+                        mask(Some(c), [1.0; 3]),
+                    )
+                })
+                .collect()
+        } else {
+            vec![(band, mask(channel, [1.0; 3]))]
+        };
+        let share = |w: Rgb, k: f64| w.map(|x| x * k);
         // The normal of the recursive rays (the contract's "Shading normals").
         let mut n = ns;
         if ns != ng {
             if reflect(d, ns).dot(ng) <= 0.0 {
                 n = ng;
             } else if m.kt > 0.0 && !sheet {
-                for &c in &subs {
-                    let (n1, n2) = iors(c);
+                for &(b, _) in &subs {
+                    let (n1, n2) = iors(b);
                     if let Some((t, _)) = refract(d, ns, n1, n2)
                         && t.dot(ng) >= 0.0
                     {
@@ -427,10 +556,10 @@ impl Reference {
                 acc[i] += v[i];
             }
         };
-        let spawn = |color: &mut Rgb, coef: Rgb, dir: DVec3, c: Option<usize>, media: &[usize]| {
+        let spawn = |color: &mut Rgb, coef: Rgb, dir: DVec3, b: Band, media: &[usize]| {
             let side = if dir.dot(ng) > 0.0 { ng } else { -ng };
             let w = [0, 1, 2].map(|i| weight[i] * coef[i]);
-            let col = self.trace(p + side * eps, dir, depth + 1, w, c, media);
+            let col = self.trace(p + side * eps, dir, depth + 1, w, b, media, xi);
             for i in 0..3 {
                 color[i] += coef[i] * col[i];
             }
@@ -438,65 +567,61 @@ impl Reference {
         if sheet {
             // Thin: F from the lower index to the higher, per channel of a triple; the
             // transmitted ray goes on undeviated in the same medium, not split.
-            let f_of = |c: Option<usize>| {
-                let (a, b) = (medium(media, c), m.ior.at(c));
+            let f_of = |bd: Band| {
+                let (a, b) = (medium(media, bd), m.ior.at(bd));
                 let (lo, hi) = if a <= b { (a, b) } else { (b, a) };
                 let sin_t = lo / hi * (1.0 - cos_i * cos_i).max(0.0).sqrt();
                 fresnel(cos_i, (1.0 - sin_t * sin_t).sqrt(), lo, hi)
             };
-            let f: Rgb = match channel {
-                None if m.ior.splits() => [0, 1, 2].map(|c| f_of(Some(c))),
-                c => [f_of(c); 3],
-            };
+            // Per channel (or wavelength) in its share; one undeviated ray.
+            let mut f = [0.0; 3];
+            for &(b, w) in &subs {
+                add(&mut f, share(w, f_of(b)));
+            }
             let trans = if m.fresnel {
                 refl = f.map(|x| x * total);
                 (m.kt > 0.0).then(|| f.map(|x| total * (1.0 - x)))
             } else {
                 (m.kt > 0.0).then_some([m.kt; 3])
             };
-            if let Some(mut t) = trans {
-                if let Some(c) = channel {
-                    t = mask(Some(c), t[c]);
-                }
-                spawn(&mut color, t, d, channel, media);
+            if let Some(t) = trans {
+                spawn(&mut color, mask(channel, t), d, band, media);
             }
         } else {
             if m.fresnel && m.kt == 0.0 {
                 let mut f = [0.0; 3];
-                for &c in &subs {
-                    let (n1, n2) = iors(c);
+                for &(b, w) in &subs {
+                    let (n1, n2) = iors(b);
                     let r = match refract(d, n, n1, n2) {
                         Some((_, cos_t)) => fresnel(cos_i, cos_t, n1, n2),
                         None => 1.0,
                     };
-                    add(&mut f, mask(c, r));
+                    add(&mut f, share(w, r));
                 }
                 refl = f.map(|x| x * m.ks);
             }
             if m.kt > 0.0 {
-                for &c in &subs {
-                    let (n1, n2) = iors(c);
+                for &(b, w) in &subs {
+                    let (n1, n2) = iors(b);
                     match refract(d, n, n1, n2) {
-                        None => add(&mut refl, mask(c, if m.fresnel { total } else { m.kt })),
+                        None => add(&mut refl, share(w, if m.fresnel { total } else { m.kt })),
                         Some((t, cos_t)) => {
                             let kt = if m.fresnel {
                                 let f = fresnel(cos_i, cos_t, n1, n2);
-                                add(&mut refl, mask(c, total * f));
+                                add(&mut refl, share(w, total * f));
                                 total * (1.0 - f)
                             } else {
                                 m.kt
                             };
-                            spawn(&mut color, mask(c, kt), t, c, &after);
+                            spawn(&mut color, share(w, kt), t, b, &after);
                         }
                     }
                 }
             }
         }
         if refl != [0.0; 3] {
-            if let Some(c) = channel {
-                refl = mask(Some(c), refl[c]);
-            }
-            spawn(&mut color, refl, reflect(d, n).normalize(), channel, media);
+            refl = mask(channel, refl);
+            spawn(&mut color, refl, reflect(d, n).normalize(), band, media);
         }
         if std::env::var_os("REF_DEBUG").is_some() {
             eprintln!(
