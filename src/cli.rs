@@ -170,6 +170,25 @@ pub fn bench_command(quick: bool, repeat: u32) -> Result<(), CliError> {
     Ok(())
 }
 
+/// `raytree bench-rays`: ray throughput on a million-triangle mesh, or (`export`) the mesh and
+/// ray sets written to a folder for another ray tracer.
+pub fn bench_rays_command(
+    mesh: crate::bench::rays::BenchMesh,
+    repeat: u32,
+    export: Option<&Path>,
+) -> Result<(), CliError> {
+    match export {
+        Some(dir) => crate::bench::rays::export(mesh, dir).map_err(|source| CliError::Io {
+            path: dir.display().to_string(),
+            source,
+        }),
+        None => {
+            print!("{}", crate::bench::rays::run(mesh, repeat));
+            Ok(())
+        }
+    }
+}
+
 /// `raytree generate`: the sphereflake scene as JSON, and optionally for POV-Ray.
 pub fn generate_command(
     level: u32,

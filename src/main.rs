@@ -41,6 +41,17 @@ enum Command {
         #[arg(long, default_value_t = 3)]
         repeat: u32,
     },
+    /// Ray throughput on a million-triangle mesh (closest hit on camera and random rays, any
+    /// hit on random ones); with --export, write the mesh and rays for another ray tracer.
+    BenchRays {
+        #[arg(long, value_enum, default_value = "sphere")]
+        mesh: raytree::bench::rays::BenchMesh,
+        #[arg(long, default_value_t = 3)]
+        repeat: u32,
+        /// Write positions.f64, triangles.u32 and rays-*.f64 to this folder instead.
+        #[arg(long)]
+        export: Option<PathBuf>,
+    },
     /// Run time against error: setting ladders against a high-sample reference; writes
     /// OUT_DIR/error.csv and OUT_DIR/error.svg and prints the tables.
     BenchError {
@@ -156,6 +167,11 @@ fn main() {
             &out_dir,
         ),
         Some(Command::Bench { quick, repeat }) => raytree::cli::bench_command(quick, repeat),
+        Some(Command::BenchRays {
+            mesh,
+            repeat,
+            export,
+        }) => raytree::cli::bench_rays_command(mesh, repeat, export.as_deref()),
         Some(Command::Generate {
             level,
             width,

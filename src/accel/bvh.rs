@@ -101,7 +101,7 @@ struct Item {
 }
 
 /// A subtree under construction (before flattening).
-enum Build {
+pub(super) enum Build {
     Leaf {
         bounds: Aabb,
         items: Vec<u32>,
@@ -112,22 +112,37 @@ enum Build {
     },
 }
 
+impl Build {
+    pub(super) fn bounds(&self) -> Aabb {
+        match self {
+            Build::Leaf { bounds, .. } | Build::Interior { bounds, .. } => *bounds,
+        }
+    }
+}
+
+/// The binned-SAH binary tree over `bounds` (None when there are none).
+pub(super) fn build_tree(bounds: &[Aabb]) -> Option<Build> {
+    let mut items: Vec<Item> = bounds
+        .iter()
+        .enumerate()
+        .map(|(i, b)| Item {
+            bounds: *b,
+            centroid: b.centroid(),
+            index: i as u32,
+        })
+        .collect();
+    if items.is_empty() {
+        return None;
+    }
+    Some(build_rec(&mut items, 0))
+}
+
 impl Bvh {
     /// Build over `bounds`; returns the tree and the slot order (slot → input index).
     pub fn build(bounds: &[Aabb]) -> (Self, Vec<u32>) {
-        let mut items: Vec<Item> = bounds
-            .iter()
-            .enumerate()
-            .map(|(i, b)| Item {
-                bounds: *b,
-                centroid: b.centroid(),
-                index: i as u32,
-            })
-            .collect();
-        if items.is_empty() {
+        let Some(tree) = build_tree(bounds) else {
             return (Bvh::default(), Vec::new());
-        }
-        let tree = build_rec(&mut items, 0);
+        };
         let mut bvh = Bvh {
             nodes: Vec::with_capacity(2 * bounds.len() / MAX_LEAF + 1),
         };

@@ -1,5 +1,9 @@
-//! Acceleration structure. The BVH sees only primitive bounds and an intersect callback.
+//! Acceleration structure. The BVH sees only primitive bounds and an intersect callback: the
+//! binary binned-SAH tree (`bvh.rs`, the scalar reference) and the 4-wide tree collapsed from
+//! it (`wide.rs`), which the tracer uses.
 
 mod bvh;
+mod wide;
 
 pub use bvh::{Bvh, Visit};
+pub use wide::WideBvh;

@@ -4,6 +4,7 @@
 pub mod error;
 pub mod metrics;
 mod pov;
+pub mod rays;
 mod run;
 mod scenes;
 

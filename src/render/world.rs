@@ -1,7 +1,7 @@
 //! The compiled scene the tracer runs on: plain data, already validated, with unit normals,
 //! material indices and precomputed constants. Built only by `scene::compile`.
 
-use crate::accel::{Bvh, Visit};
+use crate::accel::{Visit, WideBvh};
 use crate::camera::Camera;
 use crate::geometry::{
     AxisBox, LocalHit, Plane, Polygon, Polyhedron, Quadric, Sphere, Surface, intersect_triangle,
@@ -208,6 +208,13 @@ impl PrimRef {
     }
 }
 
+/// Reorder `v` so that element i is the old `v[from[i]]` (`from` is a permutation).
+fn permute<T>(v: &mut Vec<T>, from: &[usize]) {
+    debug_assert_eq!(v.len(), from.len());
+    let mut old: Vec<Option<T>> = std::mem::take(v).into_iter().map(Some).collect();
+    *v = from.iter().filter_map(|&i| old[i].take()).collect();
+}
+
 /// A closest hit: the primitive and what its intersector reported.
 #[derive(Clone, Copy, Debug)]
 pub struct Hit {
@@ -233,7 +240,7 @@ pub struct Geometry {
     pub smooth: Vec<Option<SmoothMesh>>,
     /// Bounded primitives in the BVH's slot order.
     pub prims: Vec<PrimRef>,
-    pub bvh: Bvh,
+    pub bvh: WideBvh,
     /// When false, the BVH is ignored and every primitive is tested (the reference path).
     pub use_bvh: bool,
 }
@@ -254,10 +261,107 @@ impl Geometry {
             prims.extend((0..n).map(|i| PrimRef::new(k, i)));
         }
         let bounds: Vec<Aabb> = prims.iter().map(|&p| self.bounds(p)).collect();
-        let (bvh, order) = Bvh::build(&bounds);
+        let (bvh, order) = WideBvh::build(&bounds);
         self.bvh = bvh;
-        self.prims = order.iter().map(|&i| prims[i as usize]).collect();
+        // Each kind's primitives stored in slot order: a leaf's primitives, and the next
+        // leaf's, are then neighbours in memory (a mesh's vertices too, see `renumber`).
+        let mut moved: [Vec<usize>; 6] = Default::default();
+        self.prims = order
+            .iter()
+            .map(|&i| {
+                let p = prims[i as usize];
+                let list = &mut moved[p.kind() as usize];
+                list.push(p.index());
+                PrimRef::new(p.kind(), list.len() - 1)
+            })
+            .collect();
+        permute(&mut self.spheres, &moved[PrimKind::Sphere as usize]);
+        permute(&mut self.quadrics, &moved[PrimKind::Quadric as usize]);
+        permute(&mut self.polyhedra, &moved[PrimKind::Polyhedron as usize]);
+        permute(&mut self.boxes, &moved[PrimKind::Box as usize]);
+        permute(&mut self.polygons, &moved[PrimKind::Polygon as usize]);
+        permute(&mut self.tris, &moved[PrimKind::Triangle as usize]);
+        self.renumber_vertices();
         self.use_bvh = true;
+    }
+
+    /// Number each mesh's vertices in the order its triangles (now in slot order) first use
+    /// them, within the mesh's own range of `positions` (and of `normals`, for a smooth one):
+    /// the vertices a leaf's triangles read, and the next leaves', are then neighbours.
+    fn renumber_vertices(&mut self) {
+        let n = self.positions.len();
+        if n == 0 {
+            return;
+        }
+        // Each object's range of vertex indices.
+        let objects = self
+            .tris
+            .iter()
+            .map(|t| t.object as usize + 1)
+            .max()
+            .unwrap_or(0);
+        let mut range = vec![(u32::MAX, 0u32); objects];
+        for t in &self.tris {
+            let r = &mut range[t.object as usize];
+            for &k in &t.v {
+                r.0 = r.0.min(k);
+                r.1 = r.1.max(k);
+            }
+        }
+        const NONE: u32 = u32::MAX;
+        let mut new_of = vec![NONE; n];
+        let mut next: Vec<u32> = range.iter().map(|r| r.0).collect();
+        for t in &self.tris {
+            for &k in &t.v {
+                if new_of[k as usize] == NONE {
+                    let c = &mut next[t.object as usize];
+                    new_of[k as usize] = *c;
+                    *c += 1;
+                }
+            }
+        }
+        // Vertices no triangle uses keep the rest of their mesh's range, in their order.
+        for (o, &(lo, hi)) in range.iter().enumerate() {
+            if lo == u32::MAX {
+                continue;
+            }
+            for k in lo..=hi {
+                if new_of[k as usize] == NONE {
+                    new_of[k as usize] = next[o];
+                    next[o] += 1;
+                }
+            }
+        }
+        for (k, v) in new_of.iter_mut().enumerate() {
+            if *v == NONE {
+                *v = k as u32;
+            }
+        }
+        let mut positions = vec![DVec3::ZERO; n];
+        for (k, &p) in self.positions.iter().enumerate() {
+            positions[new_of[k] as usize] = p;
+        }
+        self.positions = positions;
+        if !self.normals.is_empty() {
+            let mut normals = self.normals.clone();
+            for (object, m) in self.smooth.iter().enumerate() {
+                let (Some(m), Some(&(lo, hi))) = (m, range.get(object)) else {
+                    continue;
+                };
+                if lo == u32::MAX {
+                    continue;
+                }
+                for k in lo..=hi {
+                    let from = (k - m.vertex_base + m.normal_base) as usize;
+                    let to = (new_of[k as usize] - m.vertex_base + m.normal_base) as usize;
+                    normals[to] = self.normals[from];
+                }
+            }
+            self.normals = normals;
+        }
+        for t in &mut self.tris {
+            t.v = t.v.map(|k| new_of[k as usize]);
+        }
     }
 
     pub fn bounds(&self, p: PrimRef) -> Aabb {

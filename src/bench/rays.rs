@@ -1,0 +1,220 @@
+//! `raytree bench-rays`: closest-hit and any-hit throughput on a million-triangle mesh, for
+//! ray sets that can also be written to files, so that another ray tracer (Embree, in
+//! `bench/embree/`) traces the very same rays through the very same mesh.
+//!
+//! Files of `--export DIR` (little-endian, no header): `positions.f64` (n × 3), `triangles.u32`
+//! (m × 3), and per ray set `rays-NAME.f64` (k × 6: origin, unit direction).
+
+use super::bumpy_sphere_mesh;
+use crate::camera::Camera;
+use crate::math::{DVec3, Ray, Rng};
+use crate::scene::desc::{MeshDesc, ObjectDesc, SceneDesc};
+use crate::scene::{Limits, Scene};
+use rayon::prelude::*;
+use std::fmt::Write;
+use std::path::Path;
+use std::time::Instant;
+
+/// Which mesh: the bumpy sphere of `raytree bench`, or a heightfield seen at a slant that
+/// fills the frame.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum BenchMesh {
+    Sphere,
+    Heightfield,
+}
+
+pub struct RaySet {
+    pub name: &'static str,
+    pub rays: Vec<[f64; 6]>,
+}
+
+const WIDTH: u32 = 1920;
+const HEIGHT: u32 = 1080;
+
+fn heightfield(n: u32) -> (Vec<[f64; 3]>, Vec<[u32; 3]>) {
+    let mut pos = Vec::with_capacity(((n + 1) * (n + 1)) as usize);
+    for j in 0..=n {
+        for i in 0..=n {
+            let (x, z) = (
+                i as f64 / n as f64 * 2.0 - 1.0,
+                j as f64 / n as f64 * 2.0 - 1.0,
+            );
+            let y = 0.08 * (9.0 * x).sin() * (7.0 * z).cos() + 0.03 * (31.0 * x + 17.0 * z).sin();
+            pos.push([x, y, z]);
+        }
+    }
+    let mut tris = Vec::with_capacity((2 * n * n) as usize);
+    for j in 0..n {
+        for i in 0..n {
+            let a = j * (n + 1) + i;
+            let (b, c, d) = (a + 1, a + n + 1, a + n + 2);
+            tris.push([a, c, b]);
+            tris.push([b, c, d]);
+        }
+    }
+    (pos, tris)
+}
+
+/// The mesh and the camera that looks at it.
+pub fn mesh(which: BenchMesh) -> (Vec<[f64; 3]>, Vec<[u32; 3]>, Camera) {
+    match which {
+        BenchMesh::Sphere => {
+            let (p, t) = bumpy_sphere_mesh(707, 707);
+            let cam = Camera::new(
+                DVec3::new(0.0, 0.4, -3.2),
+                DVec3::ZERO,
+                DVec3::Y,
+                40.0,
+                WIDTH,
+                HEIGHT,
+            );
+            (p, t, cam)
+        }
+        BenchMesh::Heightfield => {
+            let (p, t) = heightfield(707);
+            let cam = Camera::new(
+                DVec3::new(0.0, 1.1, -1.6),
+                DVec3::new(0.0, -0.1, 0.1),
+                DVec3::Y,
+                45.0,
+                WIDTH,
+                HEIGHT,
+            );
+            (p, t, cam)
+        }
+    }
+}
+
+/// Camera rays through every pixel centre (coherent), and a million random rays between
+/// points of the mesh's neighbourhood (incoherent).
+pub fn ray_sets(cam: &Camera) -> Vec<RaySet> {
+    let mut camera = Vec::with_capacity((WIDTH * HEIGHT) as usize);
+    for y in 0..HEIGHT {
+        for x in 0..WIDTH {
+            let r = cam.ray(x as f64 + 0.5, y as f64 + 0.5);
+            camera.push([
+                r.origin.x, r.origin.y, r.origin.z, r.dir.x, r.dir.y, r.dir.z,
+            ]);
+        }
+    }
+    let mut rng = Rng::for_pixel(42, 0, 0);
+    let mut ball = || loop {
+        let p = DVec3::new(rng.next_f64(), rng.next_f64(), rng.next_f64()) * 2.0 - 1.0;
+        if p.length_squared() <= 1.0 && p.length_squared() > 1e-6 {
+            return p;
+        }
+    };
+    let random = (0..1_000_000)
+        .map(|_| {
+            let o = ball().normalize() * 3.0;
+            let d = (ball() - o).normalize();
+            [o.x, o.y, o.z, d.x, d.y, d.z]
+        })
+        .collect();
+    vec![
+        RaySet {
+            name: "camera",
+            rays: camera,
+        },
+        RaySet {
+            name: "random",
+            rays: random,
+        },
+    ]
+}
+
+fn write_f64s(path: &Path, v: impl Iterator<Item = f64>) -> std::io::Result<()> {
+    let bytes: Vec<u8> = v.flat_map(f64::to_le_bytes).collect();
+    std::fs::write(path, bytes)
+}
+
+/// Write the mesh and the ray sets to `dir`.
+pub fn export(which: BenchMesh, dir: &Path) -> std::io::Result<()> {
+    std::fs::create_dir_all(dir)?;
+    let (pos, tris, cam) = mesh(which);
+    write_f64s(&dir.join("positions.f64"), pos.iter().flatten().copied())?;
+    let bytes: Vec<u8> = tris
+        .iter()
+        .flatten()
+        .flat_map(|v| v.to_le_bytes())
+        .collect();
+    std::fs::write(dir.join("triangles.u32"), bytes)?;
+    for set in ray_sets(&cam) {
+        write_f64s(
+            &dir.join(format!("rays-{}.f64", set.name)),
+            set.rays.iter().flatten().copied(),
+        )?;
+    }
+    Ok(())
+}
+
+/// Rays per second of `f` over `rays` on the rayon pool, best of `repeat`, and how many hit.
+fn rate(rays: &[Ray], repeat: u32, f: impl Fn(&Ray) -> bool + Sync) -> (f64, usize) {
+    let mut best = f64::INFINITY;
+    let mut hits = 0;
+    for _ in 0..repeat.max(1) {
+        let t = Instant::now();
+        hits = rays
+            .par_chunks(4096)
+            .map(|c| c.iter().filter(|r| f(r)).count())
+            .sum();
+        best = best.min(t.elapsed().as_secs_f64());
+    }
+    (rays.len() as f64 / best, hits)
+}
+
+/// Trace the ray sets through the mesh: closest hit for every set, any hit for the random one.
+pub fn run(which: BenchMesh, repeat: u32) -> String {
+    let (pos, tris, cam) = mesh(which);
+    let ntri = tris.len();
+    let desc = SceneDesc {
+        camera: Default::default(),
+        render: Default::default(),
+        background: [0.0; 3],
+        ambient: [0.1; 3],
+        lights: Vec::new(),
+        materials: [("m".to_owned(), Default::default())].into_iter().collect(),
+        objects: vec![ObjectDesc::Mesh(MeshDesc {
+            positions: pos,
+            triangles: tris,
+            normals: None,
+            material: "m".into(),
+            name: None,
+        })],
+    };
+    let t = Instant::now();
+    let scene = match Scene::from_desc(desc, &Limits::default()) {
+        Ok(s) => s,
+        Err(e) => return format!("benchmark mesh refused: {e}\n"),
+    };
+    let build = t.elapsed().as_secs_f64();
+    let g = &scene.world.geometry;
+    let mut out = String::new();
+    let _ = writeln!(
+        out,
+        "raytree: {which:?} mesh, {ntri} triangles, scene compiled in {build:.3} s, {} threads, best of {repeat}",
+        rayon::current_num_threads()
+    );
+    for set in ray_sets(&cam) {
+        let rays: Vec<Ray> = set
+            .rays
+            .iter()
+            .map(|r| Ray::new(DVec3::new(r[0], r[1], r[2]), DVec3::new(r[3], r[4], r[5])))
+            .collect();
+        let (closest, hits) = rate(&rays, repeat, |r| g.closest(r, f64::INFINITY).is_some());
+        let _ = writeln!(
+            out,
+            "{}_closest_mrays {:.3} (hits {hits} of {})",
+            set.name,
+            closest / 1e6,
+            rays.len()
+        );
+        if set.name == "random" {
+            let (any, _) = rate(&rays, repeat, |r| {
+                g.each_hit(r, f64::INFINITY, |_, _| crate::accel::Visit::Stop)
+            });
+            let _ = writeln!(out, "{}_any_mrays {:.3}", set.name, any / 1e6);
+        }
+    }
+    out
+}
