@@ -175,6 +175,7 @@ pub fn bench_command(quick: bool, repeat: u32) -> Result<(), CliError> {
 pub fn bench_rays_command(
     mesh: crate::bench::rays::BenchMesh,
     repeat: u32,
+    every: usize,
     export: Option<&Path>,
 ) -> Result<(), CliError> {
     match export {
@@ -183,7 +184,7 @@ pub fn bench_rays_command(
             source,
         }),
         None => {
-            print!("{}", crate::bench::rays::run(mesh, repeat));
+            print!("{}", crate::bench::rays::run(mesh, repeat, every));
             Ok(())
         }
     }

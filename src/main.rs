@@ -48,6 +48,9 @@ enum Command {
         mesh: raytree::bench::rays::BenchMesh,
         #[arg(long, default_value_t = 3)]
         repeat: u32,
+        /// Trace every n-th ray of each set only (instruction counts under callgrind).
+        #[arg(long, default_value_t = 1)]
+        every: usize,
         /// Write positions.f64, triangles.u32 and rays-*.f64 to this folder instead.
         #[arg(long)]
         export: Option<PathBuf>,
@@ -170,8 +173,9 @@ fn main() {
         Some(Command::BenchRays {
             mesh,
             repeat,
+            every,
             export,
-        }) => raytree::cli::bench_rays_command(mesh, repeat, export.as_deref()),
+        }) => raytree::cli::bench_rays_command(mesh, repeat, every, export.as_deref()),
         Some(Command::Generate {
             level,
             width,

@@ -14,11 +14,11 @@
 //!   never changes a sign: so entry·(1 − 2⁻²¹) is below the exact entry wherever that is
 //!   positive (where it is negative the clamp at 0 decides) and exit·(1 + 2⁻²¹) above the
 //!   exact exit, and the exact interval being non-empty implies the computed one is;
-//! - a ray parallel to a slab (inv' = ±∞) lying exactly in its plane gives 0·∞ = NaN, which
-//!   f32::max/min ignore: the slab then does not constrain the ray, as in exact arithmetic.
+//! - empty lanes have min = +∞ and max = −∞, which no finite ray enters.
 //!
-//! A ray whose origin does not fit in f32 (|o| > 3.4e38) is tested against the same boxes in
-//! f64 instead.
+//! A ray whose origin does not fit in f32 (|o| > 3.4e38), or with a direction component whose
+//! inverse is infinite in f32 (an axis-parallel ray, for which 0·∞ = NaN could arise), is
+//! tested against the same boxes in f64 instead.
 
 // The lane loops index several arrays in step: the form the vectoriser turns into SIMD.
 #![allow(clippy::needless_range_loop)]
@@ -28,8 +28,10 @@ use crate::math::{Aabb, Ray};
 
 /// Relative slack on the f32 entry and exit distances: 2⁻²¹ > γ₃ in f32 (see the module).
 const SLACK: f32 = 1.0 / (1u32 << 21) as f32;
-/// Enough for the deepest tree the builder makes (depth < 64, three deferred children per level).
-const STACK: usize = 256;
+/// Deferred children kept on the traversal's own stack frame. Three a level at most, so more
+/// only in a tree deeper than ten levels where every node has four hit children; beyond it they
+/// go to a vector (allocated only then). Small, because the array is filled for every ray.
+const INLINE: usize = 32;
 /// Marks a child reference as a leaf (its primitives start at the low bits' slot).
 const LEAF: u32 = 1 << 31;
 const EMPTY: u32 = u32::MAX;
@@ -38,8 +40,8 @@ const EMPTY: u32 = u32::MAX;
 #[derive(Clone, Copy, Debug)]
 #[repr(C, align(64))]
 struct Node {
-    lo: [[f32; 4]; 3],
-    hi: [[f32; 4]; 3],
+    /// Rows 0..3: the children's minima on x, y, z; rows 3..6: their maxima.
+    b: [[f32; 4]; 6],
     /// Interior: node index. Leaf: LEAF | first slot. Unused lane: EMPTY.
     child: [u32; 4],
     /// Primitives of a leaf lane (0 otherwise).
@@ -47,8 +49,14 @@ struct Node {
 }
 
 const EMPTY_NODE: Node = Node {
-    lo: [[f32::INFINITY; 4]; 3],
-    hi: [[f32::NEG_INFINITY; 4]; 3],
+    b: [
+        [f32::INFINITY; 4],
+        [f32::INFINITY; 4],
+        [f32::INFINITY; 4],
+        [f32::NEG_INFINITY; 4],
+        [f32::NEG_INFINITY; 4],
+        [f32::NEG_INFINITY; 4],
+    ],
     child: [EMPTY; 4],
     count: [0; 4],
 };
@@ -73,77 +81,126 @@ impl Default for WideBvh {
     }
 }
 
+/// A LIFO of deferred children: a fixed array first, a vector beyond it.
+struct Stack<T: Copy> {
+    inline: [T; INLINE],
+    len: usize,
+    spill: Vec<T>,
+}
+
+impl<T: Copy> Stack<T> {
+    #[inline(always)]
+    fn new(fill: T) -> Self {
+        Stack {
+            inline: [fill; INLINE],
+            len: 0,
+            spill: Vec::new(),
+        }
+    }
+    #[inline(always)]
+    fn push(&mut self, v: T) {
+        if self.len < INLINE {
+            self.inline[self.len] = v;
+            self.len += 1;
+        } else {
+            self.spill.push(v);
+        }
+    }
+    #[inline(always)]
+    fn pop(&mut self) -> Option<T> {
+        if let Some(v) = self.spill.pop() {
+            return Some(v);
+        }
+        if self.len == 0 {
+            return None;
+        }
+        self.len -= 1;
+        Some(self.inline[self.len])
+    }
+}
+
 /// A ray prepared for the f32 slab test of four boxes.
 struct WideRay {
     /// Per axis: the origin rounded for the near planes and for the far ones.
     o_near: [f32; 3],
     o_far: [f32; 3],
     inv: [f32; 3],
-    /// Per axis: whether the near plane is the box's minimum (the direction is >= 0).
-    near_lo: [bool; 3],
-    /// The origin fits in f32; otherwise the f64 test is used.
-    fits: bool,
+    /// Per axis: the direction is negative (the near planes are the maxima, rows 3..6).
+    neg: [bool; 3],
+    /// The f32 test applies: the origin fits in f32 and no direction component's inverse is
+    /// infinite (so no 0·∞ can arise and plain min/max serve). Otherwise the f64 test is used.
+    fast: bool,
     o64: [f64; 3],
     inv64: [f64; 3],
 }
 
-/// `v` rounded to f32 towards +∞ or −∞.
-#[inline]
+/// `v` rounded to f32 towards +∞ (`up`) or −∞.
+#[inline(always)]
 fn round_f32(v: f64, up: bool) -> f32 {
     let f = v as f32;
-    if up && (f as f64) < v {
-        f.next_up()
-    } else if !up && (f as f64) > v {
-        f.next_down()
+    let (f64v, step_up, step_down) = (f as f64, f.next_up(), f.next_down());
+    if up {
+        if f64v < v { step_up } else { f }
+    } else if f64v > v {
+        step_down
     } else {
         f
     }
 }
 
+#[inline(always)]
+fn max(a: f32, b: f32) -> f32 {
+    if a > b { a } else { b }
+}
+
+#[inline(always)]
+fn min(a: f32, b: f32) -> f32 {
+    if a < b { a } else { b }
+}
+
 impl WideRay {
-    #[inline]
+    #[inline(always)]
     fn new(r: &Ray) -> Self {
-        let o = r.origin.to_array();
-        let inv64 = r.inv_dir.to_array();
+        let o = [r.origin.x, r.origin.y, r.origin.z];
+        let inv64 = [r.inv_dir.x, r.inv_dir.y, r.inv_dir.z];
         let mut w = WideRay {
             o_near: [0.0; 3],
             o_far: [0.0; 3],
             inv: [0.0; 3],
-            near_lo: [true; 3],
-            fits: o.iter().all(|v| v.abs() <= f32::MAX as f64),
+            neg: [false; 3],
+            fast: true,
             o64: o,
             inv64,
         };
         for a in 0..3 {
             let forward = !inv64[a].is_sign_negative();
-            w.near_lo[a] = forward;
             // Going forward, a larger origin gives a smaller entry (b_lo − o) and a smaller
             // origin a larger exit (b_hi − o); backward, the other way round.
             w.o_near[a] = round_f32(o[a], forward);
             w.o_far[a] = round_f32(o[a], !forward);
             w.inv[a] = inv64[a] as f32;
+            w.neg[a] = !forward;
+            w.fast &= o[a].abs() <= f32::MAX as f64 && w.inv[a].is_finite();
         }
         w
     }
 
     /// The four children's hit mask and entry distances, for the segment (0, t_max).
     #[inline(always)]
-    fn test(&self, n: &Node, t_max: f64) -> (u32, [f32; 4]) {
-        if !self.fits {
-            return self.test_f64(n, t_max);
+    /// `t_far` is t_max rounded up to f32 (the f64 test reads it back: exact for it).
+    fn test(&self, n: &Node, t_far: f32) -> (u32, [f32; 4]) {
+        if !self.fast {
+            return self.test_f64(n, t_far as f64);
         }
         let mut t0 = [0.0f32; 4];
-        let mut t1 = [round_f32(t_max, true); 4];
+        let mut t1 = [t_far; 4];
         for a in 0..3 {
-            let (near, far) = if self.near_lo[a] {
-                (&n.lo[a], &n.hi[a])
-            } else {
-                (&n.hi[a], &n.lo[a])
-            };
+            let neg = self.neg[a] as usize;
+            let (near, far) = (&n.b[a + 3 * neg], &n.b[a + 3 * (1 - neg)]);
             let (on, of, inv) = (self.o_near[a], self.o_far[a], self.inv[a]);
             for i in 0..4 {
-                t0[i] = t0[i].max((near[i] - on) * inv);
-                t1[i] = t1[i].min((far[i] - of) * inv);
+                t0[i] = max(t0[i], (near[i] - on) * inv);
+                t1[i] = min(t1[i], (far[i] - of) * inv);
             }
         }
         let mut mask = 0;
@@ -154,8 +211,9 @@ impl WideRay {
         (mask, t0)
     }
 
-    /// The same test in f64 on the f32 boxes, for origins beyond the f32 range (the robust slab
-    /// test of the binary tree: the exit enlarged by 1 + 2γ₃ in f64).
+    /// The same test in f64 on the f32 boxes, for origins beyond the f32 range and axis-parallel
+    /// directions (the robust slab test of the binary tree: the exit enlarged by 1 + 2γ₃ in
+    /// f64; a ray lying in a slab plane gives 0·∞ = NaN there, which f64::max/min ignore).
     #[cold]
     fn test_f64(&self, n: &Node, t_max: f64) -> (u32, [f32; 4]) {
         const GROW: f64 = 1.0 + 2.0 * crate::math::gamma(3);
@@ -164,11 +222,8 @@ impl WideRay {
         for i in 0..4 {
             let (mut t0, mut t1) = (0.0f64, t_max);
             for a in 0..3 {
-                let (near, far) = if self.near_lo[a] {
-                    (n.lo[a][i], n.hi[a][i])
-                } else {
-                    (n.hi[a][i], n.lo[a][i])
-                };
+                let neg = self.neg[a] as usize;
+                let (near, far) = (n.b[a + 3 * neg][i], n.b[a + 3 * (1 - neg)][i]);
                 t0 = t0.max((near as f64 - self.o64[a]) * self.inv64[a]);
                 t1 = t1.min((far as f64 - self.o64[a]) * self.inv64[a] * GROW);
             }
@@ -252,8 +307,8 @@ impl WideBvh {
         for (i, kid) in collapse(b).into_iter().enumerate() {
             let (lo, hi) = widen(&kid.bounds());
             for a in 0..3 {
-                node.lo[a][i] = lo[a];
-                node.hi[a][i] = hi[a];
+                node.b[a][i] = lo[a];
+                node.b[a + 3][i] = hi[a];
             }
             match kid {
                 Build::Leaf { items, .. } => {
@@ -268,6 +323,25 @@ impl WideBvh {
         }
         self.nodes[idx] = node;
         idx as u32
+    }
+
+    /// For a tree that is one leaf: whether the ray can meet it. Up to four primitives their
+    /// own tests are the box test; more are behind an f64 slab test on their bounds (robust:
+    /// the exit enlarged by 1 + 2γ₃; a ray in a slab plane gives a NaN that max/min ignore).
+    #[inline]
+    fn enters_root(&self, ray: &Ray, t_max: f64) -> bool {
+        const GROW: f64 = 1.0 + 2.0 * crate::math::gamma(3);
+        if self.root_leaf.is_some_and(|n| n <= 4) {
+            return true;
+        }
+        let (b, o, inv) = (&self.bounds, ray.origin, ray.inv_dir);
+        let (mut t0, mut t1) = (0.0f64, t_max);
+        for a in 0..3 {
+            let (x, y) = ((b.min[a] - o[a]) * inv[a], (b.max[a] - o[a]) * inv[a]);
+            t0 = t0.max(x.min(y));
+            t1 = t1.min(x.max(y) * GROW);
+        }
+        t0 <= t1
     }
 
     pub fn is_empty(&self) -> bool {
@@ -294,11 +368,12 @@ impl WideBvh {
         mut hit: impl FnMut(u32, f64) -> Option<f64>,
     ) -> f64 {
         if let Some(n) = self.root_leaf {
-            if self.enters_root(ray, t_max) {
-                for slot in 0..n {
-                    if let Some(t) = hit(slot, t_max) {
-                        t_max = t;
-                    }
+            if !self.enters_root(ray, t_max) {
+                return t_max;
+            }
+            for slot in 0..n {
+                if let Some(t) = hit(slot, t_max) {
+                    t_max = t;
                 }
             }
             return t_max;
@@ -307,53 +382,60 @@ impl WideBvh {
             return t_max;
         }
         let r = WideRay::new(ray);
-        let mut stack = [(0u32, 0u32, 0f32); STACK];
-        let mut sp = 0usize;
-        let mut node = 0usize;
+        // t_max rounded up to f32, for the box tests; kept in step with t_max.
+        let mut t_far = round_f32(t_max, true);
+        let mut stack = Stack::new((0u32, 0u32, 0f32));
+        // The root is interior (a one-leaf tree is handled above).
+        let mut next = (0u32, 0u32);
         loop {
-            let n = &self.nodes[node];
-            let (mask, t0) = r.test(n, t_max);
-            // The hit lanes, nearest first (at most four: insertion sort).
-            let mut order = [0usize; 4];
-            let mut k = 0;
-            for i in 0..4 {
-                if mask >> i & 1 == 1 {
-                    let mut j = k;
-                    while j > 0 && t0[order[j - 1]] > t0[i] {
-                        order[j] = order[j - 1];
-                        j -= 1;
+            let (child, count) = next;
+            if child & LEAF != 0 {
+                let first = child & !LEAF;
+                let before = t_max;
+                for slot in first..first + count {
+                    if let Some(t) = hit(slot, t_max) {
+                        t_max = t;
                     }
-                    order[j] = i;
-                    k += 1;
                 }
-            }
-            // Deferred farthest first, so the nearest is popped first.
-            for &i in order[..k].iter().rev() {
-                stack[sp] = (n.child[i], n.count[i], t0[i]);
-                sp += 1;
-            }
-            // Next: the nearest pending child whose entry is not beyond the current hit; leaves
-            // are tested as they come.
-            loop {
-                if sp == 0 {
-                    return t_max;
+                if t_max != before {
+                    t_far = round_f32(t_max, true);
                 }
-                sp -= 1;
-                let (child, count, entry) = stack[sp];
-                if entry as f64 > t_max {
-                    continue;
-                }
-                if child & LEAF != 0 {
-                    let first = child & !LEAF;
-                    for slot in first..first + count {
-                        if let Some(t) = hit(slot, t_max) {
-                            t_max = t;
+            } else {
+                let n = &self.nodes[child as usize];
+                let (mask, t0) = r.test(n, t_far);
+                if mask != 0 {
+                    // The hit lanes, nearest first (at most four: insertion sort); the nearest
+                    // is visited next, the others deferred farthest first.
+                    let mut order = [0usize; 4];
+                    let mut k = 0;
+                    let mut m = mask;
+                    while m != 0 {
+                        let i = m.trailing_zeros() as usize;
+                        m &= m - 1;
+                        let mut j = k;
+                        while j > 0 && t0[order[j - 1]] > t0[i] {
+                            order[j] = order[j - 1];
+                            j -= 1;
                         }
+                        order[j] = i;
+                        k += 1;
                     }
+                    for &i in order[1..k].iter().rev() {
+                        stack.push((n.child[i], n.count[i], t0[i]));
+                    }
+                    next = (n.child[order[0]], n.count[order[0]]);
                     continue;
                 }
-                node = child as usize;
-                break;
+            }
+            // The nearest pending child whose entry is not beyond the current hit.
+            loop {
+                let Some((child, count, entry)) = stack.pop() else {
+                    return t_max;
+                };
+                if entry as f64 <= t_max {
+                    next = (child, count);
+                    break;
+                }
             }
         }
     }
@@ -363,11 +445,12 @@ impl WideBvh {
     #[inline]
     pub fn any(&self, ray: &Ray, t_max: f64, mut visit: impl FnMut(u32) -> Visit) -> bool {
         if let Some(n) = self.root_leaf {
-            if self.enters_root(ray, t_max) {
-                for slot in 0..n {
-                    if let Visit::Stop = visit(slot) {
-                        return true;
-                    }
+            if !self.enters_root(ray, t_max) {
+                return false;
+            }
+            for slot in 0..n {
+                if let Visit::Stop = visit(slot) {
+                    return true;
                 }
             }
             return false;
@@ -376,24 +459,32 @@ impl WideBvh {
             return false;
         }
         let r = WideRay::new(ray);
-        let mut stack = [(0u32, 0u32); STACK];
-        let mut sp = 0usize;
+        let t_far = round_f32(t_max, true);
+        let mut stack = Stack::new((0u32, 0u32));
+        self.any_from(&r, t_far, &mut stack, &mut visit)
+    }
+
+    #[inline(always)]
+    fn any_from(
+        &self,
+        r: &WideRay,
+        t_far: f32,
+        stack: &mut Stack<(u32, u32)>,
+        visit: &mut impl FnMut(u32) -> Visit,
+    ) -> bool {
         let mut node = 0usize;
         loop {
             let n = &self.nodes[node];
-            let (mask, _) = r.test(n, t_max);
+            let (mask, _) = r.test(n, t_far);
             for i in 0..4 {
                 if mask >> i & 1 == 1 {
-                    stack[sp] = (n.child[i], n.count[i]);
-                    sp += 1;
+                    stack.push((n.child[i], n.count[i]));
                 }
             }
             loop {
-                if sp == 0 {
+                let Some((child, count)) = stack.pop() else {
                     return false;
-                }
-                sp -= 1;
-                let (child, count) = stack[sp];
+                };
                 if child & LEAF != 0 {
                     let first = child & !LEAF;
                     for slot in first..first + count {
@@ -407,19 +498,6 @@ impl WideBvh {
                 break;
             }
         }
-    }
-
-    /// For a tree that is a single leaf: whether the segment meets its box (f64 slab test).
-    fn enters_root(&self, ray: &Ray, t_max: f64) -> bool {
-        let mut n = EMPTY_NODE;
-        let (lo, hi) = widen(&self.bounds);
-        for a in 0..3 {
-            n.lo[a][0] = lo[a];
-            n.hi[a][0] = hi[a];
-        }
-        let mut r = WideRay::new(ray);
-        r.fits = false;
-        r.test(&n, t_max).0 & 1 == 1
     }
 }
 

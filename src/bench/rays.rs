@@ -164,7 +164,8 @@ fn rate(rays: &[Ray], repeat: u32, f: impl Fn(&Ray) -> bool + Sync) -> (f64, usi
 }
 
 /// Trace the ray sets through the mesh: closest hit for every set, any hit for the random one.
-pub fn run(which: BenchMesh, repeat: u32) -> String {
+/// `every` > 1 keeps every n-th ray of each set (for instruction counts under callgrind).
+pub fn run(which: BenchMesh, repeat: u32, every: usize) -> String {
     let (pos, tris, cam) = mesh(which);
     let ntri = tris.len();
     let desc = SceneDesc {
@@ -199,6 +200,7 @@ pub fn run(which: BenchMesh, repeat: u32) -> String {
         let rays: Vec<Ray> = set
             .rays
             .iter()
+            .step_by(every.max(1))
             .map(|r| Ray::new(DVec3::new(r[0], r[1], r[2]), DVec3::new(r[3], r[4], r[5])))
             .collect();
         let (closest, hits) = rate(&rays, repeat, |r| g.closest(r, f64::INFINITY).is_some());

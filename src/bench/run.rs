@@ -248,7 +248,8 @@ fn mesh_section(opts: &BenchOptions, out: &mut String) {
         .map(|i| Aabb::from_points(g.tri_vertices(i)))
         .collect();
     let (build_s, _) = best_of(opts.repeat, || Bvh::build(&bounds));
-    let bytes = g.tris.len() * std::mem::size_of::<crate::render::world::Tri>()
+    let bytes = g.tris.len()
+        * (std::mem::size_of::<[u32; 3]>() + std::mem::size_of::<crate::render::world::TriInfo>())
         + g.positions.len() * std::mem::size_of::<DVec3>()
         + g.bvh.memory_bytes()
         + g.prims.len() * 4;

@@ -14,15 +14,31 @@ pub fn intersect_triangle(
     v2: DVec3,
     t_max: f64,
 ) -> Option<LocalHit> {
-    let [kx, ky, kz] = ray.perm.map(usize::from);
+    // One body per axis permutation, so that the permuted coordinates are plain fields (the
+    // ray's permutation is the same for every triangle it meets: the branch is predicted).
+    match ray.perm {
+        [1, 2, 0] => permuted::<1, 2, 0>(ray, v0, v1, v2, t_max),
+        [2, 1, 0] => permuted::<2, 1, 0>(ray, v0, v1, v2, t_max),
+        [2, 0, 1] => permuted::<2, 0, 1>(ray, v0, v1, v2, t_max),
+        [0, 2, 1] => permuted::<0, 2, 1>(ray, v0, v1, v2, t_max),
+        [0, 1, 2] => permuted::<0, 1, 2>(ray, v0, v1, v2, t_max),
+        _ => permuted::<1, 0, 2>(ray, v0, v1, v2, t_max),
+    }
+}
+
+#[inline(always)]
+fn permuted<const KX: usize, const KY: usize, const KZ: usize>(
+    ray: &Ray,
+    v0: DVec3,
+    v1: DVec3,
+    v2: DVec3,
+    t_max: f64,
+) -> Option<LocalHit> {
     let s = ray.shear;
-    // Arrays, not DVec3, so the permuted axes are plain indexed loads.
-    let a = (v0 - ray.origin).to_array();
-    let b = (v1 - ray.origin).to_array();
-    let c = (v2 - ray.origin).to_array();
-    let (ax, ay) = (a[kx] - s.x * a[kz], a[ky] - s.y * a[kz]);
-    let (bx, by) = (b[kx] - s.x * b[kz], b[ky] - s.y * b[kz]);
-    let (cx, cy) = (c[kx] - s.x * c[kz], c[ky] - s.y * c[kz]);
+    let (a, b, c) = (v0 - ray.origin, v1 - ray.origin, v2 - ray.origin);
+    let (ax, ay) = (a[KX] - s.x * a[KZ], a[KY] - s.y * a[KZ]);
+    let (bx, by) = (b[KX] - s.x * b[KZ], b[KY] - s.y * b[KZ]);
+    let (cx, cy) = (c[KX] - s.x * c[KZ], c[KY] - s.y * c[KZ]);
     let u = cx * by - cy * bx;
     let v = ax * cy - ay * cx;
     let w = bx * ay - by * ax;
@@ -33,7 +49,7 @@ pub fn intersect_triangle(
     if det == 0.0 {
         return None;
     }
-    let t_scaled = s.z * (u * a[kz] + v * b[kz] + w * c[kz]);
+    let t_scaled = s.z * (u * a[KZ] + v * b[KZ] + w * c[KZ]);
     let t = t_scaled / det;
     if !(t > 0.0 && t < t_max) {
         return None;
@@ -45,7 +61,7 @@ pub fn intersect_triangle(
     // follows pbrt-v4's for this test (Pharr, Jakob & Humphreys, 4th ed., 6.5.3): errors of
     // the translated and sheared x, y (γ₅), of z (γ₄ here: translate, then the product with
     // Sz after the sum), through the edge functions and the sum for t.
-    let max_z = a[kz].abs().max(b[kz].abs()).max(c[kz].abs()) * s.z.abs();
+    let max_z = a[KZ].abs().max(b[KZ].abs()).max(c[KZ].abs()) * s.z.abs();
     let max_x = ax.abs().max(bx.abs()).max(cx.abs());
     let max_y = ay.abs().max(by.abs()).max(cy.abs());
     let dz = gamma(4) * max_z;

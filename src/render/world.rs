@@ -101,9 +101,16 @@ impl Features {
 
 /// A triangle of a mesh: vertex indices into `Geometry::positions`, in a canonical order
 /// (see `Tri::new`), so that a triangle's hits and normal do not depend on how it was wound.
+/// `Geometry` keeps the vertex indices (all an intersection test reads) apart from the rest.
 #[derive(Clone, Copy, Debug)]
 pub struct Tri {
     pub v: [u32; 3],
+    pub info: TriInfo,
+}
+
+/// What a triangle's hit needs beyond its vertices.
+#[derive(Clone, Copy, Debug)]
+pub struct TriInfo {
     pub object: u32,
     /// Index within its mesh (the ray tree's `primitive`) in the low 31 bits; the top bit
     /// says the outward normal is the reverse of `v`'s right-hand normal.
@@ -137,10 +144,20 @@ impl Tri {
         debug_assert!(index < FLIP_BIT);
         Tri {
             v: s,
-            object,
-            index_and_flip: index | if odd { FLIP_BIT } else { 0 },
+            info: TriInfo {
+                object,
+                index_and_flip: index | if odd { FLIP_BIT } else { 0 },
+            },
         }
     }
+    /// The same triangle wound the other way.
+    pub fn reversed(mut self) -> Tri {
+        self.info.index_and_flip ^= FLIP_BIT;
+        self
+    }
+}
+
+impl TriInfo {
     /// Index within its mesh.
     #[inline]
     pub fn index(&self) -> u32 {
@@ -150,11 +167,6 @@ impl Tri {
     #[inline]
     pub fn flipped(&self) -> bool {
         self.index_and_flip & FLIP_BIT != 0
-    }
-    /// The same triangle wound the other way.
-    pub fn reversed(mut self) -> Tri {
-        self.index_and_flip ^= FLIP_BIT;
-        self
     }
 }
 
@@ -232,7 +244,9 @@ pub struct Geometry {
     pub boxes: Vec<(AxisBox, u32)>,
     pub polygons: Vec<(Polygon, u32)>,
     pub planes: Vec<(Plane, u32)>,
-    pub tris: Vec<Tri>,
+    /// Triangles' vertex indices, and the rest of them, index for index.
+    pub tris: Vec<[u32; 3]>,
+    pub tri_info: Vec<TriInfo>,
     pub positions: Vec<DVec3>,
     /// Per-vertex normals of the meshes that have them, each mesh's run contiguous.
     pub normals: Vec<DVec3>,
@@ -281,6 +295,7 @@ impl Geometry {
         permute(&mut self.boxes, &moved[PrimKind::Box as usize]);
         permute(&mut self.polygons, &moved[PrimKind::Polygon as usize]);
         permute(&mut self.tris, &moved[PrimKind::Triangle as usize]);
+        permute(&mut self.tri_info, &moved[PrimKind::Triangle as usize]);
         self.renumber_vertices();
         self.use_bvh = true;
     }
@@ -295,15 +310,15 @@ impl Geometry {
         }
         // Each object's range of vertex indices.
         let objects = self
-            .tris
+            .tri_info
             .iter()
             .map(|t| t.object as usize + 1)
             .max()
             .unwrap_or(0);
         let mut range = vec![(u32::MAX, 0u32); objects];
-        for t in &self.tris {
+        for (v, t) in self.tris.iter().zip(&self.tri_info) {
             let r = &mut range[t.object as usize];
-            for &k in &t.v {
+            for &k in v {
                 r.0 = r.0.min(k);
                 r.1 = r.1.max(k);
             }
@@ -311,8 +326,8 @@ impl Geometry {
         const NONE: u32 = u32::MAX;
         let mut new_of = vec![NONE; n];
         let mut next: Vec<u32> = range.iter().map(|r| r.0).collect();
-        for t in &self.tris {
-            for &k in &t.v {
+        for (v, t) in self.tris.iter().zip(&self.tri_info) {
+            for &k in v {
                 if new_of[k as usize] == NONE {
                     let c = &mut next[t.object as usize];
                     new_of[k as usize] = *c;
@@ -359,8 +374,8 @@ impl Geometry {
             }
             self.normals = normals;
         }
-        for t in &mut self.tris {
-            t.v = t.v.map(|k| new_of[k as usize]);
+        for v in &mut self.tris {
+            *v = v.map(|k| new_of[k as usize]);
         }
     }
 
@@ -382,8 +397,7 @@ impl Geometry {
 
     #[inline]
     pub fn tri_vertices(&self, i: usize) -> [DVec3; 3] {
-        let t = &self.tris[i];
-        t.v.map(|k| self.positions[k as usize])
+        self.tris[i].map(|k| self.positions[k as usize])
     }
 
     #[inline]
@@ -413,14 +427,14 @@ impl Geometry {
             PrimKind::Polyhedron => self.polyhedra[i].1,
             PrimKind::Box => self.boxes[i].1,
             PrimKind::Polygon => self.polygons[i].1,
-            PrimKind::Triangle => self.tris[i].object,
+            PrimKind::Triangle => self.tri_info[i].object,
             PrimKind::Plane => self.planes[i].1,
         }
     }
 
     /// The triangle's index within its mesh, for triangle primitives.
     pub fn mesh_triangle(&self, p: PrimRef) -> Option<u32> {
-        (p.kind() == PrimKind::Triangle).then(|| self.tris[p.index()].index())
+        (p.kind() == PrimKind::Triangle).then(|| self.tri_info[p.index()].index())
     }
 
     /// Nearest hit with 0 < t < t_max over the whole database.
@@ -493,7 +507,7 @@ impl Geometry {
             PrimKind::Polygon => self.polygons[i].0.surface(ray, h.t),
             PrimKind::Plane => self.planes[i].0.surface(ray, h.t),
             PrimKind::Triangle => {
-                let t = &self.tris[i];
+                let (t, idx) = (&self.tri_info[i], self.tris[i]);
                 let v = self.tri_vertices(i);
                 let normals = self
                     .smooth
@@ -501,7 +515,7 @@ impl Geometry {
                     .copied()
                     .flatten()
                     .map(|m| {
-                        t.v.map(|k| self.normals[(k - m.vertex_base + m.normal_base) as usize])
+                        idx.map(|k| self.normals[(k - m.vertex_base + m.normal_base) as usize])
                     });
                 triangle_surface(v, h.uv, normals, t.flipped())
             }
@@ -540,7 +554,7 @@ impl World {
     pub fn approx_bytes(&self) -> usize {
         use std::mem::size_of;
         let g = &self.geometry;
-        g.tris.len() * size_of::<Tri>()
+        g.tris.len() * (size_of::<[u32; 3]>() + size_of::<TriInfo>())
             + (g.positions.len() + g.normals.len()) * size_of::<DVec3>()
             + g.spheres.len() * size_of::<(Sphere, u32)>()
             + g.quadrics.len() * size_of::<(Quadric, u32)>()

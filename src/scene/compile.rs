@@ -684,7 +684,9 @@ fn add_mesh(
         // Zero-area triangles are kept (a generated mesh may have them) but can never be hit:
         // the watertight test's determinant is zero for them.
         let tri = Tri::new(t.map(|k| k + base as u32), &geo.positions, id, i as u32);
-        geo.tris.push(if inside_out { tri.reversed() } else { tri });
+        let tri = if inside_out { tri.reversed() } else { tri };
+        geo.tris.push(tri.v);
+        geo.tri_info.push(tri.info);
     }
     Ok(())
 }
