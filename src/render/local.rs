@@ -126,11 +126,17 @@ impl Tracer<'_> {
     ) -> Rgb {
         let diffuse = base * (mat.diffuse * n_dot_l);
         let highlight = if mat.specular > 0.0 {
-            mat.specular
-                * reflect(-to_light, ns)
-                    .dot(view)
-                    .max(0.0)
-                    .powf(mat.shininess)
+            let c = reflect(-to_light, ns).dot(view);
+            // max(0, c)^S without calling pow where it is known: 0^S is 0 (S > 0) or 1 (S = 0,
+            // as powf has it), and half the lights a surface faces mirror away from the eye.
+            let h = if c > 0.0 {
+                c.powf(mat.shininess)
+            } else if mat.shininess == 0.0 {
+                1.0
+            } else {
+                0.0
+            };
+            mat.specular * h
         } else {
             0.0
         };
