@@ -288,6 +288,11 @@ impl JobManager {
         Ok(snapshot(&g, id))
     }
 
+    /// Whether `shutdown` has begun (new jobs are refused).
+    pub fn is_shutting_down(&self) -> bool {
+        self.lock().shutting_down
+    }
+
     pub fn metrics(&self) -> Metrics {
         let g = self.lock();
         let mut m = g.totals.clone();

@@ -25,6 +25,26 @@ pub struct ServerConfig {
     /// and running jobs get as much again (beyond it a submit gets 429).
     #[arg(long, env = "RAYTREE_RESULT_MEMORY_MB", default_value_t = 512)]
     pub result_memory_mb: usize,
+    /// Connections open at once; past it a new one gets 503 and is closed.
+    #[arg(long, env = "RAYTREE_MAX_CONNECTIONS", default_value_t = 1024)]
+    pub max_connections: usize,
+    /// Seconds a connection has to send a complete request head, counted from when it opens
+    /// or its previous response was sent: also the keep-alive idle timeout.
+    #[arg(long, env = "RAYTREE_HEADER_TIMEOUT_SECS", default_value_t = 15.0)]
+    pub header_timeout_secs: f64,
+    /// Largest request head (request line and headers), in bytes (431 beyond).
+    #[arg(long, env = "RAYTREE_MAX_HEAD_BYTES", default_value_t = 65536)]
+    pub max_head_bytes: usize,
+    /// Longest request target (path and query), in bytes (414 beyond).
+    #[arg(long, env = "RAYTREE_MAX_TARGET_BYTES", default_value_t = 8192)]
+    pub max_target_bytes: usize,
+    /// A request body must arrive within this many seconds plus its size over
+    /// --body-min-rate (408 otherwise): a client trickling a body cannot hold a connection.
+    #[arg(long, env = "RAYTREE_BODY_TIMEOUT_SECS", default_value_t = 10.0)]
+    pub body_timeout_secs: f64,
+    /// Slowest body upload rate allowed past --body-timeout-secs, in bytes per second.
+    #[arg(long, env = "RAYTREE_BODY_MIN_RATE", default_value_t = 65536.0)]
+    pub body_min_rate: f64,
     /// Largest request body, in bytes.
     #[arg(long, env = "RAYTREE_MAX_BODY_BYTES", default_value_t = 64 << 20)]
     pub max_body_bytes: usize,
@@ -81,6 +101,15 @@ impl Default for ServerConfig {
 }
 
 impl ServerConfig {
+    pub fn conn_limits(&self) -> super::conn::ConnLimits {
+        super::conn::ConnLimits {
+            header_timeout: secs(self.header_timeout_secs),
+            max_head_bytes: self.max_head_bytes,
+            max_target_bytes: self.max_target_bytes,
+            max_connections: self.max_connections,
+        }
+    }
+
     pub fn limits(&self) -> Limits {
         Limits {
             max_dimension: self.max_dimension,

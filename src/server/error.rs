@@ -25,7 +25,15 @@ pub enum ApiError {
     },
     #[error("the request body is larger than the limit of {limit} bytes")]
     BodyTooLarge { limit: usize },
-    #[error("request body must be JSON (Content-Type: application/json)")]
+    #[error(
+        "the request body arrived too slowly: {received} bytes in {seconds:.1} s (see \
+         --body-timeout-secs and --body-min-rate)"
+    )]
+    BodyTimeout { received: usize, seconds: f64 },
+    #[error(
+        "the request body must be JSON (Content-Type: application/json), sent as is or with \
+         Content-Encoding: gzip"
+    )]
     UnsupportedMediaType,
     #[error("{0}")]
     RenderFailed(String),
@@ -84,6 +92,7 @@ impl ApiError {
             ApiError::BodyTooLarge { .. } => {
                 (StatusCode::PAYLOAD_TOO_LARGE, "body_too_large", None)
             }
+            ApiError::BodyTimeout { .. } => (StatusCode::REQUEST_TIMEOUT, "body_timeout", None),
             ApiError::UnsupportedMediaType => (
                 StatusCode::UNSUPPORTED_MEDIA_TYPE,
                 "unsupported_media_type",
@@ -100,6 +109,13 @@ impl ApiError {
 
     pub fn status(&self) -> StatusCode {
         self.parts().0
+    }
+}
+
+impl ApiError {
+    /// The body of every error answer: `{"error": {"code", "message", "path"}}`.
+    pub(crate) fn shape(code: &str, message: &str, path: Option<&str>) -> serde_json::Value {
+        json!({"error": {"code": code, "message": message, "path": path}})
     }
 }
 
@@ -124,11 +140,16 @@ impl IntoResponse for ApiError {
         if status.is_server_error() && status != StatusCode::SERVICE_UNAVAILABLE {
             tracing::error!(%status, code, %message, "request failed");
         }
-        let body = json!({"error": {"code": code, "message": message, "path": path}});
+        let body = ApiError::shape(code, &message, path.as_deref());
         let mut resp = (status, axum::Json(body)).into_response();
         if status == StatusCode::TOO_MANY_REQUESTS || status == StatusCode::SERVICE_UNAVAILABLE {
             resp.headers_mut()
                 .insert(header::RETRY_AFTER, HeaderValue::from_static("1"));
+        }
+        // The rest of a body that came too slowly is not waited for.
+        if status == StatusCode::REQUEST_TIMEOUT {
+            resp.headers_mut()
+                .insert(header::CONNECTION, HeaderValue::from_static("close"));
         }
         resp
     }

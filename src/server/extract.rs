@@ -1,38 +1,89 @@
 //! Request extractors whose rejections use the service's error format.
 
+use super::AppState;
 use super::error::ApiError;
-use axum::body::Bytes;
 use axum::extract::{FromRequest, Request};
 use axum::http::header;
+use futures_util::StreamExt;
+use std::time::{Duration, Instant};
 
-/// A JSON request body as text, under the configured size limit (the layer set in `routes`).
+/// A JSON request body as text: a JSON content type required, read (gzip decoded by the
+/// router's layer) up to the configured size, at the configured minimum rate.
 pub struct JsonText(pub String);
 
-impl<S: Send + Sync> FromRequest<S> for JsonText {
+impl FromRequest<AppState> for JsonText {
     type Rejection = ApiError;
 
-    async fn from_request(req: Request, state: &S) -> Result<Self, ApiError> {
-        if let Some(ct) = req.headers().get(header::CONTENT_TYPE)
-            && !is_json(ct.to_str().unwrap_or(""))
-        {
-            return Err(ApiError::UnsupportedMediaType);
+    async fn from_request(req: Request, state: &AppState) -> Result<Self, ApiError> {
+        match req.headers().get(header::CONTENT_TYPE) {
+            Some(ct) if is_json(ct.to_str().unwrap_or("")) => {}
+            _ => return Err(ApiError::UnsupportedMediaType),
         }
-        let bytes = Bytes::from_request(req, state).await.map_err(|e| {
-            if e.status() == axum::http::StatusCode::PAYLOAD_TOO_LARGE {
-                ApiError::BodyTooLarge { limit: 0 }
-            } else {
-                ApiError::BadRequest {
-                    message: format!("could not read the request body: {e}"),
-                    path: None,
-                }
-            }
-        })?;
-        let text = String::from_utf8(bytes.to_vec()).map_err(|_| ApiError::BadRequest {
-            message: "the request body is not UTF-8".into(),
-            path: None,
-        })?;
+        let cfg = &state.config;
+        let limit = cfg.max_body_bytes;
+        let declared = req
+            .headers()
+            .get(header::CONTENT_LENGTH)
+            .and_then(|v| v.to_str().ok()?.parse::<u64>().ok());
+        // Decompressed bodies carry no length; a declared one over the limit is refused unread.
+        if declared.is_some_and(|n| n > limit as u64)
+            && !req.headers().contains_key(header::CONTENT_ENCODING)
+        {
+            return Err(ApiError::BodyTooLarge { limit });
+        }
+        let text = read_body(
+            req.into_body(),
+            limit,
+            Duration::from_secs_f64(cfg.body_timeout_secs.max(0.0)),
+            cfg.body_min_rate.max(1.0),
+        )
+        .await?;
         Ok(JsonText(text))
     }
+}
+
+/// The body, which must arrive within `grace` plus its size at `min_rate` bytes per second.
+async fn read_body(
+    body: axum::body::Body,
+    limit: usize,
+    grace: Duration,
+    min_rate: f64,
+) -> Result<String, ApiError> {
+    let start = Instant::now();
+    let mut stream = body.into_data_stream();
+    let mut bytes: Vec<u8> = Vec::new();
+    loop {
+        let allowed = grace + Duration::from_secs_f64(bytes.len() as f64 / min_rate);
+        let left = allowed.saturating_sub(start.elapsed());
+        let next = match tokio::time::timeout(left, stream.next()).await {
+            Ok(next) => next,
+            Err(_) => {
+                return Err(ApiError::BodyTimeout {
+                    received: bytes.len(),
+                    seconds: start.elapsed().as_secs_f64(),
+                });
+            }
+        };
+        match next {
+            None => break,
+            Some(Ok(chunk)) => {
+                if bytes.len() + chunk.len() > limit {
+                    return Err(ApiError::BodyTooLarge { limit });
+                }
+                bytes.extend_from_slice(&chunk);
+            }
+            Some(Err(e)) => {
+                return Err(ApiError::BadRequest {
+                    message: format!("could not read the request body: {e}"),
+                    path: None,
+                });
+            }
+        }
+    }
+    String::from_utf8(bytes).map_err(|_| ApiError::BadRequest {
+        message: "the request body is not UTF-8".into(),
+        path: None,
+    })
 }
 
 /// `application/json` or a `+json` type, parameters (`; charset=utf-8`) aside.

@@ -2,6 +2,7 @@
 //! from `serve()` so tests can mount it on any listener.
 
 mod config;
+mod conn;
 mod error;
 mod extract;
 mod routes;
@@ -26,6 +27,8 @@ pub struct AppState {
     /// few times its body size (a tree near the node limit, a few hundred MB) in memory, so
     /// this bounds the memory of a burst of large requests.
     pub compile_slots: Arc<tokio::sync::Semaphore>,
+    /// Connections open, accepted, refused, timed out (for `/metrics`).
+    pub connections: Arc<conn::ConnStats>,
 }
 
 /// Concurrent scene compilations (see `AppState::compile_slots`).
@@ -44,6 +47,7 @@ impl AppState {
             limits: Arc::new(config.limits()),
             config: Arc::new(config),
             compile_slots: Arc::new(tokio::sync::Semaphore::new(COMPILE_SLOTS)),
+            connections: Default::default(),
         }
     }
 
@@ -71,19 +75,29 @@ pub async fn serve_on(
     shutdown: impl std::future::Future<Output = ()> + Send + 'static,
 ) -> std::io::Result<()> {
     let jobs = state.jobs.clone();
-    let deadline = Duration::from_secs_f64(state.config.shutdown_secs);
+    let deadline = Duration::from_secs_f64(state.config.shutdown_secs.max(0.0));
     let (drained_tx, drained_rx) = tokio::sync::oneshot::channel::<()>();
     let drain = tokio::spawn(async move {
         shutdown.await;
         jobs.shutdown(deadline).await;
         let _ = drained_tx.send(());
     });
+    let limits = state.config.conn_limits();
+    let stats = state.connections.clone();
     let app = router(state);
-    let served = axum::serve(listener, app)
-        .with_graceful_shutdown(async {
+    let served = conn::serve(
+        listener,
+        app,
+        limits,
+        stats,
+        async {
             let _ = drained_rx.await;
-        })
-        .await;
+        },
+        // Requests in flight when the jobs are drained: answered quickly (a wait=true is
+        // woken by its job ending), SSE streams end with their job.
+        Duration::from_secs(10),
+    )
+    .await;
     drain.abort();
     served
 }

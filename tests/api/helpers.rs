@@ -202,3 +202,8 @@ pub async fn error_of(r: reqwest::Response) -> (u16, Value) {
     assert_valid("Error", &v);
     (status, v["error"].clone())
 }
+
+/// A scene that renders in a few milliseconds.
+pub fn tiny_scene() -> Value {
+    scene(8, 6)
+}

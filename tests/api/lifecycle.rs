@@ -218,6 +218,8 @@ async fn while_shutting_down_new_jobs_get_503_and_running_ones_can_be_followed()
         ..config()
     })
     .await;
+    let (status, _) = app.get_json("/readyz").await;
+    assert_eq!(status, 200);
     let running = app.submit(&slow_scene()).await;
     app.wait_for_status(&running, "running", Duration::from_secs(10))
         .await;
@@ -237,6 +239,14 @@ async fn while_shutting_down_new_jobs_get_503_and_running_ones_can_be_followed()
     assert_eq!((status, err["code"].as_str()), (503, Some("shutting_down")));
     let (status, _) = app.get_json(&format!("/v1/renders/{running}")).await;
     assert_eq!(status, 200);
+    // Alive, but not ready for work.
+    let (status, _) = app.get_json("/healthz").await;
+    assert_eq!(status, 200);
+    let (status, v) = app.get_json("/readyz").await;
+    assert_eq!(
+        (status, v["error"]["code"].as_str()),
+        (503, Some("shutting_down"))
+    );
     let took = app.stop().await;
     assert!(took < Duration::from_secs(5), "shutdown took {took:?}");
 }

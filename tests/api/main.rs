@@ -3,6 +3,7 @@
 mod helpers;
 
 mod bad_input;
+mod connections;
 mod lifecycle;
 mod limits;
 mod robustness;

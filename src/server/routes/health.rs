@@ -2,8 +2,19 @@ use axum::http::header;
 use axum::response::IntoResponse;
 use std::sync::OnceLock;
 
+/// Liveness: the process answers (also while it drains on shutdown).
 pub async fn health_get() -> impl IntoResponse {
     axum::Json(serde_json::json!({"status": "ok", "version": env!("CARGO_PKG_VERSION")}))
+}
+
+/// Readiness: whether new jobs are taken (503 while the server drains on shutdown).
+pub async fn ready_get(
+    axum::extract::State(state): axum::extract::State<crate::server::AppState>,
+) -> Result<impl IntoResponse, crate::server::ApiError> {
+    if state.jobs.is_shutting_down() {
+        return Err(crate::jobs::JobError::ShuttingDown.into());
+    }
+    Ok(axum::Json(serde_json::json!({"status": "ready"})))
 }
 
 /// `api/openapi.yaml`, converted to JSON once.

@@ -131,5 +131,42 @@ pub async fn metrics_get(State(state): State<AppState>) -> impl IntoResponse {
         "Bytes held by the scenes of queued and running jobs.",
         &[(String::new(), m.pending_bytes.to_string())],
     );
+    let c = &state.connections;
+    let load = |a: &std::sync::atomic::AtomicU64| a.load(std::sync::atomic::Ordering::Relaxed);
+    metric(
+        "raytree_connections_open",
+        "gauge",
+        "Client connections open.",
+        &[(String::new(), load(&c.open).to_string())],
+    );
+    for (name, help, v) in [
+        (
+            "raytree_connections_accepted_total",
+            "Connections accepted.",
+            &c.accepted,
+        ),
+        (
+            "raytree_connections_refused_total",
+            "Connections refused (503) past --max-connections.",
+            &c.refused,
+        ),
+        (
+            "raytree_connections_timed_out_total",
+            "Connections closed for not sending a request head in time.",
+            &c.timed_out,
+        ),
+        (
+            "raytree_bad_request_heads_total",
+            "Connections whose first request head was malformed or too large.",
+            &c.bad_heads,
+        ),
+    ] {
+        metric(
+            name,
+            "counter",
+            help,
+            &[(String::new(), load(v).to_string())],
+        );
+    }
     ([(header::CONTENT_TYPE, "text/plain; version=0.0.4")], s)
 }

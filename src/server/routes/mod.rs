@@ -24,10 +24,14 @@ pub fn router(state: AppState) -> Router {
         .route("/v1/renders/{id}/events", get(renders::renders_events))
         .route("/v1/trace", post(trace::trace_create))
         .route("/healthz", get(health::health_get))
+        .route("/readyz", get(health::ready_get))
         .route("/metrics", get(metrics::metrics_get))
         .route("/openapi.json", get(health::openapi_get))
         .fallback(|| async { ApiError::RouteNotFound })
         .layer(DefaultBodyLimit::max(limit))
+        // gzip bodies are decoded as they are read (the size limit applies to what they
+        // decode to); other encodings get 415.
+        .layer(tower_http::decompression::RequestDecompressionLayer::new())
         .layer(axum::middleware::map_response_with_state(
             limit,
             error_bodies,
@@ -51,6 +55,10 @@ async fn error_bodies(
     use axum::response::IntoResponse;
     match resp.status() {
         StatusCode::PAYLOAD_TOO_LARGE => ApiError::BodyTooLarge { limit }.into_response(),
+        // The decompression layer's answer to an encoding it does not know.
+        StatusCode::UNSUPPORTED_MEDIA_TYPE if resp.headers().get("content-type").is_none() => {
+            ApiError::UnsupportedMediaType.into_response()
+        }
         // axum adds the Allow header outside this layer.
         StatusCode::METHOD_NOT_ALLOWED => ApiError::MethodNotAllowed.into_response(),
         _ => resp,

@@ -30,7 +30,7 @@ fn parse_id(id: &str) -> Result<Uuid, ApiError> {
 fn flag(q: &HashMap<String, String>, name: &str) -> Result<bool, ApiError> {
     match q.get(name).map(String::as_str) {
         None | Some("false") | Some("0") => Ok(false),
-        Some("true") | Some("1") | Some("") => Ok(true),
+        Some("true") | Some("1") => Ok(true),
         Some(other) => Err(ApiError::BadRequest {
             message: format!("query parameter {name} must be true or false (got {other:?})"),
             path: Some(name.into()),

@@ -1,0 +1,415 @@
+//! Connections, below the router: the accept loop with a cap on open connections (past it a
+//! connection gets 503 in the service's error shape and is closed), the first request head of
+//! each connection read here with a deadline and refused in the error shape when it is
+//! malformed (400), its target too long (414) or the head too large (431), and hyper's HTTP/1
+//! server for the rest, whose header timeout starts whenever the connection waits for a
+//! request: it bounds a slow head and an idle keep-alive connection alike.
+//!
+//! A later request on a kept-alive connection is parsed by hyper itself: a malformed one there
+//! is refused by hyper, with the same status and an empty body.
+
+use super::error::ApiError;
+use axum::Router;
+use axum::http::StatusCode;
+use hyper_util::rt::{TokioIo, TokioTimer};
+use hyper_util::server::graceful::GracefulShutdown;
+use hyper_util::service::TowerToHyperService;
+use std::io;
+use std::pin::Pin;
+use std::sync::Arc;
+use std::sync::atomic::{AtomicU64, Ordering};
+use std::task::{Context, Poll};
+use std::time::Duration;
+use tokio::io::{AsyncRead, AsyncReadExt, AsyncWrite, AsyncWriteExt, ReadBuf};
+use tokio::net::{TcpListener, TcpStream};
+use tokio::sync::Semaphore;
+
+/// Bounds on a connection, from the configuration.
+#[derive(Clone, Copy, Debug)]
+pub struct ConnLimits {
+    /// Time a connection has to send a complete request head, from when it opens or its
+    /// previous response was sent: the header-read and the keep-alive idle timeout.
+    pub header_timeout: Duration,
+    pub max_head_bytes: usize,
+    pub max_target_bytes: usize,
+    pub max_connections: usize,
+}
+
+/// Counters for `/metrics`.
+#[derive(Debug, Default)]
+pub struct ConnStats {
+    pub open: AtomicU64,
+    pub accepted: AtomicU64,
+    pub refused: AtomicU64,
+    pub bad_heads: AtomicU64,
+    pub timed_out: AtomicU64,
+}
+
+/// Accept connections until `stop` resolves, then stop accepting, ask the open connections to
+/// finish (their requests in flight are answered) and wait for them, at most `grace`.
+pub async fn serve(
+    listener: TcpListener,
+    app: Router,
+    limits: ConnLimits,
+    stats: Arc<ConnStats>,
+    stop: impl std::future::Future<Output = ()>,
+    grace: Duration,
+) -> io::Result<()> {
+    let slots = Arc::new(Semaphore::new(limits.max_connections.max(1)));
+    let graceful = GracefulShutdown::new();
+    // Connections still reading their first head are told separately (hyper's graceful
+    // shutdown only reaches those it serves).
+    let (closing_tx, closing) = tokio::sync::watch::channel(false);
+    let mut stop = std::pin::pin!(stop);
+    loop {
+        let (stream, _) = tokio::select! {
+            accepted = listener.accept() => match accepted {
+                Ok(s) => s,
+                Err(e) => {
+                    // Out of file descriptors, or a connection reset before it was taken: not
+                    // a reason to stop serving the others.
+                    tracing::warn!(error = %e, "accept failed");
+                    tokio::time::sleep(Duration::from_millis(20)).await;
+                    continue;
+                }
+            },
+            _ = &mut stop => break,
+        };
+        let _ = stream.set_nodelay(true);
+        let Ok(permit) = slots.clone().try_acquire_owned() else {
+            stats.refused.fetch_add(1, Ordering::Relaxed);
+            tokio::spawn(refuse(stream, limits.max_connections));
+            continue;
+        };
+        stats.accepted.fetch_add(1, Ordering::Relaxed);
+        stats.open.fetch_add(1, Ordering::Relaxed);
+        let (app, stats, watcher) = (app.clone(), stats.clone(), graceful.watcher());
+        let closing = closing.clone();
+        tokio::spawn(async move {
+            connection(stream, app, limits, &stats, watcher, closing).await;
+            stats.open.fetch_sub(1, Ordering::Relaxed);
+            drop(permit);
+        });
+    }
+    drop(listener);
+    let _ = closing_tx.send(true);
+    if tokio::time::timeout(grace, graceful.shutdown())
+        .await
+        .is_err()
+    {
+        tracing::warn!("connections still open after the shutdown grace time");
+    }
+    Ok(())
+}
+
+async fn connection(
+    mut stream: TcpStream,
+    app: Router,
+    limits: ConnLimits,
+    stats: &ConnStats,
+    watcher: hyper_util::server::graceful::Watcher,
+    mut closing: tokio::sync::watch::Receiver<bool>,
+) {
+    let read = tokio::time::timeout(limits.header_timeout, read_head(&mut stream, &limits));
+    let head = match tokio::select! {
+        r = read => r,
+        // Shutting down before a request came: nothing is lost by closing.
+        _ = closing.wait_for(|c| *c) => return,
+    } {
+        Ok(Ok(head)) => head,
+        Ok(Err(Head::Closed)) => return,
+        Ok(Err(Head::Bad(status, message))) => {
+            stats.bad_heads.fetch_add(1, Ordering::Relaxed);
+            let _ = respond_and_close(stream, status, &message).await;
+            return;
+        }
+        Err(_) => {
+            // A client that never finished its request head gets no answer: it is not
+            // listening (and waiting on it is what the timeout prevents).
+            stats.timed_out.fetch_add(1, Ordering::Relaxed);
+            return;
+        }
+    };
+    let io = TokioIo::new(Prefixed {
+        prefix: head,
+        pos: 0,
+        inner: stream,
+    });
+    let conn = hyper::server::conn::http1::Builder::new()
+        .timer(TokioTimer::new())
+        .header_read_timeout(limits.header_timeout)
+        .max_buf_size(limits.max_head_bytes.max(8192))
+        .serve_connection(io, TowerToHyperService::new(app));
+    if let Err(e) = watcher.watch(conn).await
+        && e.is_timeout()
+    {
+        stats.timed_out.fetch_add(1, Ordering::Relaxed);
+    }
+}
+
+enum Head {
+    Closed,
+    Bad(StatusCode, String),
+}
+
+/// Read until the end of the first request head (`\r\n\r\n`), checking its request line.
+/// Returns every byte read (the head and whatever of the body came with it) for hyper.
+async fn read_head(stream: &mut TcpStream, limits: &ConnLimits) -> Result<Vec<u8>, Head> {
+    let mut buf = Vec::with_capacity(4096);
+    let mut chunk = [0u8; 4096];
+    loop {
+        let too_large = || {
+            Head::Bad(
+                StatusCode::REQUEST_HEADER_FIELDS_TOO_LARGE,
+                format!(
+                    "the request head is larger than the limit of {} bytes",
+                    limits.max_head_bytes
+                ),
+            )
+        };
+        if let Some(line_end) = find(&buf, b"\r\n") {
+            check_request_line(&buf[..line_end], limits)?;
+            if let Some(end) = find(&buf, b"\r\n\r\n") {
+                if end + 4 > limits.max_head_bytes {
+                    return Err(too_large());
+                }
+                return Ok(buf);
+            }
+        } else if buf.len() > limits.max_target_bytes + 64 {
+            // The request line alone is past any valid one's length.
+            return Err(Head::Bad(
+                StatusCode::URI_TOO_LONG,
+                format!(
+                    "the request target is longer than the limit of {} bytes",
+                    limits.max_target_bytes
+                ),
+            ));
+        }
+        if buf.len() > limits.max_head_bytes {
+            return Err(too_large());
+        }
+        let n = stream.read(&mut chunk).await.map_err(|_| Head::Closed)?;
+        if n == 0 {
+            return Err(Head::Closed);
+        }
+        buf.extend_from_slice(&chunk[..n]);
+    }
+}
+
+fn find(hay: &[u8], needle: &[u8]) -> Option<usize> {
+    hay.windows(needle.len()).position(|w| w == needle)
+}
+
+/// `METHOD SP target SP HTTP/1.x`, the method a token, the target within the limit.
+fn check_request_line(line: &[u8], limits: &ConnLimits) -> Result<(), Head> {
+    let bad = |why: &str| {
+        Head::Bad(
+            StatusCode::BAD_REQUEST,
+            format!("malformed request line: {why}"),
+        )
+    };
+    let mut parts = line.split(|&b| b == b' ');
+    let (Some(method), Some(target), Some(version), None) =
+        (parts.next(), parts.next(), parts.next(), parts.next())
+    else {
+        return Err(bad("expected METHOD TARGET HTTP/1.1"));
+    };
+    let token = |b: &u8| b.is_ascii_alphanumeric() || b"!#$%&'*+-.^_`|~".contains(b);
+    if method.is_empty() || !method.iter().all(token) {
+        return Err(bad("the method is not a token"));
+    }
+    if target.is_empty() || target.iter().any(|b| b.is_ascii_control() || *b >= 0x7f) {
+        return Err(bad("the target is empty or has control characters"));
+    }
+    if target.len() > limits.max_target_bytes {
+        return Err(Head::Bad(
+            StatusCode::URI_TOO_LONG,
+            format!(
+                "the request target is {} bytes, longer than the limit of {}",
+                target.len(),
+                limits.max_target_bytes
+            ),
+        ));
+    }
+    if version != b"HTTP/1.1" && version != b"HTTP/1.0" {
+        return Err(bad("the version is not HTTP/1.0 or HTTP/1.1"));
+    }
+    Ok(())
+}
+
+/// An HTTP/1.1 response carrying the error shape, and `Connection: close`.
+fn error_response(status: StatusCode, code: &str, message: &str, retry: bool) -> Vec<u8> {
+    let body = ApiError::shape(code, message, None).to_string();
+    let mut head = format!(
+        "HTTP/1.1 {} {}\r\ncontent-type: application/json\r\ncontent-length: {}\r\nconnection: close\r\n",
+        status.as_u16(),
+        status.canonical_reason().unwrap_or(""),
+        body.len()
+    );
+    if retry {
+        head.push_str("retry-after: 1\r\n");
+    }
+    head.push_str("\r\n");
+    let mut out = head.into_bytes();
+    out.extend_from_slice(body.as_bytes());
+    out
+}
+
+async fn respond_and_close(
+    mut stream: TcpStream,
+    status: StatusCode,
+    message: &str,
+) -> io::Result<()> {
+    let code = match status {
+        StatusCode::URI_TOO_LONG => "uri_too_long",
+        StatusCode::REQUEST_HEADER_FIELDS_TOO_LARGE => "header_too_large",
+        _ => "bad_request",
+    };
+    stream
+        .write_all(&error_response(status, code, message, false))
+        .await?;
+    linger(stream).await
+}
+
+/// Past the connection cap: 503 in the error shape, without reading the request.
+async fn refuse(stream: TcpStream, cap: usize) {
+    let mut stream = stream;
+    let msg = format!("the server has {cap} connections open, its limit; retry shortly");
+    if stream
+        .write_all(&error_response(
+            StatusCode::SERVICE_UNAVAILABLE,
+            "too_many_connections",
+            &msg,
+            true,
+        ))
+        .await
+        .is_ok()
+    {
+        let _ = linger(stream).await;
+    }
+}
+
+/// Close the writing side, then read and drop what the client still sends for a moment:
+/// closing with unread data would reset the connection before the client reads the answer.
+async fn linger(mut stream: TcpStream) -> io::Result<()> {
+    stream.shutdown().await?;
+    let mut sink = [0u8; 4096];
+    let _ = tokio::time::timeout(Duration::from_millis(200), async {
+        while let Ok(n) = stream.read(&mut sink).await {
+            if n == 0 {
+                break;
+            }
+        }
+    })
+    .await;
+    Ok(())
+}
+
+/// The connection's stream with the bytes already read in front of it.
+struct Prefixed {
+    prefix: Vec<u8>,
+    pos: usize,
+    inner: TcpStream,
+}
+
+impl AsyncRead for Prefixed {
+    fn poll_read(
+        mut self: Pin<&mut Self>,
+        cx: &mut Context<'_>,
+        buf: &mut ReadBuf<'_>,
+    ) -> Poll<io::Result<()>> {
+        if self.pos < self.prefix.len() {
+            let n = (self.prefix.len() - self.pos).min(buf.remaining());
+            let start = self.pos;
+            buf.put_slice(&self.prefix[start..start + n]);
+            self.pos += n;
+            if self.pos == self.prefix.len() {
+                self.prefix = Vec::new();
+                self.pos = 0;
+            }
+            return Poll::Ready(Ok(()));
+        }
+        Pin::new(&mut self.inner).poll_read(cx, buf)
+    }
+}
+
+impl AsyncWrite for Prefixed {
+    fn poll_write(
+        mut self: Pin<&mut Self>,
+        cx: &mut Context<'_>,
+        buf: &[u8],
+    ) -> Poll<io::Result<usize>> {
+        Pin::new(&mut self.inner).poll_write(cx, buf)
+    }
+    fn poll_flush(mut self: Pin<&mut Self>, cx: &mut Context<'_>) -> Poll<io::Result<()>> {
+        Pin::new(&mut self.inner).poll_flush(cx)
+    }
+    fn poll_shutdown(mut self: Pin<&mut Self>, cx: &mut Context<'_>) -> Poll<io::Result<()>> {
+        Pin::new(&mut self.inner).poll_shutdown(cx)
+    }
+    fn poll_write_vectored(
+        mut self: Pin<&mut Self>,
+        cx: &mut Context<'_>,
+        bufs: &[io::IoSlice<'_>],
+    ) -> Poll<io::Result<usize>> {
+        Pin::new(&mut self.inner).poll_write_vectored(cx, bufs)
+    }
+    fn is_write_vectored(&self) -> bool {
+        self.inner.is_write_vectored()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn limits() -> ConnLimits {
+        ConnLimits {
+            header_timeout: Duration::from_secs(1),
+            max_head_bytes: 1024,
+            max_target_bytes: 64,
+            max_connections: 4,
+        }
+    }
+
+    fn status(line: &str) -> Option<StatusCode> {
+        match check_request_line(line.as_bytes(), &limits()) {
+            Ok(()) => None,
+            Err(Head::Bad(s, _)) => Some(s),
+            Err(Head::Closed) => Some(StatusCode::IM_A_TEAPOT),
+        }
+    }
+
+    #[test]
+    fn request_lines_are_checked_before_hyper_sees_them() {
+        assert_eq!(status("GET /healthz HTTP/1.1"), None);
+        assert_eq!(status("POST /v1/renders?wait=true HTTP/1.0"), None);
+        assert_eq!(status("GET /healthz"), Some(StatusCode::BAD_REQUEST));
+        assert_eq!(status("G(T / HTTP/1.1"), Some(StatusCode::BAD_REQUEST));
+        assert_eq!(status("GET / HTTP/2.0"), Some(StatusCode::BAD_REQUEST));
+        assert_eq!(
+            status("\u{16}\u{3}\u{1} x y"),
+            Some(StatusCode::BAD_REQUEST)
+        );
+        assert_eq!(
+            status(&format!("GET /{} HTTP/1.1", "a".repeat(100))),
+            Some(StatusCode::URI_TOO_LONG)
+        );
+    }
+
+    #[test]
+    fn error_responses_carry_the_error_shape() {
+        let r = String::from_utf8(error_response(
+            StatusCode::URI_TOO_LONG,
+            "uri_too_long",
+            "too long",
+            false,
+        ))
+        .unwrap();
+        assert!(r.starts_with("HTTP/1.1 414 URI Too Long\r\n"));
+        let body = r.split("\r\n\r\n").nth(1).unwrap();
+        let v: serde_json::Value = serde_json::from_str(body).unwrap();
+        assert_eq!(v["error"]["code"], "uri_too_long");
+        assert!(r.contains(&format!("content-length: {}\r\n", body.len())));
+    }
+}

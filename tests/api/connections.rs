@@ -1,0 +1,229 @@
+//! Connection hygiene, from raw sockets: partial heads and trickled bodies are cut off in
+//! time while the service keeps answering, the connection cap refuses cleanly, and errors
+//! raised below the router come in the one error shape.
+
+use crate::helpers::{config, spawn_with, tiny_scene};
+use raytree::server::ServerConfig;
+use serde_json::Value;
+use std::time::{Duration, Instant};
+use tokio::io::{AsyncReadExt, AsyncWriteExt};
+use tokio::net::TcpStream;
+
+fn tight() -> ServerConfig {
+    ServerConfig {
+        header_timeout_secs: 1.0,
+        body_timeout_secs: 1.0,
+        body_min_rate: 1000.0,
+        max_target_bytes: 1024,
+        max_head_bytes: 16384,
+        ..config()
+    }
+}
+
+async fn connect(base: &str) -> TcpStream {
+    TcpStream::connect(base.trim_start_matches("http://"))
+        .await
+        .expect("connect")
+}
+
+/// Read until the peer closes (or `limit` passes); the bytes read.
+async fn read_to_close(s: &mut TcpStream, limit: Duration) -> Option<Vec<u8>> {
+    let mut out = Vec::new();
+    let mut buf = [0u8; 4096];
+    let deadline = Instant::now() + limit;
+    loop {
+        let left = deadline.saturating_duration_since(Instant::now());
+        match tokio::time::timeout(left, s.read(&mut buf)).await {
+            Ok(Ok(0)) | Ok(Err(_)) => return Some(out),
+            Ok(Ok(n)) => out.extend_from_slice(&buf[..n]),
+            Err(_) => return None,
+        }
+    }
+}
+
+/// Status and JSON body of a raw HTTP/1.1 response.
+fn parse(resp: &[u8]) -> (u16, Value) {
+    let text = String::from_utf8_lossy(resp);
+    let status = text
+        .split(' ')
+        .nth(1)
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(0);
+    let body = text.split("\r\n\r\n").nth(1).unwrap_or("");
+    (status, serde_json::from_str(body).unwrap_or(Value::Null))
+}
+
+#[tokio::test]
+async fn partial_requests_are_closed_in_time_while_healthz_keeps_answering() {
+    let app = spawn_with(tight()).await;
+    let partial: [&[u8]; 4] = [
+        b"",
+        b"GET /hea",
+        b"GET /healthz HTTP/1.1\r\nHost: x\r\n",
+        b"POST /v1/renders HTTP/1.1\r\nHost: x\r\nContent-Type: application/json\r\nContent-Length: 1000\r\n\r\n{\"camera\"",
+    ];
+    let mut held = Vec::new();
+    for k in 0..40 {
+        let mut s = connect(&app.base).await;
+        s.write_all(partial[k % partial.len()]).await.unwrap();
+        held.push((k % partial.len(), s));
+    }
+    let start = Instant::now();
+    for _ in 0..5 {
+        let t = Instant::now();
+        let r = app.client.get(app.url("/healthz")).send().await.unwrap();
+        assert_eq!(r.status(), 200);
+        assert!(
+            t.elapsed() < Duration::from_millis(500),
+            "healthz took {:?}",
+            t.elapsed()
+        );
+    }
+    for (kind, mut s) in held {
+        let got = read_to_close(&mut s, Duration::from_secs(4)).await;
+        let got = got.unwrap_or_else(|| {
+            panic!(
+                "connection of kind {kind} still open after {:?}",
+                start.elapsed()
+            )
+        });
+        if kind == 3 {
+            // A trickled body: answered 408 in the error shape, then closed.
+            let (status, v) = parse(&got);
+            assert_eq!(status, 408, "{}", String::from_utf8_lossy(&got));
+            assert_eq!(v["error"]["code"], "body_timeout");
+        }
+    }
+    assert!(start.elapsed() < Duration::from_secs(4));
+}
+
+#[tokio::test]
+async fn past_the_connection_cap_a_connection_gets_503_in_the_error_shape() {
+    let app = spawn_with(ServerConfig {
+        max_connections: 4,
+        header_timeout_secs: 5.0,
+        ..config()
+    })
+    .await;
+    let mut idle = Vec::new();
+    for _ in 0..4 {
+        idle.push(connect(&app.base).await);
+    }
+    // Let the server take the four before the fifth arrives.
+    tokio::time::sleep(Duration::from_millis(100)).await;
+    let mut fifth = connect(&app.base).await;
+    let _ = fifth
+        .write_all(b"GET /healthz HTTP/1.1\r\nHost: x\r\n\r\n")
+        .await;
+    let got = read_to_close(&mut fifth, Duration::from_secs(2))
+        .await
+        .expect("answered and closed");
+    let (status, v) = parse(&got);
+    assert_eq!(status, 503, "{}", String::from_utf8_lossy(&got));
+    assert_eq!(v["error"]["code"], "too_many_connections");
+    assert!(
+        String::from_utf8_lossy(&got)
+            .to_ascii_lowercase()
+            .contains("retry-after: 1")
+    );
+    drop(idle);
+    // Once they are gone the server takes connections again.
+    tokio::time::sleep(Duration::from_millis(100)).await;
+    let r = app.client.get(app.url("/healthz")).send().await.unwrap();
+    assert_eq!(r.status(), 200);
+    let m = app.metrics_text().await;
+    assert!(m.contains("raytree_connections_refused_total 1"), "{m}");
+}
+
+#[tokio::test]
+async fn malformed_and_oversized_request_heads_get_the_error_shape() {
+    let app = spawn_with(tight()).await;
+    let long_target = format!("GET /{} HTTP/1.1\r\nHost: x\r\n\r\n", "a".repeat(2000));
+    let big_head = format!(
+        "GET /healthz HTTP/1.1\r\nHost: x\r\nX-Big: {}\r\n\r\n",
+        "b".repeat(20000)
+    );
+    for (req, want, code) in [
+        (
+            "\u{16}\u{3}\u{1}\u{2}garbage\r\n\r\n".to_string(),
+            400,
+            "bad_request",
+        ),
+        (
+            "GET /healthz HTTP/9.9\r\n\r\n".to_string(),
+            400,
+            "bad_request",
+        ),
+        (long_target, 414, "uri_too_long"),
+        (big_head, 431, "header_too_large"),
+    ] {
+        let mut s = connect(&app.base).await;
+        s.write_all(req.as_bytes()).await.unwrap();
+        let got = read_to_close(&mut s, Duration::from_secs(3))
+            .await
+            .expect("answered");
+        let (status, v) = parse(&got);
+        assert_eq!(status, want, "{}", String::from_utf8_lossy(&got));
+        assert_eq!(
+            v["error"]["code"],
+            code,
+            "{}",
+            String::from_utf8_lossy(&got)
+        );
+        assert!(
+            v["error"]["message"]
+                .as_str()
+                .is_some_and(|m| !m.is_empty())
+        );
+    }
+}
+
+#[tokio::test]
+async fn bodies_need_a_json_content_type_and_may_be_gzipped() {
+    use std::io::Write;
+    let app = spawn_with(config()).await;
+    let body = tiny_scene().to_string();
+    let r = app
+        .client
+        .post(app.url("/v1/renders"))
+        .body(body.clone())
+        .send()
+        .await
+        .unwrap();
+    assert_eq!(r.status(), 415, "no Content-Type");
+    let v: Value = r.json().await.unwrap();
+    assert_eq!(v["error"]["code"], "unsupported_media_type");
+    let mut gz = flate2::write::GzEncoder::new(Vec::new(), flate2::Compression::default());
+    gz.write_all(body.as_bytes()).unwrap();
+    let r = app
+        .client
+        .post(app.url("/v1/renders"))
+        .header("content-type", "application/json")
+        .header("content-encoding", "gzip")
+        .body(gz.finish().unwrap())
+        .send()
+        .await
+        .unwrap();
+    assert_eq!(r.status(), 202, "{}", r.text().await.unwrap());
+    let r = app
+        .client
+        .post(app.url("/v1/renders"))
+        .header("content-type", "application/json")
+        .header("content-encoding", "br")
+        .body(body.clone())
+        .send()
+        .await
+        .unwrap();
+    assert_eq!(r.status(), 415);
+    let v: Value = r.json().await.unwrap();
+    assert_eq!(v["error"]["code"], "unsupported_media_type");
+    let r = app
+        .client
+        .post(app.url("/v1/renders?wait="))
+        .header("content-type", "application/json")
+        .body(body)
+        .send()
+        .await
+        .unwrap();
+    assert_eq!(r.status(), 400, "an empty wait is not a yes");
+}
