@@ -6,19 +6,17 @@ use super::desc::*;
 use super::error::SceneError;
 use super::features::features;
 use super::limits::Limits;
+use super::rules::*;
 use crate::camera::Camera;
 use crate::geometry::{AxisBox, Plane, Polygon, Polyhedron, Quadric, Sphere};
 use crate::material::{Checker, Dispersion, Ior, Material};
-use crate::math::{Aabb, DVec3, Rgb, SamplePattern, gamma};
+use crate::math::{Aabb, DVec3, SamplePattern, gamma};
 use crate::render::world::{
     Adaptive, Geometry, Light, LightKind, MAX_PRIMS_PER_KIND, ObjectInfo, Settings, SmoothMesh,
     Tri, World,
 };
 use std::collections::HashMap;
 
-/// Coordinates, sizes and coefficients are capped in magnitude so that products of a few of
-/// them (dot products, quadric terms, squared lengths) stay finite in f64 (max ≈ 1.8e308).
-const MAX_MAGNITUDE: f64 = 1e100;
 /// Relative tolerance of the planarity and degeneracy rules: input is refused when its
 /// defect is above this fraction of its own size (well above f64 rounding, well below any
 /// deviation a person would mean).
@@ -26,106 +24,6 @@ const SHAPE_TOLERANCE: f64 = 1e-9;
 /// Cameras with `up` within this angle (radians, as its sine) of the view direction are
 /// refused: the image's right vector would be mostly rounding.
 const CAMERA_PARALLEL_SINE: f64 = 1e-6;
-
-type R<T> = Result<T, SceneError>;
-
-fn bad(path: &str, rule: impl Into<String>) -> SceneError {
-    SceneError::invalid(path, rule)
-}
-
-fn num(path: &str, v: f64) -> R<f64> {
-    if !v.is_finite() || v.abs() > MAX_MAGNITUDE {
-        return Err(bad(
-            path,
-            format!("must be a finite number of magnitude <= 1e100 (got {v})"),
-        ));
-    }
-    Ok(v)
-}
-
-fn positive(path: &str, v: f64) -> R<f64> {
-    if !(v.is_finite() && v > 0.0 && v <= MAX_MAGNITUDE) {
-        return Err(bad(path, format!("must be a finite number > 0 (got {v})")));
-    }
-    Ok(v)
-}
-
-fn non_negative(path: &str, v: f64) -> R<f64> {
-    if !(v.is_finite() && (0.0..=MAX_MAGNITUDE).contains(&v)) {
-        return Err(bad(path, format!("must be a finite number >= 0 (got {v})")));
-    }
-    Ok(v)
-}
-
-fn vec3(path: &str, v: Vec3) -> R<DVec3> {
-    for (i, c) in v.iter().enumerate() {
-        num(&format!("{path}[{i}]"), *c)?;
-    }
-    Ok(DVec3::from_array(v))
-}
-
-/// `vec3` for long lists: the path is only built when the value is bad.
-fn vec3_lazy(path: impl FnOnce() -> String, v: Vec3) -> R<DVec3> {
-    if v.iter().all(|c| c.is_finite() && c.abs() <= MAX_MAGNITUDE) {
-        Ok(DVec3::from_array(v))
-    } else {
-        vec3(&path(), v)
-    }
-}
-
-/// `direction` for long lists: the path is only built when the value is bad.
-fn direction_lazy(path: impl Fn() -> String, v: Vec3) -> R<DVec3> {
-    let d = vec3_lazy(&path, v)?;
-    let len = d.length();
-    if len >= min_length() && len.is_finite() {
-        Ok(d / len)
-    } else {
-        direction(&path(), v)
-    }
-}
-
-/// The shortest direction that normalises exactly: below √(smallest normal f64) the squares
-/// underflow and the length loses its digits.
-fn min_length() -> f64 {
-    f64::MIN_POSITIVE.sqrt()
-}
-
-fn direction(path: &str, v: Vec3) -> R<DVec3> {
-    let d = vec3(path, v)?;
-    let len = d.length();
-    if d == DVec3::ZERO {
-        return Err(bad(path, format!("must be a non-zero vector (got {v:?})")));
-    }
-    let min = min_length();
-    if !(len >= min && len.is_finite()) {
-        return Err(bad(
-            path,
-            format!("must have a length of at least {min:.1e} to be normalised (got {v:?})"),
-        ));
-    }
-    Ok(d / len)
-}
-
-/// A reflectance: each channel in [0, 1].
-fn reflectance(path: &str, v: Color) -> R<Rgb> {
-    for (i, c) in v.iter().enumerate() {
-        if !(c.is_finite() && (0.0..=1.0).contains(c)) {
-            return Err(bad(
-                &format!("{path}[{i}]"),
-                format!("must be a number in [0, 1] (got {c})"),
-            ));
-        }
-    }
-    Ok(Rgb(v))
-}
-
-/// A light colour: each channel >= 0.
-fn radiance(path: &str, v: Color) -> R<Rgb> {
-    for (i, c) in v.iter().enumerate() {
-        non_negative(&format!("{path}[{i}]"), *c)?;
-    }
-    Ok(Rgb(v))
-}
 
 pub fn compile(desc: &SceneDesc, limits: &Limits) -> R<World> {
     let camera = camera(&desc.camera, limits)?;
@@ -260,7 +158,10 @@ fn camera(c: &CameraDesc, limits: &Limits) -> R<Camera> {
     if !(c.fov_y.is_finite() && c.fov_y > 0.0 && c.fov_y < 180.0) {
         return Err(bad(
             "camera.fov_y",
-            format!("must be a number in (0, 180) degrees (got {})", c.fov_y),
+            format!(
+                "must be a number in (0, 180) degrees (got {})",
+                short(c.fov_y)
+            ),
         ));
     }
     let f = look_at - eye;
@@ -379,7 +280,7 @@ fn light(path: &str, l: &LightDesc) -> R<Light> {
             if !(r.is_finite() && (0.0..90.0).contains(&r)) {
                 return Err(bad(
                     &format!("{path}.angular_radius"),
-                    format!("must be a number of degrees in [0, 90) (got {r})"),
+                    format!("must be a number of degrees in [0, 90) (got {})", short(r)),
                 ));
             }
             // A zero radius is a single direction no ray can hit exactly: invisible.
@@ -402,10 +303,10 @@ fn light(path: &str, l: &LightDesc) -> R<Light> {
 fn material(path: &str, m: &MaterialDesc) -> R<Material> {
     let p = |f: &str| format!("{path}.{f}");
     let ior = match m.ior {
-        IorDesc::Single(v) => Ior::Single(positive(&p("ior"), v)?),
+        IorDesc::Single(v) => Ior::Single(ior(&p("ior"), v)?),
         IorDesc::PerChannel(v) => {
             for (i, c) in v.iter().enumerate() {
-                positive(&format!("{}[{i}]", p("ior")), *c)?;
+                ior(&format!("{}[{i}]", p("ior")), *c)?;
             }
             Ior::PerChannel(v)
         }
@@ -426,11 +327,11 @@ fn material(path: &str, m: &MaterialDesc) -> R<Material> {
     };
     Ok(Material {
         color: reflectance(&p("color"), m.color)?,
-        ambient: non_negative(&p("ambient"), m.ambient)?,
-        diffuse: non_negative(&p("diffuse"), m.diffuse)?,
-        specular: non_negative(&p("specular"), m.specular)?,
-        shininess: non_negative(&p("shininess"), m.shininess)?,
-        transmission: non_negative(&p("transmission"), m.transmission)?,
+        ambient: within(&p("ambient"), m.ambient, 0.0, MAX_RADIANCE)?,
+        diffuse: within(&p("diffuse"), m.diffuse, 0.0, MAX_RADIANCE)?,
+        specular: within(&p("specular"), m.specular, 0.0, MAX_RECURSIVE)?,
+        shininess: within(&p("shininess"), m.shininess, 0.0, MAX_SHININESS)?,
+        transmission: within(&p("transmission"), m.transmission, 0.0, MAX_RECURSIVE)?,
         ior,
         fresnel: m.fresnel,
         texture,
@@ -444,21 +345,37 @@ fn dispersion(path: &str, s: SpectralIorDesc) -> R<Dispersion> {
     let (lo, hi) = (LAMBDA_MIN * 1e-3, LAMBDA_MAX * 1e-3);
     let d = match s {
         SpectralIorDesc::Cauchy([a, b]) => Dispersion::Cauchy {
-            a: num(&format!("{path}.cauchy[0]"), a)?,
-            b: num(&format!("{path}.cauchy[1]"), b)?,
+            a: within(
+                &format!("{path}.cauchy[0]"),
+                a,
+                -MAX_RECURSIVE,
+                MAX_RECURSIVE,
+            )?,
+            b: within(
+                &format!("{path}.cauchy[1]"),
+                b,
+                -MAX_RECURSIVE,
+                MAX_RECURSIVE,
+            )?,
         },
         SpectralIorDesc::Sellmeier(SellmeierDesc { b, c }) => {
             for i in 0..3 {
-                non_negative(&format!("{path}.sellmeier.b[{i}]"), b[i])?;
-                let ci = non_negative(&format!("{path}.sellmeier.c[{i}]"), c[i])?;
+                within(
+                    &format!("{path}.sellmeier.b[{i}]"),
+                    b[i],
+                    0.0,
+                    MAX_RECURSIVE,
+                )?;
+                let ci = within(&format!("{path}.sellmeier.c[{i}]"), c[i], 0.0, MAX_RADIANCE)?;
                 if ci >= lo * lo && ci <= hi * hi {
                     return Err(bad(
                         &format!("{path}.sellmeier.c[{i}]"),
                         format!(
                             "must not put a resonance inside 380-780 nm (c is λ² in µm²: \
-                             outside [{:.4}, {:.4}], got {ci})",
+                             outside [{:.4}, {:.4}], got {})",
                             lo * lo,
-                            hi * hi
+                            hi * hi,
+                            short(ci)
                         ),
                     ));
                 }
@@ -471,10 +388,15 @@ fn dispersion(path: &str, s: SpectralIorDesc) -> R<Dispersion> {
     // checking them checks it all.
     for lambda in [LAMBDA_MIN, LAMBDA_MAX] {
         let n = d.at(lambda);
-        if !(n.is_finite() && n > 0.0 && n <= MAX_MAGNITUDE) {
+        if !(n.is_finite() && n >= IOR_RANGE.0 && n <= IOR_RANGE.1) {
             return Err(bad(
                 path,
-                format!("must give a finite index > 0 over 380-780 nm (got {n} at {lambda} nm)"),
+                format!(
+                    "must give an index from {} to {} over 380-780 nm (got {} at {lambda} nm)",
+                    short(IOR_RANGE.0),
+                    short(IOR_RANGE.1),
+                    short(n)
+                ),
             ));
         }
     }
@@ -725,7 +647,8 @@ fn bounds(path: &str, b: &BoundsDesc) -> R<Aabb> {
                 &format!("{path}.max[{i}]"),
                 format!(
                     "must be greater than min[{i}] (got {} <= {})",
-                    max[i], min[i]
+                    short(max[i]),
+                    short(min[i])
                 ),
             ));
         }

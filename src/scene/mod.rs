@@ -7,6 +7,7 @@ mod error;
 mod features;
 mod limits;
 mod parse;
+pub mod rules;
 mod strict;
 
 pub use compile::MAX_POLYHEDRON_PLANES;
