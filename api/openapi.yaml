@@ -173,6 +173,22 @@ paths:
                 properties:
                   status: {type: string, const: ok}
                   version: {type: string}
+  /readyz:
+    get:
+      summary: Readiness
+      description: 200 while the server takes new jobs; 503 while it drains on shutdown (liveness, /healthz, stays 200).
+      operationId: ready_get
+      responses:
+        "200":
+          description: Ready for work.
+          content:
+            application/json:
+              schema:
+                type: object
+                required: [status]
+                properties:
+                  status: {type: string, const: ready}
+        "503": {$ref: "#/components/responses/ShuttingDown"}
   /metrics:
     get:
       summary: Prometheus metrics
@@ -208,13 +224,16 @@ components:
         A scene or request that breaks a rule or a limit; `path` names the JSON path. Scene
         JSON is read strictly: a key repeated in one object, an array where an object belongs
         and a number beyond the f64 range are errors at their path. A scene larger on its own
-        than the server keeps for finished jobs is `limit_exceeded` with no path.
+        than the server keeps for finished jobs is `limit_exceeded` with no path. A render (with
+        wait=true) or a ray tree that casts more rays than render.max_rays or the server's
+        --max-rays-per-job is `budget_exceeded`; a render past --max-render-secs
+        `wall_time_exceeded`.
       content: {application/json: {schema: {$ref: "#/components/schemas/Error"}}}
     TooLarge:
       description: The request body is over the size limit.
       content: {application/json: {schema: {$ref: "#/components/schemas/Error"}}}
     Unsupported:
-      description: The body is not JSON.
+      description: The body is not JSON (no Content-Type, or another one), or its Content-Encoding is not gzip.
       content: {application/json: {schema: {$ref: "#/components/schemas/Error"}}}
     NotFound:
       description: No such job (never created, or deleted).
@@ -300,7 +319,8 @@ components:
         id: {type: string, format: uuid}
         status: {type: string, enum: [queued, running, done, failed, cancelled]}
         progress: {type: number, minimum: 0, maximum: 1}
-        queue_position: {type: [integer, "null"], minimum: 1, description: "1 = next to start; null unless queued."}
+        queue_position: {type: [integer, "null"], minimum: 1, description: "1 = next to start in its lane; null unless queued."}
+        estimated_max_rays: {type: number, minimum: 0, description: "An upper bound on the rays the render casts (pixels x samples x the largest ray tree x rays per node). Jobs under the server's --short-job-rays wait and render in a lane of their own, beside the long ones."}
         timings:
           type: object
           required: [queued_ms, render_ms]
@@ -309,6 +329,7 @@ components:
             render_ms: {type: [integer, "null"], minimum: 0}
         stats: {$ref: "#/components/schemas/Stats"}
         error: {type: [string, "null"]}
+        error_code: {type: [string, "null"], enum: [budget_exceeded, wall_time_exceeded, render_failed, shutting_down, null], description: "Why the job failed, or why the server stopped it: budget_exceeded (more rays than render.max_rays or --max-rays-per-job), wall_time_exceeded (--max-render-secs), render_failed (a fault of the server), shutting_down."}
         width: {type: integer, minimum: 1}
         height: {type: integer, minimum: 1}
         links:

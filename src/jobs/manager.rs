@@ -1,6 +1,6 @@
-use super::state::{JobSnapshot, JobState, Timings};
+use super::state::{ErrorCode, JobSnapshot, JobState, Timings};
 use crate::film::{BitDepth, encode_png};
-use crate::render::{Cancelled, RenderControl, Rendered, Stats, World, render};
+use crate::render::{RenderControl, Rendered, Stats, Stopped, World, render};
 use crate::scene::Scene;
 use std::collections::{HashMap, HashSet, VecDeque};
 use std::panic::{AssertUnwindSafe, catch_unwind};
@@ -24,6 +24,10 @@ pub struct JobConfig {
     pub result_memory: usize,
     /// A render running longer than this is stopped and fails.
     pub max_render_time: Duration,
+    /// Jobs whose ray bound (`render::cost::max_rays`) is at most this are short: they wait in
+    /// a lane of their own and render on a pool of their own, beside the long ones, so a
+    /// small job never waits behind a heavy one.
+    pub short_job_rays: f64,
 }
 
 impl Default for JobConfig {
@@ -35,6 +39,7 @@ impl Default for JobConfig {
             result_ttl: Duration::from_secs(3600),
             result_memory: 512 << 20,
             max_render_time: Duration::from_secs(300),
+            short_job_rays: 2e8,
         }
     }
 }
@@ -88,6 +93,9 @@ struct Control {
 
 struct Job {
     scene: Arc<Scene>,
+    /// Upper bound on the rays it casts; it decides the lane.
+    max_rays: f64,
+    lane: Lane,
     state: JobState,
     submitted: Instant,
     started: Option<Instant>,
@@ -96,14 +104,23 @@ struct Job {
     png: Option<Arc<Vec<u8>>>,
     stats: Stats,
     error: Option<String>,
+    error_code: Option<ErrorCode>,
     bytes: usize,
     notify: watch::Sender<JobState>,
+}
+
+/// Which queue and pool a job goes to.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Lane {
+    Long = 0,
+    Short = 1,
 }
 
 #[derive(Default)]
 struct Inner {
     jobs: HashMap<Uuid, Job>,
-    queue: VecDeque<Uuid>,
+    /// Waiting jobs, per lane (long, short).
+    queue: [VecDeque<Uuid>; 2],
     /// Finished jobs in the order they finished, for eviction.
     finished: VecDeque<Uuid>,
     gone: HashSet<Uuid>,
@@ -112,7 +129,8 @@ struct Inner {
     /// Scene bytes of queued and running jobs, bounded like the store (a burst of large
     /// scenes would otherwise wait in memory up to the queue's capacity).
     pending_bytes: usize,
-    running: usize,
+    /// Jobs rendering, per lane.
+    running: [usize; 2],
     shutting_down: bool,
     totals: Metrics,
 }
@@ -128,14 +146,15 @@ const GONE_MEMORY: usize = 100_000;
 
 /// What a job runs: `render` in production; tests substitute one that panics or blocks.
 pub type Renderer =
-    Arc<dyn Fn(&World, RenderControl<'_>) -> Result<Rendered, Cancelled> + Send + Sync>;
+    Arc<dyn Fn(&World, RenderControl<'_>) -> Result<Rendered, Stopped> + Send + Sync>;
 
 /// The job service: cheap to clone, shared by every request handler.
 #[derive(Clone)]
 pub struct JobManager {
     inner: Arc<Mutex<Inner>>,
     wake: Arc<Notify>,
-    pool: Arc<rayon::ThreadPool>,
+    /// Render pools, per lane: the OS shares the cores between a long job and a short one.
+    pools: Arc<[rayon::ThreadPool; 2]>,
     config: Arc<JobConfig>,
     renderer: Renderer,
 }
@@ -150,15 +169,17 @@ impl JobManager {
     }
 
     pub fn start_with_renderer(config: JobConfig, renderer: Renderer) -> std::io::Result<Self> {
-        let pool = rayon::ThreadPoolBuilder::new()
-            .num_threads(config.threads)
-            .thread_name(|i| format!("render-{i}"))
-            .build()
-            .map_err(std::io::Error::other)?;
+        let pool = |name: &'static str| {
+            rayon::ThreadPoolBuilder::new()
+                .num_threads(config.threads)
+                .thread_name(move |i| format!("{name}-{i}"))
+                .build()
+                .map_err(std::io::Error::other)
+        };
         let m = JobManager {
             inner: Default::default(),
             wake: Arc::new(Notify::new()),
-            pool: Arc::new(pool),
+            pools: Arc::new([pool("render")?, pool("render-short")?]),
             config: Arc::new(config),
             renderer,
         };
@@ -182,7 +203,7 @@ impl JobManager {
         if g.shutting_down {
             return Err(JobError::ShuttingDown);
         }
-        if g.queue.len() >= self.config.queue_capacity {
+        if g.queue[0].len() + g.queue[1].len() >= self.config.queue_capacity {
             return Err(JobError::QueueFull {
                 capacity: self.config.queue_capacity,
             });
@@ -203,10 +224,18 @@ impl JobManager {
         g.pending_bytes += bytes;
         let id = Uuid::new_v4();
         let (notify, _) = watch::channel(JobState::Queued);
+        let max_rays = crate::render::cost::max_rays(&scene.world);
+        let lane = if max_rays <= self.config.short_job_rays {
+            Lane::Short
+        } else {
+            Lane::Long
+        };
         g.jobs.insert(
             id,
             Job {
                 scene: Arc::new(scene),
+                max_rays,
+                lane,
                 state: JobState::Queued,
                 submitted: Instant::now(),
                 started: None,
@@ -218,11 +247,12 @@ impl JobManager {
                 png: None,
                 stats: Stats::default(),
                 error: None,
+                error_code: None,
                 bytes,
                 notify,
             },
         );
-        g.queue.push_back(id);
+        g.queue[lane as usize].push_back(id);
         g.totals.submitted += 1;
         let snap = snapshot(&g, id).ok_or(JobError::NotFound(id));
         drop(g);
@@ -272,7 +302,9 @@ impl JobManager {
             .ok_or_else(|| missing(&g, id))?;
         match state {
             JobState::Queued => {
-                g.queue.retain(|q| *q != id);
+                for q in &mut g.queue {
+                    q.retain(|q| *q != id);
+                }
                 finish(&mut g, id, Outcome::Cancelled(None));
             }
             JobState::Running => {
@@ -296,7 +328,7 @@ impl JobManager {
     pub fn metrics(&self) -> Metrics {
         let g = self.lock();
         let mut m = g.totals.clone();
-        m.queue_depth = g.queue.len();
+        m.queue_depth = g.queue[0].len() + g.queue[1].len();
         m.stored_bytes = g.stored_bytes;
         m.pending_bytes = g.pending_bytes;
         m.jobs_by_state = JobState::ALL
@@ -312,7 +344,8 @@ impl JobManager {
         let running: Vec<watch::Receiver<JobState>> = {
             let mut g = self.lock();
             g.shutting_down = true;
-            while let Some(id) = g.queue.pop_front() {
+            let queued: Vec<Uuid> = g.queue.iter_mut().flat_map(|q| q.drain(..)).collect();
+            for id in queued {
                 finish(
                     &mut g,
                     id,
@@ -354,31 +387,37 @@ impl JobManager {
         loop {
             let next = {
                 let mut g = self.lock();
-                if g.running < self.config.max_concurrent.max(1) {
-                    // Counted here, under the lock that pops it: counted in the spawned task,
-                    // the loop would pop the whole queue before the first count landed.
-                    let next = g.queue.pop_front();
-                    g.running += next.is_some() as usize;
-                    next
-                } else {
-                    None
+                let mut next = None;
+                // Each lane runs up to max_concurrent jobs: the short one beside the long.
+                for lane in [Lane::Short, Lane::Long] {
+                    let l = lane as usize;
+                    if g.running[l] < self.config.max_concurrent.max(1) {
+                        // Counted here, under the lock that pops it: counted in the spawned
+                        // task, the loop would pop the whole queue before the first count.
+                        if let Some(id) = g.queue[l].pop_front() {
+                            g.running[l] += 1;
+                            next = Some((id, lane));
+                            break;
+                        }
+                    }
                 }
+                next
             };
             match next {
-                Some(id) => {
+                Some((id, lane)) => {
                     let m = self.clone();
-                    tokio::spawn(async move { m.run(id).await });
+                    tokio::spawn(async move { m.run(id, lane).await });
                 }
                 None => self.wake.notified().await,
             }
         }
     }
 
-    async fn run(&self, id: Uuid) {
+    async fn run(&self, id: Uuid, lane: Lane) {
         let (scene, control) = {
             let mut g = self.lock();
             let Some(j) = g.jobs.get_mut(&id) else {
-                g.running -= 1;
+                g.running[lane as usize] -= 1;
                 drop(g);
                 self.wake.notify_one();
                 return;
@@ -392,7 +431,7 @@ impl JobManager {
         let (tx, rx) = oneshot::channel();
         let ctl = control.clone();
         let renderer = self.renderer.clone();
-        self.pool.spawn(move || {
+        self.pools[lane as usize].spawn(move || {
             let outcome = catch_unwind(AssertUnwindSafe(|| {
                 let progress = |f: f64| ctl.progress.store(f.to_bits(), Ordering::Relaxed);
                 let control = RenderControl {
@@ -424,13 +463,15 @@ impl JobManager {
             }
         };
         let mut g = self.lock();
-        g.running -= 1;
+        g.running[lane as usize] -= 1;
         match &result {
             Ok(Ok((png, stats))) => {
                 tracing::info!(job = %id, bytes = png.len(), render_ms = started.elapsed().as_millis() as u64, rays = stats.rays.total(), "job done")
             }
             Ok(Err(RunError::Cancelled)) => tracing::info!(job = %id, timed_out, "job stopped"),
-            Ok(Err(RunError::Failed(msg))) => tracing::warn!(job = %id, error = %msg, "job failed"),
+            Ok(Err(RunError::Failed(msg) | RunError::Budget(msg))) => {
+                tracing::warn!(job = %id, error = %msg, "job failed")
+            }
             Err(_) => tracing::warn!(job = %id, "job worker vanished"),
         }
         match result {
@@ -438,17 +479,25 @@ impl JobManager {
             Ok(Err(RunError::Cancelled)) if timed_out => finish(
                 &mut g,
                 id,
-                Outcome::Failed(format!("{WALL_TIME_EXCEEDED} of {} s", limit.as_secs_f64())),
+                Outcome::Failed(
+                    ErrorCode::WallTimeExceeded,
+                    format!("{WALL_TIME_EXCEEDED} of {} s", limit.as_secs_f64()),
+                ),
             ),
+            Ok(Err(RunError::Budget(msg))) => {
+                finish(&mut g, id, Outcome::Failed(ErrorCode::BudgetExceeded, msg))
+            }
             Ok(Err(RunError::Cancelled)) => {
                 let why = g.shutting_down.then(|| SHUTDOWN_CANCELLED.to_owned());
                 finish(&mut g, id, Outcome::Cancelled(why))
             }
-            Ok(Err(RunError::Failed(msg))) => finish(&mut g, id, Outcome::Failed(msg)),
+            Ok(Err(RunError::Failed(msg))) => {
+                finish(&mut g, id, Outcome::Failed(ErrorCode::RenderFailed, msg))
+            }
             Err(_) => finish(
                 &mut g,
                 id,
-                Outcome::Failed("the render worker stopped".into()),
+                Outcome::Failed(ErrorCode::RenderFailed, "the render worker stopped".into()),
             ),
         }
         self.enforce_memory(&mut g);
@@ -492,12 +541,16 @@ impl JobManager {
 
 enum RunError {
     Cancelled,
+    Budget(String),
     Failed(String),
 }
 
-impl From<Cancelled> for RunError {
-    fn from(_: Cancelled) -> Self {
-        RunError::Cancelled
+impl From<Stopped> for RunError {
+    fn from(s: Stopped) -> Self {
+        match s {
+            Stopped::Cancelled => RunError::Cancelled,
+            b @ Stopped::BudgetExceeded { .. } => RunError::Budget(b.to_string()),
+        }
     }
 }
 
@@ -519,21 +572,31 @@ fn missing(g: &Inner, id: Uuid) -> JobError {
 /// How a job ended.
 enum Outcome {
     Done(Vec<u8>, Stats),
-    Failed(String),
+    Failed(ErrorCode, String),
     Cancelled(Option<String>),
 }
 
 fn finish(g: &mut Inner, id: Uuid, outcome: Outcome) {
-    let (state, error, png, stats) = match outcome {
-        Outcome::Done(png, stats) => (JobState::Done, None, Some(png), stats),
-        Outcome::Failed(msg) => (JobState::Failed, Some(msg), None, Stats::default()),
-        Outcome::Cancelled(why) => (JobState::Cancelled, why, None, Stats::default()),
+    let (state, error, code, png, stats) = match outcome {
+        Outcome::Done(png, stats) => (JobState::Done, None, None, Some(png), stats),
+        Outcome::Failed(code, msg) => (
+            JobState::Failed,
+            Some(msg),
+            Some(code),
+            None,
+            Stats::default(),
+        ),
+        Outcome::Cancelled(why) => {
+            let code = why.as_ref().map(|_| ErrorCode::ShuttingDown);
+            (JobState::Cancelled, why, code, None, Stats::default())
+        }
     };
     let Some(j) = g.jobs.get_mut(&id) else { return };
     let scene_bytes = j.bytes;
     j.state = state;
     j.finished = Some(Instant::now());
     j.error = error;
+    j.error_code = code;
     j.stats = stats;
     if let Some(png) = png {
         j.bytes += png.len();
@@ -596,14 +659,21 @@ fn snapshot(g: &Inner, id: Uuid) -> Option<JobSnapshot> {
         status: j.state,
         progress,
         queue_position: (j.state == JobState::Queued)
-            .then(|| g.queue.iter().position(|q| *q == id).map(|p| p + 1))
+            .then(|| {
+                g.queue[j.lane as usize]
+                    .iter()
+                    .position(|q| *q == id)
+                    .map(|p| p + 1)
+            })
             .flatten(),
+        estimated_max_rays: j.max_rays,
         timings: Timings {
             queued_ms: queued_until.duration_since(j.submitted).as_millis() as u64,
             render_ms,
         },
         stats: j.stats,
         error: j.error.clone(),
+        error_code: j.error_code,
         width: j.scene.world.camera.width,
         height: j.scene.world.camera.height,
     })

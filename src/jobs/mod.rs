@@ -8,4 +8,4 @@ mod state;
 pub use manager::{
     JobConfig, JobError, JobManager, Metrics, Renderer, SHUTDOWN_CANCELLED, WALL_TIME_EXCEEDED,
 };
-pub use state::{JobSnapshot, JobState, Timings};
+pub use state::{ErrorCode, JobSnapshot, JobState, Timings};

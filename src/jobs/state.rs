@@ -45,6 +45,31 @@ pub struct Timings {
     pub render_ms: Option<u64>,
 }
 
+/// Why a job failed or was stopped by the server, as a machine-readable code.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum ErrorCode {
+    /// It cast more rays than its budget (render.max_rays or --max-rays-per-job).
+    BudgetExceeded,
+    /// It ran past --max-render-secs.
+    WallTimeExceeded,
+    /// The renderer failed (a fault of the server).
+    RenderFailed,
+    /// The server shut down before it finished.
+    ShuttingDown,
+}
+
+impl ErrorCode {
+    pub fn as_str(self) -> &'static str {
+        match self {
+            ErrorCode::BudgetExceeded => "budget_exceeded",
+            ErrorCode::WallTimeExceeded => "wall_time_exceeded",
+            ErrorCode::RenderFailed => "render_failed",
+            ErrorCode::ShuttingDown => "shutting_down",
+        }
+    }
+}
+
 /// What a client sees of a job at one moment.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct JobSnapshot {
@@ -52,12 +77,18 @@ pub struct JobSnapshot {
     pub status: JobState,
     /// Fraction of the image rendered, 0..1.
     pub progress: f64,
-    /// 1 = the next job to start; null unless queued.
+    /// 1 = the next job to start in its lane; null unless queued.
     pub queue_position: Option<usize>,
+    /// An upper bound on the rays the render casts (pixels × samples × the largest ray tree
+    /// × rays per node): jobs under --short-job-rays wait and render in a lane of their own.
+    pub estimated_max_rays: f64,
     pub timings: Timings,
     /// Rays cast and branch terminations (complete once the job is done).
     pub stats: Stats,
     pub error: Option<String>,
+    /// Why it failed (or the server stopped it): budget_exceeded, wall_time_exceeded,
+    /// render_failed, shutting_down; null otherwise.
+    pub error_code: Option<ErrorCode>,
     pub width: u32,
     pub height: u32,
 }

@@ -10,7 +10,7 @@ use super::world::World;
 use crate::math::{Rgb, pixel_samples};
 use rayon::prelude::*;
 use serde::Serialize;
-use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
+use std::sync::atomic::{AtomicBool, AtomicU64, AtomicUsize, Ordering};
 
 /// Tile side. Adaptive tiles are larger: each traces a one-pixel ring of corners around
 /// itself for its edge pixels' decisions ((w + 3)² for w² pixels: 64, 10% more; 16, 41%).
@@ -26,21 +26,51 @@ pub struct Rendered {
     pub stats: Stats,
 }
 
-#[derive(Debug, thiserror::Error, PartialEq, Eq)]
-#[error("render cancelled")]
-pub struct Cancelled;
+/// Why a render stopped before the end.
+#[derive(Debug, thiserror::Error, PartialEq, Eq, Clone, Copy)]
+pub enum Stopped {
+    #[error("render cancelled")]
+    Cancelled,
+    #[error(
+        "the render cast more than its budget of {limit} rays (render.max_rays, or the \
+         server's --max-rays-per-job)"
+    )]
+    BudgetExceeded { limit: u64 },
+}
+
+/// Rays cast so far against the render's budget (`Settings::max_rays`), charged per pixel.
+struct Budget {
+    limit: u64,
+    used: AtomicU64,
+    over: AtomicBool,
+}
+
+impl Budget {
+    /// Add `n` rays; false once the budget is spent (and from then on for every row).
+    #[inline]
+    fn charge(&self, n: u64) -> bool {
+        if self.limit == u64::MAX {
+            return true;
+        }
+        let used = self.used.fetch_add(n, Ordering::Relaxed).saturating_add(n);
+        if used > self.limit {
+            self.over.store(true, Ordering::Relaxed);
+        }
+        !self.over.load(Ordering::Relaxed)
+    }
+}
 
 /// Hooks a caller can give a render.
 #[derive(Default, Clone, Copy)]
 pub struct RenderControl<'a> {
-    /// Once set, the render stops within about one sample's time and returns `Cancelled`.
+    /// Once set, the render stops within about one sample's time and returns `Stopped::Cancelled`.
     pub cancel: Option<&'a AtomicBool>,
     /// Called with the fraction of rows done (per tile column), from worker threads.
     pub progress: Option<&'a (dyn Fn(f64) + Sync)>,
 }
 
 /// Render the whole image on the current rayon pool.
-pub fn render(world: &World, control: RenderControl<'_>) -> Result<Rendered, Cancelled> {
+pub fn render(world: &World, control: RenderControl<'_>) -> Result<Rendered, Stopped> {
     render_with::<NoRecord>(world, control)
 }
 
@@ -48,7 +78,7 @@ pub fn render(world: &World, control: RenderControl<'_>) -> Result<Rendered, Can
 pub fn render_with<R: Recorder + Default>(
     world: &World,
     control: RenderControl<'_>,
-) -> Result<Rendered, Cancelled> {
+) -> Result<Rendered, Stopped> {
     let (w, h) = (world.camera.width, world.camera.height);
     let tile = match world.settings.adaptive {
         Some(_) => ADAPTIVE_TILE,
@@ -61,11 +91,19 @@ pub fn render_with<R: Recorder + Default>(
     // a small image of heavy pixels still reports it.
     let n_rows = tiles_x as usize * h as usize;
     let rows_done = AtomicUsize::new(0);
+    let budget = Budget {
+        limit: world.settings.max_rays,
+        used: AtomicU64::new(0),
+        over: AtomicBool::new(false),
+    };
+    let over = || Stopped::BudgetExceeded {
+        limit: budget.limit,
+    };
     let tiles: Vec<(Vec<Rgb>, Stats)> = (0..n_tiles)
         .into_par_iter()
         .map(|i| {
             if control.cancel.is_some_and(|c| c.load(Ordering::Relaxed)) {
-                return Err(Cancelled);
+                return Err(Stopped::Cancelled);
             }
             let (tx, ty) = (i as u32 % tiles_x, i as u32 / tiles_x);
             let (x0, y0) = (tx * tile, ty * tile);
@@ -76,7 +114,10 @@ pub fn render_with<R: Recorder + Default>(
                 .adaptive
                 .map(|a| BaseGrid::trace(&mut tracer, a.threshold, x0, y0, x1, y1));
             if tracer.cancelled() {
-                return Err(Cancelled);
+                return Err(Stopped::Cancelled);
+            }
+            if !budget.charge(tracer.stats.rays.total()) {
+                return Err(over());
             }
             // The rows of a tile in parallel too: an adaptive tile's cost follows the picture,
             // and without this the last heavy tile of a render runs on one thread alone.
@@ -87,6 +128,7 @@ pub fn render_with<R: Recorder + Default>(
                     let mut permutation = Vec::new();
                     let mut rec = R::default();
                     let mut row = Vec::with_capacity((x1 - x0) as usize);
+                    let mut charged = 0;
                     for x in x0..x1 {
                         row.push(shade_pixel(
                             &mut tracer,
@@ -99,8 +141,13 @@ pub fn render_with<R: Recorder + Default>(
                         ));
                         // Once cancelled, the samples since came back black: drop the image.
                         if tracer.cancelled() {
-                            return Err(Cancelled);
+                            return Err(Stopped::Cancelled);
                         }
+                        let cast = tracer.stats.rays.total();
+                        if !budget.charge(cast - charged) {
+                            return Err(over());
+                        }
+                        charged = cast;
                     }
                     let k = rows_done.fetch_add(1, Ordering::Relaxed) + 1;
                     if let Some(p) = control.progress {
@@ -221,15 +268,22 @@ pub fn trace_pixel(world: &World, x: u32, y: u32) -> PixelTree {
     trace_with(world, x, y, RayTree::default())
 }
 
+/// Why a pixel's ray tree was refused.
 #[derive(Debug, thiserror::Error, PartialEq, Eq)]
-#[error(
-    "the ray tree of this pixel has more than {max_nodes} nodes; lower render.max_depth or raise render.min_weight"
-)]
-pub struct TreeTooLarge {
-    pub max_nodes: usize,
+pub enum TreeTooLarge {
+    #[error(
+        "the ray tree of this pixel has more than {max_nodes} nodes; lower render.max_depth or raise render.min_weight"
+    )]
+    Nodes { max_nodes: usize },
+    /// The render's ray budget, which the pixel's rays alone exceed.
+    #[error(
+        "the ray tree of this pixel casts more than the budget of {limit} rays (render.max_rays, or the server's --max-rays-per-job)"
+    )]
+    Budget { limit: u64 },
 }
 
-/// `trace_pixel`, refusing trees of more than `max_nodes` nodes (all samples together).
+/// `trace_pixel`, refusing trees of more than `max_nodes` nodes (all samples together), or
+/// whose rays alone exceed the render's ray budget (`Settings::max_rays`).
 pub fn trace_pixel_limited(
     world: &World,
     x: u32,
@@ -239,10 +293,13 @@ pub fn trace_pixel_limited(
     let t = trace_with(world, x, y, RayTree::with_budget(max_nodes + 1));
     let nodes = count_nodes_of(&t);
     if nodes > max_nodes {
-        Err(TreeTooLarge { max_nodes })
-    } else {
-        Ok(t)
+        return Err(TreeTooLarge::Nodes { max_nodes });
     }
+    let limit = world.settings.max_rays;
+    if t.stats.rays.total() > limit {
+        return Err(TreeTooLarge::Budget { limit });
+    }
+    Ok(t)
 }
 
 fn count_nodes_of(t: &PixelTree) -> usize {

@@ -1,6 +1,7 @@
 //! The tracer and the render loop. Knows nothing of JSON or HTTP: it runs on a compiled `World`.
 
 mod adaptive;
+pub mod cost;
 mod image;
 mod local;
 pub mod media;
@@ -10,7 +11,7 @@ mod tracer;
 pub mod world;
 
 pub use image::{
-    Cancelled, PixelTree, RenderControl, Rendered, SampleTree, TreeTooLarge, pixel_color, render,
+    PixelTree, RenderControl, Rendered, SampleTree, Stopped, TreeTooLarge, pixel_color, render,
     render_with, trace_pixel, trace_pixel_limited,
 };
 pub use record::{NoRecord, Node, RayTree, Recorder};

@@ -18,6 +18,8 @@ pub struct Settings {
     pub seed: u64,
     /// Wavelengths per sample where a spectral material splits a refracted ray.
     pub wavelengths: u32,
+    /// Most rays the render may cast (the scene's and the limits' budget, the lower).
+    pub max_rays: u64,
     /// Contrast-driven refinement instead of uniform sampling.
     pub adaptive: Option<Adaptive>,
 }

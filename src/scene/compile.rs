@@ -256,9 +256,24 @@ fn settings(r: &RenderDesc, limits: &Limits) -> R<Settings> {
             ),
         ));
     }
+    if let Some(n) = r.max_rays
+        && n > limits.max_rays
+    {
+        return Err(SceneError::limit(
+            "render.max_rays",
+            format!(
+                "must be at most the server's budget of {} rays (got {n})",
+                limits.max_rays
+            ),
+        ));
+    }
+    if r.max_rays == Some(0) {
+        return Err(bad("render.max_rays", "must be an integer >= 1 (got 0)"));
+    }
     Ok(Settings {
         max_depth: r.max_depth,
         wavelengths: r.wavelengths,
+        max_rays: r.max_rays.unwrap_or(u64::MAX).min(limits.max_rays),
         min_weight: r.min_weight,
         samples: SamplePattern::for_count(r.samples),
         seed: r.seed,

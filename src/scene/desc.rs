@@ -87,6 +87,9 @@ pub struct RenderDesc {
     /// `sellmeier`) refracts a ray: the ray splits into this many, one in each equal stratum
     /// of 380–780 nm, jittered per sample. Scenes without a spectral material ignore it.
     pub wavelengths: u32,
+    /// Most rays (of every kind) the render may cast; past it the job fails with
+    /// `budget_exceeded`. The server's own budget (`--max-rays-per-job`) caps it.
+    pub max_rays: Option<u64>,
 }
 
 impl Default for RenderDesc {
@@ -98,6 +101,7 @@ impl Default for RenderDesc {
             adaptive: None,
             seed: 0,
             wavelengths: 16,
+            max_rays: None,
         }
     }
 }

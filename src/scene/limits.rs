@@ -7,6 +7,8 @@ pub struct Limits {
     pub max_samples: u32,
     /// Most wavelengths per sample (`render.wavelengths`).
     pub max_wavelengths: u32,
+    /// Most rays one render may cast (`render.max_rays` below it).
+    pub max_rays: u64,
     pub max_depth: u32,
     pub max_objects: usize,
     pub max_triangles: usize,
@@ -20,6 +22,7 @@ impl Default for Limits {
             max_pixels: 1 << 28,
             max_samples: 4096,
             max_wavelengths: 4096,
+            max_rays: u64::MAX,
             // Deeper trees are exponential in work and recursion; 64 is far past any
             // visible contribution at the default min_weight.
             max_depth: 64,

@@ -60,6 +60,18 @@ pub struct ServerConfig {
     /// Most wavelengths per sample of a spectral scene (render.wavelengths).
     #[arg(long, env = "RAYTREE_MAX_WAVELENGTHS", default_value_t = 256)]
     pub max_wavelengths: u32,
+    /// Most rays one render may cast, of every kind (a scene's render.max_rays can only lower
+    /// it); past it the job fails with budget_exceeded.
+    #[arg(
+        long,
+        env = "RAYTREE_MAX_RAYS_PER_JOB",
+        default_value_t = 4_000_000_000
+    )]
+    pub max_rays_per_job: u64,
+    /// Jobs whose ray bound (estimated_max_rays) is at most this are short: they wait and
+    /// render in a lane of their own, beside the long ones.
+    #[arg(long, env = "RAYTREE_SHORT_JOB_RAYS", default_value_t = 2e8)]
+    pub short_job_rays: f64,
     /// Deepest render.max_depth.
     #[arg(long, env = "RAYTREE_MAX_DEPTH", default_value_t = 16)]
     pub max_depth: u32,
@@ -116,6 +128,7 @@ impl ServerConfig {
             max_pixels: self.max_pixels,
             max_samples: self.max_samples,
             max_wavelengths: self.max_wavelengths,
+            max_rays: self.max_rays_per_job,
             max_depth: self.max_depth,
             max_objects: self.max_objects,
             max_triangles: self.max_triangles,
@@ -131,6 +144,7 @@ impl ServerConfig {
             result_ttl: secs(self.result_ttl_secs),
             result_memory: self.result_memory_mb.saturating_mul(1 << 20),
             max_render_time: secs(self.max_render_secs),
+            short_job_rays: self.short_job_rays,
         }
     }
 }

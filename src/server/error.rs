@@ -37,6 +37,12 @@ pub enum ApiError {
     UnsupportedMediaType,
     #[error("{0}")]
     RenderFailed(String),
+    /// A job that ended failed, for a client that waited for it.
+    #[error("{message}")]
+    JobFailed {
+        code: crate::jobs::ErrorCode,
+        message: String,
+    },
     #[error("not found")]
     RouteNotFound,
     #[error("this method is not allowed on this path (the Allow header lists those that are)")]
@@ -99,6 +105,15 @@ impl ApiError {
                 None,
             ),
             ApiError::RenderFailed(_) => (StatusCode::INTERNAL_SERVER_ERROR, "render_failed", None),
+            ApiError::JobFailed { code, .. } => {
+                use crate::jobs::ErrorCode as C;
+                let status = match code {
+                    C::BudgetExceeded | C::WallTimeExceeded => StatusCode::UNPROCESSABLE_ENTITY,
+                    C::ShuttingDown => StatusCode::SERVICE_UNAVAILABLE,
+                    C::RenderFailed => StatusCode::INTERNAL_SERVER_ERROR,
+                };
+                (status, code.as_str(), None)
+            }
             ApiError::RouteNotFound => (StatusCode::NOT_FOUND, "not_found", None),
             ApiError::MethodNotAllowed => {
                 (StatusCode::METHOD_NOT_ALLOWED, "method_not_allowed", None)

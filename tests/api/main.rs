@@ -8,3 +8,4 @@ mod lifecycle;
 mod limits;
 mod robustness;
 mod traces;
+mod work;

@@ -1,6 +1,6 @@
 use super::compiling;
-use crate::jobs::{JobError, JobSnapshot, JobState, SHUTDOWN_CANCELLED, WALL_TIME_EXCEEDED};
-use crate::render::trace_pixel_limited;
+use crate::jobs::{ErrorCode, JobError, JobSnapshot, JobState, SHUTDOWN_CANCELLED};
+use crate::render::{TreeTooLarge, trace_pixel_limited};
 use crate::scene::Scene;
 use crate::server::AppState;
 use crate::server::error::ApiError;
@@ -61,17 +61,10 @@ pub async fn renders_create(
                     let png = state.jobs.image(snap.id)?;
                     Ok(png_response(&png, snap.id))
                 }
-                JobState::Failed => {
-                    let msg = done.error.unwrap_or_default();
-                    if msg.starts_with(WALL_TIME_EXCEEDED) {
-                        Err(ApiError::Unprocessable {
-                            message: msg,
-                            path: None,
-                        })
-                    } else {
-                        Err(ApiError::RenderFailed(msg))
-                    }
-                }
+                JobState::Failed => Err(ApiError::JobFailed {
+                    code: done.error_code.unwrap_or(ErrorCode::RenderFailed),
+                    message: done.error.unwrap_or_default(),
+                }),
                 JobState::Cancelled if done.error.as_deref() == Some(SHUTDOWN_CANCELLED) => {
                     Err(ApiError::Job(JobError::ShuttingDown))
                 }
@@ -165,11 +158,16 @@ pub(crate) async fn trace_response(
     // In the compile slots: a tree near the node limit and its JSON take a few hundred MB,
     // so trace requests, like scene compiles, are bounded in how many build at once.
     let body = compiling(state, move || {
-        let tree =
-            trace_pixel_limited(&scene.world, x, y, max).map_err(|e| ApiError::Unprocessable {
+        let tree = trace_pixel_limited(&scene.world, x, y, max).map_err(|e| match e {
+            TreeTooLarge::Budget { .. } => ApiError::JobFailed {
+                code: ErrorCode::BudgetExceeded,
+                message: e.to_string(),
+            },
+            TreeTooLarge::Nodes { .. } => ApiError::Unprocessable {
                 message: e.to_string(),
                 path: None,
-            })?;
+            },
+        })?;
         serde_json::to_vec(&tree).map_err(|e| ApiError::Internal(e.to_string()))
     })
     .await??;
