@@ -1,4 +1,9 @@
 use clap::{Parser, Subcommand};
+
+/// mimalloc gives memory back to the system after a burst of large scenes (measured in
+/// BENCHMARKS.md, "Memory"); glibc's malloc kept most of it.
+#[global_allocator]
+static ALLOCATOR: mimalloc::MiMalloc = mimalloc::MiMalloc;
 use raytree::film::BitDepth;
 use raytree::server::ServerConfig;
 use std::path::PathBuf;
