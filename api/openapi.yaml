@@ -247,6 +247,11 @@ components:
     Failed:
       description: The render failed inside the server (not caused by the input).
       content: {application/json: {schema: {$ref: "#/components/schemas/Error"}}}
+    Unauthorized:
+      description: This server needs an API key (Authorization Bearer) and the request had none, or one it does not know.
+      headers:
+        WWW-Authenticate: {schema: {type: string, const: Bearer}}
+      content: {application/json: {schema: {$ref: "#/components/schemas/Error"}}}
     ShuttingDown:
       description: The server is shutting down.
       content: {application/json: {schema: {$ref: "#/components/schemas/Error"}}}

@@ -190,6 +190,22 @@ pub fn bench_rays_command(
     }
 }
 
+/// `raytree api-key NAME`: a new key, and the line of the keys file that accepts it.
+pub fn api_key_command(name: &str) -> Result<(), CliError> {
+    if name.is_empty() || name.chars().any(char::is_whitespace) {
+        return Err(CliError::Usage(
+            "the key's name must be one word (no spaces)".into(),
+        ));
+    }
+    let key = crate::server::new_key();
+    println!("key: {key}");
+    println!(
+        "line for the --api-keys file: {name} {}",
+        crate::server::hash_hex(&key)
+    );
+    Ok(())
+}
+
 /// `raytree generate`: the sphereflake scene as JSON, and optionally for POV-Ray.
 pub fn generate_command(
     level: u32,

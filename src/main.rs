@@ -87,6 +87,12 @@ enum Command {
         #[arg(long, default_value = "bench/out/reference")]
         cache: PathBuf,
     },
+    /// Make an API key for `serve --api-keys FILE`: prints the key (give it to its user; it is
+    /// not kept) and the line to add to the file (its name and SHA-256).
+    ApiKey {
+        /// The key's name: its jobs are its own.
+        name: String,
+    },
     /// Write a generated benchmark scene: the SPD sphereflake of the given level.
     Generate {
         #[arg(long, default_value_t = 4)]
@@ -181,6 +187,7 @@ fn main() {
             every,
             export,
         }) => raytree::cli::bench_rays_command(mesh, repeat, every, export.as_deref()),
+        Some(Command::ApiKey { name }) => raytree::cli::api_key_command(&name),
         Some(Command::Generate {
             level,
             width,

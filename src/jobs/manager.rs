@@ -28,6 +28,10 @@ pub struct JobConfig {
     /// a lane of their own and render on a pool of their own, beside the long ones, so a
     /// small job never waits behind a heavy one.
     pub short_job_rays: f64,
+    /// Per API key: jobs queued or running at once, and bytes of finished results (its own
+    /// oldest evicted first). Not applied to the anonymous tenant of a server without keys.
+    pub tenant_max_jobs: usize,
+    pub tenant_result_memory: usize,
 }
 
 impl Default for JobConfig {
@@ -40,6 +44,8 @@ impl Default for JobConfig {
             result_memory: 512 << 20,
             max_render_time: Duration::from_secs(300),
             short_job_rays: 2e8,
+            tenant_max_jobs: 16,
+            tenant_result_memory: 256 << 20,
         }
     }
 }
@@ -66,6 +72,8 @@ pub enum JobError {
     TooLarge { need: usize, limit: usize },
     #[error("job {id} is {state}, not done")]
     NotFinished { id: Uuid, state: &'static str },
+    #[error("this key already has {limit} jobs queued or running; retry when one has finished")]
+    TenantBusy { limit: usize },
 }
 
 /// Totals for `/metrics`.
@@ -91,8 +99,12 @@ struct Control {
     progress: AtomicU64,
 }
 
+/// Who owns a job: an API key's name, or None on a server without keys.
+pub type Owner = Option<Arc<str>>;
+
 struct Job {
     scene: Arc<Scene>,
+    owner: Owner,
     /// Upper bound on the rays it casts; it decides the lane.
     max_rays: f64,
     lane: Lane,
@@ -131,6 +143,9 @@ struct Inner {
     pending_bytes: usize,
     /// Jobs rendering, per lane.
     running: [usize; 2],
+    /// Per owner: jobs queued or running, and bytes held by finished ones.
+    active: HashMap<Owner, usize>,
+    stored_by: HashMap<Owner, usize>,
     shutting_down: bool,
     totals: Metrics,
 }
@@ -198,10 +213,17 @@ impl JobManager {
         self.inner.lock().unwrap_or_else(|e| e.into_inner())
     }
 
-    pub fn submit(&self, scene: Scene) -> Result<JobSnapshot, JobError> {
+    pub fn submit(&self, scene: Scene, owner: Owner) -> Result<JobSnapshot, JobError> {
         let mut g = self.lock();
         if g.shutting_down {
             return Err(JobError::ShuttingDown);
+        }
+        if owner.is_some()
+            && g.active.get(&owner).copied().unwrap_or(0) >= self.config.tenant_max_jobs
+        {
+            return Err(JobError::TenantBusy {
+                limit: self.config.tenant_max_jobs,
+            });
         }
         if g.queue[0].len() + g.queue[1].len() >= self.config.queue_capacity {
             return Err(JobError::QueueFull {
@@ -230,10 +252,12 @@ impl JobManager {
         } else {
             Lane::Long
         };
+        *g.active.entry(owner.clone()).or_default() += 1;
         g.jobs.insert(
             id,
             Job {
                 scene: Arc::new(scene),
+                owner,
                 max_rays,
                 lane,
                 state: JobState::Queued,
@@ -258,6 +282,17 @@ impl JobManager {
         drop(g);
         self.wake.notify_one();
         snap
+    }
+
+    /// That job `id` exists and belongs to `owner`: another owner's job is as unknown as one
+    /// that never was (404).
+    pub fn check_owner(&self, id: Uuid, owner: &Owner) -> Result<(), JobError> {
+        let g = self.lock();
+        match g.jobs.get(&id) {
+            Some(j) if &j.owner == owner => Ok(()),
+            Some(_) => Err(JobError::NotFound(id)),
+            None => Err(missing(&g, id)),
+        }
     }
 
     pub fn status(&self, id: Uuid) -> Result<JobSnapshot, JobError> {
@@ -500,7 +535,7 @@ impl JobManager {
                 Outcome::Failed(ErrorCode::RenderFailed, "the render worker stopped".into()),
             ),
         }
-        self.enforce_memory(&mut g);
+        self.enforce_memory(&mut g, id);
         drop(g);
         self.wake.notify_one();
     }
@@ -508,9 +543,38 @@ impl JobManager {
     /// Evict the oldest finished jobs until the store fits, but never the newest: a result
     /// larger than the bound on its own (its image, as a scene that large is refused) is kept
     /// until the next one finishes rather than lost as it is made.
-    fn enforce_memory(&self, g: &mut Inner) {
+    ///
+    /// With API keys, memory is shared fairly: a key over its own bound loses its own oldest
+    /// results, and when the store as a whole is over, the key holding the most loses first.
+    fn enforce_memory(&self, g: &mut Inner, just_finished: Uuid) {
+        let newest = g.finished.back().copied();
+        // The oldest finished job of `owner` other than the newest of all.
+        let oldest_of = |g: &Inner, owner: &Owner| {
+            g.finished
+                .iter()
+                .find(|id| {
+                    Some(**id) != newest && g.jobs.get(id).is_some_and(|j| &j.owner == owner)
+                })
+                .copied()
+        };
+        if let Some(owner) = g.jobs.get(&just_finished).map(|j| j.owner.clone())
+            && owner.is_some()
+        {
+            while g.stored_by.get(&owner).copied().unwrap_or(0) > self.config.tenant_result_memory {
+                let Some(old) = oldest_of(g, &owner) else {
+                    break;
+                };
+                forget(g, old, true);
+            }
+        }
         while g.stored_bytes > self.config.result_memory && g.finished.len() > 1 {
-            let Some(old) = g.finished.pop_front() else {
+            let heaviest = g
+                .stored_by
+                .iter()
+                .filter(|(o, _)| oldest_of(g, o).is_some())
+                .max_by_key(|(_, b)| **b)
+                .map(|(o, _)| o.clone());
+            let Some(old) = heaviest.and_then(|o| oldest_of(g, &o)) else {
                 break;
             };
             forget(g, old, true);
@@ -604,9 +668,14 @@ fn finish(g: &mut Inner, id: Uuid, outcome: Outcome) {
     }
     let render_s = j.started.map(|s| s.elapsed().as_secs_f64()).unwrap_or(0.0);
     let bytes = j.bytes;
+    let owner = j.owner.clone();
     j.notify.send_replace(state);
     g.pending_bytes = g.pending_bytes.saturating_sub(scene_bytes);
     g.stored_bytes += bytes;
+    if let Some(n) = g.active.get_mut(&owner) {
+        *n = n.saturating_sub(1);
+    }
+    *g.stored_by.entry(owner).or_default() += bytes;
     g.finished.push_back(id);
     match state {
         JobState::Done => {
@@ -628,6 +697,9 @@ fn finish(g: &mut Inner, id: Uuid, outcome: Outcome) {
 fn forget(g: &mut Inner, id: Uuid, evicted: bool) {
     if let Some(j) = g.jobs.remove(&id) {
         g.stored_bytes = g.stored_bytes.saturating_sub(j.bytes);
+        if let Some(b) = g.stored_by.get_mut(&j.owner) {
+            *b = b.saturating_sub(j.bytes);
+        }
     }
     g.finished.retain(|f| *f != id);
     if !evicted {

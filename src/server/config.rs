@@ -25,6 +25,28 @@ pub struct ServerConfig {
     /// and running jobs get as much again (beyond it a submit gets 429).
     #[arg(long, env = "RAYTREE_RESULT_MEMORY_MB", default_value_t = 512)]
     pub result_memory_mb: usize,
+    /// A file of API keys, one `NAME SHA256-OF-KEY` a line (`raytree api-key NAME` makes
+    /// one): requests to /v1/ then need `Authorization: Bearer KEY`, and each key sees only its
+    /// own jobs. Without it the server binds to loopback unless told otherwise.
+    #[arg(long, env = "RAYTREE_API_KEYS")]
+    pub api_keys: Option<std::path::PathBuf>,
+    /// Requests per second each key (or, without keys, all clients together) may make to
+    /// /v1/ (0 = no limit); past it 429 with Retry-After.
+    #[arg(long, env = "RAYTREE_KEY_RATE", default_value_t = 0.0)]
+    pub key_rate: f64,
+    /// Requests a key may make at once beyond its rate.
+    #[arg(long, env = "RAYTREE_KEY_BURST", default_value_t = 50.0)]
+    pub key_burst: f64,
+    /// Jobs a key may have queued or running at once (429 beyond).
+    #[arg(long, env = "RAYTREE_KEY_MAX_JOBS", default_value_t = 16)]
+    pub key_max_jobs: usize,
+    /// Memory a key's finished jobs may hold, in MiB; past it its own oldest results are
+    /// evicted first, never another key's.
+    #[arg(long, env = "RAYTREE_KEY_RESULT_MEMORY_MB", default_value_t = 256)]
+    pub key_result_memory_mb: usize,
+    /// Origins a browser page may call the API from (comma-separated; `*` for any): CORS.
+    #[arg(long, env = "RAYTREE_CORS_ORIGINS", value_delimiter = ',')]
+    pub cors_origins: Vec<String>,
     /// Connections open at once; past it a new one gets 503 and is closed.
     #[arg(long, env = "RAYTREE_MAX_CONNECTIONS", default_value_t = 1024)]
     pub max_connections: usize,
@@ -145,6 +167,8 @@ impl ServerConfig {
             result_memory: self.result_memory_mb.saturating_mul(1 << 20),
             max_render_time: secs(self.max_render_secs),
             short_job_rays: self.short_job_rays,
+            tenant_max_jobs: self.key_max_jobs,
+            tenant_result_memory: self.key_result_memory_mb.saturating_mul(1 << 20),
         }
     }
 }

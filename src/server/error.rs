@@ -49,6 +49,10 @@ pub enum ApiError {
     MethodNotAllowed,
     #[error("internal error: {0}")]
     Internal(String),
+    #[error("this server needs an API key: send Authorization: Bearer KEY")]
+    Unauthorized,
+    #[error("too many requests for this key; retry in {retry_after} s")]
+    RateLimited { retry_after: u64 },
 }
 
 impl From<SceneError> for ApiError {
@@ -75,6 +79,9 @@ impl ApiError {
             }
             ApiError::Job(JobError::QueueFull { .. } | JobError::QueueMemoryFull { .. }) => {
                 (StatusCode::TOO_MANY_REQUESTS, "queue_full", None)
+            }
+            ApiError::Job(JobError::TenantBusy { .. }) => {
+                (StatusCode::TOO_MANY_REQUESTS, "too_many_jobs", None)
             }
             ApiError::Job(JobError::ShuttingDown) => {
                 (StatusCode::SERVICE_UNAVAILABLE, "shutting_down", None)
@@ -119,6 +126,8 @@ impl ApiError {
                 (StatusCode::METHOD_NOT_ALLOWED, "method_not_allowed", None)
             }
             ApiError::Internal(_) => (StatusCode::INTERNAL_SERVER_ERROR, "internal", None),
+            ApiError::Unauthorized => (StatusCode::UNAUTHORIZED, "unauthorized", None),
+            ApiError::RateLimited { .. } => (StatusCode::TOO_MANY_REQUESTS, "rate_limited", None),
         }
     }
 
@@ -158,8 +167,15 @@ impl IntoResponse for ApiError {
         let body = ApiError::shape(code, &message, path.as_deref());
         let mut resp = (status, axum::Json(body)).into_response();
         if status == StatusCode::TOO_MANY_REQUESTS || status == StatusCode::SERVICE_UNAVAILABLE {
+            let after = match &self {
+                ApiError::RateLimited { retry_after } => HeaderValue::from(*retry_after),
+                _ => HeaderValue::from_static("1"),
+            };
+            resp.headers_mut().insert(header::RETRY_AFTER, after);
+        }
+        if status == StatusCode::UNAUTHORIZED {
             resp.headers_mut()
-                .insert(header::RETRY_AFTER, HeaderValue::from_static("1"));
+                .insert(header::WWW_AUTHENTICATE, HeaderValue::from_static("Bearer"));
         }
         // The rest of a body that came too slowly is not waited for.
         if status == StatusCode::REQUEST_TIMEOUT {

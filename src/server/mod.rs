@@ -1,12 +1,14 @@
 //! The HTTP layer: a thin axum router over `jobs` and the library. `router()` is separate
 //! from `serve()` so tests can mount it on any listener.
 
+mod auth;
 mod config;
 mod conn;
 mod error;
 mod extract;
 mod routes;
 
+pub use auth::{Tenant, hash_hex, new_key};
 pub use config::ServerConfig;
 pub use error::ApiError;
 
@@ -29,6 +31,9 @@ pub struct AppState {
     pub compile_slots: Arc<tokio::sync::Semaphore>,
     /// Connections open, accepted, refused, timed out (for `/metrics`).
     pub connections: Arc<conn::ConnStats>,
+    /// The accepted API keys (`--api-keys`); None: every client is the anonymous tenant.
+    pub api_keys: Option<Arc<auth::ApiKeys>>,
+    pub rates: Arc<auth::RateLimits>,
 }
 
 /// Concurrent scene compilations (see `AppState::compile_slots`).
@@ -38,17 +43,25 @@ impl AppState {
     /// Start the job manager on the current runtime.
     pub fn new(config: ServerConfig) -> std::io::Result<Self> {
         let jobs = JobManager::start(config.job_config())?;
-        Ok(AppState::from_parts(jobs, config))
+        AppState::from_parts(jobs, config)
     }
 
-    fn from_parts(jobs: JobManager, config: ServerConfig) -> Self {
-        AppState {
+    fn from_parts(jobs: JobManager, config: ServerConfig) -> std::io::Result<Self> {
+        let api_keys = match &config.api_keys {
+            Some(path) => Some(Arc::new(
+                auth::ApiKeys::load(path).map_err(std::io::Error::other)?,
+            )),
+            None => None,
+        };
+        Ok(AppState {
             jobs,
             limits: Arc::new(config.limits()),
             config: Arc::new(config),
             compile_slots: Arc::new(tokio::sync::Semaphore::new(COMPILE_SLOTS)),
             connections: Default::default(),
-        }
+            api_keys,
+            rates: Default::default(),
+        })
     }
 
     /// With another renderer in place of `render::render` (for tests of failure handling).
@@ -57,7 +70,7 @@ impl AppState {
         renderer: crate::jobs::Renderer,
     ) -> std::io::Result<Self> {
         let jobs = JobManager::start_with_renderer(config.job_config(), renderer)?;
-        Ok(AppState::from_parts(jobs, config))
+        AppState::from_parts(jobs, config)
     }
 }
 
@@ -105,7 +118,15 @@ pub async fn serve_on(
 /// `raytree serve`: bind, log, serve until SIGTERM or Ctrl-C.
 pub async fn serve(config: ServerConfig) -> std::io::Result<()> {
     let listener = TcpListener::bind(&config.addr).await?;
-    tracing::info!(addr = %listener.local_addr()?, "raytree listening");
+    let addr = listener.local_addr()?;
+    tracing::info!(%addr, "raytree listening");
+    if config.api_keys.is_none() && !addr.ip().is_loopback() {
+        tracing::warn!(
+            %addr,
+            "listening beyond this machine without API keys: anyone who can reach it can submit \
+             and delete every job (see --api-keys)"
+        );
+    }
     let state = AppState::new(config)?;
     serve_on(listener, state, shutdown_signal()).await?;
     tracing::info!("raytree stopped");

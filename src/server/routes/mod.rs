@@ -13,7 +13,8 @@ use tracing::Level;
 
 pub fn router(state: AppState) -> Router {
     let limit = state.config.max_body_bytes;
-    Router::new()
+    // The API proper: behind the key check (when keys are set) and the per-key rate.
+    let api = Router::new()
         .route("/v1/renders", post(renders::renders_create))
         .route(
             "/v1/renders/{id}",
@@ -23,6 +24,13 @@ pub fn router(state: AppState) -> Router {
         .route("/v1/renders/{id}/trace", get(renders::renders_trace))
         .route("/v1/renders/{id}/events", get(renders::renders_events))
         .route("/v1/trace", post(trace::trace_create))
+        .route_layer(axum::middleware::from_fn_with_state(
+            state.clone(),
+            crate::server::auth::authenticate,
+        ));
+    let cors = cors(&state.config.cors_origins);
+    Router::new()
+        .merge(api)
         .route("/healthz", get(health::health_get))
         .route("/readyz", get(health::ready_get))
         .route("/metrics", get(metrics::metrics_get))
@@ -42,7 +50,35 @@ pub fn router(state: AppState) -> Router {
                 .make_span_with(DefaultMakeSpan::new().level(Level::INFO))
                 .on_response(DefaultOnResponse::new().level(Level::INFO)),
         )
+        .layer(cors)
         .with_state(state)
+}
+
+/// CORS for a web page on another origin (`--cors-origins`; none by default: same origin only).
+fn cors(origins: &[String]) -> tower_http::cors::CorsLayer {
+    use axum::http::{HeaderValue, Method, header};
+    use tower_http::cors::{AllowOrigin, CorsLayer};
+    if origins.is_empty() {
+        return CorsLayer::new();
+    }
+    let allow = if origins.iter().any(|o| o == "*") {
+        AllowOrigin::any()
+    } else {
+        AllowOrigin::list(
+            origins
+                .iter()
+                .filter_map(|o| HeaderValue::from_str(o.trim()).ok()),
+        )
+    };
+    CorsLayer::new()
+        .allow_origin(allow)
+        .allow_methods([Method::GET, Method::POST, Method::DELETE])
+        .allow_headers([
+            header::CONTENT_TYPE,
+            header::AUTHORIZATION,
+            header::CONTENT_ENCODING,
+        ])
+        .expose_headers([header::LOCATION, header::RETRY_AFTER])
 }
 
 /// Give the answers axum makes itself the service's error shape: 413 with the configured

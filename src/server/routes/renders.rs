@@ -2,10 +2,10 @@ use super::compiling;
 use crate::jobs::{ErrorCode, JobError, JobSnapshot, JobState, SHUTDOWN_CANCELLED};
 use crate::render::{TreeTooLarge, trace_pixel_limited};
 use crate::scene::Scene;
-use crate::server::AppState;
 use crate::server::error::ApiError;
 use crate::server::extract::JsonText;
-use axum::extract::{Path, Query, State};
+use crate::server::{AppState, Tenant};
+use axum::extract::{Extension, Path, Query, State};
 use axum::http::{HeaderValue, StatusCode, header};
 use axum::response::sse::{Event, KeepAlive, Sse};
 use axum::response::{IntoResponse, Response};
@@ -27,6 +27,13 @@ fn parse_id(id: &str) -> Result<Uuid, ApiError> {
     Uuid::parse_str(id).map_err(|_| ApiError::RouteNotFound)
 }
 
+/// The job `id`, if it is the tenant's (another key's job is unknown to this one: 404).
+fn owned(state: &AppState, tenant: &Tenant, id: &str) -> Result<Uuid, ApiError> {
+    let id = parse_id(id)?;
+    state.jobs.check_owner(id, &tenant.0)?;
+    Ok(id)
+}
+
 fn flag(q: &HashMap<String, String>, name: &str) -> Result<bool, ApiError> {
     match q.get(name).map(String::as_str) {
         None | Some("false") | Some("0") => Ok(false),
@@ -40,13 +47,14 @@ fn flag(q: &HashMap<String, String>, name: &str) -> Result<bool, ApiError> {
 
 pub async fn renders_create(
     State(state): State<AppState>,
+    Extension(tenant): Extension<Tenant>,
     Query(q): Query<HashMap<String, String>>,
     JsonText(body): JsonText,
 ) -> Result<Response, ApiError> {
     let wait = flag(&q, "wait")?;
     let limits = state.limits.clone();
     let scene = compiling(&state, move || Scene::from_json_with_limits(&body, &limits)).await??;
-    let snap = state.jobs.submit(scene)?;
+    let snap = state.jobs.submit(scene, tenant.0)?;
     tracing::info!(job = %snap.id, width = snap.width, height = snap.height, "job queued");
     if wait {
         let mut rx = state.jobs.subscribe(snap.id)?;
@@ -93,17 +101,20 @@ fn png_response(png: &[u8], id: Uuid) -> Response {
 
 pub async fn renders_get(
     State(state): State<AppState>,
+    Extension(tenant): Extension<Tenant>,
     Path(id): Path<String>,
 ) -> Result<impl IntoResponse, ApiError> {
-    let snap = state.jobs.status(parse_id(&id)?)?;
+    let id = owned(&state, &tenant, &id)?;
+    let snap = state.jobs.status(id)?;
     Ok(axum::Json(job_json(&snap)))
 }
 
 pub async fn renders_image(
     State(state): State<AppState>,
+    Extension(tenant): Extension<Tenant>,
     Path(id): Path<String>,
 ) -> Result<Response, ApiError> {
-    let id = parse_id(&id)?;
+    let id = owned(&state, &tenant, &id)?;
     let png = state.jobs.image(id)?;
     Ok(png_response(&png, id))
 }
@@ -113,9 +124,10 @@ const CANCEL_WAIT: Duration = Duration::from_secs(2);
 
 pub async fn renders_delete(
     State(state): State<AppState>,
+    Extension(tenant): Extension<Tenant>,
     Path(id): Path<String>,
 ) -> Result<Response, ApiError> {
-    let id = parse_id(&id)?;
+    let id = owned(&state, &tenant, &id)?;
     let Some(mut snap) = state.jobs.cancel(id)? else {
         return Ok(StatusCode::NO_CONTENT.into_response());
     };
@@ -176,10 +188,11 @@ pub(crate) async fn trace_response(
 
 pub async fn renders_trace(
     State(state): State<AppState>,
+    Extension(tenant): Extension<Tenant>,
     Path(id): Path<String>,
     Query(q): Query<HashMap<String, String>>,
 ) -> Result<Response, ApiError> {
-    let scene = state.jobs.scene(parse_id(&id)?)?;
+    let scene = state.jobs.scene(owned(&state, &tenant, &id)?)?;
     let cam = &scene.world.camera;
     let x = coord(&q, "x", cam.width)?;
     let y = coord(&q, "y", cam.height)?;
@@ -190,9 +203,10 @@ pub async fn renders_trace(
 /// changes), then one `status` event with the final job and the stream ends.
 pub async fn renders_events(
     State(state): State<AppState>,
+    Extension(tenant): Extension<Tenant>,
     Path(id): Path<String>,
 ) -> Result<impl IntoResponse, ApiError> {
-    let id = parse_id(&id)?;
+    let id = owned(&state, &tenant, &id)?;
     let mut rx = state.jobs.subscribe(id)?;
     let jobs = state.jobs.clone();
     let stream = async_stream(move |tx| async move {

@@ -14,6 +14,7 @@ pub async fn trace_create(
     State(state): State<AppState>,
     JsonText(body): JsonText,
 ) -> Result<Response, ApiError> {
+    // (Behind the key check and rate of every /v1/ route; a trace creates no job to own.)
     let limits = state.limits.clone();
     let (scene, x, y) = compiling(&state, move || -> Result<(Scene, u32, u32), ApiError> {
         // Read as a scene body is: malformed JSON is a 400, a repeated key or a number
