@@ -176,7 +176,7 @@ paths:
   /readyz:
     get:
       summary: Readiness
-      description: 200 while the server takes new jobs; 503 while it drains on shutdown (liveness, /healthz, stays 200).
+      description: 200 while the server takes new jobs; 503 while it drains on shutdown (code shutting_down) or reads back its stored jobs at start with --data-dir (code recovering). Liveness, /healthz, stays 200.
       operationId: ready_get
       responses:
         "200":
@@ -253,7 +253,7 @@ components:
         WWW-Authenticate: {schema: {type: string, const: Bearer}}
       content: {application/json: {schema: {$ref: "#/components/schemas/Error"}}}
     ShuttingDown:
-      description: The server is shutting down.
+      description: "The server is shutting down (shutting_down) or still reading back its stored jobs (recovering): retry after Retry-After seconds."
       content: {application/json: {schema: {$ref: "#/components/schemas/Error"}}}
   schemas:
     Scene:
@@ -275,8 +275,8 @@ components:
               description: >-
                 A stable machine-readable code: malformed_json, invalid_scene, limit_exceeded,
                 invalid_request, bad_request, body_too_large, unsupported_media_type,
-                not_found, expired, not_finished, queue_full, shutting_down,
-                method_not_allowed, render_failed, internal.
+                not_found, expired, not_finished, queue_full, shutting_down, recovering,
+                method_not_allowed, render_failed, storage_failed, internal.
             message: {type: string}
             path:
               type: [string, "null"]

@@ -22,7 +22,7 @@ struct Cli {
 #[derive(Subcommand)]
 enum Command {
     /// Serve the HTTP API (the default).
-    Serve(ServerConfig),
+    Serve(Box<ServerConfig>),
     /// Render a scene to a PNG.
     Render {
         scene: PathBuf,
@@ -138,7 +138,7 @@ fn main() {
     };
     let result = match cli.command {
         None => serve(ServerConfig::default()),
-        Some(Command::Serve(config)) => serve(config),
+        Some(Command::Serve(config)) => serve(*config),
         Some(Command::Render {
             scene,
             output,

@@ -1,12 +1,14 @@
 use super::state::{ErrorCode, JobSnapshot, JobState, Timings};
+use super::store::{JobRecord, Store, Stored, Written, unix_ms};
 use crate::film::{BitDepth, encode_png};
 use crate::render::{RenderControl, Rendered, Stats, Stopped, World, render};
 use crate::scene::Scene;
 use std::collections::{HashMap, HashSet, VecDeque};
 use std::panic::{AssertUnwindSafe, catch_unwind};
+use std::path::PathBuf;
 use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
 use std::sync::{Arc, Mutex, MutexGuard};
-use std::time::{Duration, Instant};
+use std::time::{Duration, Instant, SystemTime};
 use tokio::sync::{Notify, oneshot, watch};
 use uuid::Uuid;
 
@@ -32,6 +34,8 @@ pub struct JobConfig {
     /// oldest evicted first). Not applied to the anonymous tenant of a server without keys.
     pub tenant_max_jobs: usize,
     pub tenant_result_memory: usize,
+    /// Where jobs are kept across restarts (`--data-dir`); None: in memory only.
+    pub data_dir: Option<PathBuf>,
 }
 
 impl Default for JobConfig {
@@ -46,6 +50,7 @@ impl Default for JobConfig {
             short_job_rays: 2e8,
             tenant_max_jobs: 16,
             tenant_result_memory: 256 << 20,
+            data_dir: None,
         }
     }
 }
@@ -74,6 +79,10 @@ pub enum JobError {
     NotFinished { id: Uuid, state: &'static str },
     #[error("this key already has {limit} jobs queued or running; retry when one has finished")]
     TenantBusy { limit: usize },
+    #[error("the server is reading back the jobs it kept; retry in a moment")]
+    Recovering,
+    #[error("the job could not be stored: {0}")]
+    Storage(String),
 }
 
 /// Totals for `/metrics`.
@@ -103,13 +112,18 @@ struct Control {
 pub type Owner = Option<Arc<str>>;
 
 struct Job {
-    scene: Arc<Scene>,
+    /// None only for a stored job whose scene no longer compiles (it is failed).
+    scene: Option<Arc<Scene>>,
+    width: u32,
+    height: u32,
     owner: Owner,
     /// Upper bound on the rays it casts; it decides the lane.
     max_rays: f64,
     lane: Lane,
     state: JobState,
     submitted: Instant,
+    /// The same instant as wall-clock milliseconds, for the store.
+    submitted_ms: u64,
     started: Option<Instant>,
     finished: Option<Instant>,
     control: Arc<Control>,
@@ -147,6 +161,10 @@ struct Inner {
     active: HashMap<Owner, usize>,
     stored_by: HashMap<Owner, usize>,
     shutting_down: bool,
+    /// Stored jobs not yet read back (`JobManager::recover`); lookups and submits wait.
+    recovering: bool,
+    to_recover: Vec<Stored>,
+    store: Option<Store>,
     totals: Metrics,
 }
 
@@ -191,8 +209,15 @@ impl JobManager {
                 .build()
                 .map_err(std::io::Error::other)
         };
+        let mut inner = Inner::default();
+        if let Some(dir) = &config.data_dir {
+            let (store, stored) = Store::open(dir).map_err(std::io::Error::other)?;
+            inner.recovering = !stored.is_empty();
+            inner.to_recover = stored;
+            inner.store = Some(store);
+        }
         let m = JobManager {
-            inner: Default::default(),
+            inner: Arc::new(Mutex::new(inner)),
             wake: Arc::new(Notify::new()),
             pools: Arc::new([pool("render")?, pool("render-short")?]),
             config: Arc::new(config),
@@ -213,10 +238,49 @@ impl JobManager {
         self.inner.lock().unwrap_or_else(|e| e.into_inner())
     }
 
-    pub fn submit(&self, scene: Scene, owner: Owner) -> Result<JobSnapshot, JobError> {
+    /// Whether jobs are kept across restarts (then `submit` wants the scene's text).
+    pub fn is_persistent(&self) -> bool {
+        self.config.data_dir.is_some()
+    }
+
+    /// Queue a job. With a store, `text` (the scene as submitted) is kept with it, and this
+    /// returns once the job is on disk: a 202 is never lost to a restart.
+    pub async fn submit(
+        &self,
+        scene: Scene,
+        text: Option<Arc<str>>,
+        owner: Owner,
+    ) -> Result<JobSnapshot, JobError> {
+        let (snap, ack) = self.enqueue(scene, text, owner)?;
+        let Some(ack) = ack else { return Ok(snap) };
+        let written = match ack.await {
+            Ok(r) => r,
+            Err(_) => Err("the store's writer stopped".to_owned()),
+        };
+        if let Err(e) = written {
+            // Not kept, so not taken: withdraw it (it may have started already).
+            let _ = self.cancel(snap.id);
+            let mut g = self.lock();
+            if g.jobs.get(&snap.id).is_some_and(|j| j.state.is_terminal()) {
+                forget(&mut g, snap.id, false);
+            }
+            return Err(JobError::Storage(e));
+        }
+        Ok(snap)
+    }
+
+    fn enqueue(
+        &self,
+        scene: Scene,
+        text: Option<Arc<str>>,
+        owner: Owner,
+    ) -> Result<(JobSnapshot, Option<Written>), JobError> {
         let mut g = self.lock();
         if g.shutting_down {
             return Err(JobError::ShuttingDown);
+        }
+        if g.recovering {
+            return Err(JobError::Recovering);
         }
         if owner.is_some()
             && g.active.get(&owner).copied().unwrap_or(0) >= self.config.tenant_max_jobs
@@ -253,15 +317,19 @@ impl JobManager {
             Lane::Long
         };
         *g.active.entry(owner.clone()).or_default() += 1;
+        let (width, height) = (scene.world.camera.width, scene.world.camera.height);
         g.jobs.insert(
             id,
             Job {
-                scene: Arc::new(scene),
+                scene: Some(Arc::new(scene)),
+                width,
+                height,
                 owner,
                 max_rays,
                 lane,
                 state: JobState::Queued,
                 submitted: Instant::now(),
+                submitted_ms: unix_ms(SystemTime::now()),
                 started: None,
                 finished: None,
                 control: Arc::new(Control {
@@ -278,10 +346,18 @@ impl JobManager {
         );
         g.queue[lane as usize].push_back(id);
         g.totals.submitted += 1;
-        let snap = snapshot(&g, id).ok_or(JobError::NotFound(id));
+        let snap = snapshot(&g, id).ok_or(JobError::NotFound(id))?;
+        // Sent under the lock, so the store sees a job's writes in the order they happen.
+        let ack = match (&g.store, g.jobs.get(&id)) {
+            (Some(store), Some(j)) => {
+                let text = text.unwrap_or_else(|| Arc::from(""));
+                Some(store.submit(record_of(id, j), text))
+            }
+            _ => None,
+        };
         drop(g);
         self.wake.notify_one();
-        snap
+        Ok((snap, ack))
     }
 
     /// That job `id` exists and belongs to `owner`: another owner's job is as unknown as one
@@ -311,10 +387,11 @@ impl JobManager {
 
     pub fn scene(&self, id: Uuid) -> Result<Arc<Scene>, JobError> {
         let g = self.lock();
-        g.jobs
-            .get(&id)
-            .map(|j| j.scene.clone())
-            .ok_or_else(|| missing(&g, id))
+        let j = g.jobs.get(&id).ok_or_else(|| missing(&g, id))?;
+        j.scene.clone().ok_or(JobError::NotFinished {
+            id,
+            state: j.state.as_str(),
+        })
     }
 
     pub fn image(&self, id: Uuid) -> Result<Arc<Vec<u8>>, JobError> {
@@ -355,9 +432,148 @@ impl JobManager {
         Ok(snapshot(&g, id))
     }
 
+    /// Once every change made so far is on disk (at once without a store): a client told
+    /// that a job is deleted or cancelled is not contradicted by a restart.
+    pub async fn flush(&self) -> Result<(), JobError> {
+        let ack = self.lock().store.as_ref().map(Store::flush);
+        match ack {
+            None => Ok(()),
+            Some(ack) => match ack.await {
+                Ok(r) => r.map_err(JobError::Storage),
+                Err(_) => Err(JobError::Storage("the store's writer stopped".into())),
+            },
+        }
+    }
+
     /// Whether `shutdown` has begun (new jobs are refused).
     pub fn is_shutting_down(&self) -> bool {
         self.lock().shutting_down
+    }
+
+    /// Whether stored jobs are still being read back (new jobs are refused meanwhile).
+    pub fn is_recovering(&self) -> bool {
+        self.lock().recovering
+    }
+
+    /// Read back the jobs the store kept, compiling each scene with `compile` (the server's
+    /// current limits): finished ones are served again, queued ones and those a stop
+    /// interrupted are queued again in the order they were submitted. A scene that no longer
+    /// compiles (the limits have changed) fails its job with the reason. Blocking: run it off
+    /// the async workers.
+    pub fn recover(&self, compile: impl Fn(&str) -> Result<Scene, String>) {
+        let stored = std::mem::take(&mut self.lock().to_recover);
+        let (mut requeued, mut kept, mut failed) = (0usize, 0usize, 0usize);
+        let now = SystemTime::now();
+        let now_ms = unix_ms(now);
+        let instant = |ms: u64| {
+            let ago = Duration::from_millis(now_ms.saturating_sub(ms));
+            Instant::now().checked_sub(ago).unwrap_or_else(Instant::now)
+        };
+        for Stored { record, scene, png } in stored {
+            let compiled = compile(&scene);
+            let mut g = self.lock();
+            let id = record.id;
+            let owner: Owner = record.owner.as_deref().map(Arc::from);
+            let resume =
+                !record.state.is_terminal() || (record.state == JobState::Done && png.is_none());
+            let (scene, state, error, error_code, png) = match compiled {
+                Ok(sc) if resume => (Some(sc), JobState::Queued, None, None, None),
+                Ok(sc) => (Some(sc), record.state, record.error, record.error_code, png),
+                Err(e) => {
+                    // Kept as a failed job that says why (the limits have changed).
+                    failed += 1;
+                    let msg = format!("the stored scene no longer compiles: {e}");
+                    (
+                        None,
+                        JobState::Failed,
+                        Some(msg),
+                        Some(ErrorCode::RenderFailed),
+                        None,
+                    )
+                }
+            };
+            let max_rays = scene
+                .as_ref()
+                .map_or(0.0, |sc| crate::render::cost::max_rays(&sc.world));
+            let lane = if max_rays <= self.config.short_job_rays {
+                Lane::Short
+            } else {
+                Lane::Long
+            };
+            let scene_bytes = scene.as_ref().map_or(0, Scene::approx_bytes);
+            let png_bytes = png.as_ref().map_or(0, Vec::len);
+            let (notify, _) = watch::channel(state);
+            let finished = state
+                .is_terminal()
+                .then(|| instant(record.finished_ms.unwrap_or(now_ms)));
+            let rewrite = scene.is_none();
+            g.jobs.insert(
+                id,
+                Job {
+                    scene: scene.map(Arc::new),
+                    width: record.width,
+                    height: record.height,
+                    owner: owner.clone(),
+                    max_rays,
+                    lane,
+                    state,
+                    submitted: instant(record.submitted_ms),
+                    submitted_ms: record.submitted_ms,
+                    started: None,
+                    finished,
+                    control: Arc::new(Control {
+                        cancel: AtomicBool::new(false),
+                        progress: AtomicU64::new(0f64.to_bits()),
+                    }),
+                    png: png.map(Arc::new),
+                    stats: if state == JobState::Done {
+                        record.stats
+                    } else {
+                        Stats::default()
+                    },
+                    error,
+                    error_code,
+                    bytes: scene_bytes + png_bytes,
+                    notify,
+                },
+            );
+            if rewrite && let (Some(store), Some(j)) = (&g.store, g.jobs.get(&id)) {
+                let mut r = record_of(id, j);
+                r.finished_ms = Some(now_ms);
+                store.finish(r, None);
+            }
+            if state.is_terminal() {
+                kept += 1;
+                g.stored_bytes += scene_bytes + png_bytes;
+                *g.stored_by.entry(owner).or_default() += scene_bytes + png_bytes;
+                g.finished.push_back(id);
+            } else {
+                requeued += 1;
+                g.pending_bytes += scene_bytes;
+                *g.active.entry(owner).or_default() += 1;
+                g.queue[lane as usize].push_back(id);
+                if let Some(store) = &g.store
+                    && let Some(j) = g.jobs.get(&id)
+                {
+                    store.update(record_of(id, j));
+                }
+            }
+        }
+        let mut g = self.lock();
+        // Finished in the order they finished, for the TTL and the memory bound.
+        let mut finished: Vec<Uuid> = g.finished.drain(..).collect();
+        finished.sort_by_key(|id| g.jobs.get(id).and_then(|j| j.finished));
+        g.finished = finished.into();
+        while g.stored_bytes > self.config.result_memory && g.finished.len() > 1 {
+            let Some(old) = g.finished.front().copied() else {
+                break;
+            };
+            forget(&mut g, old, true);
+        }
+        g.recovering = false;
+        drop(g);
+        tracing::info!(requeued, kept, failed, "stored jobs read back");
+        self.wake.notify_one();
     }
 
     pub fn metrics(&self) -> Metrics {
@@ -457,10 +673,28 @@ impl JobManager {
                 self.wake.notify_one();
                 return;
             };
+            let Some(scene) = j.scene.clone() else {
+                // Never queued without a scene; should it happen, it fails rather than hangs.
+                g.running[lane as usize] -= 1;
+                finish(
+                    &mut g,
+                    id,
+                    Outcome::Failed(ErrorCode::RenderFailed, "the job has no scene".into()),
+                );
+                drop(g);
+                self.wake.notify_one();
+                return;
+            };
             j.state = JobState::Running;
             j.started = Some(Instant::now());
             j.notify.send_replace(JobState::Running);
-            (j.scene.clone(), j.control.clone())
+            let ctl = (scene, j.control.clone());
+            if let Some(store) = &g.store
+                && let Some(j) = g.jobs.get(&id)
+            {
+                store.update(record_of(id, j));
+            }
+            ctl
         };
         let started = Instant::now();
         let (tx, rx) = oneshot::channel();
@@ -626,7 +860,10 @@ fn panic_message(p: &Box<dyn std::any::Any + Send>) -> String {
 }
 
 fn missing(g: &Inner, id: Uuid) -> JobError {
-    if g.gone.contains(&id) {
+    if g.recovering {
+        // It may be among the stored jobs not yet read back.
+        JobError::Recovering
+    } else if g.gone.contains(&id) {
         JobError::Gone(id)
     } else {
         JobError::NotFound(id)
@@ -655,6 +892,9 @@ fn finish(g: &mut Inner, id: Uuid, outcome: Outcome) {
             (JobState::Cancelled, why, code, None, Stats::default())
         }
     };
+    // A job the shutdown stops stays queued (or running) in the store: the next start
+    // resumes it.
+    let resumable = error.as_deref() == Some(SHUTDOWN_CANCELLED);
     let Some(j) = g.jobs.get_mut(&id) else { return };
     let scene_bytes = j.bytes;
     j.state = state;
@@ -670,6 +910,13 @@ fn finish(g: &mut Inner, id: Uuid, outcome: Outcome) {
     let bytes = j.bytes;
     let owner = j.owner.clone();
     j.notify.send_replace(state);
+    if let Some(store) = &g.store
+        && !resumable
+    {
+        let mut r = record_of(id, j);
+        r.finished_ms = Some(unix_ms(SystemTime::now()));
+        store.finish(r, j.png.clone());
+    }
     g.pending_bytes = g.pending_bytes.saturating_sub(scene_bytes);
     g.stored_bytes += bytes;
     if let Some(n) = g.active.get_mut(&owner) {
@@ -695,6 +942,9 @@ fn finish(g: &mut Inner, id: Uuid, outcome: Outcome) {
 /// Drop a finished job and its memory. Evicted ones (TTL, memory bound) answer 410 from now
 /// on; a deleted one is simply unknown (404), as the client asked.
 fn forget(g: &mut Inner, id: Uuid, evicted: bool) {
+    if let Some(store) = &g.store {
+        store.remove(id);
+    }
     if let Some(j) = g.jobs.remove(&id) {
         g.stored_bytes = g.stored_bytes.saturating_sub(j.bytes);
         if let Some(b) = g.stored_by.get_mut(&j.owner) {
@@ -712,6 +962,22 @@ fn forget(g: &mut Inner, id: Uuid, evicted: bool) {
         if let Some(old) = g.gone_order.pop_front() {
             g.gone.remove(&old);
         }
+    }
+}
+
+/// What the store keeps of job `id` (its finish time is set by `finish`).
+fn record_of(id: Uuid, j: &Job) -> JobRecord {
+    JobRecord {
+        id,
+        owner: j.owner.as_deref().map(str::to_owned),
+        state: j.state,
+        submitted_ms: j.submitted_ms,
+        finished_ms: None,
+        width: j.width,
+        height: j.height,
+        error: j.error.clone(),
+        error_code: j.error_code,
+        stats: j.stats,
     }
 }
 
@@ -746,7 +1012,76 @@ fn snapshot(g: &Inner, id: Uuid) -> Option<JobSnapshot> {
         stats: j.stats,
         error: j.error.clone(),
         error_code: j.error_code,
-        width: j.scene.world.camera.width,
-        height: j.scene.world.camera.height,
+        width: j.width,
+        height: j.height,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const SCENE: &str = r#"{"camera": {"eye": [0, 0, -3], "look_at": [0, 0, 0], "width": 4, "height": 3},
+        "materials": {"m": {}},
+        "objects": [{"type": "sphere", "center": [0, 0, 0], "radius": 1, "material": "m"}]}"#;
+
+    fn compile(text: &str) -> Result<Scene, String> {
+        Scene::from_json(text).map_err(|e| e.to_string())
+    }
+
+    #[tokio::test]
+    async fn until_stored_jobs_are_read_back_submits_and_lookups_answer_recovering() {
+        let dir = std::env::temp_dir().join(format!("raytree-recover-{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&dir);
+        let config = JobConfig {
+            data_dir: Some(dir.clone()),
+            threads: 1,
+            ..JobConfig::default()
+        };
+        let id = {
+            let (store, _) = Store::open(&dir).unwrap();
+            let id = Uuid::new_v4();
+            let record = JobRecord {
+                id,
+                owner: None,
+                state: JobState::Running,
+                submitted_ms: 1,
+                finished_ms: None,
+                width: 4,
+                height: 3,
+                error: None,
+                error_code: None,
+                stats: Stats::default(),
+            };
+            store
+                .submit(record, Arc::from(SCENE))
+                .await
+                .unwrap()
+                .unwrap();
+            id
+        };
+        // The writer lets go of the database once its channel is closed.
+        tokio::time::sleep(Duration::from_millis(100)).await;
+        let m = JobManager::start(config).unwrap();
+        assert!(m.is_recovering());
+        let scene = compile(SCENE).unwrap();
+        assert_eq!(
+            m.submit(scene, Some(Arc::from(SCENE)), None).await.err(),
+            Some(JobError::Recovering)
+        );
+        assert_eq!(m.status(id).err(), Some(JobError::Recovering));
+        let r = m.clone();
+        tokio::task::spawn_blocking(move || r.recover(compile))
+            .await
+            .unwrap();
+        assert!(!m.is_recovering());
+        let mut rx = m.subscribe(id).unwrap();
+        tokio::time::timeout(Duration::from_secs(30), rx.wait_for(|s| s.is_terminal()))
+            .await
+            .unwrap()
+            .unwrap();
+        assert_eq!(m.status(id).unwrap().status, JobState::Done);
+        assert!(m.image(id).unwrap().len() > 8);
+        let _ = std::fs::remove_dir_all(&dir);
+    }
 }

@@ -4,6 +4,7 @@
 
 mod manager;
 mod state;
+mod store;
 
 pub use manager::{
     JobConfig, JobError, JobManager, Metrics, Renderer, SHUTDOWN_CANCELLED, WALL_TIME_EXCEEDED,

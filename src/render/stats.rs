@@ -3,7 +3,9 @@
 use serde::Serialize;
 use std::ops::AddAssign;
 
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, schemars::JsonSchema)]
+#[derive(
+    Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, serde::Deserialize, schemars::JsonSchema,
+)]
 pub struct RayCounts {
     pub primary: u64,
     pub shadow: u64,
@@ -18,7 +20,9 @@ impl RayCounts {
 }
 
 /// Why branches of the ray tree ended.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, schemars::JsonSchema)]
+#[derive(
+    Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, serde::Deserialize, schemars::JsonSchema,
+)]
 pub struct Terminations {
     pub miss: u64,
     pub max_depth: u64,
@@ -27,7 +31,9 @@ pub struct Terminations {
 }
 
 /// How adaptive sampling treated the pixels (all zero for uniform sampling).
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, schemars::JsonSchema)]
+#[derive(
+    Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, serde::Deserialize, schemars::JsonSchema,
+)]
 pub struct PixelCounts {
     /// Its corners agreed within a quarter of the threshold, its neighbours' within the
     /// threshold: the mean of its four corners.
@@ -39,7 +45,9 @@ pub struct PixelCounts {
     pub refined: u64,
 }
 
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, schemars::JsonSchema)]
+#[derive(
+    Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, serde::Deserialize, schemars::JsonSchema,
+)]
 pub struct Stats {
     pub rays: RayCounts,
     pub terminated: Terminations,

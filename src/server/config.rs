@@ -30,6 +30,10 @@ pub struct ServerConfig {
     /// own jobs. Without it the server binds to loopback unless told otherwise.
     #[arg(long, env = "RAYTREE_API_KEYS")]
     pub api_keys: Option<std::path::PathBuf>,
+    /// Keep jobs (queued ones, their scenes, finished results) in DIR/jobs.redb, so that a
+    /// restarted server resumes the queued and interrupted ones and serves the finished ones.
+    #[arg(long, env = "RAYTREE_DATA_DIR")]
+    pub data_dir: Option<std::path::PathBuf>,
     /// Requests per second each key (or, without keys, all clients together) may make to
     /// /v1/ (0 = no limit); past it 429 with Retry-After.
     #[arg(long, env = "RAYTREE_KEY_RATE", default_value_t = 0.0)]
@@ -169,6 +173,7 @@ impl ServerConfig {
             short_job_rays: self.short_job_rays,
             tenant_max_jobs: self.key_max_jobs,
             tenant_result_memory: self.key_result_memory_mb.saturating_mul(1 << 20),
+            data_dir: self.data_dir.clone(),
         }
     }
 }

@@ -86,6 +86,12 @@ impl ApiError {
             ApiError::Job(JobError::ShuttingDown) => {
                 (StatusCode::SERVICE_UNAVAILABLE, "shutting_down", None)
             }
+            ApiError::Job(JobError::Recovering) => {
+                (StatusCode::SERVICE_UNAVAILABLE, "recovering", None)
+            }
+            ApiError::Job(JobError::Storage(_)) => {
+                (StatusCode::INTERNAL_SERVER_ERROR, "storage_failed", None)
+            }
             ApiError::Job(JobError::NotFound(_)) => (StatusCode::NOT_FOUND, "not_found", None),
             ApiError::Job(JobError::Gone(_)) => (StatusCode::GONE, "expired", None),
             ApiError::Job(JobError::TooLarge { .. }) => {

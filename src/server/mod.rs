@@ -13,7 +13,7 @@ pub use config::ServerConfig;
 pub use error::ApiError;
 
 use crate::jobs::JobManager;
-use crate::scene::Limits;
+use crate::scene::{Limits, Scene};
 use axum::Router;
 use std::sync::Arc;
 use std::time::Duration;
@@ -47,6 +47,17 @@ impl AppState {
     }
 
     fn from_parts(jobs: JobManager, config: ServerConfig) -> std::io::Result<Self> {
+        if jobs.is_recovering() {
+            // Compiled with today's limits, off the async workers; meanwhile /readyz and
+            // submits and lookups of jobs not yet read back answer 503
+            // `recovering`.
+            let (jobs, limits) = (jobs.clone(), config.limits());
+            tokio::task::spawn_blocking(move || {
+                jobs.recover(|text| {
+                    Scene::from_json_with_limits(text, &limits).map_err(|e| e.to_string())
+                })
+            });
+        }
         let api_keys = match &config.api_keys {
             Some(path) => Some(Arc::new(
                 auth::ApiKeys::load(path).map_err(std::io::Error::other)?,

@@ -45,6 +45,16 @@ pub async fn spawn_state(state: AppState) -> TestApp {
 }
 
 impl TestApp {
+    /// A client of a server started elsewhere (another process).
+    pub fn external(base: String) -> TestApp {
+        TestApp {
+            base,
+            client: reqwest::Client::new(),
+            shutdown: None,
+            server: None,
+        }
+    }
+
     pub fn url(&self, path: &str) -> String {
         format!("{}{path}", self.base)
     }

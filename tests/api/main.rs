@@ -7,6 +7,7 @@ mod bad_input;
 mod connections;
 mod lifecycle;
 mod limits;
+mod persistence;
 mod robustness;
 mod traces;
 mod work;

@@ -12,6 +12,7 @@ use axum::response::{IntoResponse, Response};
 use serde_json::{Value, json};
 use std::collections::HashMap;
 use std::convert::Infallible;
+use std::sync::Arc;
 use std::time::Duration;
 use uuid::Uuid;
 
@@ -53,8 +54,12 @@ pub async fn renders_create(
 ) -> Result<Response, ApiError> {
     let wait = flag(&q, "wait")?;
     let limits = state.limits.clone();
-    let scene = compiling(&state, move || Scene::from_json_with_limits(&body, &limits)).await??;
-    let snap = state.jobs.submit(scene, tenant.0)?;
+    let keep = state.jobs.is_persistent();
+    let (scene, text) = compiling(&state, move || {
+        Scene::from_json_with_limits(&body, &limits).map(|s| (s, keep.then(|| Arc::from(body))))
+    })
+    .await??;
+    let snap = state.jobs.submit(scene, text, tenant.0).await?;
     tracing::info!(job = %snap.id, width = snap.width, height = snap.height, "job queued");
     if wait {
         let mut rx = state.jobs.subscribe(snap.id)?;
@@ -128,7 +133,9 @@ pub async fn renders_delete(
     Path(id): Path<String>,
 ) -> Result<Response, ApiError> {
     let id = owned(&state, &tenant, &id)?;
-    let Some(mut snap) = state.jobs.cancel(id)? else {
+    let cancelled = state.jobs.cancel(id)?;
+    state.jobs.flush().await?;
+    let Some(mut snap) = cancelled else {
         return Ok(StatusCode::NO_CONTENT.into_response());
     };
     if snap.status == JobState::Running {

@@ -1,0 +1,154 @@
+//! `--data-dir`: jobs survive a restart. These run the real binary, so that a restart is a
+//! new process opening the same store (after a crash: SIGKILL; or a graceful SIGTERM).
+
+use crate::helpers::{TestApp, scene};
+use serde_json::{Value, json};
+use std::path::{Path, PathBuf};
+use std::process::{Child, Command, Stdio};
+use std::time::{Duration, Instant};
+
+struct Server {
+    child: Child,
+    app: TestApp,
+}
+
+fn free_port() -> u16 {
+    let l = std::net::TcpListener::bind("127.0.0.1:0").expect("bind");
+    l.local_addr().expect("addr").port()
+}
+
+fn data_dir(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("raytree-{name}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    d
+}
+
+/// Start `raytree serve` on a free port with `dir` as its store; returns once it is ready.
+async fn start(dir: &Path) -> Server {
+    let port = free_port();
+    let child = Command::new(env!("CARGO_BIN_EXE_raytree"))
+        .args([
+            "serve",
+            "--addr",
+            &format!("127.0.0.1:{port}"),
+            "--threads",
+            "1",
+        ])
+        .args([
+            "--short-job-rays",
+            "0",
+            "--shutdown-secs",
+            "0",
+            "--data-dir",
+        ])
+        .arg(dir)
+        .stdout(Stdio::null())
+        .stderr(Stdio::null())
+        .spawn()
+        .expect("start raytree");
+    let app = TestApp::external(format!("http://127.0.0.1:{port}"));
+    let start = Instant::now();
+    loop {
+        if let Ok(r) = app.client.get(app.url("/readyz")).send().await
+            && r.status() == 200
+        {
+            break;
+        }
+        assert!(
+            start.elapsed() < Duration::from_secs(30),
+            "server never ready"
+        );
+        tokio::time::sleep(Duration::from_millis(50)).await;
+    }
+    Server { child, app }
+}
+
+/// A render of a second or so on one thread.
+fn medium_scene() -> Value {
+    let mut s = scene(480, 360);
+    s["render"]["samples"] = json!(16);
+    s
+}
+
+async fn image(app: &TestApp, id: &str) -> Vec<u8> {
+    let r = app
+        .client
+        .get(app.url(&format!("/v1/renders/{id}/image")))
+        .send()
+        .await
+        .expect("request");
+    assert_eq!(r.status(), 200);
+    r.bytes().await.expect("body").to_vec()
+}
+
+#[tokio::test]
+async fn after_a_crash_finished_jobs_are_served_and_interrupted_ones_resume() {
+    let dir = data_dir("crash");
+    let mut s = start(&dir).await;
+    let done = s.app.submit(&scene(32, 24)).await;
+    s.app.wait_for_job(&done, Duration::from_secs(30)).await;
+    let png = image(&s.app, &done).await;
+    let running = s.app.submit(&medium_scene()).await;
+    let queued = s.app.submit(&medium_scene()).await;
+    s.app
+        .wait_for_status(&running, "running", Duration::from_secs(30))
+        .await;
+    let (_, q) = s.app.get_json(&format!("/v1/renders/{queued}")).await;
+    assert_eq!(q["status"], "queued", "{q}");
+    s.child.kill().expect("kill");
+    let _ = s.child.wait();
+
+    let mut s = start(&dir).await;
+    let (status, v) = s.app.get_json(&format!("/v1/renders/{done}")).await;
+    assert_eq!((status, v["status"].as_str()), (200, Some("done")), "{v}");
+    assert_eq!(
+        image(&s.app, &done).await,
+        png,
+        "the same image after the restart"
+    );
+    for id in [&running, &queued] {
+        let v = s.app.wait_for_job(id, Duration::from_secs(120)).await;
+        assert_eq!(v["status"], "done", "{v}");
+        assert!(image(&s.app, id).await.len() > 1000);
+    }
+    // A deleted job stays deleted across a restart.
+    assert_eq!(s.app.delete(&done).await.status(), 204);
+    s.child.kill().expect("kill");
+    let _ = s.child.wait();
+    let mut s = start(&dir).await;
+    let (status, _) = s.app.get_json(&format!("/v1/renders/{done}")).await;
+    assert_eq!(status, 404);
+    let (status, _) = s.app.get_json(&format!("/v1/renders/{queued}")).await;
+    assert_eq!(status, 200);
+    s.child.kill().expect("kill");
+    let _ = s.child.wait();
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[tokio::test]
+async fn a_graceful_stop_keeps_the_queue_for_the_next_start() {
+    let dir = data_dir("stop");
+    let mut s = start(&dir).await;
+    let running = s.app.submit(&medium_scene()).await;
+    let queued = s.app.submit(&medium_scene()).await;
+    s.app
+        .wait_for_status(&running, "running", Duration::from_secs(30))
+        .await;
+    let pid = s.child.id().to_string();
+    let term = Command::new("kill").args(["-TERM", &pid]).status();
+    assert!(term.is_ok_and(|t| t.success()));
+    let start_wait = Instant::now();
+    while s.child.try_wait().ok().flatten().is_none() {
+        assert!(start_wait.elapsed() < Duration::from_secs(30), "no stop");
+        tokio::time::sleep(Duration::from_millis(50)).await;
+    }
+
+    let mut s = start(&dir).await;
+    for id in [&running, &queued] {
+        let v = s.app.wait_for_job(id, Duration::from_secs(120)).await;
+        assert_eq!(v["status"], "done", "{v}");
+    }
+    s.child.kill().expect("kill");
+    let _ = s.child.wait();
+    let _ = std::fs::remove_dir_all(&dir);
+}
