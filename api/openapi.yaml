@@ -9,9 +9,26 @@ info:
     hit and what it contributed.
 
     Every error has the `Error` shape. A method a path does not take answers 405
-    (`method_not_allowed`) with an `Allow` header.
+    (`method_not_allowed`) with an `Allow` header. Errors raised before a request reaches
+    a route have the same shape: 400 (`bad_request`, a garbage request line), 414
+    (`uri_too_long`), 431 (`header_too_large`), 408 (`body_timeout`, a body slower than
+    --body-min-rate), and 503 (`too_many_connections`, past --max-connections; the
+    connection is then closed).
+
+    With `--api-keys` every `/v1/` request needs `Authorization: Bearer KEY` (401
+    otherwise) and sees only its key's jobs; without it no key is asked for. `/healthz`,
+    `/readyz`, `/metrics` and `/openapi.json` never need one.
+
+    The scene schema (`components.schemas.Scene`) is `scene.schema.json` with the bounds
+    of the serving instance's limits (`--max-dimension`, `--max-samples`, ...): the copy
+    served at `/openapi.json` carries them. Rules a schema cannot state — a material name
+    that must be defined, a mesh index below the vertex count, a shape that must not be
+    degenerate, width × height, the ray budget — are checked by the server and answered
+    with 422 naming the JSON path.
 servers:
   - url: http://127.0.0.1:8080
+security:
+  - bearer: []
 paths:
   /v1/renders:
     post:
@@ -40,16 +57,19 @@ paths:
             application/json:
               schema: {$ref: "#/components/schemas/Job"}
         "400": {$ref: "#/components/responses/BadRequest"}
+        "401": {$ref: "#/components/responses/Unauthorized"}
+        "408": {$ref: "#/components/responses/BodyTimeout"}
         "409": {$ref: "#/components/responses/Conflict"}
         "413": {$ref: "#/components/responses/TooLarge"}
         "415": {$ref: "#/components/responses/Unsupported"}
         "422": {$ref: "#/components/responses/Invalid"}
         "429":
           description: >-
-            The queue is full (its job count, or the memory its scenes may take); retry after
-            the given seconds.
+            The queue is full (queue_full: its job count, or the memory its scenes may take),
+            this key has --key-max-jobs jobs queued or running (too_many_jobs), or it is over
+            its request rate (rate_limited); retry after the given seconds.
           headers:
-            Retry-After: {schema: {type: integer}}
+            Retry-After: {schema: {type: integer, minimum: 1}}
           content:
             application/json:
               schema: {$ref: "#/components/schemas/Error"}
@@ -69,18 +89,29 @@ paths:
               schema: {$ref: "#/components/schemas/Job"}
         "404": {$ref: "#/components/responses/NotFound"}
         "410": {$ref: "#/components/responses/Gone"}
+        "401": {$ref: "#/components/responses/Unauthorized"}
+        "429": {$ref: "#/components/responses/RateLimited"}
+        "503": {$ref: "#/components/responses/ShuttingDown"}
     delete:
-      summary: Cancel a queued or running job, or forget a finished one
+      summary: Delete a job, cancelling it if it is queued or running
+      description: >-
+        From then on the job is unknown (404) to every request. A queued job is cancelled; a
+        running one stops within about 100 ms, and event streams already following it end
+        with its cancelled status.
       operationId: renders_delete
       responses:
         "200":
-          description: The job after cancellation (a running render stops within about 100 ms).
+          description: A queued or running job was cancelled; the job as it ended.
           content:
             application/json:
               schema: {$ref: "#/components/schemas/Job"}
-        "204": {description: "A finished job was forgotten: from now on it is unknown (404)."}
+        "204": {description: "A finished job was forgotten."}
         "404": {$ref: "#/components/responses/NotFound"}
         "410": {$ref: "#/components/responses/Gone"}
+        "500": {$ref: "#/components/responses/Failed"}
+        "401": {$ref: "#/components/responses/Unauthorized"}
+        "429": {$ref: "#/components/responses/RateLimited"}
+        "503": {$ref: "#/components/responses/ShuttingDown"}
   /v1/renders/{id}/image:
     parameters:
       - {$ref: "#/components/parameters/JobId"}
@@ -95,11 +126,14 @@ paths:
         "404": {$ref: "#/components/responses/NotFound"}
         "409": {$ref: "#/components/responses/Conflict"}
         "410": {$ref: "#/components/responses/Gone"}
+        "401": {$ref: "#/components/responses/Unauthorized"}
+        "429": {$ref: "#/components/responses/RateLimited"}
+        "503": {$ref: "#/components/responses/ShuttingDown"}
   /v1/renders/{id}/trace:
     parameters:
       - {$ref: "#/components/parameters/JobId"}
-      - {name: x, in: query, required: true, schema: {type: integer, minimum: 0}}
-      - {name: y, in: query, required: true, schema: {type: integer, minimum: 0}}
+      - {name: x, in: query, required: true, description: "Column, 0 at the left; below the image's width (422 otherwise).", schema: {type: integer, minimum: 0}}
+      - {name: y, in: query, required: true, description: "Row, 0 at the top; below the image's height (422 otherwise).", schema: {type: integer, minimum: 0}}
     get:
       summary: The ray tree of one pixel of the job's scene (computed on demand, any time)
       operationId: renders_trace
@@ -111,8 +145,12 @@ paths:
               schema: {$ref: "#/components/schemas/RayTree"}
         "400": {$ref: "#/components/responses/BadRequest"}
         "404": {$ref: "#/components/responses/NotFound"}
+        "409": {$ref: "#/components/responses/Conflict"}
         "410": {$ref: "#/components/responses/Gone"}
         "422": {$ref: "#/components/responses/Invalid"}
+        "401": {$ref: "#/components/responses/Unauthorized"}
+        "429": {$ref: "#/components/responses/RateLimited"}
+        "503": {$ref: "#/components/responses/ShuttingDown"}
   /v1/renders/{id}/events:
     parameters:
       - {$ref: "#/components/parameters/JobId"}
@@ -126,9 +164,24 @@ paths:
         "200":
           description: An event stream.
           content:
-            text/event-stream: {schema: {type: string}}
+            text/event-stream:
+              schema:
+                description: One server-sent event.
+                type: object
+                required: [event, data]
+                properties:
+                  event: {type: string, enum: [progress, status]}
+                  data:
+                    type: string
+                    description: "JSON: for progress {id, status, progress, queue_position}; for status the Job."
+                    contentMediaType: application/json
+                  id: {type: string}
+                  retry: {type: integer}
         "404": {$ref: "#/components/responses/NotFound"}
         "410": {$ref: "#/components/responses/Gone"}
+        "401": {$ref: "#/components/responses/Unauthorized"}
+        "429": {$ref: "#/components/responses/RateLimited"}
+        "503": {$ref: "#/components/responses/ShuttingDown"}
   /v1/trace:
     post:
       summary: The ray tree of one pixel of a scene
@@ -155,13 +208,17 @@ paths:
             application/json:
               schema: {$ref: "#/components/schemas/RayTree"}
         "400": {$ref: "#/components/responses/BadRequest"}
+        "401": {$ref: "#/components/responses/Unauthorized"}
+        "408": {$ref: "#/components/responses/BodyTimeout"}
         "413": {$ref: "#/components/responses/TooLarge"}
         "415": {$ref: "#/components/responses/Unsupported"}
         "422": {$ref: "#/components/responses/Invalid"}
+        "429": {$ref: "#/components/responses/RateLimited"}
   /healthz:
     get:
       summary: Liveness
       operationId: health_get
+      security: []
       responses:
         "200":
           description: The server is up.
@@ -178,6 +235,7 @@ paths:
       summary: Readiness
       description: 200 while the server takes new jobs; 503 while it drains on shutdown (code shutting_down) or reads back its stored jobs at start with --data-dir (code recovering). Liveness, /healthz, stays 200.
       operationId: ready_get
+      security: []
       responses:
         "200":
           description: Ready for work.
@@ -194,6 +252,7 @@ paths:
       summary: Prometheus metrics
       description: Queue depth, jobs by state, render seconds, rays by kind, rays per second, branch terminations.
       operationId: metrics_get
+      security: []
       responses:
         "200":
           description: Prometheus text exposition format.
@@ -203,6 +262,7 @@ paths:
     get:
       summary: This document, as JSON
       operationId: openapi_get
+      security: []
       responses:
         "200":
           description: The OpenAPI document.
@@ -215,6 +275,11 @@ components:
       in: path
       required: true
       schema: {type: string, format: uuid}
+  securitySchemes:
+    bearer:
+      type: http
+      scheme: bearer
+      description: An API key from `raytree api-key NAME`, on servers started with --api-keys.
   responses:
     BadRequest:
       description: Malformed JSON or query parameters.
@@ -254,10 +319,20 @@ components:
       content: {application/json: {schema: {$ref: "#/components/schemas/Error"}}}
     ShuttingDown:
       description: "The server is shutting down (shutting_down) or still reading back its stored jobs (recovering): retry after Retry-After seconds."
+      headers:
+        Retry-After: {schema: {type: integer, minimum: 1}}
+      content: {application/json: {schema: {$ref: "#/components/schemas/Error"}}}
+    RateLimited:
+      description: This key (or, without keys, all clients together) is over its request rate (rate_limited); retry after Retry-After seconds.
+      headers:
+        Retry-After: {schema: {type: integer, minimum: 1}}
+      content: {application/json: {schema: {$ref: "#/components/schemas/Error"}}}
+    BodyTimeout:
+      description: The body arrived slower than the server's minimum rate (body_timeout); the connection is closed.
       content: {application/json: {schema: {$ref: "#/components/schemas/Error"}}}
   schemas:
     Scene:
-      description: Scene v1; the full schema is api/scene.schema.json.
+      description: Scene v1, api/scene.schema.json; the copy served at /openapi.json is the whole schema with the server's limits.
       type: object
       required: [camera, objects]
     Error:
@@ -274,9 +349,11 @@ components:
               type: string
               description: >-
                 A stable machine-readable code: malformed_json, invalid_scene, limit_exceeded,
-                invalid_request, bad_request, body_too_large, unsupported_media_type,
-                not_found, expired, not_finished, queue_full, shutting_down, recovering,
-                method_not_allowed, render_failed, storage_failed, internal.
+                invalid_request, bad_request, body_too_large, body_timeout, uri_too_long,
+                header_too_large, unsupported_media_type, unauthorized, rate_limited,
+                too_many_jobs, too_many_connections, not_found, expired, not_finished,
+                queue_full, shutting_down, recovering, method_not_allowed, budget_exceeded,
+                wall_time_exceeded, render_failed, storage_failed, internal.
             message: {type: string}
             path:
               type: [string, "null"]

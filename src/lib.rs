@@ -32,7 +32,8 @@ pub fn schemas() -> [(&'static str, String); 2] {
     [
         (
             "scene.schema.json",
-            pretty(schemars::schema_for!(scene::SceneDesc)),
+            serde_json::to_string_pretty(&scene::schema::scene_schema(None)).unwrap_or_default()
+                + "\n",
         ),
         (
             "raytree.schema.json",

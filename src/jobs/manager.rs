@@ -133,7 +133,13 @@ struct Job {
     error_code: Option<ErrorCode>,
     bytes: usize,
     notify: watch::Sender<JobState>,
+    /// Deleted by its client: unknown to lookups (404) from then on, but kept until it has
+    /// stopped and a grace period has passed, so that event streams see how it ended.
+    deleted: bool,
 }
+
+/// How long a deleted job lingers, unseen, after it stops (see `Job::deleted`).
+const DELETED_GRACE: Duration = Duration::from_secs(5);
 
 /// Which queue and pool a job goes to.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -259,11 +265,7 @@ impl JobManager {
         };
         if let Err(e) = written {
             // Not kept, so not taken: withdraw it (it may have started already).
-            let _ = self.cancel(snap.id);
-            let mut g = self.lock();
-            if g.jobs.get(&snap.id).is_some_and(|j| j.state.is_terminal()) {
-                forget(&mut g, snap.id, false);
-            }
+            let _ = self.delete(snap.id);
             return Err(JobError::Storage(e));
         }
         Ok(snap)
@@ -342,6 +344,7 @@ impl JobManager {
                 error_code: None,
                 bytes,
                 notify,
+                deleted: false,
             },
         );
         g.queue[lane as usize].push_back(id);
@@ -364,14 +367,21 @@ impl JobManager {
     /// that never was (404).
     pub fn check_owner(&self, id: Uuid, owner: &Owner) -> Result<(), JobError> {
         let g = self.lock();
-        match g.jobs.get(&id) {
-            Some(j) if &j.owner == owner => Ok(()),
-            Some(_) => Err(JobError::NotFound(id)),
-            None => Err(missing(&g, id)),
+        match visible(&g, id)? {
+            j if &j.owner == owner => Ok(()),
+            _ => Err(JobError::NotFound(id)),
         }
     }
 
     pub fn status(&self, id: Uuid) -> Result<JobSnapshot, JobError> {
+        let g = self.lock();
+        visible(&g, id)?;
+        snapshot(&g, id).ok_or_else(|| missing(&g, id))
+    }
+
+    /// The job's state also after its client deleted it, until it is forgotten: for the
+    /// event streams that were following it.
+    pub fn follow(&self, id: Uuid) -> Result<JobSnapshot, JobError> {
         let g = self.lock();
         snapshot(&g, id).ok_or_else(|| missing(&g, id))
     }
@@ -379,15 +389,12 @@ impl JobManager {
     /// A receiver that changes whenever the job's state does.
     pub fn subscribe(&self, id: Uuid) -> Result<watch::Receiver<JobState>, JobError> {
         let g = self.lock();
-        g.jobs
-            .get(&id)
-            .map(|j| j.notify.subscribe())
-            .ok_or_else(|| missing(&g, id))
+        Ok(visible(&g, id)?.notify.subscribe())
     }
 
     pub fn scene(&self, id: Uuid) -> Result<Arc<Scene>, JobError> {
         let g = self.lock();
-        let j = g.jobs.get(&id).ok_or_else(|| missing(&g, id))?;
+        let j = visible(&g, id)?;
         j.scene.clone().ok_or(JobError::NotFinished {
             id,
             state: j.state.as_str(),
@@ -396,22 +403,23 @@ impl JobManager {
 
     pub fn image(&self, id: Uuid) -> Result<Arc<Vec<u8>>, JobError> {
         let g = self.lock();
-        let j = g.jobs.get(&id).ok_or_else(|| missing(&g, id))?;
+        let j = visible(&g, id)?;
         j.png.clone().ok_or(JobError::NotFinished {
             id,
             state: j.state.as_str(),
         })
     }
 
-    /// Cancel a queued or running job (a running render stops at its next tile row), or
-    /// forget a finished one. Returns the job's state afterwards (None when forgotten).
-    pub fn cancel(&self, id: Uuid) -> Result<Option<JobSnapshot>, JobError> {
+    /// Delete a job: from now on it is unknown (404). A queued one is cancelled, a running
+    /// one told to stop (its render stops within a sample's time); for these it returns the
+    /// job as it is now and a receiver to wait for it to stop (`follow` then sees it). A
+    /// finished one is simply forgotten (None).
+    pub fn delete(
+        &self,
+        id: Uuid,
+    ) -> Result<Option<(JobSnapshot, watch::Receiver<JobState>)>, JobError> {
         let mut g = self.lock();
-        let state = g
-            .jobs
-            .get(&id)
-            .map(|j| j.state)
-            .ok_or_else(|| missing(&g, id))?;
+        let state = visible(&g, id)?.state;
         match state {
             JobState::Queued => {
                 for q in &mut g.queue {
@@ -429,7 +437,15 @@ impl JobManager {
                 return Ok(None);
             }
         }
-        Ok(snapshot(&g, id))
+        if let Some(store) = &g.store {
+            store.remove(id);
+        }
+        let Some(j) = g.jobs.get_mut(&id) else {
+            return Ok(None);
+        };
+        j.deleted = true;
+        let rx = j.notify.subscribe();
+        Ok(snapshot(&g, id).map(|s| (s, rx)))
     }
 
     /// Once every change made so far is on disk (at once without a store): a client told
@@ -535,6 +551,7 @@ impl JobManager {
                     error_code,
                     bytes: scene_bytes + png_bytes,
                     notify,
+                    deleted: false,
                 },
             );
             if rewrite && let (Some(store), Some(j)) = (&g.store, g.jobs.get(&id)) {
@@ -833,6 +850,19 @@ impl JobManager {
                 g.finished.pop_front();
                 forget(&mut g, old, true);
             }
+            let lapsed: Vec<Uuid> = g
+                .finished
+                .iter()
+                .filter(|id| {
+                    g.jobs.get(id).is_some_and(|j| {
+                        j.deleted && j.finished.is_some_and(|t| t.elapsed() >= DELETED_GRACE)
+                    })
+                })
+                .copied()
+                .collect();
+            for id in lapsed {
+                forget(&mut g, id, false);
+            }
         }
     }
 }
@@ -857,6 +887,15 @@ fn panic_message(p: &Box<dyn std::any::Any + Send>) -> String {
         .map(|s| s.to_string())
         .or_else(|| p.downcast_ref::<String>().cloned())
         .unwrap_or_else(|| "unknown panic".into())
+}
+
+/// Job `id` unless it is unknown, evicted or deleted.
+fn visible(g: &Inner, id: Uuid) -> Result<&Job, JobError> {
+    match g.jobs.get(&id) {
+        Some(j) if !j.deleted => Ok(j),
+        Some(_) => Err(JobError::NotFound(id)),
+        None => Err(missing(g, id)),
+    }
 }
 
 fn missing(g: &Inner, id: Uuid) -> JobError {
@@ -912,6 +951,7 @@ fn finish(g: &mut Inner, id: Uuid, outcome: Outcome) {
     j.notify.send_replace(state);
     if let Some(store) = &g.store
         && !resumable
+        && !j.deleted
     {
         let mut r = record_of(id, j);
         r.finished_ms = Some(unix_ms(SystemTime::now()));

@@ -8,6 +8,7 @@ mod features;
 mod limits;
 mod parse;
 pub mod rules;
+pub mod schema;
 mod strict;
 
 pub use compile::MAX_POLYHEDRON_PLANES;

@@ -91,7 +91,8 @@ pub struct ServerConfig {
     #[arg(
         long,
         env = "RAYTREE_MAX_RAYS_PER_JOB",
-        default_value_t = 4_000_000_000
+        default_value_t = 4_000_000_000,
+        value_parser = ray_count
     )]
     pub max_rays_per_job: u64,
     /// Jobs whose ray bound (estimated_max_rays) is at most this are short: they wait and
@@ -175,6 +176,19 @@ impl ServerConfig {
             tenant_result_memory: self.key_result_memory_mb.saturating_mul(1 << 20),
             data_dir: self.data_dir.clone(),
         }
+    }
+}
+
+/// A count of rays, also written like `4e9`.
+fn ray_count(s: &str) -> Result<u64, String> {
+    if let Ok(n) = s.parse::<u64>() {
+        return Ok(n);
+    }
+    match s.parse::<f64>() {
+        Ok(v) if v >= 1.0 && v <= u64::MAX as f64 && v.fract() == 0.0 => Ok(v as u64),
+        _ => Err(format!(
+            "{s:?} is not a whole number of rays >= 1 (e.g. 4000000000 or 4e9)"
+        )),
     }
 }
 

@@ -6,6 +6,7 @@ mod config;
 mod conn;
 mod error;
 mod extract;
+mod openapi;
 mod routes;
 
 pub use auth::{Tenant, hash_hex, new_key};
@@ -34,6 +35,8 @@ pub struct AppState {
     /// The accepted API keys (`--api-keys`); None: every client is the anonymous tenant.
     pub api_keys: Option<Arc<auth::ApiKeys>>,
     pub rates: Arc<auth::RateLimits>,
+    /// `/openapi.json`, with this server's limits.
+    pub openapi: Arc<str>,
 }
 
 /// Concurrent scene compilations (see `AppState::compile_slots`).
@@ -64,9 +67,11 @@ impl AppState {
             )),
             None => None,
         };
+        let limits = config.limits();
         Ok(AppState {
             jobs,
-            limits: Arc::new(config.limits()),
+            openapi: Arc::from(openapi::document(&limits)),
+            limits: Arc::new(limits),
             config: Arc::new(config),
             compile_slots: Arc::new(tokio::sync::Semaphore::new(COMPILE_SLOTS)),
             connections: Default::default(),

@@ -118,24 +118,58 @@ async fn deleting_a_running_job_stops_it_within_a_fraction_of_a_second() {
     let t = Instant::now();
     let r = app.delete(&id).await;
     assert_eq!(r.status().as_u16(), 200);
-    let v = app.wait_for_job(&id, Duration::from_secs(5)).await;
-    assert_eq!(v["status"], "cancelled");
+    // The answer is the job once stopped.
+    let v: Value = r.json().await.unwrap();
+    assert_eq!(v["status"], "cancelled", "{v}");
     // The contract says about 100 ms; allow scheduling noise on a loaded CI machine.
     assert!(
         t.elapsed() < Duration::from_millis(1000),
         "took {:?}",
         t.elapsed()
     );
-    let (status, err) = error_of(
-        app.client
-            .get(app.url(&format!("/v1/renders/{id}/image")))
-            .send()
-            .await
-            .unwrap(),
-    )
-    .await;
-    assert_eq!(status, 409);
-    assert_eq!(err["code"], "not_finished");
+    // Deleted: unknown from now on, its status, image and trace alike.
+    for path in ["", "/image", "/trace?x=0&y=0"] {
+        let (status, err) = error_of(
+            app.client
+                .get(app.url(&format!("/v1/renders/{id}{path}")))
+                .send()
+                .await
+                .unwrap(),
+        )
+        .await;
+        assert_eq!(
+            (status, err["code"].as_str()),
+            (404, Some("not_found")),
+            "{path}"
+        );
+    }
+    app.stop().await;
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn an_event_stream_of_a_job_deleted_while_running_ends_with_its_cancelled_status() {
+    let app = spawn_app().await;
+    let id = app.submit(&slow_scene()).await;
+    app.wait_for_status(&id, "running", Duration::from_secs(10))
+        .await;
+    let events = app
+        .client
+        .get(app.url(&format!("/v1/renders/{id}/events")))
+        .send()
+        .await
+        .unwrap();
+    assert_eq!(events.status().as_u16(), 200);
+    assert_eq!(app.delete(&id).await.status().as_u16(), 200);
+    let body = tokio::time::timeout(Duration::from_secs(10), events.text())
+        .await
+        .expect("the stream ends")
+        .unwrap();
+    let last = body
+        .split("\n\n")
+        .filter(|e| e.contains("event: status"))
+        .last()
+        .expect("a status event");
+    assert!(last.contains("\"status\":\"cancelled\""), "{last}");
     app.stop().await;
 }
 
@@ -168,8 +202,8 @@ async fn a_full_queue_answers_429_with_retry_after_and_queued_jobs_can_be_cancel
     let v: Value = r.json().await.unwrap();
     assert_eq!(v["status"], "cancelled");
     assert!(v["timings"]["render_ms"].is_null());
-    app.delete(&running).await;
-    app.wait_for_job(&running, Duration::from_secs(5)).await;
+    let v: Value = app.delete(&running).await.json().await.unwrap();
+    assert_eq!(v["status"], "cancelled");
     // Room again.
     let r = app.post_scene(&scene(8, 6)).await;
     assert_eq!(r.status().as_u16(), 202);
@@ -302,6 +336,20 @@ async fn health_and_openapi_are_served() {
     assert_eq!(status, 200);
     let yaml: Value =
         serde_yaml::from_str(&std::fs::read_to_string("api/openapi.yaml").unwrap()).unwrap();
-    assert_eq!(spec, yaml);
+    // The file, with the scene schema inlined and bounded by this server's limits.
+    assert_eq!(
+        spec["paths"].as_object().map(|p| p.len()),
+        yaml["paths"].as_object().map(|p| p.len())
+    );
+    assert_eq!(
+        spec["components"]["responses"],
+        yaml["components"]["responses"]
+    );
+    let camera = &spec["components"]["schemas"]["Scene"]["$defs"]["CameraDesc"]["properties"];
+    assert_eq!(camera["width"]["maximum"], config().max_dimension);
+    assert_eq!(
+        spec["components"]["schemas"]["Scene"]["properties"]["camera"]["$ref"],
+        "#/components/schemas/Scene/$defs/CameraDesc"
+    );
     app.stop().await;
 }

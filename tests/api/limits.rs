@@ -1,6 +1,6 @@
 use crate::helpers::*;
 use raytree::server::ServerConfig;
-use serde_json::json;
+use serde_json::{Value, json};
 use std::time::Duration;
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
@@ -211,16 +211,14 @@ async fn queued_scenes_are_bounded_in_memory_too() {
     // A small scene still fits beside them.
     let small = app.submit(&scene(8, 6)).await;
     for id in [&running, &queued] {
-        app.delete(id).await;
-        app.wait_for_status(id, "cancelled", Duration::from_secs(10))
-            .await;
+        let v: Value = app.delete(id).await.json().await.unwrap();
+        assert_eq!(v["status"], "cancelled", "{v}");
     }
     app.wait_for_job(&small, Duration::from_secs(10)).await;
     // Room again once they ended.
     let again = app.submit(&heavy).await;
-    app.delete(&again).await;
-    app.wait_for_status(&again, "cancelled", Duration::from_secs(10))
-        .await;
+    let v: Value = app.delete(&again).await.json().await.unwrap();
+    assert_eq!(v["status"], "cancelled", "{v}");
     assert_eq!(app.metric("raytree_pending_bytes").await, 0.0);
     app.stop().await;
 }

@@ -1,6 +1,5 @@
 use axum::http::header;
 use axum::response::IntoResponse;
-use std::sync::OnceLock;
 
 /// Liveness: the process answers (also while it drains on shutdown).
 pub async fn health_get() -> impl IntoResponse {
@@ -21,18 +20,12 @@ pub async fn ready_get(
     Ok(axum::Json(serde_json::json!({"status": "ready"})))
 }
 
-/// `api/openapi.yaml`, converted to JSON once.
-pub fn openapi_json() -> &'static str {
-    static SPEC: OnceLock<String> = OnceLock::new();
-    SPEC.get_or_init(|| {
-        let v: serde_json::Value = serde_yaml::from_str(include_str!("../../../api/openapi.yaml"))
-            .unwrap_or_else(
-                |e| serde_json::json!({"error": format!("api/openapi.yaml does not parse: {e}")}),
-            );
-        v.to_string()
-    })
-}
-
-pub async fn openapi_get() -> impl IntoResponse {
-    ([(header::CONTENT_TYPE, "application/json")], openapi_json())
+/// The OpenAPI document with this server's limits (`server::openapi`).
+pub async fn openapi_get(
+    axum::extract::State(state): axum::extract::State<crate::server::AppState>,
+) -> impl IntoResponse {
+    (
+        [(header::CONTENT_TYPE, "application/json")],
+        state.openapi.to_string(),
+    )
 }

@@ -133,17 +133,16 @@ pub async fn renders_delete(
     Path(id): Path<String>,
 ) -> Result<Response, ApiError> {
     let id = owned(&state, &tenant, &id)?;
-    let cancelled = state.jobs.cancel(id)?;
+    let deleted = state.jobs.delete(id)?;
     state.jobs.flush().await?;
-    let Some(mut snap) = cancelled else {
+    let Some((mut snap, mut rx)) = deleted else {
         return Ok(StatusCode::NO_CONTENT.into_response());
     };
     if snap.status == JobState::Running {
         // A running render stops within a sample's time: answer with the job after it, as
         // documented, unless it takes longer than CANCEL_WAIT.
-        let mut rx = state.jobs.subscribe(id)?;
         let _ = tokio::time::timeout(CANCEL_WAIT, rx.wait_for(|s| s.is_terminal())).await;
-        snap = state.jobs.status(id)?;
+        snap = state.jobs.follow(id).unwrap_or(snap);
     }
     Ok((StatusCode::OK, axum::Json(job_json(&snap))).into_response())
 }
@@ -218,7 +217,7 @@ pub async fn renders_events(
     let jobs = state.jobs.clone();
     let stream = async_stream(move |tx| async move {
         let mut last: Option<(JobState, u64)> = None;
-        while let Ok(snap) = jobs.status(id) {
+        while let Ok(snap) = jobs.follow(id) {
             let key = (snap.status, (snap.progress * 1000.0) as u64);
             if snap.status.is_terminal() {
                 let _ = tx

@@ -1,0 +1,112 @@
+//! `/openapi.json`: `api/openapi.yaml` with the scene and ray-tree schemas inlined, the
+//! scene's bounded by this server's limits, so a client (or a fuzzer) reads the limits it
+//! will meet.
+
+use crate::scene::Limits;
+use serde_json::{Value, json};
+
+/// The document as JSON text.
+pub fn document(limits: &Limits) -> String {
+    let mut spec: Value = match serde_yaml::from_str(include_str!("../../api/openapi.yaml")) {
+        Ok(v) => v,
+        Err(e) => {
+            return json!({"error": format!("api/openapi.yaml does not parse: {e}")}).to_string();
+        }
+    };
+    let scene = crate::scene::schema::scene_schema(Some(limits));
+    let tree =
+        serde_json::to_value(schemars::schema_for!(crate::render::PixelTree)).unwrap_or_default();
+    if let Some(schemas) = spec
+        .pointer_mut("/components/schemas")
+        .and_then(Value::as_object_mut)
+    {
+        schemas.insert("Scene".into(), nested(scene, "Scene"));
+        schemas.insert("RayTree".into(), nested(tree, "RayTree"));
+    }
+    // A pixel lies inside an image no side of which exceeds the limit.
+    if let Some(params) = spec
+        .pointer_mut("/paths/~1v1~1renders~1{id}~1trace/parameters")
+        .and_then(Value::as_array_mut)
+    {
+        for p in params.iter_mut() {
+            if matches!(p["name"].as_str(), Some("x" | "y")) {
+                p["schema"]["maximum"] = json!(limits.max_dimension.saturating_sub(1));
+            }
+        }
+    }
+    if let Some(px) = spec.pointer_mut(
+        "/paths/~1v1~1trace/post/requestBody/content/application~1json/schema/properties/pixel/items",
+    ) {
+        px["maximum"] = json!(limits.max_dimension.saturating_sub(1));
+    }
+    spec.to_string()
+}
+
+/// A standalone schema made a component: its `$defs` stay inside it and its references
+/// point there.
+fn nested(mut schema: Value, name: &str) -> Value {
+    if let Some(o) = schema.as_object_mut() {
+        o.remove("$schema");
+    }
+    rewrite_refs(&mut schema, &format!("#/components/schemas/{name}/$defs/"));
+    schema
+}
+
+fn rewrite_refs(v: &mut Value, prefix: &str) {
+    match v {
+        Value::Object(o) => {
+            for (k, x) in o.iter_mut() {
+                if k == "$ref"
+                    && let Some(r) = x.as_str().and_then(|r| r.strip_prefix("#/$defs/"))
+                {
+                    *x = Value::String(format!("{prefix}{r}"));
+                } else {
+                    rewrite_refs(x, prefix);
+                }
+            }
+        }
+        Value::Array(a) => a.iter_mut().for_each(|x| rewrite_refs(x, prefix)),
+        _ => {}
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_served_document_inlines_the_schemas_and_every_reference_resolves() {
+        let limits = Limits {
+            max_dimension: 1000,
+            ..Limits::default()
+        };
+        let doc: Value = serde_json::from_str(&document(&limits)).unwrap();
+        assert_eq!(
+            doc.pointer("/components/schemas/Scene/$defs/CameraDesc/properties/width/maximum"),
+            Some(&json!(1000))
+        );
+        fn refs(v: &Value, out: &mut Vec<String>) {
+            match v {
+                Value::Object(o) => {
+                    for (k, x) in o {
+                        match (k.as_str(), x.as_str()) {
+                            ("$ref", Some(r)) => out.push(r.to_owned()),
+                            _ => refs(x, out),
+                        }
+                    }
+                }
+                Value::Array(a) => a.iter().for_each(|x| refs(x, out)),
+                _ => {}
+            }
+        }
+        let mut all = Vec::new();
+        refs(&doc, &mut all);
+        assert!(all.len() > 20);
+        for r in all {
+            let ptr = r
+                .strip_prefix('#')
+                .unwrap_or_else(|| panic!("external ref {r}"));
+            assert!(doc.pointer(ptr).is_some(), "{r} does not resolve");
+        }
+    }
+}
