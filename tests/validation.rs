@@ -255,3 +255,19 @@ fn samples_over_the_limit_are_a_limit_error() {
     assert_eq!(kind, SceneErrorKind::Limit);
     assert!(msg.contains("4096"));
 }
+
+#[test]
+fn a_wavelength_limit_below_the_default_refuses_only_spectral_scenes() {
+    let limits = raytree::Limits {
+        max_wavelengths: 8,
+        ..raytree::Limits::default()
+    };
+    // No spectral material: render.wavelengths (16 by default) is ignored, so is its limit.
+    assert!(Scene::from_json_with_limits(&base().to_string(), &limits).is_ok());
+    let mut v = base();
+    v["materials"]["glass"]["ior"] = json!({"cauchy": [1.5, 0.01]});
+    let e = Scene::from_json_with_limits(&v.to_string(), &limits).unwrap_err();
+    assert_eq!(e.path, "render.wavelengths");
+    v["render"] = json!({"wavelengths": 8});
+    assert!(Scene::from_json_with_limits(&v.to_string(), &limits).is_ok());
+}

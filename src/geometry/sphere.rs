@@ -41,9 +41,27 @@ impl Sphere {
 
     /// The hit point re-projected onto the sphere: its error is then γ₅·|p − c| (pbrt-v4),
     /// plus one rounding for adding the centre back.
+    ///
+    /// The point relative to the centre is built from the ray's closest approach `l` and
+    /// the half chord, as in `intersect`, not as origin − centre + t·dir: from far away
+    /// (|origin − centre| ≫ radius) those terms cancel to the origin's rounding, which can
+    /// exceed the radius and even leave exactly zero, whose direction is NaN.
     pub fn surface(&self, ray: &Ray, t: f64) -> Surface {
-        let local = ray.origin - self.center + ray.dir * t;
-        let local = local * (self.radius / local.length());
+        let f = ray.origin - self.center;
+        let b = -f.dot(ray.dir);
+        let l = f + ray.dir * b;
+        let ll = l.length();
+        let half = ((self.radius - ll) * (self.radius + ll)).max(0.0).sqrt();
+        let side = if t <= b { -1.0 } else { 1.0 };
+        let local = l + ray.dir * (side * half);
+        let len = local.length();
+        // Both parts underflow only for a radius near the smallest f64: take the point
+        // facing the ray.
+        let local = if len > 0.0 && len.is_finite() {
+            local * (self.radius / len)
+        } else {
+            ray.dir * (side * self.radius)
+        };
         let p = self.center + local;
         let p_err = local.abs() * gamma(5) + p.abs() * gamma(1);
         Surface::flat(p, p_err, local / self.radius)
@@ -95,6 +113,26 @@ mod tests {
     fn t_max_cuts_off_hits() {
         let r = Ray::new(DVec3::new(0.0, 0.0, -5.0), DVec3::Z);
         assert!(unit().intersect(&r, 3.9).is_none());
+    }
+
+    #[test]
+    fn a_small_sphere_hit_from_very_far_has_a_unit_normal() {
+        // From 1.8e19 away the origin's rounding (~2e3) dwarfs the radius: the old
+        // origin + t·dir − centre could cancel to zero and give a NaN normal.
+        let s = Sphere {
+            center: DVec3::new(0.0, 1.0, 0.0),
+            radius: 0.9,
+        };
+        for k in 0..200 {
+            let a = k as f64 * 0.0314;
+            let o = DVec3::new(a.cos(), 0.3 * a.sin(), a.sin()) * 1.8446744073709552e19;
+            let r = Ray::new(o, (s.center - o).normalize());
+            if let Some(h) = s.intersect(&r, f64::INFINITY) {
+                let surf = s.surface(&r, h.t);
+                assert!((surf.n.length() - 1.0).abs() < 1e-12, "{:?}", surf.n);
+                assert!(((surf.p - s.center).length() - s.radius).abs() <= surf.p_err.length());
+            }
+        }
     }
 
     #[test]

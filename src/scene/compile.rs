@@ -27,7 +27,12 @@ const CAMERA_PARALLEL_SINE: f64 = 1e-6;
 
 pub fn compile(desc: &SceneDesc, limits: &Limits) -> R<World> {
     let camera = camera(&desc.camera, limits)?;
-    let settings = settings(&desc.render, limits)?;
+    // render.wavelengths only matters (and only meets its limit) with a spectral material.
+    let spectral = desc
+        .materials
+        .values()
+        .any(|m| matches!(m.ior, IorDesc::Spectral(_)));
+    let settings = settings(&desc.render, limits, spectral)?;
     let background = radiance("background", desc.background)?;
     let ambient = radiance("ambient", desc.ambient)?;
     if desc.lights.len() > limits.max_lights {
@@ -205,7 +210,7 @@ fn camera(c: &CameraDesc, limits: &Limits) -> R<Camera> {
     Ok(Camera::new(eye, look_at, up, c.fov_y, c.width, c.height))
 }
 
-fn settings(r: &RenderDesc, limits: &Limits) -> R<Settings> {
+fn settings(r: &RenderDesc, limits: &Limits, spectral: bool) -> R<Settings> {
     if r.max_depth > limits.max_depth {
         return Err(SceneError::limit(
             "render.max_depth",
@@ -247,7 +252,7 @@ fn settings(r: &RenderDesc, limits: &Limits) -> R<Settings> {
     if r.wavelengths == 0 {
         return Err(bad("render.wavelengths", "must be an integer >= 1 (got 0)"));
     }
-    if r.wavelengths > limits.max_wavelengths {
+    if spectral && r.wavelengths > limits.max_wavelengths {
         return Err(SceneError::limit(
             "render.wavelengths",
             format!(
