@@ -5,12 +5,16 @@ use raytree::render::pixel_color;
 use raytree::{Scene, render, trace_pixel};
 use std::path::Path;
 
-fn small(name: &str, w: u32, h: u32) -> Scene {
+fn small_desc(name: &str, w: u32, h: u32) -> raytree::scene::SceneDesc {
     let text = std::fs::read_to_string(Path::new("scenes").join(name)).unwrap();
     let mut desc: raytree::scene::SceneDesc = serde_json::from_str(&text).unwrap();
     desc.camera.width = w;
     desc.camera.height = h;
-    Scene::from_desc(desc, &Default::default()).unwrap()
+    desc
+}
+
+fn small(name: &str, w: u32, h: u32) -> Scene {
+    Scene::from_desc(small_desc(name, w, h), &Default::default()).unwrap()
 }
 
 const SCENES: &[&str] = &[
@@ -112,7 +116,7 @@ fn progress_reaches_one() {
 }
 
 fn adaptive(name: &str, w: u32, h: u32, threshold: f64, max_samples: u32) -> Scene {
-    let mut desc = small(name, w, h).desc;
+    let mut desc = small_desc(name, w, h);
     desc.render.adaptive = Some(raytree::scene::desc::AdaptiveDesc {
         threshold,
         max_samples,

@@ -570,7 +570,11 @@ impl World {
                 .sum::<usize>()
             + g.prims.len() * 4
             + g.bvh.memory_bytes()
-            + self.objects.len() * size_of::<ObjectInfo>()
+            + self
+                .objects
+                .iter()
+                .map(|o| size_of::<ObjectInfo>() + o.name.as_ref().map_or(0, String::len))
+                .sum::<usize>()
             + 4096
     }
 }

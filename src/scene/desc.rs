@@ -158,7 +158,7 @@ impl LightDesc {
 
     pub(crate) fn from_tagged(
         tag: &str,
-        rest: serde_json::Value,
+        rest: super::strict::Json,
     ) -> Option<Result<Self, serde_path_to_error::Error<serde_json::Error>>> {
         Some(match tag {
             "point" => super::strict::typed(rest).map(LightDesc::Point),
@@ -352,7 +352,7 @@ macro_rules! object_structs {
             }
             /// Type one object given its tag and its other fields as JSON, keeping the path of
             /// any error inside it.
-            pub(crate) fn from_tagged(tag: &str, rest: serde_json::Value) -> Option<Result<Self, serde_path_to_error::Error<serde_json::Error>>> {
+            pub(crate) fn from_tagged(tag: &str, rest: super::strict::Json) -> Option<Result<Self, serde_path_to_error::Error<serde_json::Error>>> {
                 Some(match tag {
                     $( $tag => super::strict::typed(rest).map(ObjectDesc::$variant), )*
                     _ => return None,

@@ -18,10 +18,10 @@ pub use limits::Limits;
 
 use crate::render::World;
 
-/// A validated, compiled scene.
+/// A validated, compiled scene. The description it came from is not kept: a mesh's arrays
+/// live once, in the world.
 #[derive(Clone, Debug)]
 pub struct Scene {
-    pub desc: SceneDesc,
     pub world: World,
 }
 
@@ -32,7 +32,7 @@ impl Scene {
     }
 
     pub fn from_json_with_limits(json: &str, limits: &Limits) -> Result<Scene, SceneError> {
-        Scene::from_desc(parse::parse(json)?, limits)
+        Scene::from_desc(Scene::parse(json)?, limits)
     }
 
     /// A scene inside a larger JSON body read with `read_json`.
@@ -43,16 +43,24 @@ impl Scene {
     /// Read JSON text as scenes are read: a repeated key or a number beyond f64 is an error
     /// at its path. For bodies that carry a scene inside (`{"scene": ..., "pixel": ...}`).
     pub fn read_json(json: &str) -> Result<serde_json::Value, SceneError> {
-        strict::read(json)
+        strict::read_value(json)
     }
 
-    /// Rough heap size of the scene: its description and its compiled world.
+    /// Read scene JSON into its description (every error with its JSON path), unchecked:
+    /// `from_desc` checks the rules and compiles. Apart, so that a caller can free the text
+    /// before compiling.
+    pub fn parse(json: &str) -> Result<SceneDesc, SceneError> {
+        parse::parse(json)
+    }
+
+    /// Rough heap size of the compiled scene.
     pub fn approx_bytes(&self) -> usize {
-        self.desc.approx_bytes() + self.world.approx_bytes()
+        self.world.approx_bytes()
     }
 
     pub fn from_desc(desc: SceneDesc, limits: &Limits) -> Result<Scene, SceneError> {
         let world = compile::compile(&desc, limits)?;
-        Ok(Scene { desc, world })
+        drop(desc);
+        Ok(Scene { world })
     }
 }

@@ -5,17 +5,21 @@
 
 use super::desc::{LightDesc, ObjectDesc, SceneDesc, SceneOf};
 use super::error::{SceneError, SceneErrorKind};
-use super::strict::{self, DUPLICATE_KEY, json_kind};
+use super::strict::{self, DUPLICATE_KEY, Json, json_kind};
 use serde_json::Value;
 
-type RawScene = SceneOf<Value, Value>;
+type RawScene = SceneOf<Json, Json>;
 
 pub fn parse(json: &str) -> Result<SceneDesc, SceneError> {
-    from_value(strict::read(json)?)
+    from_json(strict::read(json)?)
 }
 
-/// A scene already parsed as JSON (by `strict::read`, as the trace endpoint's body is).
+/// A scene already parsed as JSON (by `strict::read_value`, as the trace endpoint's body is).
 pub fn from_value(v: Value) -> Result<SceneDesc, SceneError> {
+    from_json(Json::from(v))
+}
+
+fn from_json(v: Json) -> Result<SceneDesc, SceneError> {
     let raw: RawScene = strict::typed(v).map_err(|e| path_error("", e))?;
     from_raw(raw)
 }
@@ -44,11 +48,10 @@ fn from_raw(raw: RawScene) -> Result<SceneDesc, SceneError> {
     })
 }
 
-type Tagged<T> =
-    fn(&str, Value) -> Option<Result<T, serde_path_to_error::Error<serde_json::Error>>>;
+type Tagged<T> = fn(&str, Json) -> Option<Result<T, serde_path_to_error::Error<serde_json::Error>>>;
 
 fn typed_list<T>(
-    items: Vec<Value>,
+    items: Vec<Json>,
     list: &str,
     types: &[&str],
     from_tagged: Tagged<T>,
@@ -58,14 +61,14 @@ fn typed_list<T>(
         .enumerate()
         .map(|(i, v)| {
             let at = format!("{list}[{i}]");
-            let Value::Object(mut map) = v else {
+            let Json::Object(mut map) = v else {
                 return Err(SceneError::invalid(
                     at,
                     format!("must be an object (got {})", json_kind(&v)),
                 ));
             };
             let tag = match map.remove("type") {
-                Some(Value::String(s)) => s,
+                Some(Json::String(s)) => s,
                 Some(other) => {
                     return Err(SceneError::invalid(
                         format!("{at}.type"),
@@ -79,7 +82,7 @@ fn typed_list<T>(
                     ));
                 }
             };
-            match from_tagged(&tag, Value::Object(map)) {
+            match from_tagged(&tag, Json::Object(map)) {
                 Some(r) => r.map_err(|e| path_error(&at, e)),
                 None => Err(SceneError::invalid(
                     format!("{at}.type"),

@@ -12,36 +12,260 @@ use serde::de::{
     self, DeserializeOwned, DeserializeSeed, Deserializer, IntoDeserializer, MapAccess, SeqAccess,
     Visitor,
 };
-use serde_json::{Map, Value};
+use serde_json::{Map, Number, Value};
+use std::collections::BTreeMap;
 use std::fmt;
 
 /// The message of a repeated key; `parse::path_error` turns it into the key's path.
 pub(crate) const DUPLICATE_KEY: &str = "duplicate key `";
 
-/// JSON text → `Value`, refusing repeated keys, with the path of any error.
-pub(crate) fn read(json: &str) -> Result<Value, SceneError> {
-    let mut de = serde_json::Deserializer::from_str(json);
-    let v: StrictValue =
-        serde_path_to_error::deserialize(&mut de).map_err(|e| path_error("", e))?;
-    de.end().map_err(|e| syntax(&e))?;
-    Ok(v.0)
+/// A JSON document as the scene reader holds it: `serde_json::Value`, except that an array
+/// of number triples (a mesh's positions, normals and triangles; a polygon's vertices) is
+/// packed into 25 bytes a triple. As `Value`s a triple takes ~130 bytes (a `Vec` of three
+/// 32-byte values and its allocation), which made a mesh body peak at ~7× its text.
+#[derive(Debug, Clone, PartialEq)]
+pub(crate) enum Json {
+    Null,
+    Bool(bool),
+    Number(Number),
+    String(String),
+    Array(Vec<Json>),
+    Object(BTreeMap<String, Json>),
+    Triples(Box<Triples>),
 }
 
-/// `Value` → `T`, refusing an array (or anything else) where `T` has a struct.
+/// Number triples, each number with the kind serde_json gave it (an integer stays an
+/// integer: an index written `1.0` must still be refused where an integer is expected).
+#[derive(Debug, Clone, PartialEq, Default)]
+pub(crate) struct Triples {
+    values: Vec<[f64; 3]>,
+    /// Two bits a number: 0 float, 1 non-negative integer, 2 negative integer.
+    kinds: Vec<u8>,
+}
+
+/// Integers packed as f64 must come back exactly.
+const EXACT_INT: u64 = 1 << 53;
+
+impl Triples {
+    /// Packs `[a, b, c]` of numbers; `None` for anything else.
+    fn pack(v: &Json) -> Option<([f64; 3], u8)> {
+        let Json::Array(items) = v else { return None };
+        let [a, b, c] = items.as_slice() else {
+            return None;
+        };
+        let mut out = [0.0; 3];
+        let mut kinds = 0u8;
+        for (i, item) in [a, b, c].into_iter().enumerate() {
+            let Json::Number(n) = item else { return None };
+            let (x, k) = if let Some(u) = n.as_u64() {
+                (u <= EXACT_INT).then_some((u as f64, 1))?
+            } else if let Some(i) = n.as_i64() {
+                (i.unsigned_abs() <= EXACT_INT).then_some((i as f64, 2))?
+            } else {
+                (n.as_f64()?, 0)
+            };
+            out[i] = x;
+            kinds |= k << (2 * i);
+        }
+        Some((out, kinds))
+    }
+
+    fn push(&mut self, (values, kinds): ([f64; 3], u8)) {
+        self.values.push(values);
+        self.kinds.push(kinds);
+    }
+
+    fn len(&self) -> usize {
+        self.values.len()
+    }
+
+    fn number(x: f64, kind: u8) -> Number {
+        match kind {
+            1 => Number::from(x as u64),
+            2 => Number::from(x as i64),
+            _ => Number::from_f64(x).unwrap_or_else(|| Number::from(0)),
+        }
+    }
+
+    fn triple(values: [f64; 3], kinds: u8) -> Json {
+        Json::Array(
+            (0..3)
+                .map(|i| Json::Number(Triples::number(values[i], (kinds >> (2 * i)) & 3)))
+                .collect(),
+        )
+    }
+
+    fn into_items(self) -> impl ExactSizeIterator<Item = Json> {
+        self.values
+            .into_iter()
+            .zip(self.kinds)
+            .map(|(v, k)| Triples::triple(v, k))
+    }
+}
+
+/// Builds an array, packing it while every element is a number triple.
+#[derive(Default)]
+struct ArrayBuilder {
+    packed: Triples,
+    items: Option<Vec<Json>>,
+}
+
+impl ArrayBuilder {
+    fn push(&mut self, v: Json) {
+        if let Some(items) = &mut self.items {
+            items.push(v);
+        } else if let Some(t) = Triples::pack(&v) {
+            self.packed.push(t);
+        } else {
+            let packed = std::mem::take(&mut self.packed);
+            let mut items = Vec::with_capacity(packed.len() + 1);
+            items.extend(packed.into_items());
+            items.push(v);
+            self.items = Some(items);
+        }
+    }
+
+    fn finish(self) -> Json {
+        match self.items {
+            Some(items) => Json::Array(items),
+            None if self.packed.len() == 0 => Json::Array(Vec::new()),
+            None => Json::Triples(Box::new(self.packed)),
+        }
+    }
+}
+
+impl From<Value> for Json {
+    fn from(v: Value) -> Json {
+        match v {
+            Value::Null => Json::Null,
+            Value::Bool(b) => Json::Bool(b),
+            Value::Number(n) => Json::Number(n),
+            Value::String(s) => Json::String(s),
+            Value::Array(items) => {
+                let mut b = ArrayBuilder::default();
+                for item in items {
+                    b.push(Json::from(item));
+                }
+                b.finish()
+            }
+            Value::Object(map) => {
+                Json::Object(map.into_iter().map(|(k, v)| (k, Json::from(v))).collect())
+            }
+        }
+    }
+}
+
+impl From<Json> for Value {
+    fn from(v: Json) -> Value {
+        match v {
+            Json::Null => Value::Null,
+            Json::Bool(b) => Value::Bool(b),
+            Json::Number(n) => Value::Number(n),
+            Json::String(s) => Value::String(s),
+            Json::Array(items) => Value::Array(items.into_iter().map(Value::from).collect()),
+            Json::Triples(t) => Value::Array(t.into_items().map(Value::from).collect()),
+            Json::Object(map) => {
+                Value::Object(map.into_iter().map(|(k, v)| (k, Value::from(v))).collect())
+            }
+        }
+    }
+}
+
+/// JSON text → `Json`, refusing repeated keys, with the path of any error.
+pub(crate) fn read(json: &str) -> Result<Json, SceneError> {
+    let mut de = serde_json::Deserializer::from_str(json);
+    let v: Json = serde_path_to_error::deserialize(&mut de).map_err(|e| path_error("", e))?;
+    de.end().map_err(|e| syntax(&e))?;
+    Ok(v)
+}
+
+/// JSON text → `Value`, read as `read` does (for bodies that carry a scene inside).
+pub(crate) fn read_value(json: &str) -> Result<Value, SceneError> {
+    let mut de = serde_json::Deserializer::from_str(json);
+    let StrictValue(v) =
+        serde_path_to_error::deserialize(&mut de).map_err(|e| path_error("", e))?;
+    de.end().map_err(|e| syntax(&e))?;
+    Ok(v)
+}
+
+/// `Json` → `T`, refusing an array (or anything else) where `T` has a struct.
 pub(crate) fn typed<T: DeserializeOwned>(
-    v: Value,
+    v: Json,
 ) -> Result<T, serde_path_to_error::Error<serde_json::Error>> {
     serde_path_to_error::deserialize(Strict(v))
 }
 
-pub(crate) fn json_kind(v: &Value) -> &'static str {
+pub(crate) fn json_kind(v: &Json) -> &'static str {
     match v {
-        Value::Null => "null",
-        Value::Bool(_) => "a boolean",
-        Value::Number(_) => "a number",
-        Value::String(_) => "a string",
-        Value::Array(_) => "an array",
-        Value::Object(_) => "an object",
+        Json::Null => "null",
+        Json::Bool(_) => "a boolean",
+        Json::Number(_) => "a number",
+        Json::String(_) => "a string",
+        Json::Array(_) | Json::Triples(_) => "an array",
+        Json::Object(_) => "an object",
+    }
+}
+
+impl<'de> de::Deserialize<'de> for Json {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        d.deserialize_any(JsonVisitor)
+    }
+}
+
+/// Reads any JSON value into `Json`, refusing repeated keys.
+struct JsonVisitor;
+
+impl<'de> Visitor<'de> for JsonVisitor {
+    type Value = Json;
+
+    fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
+        f.write_str("any JSON value")
+    }
+    fn visit_bool<E>(self, v: bool) -> Result<Json, E> {
+        Ok(Json::Bool(v))
+    }
+    fn visit_i64<E>(self, v: i64) -> Result<Json, E> {
+        Ok(Json::Number(v.into()))
+    }
+    fn visit_u64<E>(self, v: u64) -> Result<Json, E> {
+        Ok(Json::Number(v.into()))
+    }
+    fn visit_f64<E>(self, v: f64) -> Result<Json, E> {
+        // serde_json only hands over finite doubles (beyond range it errors itself).
+        Ok(Number::from_f64(v).map_or(Json::Null, Json::Number))
+    }
+    fn visit_str<E>(self, v: &str) -> Result<Json, E> {
+        Ok(Json::String(v.to_owned()))
+    }
+    fn visit_string<E>(self, v: String) -> Result<Json, E> {
+        Ok(Json::String(v))
+    }
+    fn visit_unit<E>(self) -> Result<Json, E> {
+        Ok(Json::Null)
+    }
+    fn visit_none<E>(self) -> Result<Json, E> {
+        Ok(Json::Null)
+    }
+    fn visit_some<D: Deserializer<'de>>(self, d: D) -> Result<Json, D::Error> {
+        d.deserialize_any(self)
+    }
+    fn visit_seq<A: SeqAccess<'de>>(self, mut seq: A) -> Result<Json, A::Error> {
+        let mut b = ArrayBuilder::default();
+        while let Some(v) = seq.next_element::<Json>()? {
+            b.push(v);
+        }
+        Ok(b.finish())
+    }
+    fn visit_map<A: MapAccess<'de>>(self, mut map: A) -> Result<Json, A::Error> {
+        let mut out = BTreeMap::new();
+        while let Some(key) = map.next_key::<String>()? {
+            if out.contains_key(&key) {
+                return Err(de::Error::custom(format!("{DUPLICATE_KEY}{key}`")));
+            }
+            let v: Json = map.next_value()?;
+            out.insert(key, v);
+        }
+        Ok(Json::Object(out))
     }
 }
 
@@ -72,8 +296,7 @@ impl<'de> Visitor<'de> for StrictVisitor {
         Ok(Value::from(v))
     }
     fn visit_f64<E>(self, v: f64) -> Result<Value, E> {
-        // serde_json only hands over finite doubles (beyond range it errors itself).
-        Ok(serde_json::Number::from_f64(v).map_or(Value::Null, Value::Number))
+        Ok(Number::from_f64(v).map_or(Value::Null, Value::Number))
     }
     fn visit_str<E>(self, v: &str) -> Result<Value, E> {
         Ok(Value::String(v.to_owned()))
@@ -107,27 +330,38 @@ impl<'de> Visitor<'de> for StrictVisitor {
     }
 }
 
-/// A deserializer over a `Value` whose structs must be JSON objects.
-struct Strict(Value);
+/// A deserializer over `Json` whose structs must be JSON objects.
+struct Strict(Json);
 
 type Error = serde_json::Error;
+
+/// Visits a sequence, and refuses one the visitor did not read to its end.
+fn visit_items<'de, V: Visitor<'de>, I: ExactSizeIterator<Item = Json>>(
+    visitor: V,
+    items: I,
+) -> Result<V::Value, Error> {
+    let len = items.len();
+    let mut seq = Seq(items);
+    let out = visitor.visit_seq(&mut seq)?;
+    if seq.0.len() == 0 {
+        Ok(out)
+    } else {
+        Err(de::Error::invalid_length(len, &"fewer elements in array"))
+    }
+}
 
 impl<'de> Deserializer<'de> for Strict {
     type Error = Error;
 
     fn deserialize_any<V: Visitor<'de>>(self, visitor: V) -> Result<V::Value, Error> {
         match self.0 {
-            Value::Array(items) => {
-                let len = items.len();
-                let mut seq = Seq(items.into_iter());
-                let out = visitor.visit_seq(&mut seq)?;
-                if seq.0.len() == 0 {
-                    Ok(out)
-                } else {
-                    Err(de::Error::invalid_length(len, &"fewer elements in array"))
-                }
-            }
-            Value::Object(map) => {
+            Json::Null => visitor.visit_unit(),
+            Json::Bool(b) => visitor.visit_bool(b),
+            Json::Number(n) => n.deserialize_any(visitor),
+            Json::String(s) => visitor.visit_string(s),
+            Json::Array(items) => visit_items(visitor, items.into_iter()),
+            Json::Triples(t) => visit_items(visitor, t.into_items()),
+            Json::Object(map) => {
                 let len = map.len();
                 let mut access = Entries {
                     iter: map.into_iter(),
@@ -140,7 +374,6 @@ impl<'de> Deserializer<'de> for Strict {
                     Err(de::Error::invalid_length(len, &"fewer elements in map"))
                 }
             }
-            scalar => scalar.deserialize_any(visitor),
         }
     }
 
@@ -151,7 +384,7 @@ impl<'de> Deserializer<'de> for Strict {
         visitor: V,
     ) -> Result<V::Value, Error> {
         match self.0 {
-            Value::Object(_) => self.deserialize_any(visitor),
+            Json::Object(_) => self.deserialize_any(visitor),
             other => Err(de::Error::custom(format!(
                 "must be an object (got {})",
                 json_kind(&other)
@@ -161,7 +394,7 @@ impl<'de> Deserializer<'de> for Strict {
 
     fn deserialize_option<V: Visitor<'de>>(self, visitor: V) -> Result<V::Value, Error> {
         match self.0 {
-            Value::Null => visitor.visit_none(),
+            Json::Null => visitor.visit_none(),
             _ => visitor.visit_some(self),
         }
     }
@@ -180,8 +413,8 @@ impl<'de> Deserializer<'de> for Strict {
         variants: &'static [&'static str],
         visitor: V,
     ) -> Result<V::Value, Error> {
-        // The scene's enums are plain strings (texture kinds).
-        self.0.deserialize_enum(name, variants, visitor)
+        // The scene's enums are plain strings (texture kinds): small, read as `Value` reads them.
+        Value::from(self.0).deserialize_enum(name, variants, visitor)
     }
 
     serde::forward_to_deserialize_any! {
@@ -190,9 +423,9 @@ impl<'de> Deserializer<'de> for Strict {
     }
 }
 
-struct Seq(std::vec::IntoIter<Value>);
+struct Seq<I>(I);
 
-impl<'de> SeqAccess<'de> for Seq {
+impl<'de, I: ExactSizeIterator<Item = Json>> SeqAccess<'de> for Seq<I> {
     type Error = Error;
 
     fn next_element_seed<T: DeserializeSeed<'de>>(
@@ -211,8 +444,8 @@ impl<'de> SeqAccess<'de> for Seq {
 }
 
 struct Entries {
-    iter: serde_json::map::IntoIter,
-    value: Option<Value>,
+    iter: std::collections::btree_map::IntoIter<String, Json>,
+    value: Option<Json>,
 }
 
 impl<'de> MapAccess<'de> for Entries {
@@ -276,6 +509,40 @@ mod tests {
         let v = read(r#"{"eye": [0, 0, 5], "width": 8}"#).unwrap();
         let c: CameraDesc = typed(v).unwrap();
         assert_eq!((c.eye, c.width), ([0.0, 0.0, 5.0], 8));
+    }
+
+    #[test]
+    fn packed_triples_read_back_as_the_numbers_they_were() {
+        let text = r#"[[1, -2, 3.5], [9007199254740992, -9007199254740992, 0.1], [1e300, 0, 2]]"#;
+        let v = read(text).unwrap();
+        assert!(matches!(v, Json::Triples(_)));
+        let want: Value = serde_json::from_str(text).unwrap();
+        assert_eq!(Value::from(v), want);
+        // Beyond 2^53 an integer is not packed (it would not come back exactly).
+        let v = read("[[9007199254740993, 0, 0]]").unwrap();
+        assert!(matches!(v, Json::Array(_)));
+        // A non-triple after triples unpacks them, in order.
+        let text = r#"[[1, 2, 3], [4, 5, 6], [7, 8], "x", [1, 2, 3]]"#;
+        let want: Value = serde_json::from_str(text).unwrap();
+        assert_eq!(Value::from(read(text).unwrap()), want);
+        assert_eq!(Value::from(read("[]").unwrap()), Value::Array(vec![]));
+    }
+
+    #[test]
+    fn packed_integers_stay_integers_and_errors_keep_their_path() {
+        let ok: Vec<[u32; 3]> = typed(read("[[0, 1, 2], [3, 4, 5]]").unwrap()).unwrap();
+        assert_eq!(ok, [[0, 1, 2], [3, 4, 5]]);
+        let f: Vec<[f64; 3]> = typed(read("[[0, 1, 2.5]]").unwrap()).unwrap();
+        assert_eq!(f, [[0.0, 1.0, 2.5]]);
+        for (text, at) in [
+            ("[[0, 1, 2], [3, 4.0, 5]]", "[1][1]"),
+            ("[[0, 1, -2]]", "[0][2]"),
+        ] {
+            let e = typed::<Vec<[u32; 3]>>(read(text).unwrap()).unwrap_err();
+            assert_eq!(e.path().to_string(), at, "{text}: {e}");
+        }
+        let e = typed::<Vec<[f64; 2]>>(read("[[0, 1, 2]]").unwrap()).unwrap_err();
+        assert_eq!(e.path().to_string(), "[0]");
     }
 
     #[test]

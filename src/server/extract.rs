@@ -31,9 +31,13 @@ impl FromRequest<AppState> for JsonText {
         {
             return Err(ApiError::BodyTooLarge { limit });
         }
+        // Reserved up front from the declared length: growing by doubling would hold the
+        // old and the new buffer at once, up to 3× the body.
+        let capacity = declared.map_or(0, |n| n.min(limit as u64) as usize);
         let text = read_body(
             req.into_body(),
             limit,
+            capacity,
             Duration::from_secs_f64(cfg.body_timeout_secs.max(0.0)),
             cfg.body_min_rate.max(1.0),
         )
@@ -46,12 +50,13 @@ impl FromRequest<AppState> for JsonText {
 async fn read_body(
     body: axum::body::Body,
     limit: usize,
+    capacity: usize,
     grace: Duration,
     min_rate: f64,
 ) -> Result<String, ApiError> {
     let start = Instant::now();
     let mut stream = body.into_data_stream();
-    let mut bytes: Vec<u8> = Vec::new();
+    let mut bytes: Vec<u8> = Vec::with_capacity(capacity);
     loop {
         let allowed = grace + Duration::from_secs_f64(bytes.len() as f64 / min_rate);
         let left = allowed.saturating_sub(start.elapsed());

@@ -56,7 +56,11 @@ pub async fn renders_create(
     let limits = state.limits.clone();
     let keep = state.jobs.is_persistent();
     let (scene, text) = compiling(&state, move || {
-        Scene::from_json_with_limits(&body, &limits).map(|s| (s, keep.then(|| Arc::from(body))))
+        // The text goes before the compile (unless kept for the store): a large mesh body
+        // then never sits beside its compiled world.
+        let desc = Scene::parse(&body)?;
+        let text = keep.then(|| Arc::from(body));
+        Scene::from_desc(desc, &limits).map(|s| (s, text))
     })
     .await??;
     let snap = state.jobs.submit(scene, text, tenant.0).await?;
