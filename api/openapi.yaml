@@ -39,6 +39,10 @@ paths:
           in: query
           description: Wait for the render (bounded by RAYTREE_WAIT_SECS) and answer with the PNG.
           schema: {type: boolean, default: false}
+        - name: cache
+          in: query
+          description: "Answer from the result cache when a done job holds the same scene (the same canonical JSON, the same renderer version): the new job is created done, with `cached: true`, sharing that job's image and scene. false renders anew (its result then serves later submits)."
+          schema: {type: boolean, default: true}
       requestBody:
         required: true
         content:
@@ -414,6 +418,7 @@ components:
         error_code: {type: [string, "null"], enum: [budget_exceeded, wall_time_exceeded, render_failed, shutting_down, null], description: "Why the job failed, or why the server stopped it: budget_exceeded (more rays than render.max_rays or --max-rays-per-job), wall_time_exceeded (--max-render-secs), render_failed (a fault of the server), shutting_down."}
         width: {type: integer, minimum: 1}
         height: {type: integer, minimum: 1}
+        cached: {type: boolean, description: "Answered from the result cache: the same scene rendered before by this renderer."}
         links:
           type: object
           required: [self, image, trace]

@@ -109,11 +109,25 @@ def pct(xs, p):
     return xs[min(len(xs) - 1, int(p / 100 * len(xs)))]
 
 
-def scene(name, width, height, samples=1):
+def scene(name, width, height, samples=1, seed=0):
     s = json.load(open(os.path.join(ROOT, "scenes", name)))
     s["camera"]["width"], s["camera"]["height"] = width, height
     s.setdefault("render", {})["samples"] = samples
+    s["render"]["seed"] = seed
     return json.dumps(s).encode()
+
+
+_seed = [0]
+_seed_lock = threading.Lock()
+
+
+def heavy_scene():
+    """A heavy render with a seed of its own: a different scene each time, so that the result
+    cache cannot answer it."""
+    with _seed_lock:
+        _seed[0] += 1
+        seed = _seed[0]
+    return scene("whitted.json", 960, 720, samples=8, seed=seed)
 
 
 def main():
@@ -165,7 +179,6 @@ def main():
             rss["idle"] = next(int(line.split()[1]) for line in f if line.startswith("VmRSS"))
         threading.Thread(target=sample_rss, daemon=True).start()
 
-        heavy = scene("whitted.json", 960, 720, samples=8)
         small = scene("whitted.json", 64, 48)
         accepted = []  # ids of every job the server answered 202 to
         acc_lock = threading.Lock()
@@ -235,7 +248,7 @@ def main():
                 if status == 200 and json.loads(data)["status"] in ("queued", "running"):
                     queued += 1
             if queued < 3:
-                submit(client, "submit", heavy)
+                submit(client, "submit", heavy_scene())
             time.sleep(0.2)
 
         px = [0]
@@ -270,7 +283,7 @@ def main():
         lock = threading.Lock()
 
         def burst_one():
-            st = submit(Client(port, tally, args.max_requests), "burst", heavy)
+            st = submit(Client(port, tally, args.max_requests), "burst", heavy_scene())
             with lock:
                 burst_status[st] = burst_status.get(st, 0) + 1
 

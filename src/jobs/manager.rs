@@ -2,7 +2,7 @@ use super::state::{ErrorCode, JobSnapshot, JobState, Timings};
 use super::store::{JobRecord, Store, Stored, Written, unix_ms};
 use crate::film::{BitDepth, encode_png};
 use crate::render::{RenderControl, Rendered, Stats, Stopped, World, render};
-use crate::scene::Scene;
+use crate::scene::{ContentKey, Scene};
 use std::collections::{HashMap, HashSet, VecDeque};
 use std::panic::{AssertUnwindSafe, catch_unwind};
 use std::path::PathBuf;
@@ -95,6 +95,9 @@ pub struct Metrics {
     pub failed: u64,
     pub cancelled: u64,
     pub evicted: u64,
+    /// Submits answered from the result cache, and submits that looked and rendered.
+    pub cache_hits: u64,
+    pub cache_misses: u64,
     pub render_seconds: f64,
     pub stats: Stats,
     pub last_rays_per_second: f64,
@@ -136,6 +139,10 @@ struct Job {
     /// Deleted by its client: unknown to lookups (404) from then on, but kept until it has
     /// stopped and a grace period has passed, so that event streams see how it ended.
     deleted: bool,
+    /// The scene's content key, when the result may serve later submits of it.
+    key: Option<ContentKey>,
+    /// Answered from the result cache: its image and scene are another job's.
+    cached: bool,
 }
 
 /// How long a deleted job lingers, unseen, after it stops (see `Job::deleted`).
@@ -172,6 +179,8 @@ struct Inner {
     to_recover: Vec<Stored>,
     store: Option<Store>,
     totals: Metrics,
+    /// The result cache: content key → the newest done job holding that scene's image.
+    by_key: HashMap<ContentKey, Uuid>,
 }
 
 /// How the error of a job stopped by the wall-time limit begins.
@@ -251,13 +260,131 @@ impl JobManager {
 
     /// Queue a job. With a store, `text` (the scene as submitted) is kept with it, and this
     /// returns once the job is on disk: a 202 is never lost to a restart.
+    /// With a `key`, the job's result joins the cache when it is done.
     pub async fn submit(
         &self,
         scene: Scene,
         text: Option<Arc<str>>,
+        key: Option<ContentKey>,
         owner: Owner,
     ) -> Result<JobSnapshot, JobError> {
-        let (snap, ack) = self.enqueue(scene, text, owner)?;
+        let (snap, ack) = self.enqueue(scene, text, key, owner)?;
+        self.kept(snap, ack).await
+    }
+
+    /// A job answered from the result cache, if a done job holds the scene of `key`: it is
+    /// created done, sharing that job's image and compiled scene (so it can be traced), and
+    /// owned by `owner`. None (a miss) when no such result is stored.
+    pub async fn submit_cached(
+        &self,
+        key: ContentKey,
+        text: Option<Arc<str>>,
+        owner: Owner,
+    ) -> Result<Option<JobSnapshot>, JobError> {
+        let Some((snap, ack)) = self.take_from_cache(key, text, owner)? else {
+            return Ok(None);
+        };
+        self.kept(snap, ack).await.map(Some)
+    }
+
+    fn take_from_cache(
+        &self,
+        key: ContentKey,
+        text: Option<Arc<str>>,
+        owner: Owner,
+    ) -> Result<Option<(JobSnapshot, Option<Written>)>, JobError> {
+        let mut g = self.lock();
+        if g.shutting_down {
+            return Err(JobError::ShuttingDown);
+        }
+        if g.recovering {
+            return Err(JobError::Recovering);
+        }
+        let source = g
+            .by_key
+            .get(&key)
+            .and_then(|id| g.jobs.get(id))
+            .and_then(|j| {
+                // A deleted job's result is gone for good, even while it lingers for listeners.
+                let png = j
+                    .png
+                    .clone()
+                    .filter(|_| j.state == JobState::Done && !j.deleted)?;
+                Some((
+                    j.scene.clone()?,
+                    png,
+                    j.stats,
+                    j.width,
+                    j.height,
+                    j.max_rays,
+                    j.lane,
+                    j.bytes,
+                ))
+            });
+        let Some((scene, png, stats, width, height, max_rays, lane, bytes)) = source else {
+            g.totals.cache_misses += 1;
+            return Ok(None);
+        };
+        let id = Uuid::new_v4();
+        let (notify, _) = watch::channel(JobState::Done);
+        let now = Instant::now();
+        g.jobs.insert(
+            id,
+            Job {
+                scene: Some(scene),
+                width,
+                height,
+                owner: owner.clone(),
+                max_rays,
+                lane,
+                state: JobState::Done,
+                submitted: now,
+                submitted_ms: unix_ms(SystemTime::now()),
+                started: None,
+                finished: Some(now),
+                control: Arc::new(Control {
+                    cancel: AtomicBool::new(false),
+                    progress: AtomicU64::new(1f64.to_bits()),
+                }),
+                png: Some(png),
+                stats,
+                error: None,
+                error_code: None,
+                // Counted as if it were its own copy: the memory bound stays an upper bound
+                // whichever of the sharing jobs goes first.
+                bytes,
+                notify,
+                deleted: false,
+                key: Some(key),
+                cached: true,
+            },
+        );
+        g.stored_bytes += bytes;
+        *g.stored_by.entry(owner).or_default() += bytes;
+        g.finished.push_back(id);
+        g.by_key.insert(key, id);
+        g.totals.submitted += 1;
+        g.totals.completed += 1;
+        g.totals.cache_hits += 1;
+        let snap = snapshot(&g, id).ok_or(JobError::NotFound(id))?;
+        let ack = match (&g.store, g.jobs.get(&id)) {
+            (Some(store), Some(j)) => {
+                let text = text.unwrap_or_else(|| Arc::from(""));
+                store.submit(record_of(id, j), text);
+                let mut r = record_of(id, j);
+                r.finished_ms = Some(unix_ms(SystemTime::now()));
+                store.finish(r, j.png.clone());
+                // Acknowledged once both writes before it are on disk.
+                Some(store.flush())
+            }
+            _ => None,
+        };
+        self.enforce_memory(&mut g, id);
+        Ok(Some((snap, ack)))
+    }
+
+    /// Waits until the store has the job (when there is one); withdraws it if it could not.
+    async fn kept(&self, snap: JobSnapshot, ack: Option<Written>) -> Result<JobSnapshot, JobError> {
         let Some(ack) = ack else { return Ok(snap) };
         let written = match ack.await {
             Ok(r) => r,
@@ -275,6 +402,7 @@ impl JobManager {
         &self,
         scene: Scene,
         text: Option<Arc<str>>,
+        key: Option<ContentKey>,
         owner: Owner,
     ) -> Result<(JobSnapshot, Option<Written>), JobError> {
         let mut g = self.lock();
@@ -345,6 +473,8 @@ impl JobManager {
                 bytes,
                 notify,
                 deleted: false,
+                key,
+                cached: false,
             },
         );
         g.queue[lane as usize].push_back(id);
@@ -476,7 +606,7 @@ impl JobManager {
     /// interrupted are queued again in the order they were submitted. A scene that no longer
     /// compiles (the limits have changed) fails its job with the reason. Blocking: run it off
     /// the async workers.
-    pub fn recover(&self, compile: impl Fn(&str) -> Result<Scene, String>) {
+    pub fn recover(&self, compile: impl Fn(&str) -> Result<(Scene, ContentKey), String>) {
         let stored = std::mem::take(&mut self.lock().to_recover);
         let (mut requeued, mut kept, mut failed) = (0usize, 0usize, 0usize);
         let now = SystemTime::now();
@@ -492,9 +622,10 @@ impl JobManager {
             let owner: Owner = record.owner.as_deref().map(Arc::from);
             let resume =
                 !record.state.is_terminal() || (record.state == JobState::Done && png.is_none());
+            let key = compiled.as_ref().ok().map(|(_, k)| *k);
             let (scene, state, error, error_code, png) = match compiled {
-                Ok(sc) if resume => (Some(sc), JobState::Queued, None, None, None),
-                Ok(sc) => (Some(sc), record.state, record.error, record.error_code, png),
+                Ok((sc, _)) if resume => (Some(sc), JobState::Queued, None, None, None),
+                Ok((sc, _)) => (Some(sc), record.state, record.error, record.error_code, png),
                 Err(e) => {
                     // Kept as a failed job that says why (the limits have changed).
                     failed += 1;
@@ -552,8 +683,15 @@ impl JobManager {
                     bytes: scene_bytes + png_bytes,
                     notify,
                     deleted: false,
+                    key,
+                    cached: false,
                 },
             );
+            if let Some(key) = key
+                && state == JobState::Done
+            {
+                g.by_key.insert(key, id);
+            }
             if rewrite && let (Some(store), Some(j)) = (&g.store, g.jobs.get(&id)) {
                 let mut r = record_of(id, j);
                 r.finished_ms = Some(now_ms);
@@ -948,6 +1086,7 @@ fn finish(g: &mut Inner, id: Uuid, outcome: Outcome) {
     let render_s = j.started.map(|s| s.elapsed().as_secs_f64()).unwrap_or(0.0);
     let bytes = j.bytes;
     let owner = j.owner.clone();
+    let cache_key = j.key.filter(|_| state == JobState::Done && !j.deleted);
     j.notify.send_replace(state);
     if let Some(store) = &g.store
         && !resumable
@@ -964,6 +1103,9 @@ fn finish(g: &mut Inner, id: Uuid, outcome: Outcome) {
     }
     *g.stored_by.entry(owner).or_default() += bytes;
     g.finished.push_back(id);
+    if let Some(key) = cache_key {
+        g.by_key.insert(key, id);
+    }
     match state {
         JobState::Done => {
             g.totals.completed += 1;
@@ -986,6 +1128,11 @@ fn forget(g: &mut Inner, id: Uuid, evicted: bool) {
         store.remove(id);
     }
     if let Some(j) = g.jobs.remove(&id) {
+        if let Some(key) = j.key
+            && g.by_key.get(&key) == Some(&id)
+        {
+            g.by_key.remove(&key);
+        }
         g.stored_bytes = g.stored_bytes.saturating_sub(j.bytes);
         if let Some(b) = g.stored_by.get_mut(&j.owner) {
             *b = b.saturating_sub(j.bytes);
@@ -1054,6 +1201,7 @@ fn snapshot(g: &Inner, id: Uuid) -> Option<JobSnapshot> {
         error_code: j.error_code,
         width: j.width,
         height: j.height,
+        cached: j.cached,
     })
 }
 
@@ -1065,8 +1213,12 @@ mod tests {
         "materials": {"m": {}},
         "objects": [{"type": "sphere", "center": [0, 0, 0], "radius": 1, "material": "m"}]}"#;
 
-    fn compile(text: &str) -> Result<Scene, String> {
-        Scene::from_json(text).map_err(|e| e.to_string())
+    fn compile(text: &str) -> Result<(Scene, ContentKey), String> {
+        let desc = Scene::parse(text).map_err(|e| e.to_string())?;
+        let key = desc.content_key();
+        Scene::from_desc(desc, &Default::default())
+            .map(|s| (s, key))
+            .map_err(|e| e.to_string())
     }
 
     #[tokio::test]
@@ -1104,9 +1256,11 @@ mod tests {
         tokio::time::sleep(Duration::from_millis(100)).await;
         let m = JobManager::start(config).unwrap();
         assert!(m.is_recovering());
-        let scene = compile(SCENE).unwrap();
+        let (scene, key) = compile(SCENE).unwrap();
         assert_eq!(
-            m.submit(scene, Some(Arc::from(SCENE)), None).await.err(),
+            m.submit(scene, Some(Arc::from(SCENE)), Some(key), None)
+                .await
+                .err(),
             Some(JobError::Recovering)
         );
         assert_eq!(m.status(id).err(), Some(JobError::Recovering));

@@ -91,4 +91,6 @@ pub struct JobSnapshot {
     pub error_code: Option<ErrorCode>,
     pub width: u32,
     pub height: u32,
+    /// Answered from the result cache (the same scene, rendered before by this renderer).
+    pub cached: bool,
 }

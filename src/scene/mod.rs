@@ -5,6 +5,7 @@ mod compile;
 pub mod desc;
 mod error;
 mod features;
+mod key;
 mod limits;
 mod parse;
 pub mod rules;
@@ -14,6 +15,7 @@ mod strict;
 pub use compile::MAX_POLYHEDRON_PLANES;
 pub use desc::SceneDesc;
 pub use error::{SceneError, SceneErrorKind};
+pub use key::{ContentKey, RENDERER_VERSION};
 pub use limits::Limits;
 
 use crate::render::World;

@@ -57,7 +57,10 @@ impl AppState {
             let (jobs, limits) = (jobs.clone(), config.limits());
             tokio::task::spawn_blocking(move || {
                 jobs.recover(|text| {
-                    Scene::from_json_with_limits(text, &limits).map_err(|e| e.to_string())
+                    let desc = Scene::parse(text).map_err(|e| e.to_string())?;
+                    let key = desc.content_key();
+                    let scene = Scene::from_desc(desc, &limits).map_err(|e| e.to_string())?;
+                    Ok((scene, key))
                 })
             });
         }

@@ -4,6 +4,7 @@ mod helpers;
 
 mod auth;
 mod bad_input;
+mod cache;
 mod connections;
 mod lifecycle;
 mod limits;

@@ -106,6 +106,15 @@ async fn after_a_crash_finished_jobs_are_served_and_interrupted_ones_resume() {
         png,
         "the same image after the restart"
     );
+    // The result cache is read back with the jobs.
+    let r: Value = s.app.post_scene(&scene(32, 24)).await.json().await.unwrap();
+    assert_eq!(
+        (r["status"].as_str(), &r["cached"]),
+        (Some("done"), &Value::Bool(true)),
+        "{r}"
+    );
+    let hit = r["id"].as_str().unwrap().to_owned();
+    assert_eq!(image(&s.app, &hit).await, png);
     for id in [&running, &queued] {
         let v = s.app.wait_for_job(id, Duration::from_secs(120)).await;
         assert_eq!(v["status"], "done", "{v}");

@@ -59,6 +59,18 @@ pub async fn metrics_get(State(state): State<AppState>) -> impl IntoResponse {
         &[(String::new(), m.evicted.to_string())],
     );
     metric(
+        "raytree_cache_hits_total",
+        "counter",
+        "Submits answered from the result cache (the same scene, by content key).",
+        &[(String::new(), m.cache_hits.to_string())],
+    );
+    metric(
+        "raytree_cache_misses_total",
+        "counter",
+        "Submits that looked in the result cache, found nothing and rendered.",
+        &[(String::new(), m.cache_misses.to_string())],
+    );
+    metric(
         "raytree_render_seconds_total",
         "counter",
         "Wall time spent rendering finished jobs.",

@@ -53,18 +53,38 @@ pub async fn renders_create(
     JsonText(body): JsonText,
 ) -> Result<Response, ApiError> {
     let wait = flag(&q, "wait")?;
+    // On by default: the same scene (by its content key) is answered from a stored result.
+    let use_cache = !q.contains_key("cache") || flag(&q, "cache")?;
     let limits = state.limits.clone();
     let keep = state.jobs.is_persistent();
-    let (scene, text) = compiling(&state, move || {
+    let (desc, key, text) = compiling(&state, move || {
         // The text goes before the compile (unless kept for the store): a large mesh body
         // then never sits beside its compiled world.
         let desc = Scene::parse(&body)?;
-        let text = keep.then(|| Arc::from(body));
-        Scene::from_desc(desc, &limits).map(|s| (s, text))
+        let key = desc.content_key();
+        Ok::<_, ApiError>((desc, key, keep.then(|| Arc::from(body))))
     })
     .await??;
-    let snap = state.jobs.submit(scene, text, tenant.0).await?;
-    tracing::info!(job = %snap.id, width = snap.width, height = snap.height, "job queued");
+    let cached = if use_cache {
+        state
+            .jobs
+            .submit_cached(key, text.clone(), tenant.0.clone())
+            .await?
+    } else {
+        None
+    };
+    let snap = match cached {
+        Some(snap) => {
+            tracing::info!(job = %snap.id, key = %key.hex(), "job answered from the cache");
+            snap
+        }
+        None => {
+            let scene = compiling(&state, move || Scene::from_desc(desc, &limits)).await??;
+            let snap = state.jobs.submit(scene, text, Some(key), tenant.0).await?;
+            tracing::info!(job = %snap.id, width = snap.width, height = snap.height, "job queued");
+            snap
+        }
+    };
     if wait {
         let mut rx = state.jobs.subscribe(snap.id)?;
         let limit = Duration::from_secs_f64(state.config.wait_secs.max(0.0));
