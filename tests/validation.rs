@@ -257,13 +257,18 @@ fn samples_over_the_limit_are_a_limit_error() {
 }
 
 #[test]
-fn a_wavelength_limit_below_the_default_refuses_only_spectral_scenes() {
+fn a_wavelength_limit_below_the_default_spares_scenes_that_never_use_it() {
     let limits = raytree::Limits {
         max_wavelengths: 8,
         ..raytree::Limits::default()
     };
-    // No spectral material: render.wavelengths (16 by default) is ignored, so is its limit.
+    // No spectral material: the default of render.wavelengths (16) is ignored, so is its
+    // limit; another value over it is refused, as the served schema says.
     assert!(Scene::from_json_with_limits(&base().to_string(), &limits).is_ok());
+    let mut plain = base();
+    plain["render"] = json!({"wavelengths": 9});
+    let e = Scene::from_json_with_limits(&plain.to_string(), &limits).unwrap_err();
+    assert_eq!(e.path, "render.wavelengths");
     let mut v = base();
     v["materials"]["glass"]["ior"] = json!({"cauchy": [1.5, 0.01]});
     let e = Scene::from_json_with_limits(&v.to_string(), &limits).unwrap_err();

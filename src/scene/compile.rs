@@ -27,7 +27,9 @@ const CAMERA_PARALLEL_SINE: f64 = 1e-6;
 
 pub fn compile(desc: &SceneDesc, limits: &Limits) -> R<World> {
     let camera = camera(&desc.camera, limits)?;
-    // render.wavelengths only matters (and only meets its limit) with a spectral material.
+    // render.wavelengths only matters with a spectral material: without one, its default
+    // passes whatever the limit (a server allowing fewer would otherwise refuse every scene
+    // that never mentions it); any other value meets the limit as the schema states it.
     let spectral = desc
         .materials
         .values()
@@ -252,7 +254,8 @@ fn settings(r: &RenderDesc, limits: &Limits, spectral: bool) -> R<Settings> {
     if r.wavelengths == 0 {
         return Err(bad("render.wavelengths", "must be an integer >= 1 (got 0)"));
     }
-    if spectral && r.wavelengths > limits.max_wavelengths {
+    let default = r.wavelengths == RenderDesc::default().wavelengths;
+    if (spectral || !default) && r.wavelengths > limits.max_wavelengths {
         return Err(SceneError::limit(
             "render.wavelengths",
             format!(
