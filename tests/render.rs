@@ -216,3 +216,59 @@ fn adaptive_sampling_refines_only_where_the_picture_changes() {
     assert_eq!(st.rays.primary, corners);
     assert_eq!(st.pixels.smooth, 64 * 48);
 }
+
+/// Renders `world` in the rectangles cut at `xs` × `ys` and assembles them.
+fn render_in_pieces(world: &raytree::World, xs: &[u32], ys: &[u32]) -> Vec<raytree::math::Rgb> {
+    let (w, h) = (world.camera.width, world.camera.height);
+    let mut out = vec![raytree::math::Rgb::BLACK; (w * h) as usize];
+    for yy in ys.windows(2) {
+        for xx in xs.windows(2) {
+            let rect = raytree::render::Rect {
+                x0: xx[0],
+                y0: yy[0],
+                x1: xx[1],
+                y1: yy[1],
+            };
+            let piece = raytree::render::render_region(world, rect, Default::default()).unwrap();
+            let x1 = xx[1].min(w);
+            assert_eq!(piece.width, x1 - xx[0]);
+            for (j, row) in piece.pixels.chunks(piece.width as usize).enumerate() {
+                let at = ((yy[0] + j as u32) * w + xx[0]) as usize;
+                out[at..at + row.len()].copy_from_slice(row);
+            }
+        }
+    }
+    out
+}
+
+#[test]
+fn an_image_rendered_in_pieces_anywhere_is_bit_identical_to_the_whole() {
+    // Cuts off the render's own tile grid (16, or 64 adaptive), the last piece reaching past
+    // the image edge: a piece's pixels do not depend on where it lies.
+    let (xs, ys) = ([0, 13, 40, 51, 70], [0, 7, 29, 48]);
+    for name in SCENES {
+        let s = small(name, 64, 48);
+        let whole = render(&s.world, Default::default()).unwrap();
+        assert!(
+            render_in_pieces(&s.world, &xs, &ys) == whole.pixels,
+            "{name}"
+        );
+    }
+    for name in ["whitted.json", "quadrics.json"] {
+        let s = adaptive(name, 64, 48, 0.02, 16);
+        let whole = render(&s.world, Default::default()).unwrap();
+        assert!(
+            render_in_pieces(&s.world, &xs, &ys) == whole.pixels,
+            "adaptive {name}"
+        );
+    }
+    let s = small("whitted.json", 8, 6);
+    let empty = raytree::render::Rect {
+        x0: 9,
+        y0: 0,
+        x1: 12,
+        y1: 6,
+    };
+    let none = raytree::render::render_region(&s.world, empty, Default::default()).unwrap();
+    assert_eq!((none.width, none.pixels.len()), (0, 0));
+}

@@ -96,72 +96,22 @@ pub fn render_with<R: Recorder + Default>(
         used: AtomicU64::new(0),
         over: AtomicBool::new(false),
     };
-    let over = || Stopped::BudgetExceeded {
-        limit: budget.limit,
+    let rows = Rows {
+        done: &rows_done,
+        total: n_rows,
     };
     let tiles: Vec<(Vec<Rgb>, Stats)> = (0..n_tiles)
         .into_par_iter()
         .map(|i| {
-            if control.cancel.is_some_and(|c| c.load(Ordering::Relaxed)) {
-                return Err(Stopped::Cancelled);
-            }
             let (tx, ty) = (i as u32 % tiles_x, i as u32 / tiles_x);
             let (x0, y0) = (tx * tile, ty * tile);
-            let (x1, y1) = ((x0 + tile).min(w), (y0 + tile).min(h));
-            let mut tracer = Tracer::cancellable(world, control.cancel);
-            let grid = world
-                .settings
-                .adaptive
-                .map(|a| BaseGrid::trace(&mut tracer, a.threshold, x0, y0, x1, y1));
-            if tracer.cancelled() {
-                return Err(Stopped::Cancelled);
-            }
-            if !budget.charge(tracer.stats.rays.total()) {
-                return Err(over());
-            }
-            // The rows of a tile in parallel too: an adaptive tile's cost follows the picture,
-            // and without this the last heavy tile of a render runs on one thread alone.
-            let rows: Vec<(Vec<Rgb>, Stats)> = (y0..y1)
-                .into_par_iter()
-                .map(|y| {
-                    let mut tracer = Tracer::cancellable(world, control.cancel);
-                    let mut permutation = Vec::new();
-                    let mut rec = R::default();
-                    let mut row = Vec::with_capacity((x1 - x0) as usize);
-                    let mut charged = 0;
-                    for x in x0..x1 {
-                        row.push(shade_pixel(
-                            &mut tracer,
-                            x,
-                            y,
-                            &mut permutation,
-                            &mut rec,
-                            grid.as_ref().map(|g| g.pixel(x, y)),
-                            |_, _, _| {},
-                        ));
-                        // Once cancelled, the samples since came back black: drop the image.
-                        if tracer.cancelled() {
-                            return Err(Stopped::Cancelled);
-                        }
-                        let cast = tracer.stats.rays.total();
-                        if !budget.charge(cast - charged) {
-                            return Err(over());
-                        }
-                        charged = cast;
-                    }
-                    let k = rows_done.fetch_add(1, Ordering::Relaxed) + 1;
-                    if let Some(p) = control.progress {
-                        p(k as f64 / n_rows as f64);
-                    }
-                    Ok((row, tracer.stats))
-                })
-                .collect::<Result<_, _>>()?;
-            let mut out = Vec::with_capacity(((x1 - x0) * (y1 - y0)) as usize);
-            for (row, st) in rows {
-                out.extend(row);
-                tracer.stats += st;
-            }
-            Ok((out, tracer.stats))
+            let rect = Rect {
+                x0,
+                y0,
+                x1: (x0 + tile).min(w),
+                y1: (y0 + tile).min(h),
+            };
+            render_rect::<R>(world, control, &budget, &rows, rect)
         })
         .collect::<Result<_, _>>()?;
 
@@ -183,6 +133,140 @@ pub fn render_with<R: Recorder + Default>(
         pixels,
         stats,
     })
+}
+
+/// A rectangle of pixels, `x0..x1` × `y0..y1`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Rect {
+    pub x0: u32,
+    pub y0: u32,
+    pub x1: u32,
+    pub y1: u32,
+}
+
+/// Rows done against rows to do, for the progress callback.
+struct Rows<'a> {
+    done: &'a AtomicUsize,
+    total: usize,
+}
+
+/// Render the pixels of `rect` (clipped to the image), top row first, on the current rayon
+/// pool: the same bytes as those pixels of `render`, wherever the rectangle lies, adaptive
+/// sampling included. Each pixel's colour depends only on the scene and its position: its
+/// samples are seeded by position, and an adaptive rectangle traces the ring of corners
+/// around itself that its edge pixels' decisions need (the neighbours' corners). So an image
+/// can be rendered in pieces anywhere and assembled. Only the stats depend on the pieces (a
+/// ring is traced by both rectangles it borders). The budget (`render.max_rays`) applies to
+/// the rectangle on its own.
+pub fn render_region(
+    world: &World,
+    rect: Rect,
+    control: RenderControl<'_>,
+) -> Result<Rendered, Stopped> {
+    let (w, h) = (world.camera.width, world.camera.height);
+    let rect = Rect {
+        x0: rect.x0.min(w),
+        y0: rect.y0.min(h),
+        x1: rect.x1.min(w),
+        y1: rect.y1.min(h),
+    };
+    let width = rect.x1.saturating_sub(rect.x0);
+    let height = rect.y1.saturating_sub(rect.y0);
+    if width == 0 || height == 0 {
+        return Ok(Rendered {
+            width,
+            height,
+            pixels: Vec::new(),
+            stats: Stats::default(),
+        });
+    }
+    let budget = Budget {
+        limit: world.settings.max_rays,
+        used: AtomicU64::new(0),
+        over: AtomicBool::new(false),
+    };
+    let done = AtomicUsize::new(0);
+    let rows = Rows {
+        done: &done,
+        total: height as usize,
+    };
+    let (pixels, stats) = render_rect::<NoRecord>(world, control, &budget, &rows, rect)?;
+    Ok(Rendered {
+        width,
+        height,
+        pixels,
+        stats,
+    })
+}
+
+/// The pixels of one rectangle (a tile of `render`, or `render_region`'s), rows in parallel.
+fn render_rect<R: Recorder + Default>(
+    world: &World,
+    control: RenderControl<'_>,
+    budget: &Budget,
+    rows_done: &Rows<'_>,
+    Rect { x0, y0, x1, y1 }: Rect,
+) -> Result<(Vec<Rgb>, Stats), Stopped> {
+    let over = || Stopped::BudgetExceeded {
+        limit: budget.limit,
+    };
+    if control.cancel.is_some_and(|c| c.load(Ordering::Relaxed)) {
+        return Err(Stopped::Cancelled);
+    }
+    let mut tracer = Tracer::cancellable(world, control.cancel);
+    let grid = world
+        .settings
+        .adaptive
+        .map(|a| BaseGrid::trace(&mut tracer, a.threshold, x0, y0, x1, y1));
+    if tracer.cancelled() {
+        return Err(Stopped::Cancelled);
+    }
+    if !budget.charge(tracer.stats.rays.total()) {
+        return Err(over());
+    }
+    // The rows of a tile in parallel too: an adaptive tile's cost follows the picture,
+    // and without this the last heavy tile of a render runs on one thread alone.
+    let rows: Vec<(Vec<Rgb>, Stats)> = (y0..y1)
+        .into_par_iter()
+        .map(|y| {
+            let mut tracer = Tracer::cancellable(world, control.cancel);
+            let mut permutation = Vec::new();
+            let mut rec = R::default();
+            let mut row = Vec::with_capacity((x1 - x0) as usize);
+            let mut charged = 0;
+            for x in x0..x1 {
+                row.push(shade_pixel(
+                    &mut tracer,
+                    x,
+                    y,
+                    &mut permutation,
+                    &mut rec,
+                    grid.as_ref().map(|g| g.pixel(x, y)),
+                    |_, _, _| {},
+                ));
+                // Once cancelled, the samples since came back black: drop the image.
+                if tracer.cancelled() {
+                    return Err(Stopped::Cancelled);
+                }
+                let cast = tracer.stats.rays.total();
+                if !budget.charge(cast - charged) {
+                    return Err(over());
+                }
+                charged = cast;
+            }
+            let k = rows_done.done.fetch_add(1, Ordering::Relaxed) + 1;
+            if let Some(p) = control.progress {
+                p(k as f64 / rows_done.total as f64);
+            }
+            Ok((row, tracer.stats))
+        })
+        .collect::<Result<_, _>>()?;
+    let mut out = Vec::with_capacity(((x1 - x0) * (y1 - y0)) as usize);
+    for (row, st) in rows {
+        out.extend(row);
+        tracer.stats += st;
+    }
+    Ok((out, tracer.stats))
 }
 
 /// The colour of pixel (x, y). `after_sample(position, colour)` runs after each sample so a
