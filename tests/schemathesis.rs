@@ -115,16 +115,31 @@ fn schemathesis_finds_nothing_with_every_check_on() {
     }
     let secs = std::env::var("RAYTREE_SCHEMATHESIS_SECS").unwrap_or_else(|_| "90".into());
     let base = format!("http://{addr}");
-    let out = Command::new(&st)
-        .arg("--config-file")
-        .arg("tests/schemathesis/schemathesis.toml")
-        .args(["run", &format!("{base}/openapi.json"), "--url", &base])
-        .args(["-H", &format!("Authorization: Bearer {key}")])
-        .args(["--checks", "all", "--max-time", &secs, "--workers", "2"])
-        .args(["--request-timeout", "30"])
-        .env("NO_COLOR", "1")
-        .output()
-        .unwrap();
+    let run = || {
+        Command::new(&st)
+            .arg("--config-file")
+            .arg("tests/schemathesis/schemathesis.toml")
+            .args(["run", &format!("{base}/openapi.json"), "--url", &base])
+            .args(["-H", &format!("Authorization: Bearer {key}")])
+            .args(["--checks", "all", "--max-time", &secs, "--workers", "2"])
+            .args(["--request-timeout", "30"])
+            .env("NO_COLOR", "1")
+            .output()
+            .unwrap()
+    };
+    let mut out = run();
+    // CPython 3.11's AST builder can lose count of its recursion depth when parsing fails
+    // deep in a stack (python/cpython#106905), and Hypothesis parses sources to describe
+    // its strategies: Schemathesis then reports a crash of its own, not a finding about the
+    // server. Only that crash, with no failed check beside it, earns one more run.
+    let report = String::from_utf8_lossy(&out.stdout).into_owned();
+    if !out.status.success()
+        && !report.contains("= FAILURES =")
+        && report.contains("AST constructor recursion depth mismatch")
+    {
+        eprintln!("schemathesis crashed inside CPython's ast module; running it once more");
+        out = run();
+    }
     let _ = server.kill();
     let _ = server.wait();
     let report = String::from_utf8_lossy(&out.stdout);

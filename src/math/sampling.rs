@@ -20,6 +20,10 @@ pub(super) fn mix(mut z: u64) -> u64 {
 pub struct Rng(u64);
 
 impl Rng {
+    /// The stream that starts from `seed`.
+    pub fn new(seed: u64) -> Self {
+        Rng(seed)
+    }
     pub fn for_pixel(seed: u64, x: u32, y: u32) -> Self {
         let mut r = Rng(seed ^ GOLDEN);
         let a = r.next_u64();

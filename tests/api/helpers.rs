@@ -60,8 +60,13 @@ impl TestApp {
     }
 
     pub async fn post_scene(&self, scene: &Value) -> reqwest::Response {
+        self.post_scene_to("/v1/renders", scene).await
+    }
+
+    /// POST a scene to `path` (e.g. `/v1/renders?wait=true`).
+    pub async fn post_scene_to(&self, path: &str, scene: &Value) -> reqwest::Response {
         self.client
-            .post(self.url("/v1/renders"))
+            .post(self.url(path))
             .json(scene)
             .send()
             .await

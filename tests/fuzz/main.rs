@@ -35,15 +35,15 @@ fn limits() -> Limits {
     }
 }
 
-struct Rng(u64);
+/// The library's SplitMix generator, with the draws a mutator wants.
+struct Rng(raytree::math::Rng);
 
 impl Rng {
+    fn new(seed: u64) -> Rng {
+        Rng(raytree::math::Rng::new(seed))
+    }
     fn next(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
+        self.0.next_u64()
     }
     fn below(&mut self, n: usize) -> usize {
         (self.next() % n.max(1) as u64) as usize
@@ -466,7 +466,7 @@ fn mutated_scenes_are_refused_with_a_path_or_render_clean() {
     let (mut cases, mut compiled, mut slowest) = (0u64, 0u64, Duration::ZERO);
     let mut failures = Vec::new();
     while Instant::now() < deadline && failures.len() < 5 {
-        let mut r = Rng(seed ^ cases.wrapping_mul(0xA24B_AED4_963E_E407));
+        let mut r = Rng::new(seed ^ cases.wrapping_mul(0xA24B_AED4_963E_E407));
         let mut v = r.pick(&seeds).clone();
         // Keep most cases small enough to render.
         if let Some(c) = v.get_mut("camera").and_then(Value::as_object_mut) {
