@@ -294,3 +294,127 @@ pub fn bench_error_command(
     );
     Ok(())
 }
+
+/// `raytree render --redis URL`: the scene queued as tiles on Redis, rendered by whichever
+/// workers run (`raytree worker`), assembled here into the PNG the local render would write.
+pub fn render_distributed_command(
+    scene: &Path,
+    out: &Path,
+    redis_url: &str,
+    tile: u32,
+    timeout: std::time::Duration,
+) -> Result<(), CliError> {
+    use crate::distributed;
+    let file = scene.display().to_string();
+    let text = std::fs::read_to_string(scene).map_err(|source| CliError::Io {
+        path: file.clone(),
+        source,
+    })?;
+    let dist = |e: distributed::DistError| match e {
+        distributed::DistError::Scene(source) => CliError::Scene {
+            file: file.clone(),
+            source,
+        },
+        e => CliError::Other(e.to_string()),
+    };
+    let client = redis::Client::open(redis_url).map_err(|e| CliError::Usage(e.to_string()))?;
+    let mut con = client
+        .get_connection()
+        .map_err(|e| CliError::Other(format!("redis at {redis_url}: {e}")))?;
+    let start = Instant::now();
+    // Kept a day: long enough to fetch the result again by its id.
+    let ttl = std::time::Duration::from_secs(24 * 3600);
+    let id =
+        distributed::submit(&mut con, &text, &crate::Limits::default(), tile, ttl).map_err(dist)?;
+    loop {
+        let job = distributed::job(&mut con, &id).map_err(dist)?;
+        match job.status.as_str() {
+            "done" => break,
+            "failed" | "cancelled" => {
+                return Err(CliError::Other(format!(
+                    "job {id} {}: {}",
+                    job.status,
+                    job.error.unwrap_or_default()
+                )));
+            }
+            _ if start.elapsed() > timeout => {
+                let _ = distributed::cancel(&mut con, &id);
+                return Err(CliError::Other(format!(
+                    "job {id}: {} of {} tiles after {} s (are workers running?); cancelled",
+                    job.done,
+                    job.tiles,
+                    timeout.as_secs()
+                )));
+            }
+            _ => std::thread::sleep(std::time::Duration::from_millis(20)),
+        }
+    }
+    let png = distributed::assemble_png(&mut con, &id).map_err(dist)?;
+    std::fs::write(out, png).map_err(|source| CliError::Io {
+        path: out.display().to_string(),
+        source,
+    })?;
+    eprintln!(
+        "rendered by workers in {:.3} s (job {id}) -> {}",
+        start.elapsed().as_secs_f64(),
+        out.display()
+    );
+    Ok(())
+}
+
+/// `raytree worker`: renders tiles from Redis until interrupted (Ctrl-C, SIGTERM), then
+/// prints what it did.
+pub fn worker_command(config: crate::distributed::worker::WorkerConfig) -> Result<(), CliError> {
+    use crate::distributed::worker::{WorkerStats, run};
+    let stats = WorkerStats::default();
+    let stop = std::sync::Arc::new(std::sync::atomic::AtomicBool::new(false));
+    // Ctrl-C or SIGTERM: finish the tile in hand, then stop (its tile is acknowledged).
+    let flag = stop.clone();
+    std::thread::spawn(move || {
+        let Ok(rt) = tokio::runtime::Builder::new_current_thread()
+            .enable_all()
+            .build()
+        else {
+            return;
+        };
+        rt.block_on(async {
+            #[cfg(unix)]
+            {
+                use tokio::signal::unix::{SignalKind, signal};
+                if let Ok(mut term) = signal(SignalKind::terminate()) {
+                    tokio::select! {
+                        _ = tokio::signal::ctrl_c() => {}
+                        _ = term.recv() => {}
+                    }
+                    return;
+                }
+            }
+            let _ = tokio::signal::ctrl_c().await;
+        });
+        flag.store(true, Ordering::Relaxed);
+    });
+    eprintln!(
+        "worker {} on {} ({} threads)",
+        config.consumer,
+        config.redis_url,
+        rayon::current_num_threads()
+    );
+    // Redis may be restarting: try again after a pause rather than exit.
+    while !stop.load(Ordering::Relaxed) {
+        match run(&config, &stats, &stop) {
+            Ok(()) => break,
+            Err(e) => {
+                eprintln!("worker: {e}; retrying in 1 s");
+                std::thread::sleep(std::time::Duration::from_secs(1));
+            }
+        }
+    }
+    let n = stats.tiles_done.load(Ordering::Relaxed);
+    eprintln!(
+        "tiles done {n}, duplicates {}, skipped {}, reclaimed {}",
+        stats.tiles_duplicate.load(Ordering::Relaxed),
+        stats.tiles_skipped.load(Ordering::Relaxed),
+        stats.tiles_reclaimed.load(Ordering::Relaxed)
+    );
+    Ok(())
+}

@@ -58,15 +58,7 @@ pub fn encode_png(
     let enc = image::codecs::png::PngEncoder::new(cur);
     use image::ImageEncoder;
     match depth {
-        BitDepth::Eight => {
-            enc.write_image(
-                &to_srgb8(pixels),
-                width,
-                height,
-                image::ExtendedColorType::Rgb8,
-            )
-            .map_err(|e| EncodeError(e.to_string()))?;
-        }
+        BitDepth::Eight => return encode_srgb8_png(&to_srgb8(pixels), width, height),
         BitDepth::Sixteen => {
             let bytes: Vec<u8> = pixels
                 .iter()
@@ -82,6 +74,16 @@ pub fn encode_png(
                 .map_err(|e| EncodeError(e.to_string()))?;
         }
     }
+    Ok(out)
+}
+
+/// A PNG of 8-bit sRGB triples, rows top first (`to_srgb8`'s output, or tiles of it).
+pub fn encode_srgb8_png(rgb: &[u8], width: u32, height: u32) -> Result<Vec<u8>, EncodeError> {
+    use image::ImageEncoder;
+    let mut out = Vec::new();
+    image::codecs::png::PngEncoder::new(Cursor::new(&mut out))
+        .write_image(rgb, width, height, image::ExtendedColorType::Rgb8)
+        .map_err(|e| EncodeError(e.to_string()))?;
     Ok(out)
 }
 

@@ -31,6 +31,34 @@ enum Command {
         /// Write a 16-bit PNG.
         #[arg(long)]
         sixteen_bit: bool,
+        /// Render on the workers of this Redis (`raytree worker`) instead of here: the
+        /// scene is queued as tiles and the PNG assembled from them (the same bytes).
+        #[arg(long, env = "RAYTREE_REDIS_URL")]
+        redis: Option<String>,
+        /// With --redis: the tiles' side in pixels.
+        #[arg(long, default_value_t = 64)]
+        tile: u32,
+        /// With --redis: give up (and cancel the job) after this many seconds.
+        #[arg(long, default_value_t = 600)]
+        timeout_secs: u64,
+    },
+    /// Render tiles queued on Redis (by `render --redis`) until stopped.
+    Worker {
+        /// The Redis to take tiles from, e.g. redis://127.0.0.1:6379/.
+        #[arg(long, env = "RAYTREE_REDIS_URL")]
+        redis: String,
+        /// Render threads (0 = one per core).
+        #[arg(long, default_value_t = 0)]
+        threads: usize,
+        /// This worker's name in the consumer group (default: host and process id).
+        #[arg(long)]
+        consumer: Option<String>,
+        /// Claim a tile another worker has held this long without finishing (it died).
+        #[arg(long, default_value_t = 5000)]
+        claim_idle_ms: u64,
+        /// How long tiles' pixels stay in Redis, in seconds.
+        #[arg(long, default_value_t = 3600)]
+        tile_ttl_secs: u64,
     },
     /// Run the numerical stress suite and print its table (every count should be 0).
     Stress {
@@ -142,7 +170,44 @@ fn main() {
         Some(Command::Render {
             scene,
             output,
+            redis: Some(url),
+            tile,
+            timeout_secs,
+            ..
+        }) => raytree::cli::render_distributed_command(
+            &scene,
+            &output,
+            &url,
+            tile,
+            std::time::Duration::from_secs(timeout_secs),
+        ),
+        Some(Command::Worker {
+            redis,
+            threads,
+            consumer,
+            claim_idle_ms,
+            tile_ttl_secs,
+        }) => {
+            if threads > 0 {
+                let _ = rayon::ThreadPoolBuilder::new()
+                    .num_threads(threads)
+                    .build_global();
+            }
+            let host = std::fs::read_to_string("/proc/sys/kernel/hostname").unwrap_or_default();
+            raytree::cli::worker_command(raytree::distributed::worker::WorkerConfig {
+                redis_url: redis,
+                consumer: consumer
+                    .unwrap_or_else(|| format!("{}-{}", host.trim(), std::process::id())),
+                claim_idle: std::time::Duration::from_millis(claim_idle_ms),
+                tile_ttl: std::time::Duration::from_secs(tile_ttl_secs),
+                scene_cache: 8,
+            })
+        }
+        Some(Command::Render {
+            scene,
+            output,
             sixteen_bit,
+            ..
         }) => raytree::cli::render_command(
             &scene,
             &output,

@@ -1,6 +1,6 @@
 /// Bounds on what one scene may ask for. The library's defaults only keep a scene within
 /// what the tracer's data structures can hold; the service configures tighter ones.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Limits {
     pub max_dimension: u32,
     pub max_pixels: u64,

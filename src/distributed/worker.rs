@@ -1,0 +1,317 @@
+//! `raytree worker`: takes tiles from the stream with XREADGROUP, renders them on its rayon
+//! pool, stores their pixels and acknowledges them; claims tiles a dead worker left pending.
+
+use super::{DistError, GROUP, STREAM, done_key, job_key, scene_key, tile_key, tiles};
+use crate::film::to_srgb8;
+use crate::render::{RenderControl, render_region};
+use crate::scene::{Limits, Scene};
+use rayon::prelude::*;
+use redis::{Commands, Value};
+use std::collections::HashMap;
+use std::sync::Arc;
+use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
+use std::time::{Duration, Instant};
+
+#[derive(Clone, Debug)]
+pub struct WorkerConfig {
+    pub redis_url: String,
+    /// This worker's name in the consumer group (unique per process).
+    pub consumer: String,
+    /// A tile pending this long with its worker silent is claimed by another.
+    pub claim_idle: Duration,
+    /// How long a tile's pixels are kept in Redis.
+    pub tile_ttl: Duration,
+    /// Compiled scenes kept, by content key.
+    pub scene_cache: usize,
+}
+
+/// What a worker has done, for its log and `/metrics`.
+#[derive(Default, Debug)]
+pub struct WorkerStats {
+    pub tiles_done: AtomicU64,
+    /// Tiles rendered again after another worker had stored them first (harmless).
+    pub tiles_duplicate: AtomicU64,
+    pub tiles_skipped: AtomicU64,
+    pub tiles_reclaimed: AtomicU64,
+    pub tile_micros: AtomicU64,
+}
+
+/// One tile as the stream carries it.
+struct Entry {
+    stream_id: String,
+    job: String,
+    index: u32,
+}
+
+/// Runs until `stop` is set (checked between tiles and every blocking read, 1 s).
+pub fn run(config: &WorkerConfig, stats: &WorkerStats, stop: &AtomicBool) -> Result<(), DistError> {
+    let client = redis::Client::open(config.redis_url.as_str())?;
+    let mut con = client.get_connection()?;
+    let _: Result<(), _> = redis::cmd("XGROUP")
+        .arg(&["CREATE", STREAM, GROUP, "0", "MKSTREAM"])
+        .query(&mut con);
+    let mut scenes: HashMap<String, Arc<Scene>> = HashMap::new();
+    let mut next_claim = Instant::now();
+    while !stop.load(Ordering::Relaxed) {
+        let mut batch = Vec::new();
+        if Instant::now() >= next_claim {
+            batch = claim(&mut con, config)?;
+            stats
+                .tiles_reclaimed
+                .fetch_add(batch.len() as u64, Ordering::Relaxed);
+            next_claim = Instant::now() + config.claim_idle / 2;
+        }
+        if batch.is_empty() {
+            batch = read(&mut con, config)?;
+        }
+        // The batch's tiles are prepared (job and scene read), rendered in parallel on the
+        // pool, then stored: the cores do not wait for Redis between tiles.
+        let t0 = Instant::now();
+        let mut ready = Vec::new();
+        for e in &batch {
+            match prepare(&mut con, config, &mut scenes, e) {
+                Ok(Some(p)) => ready.push(p),
+                Ok(None) => {
+                    stats.tiles_skipped.fetch_add(1, Ordering::Relaxed);
+                }
+                Err(DistError::Redis(err)) => return Err(DistError::Redis(err)),
+                Err(other) => fail(&mut con, &e.job, &other.to_string())?,
+            }
+        }
+        let rendered: Vec<_> = ready
+            .par_iter()
+            .map(|p| render_region(&p.scene.world, p.rect, RenderControl::default()))
+            .collect();
+        for (p, r) in ready.iter().zip(rendered) {
+            match r {
+                Ok(img) => match store(&mut con, config, p, &to_srgb8(&img.pixels))? {
+                    Outcome::Stored => {
+                        stats.tiles_done.fetch_add(1, Ordering::Relaxed);
+                    }
+                    Outcome::Duplicate => {
+                        stats.tiles_duplicate.fetch_add(1, Ordering::Relaxed);
+                    }
+                },
+                Err(stopped) => fail(&mut con, &p.job, &stopped.to_string())?,
+            }
+        }
+        stats
+            .tile_micros
+            .fetch_add(t0.elapsed().as_micros() as u64, Ordering::Relaxed);
+        if !batch.is_empty() {
+            let mut ack = redis::cmd("XACK");
+            ack.arg(STREAM).arg(GROUP);
+            for e in &batch {
+                ack.arg(&e.stream_id);
+            }
+            let _: i64 = ack.query(&mut con)?;
+        }
+    }
+    Ok(())
+}
+
+enum Outcome {
+    Stored,
+    Duplicate,
+}
+
+/// A tile ready to render: its job's scene, compiled (or from the cache), and its rectangle.
+struct Prepared {
+    job: String,
+    index: u32,
+    tiles: i64,
+    scene: Arc<Scene>,
+    rect: crate::render::Rect,
+}
+
+/// A job this worker cannot render (its scene gone, or no longer valid) fails, saying why,
+/// rather than have its tiles claimed for ever.
+fn fail(con: &mut redis::Connection, job: &str, why: &str) -> Result<(), DistError> {
+    let _: () = con.hset_multiple(job_key(job), &[("status", "failed"), ("error", why)])?;
+    Ok(())
+}
+
+/// None for a tile of a job that is no longer to be rendered (cancelled, failed, deleted).
+fn prepare(
+    con: &mut redis::Connection,
+    config: &WorkerConfig,
+    scenes: &mut HashMap<String, Arc<Scene>>,
+    e: &Entry,
+) -> Result<Option<Prepared>, DistError> {
+    let job: HashMap<String, String> = con.hgetall(job_key(&e.job))?;
+    let status = job.get("status").map(String::as_str).unwrap_or("");
+    if !matches!(status, "queued" | "running") {
+        return Ok(None);
+    }
+    let malformed = |field: &'static str| DistError::Malformed {
+        id: e.job.clone(),
+        field,
+    };
+    let field = |name: &'static str| job.get(name).ok_or_else(|| malformed(name));
+    let key = field("key")?.clone();
+    let side: u32 = field("tile")?.parse().map_err(|_| malformed("tile"))?;
+    let tiles: i64 = field("tiles")?.parse().map_err(|_| malformed("tiles"))?;
+    let scene = match scenes.get(&key) {
+        Some(s) => s.clone(),
+        None => {
+            let limits: Limits =
+                serde_json::from_str(field("limits")?).map_err(|_| malformed("limits"))?;
+            let text: Option<String> = con.get(scene_key(&key))?;
+            let text = text.ok_or_else(|| DistError::UnknownJob(e.job.clone()))?;
+            let scene = Arc::new(Scene::from_json_with_limits(&text, &limits)?);
+            if scenes.len() >= config.scene_cache.max(1) {
+                scenes.clear();
+            }
+            scenes.insert(key, scene.clone());
+            scene
+        }
+    };
+    let (w, h) = (scene.world.camera.width, scene.world.camera.height);
+    let rect = tiles_of(w, h, side, e.index).ok_or_else(|| malformed("index"))?;
+    if status == "queued" {
+        let _: () = con.hset(job_key(&e.job), "status", "running")?;
+    }
+    Ok(Some(Prepared {
+        job: e.job.clone(),
+        index: e.index,
+        tiles,
+        scene,
+        rect,
+    }))
+}
+
+fn tiles_of(w: u32, h: u32, side: u32, index: u32) -> Option<crate::render::Rect> {
+    tiles(w, h, side).get(index as usize).copied()
+}
+
+fn store(
+    con: &mut redis::Connection,
+    config: &WorkerConfig,
+    p: &Prepared,
+    bytes: &[u8],
+) -> Result<Outcome, DistError> {
+    // One transaction (MULTI/EXEC applies all or nothing), so that nothing can come between
+    // storing a tile and counting it: a worker killed there would leave a tile stored and
+    // never counted, and the frame unfinished. A tile is counted by adding its index to the
+    // job's set of done tiles, so a second copy (a reclaimed tile whose first worker had
+    // stored it) overwrites the same bytes and adds nothing.
+    let ttl = config.tile_ttl.as_millis() as u64;
+    let (added, done): (i64, i64) = redis::pipe()
+        .atomic()
+        .cmd("SET")
+        .arg(tile_key(&p.job, p.index))
+        .arg(bytes)
+        .arg("PX")
+        .arg(ttl)
+        .ignore()
+        .sadd(done_key(&p.job), p.index)
+        .scard(done_key(&p.job))
+        .cmd("PEXPIRE")
+        .arg(done_key(&p.job))
+        .arg(ttl)
+        .ignore()
+        .query(con)?;
+    if added == 0 {
+        return Ok(Outcome::Duplicate);
+    }
+    if done >= p.tiles {
+        // The last tile marks the job done, unless a cancel came meanwhile (once a job).
+        let _: i64 = redis::cmd("EVAL")
+            .arg(
+                "if redis.call('HGET', KEYS[1], 'status') == 'running' then \
+                 return redis.call('HSET', KEYS[1], 'status', 'done') else return 0 end",
+            )
+            .arg(1)
+            .arg(job_key(&p.job))
+            .query(con)?;
+    }
+    Ok(Outcome::Stored)
+}
+
+/// Tiles taken at once: one per thread (and their rows shared out by rayon), so that a
+/// cancel is seen within one tile per thread and a dead worker loses as little.
+fn batch_size() -> usize {
+    rayon::current_num_threads().max(1)
+}
+
+/// New tiles for this consumer, waiting up to a second for one.
+fn read(con: &mut redis::Connection, config: &WorkerConfig) -> Result<Vec<Entry>, DistError> {
+    let v: Value = redis::cmd("XREADGROUP")
+        .arg("GROUP")
+        .arg(GROUP)
+        .arg(&config.consumer)
+        .arg("COUNT")
+        .arg(batch_size())
+        .arg("BLOCK")
+        .arg(1000)
+        .arg("STREAMS")
+        .arg(STREAM)
+        .arg(">")
+        .query(con)?;
+    // [[stream, [[id, [k, v, ...]], ...]]] or nil.
+    let mut out = Vec::new();
+    if let Value::Array(streams) = v {
+        for s in streams {
+            if let Value::Array(parts) = s
+                && let Some(Value::Array(entries)) = parts.get(1)
+            {
+                out.extend(entries.iter().filter_map(entry));
+            }
+        }
+    }
+    Ok(out)
+}
+
+/// Tiles pending longer than `claim_idle` (their worker died, or stalls), now this one's.
+fn claim(con: &mut redis::Connection, config: &WorkerConfig) -> Result<Vec<Entry>, DistError> {
+    let v: Value = redis::cmd("XAUTOCLAIM")
+        .arg(STREAM)
+        .arg(GROUP)
+        .arg(&config.consumer)
+        .arg(config.claim_idle.as_millis() as u64)
+        .arg("0-0")
+        .arg("COUNT")
+        .arg(batch_size())
+        .query(con)?;
+    // [next-cursor, [[id, [k, v, ...]], ...], [deleted ids]]
+    let mut out = Vec::new();
+    if let Value::Array(parts) = v
+        && let Some(Value::Array(entries)) = parts.get(1)
+    {
+        out.extend(entries.iter().filter_map(entry));
+    }
+    Ok(out)
+}
+
+fn text(v: &Value) -> Option<String> {
+    match v {
+        Value::BulkString(b) => String::from_utf8(b.clone()).ok(),
+        Value::SimpleString(s) => Some(s.clone()),
+        _ => None,
+    }
+}
+
+fn entry(v: &Value) -> Option<Entry> {
+    let Value::Array(pair) = v else { return None };
+    let stream_id = text(pair.first()?)?;
+    let Value::Array(fields) = pair.get(1)? else {
+        return None;
+    };
+    let mut job = None;
+    let mut index = None;
+    for kv in fields.chunks(2) {
+        match (
+            kv.first().and_then(text).as_deref(),
+            kv.get(1).and_then(text),
+        ) {
+            (Some("job"), Some(v)) => job = Some(v),
+            (Some("index"), Some(v)) => index = v.parse().ok(),
+            _ => {}
+        }
+    }
+    Some(Entry {
+        stream_id,
+        job: job?,
+        index: index?,
+    })
+}

@@ -1,0 +1,262 @@
+//! Render jobs over Redis Streams with real processes: a Redis of the test's own on a free
+//! loopback port, `raytree worker`s, and the library's submit and assembly. Needs
+//! `redis-server`: skipped (and said so) without it, unless RAYTREE_REQUIRE_REDIS=1.
+
+use raytree::distributed::{self, STREAM};
+use raytree::film::{BitDepth, encode_png};
+use raytree::{Limits, Scene, render};
+use std::process::{Child, Command, Stdio};
+use std::time::{Duration, Instant};
+
+const TTL: Duration = Duration::from_secs(600);
+
+fn free_port() -> u16 {
+    std::net::TcpListener::bind("127.0.0.1:0")
+        .unwrap()
+        .local_addr()
+        .unwrap()
+        .port()
+}
+
+struct Redis {
+    child: Child,
+    url: String,
+}
+
+impl Drop for Redis {
+    fn drop(&mut self) {
+        let _ = self.child.kill();
+        let _ = self.child.wait();
+    }
+}
+
+fn start_redis() -> Option<Redis> {
+    let found = Command::new("redis-server")
+        .arg("--version")
+        .stdout(Stdio::null())
+        .status()
+        .is_ok_and(|s| s.success());
+    if !found {
+        assert!(
+            std::env::var("RAYTREE_REQUIRE_REDIS").is_err(),
+            "RAYTREE_REQUIRE_REDIS is set but redis-server is not installed"
+        );
+        eprintln!("redis-server not installed: distributed tests skipped");
+        return None;
+    }
+    let port = free_port();
+    let child = Command::new("redis-server")
+        .args(["--port", &port.to_string(), "--bind", "127.0.0.1"])
+        .args(["--save", "", "--appendonly", "no"])
+        .stdout(Stdio::null())
+        .spawn()
+        .unwrap();
+    let url = format!("redis://127.0.0.1:{port}/");
+    let start = Instant::now();
+    loop {
+        if let Ok(mut c) = redis::Client::open(url.as_str()).and_then(|c| c.get_connection())
+            && redis::cmd("PING").query::<String>(&mut c).is_ok()
+        {
+            break;
+        }
+        assert!(
+            start.elapsed() < Duration::from_secs(10),
+            "redis did not start"
+        );
+        std::thread::sleep(Duration::from_millis(20));
+    }
+    Some(Redis { child, url })
+}
+
+struct Worker(Child);
+
+impl Drop for Worker {
+    fn drop(&mut self) {
+        let _ = self.0.kill();
+        let _ = self.0.wait();
+    }
+}
+
+fn worker(url: &str, name: &str) -> Worker {
+    Worker(
+        Command::new(env!("CARGO_BIN_EXE_raytree"))
+            .args(["worker", "--redis", url, "--threads", "1"])
+            .args(["--consumer", name, "--claim-idle-ms", "500"])
+            .stdout(Stdio::null())
+            .stderr(Stdio::null())
+            .spawn()
+            .unwrap(),
+    )
+}
+
+/// Whitted's scene, adaptive: tiles need their neighbours' corners to give the same bytes.
+fn scene_text(width: u32, height: u32) -> String {
+    let mut v: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string("scenes/whitted.json").unwrap()).unwrap();
+    v["camera"]["width"] = width.into();
+    v["camera"]["height"] = height.into();
+    v["render"]["adaptive"] = serde_json::json!({"threshold": 0.02, "max_samples": 16});
+    v.to_string()
+}
+
+fn embedded_png(text: &str) -> Vec<u8> {
+    let scene = Scene::from_json(text).unwrap();
+    let img = render(&scene.world, Default::default()).unwrap();
+    encode_png(&img.pixels, img.width, img.height, BitDepth::Eight).unwrap()
+}
+
+fn wait_until(
+    con: &mut redis::Connection,
+    id: &str,
+    limit: Duration,
+    done: impl Fn(&distributed::JobInfo) -> bool,
+) -> distributed::JobInfo {
+    let start = Instant::now();
+    loop {
+        let job = distributed::job(con, id).unwrap();
+        if done(&job) {
+            return job;
+        }
+        assert!(start.elapsed() < limit, "timed out: {job:?}");
+        std::thread::sleep(Duration::from_millis(20));
+    }
+}
+
+/// Entries of the stream the group has not read yet (XINFO GROUPS' `lag`).
+fn group_lag(con: &mut redis::Connection) -> Option<i64> {
+    let v: redis::Value = redis::cmd("XINFO")
+        .arg("GROUPS")
+        .arg(STREAM)
+        .query(con)
+        .ok()?;
+    let redis::Value::Array(groups) = v else {
+        return None;
+    };
+    let redis::Value::Array(fields) = groups.first()? else {
+        return None;
+    };
+    fields.chunks(2).find_map(|kv| match kv {
+        [redis::Value::BulkString(k), redis::Value::Int(n)] if k == b"lag" => Some(*n),
+        _ => None,
+    })
+}
+
+/// Entries read by a worker and not yet acknowledged.
+fn pending(con: &mut redis::Connection) -> i64 {
+    let v: redis::Value = redis::cmd("XPENDING")
+        .arg(STREAM)
+        .arg(distributed::GROUP)
+        .query(con)
+        .unwrap();
+    match v {
+        redis::Value::Array(p) => match p.first() {
+            Some(redis::Value::Int(n)) => *n,
+            _ => -1,
+        },
+        _ => -1,
+    }
+}
+
+#[test]
+fn a_worker_killed_mid_frame_leaves_its_tiles_to_the_others_and_the_bytes_match() {
+    let Some(redis) = start_redis() else { return };
+    let mut con = redis::Client::open(redis.url.as_str())
+        .unwrap()
+        .get_connection()
+        .unwrap();
+    let text = scene_text(320, 240);
+    let id = distributed::submit(&mut con, &text, &Limits::default(), 32, TTL).unwrap();
+    // One tile enqueued twice, as after a reclaim whose first worker had stored it: harmless.
+    let _: String = redis::cmd("XADD")
+        .arg(STREAM)
+        .arg("*")
+        .arg("job")
+        .arg(&id)
+        .arg("index")
+        .arg(0)
+        .query(&mut con)
+        .unwrap();
+    let mut doomed = worker(&redis.url, "doomed");
+    let _others = [worker(&redis.url, "a"), worker(&redis.url, "b")];
+    wait_until(&mut con, &id, Duration::from_secs(60), |j| j.done >= 6);
+    // Mid-frame, most likely mid-tile: SIGKILL, nothing said to Redis.
+    doomed.0.kill().unwrap();
+    let _ = doomed.0.wait();
+    let job = wait_until(&mut con, &id, Duration::from_secs(120), |j| {
+        j.status == "done"
+    });
+    assert_eq!((job.done, job.tiles), (80, 80), "each tile counted once");
+    let png = distributed::assemble_png(&mut con, &id).unwrap();
+    assert!(png == embedded_png(&text), "the assembled PNG differs");
+    // Nothing left pending: the dead worker's tile was claimed and acknowledged.
+    let start = Instant::now();
+    while pending(&mut con) != 0 {
+        assert!(
+            start.elapsed() < Duration::from_secs(10),
+            "tiles left pending"
+        );
+        std::thread::sleep(Duration::from_millis(50));
+    }
+}
+
+#[test]
+fn a_cancelled_job_is_dropped_by_the_workers_within_a_tile() {
+    let Some(redis) = start_redis() else { return };
+    let mut con = redis::Client::open(redis.url.as_str())
+        .unwrap()
+        .get_connection()
+        .unwrap();
+    let text = scene_text(320, 240);
+    let id = distributed::submit(&mut con, &text, &Limits::default(), 16, TTL).unwrap();
+    let _w = worker(&redis.url, "only");
+    wait_until(&mut con, &id, Duration::from_secs(60), |j| j.done >= 2);
+    distributed::cancel(&mut con, &id).unwrap();
+    let at_cancel = distributed::job(&mut con, &id).unwrap().done;
+    // Every remaining entry is read and dropped: the stream drains.
+    let start = Instant::now();
+    while group_lag(&mut con) != Some(0) || pending(&mut con) != 0 {
+        assert!(
+            start.elapsed() < Duration::from_secs(30),
+            "the stream did not drain"
+        );
+        std::thread::sleep(Duration::from_millis(50));
+    }
+    let job = distributed::job(&mut con, &id).unwrap();
+    assert_eq!(job.status, "cancelled");
+    assert!(
+        job.done <= at_cancel + 1,
+        "{} tiles done after the cancel (at most the one in hand)",
+        job.done - at_cancel
+    );
+    assert!(job.done < job.tiles);
+}
+
+#[test]
+fn a_scene_that_fails_to_validate_is_refused_at_submit_with_its_path() {
+    let Some(redis) = start_redis() else { return };
+    let mut con = redis::Client::open(redis.url.as_str())
+        .unwrap()
+        .get_connection()
+        .unwrap();
+    let bad = scene_text(32, 24).replace("\"fov_y\":42", "\"fov_y\":-42");
+    match distributed::submit(&mut con, &bad, &Limits::default(), 16, TTL) {
+        Err(distributed::DistError::Scene(e)) => assert_eq!(e.path, "camera.fov_y"),
+        other => panic!("{other:?}"),
+    }
+    let len: u64 = redis::cmd("XLEN").arg(STREAM).query(&mut con).unwrap_or(0);
+    assert_eq!(len, 0, "nothing queued");
+}
+
+#[test]
+fn an_unreachable_redis_is_a_clear_error_not_a_hang() {
+    let port = free_port();
+    let url = format!("redis://127.0.0.1:{port}/");
+    let out = Command::new(env!("CARGO_BIN_EXE_raytree"))
+        .args(["render", "scenes/whitted.json", "--redis", &url, "-o"])
+        .arg(std::env::temp_dir().join("raytree-unreachable.png"))
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(1), "{err}");
+    assert!(err.contains(&format!("redis at {url}")), "{err}");
+}
