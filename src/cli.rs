@@ -364,12 +364,27 @@ pub fn render_distributed_command(
 
 /// `raytree worker`: renders tiles from Redis until interrupted (Ctrl-C, SIGTERM), then
 /// prints what it did.
-pub fn worker_command(config: crate::distributed::worker::WorkerConfig) -> Result<(), CliError> {
+pub fn worker_command(
+    config: crate::distributed::worker::WorkerConfig,
+    metrics_addr: Option<&str>,
+) -> Result<(), CliError> {
     use crate::distributed::worker::{WorkerStats, run};
-    let stats = WorkerStats::default();
+    let stats = std::sync::Arc::new(WorkerStats::default());
     let stop = std::sync::Arc::new(std::sync::atomic::AtomicBool::new(false));
+    // Bound here, so that a taken address is an error at once.
+    let listener = match metrics_addr {
+        Some(addr) => {
+            let l = std::net::TcpListener::bind(addr)
+                .map_err(|e| CliError::Usage(format!("--metrics-addr {addr}: {e}")))?;
+            l.set_nonblocking(true)
+                .map_err(|e| CliError::Other(e.to_string()))?;
+            Some(l)
+        }
+        None => None,
+    };
     // Ctrl-C or SIGTERM: finish the tile in hand, then stop (its tile is acknowledged).
     let flag = stop.clone();
+    let shown = stats.clone();
     std::thread::spawn(move || {
         let Ok(rt) = tokio::runtime::Builder::new_current_thread()
             .enable_all()
@@ -378,6 +393,18 @@ pub fn worker_command(config: crate::distributed::worker::WorkerConfig) -> Resul
             return;
         };
         rt.block_on(async {
+            if let Some(l) = listener
+                && let Ok(l) = tokio::net::TcpListener::from_std(l)
+            {
+                let app = axum::Router::new().route(
+                    "/metrics",
+                    axum::routing::get(move || {
+                        let text = shown.prometheus();
+                        async move { text }
+                    }),
+                );
+                tokio::spawn(async move { axum::serve(l, app).await });
+            }
             #[cfg(unix)]
             {
                 use tokio::signal::unix::{SignalKind, signal};

@@ -59,6 +59,10 @@ enum Command {
         /// How long tiles' pixels stay in Redis, in seconds.
         #[arg(long, default_value_t = 3600)]
         tile_ttl_secs: u64,
+        /// Serve Prometheus metrics (tiles done, duplicates, skipped, reclaimed, tile time)
+        /// at http://ADDR/metrics.
+        #[arg(long)]
+        metrics_addr: Option<String>,
     },
     /// Run the numerical stress suite and print its table (every count should be 0).
     Stress {
@@ -187,6 +191,7 @@ fn main() {
             consumer,
             claim_idle_ms,
             tile_ttl_secs,
+            metrics_addr,
         }) => {
             if threads > 0 {
                 let _ = rayon::ThreadPoolBuilder::new()
@@ -194,14 +199,17 @@ fn main() {
                     .build_global();
             }
             let host = std::fs::read_to_string("/proc/sys/kernel/hostname").unwrap_or_default();
-            raytree::cli::worker_command(raytree::distributed::worker::WorkerConfig {
-                redis_url: redis,
-                consumer: consumer
-                    .unwrap_or_else(|| format!("{}-{}", host.trim(), std::process::id())),
-                claim_idle: std::time::Duration::from_millis(claim_idle_ms),
-                tile_ttl: std::time::Duration::from_secs(tile_ttl_secs),
-                scene_cache: 8,
-            })
+            raytree::cli::worker_command(
+                raytree::distributed::worker::WorkerConfig {
+                    redis_url: redis,
+                    consumer: consumer
+                        .unwrap_or_else(|| format!("{}-{}", host.trim(), std::process::id())),
+                    claim_idle: std::time::Duration::from_millis(claim_idle_ms),
+                    tile_ttl: std::time::Duration::from_secs(tile_ttl_secs),
+                    scene_cache: 8,
+                },
+                metrics_addr.as_deref(),
+            )
         }
         Some(Command::Render {
             scene,

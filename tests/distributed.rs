@@ -31,6 +31,10 @@ impl Drop for Redis {
 }
 
 fn start_redis() -> Option<Redis> {
+    start_redis_with(free_port(), &[])
+}
+
+fn redis_found() -> bool {
     let found = Command::new("redis-server")
         .arg("--version")
         .stdout(Stdio::null())
@@ -42,12 +46,22 @@ fn start_redis() -> Option<Redis> {
             "RAYTREE_REQUIRE_REDIS is set but redis-server is not installed"
         );
         eprintln!("redis-server not installed: distributed tests skipped");
+    }
+    found
+}
+
+fn start_redis_with(port: u16, extra: &[&str]) -> Option<Redis> {
+    if !redis_found() {
         return None;
     }
-    let port = free_port();
     let child = Command::new("redis-server")
         .args(["--port", &port.to_string(), "--bind", "127.0.0.1"])
-        .args(["--save", "", "--appendonly", "no"])
+        .args(["--save", ""])
+        .args(if extra.is_empty() {
+            &["--appendonly", "no"][..]
+        } else {
+            extra
+        })
         .stdout(Stdio::null())
         .spawn()
         .unwrap();
@@ -78,10 +92,15 @@ impl Drop for Worker {
 }
 
 fn worker(url: &str, name: &str) -> Worker {
+    worker_with(url, name, &[])
+}
+
+fn worker_with(url: &str, name: &str, extra: &[&str]) -> Worker {
     Worker(
         Command::new(env!("CARGO_BIN_EXE_raytree"))
             .args(["worker", "--redis", url, "--threads", "1"])
             .args(["--consumer", name, "--claim-idle-ms", "500"])
+            .args(extra)
             .stdout(Stdio::null())
             .stderr(Stdio::null())
             .spawn()
@@ -259,4 +278,71 @@ fn an_unreachable_redis_is_a_clear_error_not_a_hang() {
     let err = String::from_utf8_lossy(&out.stderr);
     assert_eq!(out.status.code(), Some(1), "{err}");
     assert!(err.contains(&format!("redis at {url}")), "{err}");
+}
+
+#[test]
+fn with_aof_a_redis_killed_mid_job_loses_nothing_and_the_worker_carries_on() {
+    if !redis_found() {
+        return;
+    }
+    let dir = std::env::temp_dir().join(format!("raytree-aof-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    let port = free_port();
+    let aof = [
+        "--appendonly",
+        "yes",
+        "--appendfsync",
+        "always",
+        "--dir",
+        dir.to_str().unwrap(),
+    ];
+    let mut redis = start_redis_with(port, &aof).unwrap();
+    let mut con = redis::Client::open(redis.url.as_str())
+        .unwrap()
+        .get_connection()
+        .unwrap();
+    let text = scene_text(320, 240);
+    let id = distributed::submit(&mut con, &text, &Limits::default(), 32, TTL).unwrap();
+    let metrics_port = free_port();
+    let metrics = format!("127.0.0.1:{metrics_port}");
+    let _w = worker_with(&redis.url, "survivor", &["--metrics-addr", &metrics]);
+    wait_until(&mut con, &id, Duration::from_secs(60), |j| j.done >= 4);
+    // A crash, not a shutdown: nothing flushed on the way out but what `always` wrote.
+    redis.child.kill().unwrap();
+    let _ = redis.child.wait();
+    std::thread::sleep(Duration::from_millis(300));
+    let redis = start_redis_with(port, &aof).unwrap();
+    let mut con = redis::Client::open(redis.url.as_str())
+        .unwrap()
+        .get_connection()
+        .unwrap();
+    let job = wait_until(&mut con, &id, Duration::from_secs(120), |j| {
+        j.status == "done"
+    });
+    assert_eq!(job.done, job.tiles);
+    let png = distributed::assemble_png(&mut con, &id).unwrap();
+    assert!(png == embedded_png(&text), "the assembled PNG differs");
+    // The worker's /metrics counts what it did.
+    let mut s = std::net::TcpStream::connect(&metrics).unwrap();
+    use std::io::{Read, Write};
+    s.write_all(b"GET /metrics HTTP/1.1\r\nHost: x\r\nConnection: close\r\n\r\n")
+        .unwrap();
+    let mut body = String::new();
+    s.read_to_string(&mut body).unwrap();
+    let metric = |name: &str| -> f64 {
+        body.lines()
+            .find_map(|l| l.strip_prefix(name)?.strip_prefix(' '))
+            .and_then(|v| v.trim().parse().ok())
+            .unwrap_or_else(|| panic!("{name} in {body}"))
+    };
+    // A tile stored just as Redis died, its reply lost, is rendered again and then found
+    // stored: a duplicate.
+    let done = metric("raytree_worker_tiles_done_total");
+    assert!(
+        done + metric("raytree_worker_tiles_duplicate_total") >= 80.0,
+        "{body}"
+    );
+    drop(redis);
+    let _ = std::fs::remove_dir_all(&dir);
 }

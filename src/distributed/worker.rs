@@ -36,6 +36,45 @@ pub struct WorkerStats {
     pub tile_micros: AtomicU64,
 }
 
+impl WorkerStats {
+    /// The counters in Prometheus' text format, for a worker's `/metrics`.
+    pub fn prometheus(&self) -> String {
+        let get = |c: &AtomicU64| c.load(Ordering::Relaxed);
+        let mut out = String::new();
+        for (name, help, value) in [
+            (
+                "raytree_worker_tiles_done_total",
+                "Tiles rendered and stored.",
+                get(&self.tiles_done),
+            ),
+            (
+                "raytree_worker_tiles_duplicate_total",
+                "Tiles rendered that another worker had stored first (harmless).",
+                get(&self.tiles_duplicate),
+            ),
+            (
+                "raytree_worker_tiles_skipped_total",
+                "Tiles of cancelled, failed or deleted jobs, dropped unrendered.",
+                get(&self.tiles_skipped),
+            ),
+            (
+                "raytree_worker_tiles_reclaimed_total",
+                "Tiles claimed from a worker that held them too long (XAUTOCLAIM).",
+                get(&self.tiles_reclaimed),
+            ),
+        ] {
+            out += &format!("# HELP {name} {help}\n# TYPE {name} counter\n{name} {value}\n");
+        }
+        let secs = get(&self.tile_micros) as f64 / 1e6;
+        out += &format!(
+            "# HELP raytree_worker_tile_seconds_total Wall time spent preparing, rendering and \
+             storing tiles.\n# TYPE raytree_worker_tile_seconds_total counter\n\
+             raytree_worker_tile_seconds_total {secs:.6}\n"
+        );
+        out
+    }
+}
+
 /// One tile as the stream carries it.
 struct Entry {
     stream_id: String,
