@@ -91,14 +91,20 @@ pub fn run(config: &WorkerConfig, stats: &WorkerStats, stop: &AtomicBool) -> Res
         .query(&mut con);
     let mut scenes: HashMap<String, Arc<Scene>> = HashMap::new();
     let mut next_claim = Instant::now();
+    let mut cursor = "0-0".to_owned();
     while !stop.load(Ordering::Relaxed) {
         let mut batch = Vec::new();
         if Instant::now() >= next_claim {
-            batch = claim(&mut con, config)?;
+            batch = claim(&mut con, config, &mut cursor)?;
             stats
                 .tiles_reclaimed
                 .fetch_add(batch.len() as u64, Ordering::Relaxed);
-            next_claim = Instant::now() + config.claim_idle / 2;
+            // Soon again while the scan is under way; otherwise twice per idle time.
+            next_claim = if cursor == "0-0" {
+                Instant::now() + config.claim_idle / 2
+            } else {
+                Instant::now()
+            };
         }
         if batch.is_empty() {
             batch = read(&mut con, config)?;
@@ -117,9 +123,17 @@ pub fn run(config: &WorkerConfig, stats: &WorkerStats, stop: &AtomicBool) -> Res
                 Err(other) => fail(&mut con, &e.job, &other.to_string())?,
             }
         }
+        // A panic in a render fails its job (as in the embedded mode) instead of the worker,
+        // which would otherwise die on the same tile again each time it is claimed.
         let rendered: Vec<_> = ready
             .par_iter()
-            .map(|p| render_region(&p.scene.world, p.rect, RenderControl::default()))
+            .map(|p| {
+                std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
+                    render_region(&p.scene.world, p.rect, RenderControl::default())
+                        .map_err(|e| e.to_string())
+                }))
+                .unwrap_or_else(|_| Err("the render panicked".to_owned()))
+            })
             .collect();
         for (p, r) in ready.iter().zip(rendered) {
             match r {
@@ -131,7 +145,7 @@ pub fn run(config: &WorkerConfig, stats: &WorkerStats, stop: &AtomicBool) -> Res
                         stats.tiles_duplicate.fetch_add(1, Ordering::Relaxed);
                     }
                 },
-                Err(stopped) => fail(&mut con, &p.job, &stopped.to_string())?,
+                Err(why) => fail(&mut con, &p.job, &why)?,
             }
         }
         stats
@@ -302,22 +316,29 @@ fn read(con: &mut redis::Connection, config: &WorkerConfig) -> Result<Vec<Entry>
 }
 
 /// Tiles pending longer than `claim_idle` (their worker died, or stalls), now this one's.
-fn claim(con: &mut redis::Connection, config: &WorkerConfig) -> Result<Vec<Entry>, DistError> {
+/// XAUTOCLAIM looks at a bounded stretch of the pending list per call, so the scan goes on
+/// from `cursor` (which comes back to "0-0" once it has gone round).
+fn claim(
+    con: &mut redis::Connection,
+    config: &WorkerConfig,
+    cursor: &mut String,
+) -> Result<Vec<Entry>, DistError> {
     let v: Value = redis::cmd("XAUTOCLAIM")
         .arg(STREAM)
         .arg(GROUP)
         .arg(&config.consumer)
         .arg(config.claim_idle.as_millis() as u64)
-        .arg("0-0")
+        .arg(cursor.as_str())
         .arg("COUNT")
         .arg(batch_size())
         .query(con)?;
     // [next-cursor, [[id, [k, v, ...]], ...], [deleted ids]]
     let mut out = Vec::new();
-    if let Value::Array(parts) = v
-        && let Some(Value::Array(entries)) = parts.get(1)
-    {
-        out.extend(entries.iter().filter_map(entry));
+    if let Value::Array(parts) = v {
+        *cursor = parts.first().and_then(text).unwrap_or_else(|| "0-0".into());
+        if let Some(Value::Array(entries)) = parts.get(1) {
+            out.extend(entries.iter().filter_map(entry));
+        }
     }
     Ok(out)
 }
