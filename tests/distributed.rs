@@ -23,6 +23,15 @@ struct Redis {
     url: String,
 }
 
+impl Redis {
+    fn connect(&self) -> redis::Connection {
+        redis::Client::open(self.url.as_str())
+            .unwrap()
+            .get_connection()
+            .unwrap()
+    }
+}
+
 impl Drop for Redis {
     fn drop(&mut self) {
         let _ = self.child.kill();
@@ -179,10 +188,7 @@ fn pending(con: &mut redis::Connection) -> i64 {
 #[test]
 fn a_worker_killed_mid_frame_leaves_its_tiles_to_the_others_and_the_bytes_match() {
     let Some(redis) = start_redis() else { return };
-    let mut con = redis::Client::open(redis.url.as_str())
-        .unwrap()
-        .get_connection()
-        .unwrap();
+    let mut con = redis.connect();
     let text = scene_text(320, 240);
     let id = distributed::submit(&mut con, &text, &Limits::default(), 32, TTL).unwrap();
     // One tile enqueued twice, as after a reclaim whose first worker had stored it: harmless.
@@ -221,10 +227,7 @@ fn a_worker_killed_mid_frame_leaves_its_tiles_to_the_others_and_the_bytes_match(
 #[test]
 fn a_cancelled_job_is_dropped_by_the_workers_within_a_tile() {
     let Some(redis) = start_redis() else { return };
-    let mut con = redis::Client::open(redis.url.as_str())
-        .unwrap()
-        .get_connection()
-        .unwrap();
+    let mut con = redis.connect();
     let text = scene_text(320, 240);
     let id = distributed::submit(&mut con, &text, &Limits::default(), 16, TTL).unwrap();
     let _w = worker(&redis.url, "only");
@@ -253,10 +256,7 @@ fn a_cancelled_job_is_dropped_by_the_workers_within_a_tile() {
 #[test]
 fn a_scene_that_fails_to_validate_is_refused_at_submit_with_its_path() {
     let Some(redis) = start_redis() else { return };
-    let mut con = redis::Client::open(redis.url.as_str())
-        .unwrap()
-        .get_connection()
-        .unwrap();
+    let mut con = redis.connect();
     let bad = scene_text(32, 24).replace("\"fov_y\":42", "\"fov_y\":-42");
     match distributed::submit(&mut con, &bad, &Limits::default(), 16, TTL) {
         Err(distributed::DistError::Scene(e)) => assert_eq!(e.path, "camera.fov_y"),
@@ -298,10 +298,7 @@ fn with_aof_a_redis_killed_mid_job_loses_nothing_and_the_worker_carries_on() {
         dir.to_str().unwrap(),
     ];
     let mut redis = start_redis_with(port, &aof).unwrap();
-    let mut con = redis::Client::open(redis.url.as_str())
-        .unwrap()
-        .get_connection()
-        .unwrap();
+    let mut con = redis.connect();
     let text = scene_text(320, 240);
     let id = distributed::submit(&mut con, &text, &Limits::default(), 32, TTL).unwrap();
     let metrics_port = free_port();
@@ -313,10 +310,7 @@ fn with_aof_a_redis_killed_mid_job_loses_nothing_and_the_worker_carries_on() {
     let _ = redis.child.wait();
     std::thread::sleep(Duration::from_millis(300));
     let redis = start_redis_with(port, &aof).unwrap();
-    let mut con = redis::Client::open(redis.url.as_str())
-        .unwrap()
-        .get_connection()
-        .unwrap();
+    let mut con = redis.connect();
     let job = wait_until(&mut con, &id, Duration::from_secs(120), |j| {
         j.status == "done"
     });
