@@ -304,7 +304,7 @@ pub fn render_distributed_command(
     tile: u32,
     timeout: std::time::Duration,
 ) -> Result<(), CliError> {
-    use crate::distributed;
+    use crate::jobs::redis as distributed;
     let file = scene.display().to_string();
     let text = std::fs::read_to_string(scene).map_err(|source| CliError::Io {
         path: file.clone(),
@@ -365,10 +365,10 @@ pub fn render_distributed_command(
 /// `raytree worker`: renders tiles from Redis until interrupted (Ctrl-C, SIGTERM), then
 /// prints what it did.
 pub fn worker_command(
-    config: crate::distributed::worker::WorkerConfig,
+    config: crate::jobs::redis::worker::WorkerConfig,
     metrics_addr: Option<&str>,
 ) -> Result<(), CliError> {
-    use crate::distributed::worker::{WorkerStats, run};
+    use crate::jobs::redis::worker::{WorkerStats, run};
     let stats = std::sync::Arc::new(WorkerStats::default());
     let stop = std::sync::Arc::new(std::sync::atomic::AtomicBool::new(false));
     // Bound here, so that a taken address is an error at once.

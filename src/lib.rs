@@ -13,7 +13,6 @@ pub mod accel;
 pub mod bench;
 pub mod camera;
 pub mod cli;
-pub mod distributed;
 pub mod film;
 pub mod geometry;
 pub mod jobs;

@@ -200,7 +200,7 @@ fn main() {
             }
             let host = std::fs::read_to_string("/proc/sys/kernel/hostname").unwrap_or_default();
             raytree::cli::worker_command(
-                raytree::distributed::worker::WorkerConfig {
+                raytree::jobs::redis::worker::WorkerConfig {
                     redis_url: redis,
                     consumer: consumer
                         .unwrap_or_else(|| format!("{}-{}", host.trim(), std::process::id())),

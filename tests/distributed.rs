@@ -2,8 +2,8 @@
 //! loopback port, `raytree worker`s, and the library's submit and assembly. Needs
 //! `redis-server`: skipped (and said so) without it, unless RAYTREE_REQUIRE_REDIS=1.
 
-use raytree::distributed::{self, STREAM};
 use raytree::film::{BitDepth, encode_png};
+use raytree::jobs::redis::{self as distributed, STREAM};
 use raytree::{Limits, Scene, render};
 use std::process::{Child, Command, Stdio};
 use std::time::{Duration, Instant};

@@ -1,8 +1,12 @@
 //! Render jobs: a bounded FIFO queue, job states, cancellation, and a result store with a
 //! memory bound and a TTL. Renders run on a dedicated rayon pool; results come back to tokio
 //! through a oneshot channel, so no render ever runs on a tokio worker thread.
+//!
+//! `redis`: the other place jobs can live, Redis Streams and job records, with the worker
+//! loop that renders their tiles anywhere.
 
 mod manager;
+pub mod redis;
 mod state;
 mod store;
 
