@@ -1,9 +1,10 @@
 //! Strict JSON for scenes. serde_json alone lets a repeated key silently replace the first
 //! (a typo'd scene then renders something else), and serde's derived structs also accept an
 //! array of their fields in order (`[eye, look_at, ...]` for a camera), which the contract does
-//! not allow. `read` parses text into a `Value` refusing repeated keys; `typed` deserializes a
-//! `Value` refusing arrays where an object is expected. Both keep the JSON path of an error
-//! (through serde_path_to_error), and numbers beyond f64 are reported at their path.
+//! not allow. `read` parses text into a `Json` (a `Value` with number triples packed) refusing
+//! repeated keys; `typed` deserializes a `Json` refusing arrays where an object is expected.
+//! Both keep the JSON path of an error (through serde_path_to_error), and numbers beyond f64
+//! are reported at their path.
 
 use super::error::SceneError;
 use super::parse::{path_error, syntax};
@@ -12,7 +13,7 @@ use serde::de::{
     self, DeserializeOwned, DeserializeSeed, Deserializer, IntoDeserializer, MapAccess, SeqAccess,
     Visitor,
 };
-use serde_json::{Map, Number, Value};
+use serde_json::{Number, Value};
 use std::collections::BTreeMap;
 use std::fmt;
 
@@ -181,11 +182,7 @@ pub(crate) fn read(json: &str) -> Result<Json, SceneError> {
 
 /// JSON text → `Value`, read as `read` does (for bodies that carry a scene inside).
 pub(crate) fn read_value(json: &str) -> Result<Value, SceneError> {
-    let mut de = serde_json::Deserializer::from_str(json);
-    let StrictValue(v) =
-        serde_path_to_error::deserialize(&mut de).map_err(|e| path_error("", e))?;
-    de.end().map_err(|e| syntax(&e))?;
-    Ok(v)
+    read(json).map(Value::from)
 }
 
 /// `Json` → `T`, refusing an array (or anything else) where `T` has a struct.
@@ -266,67 +263,6 @@ impl<'de> Visitor<'de> for JsonVisitor {
             out.insert(key, v);
         }
         Ok(Json::Object(out))
-    }
-}
-
-/// A `Value` whose objects had no repeated key.
-struct StrictValue(Value);
-
-impl<'de> de::Deserialize<'de> for StrictValue {
-    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
-        d.deserialize_any(StrictVisitor).map(StrictValue)
-    }
-}
-
-struct StrictVisitor;
-
-impl<'de> Visitor<'de> for StrictVisitor {
-    type Value = Value;
-
-    fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
-        f.write_str("any JSON value")
-    }
-    fn visit_bool<E>(self, v: bool) -> Result<Value, E> {
-        Ok(Value::Bool(v))
-    }
-    fn visit_i64<E>(self, v: i64) -> Result<Value, E> {
-        Ok(Value::from(v))
-    }
-    fn visit_u64<E>(self, v: u64) -> Result<Value, E> {
-        Ok(Value::from(v))
-    }
-    fn visit_f64<E>(self, v: f64) -> Result<Value, E> {
-        Ok(Number::from_f64(v).map_or(Value::Null, Value::Number))
-    }
-    fn visit_str<E>(self, v: &str) -> Result<Value, E> {
-        Ok(Value::String(v.to_owned()))
-    }
-    fn visit_string<E>(self, v: String) -> Result<Value, E> {
-        Ok(Value::String(v))
-    }
-    fn visit_unit<E>(self) -> Result<Value, E> {
-        Ok(Value::Null)
-    }
-    fn visit_none<E>(self) -> Result<Value, E> {
-        Ok(Value::Null)
-    }
-    fn visit_seq<A: SeqAccess<'de>>(self, mut seq: A) -> Result<Value, A::Error> {
-        let mut out = Vec::with_capacity(seq.size_hint().unwrap_or(0).min(4096));
-        while let Some(StrictValue(v)) = seq.next_element()? {
-            out.push(v);
-        }
-        Ok(Value::Array(out))
-    }
-    fn visit_map<A: MapAccess<'de>>(self, mut map: A) -> Result<Value, A::Error> {
-        let mut out = Map::new();
-        while let Some(key) = map.next_key::<String>()? {
-            if out.contains_key(&key) {
-                return Err(de::Error::custom(format!("{DUPLICATE_KEY}{key}`")));
-            }
-            let StrictValue(v) = map.next_value()?;
-            out.insert(key, v);
-        }
-        Ok(Value::Object(out))
     }
 }
 
