@@ -46,6 +46,14 @@ struct Budget {
 }
 
 impl Budget {
+    fn new(limit: u64) -> Self {
+        Budget {
+            limit,
+            used: AtomicU64::new(0),
+            over: AtomicBool::new(false),
+        }
+    }
+
     /// Add `n` rays; false once the budget is spent (and from then on for every row).
     #[inline]
     fn charge(&self, n: u64) -> bool {
@@ -91,11 +99,7 @@ pub fn render_with<R: Recorder + Default>(
     // a small image of heavy pixels still reports it.
     let n_rows = tiles_x as usize * h as usize;
     let rows_done = AtomicUsize::new(0);
-    let budget = Budget {
-        limit: world.settings.max_rays,
-        used: AtomicU64::new(0),
-        over: AtomicBool::new(false),
-    };
+    let budget = Budget::new(world.settings.max_rays);
     let rows = Rows {
         done: &rows_done,
         total: n_rows,
@@ -180,11 +184,7 @@ pub fn render_region(
             stats: Stats::default(),
         });
     }
-    let budget = Budget {
-        limit: world.settings.max_rays,
-        used: AtomicU64::new(0),
-        over: AtomicBool::new(false),
-    };
+    let budget = Budget::new(world.settings.max_rays);
     let done = AtomicUsize::new(0);
     let rows = Rows {
         done: &done,

@@ -134,15 +134,15 @@ async fn a_key_is_held_to_its_own_jobs_and_request_rate() {
         ..with_keys(&k)
     })
     .await;
+    let lookup = |key: &str| {
+        app.client
+            .get(app.url("/v1/renders/00000000-0000-0000-0000-000000000000"))
+            .bearer_auth(key)
+            .send()
+    };
     let mut codes = Vec::new();
     for _ in 0..5 {
-        let r = app
-            .client
-            .get(app.url("/v1/renders/00000000-0000-0000-0000-000000000000"))
-            .bearer_auth(&k.alice)
-            .send()
-            .await
-            .unwrap();
+        let r = lookup(&k.alice).await.unwrap();
         codes.push(r.status().as_u16());
         if r.status() == 429 {
             assert!(
@@ -159,13 +159,7 @@ async fn a_key_is_held_to_its_own_jobs_and_request_rate() {
     }
     assert_eq!(&codes[..3], &[404, 404, 404], "{codes:?}");
     assert_eq!(codes[4], 429, "{codes:?}");
-    let r = app
-        .client
-        .get(app.url("/v1/renders/00000000-0000-0000-0000-000000000000"))
-        .bearer_auth(&k.bob)
-        .send()
-        .await
-        .unwrap();
+    let r = lookup(&k.bob).await.unwrap();
     assert_eq!(r.status(), 404, "bob has a bucket of his own");
     let _ = std::fs::remove_file(&k.file);
 }

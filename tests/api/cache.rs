@@ -51,7 +51,7 @@ async fn the_same_scene_again_is_answered_from_the_cache_and_traces_the_same() {
     assert_eq!(t1, t2);
 
     // ?wait=true on a hit answers the image at once.
-    let r = app.post_scene_to("/v1/renders?wait=true", &s).await;
+    let r = app.post_json("/v1/renders?wait=true", &s).await;
     assert_eq!(r.status(), 200);
     assert_eq!(r.bytes().await.unwrap(), bytes(first.clone()).await);
     assert_eq!(app.metric("raytree_cache_hits_total").await, 2.0);
@@ -75,7 +75,7 @@ async fn a_changed_scene_a_bypass_or_a_deleted_result_renders_anew() {
 
     // cache=false renders again (and does not count as a lookup).
     let misses = app.metric("raytree_cache_misses_total").await;
-    let r = app.post_scene_to("/v1/renders?cache=false", &s).await;
+    let r = app.post_json("/v1/renders?cache=false", &s).await;
     let job: Value = r.json().await.unwrap();
     assert_eq!(job["cached"], false);
     assert_eq!(app.metric("raytree_cache_misses_total").await, misses);
@@ -88,7 +88,7 @@ async fn a_changed_scene_a_bypass_or_a_deleted_result_renders_anew() {
     }
     let job: Value = app.post_scene(&s).await.json().await.unwrap();
     assert_eq!(job["cached"], false, "{job}");
-    let r = app.post_scene_to("/v1/renders?cache=maybe", &s).await;
+    let r = app.post_json("/v1/renders?cache=maybe", &s).await;
     let (status, err) = crate::helpers::error_of(r).await;
     assert_eq!(status, 400, "{err}");
     app.stop().await;

@@ -60,14 +60,14 @@ impl TestApp {
     }
 
     pub async fn post_scene(&self, scene: &Value) -> reqwest::Response {
-        self.post_scene_to("/v1/renders", scene).await
+        self.post_json("/v1/renders", scene).await
     }
 
-    /// POST a scene to `path` (e.g. `/v1/renders?wait=true`).
-    pub async fn post_scene_to(&self, path: &str, scene: &Value) -> reqwest::Response {
+    /// POST a JSON body to `path` (e.g. `/v1/renders?wait=true`, `/v1/trace`).
+    pub async fn post_json(&self, path: &str, body: &impl serde::Serialize) -> reqwest::Response {
         self.client
             .post(self.url(path))
-            .json(scene)
+            .json(body)
             .send()
             .await
             .expect("request")

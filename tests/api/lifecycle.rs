@@ -41,13 +41,7 @@ async fn submit_poll_and_fetch_gives_a_decodable_png() {
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn wait_true_answers_with_the_png() {
     let app = spawn_app().await;
-    let r = app
-        .client
-        .post(app.url("/v1/renders?wait=true"))
-        .json(&scene(32, 24))
-        .send()
-        .await
-        .unwrap();
+    let r = app.post_json("/v1/renders?wait=true", &scene(32, 24)).await;
     assert_eq!(r.status().as_u16(), 200);
     assert_eq!(r.headers()["content-type"], "image/png");
     let png = image::load_from_memory(&r.bytes().await.unwrap())

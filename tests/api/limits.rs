@@ -86,13 +86,7 @@ async fn a_render_over_the_wall_time_limit_fails_with_a_message() {
         "{v}"
     );
     // And with wait=true the client hears it as a 422.
-    let r = app
-        .client
-        .post(app.url("/v1/renders?wait=true"))
-        .json(&slow_scene())
-        .send()
-        .await
-        .unwrap();
+    let r = app.post_json("/v1/renders?wait=true", &slow_scene()).await;
     let (status, _) = error_of(r).await;
     assert_eq!(status, 422);
     app.stop().await;
@@ -137,12 +131,8 @@ async fn a_ray_tree_over_the_node_budget_is_refused() {
     let mut s = scene(8, 6);
     s["render"]["samples"] = json!(64);
     let r = app
-        .client
-        .post(app.url("/v1/trace"))
-        .json(&json!({"scene": s, "pixel": [4, 3]}))
-        .send()
-        .await
-        .unwrap();
+        .post_json("/v1/trace", &json!({"scene": s, "pixel": [4, 3]}))
+        .await;
     let (status, err) = error_of(r).await;
     assert_eq!(status, 422);
     assert!(err["message"].as_str().unwrap().contains("50"), "{err}");
@@ -166,13 +156,7 @@ async fn a_scene_that_could_never_be_kept_is_refused_at_submit_and_names_count()
         (422, Some("limit_exceeded")),
         "{err}"
     );
-    let r = app
-        .client
-        .post(app.url("/v1/renders?wait=true"))
-        .json(&s)
-        .send()
-        .await
-        .unwrap();
+    let r = app.post_json("/v1/renders?wait=true", &s).await;
     assert_eq!(r.status().as_u16(), 422);
     // Names count toward the stored bytes of a job that fits.
     s["objects"][1]["name"] = json!("n".repeat(100_000));

@@ -138,12 +138,8 @@ async fn both_trace_endpoints_give_the_same_tree_and_it_satisfies_the_contract()
         .await;
     assert_eq!(status, 200, "{a}");
     let r = app
-        .client
-        .post(app.url("/v1/trace"))
-        .json(&json!({"scene": s, "pixel": [30, 18]}))
-        .send()
-        .await
-        .unwrap();
+        .post_json("/v1/trace", &json!({"scene": s, "pixel": [30, 18]}))
+        .await;
     assert_eq!(r.status().as_u16(), 200);
     let b: Value = r.json().await.unwrap();
     assert_eq!(a, b);
@@ -215,12 +211,11 @@ async fn a_trace_answers_promptly_while_a_big_render_runs_and_before_it_finishes
     assert_eq!(status, 200);
     assert_eq!(tree["samples"].as_array().unwrap().len(), 64);
     let r = app
-        .client
-        .post(app.url("/v1/trace"))
-        .json(&json!({"scene": scene(40, 30), "pixel": [20, 15]}))
-        .send()
-        .await
-        .unwrap();
+        .post_json(
+            "/v1/trace",
+            &json!({"scene": scene(40, 30), "pixel": [20, 15]}),
+        )
+        .await;
     assert_eq!(r.status().as_u16(), 200);
     assert!(
         t.elapsed() < Duration::from_secs(3),

@@ -49,13 +49,7 @@ async fn a_render_past_its_ray_budget_fails_with_budget_exceeded() {
     // A scene's own budget, lower, and a client that waits: 422 budget_exceeded.
     let mut s = scene(40, 30);
     s["render"]["max_rays"] = json!(1000);
-    let r = app
-        .client
-        .post(app.url("/v1/renders?wait=true"))
-        .json(&s)
-        .send()
-        .await
-        .unwrap();
+    let r = app.post_json("/v1/renders?wait=true", &s).await;
     let (status, err) = error_of(r).await;
     assert_eq!(
         (status, err["code"].as_str()),
@@ -76,12 +70,8 @@ async fn the_trace_endpoint_applies_the_same_budget() {
     let mut s = nested_glass(12);
     s["render"]["max_rays"] = json!(500);
     let r = app
-        .client
-        .post(app.url("/v1/trace"))
-        .json(&json!({"scene": s, "pixel": [160, 120]}))
-        .send()
-        .await
-        .unwrap();
+        .post_json("/v1/trace", &json!({"scene": s, "pixel": [160, 120]}))
+        .await;
     let (status, err) = error_of(r).await;
     assert_eq!(
         (status, err["code"].as_str()),
@@ -90,12 +80,8 @@ async fn the_trace_endpoint_applies_the_same_budget() {
     );
     s["render"]["max_rays"] = json!(100_000_000);
     let r = app
-        .client
-        .post(app.url("/v1/trace"))
-        .json(&json!({"scene": s, "pixel": [160, 120]}))
-        .send()
-        .await
-        .unwrap();
+        .post_json("/v1/trace", &json!({"scene": s, "pixel": [160, 120]}))
+        .await;
     assert_eq!(r.status(), 200);
 }
 

@@ -101,16 +101,10 @@ const EDGES: &[f64] = &[
     65536.0,
 ];
 
+/// Strings a scene means something by, besides the object types (`TYPES`), and a few that
+/// no reader expects.
 const STRINGS: &[&str] = &[
     "",
-    "sphere",
-    "plane",
-    "quadric",
-    "polyhedron",
-    "box",
-    "polygon",
-    "triangle",
-    "mesh",
     "point",
     "directional",
     "checker",
@@ -124,16 +118,15 @@ const STRINGS: &[&str] = &[
     "type",
 ];
 
-const TYPES: &[&str] = &[
-    "sphere",
-    "plane",
-    "quadric",
-    "polyhedron",
-    "box",
-    "polygon",
-    "triangle",
-    "mesh",
-];
+const TYPES: &[&str] = raytree::scene::desc::ObjectDesc::TYPES;
+
+fn any_string(r: &mut Rng) -> &'static str {
+    if r.chance(0.4) {
+        r.pick::<&str>(TYPES)
+    } else {
+        r.pick::<&str>(STRINGS)
+    }
+}
 
 fn edge_number(r: &mut Rng) -> Value {
     let v = *r.pick(EDGES);
@@ -152,7 +145,7 @@ fn any_value(r: &mut Rng) -> Value {
         0 => Value::Null,
         1 => json!(r.chance(0.5)),
         2 => edge_number(r),
-        3 => json!(*r.pick(STRINGS)),
+        3 => json!(any_string(r)),
         4 => json!([]),
         5 => json!({}),
         6 => json!([edge_number(r), edge_number(r), edge_number(r)]),
@@ -217,13 +210,13 @@ fn mutate(v: &mut Value, r: &mut Rng) {
                 _ => any_value(r),
             }
         }
-        Value::String(s) if s.as_str() == "sphere" || TYPES.contains(&s.as_str()) => {
+        Value::String(s) if TYPES.contains(&s.as_str()) => {
             // Another object's type with this one's fields.
             *n = json!(*r.pick(TYPES));
         }
         Value::String(_) => {
             *n = if r.chance(0.5) {
-                json!(*r.pick(STRINGS))
+                json!(any_string(r))
             } else {
                 any_value(r)
             }
@@ -257,7 +250,7 @@ fn mutate(v: &mut Value, r: &mut Rng) {
                 o.remove(r.pick(&keys));
             }
             1 => {
-                o.insert((*r.pick(STRINGS)).to_owned(), any_value(r));
+                o.insert(any_string(r).to_owned(), any_value(r));
             }
             2 if !o.is_empty() => {
                 let keys: Vec<String> = o.keys().cloned().collect();
