@@ -237,7 +237,7 @@ paths:
   /readyz:
     get:
       summary: Readiness
-      description: 200 while the server takes new jobs; 503 while it drains on shutdown (code shutting_down) or reads back its stored jobs at start with --data-dir (code recovering). Liveness, /healthz, stays 200.
+      description: 200 while the server takes new jobs; 503 while it drains on shutdown (code shutting_down), reads back its stored jobs at start with --data-dir (code recovering), or, with --redis, cannot reach its Redis (code unavailable). Liveness, /healthz, stays 200.
       operationId: ready_get
       security: []
       responses:
@@ -262,6 +262,7 @@ paths:
           description: Prometheus text exposition format.
           content:
             text/plain: {schema: {type: string}}
+        "503": {$ref: "#/components/responses/ShuttingDown"}
   /openapi.json:
     get:
       summary: This document, as JSON
@@ -322,7 +323,7 @@ components:
         WWW-Authenticate: {schema: {type: string, const: Bearer}}
       content: {application/json: {schema: {$ref: "#/components/schemas/Error"}}}
     ShuttingDown:
-      description: "The server is shutting down (shutting_down) or still reading back its stored jobs (recovering): retry after Retry-After seconds."
+      description: "The server is shutting down (shutting_down), still reading back its stored jobs (recovering), or, with --redis, cannot reach the Redis its jobs live in (unavailable): retry after Retry-After seconds."
       headers:
         Retry-After: {schema: {type: integer, minimum: 1}}
       content: {application/json: {schema: {$ref: "#/components/schemas/Error"}}}
@@ -356,7 +357,7 @@ components:
                 invalid_request, bad_request, body_too_large, body_timeout, uri_too_long,
                 header_too_large, unsupported_media_type, unauthorized, rate_limited,
                 too_many_jobs, too_many_connections, not_found, expired, not_finished,
-                queue_full, shutting_down, recovering, method_not_allowed, budget_exceeded,
+                queue_full, shutting_down, recovering, unavailable, method_not_allowed, budget_exceeded,
                 wall_time_exceeded, render_failed, storage_failed, internal.
             message: {type: string}
             path:
@@ -405,7 +406,7 @@ components:
         id: {type: string, format: uuid}
         status: {type: string, enum: [queued, running, done, failed, cancelled]}
         progress: {type: number, minimum: 0, maximum: 1}
-        queue_position: {type: [integer, "null"], minimum: 1, description: "1 = next to start in its lane; null unless queued."}
+        queue_position: {type: [integer, "null"], minimum: 1, description: "1 = next to start in its lane; null unless queued, and always null with --redis (one queue for every node's jobs)."}
         estimated_max_rays: {type: number, minimum: 0, description: "An upper bound on the rays the render casts (pixels x samples x the largest ray tree x rays per node). Jobs under the server's --short-job-rays wait and render in a lane of their own, beside the long ones."}
         timings:
           type: object

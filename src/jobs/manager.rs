@@ -83,6 +83,9 @@ pub enum JobError {
     Recovering,
     #[error("the job could not be stored: {0}")]
     Storage(String),
+    /// The shared job store (Redis) cannot be reached: retry when it is back.
+    #[error("the job store is unreachable ({0}); retry in a moment")]
+    Unavailable(String),
 }
 
 /// Totals for `/metrics`.

@@ -5,12 +5,16 @@
 //! `redis`: the other place jobs can live, Redis Streams and job records, with the worker
 //! loop that renders their tiles anywhere.
 
+pub mod backend;
 mod manager;
 pub mod redis;
 mod state;
 mod store;
 
+pub use backend::{JobBackend, Watch, wait_terminal};
+pub use manager::Owner;
 pub use manager::{
     JobConfig, JobError, JobManager, Metrics, Renderer, SHUTDOWN_CANCELLED, WALL_TIME_EXCEEDED,
 };
 pub use state::{ErrorCode, JobSnapshot, JobState, Timings};
+pub use store::unix_ms;

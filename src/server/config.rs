@@ -30,6 +30,14 @@ pub struct ServerConfig {
     /// own jobs. Without it the server binds to loopback unless told otherwise.
     #[arg(long, env = "RAYTREE_API_KEYS")]
     pub api_keys: Option<std::path::PathBuf>,
+    /// Keep jobs in this Redis instead of this process (e.g. redis://127.0.0.1:6379/):
+    /// `raytree worker` processes render them, and any number of API nodes on the same
+    /// Redis serve the same jobs. Queue capacity, result memory and TTL apply across nodes.
+    #[arg(long, env = "RAYTREE_REDIS_URL", conflicts_with = "data_dir")]
+    pub redis: Option<String>,
+    /// With --redis: the side of a job's tiles, in pixels (the unit a worker takes).
+    #[arg(long, env = "RAYTREE_TILE", default_value_t = 64, value_parser = clap::value_parser!(u32).range(1..=4096))]
+    pub tile: u32,
     /// Keep jobs (queued ones, their scenes, finished results) in DIR/jobs.redb, so that a
     /// restarted server resumes the queued and interrupted ones and serves the finished ones.
     #[arg(long, env = "RAYTREE_DATA_DIR")]
@@ -161,6 +169,28 @@ impl ServerConfig {
             max_triangles: self.max_triangles,
             max_lights: self.max_lights,
         }
+    }
+
+    /// The Redis backend's settings, with --redis.
+    pub fn redis_config(&self) -> Option<crate::jobs::redis::RedisConfig> {
+        let url = self.redis.clone()?;
+        Some(crate::jobs::redis::RedisConfig {
+            url,
+            queueing: crate::jobs::redis::Queueing {
+                tile: self.tile,
+                ttl: secs(self.result_ttl_secs),
+                // The embedded queue's capacity counts waiting jobs beside the running
+                // ones; here every accepted job not yet finished counts.
+                capacity: self.queue_capacity.max(1),
+                owner_capacity: if self.api_keys.is_some() {
+                    self.key_max_jobs.max(1)
+                } else {
+                    0
+                },
+                result_memory: self.result_memory_mb.saturating_mul(1 << 20),
+            },
+            limits: self.limits(),
+        })
     }
 
     pub fn job_config(&self) -> JobConfig {

@@ -89,6 +89,9 @@ impl ApiError {
             ApiError::Job(JobError::Recovering) => {
                 (StatusCode::SERVICE_UNAVAILABLE, "recovering", None)
             }
+            ApiError::Job(JobError::Unavailable(_)) => {
+                (StatusCode::SERVICE_UNAVAILABLE, "unavailable", None)
+            }
             ApiError::Job(JobError::Storage(_)) => {
                 (StatusCode::INTERNAL_SERVER_ERROR, "storage_failed", None)
             }

@@ -13,7 +13,7 @@ pub use auth::{Tenant, hash_hex, new_key};
 pub use config::ServerConfig;
 pub use error::ApiError;
 
-use crate::jobs::JobManager;
+use crate::jobs::{JobBackend, JobManager};
 use crate::scene::{Limits, Scene};
 use axum::Router;
 use std::sync::Arc;
@@ -23,7 +23,8 @@ use tokio::net::TcpListener;
 /// Shared by every handler: cheap to clone.
 #[derive(Clone)]
 pub struct AppState {
-    pub jobs: JobManager,
+    /// Where jobs live: this process's queue, or Redis (`--redis`).
+    pub jobs: Arc<dyn JobBackend>,
     pub limits: Arc<Limits>,
     pub config: Arc<ServerConfig>,
     /// Scenes being parsed and compiled, and ray trees being built, at once: each may take a
@@ -45,6 +46,10 @@ const COMPILE_SLOTS: usize = 2;
 impl AppState {
     /// Start the job manager on the current runtime.
     pub fn new(config: ServerConfig) -> std::io::Result<Self> {
+        if let Some(redis) = config.redis_config() {
+            let jobs = crate::jobs::redis::RedisJobs::new(redis).map_err(std::io::Error::other)?;
+            return AppState::with_backend(Arc::new(jobs), config);
+        }
         let jobs = JobManager::start(config.job_config())?;
         AppState::from_parts(jobs, config)
     }
@@ -64,6 +69,10 @@ impl AppState {
                 })
             });
         }
+        AppState::with_backend(Arc::new(jobs), config)
+    }
+
+    fn with_backend(jobs: Arc<dyn JobBackend>, config: ServerConfig) -> std::io::Result<Self> {
         let api_keys = match &config.api_keys {
             Some(path) => Some(Arc::new(
                 auth::ApiKeys::load(path).map_err(std::io::Error::other)?,

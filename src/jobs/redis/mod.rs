@@ -17,7 +17,11 @@
 //! tile leaves it pending; another claims it with XAUTOCLAIM once it has been idle long
 //! enough. Cancelling sets the job's status; workers read it before each tile.
 
+mod api;
+pub mod scripts;
 pub mod worker;
+
+pub use api::{RedisConfig, RedisJobs};
 
 use crate::film::{EncodeError, encode_srgb8_png};
 use crate::render::Rect;
@@ -59,6 +63,8 @@ pub enum DistError {
     MissingTile(String, u32),
     #[error(transparent)]
     Encode(#[from] EncodeError),
+    #[error("not queued: {0}")]
+    Refused(String),
 }
 
 /// The tiles of a `width` × `height` image, row by row: tile `i` is `tiles(..)[i]`.
@@ -92,9 +98,132 @@ pub struct JobInfo {
     pub error: Option<String>,
 }
 
-/// Validate and queue a scene: its text under its content key, the job's hash, then one
-/// stream entry per tile. Returns the job id.
-/// The job's hash and its scene expire after `ttl` (the tiles after the workers' own TTL).
+/// Where a job goes and what bounds it (the API node's settings).
+#[derive(Clone, Debug)]
+pub struct Queueing {
+    /// The tiles' side in pixels.
+    pub tile: u32,
+    /// A finished job is kept this long.
+    pub ttl: std::time::Duration,
+    /// Jobs queued or running at once, across every API node (0: no bound).
+    pub capacity: usize,
+    /// Of those, one owner's (0: no bound).
+    pub owner_capacity: usize,
+    /// Bytes of finished results kept; past it the oldest are evicted (0: no bound).
+    pub result_memory: usize,
+}
+
+/// Why a job was not queued.
+#[derive(Debug, thiserror::Error)]
+pub enum Refused {
+    #[error("the queue is full")]
+    QueueFull,
+    #[error("the owner has as many jobs as it may")]
+    OwnerBusy,
+    #[error(transparent)]
+    Dist(#[from] DistError),
+}
+
+impl From<redis::RedisError> for Refused {
+    fn from(e: redis::RedisError) -> Self {
+        Refused::Dist(DistError::Redis(e))
+    }
+}
+
+pub fn now_ms() -> u64 {
+    crate::jobs::unix_ms(std::time::SystemTime::now())
+}
+
+/// A duration as Redis expiry milliseconds, at most ten years (PEXPIRE refuses the
+/// largest values, and "no TTL" is meant as "a very long one").
+pub fn expiry_ms(d: std::time::Duration) -> u64 {
+    d.as_millis().clamp(1, 315_360_000_000) as u64
+}
+
+pub fn counters_key() -> &'static str {
+    "raytree:counters"
+}
+
+pub const ACTIVE: &str = "raytree:active";
+
+pub fn active_key(owner: &str) -> String {
+    format!("raytree:active:{owner}")
+}
+
+pub fn cache_key(key: &str) -> String {
+    format!("raytree:cache:{key}")
+}
+
+/// A job to queue: its id, its compiled scene, the scene's text and content key (hex), the
+/// limits it was validated with, and its owner's name ("" for none).
+pub struct NewJob<'a> {
+    pub id: &'a str,
+    pub scene: &'a Scene,
+    pub text: &'a str,
+    pub key: &'a str,
+    pub limits: &'a Limits,
+    pub owner: &'a str,
+}
+
+/// Queue a compiled scene: its text under its content key, the job's hash, one stream entry
+/// per tile, all in one script that first checks the queue's bounds.
+pub fn enqueue(con: &mut redis::Connection, job: &NewJob, q: &Queueing) -> Result<(), Refused> {
+    let NewJob {
+        id,
+        scene,
+        text,
+        key,
+        limits,
+        owner,
+    } = *job;
+    let (w, h) = (scene.world.camera.width, scene.world.camera.height);
+    let count = tiles(w, h, q.tile).len();
+    let limits_json = serde_json::to_string(limits).unwrap_or_default();
+    // The group may exist already (BUSYGROUP): that is the normal case.
+    let _: Result<(), _> = redis::cmd("XGROUP")
+        .arg(&["CREATE", STREAM, GROUP, "0", "MKSTREAM"])
+        .query(con);
+    let max_rays = crate::render::cost::max_rays(&scene.world);
+    let fields: [(&str, String); 13] = [
+        ("status", "queued".to_owned()),
+        ("key", key.to_owned()),
+        ("width", w.to_string()),
+        ("height", h.to_string()),
+        ("tile", q.tile.max(1).to_string()),
+        ("tiles", count.to_string()),
+        ("limits", limits_json),
+        ("owner", owner.to_owned()),
+        ("submitted_ms", now_ms().to_string()),
+        ("max_rays", max_rays.to_string()),
+        ("ttl_ms", expiry_ms(q.ttl).to_string()),
+        ("result_memory", q.result_memory.to_string()),
+        ("cached", "0".to_owned()),
+    ];
+    let script = redis::Script::new(scripts::SUBMIT);
+    let mut call = script.prepare_invoke();
+    call.key(ACTIVE)
+        .key(active_key(owner))
+        .key(job_key(id))
+        .key(scene_key(key))
+        .key(STREAM)
+        .key(counters_key())
+        .arg(q.capacity)
+        .arg(q.owner_capacity)
+        .arg(id)
+        .arg(count)
+        .arg(text);
+    for (k, v) in &fields {
+        call.arg(*k).arg(v);
+    }
+    match call.invoke::<i64>(con)? {
+        0 => Ok(()),
+        1 => Err(Refused::QueueFull),
+        _ => Err(Refused::OwnerBusy),
+    }
+}
+
+/// Validate and queue a scene (no bound on the queue: `raytree render --redis`). Returns
+/// the job id.
 pub fn submit(
     con: &mut redis::Connection,
     text: &str,
@@ -105,47 +234,28 @@ pub fn submit(
     let desc = Scene::parse(text)?;
     let key = desc.content_key().hex();
     let scene = Scene::from_desc(desc, limits)?;
-    let (w, h) = (scene.world.camera.width, scene.world.camera.height);
-    let rects = tiles(w, h, tile);
     let id = uuid::Uuid::new_v4().to_string();
-    let limits_json = serde_json::to_string(limits).unwrap_or_default();
-    // The group may exist already (BUSYGROUP): that is the normal case.
-    let _: Result<(), _> = redis::cmd("XGROUP")
-        .arg(&["CREATE", STREAM, GROUP, "0", "MKSTREAM"])
-        .query(con);
-    let mut pipe = redis::pipe();
-    pipe.atomic()
-        .set(scene_key(&key), text)
-        .ignore()
-        .hset_multiple(
-            job_key(&id),
-            &[
-                ("status", "queued".to_owned()),
-                ("key", key.clone()),
-                ("width", w.to_string()),
-                ("height", h.to_string()),
-                ("tile", tile.max(1).to_string()),
-                ("tiles", rects.len().to_string()),
-                ("limits", limits_json),
-            ],
-        )
-        .ignore()
-        .pexpire(scene_key(&key), ttl.as_millis() as i64)
-        .ignore()
-        .pexpire(job_key(&id), ttl.as_millis() as i64)
-        .ignore();
-    for i in 0..rects.len() {
-        pipe.cmd("XADD")
-            .arg(STREAM)
-            .arg("*")
-            .arg("job")
-            .arg(&id)
-            .arg("index")
-            .arg(i)
-            .ignore();
+    let q = Queueing {
+        tile,
+        ttl,
+        capacity: 0,
+        owner_capacity: 0,
+        result_memory: 0,
+    };
+    let job = NewJob {
+        id: &id,
+        scene: &scene,
+        text,
+        key: &key,
+        limits,
+        owner: "",
+    };
+    match enqueue(con, &job, &q) {
+        Ok(()) => Ok(id),
+        Err(Refused::Dist(e)) => Err(e),
+        // Not with bounds of 0, but said if it were.
+        Err(other) => Err(DistError::Refused(other.to_string())),
     }
-    pipe.query::<()>(con)?;
-    Ok(id)
 }
 
 fn field<T: std::str::FromStr>(
@@ -182,7 +292,11 @@ pub fn job(con: &mut redis::Connection, id: &str) -> Result<JobInfo, DistError> 
 
 /// Stop a job: workers skip its remaining tiles.
 pub fn cancel(con: &mut redis::Connection, id: &str) -> Result<(), DistError> {
-    let _: () = con.hset(job_key(id), "status", "cancelled")?;
+    let _: i64 = redis::Script::new(&scripts::cancel())
+        .key(job_key(id))
+        .arg(now_ms())
+        .arg(id)
+        .invoke(con)?;
     Ok(())
 }
 

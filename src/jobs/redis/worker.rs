@@ -1,7 +1,10 @@
 //! `raytree worker`: takes tiles from the stream with XREADGROUP, renders them on its rayon
 //! pool, stores their pixels and acknowledges them; claims tiles a dead worker left pending.
 
-use super::{DistError, GROUP, STREAM, done_key, job_key, scene_key, tile_key, tiles};
+use super::api::stat_fields;
+use super::{
+    DistError, GROUP, STREAM, done_key, job_key, now_ms, scene_key, scripts, tile_key, tiles,
+};
 use crate::film::to_srgb8;
 use crate::render::{RenderControl, render_region};
 use crate::scene::{Limits, Scene};
@@ -137,7 +140,7 @@ pub fn run(config: &WorkerConfig, stats: &WorkerStats, stop: &AtomicBool) -> Res
             .collect();
         for (p, r) in ready.iter().zip(rendered) {
             match r {
-                Ok(img) => match store(&mut con, config, p, &to_srgb8(&img.pixels))? {
+                Ok(img) => match store(&mut con, config, p, &to_srgb8(&img.pixels), &img.stats)? {
                     Outcome::Stored => {
                         stats.tiles_done.fetch_add(1, Ordering::Relaxed);
                     }
@@ -172,7 +175,6 @@ enum Outcome {
 struct Prepared {
     job: String,
     index: u32,
-    tiles: i64,
     scene: Arc<Scene>,
     rect: crate::render::Rect,
 }
@@ -180,7 +182,13 @@ struct Prepared {
 /// A job this worker cannot render (its scene gone, or no longer valid) fails, saying why,
 /// rather than have its tiles claimed for ever.
 fn fail(con: &mut redis::Connection, job: &str, why: &str) -> Result<(), DistError> {
-    let _: () = con.hset_multiple(job_key(job), &[("status", "failed"), ("error", why)])?;
+    let _: i64 = redis::Script::new(&scripts::fail())
+        .key(job_key(job))
+        .arg(now_ms())
+        .arg(job)
+        .arg(why)
+        .arg(crate::jobs::ErrorCode::RenderFailed.as_str())
+        .invoke(con)?;
     Ok(())
 }
 
@@ -203,7 +211,6 @@ fn prepare(
     let field = |name: &'static str| job.get(name).ok_or_else(|| malformed(name));
     let key = field("key")?.clone();
     let side: u32 = field("tile")?.parse().map_err(|_| malformed("tile"))?;
-    let tiles: i64 = field("tiles")?.parse().map_err(|_| malformed("tiles"))?;
     let scene = match scenes.get(&key) {
         Some(s) => s.clone(),
         None => {
@@ -222,12 +229,18 @@ fn prepare(
     let (w, h) = (scene.world.camera.width, scene.world.camera.height);
     let rect = tiles_of(w, h, side, e.index).ok_or_else(|| malformed("index"))?;
     if status == "queued" {
-        let _: () = con.hset(job_key(&e.job), "status", "running")?;
+        // Queued becomes running in one script, so a cancel that came in between is kept.
+        let now: String = redis::Script::new(scripts::START)
+            .key(job_key(&e.job))
+            .arg(now_ms())
+            .invoke(con)?;
+        if now != "running" {
+            return Ok(None);
+        }
     }
     Ok(Some(Prepared {
         job: e.job.clone(),
         index: e.index,
-        tiles,
         scene,
         rect,
     }))
@@ -242,43 +255,34 @@ fn store(
     config: &WorkerConfig,
     p: &Prepared,
     bytes: &[u8],
+    stats: &crate::render::Stats,
 ) -> Result<Outcome, DistError> {
-    // One transaction (MULTI/EXEC applies all or nothing), so that nothing can come between
-    // storing a tile and counting it: a worker killed there would leave a tile stored and
-    // never counted, and the frame unfinished. A tile is counted by adding its index to the
-    // job's set of done tiles, so a second copy (a reclaimed tile whose first worker had
-    // stored it) overwrites the same bytes and adds nothing.
-    let ttl = config.tile_ttl.as_millis() as u64;
-    let (added, done): (i64, i64) = redis::pipe()
-        .atomic()
-        .cmd("SET")
-        .arg(tile_key(&p.job, p.index))
+    // One script (Redis runs it whole), so that nothing can come between storing a tile and
+    // counting it: a worker killed there would leave a tile stored and never counted, and
+    // the frame unfinished. A tile is counted by adding its index to the job's set of done
+    // tiles, so a second copy (a reclaimed tile whose first worker had stored it) overwrites
+    // the same bytes and adds nothing, its ray counts included. The last tile ends the job.
+    let script = redis::Script::new(&scripts::store());
+    let mut call = script.prepare_invoke();
+    call.key(tile_key(&p.job, p.index))
+        .key(done_key(&p.job))
+        .key(job_key(&p.job))
         .arg(bytes)
-        .arg("PX")
-        .arg(ttl)
-        .ignore()
-        .sadd(done_key(&p.job), p.index)
-        .scard(done_key(&p.job))
-        .cmd("PEXPIRE")
-        .arg(done_key(&p.job))
-        .arg(ttl)
-        .ignore()
-        .query(con)?;
-    if added == 0 {
-        return Ok(Outcome::Duplicate);
+        .arg(config.tile_ttl.as_millis() as u64)
+        .arg(p.index)
+        .arg(now_ms())
+        .arg(&p.job);
+    for (name, n) in stat_fields(stats) {
+        if n > 0 {
+            call.arg(name).arg(n);
+        }
     }
-    if done >= p.tiles {
-        // The last tile marks the job done, unless a cancel came meanwhile (once a job).
-        let _: i64 = redis::cmd("EVAL")
-            .arg(
-                "if redis.call('HGET', KEYS[1], 'status') == 'running' then \
-                 return redis.call('HSET', KEYS[1], 'status', 'done') else return 0 end",
-            )
-            .arg(1)
-            .arg(job_key(&p.job))
-            .query(con)?;
-    }
-    Ok(Outcome::Stored)
+    let added: i64 = call.invoke(con)?;
+    Ok(if added == 0 {
+        Outcome::Duplicate
+    } else {
+        Outcome::Stored
+    })
 }
 
 /// Tiles taken at once: one per thread (and their rows shared out by rayon), so that a

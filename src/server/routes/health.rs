@@ -7,16 +7,11 @@ pub async fn health_get() -> impl IntoResponse {
 }
 
 /// Readiness: whether new jobs are taken (503 while the server drains on shutdown, or reads
-/// back its stored jobs at start).
+/// back its stored jobs at start, or cannot reach its Redis).
 pub async fn ready_get(
     axum::extract::State(state): axum::extract::State<crate::server::AppState>,
 ) -> Result<impl IntoResponse, crate::server::ApiError> {
-    if state.jobs.is_shutting_down() {
-        return Err(crate::jobs::JobError::ShuttingDown.into());
-    }
-    if state.jobs.is_recovering() {
-        return Err(crate::jobs::JobError::Recovering.into());
-    }
+    state.jobs.readiness().await?;
     Ok(axum::Json(serde_json::json!({"status": "ready"})))
 }
 

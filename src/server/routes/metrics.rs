@@ -5,8 +5,10 @@ use axum::response::IntoResponse;
 use std::fmt::Write;
 
 /// Prometheus text exposition format.
-pub async fn metrics_get(State(state): State<AppState>) -> impl IntoResponse {
-    let m = state.jobs.metrics();
+pub async fn metrics_get(
+    State(state): State<AppState>,
+) -> Result<impl IntoResponse, crate::server::ApiError> {
+    let m = state.jobs.metrics().await?;
     let mut s = String::new();
     let mut metric = |name: &str, kind: &str, help: &str, lines: &[(String, String)]| {
         let _ = writeln!(s, "# HELP {name} {help}\n# TYPE {name} {kind}");
@@ -180,5 +182,5 @@ pub async fn metrics_get(State(state): State<AppState>) -> impl IntoResponse {
             &[(String::new(), load(v).to_string())],
         );
     }
-    ([(header::CONTENT_TYPE, "text/plain; version=0.0.4")], s)
+    Ok(([(header::CONTENT_TYPE, "text/plain; version=0.0.4")], s))
 }

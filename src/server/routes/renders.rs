@@ -1,5 +1,5 @@
 use super::compiling;
-use crate::jobs::{ErrorCode, JobError, JobSnapshot, JobState, SHUTDOWN_CANCELLED};
+use crate::jobs::{ErrorCode, JobError, JobSnapshot, JobState, SHUTDOWN_CANCELLED, wait_terminal};
 use crate::render::{TreeTooLarge, trace_pixel_limited};
 use crate::scene::Scene;
 use crate::server::error::ApiError;
@@ -29,9 +29,9 @@ fn parse_id(id: &str) -> Result<Uuid, ApiError> {
 }
 
 /// The job `id`, if it is the tenant's (another key's job is unknown to this one: 404).
-fn owned(state: &AppState, tenant: &Tenant, id: &str) -> Result<Uuid, ApiError> {
+async fn owned(state: &AppState, tenant: &Tenant, id: &str) -> Result<Uuid, ApiError> {
     let id = parse_id(id)?;
-    state.jobs.check_owner(id, &tenant.0)?;
+    state.jobs.check_owner(id, &tenant.0).await?;
     Ok(id)
 }
 
@@ -56,7 +56,7 @@ pub async fn renders_create(
     // On by default: the same scene (by its content key) is answered from a stored result.
     let use_cache = !q.contains_key("cache") || flag(&q, "cache")?;
     let limits = state.limits.clone();
-    let keep = state.jobs.is_persistent();
+    let keep = state.jobs.wants_text();
     let (desc, key, text) = compiling(&state, move || {
         // The text goes before the compile (unless kept for the store): a large mesh body
         // then never sits beside its compiled world.
@@ -80,22 +80,18 @@ pub async fn renders_create(
         }
         None => {
             let scene = compiling(&state, move || Scene::from_desc(desc, &limits)).await??;
-            let snap = state.jobs.submit(scene, text, Some(key), tenant.0).await?;
+            let snap = state.jobs.submit(scene, text, key, tenant.0).await?;
             tracing::info!(job = %snap.id, width = snap.width, height = snap.height, "job queued");
             snap
         }
     };
     if wait {
-        let mut rx = state.jobs.subscribe(snap.id)?;
         let limit = Duration::from_secs_f64(state.config.wait_secs.max(0.0));
-        if tokio::time::timeout(limit, rx.wait_for(|s| s.is_terminal()))
-            .await
-            .is_ok()
-        {
-            let done = state.jobs.status(snap.id)?;
+        let done = wait_terminal(state.jobs.as_ref(), snap.id, limit).await?;
+        if done.status.is_terminal() {
             return match done.status {
                 JobState::Done => {
-                    let png = state.jobs.image(snap.id)?;
+                    let png = state.jobs.image(snap.id).await?;
                     Ok(png_response(&png, snap.id))
                 }
                 JobState::Failed => Err(ApiError::JobFailed {
@@ -112,7 +108,7 @@ pub async fn renders_create(
             };
         }
     }
-    let snap = state.jobs.status(snap.id)?;
+    let snap = state.jobs.status(snap.id).await?;
     let mut resp = (StatusCode::ACCEPTED, axum::Json(job_json(&snap))).into_response();
     if let Ok(loc) = HeaderValue::from_str(&format!("/v1/renders/{}", snap.id)) {
         resp.headers_mut().insert(header::LOCATION, loc);
@@ -133,8 +129,8 @@ pub async fn renders_get(
     Extension(tenant): Extension<Tenant>,
     Path(id): Path<String>,
 ) -> Result<impl IntoResponse, ApiError> {
-    let id = owned(&state, &tenant, &id)?;
-    let snap = state.jobs.status(id)?;
+    let id = owned(&state, &tenant, &id).await?;
+    let snap = state.jobs.status(id).await?;
     Ok(axum::Json(job_json(&snap)))
 }
 
@@ -143,8 +139,8 @@ pub async fn renders_image(
     Extension(tenant): Extension<Tenant>,
     Path(id): Path<String>,
 ) -> Result<Response, ApiError> {
-    let id = owned(&state, &tenant, &id)?;
-    let png = state.jobs.image(id)?;
+    let id = owned(&state, &tenant, &id).await?;
+    let png = state.jobs.image(id).await?;
     Ok(png_response(&png, id))
 }
 
@@ -156,17 +152,22 @@ pub async fn renders_delete(
     Extension(tenant): Extension<Tenant>,
     Path(id): Path<String>,
 ) -> Result<Response, ApiError> {
-    let id = owned(&state, &tenant, &id)?;
-    let deleted = state.jobs.delete(id)?;
-    state.jobs.flush().await?;
-    let Some((mut snap, mut rx)) = deleted else {
+    let id = owned(&state, &tenant, &id).await?;
+    let Some((mut snap, mut watch)) = state.jobs.delete(id).await? else {
         return Ok(StatusCode::NO_CONTENT.into_response());
     };
     if snap.status == JobState::Running {
-        // A running render stops within a sample's time: answer with the job after it, as
-        // documented, unless it takes longer than CANCEL_WAIT.
-        let _ = tokio::time::timeout(CANCEL_WAIT, rx.wait_for(|s| s.is_terminal())).await;
-        snap = state.jobs.follow(id).unwrap_or(snap);
+        // A running render stops within a sample's time (a tile's on workers): answer with
+        // the job after it, as documented, unless it takes longer than CANCEL_WAIT.
+        let until = tokio::time::Instant::now() + CANCEL_WAIT;
+        while let Ok(now) = state.jobs.follow(id).await {
+            snap = now;
+            let left = until.saturating_duration_since(tokio::time::Instant::now());
+            if snap.status.is_terminal() || left.is_zero() {
+                break;
+            }
+            watch.changed(left).await;
+        }
     }
     Ok((StatusCode::OK, axum::Json(job_json(&snap))).into_response())
 }
@@ -222,7 +223,7 @@ pub async fn renders_trace(
     Path(id): Path<String>,
     Query(q): Query<HashMap<String, String>>,
 ) -> Result<Response, ApiError> {
-    let scene = state.jobs.scene(owned(&state, &tenant, &id)?)?;
+    let scene = state.jobs.scene(owned(&state, &tenant, &id).await?).await?;
     let cam = &scene.world.camera;
     let x = coord(&q, "x", cam.width)?;
     let y = coord(&q, "y", cam.height)?;
@@ -236,12 +237,12 @@ pub async fn renders_events(
     Extension(tenant): Extension<Tenant>,
     Path(id): Path<String>,
 ) -> Result<impl IntoResponse, ApiError> {
-    let id = owned(&state, &tenant, &id)?;
-    let mut rx = state.jobs.subscribe(id)?;
+    let id = owned(&state, &tenant, &id).await?;
+    let mut watch = state.jobs.watch(id).await?;
     let jobs = state.jobs.clone();
     let stream = async_stream(move |tx| async move {
         let mut last: Option<(JobState, u64)> = None;
-        while let Ok(snap) = jobs.follow(id) {
+        while let Ok(snap) = jobs.follow(id).await {
             let key = (snap.status, (snap.progress * 1000.0) as u64);
             if snap.status.is_terminal() {
                 let _ = tx
@@ -261,7 +262,7 @@ pub async fn renders_events(
                     break;
                 }
             }
-            let _ = tokio::time::timeout(Duration::from_millis(100), rx.changed()).await;
+            watch.changed(Duration::from_millis(100)).await;
         }
     });
     Ok(Sse::new(stream).keep_alive(KeepAlive::default()))
