@@ -35,6 +35,19 @@ hyperfine -N -w 2 -r "$RUNS" \
 cmp "$OUT/local.png" "$OUT/redis.png" && echo "the PNGs are identical"
 echo "== Redis operations over those frames"
 redis-cli -p "$PORT" info commandstats | grep '^cmdstat_' | sed 's/,rejected_calls.*//'
+redis-cli -p "$PORT" config resetstat >/dev/null
+
+echo "== over HTTP: an embedded server against an API node on Redis with that worker"
+free_port() { python3 -c 'import socket; s=socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])'; }
+EMB=$(free_port); NODE=$(free_port)
+"$BIN" serve --addr "127.0.0.1:$EMB" >/dev/null 2>&1 & WORKERS+=($!)
+"$BIN" serve --addr "127.0.0.1:$NODE" --redis "$URL" >/dev/null 2>&1 & WORKERS+=($!)
+sleep 1
+post() { echo "curl -sf -o $OUT/http-$1.png -H content-type:application/json --data-binary @$SCENE http://127.0.0.1:$2/v1/renders?wait=true&cache=false"; }
+hyperfine -N -w 2 -r "$RUNS" "$(post embedded "$EMB")" "$(post redis "$NODE")"
+cmp "$OUT/http-embedded.png" "$OUT/http-redis.png" && echo "the PNGs are identical"
+echo "== Redis operations over those frames"
+redis-cli -p "$PORT" info commandstats | grep '^cmdstat_' | sed 's/,rejected_calls.*//'
 stop_workers
 
 echo "== one single-threaded worker, then two"

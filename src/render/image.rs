@@ -167,6 +167,17 @@ pub fn render_region(
     rect: Rect,
     control: RenderControl<'_>,
 ) -> Result<Rendered, Stopped> {
+    render_region_within(world, rect, control, world.settings.max_rays)
+}
+
+/// `render_region` with at most `max_rays` rays (what is left of a job's budget when its
+/// tiles render apart).
+pub fn render_region_within(
+    world: &World,
+    rect: Rect,
+    control: RenderControl<'_>,
+    max_rays: u64,
+) -> Result<Rendered, Stopped> {
     let (w, h) = (world.camera.width, world.camera.height);
     let rect = Rect {
         x0: rect.x0.min(w),
@@ -184,7 +195,7 @@ pub fn render_region(
             stats: Stats::default(),
         });
     }
-    let budget = Budget::new(world.settings.max_rays);
+    let budget = Budget::new(max_rays);
     let done = AtomicUsize::new(0);
     let rows = Rows {
         done: &done,

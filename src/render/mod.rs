@@ -12,7 +12,7 @@ pub mod world;
 
 pub use image::{
     PixelTree, Rect, RenderControl, Rendered, SampleTree, Stopped, TreeTooLarge, pixel_color,
-    render, render_region, render_with, trace_pixel, trace_pixel_limited,
+    render, render_region, render_region_within, render_with, trace_pixel, trace_pixel_limited,
 };
 pub use record::{NoRecord, Node, RayTree, Recorder};
 pub use stats::Stats;

@@ -188,6 +188,7 @@ impl ServerConfig {
                     0
                 },
                 result_memory: self.result_memory_mb.saturating_mul(1 << 20),
+                max_render: Some(secs(self.max_render_secs)),
             },
             limits: self.limits(),
         })

@@ -341,3 +341,70 @@ fn the_queue_bound_holds_across_nodes_and_old_results_are_evicted_past_the_memor
     assert_eq!(b.image(&first).0, 410, "the oldest result is evicted");
     assert_eq!(a.image(&fourth).0, 200, "the newest is kept");
 }
+
+#[test]
+fn a_job_over_its_ray_budget_or_wall_time_fails_on_the_workers_with_its_code() {
+    let Some(redis) = start_redis() else { return };
+    let api = node(&redis.url, &["--max-render-secs", "0.3"]);
+    let _w = worker(&redis.url, "w");
+    // The budget is the job's, shared by its tiles: it ends within a few tiles of it.
+    let mut s: Value = serde_json::from_str(&scene_text(320, 240)).unwrap();
+    s["render"]["max_rays"] = 20_000.into();
+    let (_, job) = api.submit(&s.to_string(), "");
+    let id = id_of(&job);
+    let failed = api.wait(&id, Duration::from_secs(60), |j| j["status"] == "failed");
+    assert_eq!(failed["error_code"], "budget_exceeded", "{failed}");
+    assert!(failed["progress"].as_f64().unwrap() < 0.5, "{failed}");
+    // Wall time runs from the first tile on any worker; 1 thread takes seconds here.
+    let mut s: Value = serde_json::from_str(&scene_text(640, 480)).unwrap();
+    s["render"]["adaptive"] = serde_json::json!({"threshold": 0.0001, "max_samples": 64});
+    let (_, job) = api.submit(&s.to_string(), "");
+    let id = id_of(&job);
+    let failed = api.wait(&id, Duration::from_secs(60), |j| j["status"] == "failed");
+    assert_eq!(failed["error_code"], "wall_time_exceeded", "{failed}");
+    assert!(
+        failed["error"].as_str().unwrap().contains("0.3 s"),
+        "{failed}"
+    );
+}
+
+#[test]
+fn with_aof_every_job_a_node_accepted_survives_a_redis_crash() {
+    if !redis_found() {
+        return;
+    }
+    let dir = std::env::temp_dir().join(format!("raytree-aof-node-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    let port = free_port();
+    let aof = [
+        "--appendonly",
+        "yes",
+        "--appendfsync",
+        "always",
+        "--dir",
+        dir.to_str().unwrap(),
+    ];
+    let mut redis = start_redis_with(port, &aof).unwrap();
+    let api = node(&redis.url, &[]);
+    // Accepted (202) while no worker runs, then Redis dies at once, SIGKILL.
+    let texts = [scene_text(64, 48), scene_text(72, 54)];
+    let ids: Vec<String> = texts
+        .iter()
+        .map(|t| {
+            let (status, job) = api.submit(t, "");
+            assert_eq!(status, 202, "{job}");
+            id_of(&job)
+        })
+        .collect();
+    redis.child.kill().unwrap();
+    let _ = redis.child.wait();
+    let redis = start_redis_with(port, &aof).unwrap();
+    let _w = worker(&redis.url, "w");
+    for (id, text) in ids.iter().zip(&texts) {
+        api.wait(id, Duration::from_secs(60), |j| j["status"] == "done");
+        assert!(api.image(id).1 == embedded_png(text), "job {id}'s PNG");
+    }
+    drop(redis);
+    let _ = std::fs::remove_dir_all(&dir);
+}

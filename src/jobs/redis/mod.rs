@@ -5,15 +5,25 @@
 //!   every job of that scene;
 //! - `raytree:job:{id}`: a hash: `status` (queued, running, done, failed, cancelled), `key`,
 //!   `width`, `height`, `tile` (side), `tiles` (count), `limits` (the JSON of the `Limits`
-//!   the scene was validated with), `error`;
+//!   the scene was validated with), `owner`, `submitted_ms`/`started_ms`/`finished_ms`,
+//!   `max_rays` (the cost bound), `ttl_ms`, `result_memory` and `max_render_ms` (the bounds of
+//!   the node that took it), `cached` and `source` (a cache hit: the job whose tiles it
+//!   shows), `error` and `error_code`, `deleted`, `evicted`, and the ray counters `s:*`
+//!   (each tile's added once);
 //! - `raytree:job:{id}:done`: the set of the indices of the tiles stored so far;
 //! - `raytree:tile:{id}:{index}`: one tile's pixels as 8-bit sRGB, rows top first: exactly
 //!   the bytes the whole render's PNG holds for them (`render_region`, `film::to_srgb8`);
-//! - the stream `raytree:tiles`, group `workers`: one entry per tile, `job` and `index`.
+//! - the stream `raytree:tiles`, group `workers`: one entry per tile, `job` and `index`;
+//! - `raytree:active` and `raytree:active:{owner}`: the jobs queued or running (the queue's
+//!   bounds, across every API node); `raytree:cache:{key}`: the done job of a scene;
+//!   `raytree:results` (finish times) and `raytree:result_sizes`: finished results, for the
+//!   memory bound; `raytree:counters`: the totals `/metrics` shows.
 //!
-//! A tile is stored and its index added to the done set in one MULTI/EXEC, so a tile rendered
-//! twice (its first worker died after storing it, or was only slow) is harmless, and no crash
-//! can leave a tile stored but not counted. A worker that dies holding a
+//! Every change of a job's state is a script (`scripts`), which Redis runs whole: the
+//! queue's bounds and the queueing they allow, a tile's count and the job's end, a cancel.
+//! A tile's pixels are stored first and then counted, so a worker killed in between leaves the
+//! tile pending, to be claimed and rendered again; a tile counted twice (its first worker
+//! died after counting it, or was only slow) adds nothing. A worker that dies holding a
 //! tile leaves it pending; another claims it with XAUTOCLAIM once it has been idle long
 //! enough. Cancelling sets the job's status; workers read it before each tile.
 
@@ -111,6 +121,8 @@ pub struct Queueing {
     pub owner_capacity: usize,
     /// Bytes of finished results kept; past it the oldest are evicted (0: no bound).
     pub result_memory: usize,
+    /// A job rendering longer than this (from its first tile) fails (None: no bound).
+    pub max_render: Option<std::time::Duration>,
 }
 
 /// Why a job was not queued.
@@ -184,7 +196,7 @@ pub fn enqueue(con: &mut redis::Connection, job: &NewJob, q: &Queueing) -> Resul
         .arg(&["CREATE", STREAM, GROUP, "0", "MKSTREAM"])
         .query(con);
     let max_rays = crate::render::cost::max_rays(&scene.world);
-    let fields: [(&str, String); 13] = [
+    let fields: [(&str, String); 14] = [
         ("status", "queued".to_owned()),
         ("key", key.to_owned()),
         ("width", w.to_string()),
@@ -198,6 +210,10 @@ pub fn enqueue(con: &mut redis::Connection, job: &NewJob, q: &Queueing) -> Resul
         ("ttl_ms", expiry_ms(q.ttl).to_string()),
         ("result_memory", q.result_memory.to_string()),
         ("cached", "0".to_owned()),
+        (
+            "max_render_ms",
+            q.max_render.map_or(0, expiry_ms).to_string(),
+        ),
     ];
     let script = redis::Script::new(scripts::SUBMIT);
     let mut call = script.prepare_invoke();
@@ -241,6 +257,7 @@ pub fn submit(
         capacity: 0,
         owner_capacity: 0,
         result_memory: 0,
+        max_render: None,
     };
     let job = NewJob {
         id: &id,

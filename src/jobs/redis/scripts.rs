@@ -49,22 +49,33 @@ local function finish(job, id, now, state, counter)
 end
 "#;
 
-/// A tile's pixels: stored, counted once (a tile done twice adds nothing), and with the last
-/// one the job is done, its result cached and older results evicted past the memory bound.
-/// KEYS: tile, done set, job hash. ARGV: pixels, tile TTL (ms), index, now (ms), job id,
-/// then stat/value pairs. Returns 1 (stored), 0 (a duplicate).
+/// A tile whose pixels were just stored (by a SET sent before this script on the same
+/// connection: the pixels are not copied through Lua, which costs more than the rest of the
+/// tile's Redis work): counted once (a tile done twice adds nothing), and with the last one
+/// the job is done, its result cached and older results evicted past the memory bound.
+/// KEYS: tile, done set, job hash. ARGV: tile TTL (ms), index, now (ms), job id, then
+/// stat/value pairs. Returns 1 (counted), 0 (a duplicate), -1 (the pixels are not there: the
+/// SET failed, and the tile is left to be rendered again).
 pub fn store() -> String {
     END.to_owned()
         + r#"
-local added = redis.call('SADD', KEYS[2], ARGV[3])
-redis.call('SET', KEYS[1], ARGV[1], 'PX', ARGV[2])
-redis.call('PEXPIRE', KEYS[2], ARGV[2])
-if added == 0 then return 0 end
-for i = 6, #ARGV, 2 do redis.call('HINCRBY', KEYS[3], ARGV[i], ARGV[i + 1]) end
+if redis.call('EXISTS', KEYS[1]) == 0 then return -1 end
+local added = redis.call('SADD', KEYS[2], ARGV[2])
+redis.call('PEXPIRE', KEYS[2], ARGV[1])
+if added == 0 then
+  -- A duplicate may still be the one to end the job: its first worker died between
+  -- counting the tile and ending the job.
+  if redis.call('SCARD', KEYS[2]) < tonumber(redis.call('HGET', KEYS[3], 'tiles') or '0') then
+    return 0
+  end
+end
+for i = 5, #ARGV, 2 do
+  if added == 1 then redis.call('HINCRBY', KEYS[3], ARGV[i], ARGV[i + 1]) end
+end
 local n = redis.call('SCARD', KEYS[2])
 local tiles = tonumber(redis.call('HGET', KEYS[3], 'tiles') or '0')
-if n < tiles or redis.call('HGET', KEYS[3], 'status') ~= 'running' then return 1 end
-local id, now = ARGV[5], tonumber(ARGV[4])
+if n < tiles or redis.call('HGET', KEYS[3], 'status') ~= 'running' then return added end
+local id, now = ARGV[4], tonumber(ARGV[3])
 local ttl = finish(KEYS[3], id, now, 'done', 'completed')
 for i = 0, tiles - 1 do redis.call('PEXPIRE', 'raytree:tile:' .. id .. ':' .. i, ttl) end
 redis.call('PEXPIRE', KEYS[2], ttl)
@@ -101,7 +112,7 @@ while true do
     redis.call('HINCRBY', 'raytree:counters', 'evicted', 1)
   end
 end
-return 1
+return added
 "#
 }
 

@@ -6,7 +6,8 @@ use super::{
     DistError, GROUP, STREAM, done_key, job_key, now_ms, scene_key, scripts, tile_key, tiles,
 };
 use crate::film::to_srgb8;
-use crate::render::{RenderControl, render_region};
+use crate::jobs::{ErrorCode, WALL_TIME_EXCEEDED};
+use crate::render::{RenderControl, Stopped, render_region_within};
 use crate::scene::{Limits, Scene};
 use rayon::prelude::*;
 use redis::{Commands, Value};
@@ -118,12 +119,21 @@ pub fn run(config: &WorkerConfig, stats: &WorkerStats, stop: &AtomicBool) -> Res
         let mut ready = Vec::new();
         for e in &batch {
             match prepare(&mut con, config, &mut scenes, e) {
-                Ok(Some(p)) => ready.push(p),
-                Ok(None) => {
+                Ok(Ready::Tile(p)) => ready.push(p),
+                Ok(Ready::Skip) => {
                     stats.tiles_skipped.fetch_add(1, Ordering::Relaxed);
                 }
+                Ok(Ready::Stop(why, code)) => {
+                    stats.tiles_skipped.fetch_add(1, Ordering::Relaxed);
+                    fail(&mut con, &e.job, &why, code)?
+                }
                 Err(DistError::Redis(err)) => return Err(DistError::Redis(err)),
-                Err(other) => fail(&mut con, &e.job, &other.to_string())?,
+                Err(other) => fail(
+                    &mut con,
+                    &e.job,
+                    &other.to_string(),
+                    ErrorCode::RenderFailed,
+                )?,
             }
         }
         // A panic in a render fails its job (as in the embedded mode) instead of the worker,
@@ -132,10 +142,23 @@ pub fn run(config: &WorkerConfig, stats: &WorkerStats, stop: &AtomicBool) -> Res
             .par_iter()
             .map(|p| {
                 std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
-                    render_region(&p.scene.world, p.rect, RenderControl::default())
-                        .map_err(|e| e.to_string())
+                    render_region_within(
+                        &p.scene.world,
+                        p.rect,
+                        RenderControl::default(),
+                        p.rays_left,
+                    )
+                    .map_err(|e| {
+                        let code = match e {
+                            Stopped::BudgetExceeded { .. } => ErrorCode::BudgetExceeded,
+                            _ => ErrorCode::RenderFailed,
+                        };
+                        (e.to_string(), code)
+                    })
                 }))
-                .unwrap_or_else(|_| Err("the render panicked".to_owned()))
+                .unwrap_or_else(|_| {
+                    Err(("the render panicked".to_owned(), ErrorCode::RenderFailed))
+                })
             })
             .collect();
         for (p, r) in ready.iter().zip(rendered) {
@@ -148,7 +171,7 @@ pub fn run(config: &WorkerConfig, stats: &WorkerStats, stop: &AtomicBool) -> Res
                         stats.tiles_duplicate.fetch_add(1, Ordering::Relaxed);
                     }
                 },
-                Err(why) => fail(&mut con, &p.job, &why)?,
+                Err((why, code)) => fail(&mut con, &p.job, &why, code)?,
             }
         }
         stats
@@ -177,32 +200,57 @@ struct Prepared {
     index: u32,
     scene: Arc<Scene>,
     rect: crate::render::Rect,
+    /// What is left of the job's ray budget (u64::MAX: none).
+    rays_left: u64,
 }
 
 /// A job this worker cannot render (its scene gone, or no longer valid) fails, saying why,
 /// rather than have its tiles claimed for ever.
-fn fail(con: &mut redis::Connection, job: &str, why: &str) -> Result<(), DistError> {
+fn fail(
+    con: &mut redis::Connection,
+    job: &str,
+    why: &str,
+    code: ErrorCode,
+) -> Result<(), DistError> {
     let _: i64 = redis::Script::new(&scripts::fail())
         .key(job_key(job))
         .arg(now_ms())
         .arg(job)
         .arg(why)
-        .arg(crate::jobs::ErrorCode::RenderFailed.as_str())
+        .arg(code.as_str())
         .invoke(con)?;
     Ok(())
 }
 
-/// None for a tile of a job that is no longer to be rendered (cancelled, failed, deleted).
+/// What to do with a tile.
+enum Ready {
+    Tile(Prepared),
+    /// Its job is no longer to be rendered (cancelled, failed, deleted).
+    Skip,
+    /// Its job is over its wall time or ray budget: it fails, saying so.
+    Stop(String, ErrorCode),
+}
+
 fn prepare(
     con: &mut redis::Connection,
     config: &WorkerConfig,
     scenes: &mut HashMap<String, Arc<Scene>>,
     e: &Entry,
-) -> Result<Option<Prepared>, DistError> {
+) -> Result<Ready, DistError> {
     let job: HashMap<String, String> = con.hgetall(job_key(&e.job))?;
     let status = job.get("status").map(String::as_str).unwrap_or("");
     if !matches!(status, "queued" | "running") {
-        return Ok(None);
+        return Ok(Ready::Skip);
+    }
+    let number = |name: &str| job.get(name).and_then(|v| v.parse::<u64>().ok());
+    // The job's wall time runs from its first tile, on whichever worker: checked before each
+    // tile, so a job stops within a tile's time of its limit.
+    if let (Some(limit), Some(started)) = (number("max_render_ms"), number("started_ms"))
+        && limit > 0
+        && now_ms().saturating_sub(started) > limit
+    {
+        let why = format!("{WALL_TIME_EXCEEDED} of {} s", limit as f64 / 1e3);
+        return Ok(Ready::Stop(why, ErrorCode::WallTimeExceeded));
     }
     let malformed = |field: &'static str| DistError::Malformed {
         id: e.job.clone(),
@@ -235,14 +283,30 @@ fn prepare(
             .arg(now_ms())
             .invoke(con)?;
         if now != "running" {
-            return Ok(None);
+            return Ok(Ready::Skip);
         }
     }
-    Ok(Some(Prepared {
+    // The job's ray budget is shared by its tiles: each may spend what the stored ones
+    // left, so a job stops past its budget by at most the tiles rendering at that moment.
+    let budget = scene.world.settings.max_rays;
+    let spent: u64 = ["primary", "shadow", "reflection", "refraction"]
+        .iter()
+        .filter_map(|k| number(&format!("s:rays.{k}")))
+        .sum();
+    if budget != u64::MAX && spent >= budget {
+        let why = Stopped::BudgetExceeded { limit: budget }.to_string();
+        return Ok(Ready::Stop(why, ErrorCode::BudgetExceeded));
+    }
+    Ok(Ready::Tile(Prepared {
         job: e.job.clone(),
         index: e.index,
         scene,
         rect,
+        rays_left: if budget == u64::MAX {
+            u64::MAX
+        } else {
+            budget - spent
+        },
     }))
 }
 
@@ -257,31 +321,53 @@ fn store(
     bytes: &[u8],
     stats: &crate::render::Stats,
 ) -> Result<Outcome, DistError> {
-    // One script (Redis runs it whole), so that nothing can come between storing a tile and
-    // counting it: a worker killed there would leave a tile stored and never counted, and
-    // the frame unfinished. A tile is counted by adding its index to the job's set of done
-    // tiles, so a second copy (a reclaimed tile whose first worker had stored it) overwrites
-    // the same bytes and adds nothing, its ray counts included. The last tile ends the job.
+    // The pixels first, then a script that counts the tile (Redis runs it whole): a worker
+    // killed between the two leaves the tile stored but uncounted and pending, so it is
+    // claimed and rendered again, the same bytes. A tile is counted by adding its index to
+    // the job's set of done tiles, so a second copy (a reclaimed tile whose first worker had
+    // counted it) adds nothing, its ray counts included. The last tile ends the job. Both go
+    // in one round trip (EVALSHA; the script is loaded again after a Redis restart).
     let script = redis::Script::new(&scripts::store());
-    let mut call = script.prepare_invoke();
-    call.key(tile_key(&p.job, p.index))
-        .key(done_key(&p.job))
-        .key(job_key(&p.job))
-        .arg(bytes)
-        .arg(config.tile_ttl.as_millis() as u64)
-        .arg(p.index)
-        .arg(now_ms())
-        .arg(&p.job);
-    for (name, n) in stat_fields(stats) {
-        if n > 0 {
-            call.arg(name).arg(n);
+    let ttl = config.tile_ttl.as_millis() as u64;
+    for attempt in 0..2 {
+        let mut pipe = redis::pipe();
+        pipe.cmd("SET")
+            .arg(tile_key(&p.job, p.index))
+            .arg(bytes)
+            .arg("PX")
+            .arg(ttl)
+            .ignore();
+        let eval = pipe.cmd("EVALSHA").arg(script.get_hash()).arg(3);
+        eval.arg(tile_key(&p.job, p.index))
+            .arg(done_key(&p.job))
+            .arg(job_key(&p.job))
+            .arg(ttl)
+            .arg(p.index)
+            .arg(now_ms())
+            .arg(&p.job);
+        for (name, n) in stat_fields(stats) {
+            if n > 0 {
+                eval.arg(name).arg(n);
+            }
+        }
+        match pipe.query::<(i64,)>(con) {
+            Ok((1,)) => return Ok(Outcome::Stored),
+            Ok((0,)) => return Ok(Outcome::Duplicate),
+            Ok(_) => {
+                return Err(DistError::Malformed {
+                    id: p.job.clone(),
+                    field: "tile",
+                });
+            }
+            Err(e) if e.kind() == redis::ErrorKind::NoScriptError && attempt == 0 => {
+                script.prepare_invoke().load(con)?;
+            }
+            Err(e) => return Err(e.into()),
         }
     }
-    let added: i64 = call.invoke(con)?;
-    Ok(if added == 0 {
-        Outcome::Duplicate
-    } else {
-        Outcome::Stored
+    Err(DistError::Malformed {
+        id: p.job.clone(),
+        field: "tile",
     })
 }
 
