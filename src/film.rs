@@ -87,6 +87,19 @@ pub fn encode_srgb8_png(rgb: &[u8], width: u32, height: u32) -> Result<Vec<u8>, 
     Ok(out)
 }
 
+/// Adaptive sampling's pixel classes (`render::PixelClass`, 0..=3) as a grey PNG, each
+/// class × 85 so the file is also a readable picture: black uniform, then darker to lighter
+/// grey for smooth, checked, refined.
+pub fn encode_classes_png(classes: &[u8], width: u32, height: u32) -> Result<Vec<u8>, EncodeError> {
+    use image::ImageEncoder;
+    let grey: Vec<u8> = classes.iter().map(|&c| c.min(3) * 85).collect();
+    let mut out = Vec::new();
+    image::codecs::png::PngEncoder::new(Cursor::new(&mut out))
+        .write_image(&grey, width, height, image::ExtendedColorType::L8)
+        .map_err(|e| EncodeError(e.to_string()))?;
+    Ok(out)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -81,6 +81,9 @@ pub trait JobBackend: Send + Sync + 'static {
 
     fn image(&self, id: Uuid) -> BoxFuture<'_, Result<Arc<Vec<u8>>, JobError>>;
 
+    /// Adaptive sampling's class of each pixel of a done job, as a grey PNG.
+    fn pixel_classes(&self, id: Uuid) -> BoxFuture<'_, Result<Arc<Vec<u8>>, JobError>>;
+
     /// The job's compiled scene (for its ray trees).
     fn scene(&self, id: Uuid) -> BoxFuture<'_, Result<Arc<Scene>, JobError>>;
 
@@ -163,6 +166,10 @@ impl JobBackend for JobManager {
 
     fn image(&self, id: Uuid) -> BoxFuture<'_, Result<Arc<Vec<u8>>, JobError>> {
         Box::pin(async move { JobManager::image(self, id) })
+    }
+
+    fn pixel_classes(&self, id: Uuid) -> BoxFuture<'_, Result<Arc<Vec<u8>>, JobError>> {
+        Box::pin(async move { JobManager::pixel_classes(self, id) })
     }
 
     fn scene(&self, id: Uuid) -> BoxFuture<'_, Result<Arc<Scene>, JobError>> {

@@ -1,6 +1,6 @@
 use super::state::{ErrorCode, JobSnapshot, JobState, Timings};
 use super::store::{JobRecord, Store, Stored, Written, unix_ms};
-use crate::film::{BitDepth, encode_png};
+use crate::film::{BitDepth, encode_classes_png, encode_png};
 use crate::render::{RenderControl, Rendered, Stats, Stopped, World, render};
 use crate::scene::{ContentKey, Scene};
 use std::collections::{HashMap, HashSet, VecDeque};
@@ -83,6 +83,11 @@ pub enum JobError {
     Recovering,
     #[error("the job could not be stored: {0}")]
     Storage(String),
+    #[error(
+        "job {0} has no pixel classes: it was not rendered adaptively, or was rendered by \
+         another process (a restarted server, Redis workers)"
+    )]
+    NoPixelClasses(Uuid),
     /// The shared job store (Redis) cannot be reached: retry when it is back.
     #[error("the job store is unreachable ({0}); retry in a moment")]
     Unavailable(String),
@@ -134,6 +139,9 @@ struct Job {
     finished: Option<Instant>,
     control: Arc<Control>,
     png: Option<Arc<Vec<u8>>>,
+    /// Adaptive sampling's class of each pixel as a grey PNG (`render::PixelClass` × 85);
+    /// None for uniform sampling, and for jobs read back from the store.
+    classes: Option<Arc<Vec<u8>>>,
     stats: Stats,
     error: Option<String>,
     error_code: Option<ErrorCode>,
@@ -315,7 +323,7 @@ impl JobManager {
                     .filter(|_| j.state == JobState::Done && !j.deleted)?;
                 Some((
                     j.scene.clone()?,
-                    png,
+                    (png, j.classes.clone()),
                     j.stats,
                     j.width,
                     j.height,
@@ -324,7 +332,8 @@ impl JobManager {
                     j.bytes,
                 ))
             });
-        let Some((scene, png, stats, width, height, max_rays, lane, bytes)) = source else {
+        let Some((scene, (png, classes), stats, width, height, max_rays, lane, bytes)) = source
+        else {
             g.totals.cache_misses += 1;
             return Ok(None);
         };
@@ -350,6 +359,7 @@ impl JobManager {
                     progress: AtomicU64::new(1f64.to_bits()),
                 }),
                 png: Some(png),
+                classes,
                 stats,
                 error: None,
                 error_code: None,
@@ -470,6 +480,7 @@ impl JobManager {
                     progress: AtomicU64::new(0f64.to_bits()),
                 }),
                 png: None,
+                classes: None,
                 stats: Stats::default(),
                 error: None,
                 error_code: None,
@@ -532,6 +543,19 @@ impl JobManager {
             id,
             state: j.state.as_str(),
         })
+    }
+
+    /// Adaptive sampling's class of each pixel, as a grey PNG (see `Job::classes`).
+    pub fn pixel_classes(&self, id: Uuid) -> Result<Arc<Vec<u8>>, JobError> {
+        let g = self.lock();
+        let j = visible(&g, id)?;
+        if j.state != JobState::Done {
+            return Err(JobError::NotFinished {
+                id,
+                state: j.state.as_str(),
+            });
+        }
+        j.classes.clone().ok_or(JobError::NoPixelClasses(id))
     }
 
     pub fn image(&self, id: Uuid) -> Result<Arc<Vec<u8>>, JobError> {
@@ -676,6 +700,7 @@ impl JobManager {
                         progress: AtomicU64::new(0f64.to_bits()),
                     }),
                     png: png.map(Arc::new),
+                    classes: None,
                     stats: if state == JobState::Done {
                         record.stats
                     } else {
@@ -868,7 +893,14 @@ impl JobManager {
                 let img = renderer(&scene.world, control)?;
                 let png = encode_png(&img.pixels, img.width, img.height, BitDepth::Eight)
                     .map_err(|e| RunError::Failed(e.to_string()))?;
-                Ok::<_, RunError>((png, img.stats))
+                let classes = match img.classes.is_empty() {
+                    true => None,
+                    false => Some(
+                        encode_classes_png(&img.classes, img.width, img.height)
+                            .map_err(|e| RunError::Failed(e.to_string()))?,
+                    ),
+                };
+                Ok::<_, RunError>(((png, classes), img.stats))
             }));
             let _ = tx.send(match outcome {
                 Ok(r) => r,
@@ -892,7 +924,7 @@ impl JobManager {
         let mut g = self.lock();
         g.running[lane as usize] -= 1;
         match &result {
-            Ok(Ok((png, stats))) => {
+            Ok(Ok(((png, _), stats))) => {
                 tracing::info!(job = %id, bytes = png.len(), render_ms = started.elapsed().as_millis() as u64, rays = stats.rays.total(), "job done")
             }
             Ok(Err(RunError::Cancelled)) => tracing::info!(job = %id, timed_out, "job stopped"),
@@ -902,7 +934,9 @@ impl JobManager {
             Err(_) => tracing::warn!(job = %id, "job worker vanished"),
         }
         match result {
-            Ok(Ok((png, stats))) => finish(&mut g, id, Outcome::Done(png, stats)),
+            Ok(Ok(((png, classes), stats))) => {
+                finish(&mut g, id, Outcome::Done(png, classes, stats))
+            }
             Ok(Err(RunError::Cancelled)) if timed_out => finish(
                 &mut g,
                 id,
@@ -1052,14 +1086,18 @@ fn missing(g: &Inner, id: Uuid) -> JobError {
 
 /// How a job ended.
 enum Outcome {
-    Done(Vec<u8>, Stats),
+    Done(Vec<u8>, Option<Vec<u8>>, Stats),
     Failed(ErrorCode, String),
     Cancelled(Option<String>),
 }
 
 fn finish(g: &mut Inner, id: Uuid, outcome: Outcome) {
+    let mut classes = None;
     let (state, error, code, png, stats) = match outcome {
-        Outcome::Done(png, stats) => (JobState::Done, None, None, Some(png), stats),
+        Outcome::Done(png, kinds, stats) => {
+            classes = kinds;
+            (JobState::Done, None, None, Some(png), stats)
+        }
         Outcome::Failed(code, msg) => (
             JobState::Failed,
             Some(msg),
@@ -1085,6 +1123,10 @@ fn finish(g: &mut Inner, id: Uuid, outcome: Outcome) {
     if let Some(png) = png {
         j.bytes += png.len();
         j.png = Some(Arc::new(png));
+    }
+    if let Some(classes) = classes {
+        j.bytes += classes.len();
+        j.classes = Some(Arc::new(classes));
     }
     let render_s = j.started.map(|s| s.elapsed().as_secs_f64()).unwrap_or(0.0);
     let bytes = j.bytes;

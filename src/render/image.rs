@@ -4,7 +4,7 @@
 
 use super::adaptive::{self, Base, BaseGrid};
 use super::record::{NoRecord, Node, RayTree, Recorder};
-use super::stats::Stats;
+use super::stats::{PixelCounts, Stats};
 use super::tracer::Tracer;
 use super::world::World;
 use crate::math::{Rgb, pixel_samples};
@@ -24,7 +24,35 @@ pub struct Rendered {
     pub height: u32,
     pub pixels: Vec<Rgb>,
     pub stats: Stats,
+    /// What adaptive sampling did with each pixel (`PixelClass` as u8, top row first);
+    /// empty for uniform sampling.
+    pub classes: Vec<u8>,
 }
+
+/// What adaptive sampling did with a pixel (`stats::PixelCounts` counts them).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[repr(u8)]
+pub enum PixelClass {
+    Smooth = 1,
+    Checked = 2,
+    Refined = 3,
+}
+
+impl PixelClass {
+    /// The class of the pixel shaded between two readings of the counters.
+    fn between(before: PixelCounts, after: PixelCounts) -> u8 {
+        if after.refined > before.refined {
+            PixelClass::Refined as u8
+        } else if after.checked > before.checked {
+            PixelClass::Checked as u8
+        } else {
+            PixelClass::Smooth as u8
+        }
+    }
+}
+
+/// The tiles' pixels and classes, and the stats, of `render_rect`.
+type Block = (Vec<Rgb>, Stats, Vec<u8>);
 
 /// Why a render stopped before the end.
 #[derive(Debug, thiserror::Error, PartialEq, Eq, Clone, Copy)]
@@ -104,7 +132,7 @@ pub fn render_with<R: Recorder + Default>(
         done: &rows_done,
         total: n_rows,
     };
-    let tiles: Vec<(Vec<Rgb>, Stats)> = (0..n_tiles)
+    let tiles: Vec<Block> = (0..n_tiles)
         .into_par_iter()
         .map(|i| {
             let (tx, ty) = (i as u32 % tiles_x, i as u32 / tiles_x);
@@ -120,8 +148,10 @@ pub fn render_with<R: Recorder + Default>(
         .collect::<Result<_, _>>()?;
 
     let mut pixels = vec![Rgb::BLACK; (w * h) as usize];
+    let adaptive = world.settings.adaptive.is_some();
+    let mut classes = vec![0u8; if adaptive { (w * h) as usize } else { 0 }];
     let mut stats = Stats::default();
-    for (i, (block, st)) in tiles.into_iter().enumerate() {
+    for (i, (block, st, kinds)) in tiles.into_iter().enumerate() {
         stats += st;
         let (tx, ty) = (i as u32 % tiles_x, i as u32 / tiles_x);
         let (x0, y0) = (tx * tile, ty * tile);
@@ -130,12 +160,17 @@ pub fn render_with<R: Recorder + Default>(
             let start = ((y0 + j as u32) * w + x0) as usize;
             pixels[start..start + tw as usize].copy_from_slice(row);
         }
+        for (j, row) in kinds.chunks(tw as usize).enumerate() {
+            let start = ((y0 + j as u32) * w + x0) as usize;
+            classes[start..start + tw as usize].copy_from_slice(row);
+        }
     }
     Ok(Rendered {
         width: w,
         height: h,
         pixels,
         stats,
+        classes,
     })
 }
 
@@ -193,6 +228,7 @@ pub fn render_region_within(
             height,
             pixels: Vec::new(),
             stats: Stats::default(),
+            classes: Vec::new(),
         });
     }
     let budget = Budget::new(max_rays);
@@ -201,12 +237,13 @@ pub fn render_region_within(
         done: &done,
         total: height as usize,
     };
-    let (pixels, stats) = render_rect::<NoRecord>(world, control, &budget, &rows, rect)?;
+    let (pixels, stats, classes) = render_rect::<NoRecord>(world, control, &budget, &rows, rect)?;
     Ok(Rendered {
         width,
         height,
         pixels,
         stats,
+        classes,
     })
 }
 
@@ -217,7 +254,7 @@ fn render_rect<R: Recorder + Default>(
     budget: &Budget,
     rows_done: &Rows<'_>,
     Rect { x0, y0, x1, y1 }: Rect,
-) -> Result<(Vec<Rgb>, Stats), Stopped> {
+) -> Result<Block, Stopped> {
     let over = || Stopped::BudgetExceeded {
         limit: budget.limit,
     };
@@ -237,15 +274,18 @@ fn render_rect<R: Recorder + Default>(
     }
     // The rows of a tile in parallel too: an adaptive tile's cost follows the picture,
     // and without this the last heavy tile of a render runs on one thread alone.
-    let rows: Vec<(Vec<Rgb>, Stats)> = (y0..y1)
+    let adaptive = grid.is_some();
+    let rows: Vec<Block> = (y0..y1)
         .into_par_iter()
         .map(|y| {
             let mut tracer = Tracer::cancellable(world, control.cancel);
             let mut permutation = Vec::new();
             let mut rec = R::default();
             let mut row = Vec::with_capacity((x1 - x0) as usize);
+            let mut classes = Vec::with_capacity(if adaptive { (x1 - x0) as usize } else { 0 });
             let mut charged = 0;
             for x in x0..x1 {
+                let before = tracer.stats.pixels;
                 row.push(shade_pixel(
                     &mut tracer,
                     x,
@@ -255,6 +295,9 @@ fn render_rect<R: Recorder + Default>(
                     grid.as_ref().map(|g| g.pixel(x, y)),
                     |_, _, _| {},
                 ));
+                if adaptive {
+                    classes.push(PixelClass::between(before, tracer.stats.pixels));
+                }
                 // Once cancelled, the samples since came back black: drop the image.
                 if tracer.cancelled() {
                     return Err(Stopped::Cancelled);
@@ -269,15 +312,17 @@ fn render_rect<R: Recorder + Default>(
             if let Some(p) = control.progress {
                 p(k as f64 / rows_done.total as f64);
             }
-            Ok((row, tracer.stats))
+            Ok((row, tracer.stats, classes))
         })
         .collect::<Result<_, _>>()?;
     let mut out = Vec::with_capacity(((x1 - x0) * (y1 - y0)) as usize);
-    for (row, st) in rows {
+    let mut kinds = Vec::new();
+    for (row, st, classes) in rows {
         out.extend(row);
+        kinds.extend(classes);
         tracer.stats += st;
     }
-    Ok((out, tracer.stats))
+    Ok((out, tracer.stats, kinds))
 }
 
 /// The colour of pixel (x, y). `after_sample(position, colour)` runs after each sample so a

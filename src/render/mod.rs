@@ -11,8 +11,9 @@ mod tracer;
 pub mod world;
 
 pub use image::{
-    PixelTree, Rect, RenderControl, Rendered, SampleTree, Stopped, TreeTooLarge, pixel_color,
-    render, render_region, render_region_within, render_with, trace_pixel, trace_pixel_limited,
+    PixelClass, PixelTree, Rect, RenderControl, Rendered, SampleTree, Stopped, TreeTooLarge,
+    pixel_color, render, render_region, render_region_within, render_with, trace_pixel,
+    trace_pixel_limited,
 };
 pub use record::{NoRecord, Node, RayTree, Recorder};
 pub use stats::Stats;

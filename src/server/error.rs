@@ -95,7 +95,9 @@ impl ApiError {
             ApiError::Job(JobError::Storage(_)) => {
                 (StatusCode::INTERNAL_SERVER_ERROR, "storage_failed", None)
             }
-            ApiError::Job(JobError::NotFound(_)) => (StatusCode::NOT_FOUND, "not_found", None),
+            ApiError::Job(JobError::NotFound(_) | JobError::NoPixelClasses(_)) => {
+                (StatusCode::NOT_FOUND, "not_found", None)
+            }
             ApiError::Job(JobError::Gone(_)) => (StatusCode::GONE, "expired", None),
             ApiError::Job(JobError::TooLarge { .. }) => {
                 (StatusCode::UNPROCESSABLE_ENTITY, "limit_exceeded", None)

@@ -410,6 +410,18 @@ impl JobBackend for RedisJobs {
         }))
     }
 
+    fn pixel_classes(&self, id: Uuid) -> BoxFuture<'_, Result<Arc<Vec<u8>>, JobError>> {
+        // Workers keep only the tiles' pixels.
+        Box::pin(self.with(move |con, inner| {
+            let url = &inner.config.url;
+            let map: Fields = con
+                .hgetall(job_key(&id.to_string()))
+                .map_err(redis_err(url))?;
+            visible(&map, id, None)?;
+            Err(JobError::NoPixelClasses(id))
+        }))
+    }
+
     fn scene(&self, id: Uuid) -> BoxFuture<'_, Result<Arc<Scene>, JobError>> {
         Box::pin(self.with(move |con, inner| {
             let url = &inner.config.url;
