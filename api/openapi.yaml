@@ -17,7 +17,8 @@ info:
 
     With `--api-keys` every `/v1/` request needs `Authorization: Bearer KEY` (401
     otherwise) and sees only its key's jobs; without it no key is asked for. `/healthz`,
-    `/readyz`, `/metrics` and `/openapi.json` never need one.
+    `/readyz`, `/metrics`, `/openapi.json`, the explorer page (`/`, `/explorer/...`) and the
+    example scenes (`/v1/examples`) never need one.
 
     The scene schema (`components.schemas.Scene`) is `scene.schema.json` with the bounds
     of the serving instance's limits (`--max-dimension`, `--max-samples`, ...): the copy
@@ -218,6 +219,128 @@ paths:
         "415": {$ref: "#/components/responses/Unsupported"}
         "422": {$ref: "#/components/responses/Invalid"}
         "429": {$ref: "#/components/responses/RateLimited"}
+  /v1/renders/{id}/classes:
+    parameters:
+      - {$ref: "#/components/parameters/JobId"}
+    get:
+      summary: Adaptive sampling's class of each pixel
+      description: >-
+        A grey PNG the size of the image: 85 where the pixel was smooth (the mean of its
+        corners), 170 checked (four more samples agreed), 255 refined (supersampled). Only for
+        a done adaptive job rendered by this process: 404 otherwise (uniform sampling, a job
+        read back after a restart, or one rendered by Redis workers).
+      operationId: renders_classes
+      responses:
+        "200":
+          description: 8-bit grey PNG, top row first.
+          content:
+            image/png: {schema: {type: string, format: binary}}
+        "404": {$ref: "#/components/responses/NotFound"}
+        "409": {$ref: "#/components/responses/Conflict"}
+        "410": {$ref: "#/components/responses/Gone"}
+        "401": {$ref: "#/components/responses/Unauthorized"}
+        "429": {$ref: "#/components/responses/RateLimited"}
+        "503": {$ref: "#/components/responses/ShuttingDown"}
+  /v1/validate:
+    post:
+      summary: Validate a scene without rendering it
+      description: >-
+        The checks a submit makes, and nothing queued: 200 with the image's size and the ray
+        bound, or the error a submit would get, at its JSON path. The explorer's editor calls
+        it as you type.
+      operationId: validate_create
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema: {$ref: "#/components/schemas/Scene"}
+      responses:
+        "200":
+          description: The scene is valid.
+          content:
+            application/json:
+              schema:
+                type: object
+                required: [valid, width, height, estimated_max_rays]
+                properties:
+                  valid: {type: boolean, const: true}
+                  width: {type: integer, minimum: 1}
+                  height: {type: integer, minimum: 1}
+                  estimated_max_rays: {type: number, minimum: 0}
+        "400": {$ref: "#/components/responses/BadRequest"}
+        "401": {$ref: "#/components/responses/Unauthorized"}
+        "408": {$ref: "#/components/responses/BodyTimeout"}
+        "413": {$ref: "#/components/responses/TooLarge"}
+        "415": {$ref: "#/components/responses/Unsupported"}
+        "422": {$ref: "#/components/responses/Invalid"}
+        "429": {$ref: "#/components/responses/RateLimited"}
+  /v1/examples:
+    get:
+      summary: The example scenes
+      operationId: examples_get
+      security: []
+      responses:
+        "200":
+          description: The scenes of the repository's `scenes/`, compiled into the server.
+          content:
+            application/json:
+              schema:
+                type: object
+                required: [examples]
+                properties:
+                  examples:
+                    type: array
+                    items:
+                      type: object
+                      required: [name, title, href]
+                      properties:
+                        name: {type: string}
+                        title: {type: string}
+                        href: {type: string}
+  /v1/examples/{name}:
+    parameters:
+      - {name: name, in: path, required: true, schema: {type: string}}
+    get:
+      summary: One example scene
+      operationId: example_get
+      security: []
+      responses:
+        "200":
+          description: >-
+            The scene, as in `scenes/NAME.json`: scene v1 (`scene.schema.json`), which may ask
+            for more than this server's limits allow (then a submit of it is a 422).
+          content:
+            application/json:
+              schema: {type: object, required: [camera, objects]}
+        "404": {$ref: "#/components/responses/NotFound"}
+  /:
+    get:
+      summary: The ray-tree explorer
+      description: >-
+        A page to edit and render scenes and explore any pixel's ray tree (in 2D over the
+        image and in 3D). Its script and style are served under `/explorer/`; nothing it
+        loads comes from elsewhere.
+      operationId: index_get
+      security: []
+      responses:
+        "200":
+          description: The page.
+          content:
+            text/html: {schema: {type: string}}
+  /explorer/{file}:
+    parameters:
+      - {name: file, in: path, required: true, schema: {type: string}}
+    get:
+      summary: A file of the explorer page
+      operationId: asset_get
+      security: []
+      responses:
+        "200":
+          description: A script or a style sheet.
+          content:
+            text/javascript: {schema: {type: string}}
+            text/css: {schema: {type: string}}
+        "404": {$ref: "#/components/responses/NotFound"}
   /healthz:
     get:
       summary: Liveness

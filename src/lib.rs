@@ -22,6 +22,7 @@ pub mod render;
 pub mod scene;
 pub mod server;
 pub mod stress;
+pub mod web;
 
 pub use render::{PixelTree, RenderControl, Rendered, Stats, World, render, trace_pixel};
 pub use scene::{Limits, Scene, SceneError, SceneErrorKind};

@@ -6,6 +6,7 @@ mod auth;
 mod bad_input;
 mod cache;
 mod connections;
+mod explorer;
 mod lifecycle;
 mod limits;
 mod persistence;

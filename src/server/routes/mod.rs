@@ -2,6 +2,7 @@ mod health;
 mod metrics;
 mod renders;
 mod trace;
+mod web;
 
 use super::AppState;
 use super::error::ApiError;
@@ -23,7 +24,9 @@ pub fn router(state: AppState) -> Router {
         .route("/v1/renders/{id}/image", get(renders::renders_image))
         .route("/v1/renders/{id}/trace", get(renders::renders_trace))
         .route("/v1/renders/{id}/events", get(renders::renders_events))
+        .route("/v1/renders/{id}/classes", get(web::classes_get))
         .route("/v1/trace", post(trace::trace_create))
+        .route("/v1/validate", post(web::validate_create))
         .route_layer(axum::middleware::from_fn_with_state(
             state.clone(),
             crate::server::auth::authenticate,
@@ -31,6 +34,11 @@ pub fn router(state: AppState) -> Router {
     let cors = cors(&state.config.cors_origins);
     Router::new()
         .merge(api)
+        // The explorer and its examples: public, like the page they make up.
+        .route("/", get(web::index_get))
+        .route("/explorer/{file}", get(web::asset_get))
+        .route("/v1/examples", get(web::examples_get))
+        .route("/v1/examples/{name}", get(web::example_get))
         .route("/healthz", get(health::health_get))
         .route("/readyz", get(health::ready_get))
         .route("/metrics", get(metrics::metrics_get))

@@ -1,0 +1,68 @@
+//! The example scenes of `scenes/`, compiled in (a test checks the list is the folder).
+
+pub struct Example {
+    pub name: &'static str,
+    pub title: &'static str,
+    pub text: &'static str,
+}
+
+pub const EXAMPLES: &[Example] = &[
+    Example {
+        name: "whitted",
+        title: "Whitted's scene: a glass and a mirror sphere over a checkered floor",
+        text: include_str!("../../scenes/whitted.json"),
+    },
+    Example {
+        name: "dispersion",
+        title: "Dispersion: prisms and spheres with one index of refraction per channel",
+        text: include_str!("../../scenes/dispersion.json"),
+    },
+    Example {
+        name: "spectral",
+        title: "Spectral dispersion: Cauchy and Sellmeier glass sampled by wavelength",
+        text: include_str!("../../scenes/spectral.json"),
+    },
+    Example {
+        name: "polyhedra",
+        title: "Convex polyhedra and boxes",
+        text: include_str!("../../scenes/polyhedra.json"),
+    },
+    Example {
+        name: "quadrics",
+        title: "General quadrics clipped to their bounds",
+        text: include_str!("../../scenes/quadrics.json"),
+    },
+    Example {
+        name: "mesh",
+        title: "A smooth-shaded triangle mesh",
+        text: include_str!("../../scenes/mesh.json"),
+    },
+];
+
+pub fn example(name: &str) -> Option<&'static Example> {
+    EXAMPLES.iter().find(|e| e.name == name)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn every_scene_file_is_an_example_and_every_example_a_scene_that_compiles() {
+        let mut files: Vec<String> =
+            std::fs::read_dir(concat!(env!("CARGO_MANIFEST_DIR"), "/scenes"))
+                .unwrap()
+                .filter_map(|e| {
+                    let name = e.ok()?.file_name().into_string().ok()?;
+                    Some(name.strip_suffix(".json")?.to_owned())
+                })
+                .collect();
+        files.sort();
+        let mut listed: Vec<String> = EXAMPLES.iter().map(|e| e.name.to_owned()).collect();
+        listed.sort();
+        assert_eq!(files, listed);
+        for e in EXAMPLES {
+            crate::Scene::from_json(e.text).unwrap_or_else(|err| panic!("{}: {err}", e.name));
+        }
+    }
+}

@@ -1,0 +1,142 @@
+// Vectors, the scene's camera as the contract defines it, and the ray tree's segments.
+
+export const add = (a, b) => [a[0] + b[0], a[1] + b[1], a[2] + b[2]];
+export const sub = (a, b) => [a[0] - b[0], a[1] - b[1], a[2] - b[2]];
+export const mul = (a, s) => [a[0] * s, a[1] * s, a[2] * s];
+export const dot = (a, b) => a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+export const cross = (a, b) => [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]];
+export const len = (a) => Math.hypot(a[0], a[1], a[2]);
+export const unit = (a) => { const l = len(a) || 1; return [a[0] / l, a[1] / l, a[2] / l]; };
+
+/// The scene camera (contract: "camera"): world point -> film position in pixels, the way
+/// the renderer shoots rays, so that hit points land on the pixels that see them.
+export function sceneCamera(cam) {
+  const eye = cam.eye, f = unit(sub(cam.look_at, cam.eye));
+  const r = unit(cross(f, cam.up)), u = cross(r, f);
+  const t = Math.tan((cam.fov_y * Math.PI) / 360), a = cam.width / cam.height;
+  return {
+    width: cam.width, height: cam.height, eye,
+    // Camera space: x right, y up, z forward.
+    toView: (p) => { const d = sub(p, eye); return [dot(d, r), dot(d, u), dot(d, f)]; },
+    project: ([x, y, z]) => [
+      ((x / (z * a * t)) + 1) * 0.5 * cam.width,
+      (1 - y / (z * t)) * 0.5 * cam.height,
+    ],
+  };
+}
+
+/// The part of segment a–b (camera space) in front of the near plane z = near, or null.
+export function clipNear(a, b, near) {
+  if (a[2] < near && b[2] < near) return null;
+  const cut = (p, q) => { const s = (near - p[2]) / (q[2] - p[2]); return add(p, mul(sub(q, p), s)); };
+  if (a[2] < near) return [cut(a, b), b];
+  if (b[2] < near) return [a, cut(b, a)];
+  return [a, b];
+}
+
+/// How far to draw a ray that hit nothing: well past everything in the scene.
+export function sceneReach(scene) {
+  const pts = [scene.camera.eye, scene.camera.look_at];
+  for (const o of scene.objects || []) {
+    if (o.center) pts.push(o.center);
+    if (o.min) pts.push(o.min, o.max);
+    if (o.bounds) pts.push(o.bounds.min, o.bounds.max);
+    if (o.vertices) pts.push(...o.vertices.slice(0, 64));
+  }
+  let r = 1;
+  for (const p of pts) for (const q of pts) r = Math.max(r, len(sub(p, q)));
+  return 4 * r;
+}
+
+/// The segments of a pixel's ray tree: each node's ray from its origin to its hit (or
+/// `reach` along it), and its shadow feelers from the hit towards each light.
+export function treeSegments(tree, reach) {
+  const out = [];
+  const visit = (node, path) => {
+    const to = node.hit ? node.hit.point : add(node.origin, mul(node.direction, reach));
+    out.push({ path, kind: node.kind, from: node.origin, to, node });
+    for (const [i, s] of (node.shadow_rays || []).entries()) {
+      const d = Math.min(s.distance ?? reach, reach);
+      out.push({
+        path, kind: "shadow", shadow: i, occluded: s.occluded_by !== null && s.occluded_by !== undefined,
+        from: node.hit.point, to: add(node.hit.point, mul(s.direction, d)), node,
+      });
+    }
+    (node.children || []).forEach((c, i) => visit(c, `${path}.${i}`));
+  };
+  tree.samples.forEach((s, i) => visit(s.ray, `${i}`));
+  return out;
+}
+
+/// A convex polyhedron's corners and edges from its planes (p·n + offset <= 0): every
+/// triple of planes meeting inside all the others; an edge joins two corners that share two
+/// planes. Small polyhedra only (n³ triples).
+export function polyhedronEdges(planes) {
+  const n = planes.length;
+  if (n > 40) return [];
+  const pts = [];
+  const eps = 1e-9;
+  for (let i = 0; i < n; i++) for (let j = i + 1; j < n; j++) for (let k = j + 1; k < n; k++) {
+    const [a, b, c] = [planes[i], planes[j], planes[k]];
+    const det = dot(a.normal, cross(b.normal, c.normal));
+    if (Math.abs(det) < 1e-12) continue;
+    // p = (-(da)(nb × nc) - db(nc × na) - dc(na × nb)) / det
+    const p = mul(add(add(mul(cross(b.normal, c.normal), -a.offset), mul(cross(c.normal, a.normal), -b.offset)),
+      mul(cross(a.normal, b.normal), -c.offset)), 1 / det);
+    const scale = Math.max(1, len(p));
+    if (planes.every((q) => dot(p, q.normal) + q.offset <= eps * scale * Math.max(1, len(q.normal)))) {
+      pts.push({ p, on: [i, j, k] });
+    }
+  }
+  const edges = [];
+  for (let i = 0; i < pts.length; i++) for (let j = i + 1; j < pts.length; j++) {
+    const shared = pts[i].on.filter((x) => pts[j].on.includes(x)).length;
+    if (shared >= 2 && len(sub(pts[i].p, pts[j].p)) > 1e-9) edges.push([pts[i].p, pts[j].p]);
+  }
+  return edges;
+}
+
+export function boxEdges(min, max) {
+  const c = (i) => [i & 1 ? max[0] : min[0], i & 2 ? max[1] : min[1], i & 4 ? max[2] : min[2]];
+  const edges = [];
+  for (let i = 0; i < 8; i++) for (const bit of [1, 2, 4]) if (!(i & bit)) edges.push([c(i), c(i | bit)]);
+  return edges;
+}
+
+/// Where the value at a JSON path (as the server's errors name it: `objects[2].radius`)
+/// lies in the text: [start, end) offsets, or null. A small reader of its own, since
+/// JSON.parse keeps no positions.
+export function locatePath(text, path) {
+  const want = [];
+  for (const m of path.matchAll(/([^.[\]]+)|\[(\d+)\]/g)) want.push(m[2] !== undefined ? Number(m[2]) : m[1]);
+  let i = 0;
+  const ws = () => { while (i < text.length && " \t\r\n".includes(text[i])) i++; };
+  const str = () => { const s = i++; while (i < text.length && text[i] !== '"') { if (text[i] === "\\") i++; i++; } i++; return JSON.parse(text.slice(s, i)); };
+  const skip = () => {
+    ws();
+    const c = text[i];
+    if (c === "{" || c === "[") {
+      const close = c === "{" ? "}" : "]"; i++;
+      for (;;) { ws(); if (text[i] === close) { i++; return; }
+        if (c === "{") { str(); ws(); i++; } skip(); ws(); if (text[i] === ",") i++; else if (text[i] === close) { i++; return; } else return; }
+    } else if (c === '"') str();
+    else while (i < text.length && !",]} \t\r\n".includes(text[i])) i++;
+  };
+  const find = (depth) => {
+    ws();
+    if (depth === want.length) { const s = i; skip(); return [s, i]; }
+    const key = want[depth];
+    if (text[i] === "{") { i++;
+      for (;;) { ws(); if (text[i] !== '"') return null; const k = str(); ws(); i++;
+        if (k === key) return find(depth + 1);
+        skip(); ws(); if (text[i] === ",") i++; else return null; }
+    }
+    if (text[i] === "[") { i++;
+      for (let n = 0; ; n++) { ws(); if (text[i] === "]") return null;
+        if (n === key) return find(depth + 1);
+        skip(); ws(); if (text[i] === ",") i++; else return null; }
+    }
+    return null;
+  };
+  try { return find(0); } catch { return null; }
+}

@@ -1,0 +1,51 @@
+//! The ray-tree explorer: a page, its script and its style, compiled into the binary so
+//! that `raytree serve` alone serves it (`server/routes/web.rs`), with the example scenes it
+//! offers. Plain modules for the browser, no build step: what is here is what is served.
+
+pub mod examples;
+
+/// A file of the page.
+pub struct Asset {
+    pub path: &'static str,
+    pub content_type: &'static str,
+    pub body: &'static str,
+}
+
+pub const INDEX: Asset = Asset {
+    path: "index.html",
+    content_type: "text/html; charset=utf-8",
+    body: include_str!("index.html"),
+};
+
+/// Served under `/explorer/`.
+pub const ASSETS: &[Asset] = &[
+    Asset {
+        path: "app.js",
+        content_type: "text/javascript; charset=utf-8",
+        body: include_str!("app.js"),
+    },
+    Asset {
+        path: "tree.js",
+        content_type: "text/javascript; charset=utf-8",
+        body: include_str!("tree.js"),
+    },
+    Asset {
+        path: "view3d.js",
+        content_type: "text/javascript; charset=utf-8",
+        body: include_str!("view3d.js"),
+    },
+    Asset {
+        path: "geometry.js",
+        content_type: "text/javascript; charset=utf-8",
+        body: include_str!("geometry.js"),
+    },
+    Asset {
+        path: "style.css",
+        content_type: "text/css; charset=utf-8",
+        body: include_str!("style.css"),
+    },
+];
+
+pub fn asset(path: &str) -> Option<&'static Asset> {
+    ASSETS.iter().find(|a| a.path == path)
+}

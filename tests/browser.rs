@@ -1,0 +1,65 @@
+//! The explorer page in headless Chromium (`tests/browser/explorer.mjs`, driven by
+//! playwright-core) against the real server on a free loopback port. Needs node,
+//! playwright-core (found through NODE_PATH) and chromium (CHROMIUM, or /usr/bin/chromium):
+//! skipped, and said so, without them, unless RAYTREE_REQUIRE_BROWSER=1 (`.ci/run` installs
+//! them). Screenshots go to target/browser-screenshots/.
+
+use raytree::server::{AppState, ServerConfig, serve_on};
+use std::process::Command;
+
+fn browser_found() -> bool {
+    let chromium = std::env::var("CHROMIUM").unwrap_or_else(|_| "/usr/bin/chromium".into());
+    let node = Command::new("node")
+        .args(["-e", "require.resolve('playwright-core')"])
+        .status()
+        .is_ok_and(|s| s.success());
+    let found = node && std::path::Path::new(&chromium).exists();
+    if !found {
+        assert!(
+            std::env::var("RAYTREE_REQUIRE_BROWSER").is_err(),
+            "RAYTREE_REQUIRE_BROWSER is set but node with playwright-core, or {chromium}, is missing"
+        );
+        eprintln!("node with playwright-core, or {chromium}, not found: browser tests skipped");
+    }
+    found
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn the_explorer_renders_traces_validates_and_cancels_in_a_real_browser() {
+    if !browser_found() {
+        return;
+    }
+    let config = ServerConfig {
+        threads: 2,
+        ..ServerConfig::default()
+    };
+    let state = AppState::new(config).expect("state");
+    let listener = tokio::net::TcpListener::bind("127.0.0.1:0").await.unwrap();
+    let base = format!("http://{}", listener.local_addr().unwrap());
+    let (tx, rx) = tokio::sync::oneshot::channel::<()>();
+    let server = tokio::spawn(serve_on(listener, state, async {
+        let _ = rx.await;
+    }));
+    let shots = concat!(env!("CARGO_MANIFEST_DIR"), "/target/browser-screenshots");
+    let url = base.clone();
+    let out = tokio::task::spawn_blocking(move || {
+        Command::new("node")
+            .arg(concat!(
+                env!("CARGO_MANIFEST_DIR"),
+                "/tests/browser/explorer.mjs"
+            ))
+            .arg(&url)
+            .arg(shots)
+            .output()
+    })
+    .await
+    .unwrap()
+    .expect("node runs");
+    let _ = tx.send(());
+    let _ = server.await;
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    println!("{stdout}");
+    assert!(out.status.success(), "{stdout}\n{stderr}");
+    assert!(stdout.contains("all checks passed"), "{stdout}");
+}
