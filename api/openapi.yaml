@@ -162,7 +162,8 @@ paths:
     get:
       summary: Server-sent events of a job
       description: |
-        `progress` events (`{"id", "status", "progress", "queue_position"}`) while the job waits
+        `progress` events (`{"id", "status", "progress", "queue_position", "stats"}`, the stats
+        counted so far) while the job waits
         and renders, then one `status` event carrying the final Job; then the stream ends.
       operationId: renders_events
       responses:
@@ -178,7 +179,7 @@ paths:
                   event: {type: string, enum: [progress, status]}
                   data:
                     type: string
-                    description: "JSON: for progress {id, status, progress, queue_position}; for status the Job."
+                    description: "JSON: for progress {id, status, progress, queue_position, stats}; for status the Job."
                     contentMediaType: application/json
                   id: {type: string}
                   retry: {type: integer}

@@ -19,6 +19,9 @@ pub enum CliError {
     Scene { file: String, source: SceneError },
     #[error("{0}")]
     Usage(String),
+    /// Scenes that `validate` found invalid (their errors already printed).
+    #[error("{0}")]
+    Invalid(String),
     #[error("{0}")]
     Other(String),
 }
@@ -27,61 +30,153 @@ impl CliError {
     /// 2 for input the user must fix, 1 for everything else.
     pub fn exit_code(&self) -> i32 {
         match self {
-            CliError::Scene { .. } | CliError::Usage(_) => 2,
+            CliError::Scene { .. } | CliError::Usage(_) | CliError::Invalid(_) => 2,
             _ => 1,
         }
     }
 }
 
 pub fn load_scene(path: &Path) -> Result<Scene, CliError> {
+    let text = read_scene_text(path, &Overrides::default())?;
+    Scene::from_json(&text).map_err(|source| CliError::Scene {
+        file: path.display().to_string(),
+        source,
+    })
+}
+
+/// What `render` changes in the scene file before reading it (`--width`, ...).
+#[derive(Clone, Debug, Default)]
+pub struct Overrides {
+    pub width: Option<u32>,
+    pub height: Option<u32>,
+    pub samples: Option<u32>,
+}
+
+/// The scene file's text, with `o` written into it: a bad value is then refused like one in
+/// the file, at its JSON path (`camera.width: ...`).
+pub fn read_scene_text(path: &Path, o: &Overrides) -> Result<String, CliError> {
     let file = path.display().to_string();
     let text = std::fs::read_to_string(path).map_err(|source| CliError::Io {
         path: file.clone(),
         source,
     })?;
-    Scene::from_json(&text).map_err(|source| CliError::Scene { file, source })
+    if o.width.is_none() && o.height.is_none() && o.samples.is_none() {
+        return Ok(text);
+    }
+    let mut v = Scene::read_json(&text).map_err(|source| CliError::Scene {
+        file: file.clone(),
+        source,
+    })?;
+    let Some(top) = v.as_object_mut() else {
+        return Ok(text);
+    };
+    let mut set = |section: &str, key: &str, value: u32| {
+        let entry = top
+            .entry(section)
+            .or_insert_with(|| serde_json::Value::Object(Default::default()));
+        if let Some(obj) = entry.as_object_mut() {
+            obj.insert(key.to_owned(), value.into());
+        }
+    };
+    if let Some(w) = o.width {
+        set("camera", "width", w);
+    }
+    if let Some(h) = o.height {
+        set("camera", "height", h);
+    }
+    if let Some(n) = o.samples {
+        set("render", "samples", n);
+    }
+    Ok(v.to_string())
 }
 
-/// `raytree render SCENE -o OUT.png`: progress on stderr (when it is a terminal), then one
-/// summary line with size, time and rays cast.
-pub fn render_command(scene: &Path, out: &Path, depth: BitDepth) -> Result<(), CliError> {
-    let scene = load_scene(scene)?;
+/// Where `render` writes: a file, or standard output for `-o -`.
+fn write_output(out: &Path, bytes: &[u8]) -> Result<(), CliError> {
+    if out == Path::new("-") {
+        let mut stdout = std::io::stdout().lock();
+        return stdout
+            .write_all(bytes)
+            .and_then(|()| stdout.flush())
+            .map_err(|source| CliError::Io {
+                path: "standard output".into(),
+                source,
+            });
+    }
+    std::fs::write(out, bytes).map_err(|source| CliError::Io {
+        path: out.display().to_string(),
+        source,
+    })
+}
+
+/// A progress bar with the time left, on a terminal, for renders longer than half a second.
+fn progress_bar() -> Option<indicatif::ProgressBar> {
+    if !std::io::stderr().is_terminal() {
+        return None;
+    }
+    // Hidden until the render has run half a second.
+    let bar = indicatif::ProgressBar::with_draw_target(
+        Some(1000),
+        indicatif::ProgressDrawTarget::hidden(),
+    );
+    let style = indicatif::ProgressStyle::with_template(
+        "rendering {bar:40.cyan/blue} {percent:>3}% {elapsed_precise} elapsed, ETA {eta}",
+    )
+    .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar());
+    bar.set_style(style);
+    Some(bar)
+}
+
+/// `raytree render SCENE -o OUT.png` (`-o -` for standard output): a progress bar on
+/// stderr (when it is a terminal), then one summary line with size, time and rays cast.
+pub fn render_command(
+    scene: &Path,
+    out: &Path,
+    depth: BitDepth,
+    overrides: &Overrides,
+) -> Result<(), CliError> {
+    let text = read_scene_text(scene, overrides)?;
+    let scene = Scene::from_json(&text).map_err(|source| CliError::Scene {
+        file: scene.display().to_string(),
+        source,
+    })?;
     let w = &scene.world;
     let start = Instant::now();
-    let tty = std::io::stderr().is_terminal();
-    let last = AtomicU64::new(0);
+    let bar = progress_bar();
+    let shown = AtomicU64::new(0);
     let progress = |f: f64| {
-        let pct = (f * 100.0) as u64;
-        if tty
-            && start.elapsed().as_secs_f64() > 0.5
-            && last.fetch_max(pct, Ordering::Relaxed) < pct
-        {
-            eprint!("\rrendering {pct:3}%");
+        if let Some(bar) = &bar {
+            // Shown once the render has taken half a second: short ones print nothing.
+            if start.elapsed().as_secs_f64() > 0.5 && shown.swap(1, Ordering::Relaxed) == 0 {
+                bar.set_draw_target(indicatif::ProgressDrawTarget::stderr());
+            }
+            bar.set_position((f * 1000.0) as u64);
         }
     };
     let img = render(
         w,
         RenderControl {
-            cancel: None,
             progress: Some(&progress),
+            ..Default::default()
         },
     )
     .map_err(|e| CliError::Other(e.to_string()))?;
     let secs = start.elapsed().as_secs_f64();
-    if tty && secs > 0.5 {
-        eprint!("\r");
+    if let Some(bar) = &bar {
+        bar.finish_and_clear();
     }
     let png = encode_png(&img.pixels, img.width, img.height, depth)
         .map_err(|e| CliError::Other(e.to_string()))?;
-    std::fs::write(out, png).map_err(|source| CliError::Io {
-        path: out.display().to_string(),
-        source,
-    })?;
+    write_output(out, &png)?;
     let r = img.stats.rays;
     let t = img.stats.terminated;
+    let to = if out == Path::new("-") {
+        "standard output".to_owned()
+    } else {
+        out.display().to_string()
+    };
     eprintln!(
         "rendered {}x{} in {:.3} s: {} rays ({} primary, {} shadow, {} reflection, {} refraction; {:.2} M rays/s); \
-         branches ended by miss {}, max_depth {}, min_weight {}, total internal reflection {} -> {}",
+         branches ended by miss {}, max_depth {}, min_weight {}, total internal reflection {} -> {to}",
         img.width,
         img.height,
         secs,
@@ -95,7 +190,6 @@ pub fn render_command(scene: &Path, out: &Path, depth: BitDepth) -> Result<(), C
         t.max_depth,
         t.min_weight,
         t.total_internal_reflection,
-        out.display()
     );
     let p = img.stats.pixels;
     if p.smooth + p.checked + p.refined > 0 {
@@ -105,6 +199,43 @@ pub fn render_command(scene: &Path, out: &Path, depth: BitDepth) -> Result<(), C
         );
     }
     Ok(())
+}
+
+/// `raytree validate SCENE...`: each file checked as the server would; the error of each
+/// invalid one printed with its JSON path. Exit code 2 when any is invalid.
+pub fn validate_command(scenes: &[std::path::PathBuf]) -> Result<(), CliError> {
+    let mut bad = 0;
+    for path in scenes {
+        match load_scene(path) {
+            Ok(s) => {
+                let w = &s.world;
+                println!(
+                    "{}: valid, {}x{}, at most {:.3e} rays",
+                    path.display(),
+                    w.camera.width,
+                    w.camera.height,
+                    crate::render::cost::max_rays(w)
+                );
+            }
+            Err(e) => {
+                bad += 1;
+                match &e {
+                    CliError::Scene { file, source } if !source.path.is_empty() => {
+                        println!("{file}: invalid at {}: {}", source.path, source.message)
+                    }
+                    other => println!("{other}"),
+                }
+            }
+        }
+    }
+    match bad {
+        0 => Ok(()),
+        n => Err(CliError::Invalid(format!(
+            "{n} of {} scene{} invalid",
+            scenes.len(),
+            if scenes.len() == 1 { " is" } else { "s are" }
+        ))),
+    }
 }
 
 /// `raytree trace SCENE --pixel X,Y`: the pixel's ray tree as JSON on stdout, refused past
@@ -303,13 +434,11 @@ pub fn render_distributed_command(
     redis_url: &str,
     tile: u32,
     timeout: std::time::Duration,
+    overrides: &Overrides,
 ) -> Result<(), CliError> {
     use crate::jobs::redis as distributed;
     let file = scene.display().to_string();
-    let text = std::fs::read_to_string(scene).map_err(|source| CliError::Io {
-        path: file.clone(),
-        source,
-    })?;
+    let text = read_scene_text(scene, overrides)?;
     let dist = |e: distributed::DistError| match e {
         distributed::DistError::Scene(source) => CliError::Scene {
             file: file.clone(),
@@ -350,10 +479,7 @@ pub fn render_distributed_command(
         }
     }
     let png = distributed::assemble_png(&mut con, &id).map_err(dist)?;
-    std::fs::write(out, png).map_err(|source| CliError::Io {
-        path: out.display().to_string(),
-        source,
-    })?;
+    write_output(out, &png)?;
     eprintln!(
         "rendered by workers in {:.3} s (job {id}) -> {}",
         start.elapsed().as_secs_f64(),

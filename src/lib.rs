@@ -13,6 +13,8 @@ pub mod accel;
 pub mod bench;
 pub mod camera;
 pub mod cli;
+#[cfg(feature = "client")]
+pub mod client;
 pub mod film;
 pub mod geometry;
 pub mod jobs;

@@ -26,8 +26,21 @@ enum Command {
     /// Render a scene to a PNG.
     Render {
         scene: PathBuf,
+        /// The PNG to write; `-` writes it to standard output.
         #[arg(short, long, default_value = "out.png")]
         output: PathBuf,
+        /// Replace the scene's camera.width.
+        #[arg(long)]
+        width: Option<u32>,
+        /// Replace the scene's camera.height.
+        #[arg(long)]
+        height: Option<u32>,
+        /// Replace the scene's render.samples.
+        #[arg(long)]
+        samples: Option<u32>,
+        /// Render threads (0 = one per core).
+        #[arg(long, default_value_t = 0)]
+        threads: usize,
         /// Write a 16-bit PNG.
         #[arg(long)]
         sixteen_bit: bool,
@@ -64,6 +77,14 @@ enum Command {
         #[arg(long)]
         metrics_addr: Option<String>,
     },
+    /// Check scene files as the server would: each one's size and ray bound, or its error at
+    /// its JSON path. Exit code 2 when any is invalid.
+    Validate {
+        #[arg(required = true)]
+        scenes: Vec<PathBuf>,
+    },
+    /// Print a shell completion script, e.g. `raytree completions bash > /etc/bash_completion.d/raytree`.
+    Completions { shell: clap_complete::Shell },
     /// Run the numerical stress suite and print its table (every count should be 0).
     Stress {
         /// Rays shot at the closed icosphere's vertices and edges.
@@ -98,7 +119,7 @@ enum Command {
         /// 64×48 images against a 16-sample reference: a smoke test of the pipeline.
         #[arg(long)]
         quick: bool,
-        #[arg(long, default_value = "bench")]
+        #[arg(long, default_value = "bench/out/error")]
         out_dir: PathBuf,
         #[arg(long, default_value_t = 640)]
         width: u32,
@@ -177,6 +198,9 @@ fn main() {
             redis: Some(url),
             tile,
             timeout_secs,
+            width,
+            height,
+            samples,
             ..
         }) => raytree::cli::render_distributed_command(
             &scene,
@@ -184,6 +208,11 @@ fn main() {
             &url,
             tile,
             std::time::Duration::from_secs(timeout_secs),
+            &raytree::cli::Overrides {
+                width,
+                height,
+                samples,
+            },
         ),
         Some(Command::Worker {
             redis,
@@ -215,16 +244,43 @@ fn main() {
             scene,
             output,
             sixteen_bit,
+            width,
+            height,
+            samples,
+            threads,
             ..
-        }) => raytree::cli::render_command(
-            &scene,
-            &output,
-            if sixteen_bit {
-                BitDepth::Sixteen
-            } else {
-                BitDepth::Eight
-            },
-        ),
+        }) => {
+            if threads > 0 {
+                let _ = rayon::ThreadPoolBuilder::new()
+                    .num_threads(threads)
+                    .build_global();
+            }
+            raytree::cli::render_command(
+                &scene,
+                &output,
+                if sixteen_bit {
+                    BitDepth::Sixteen
+                } else {
+                    BitDepth::Eight
+                },
+                &raytree::cli::Overrides {
+                    width,
+                    height,
+                    samples,
+                },
+            )
+        }
+        Some(Command::Validate { scenes }) => raytree::cli::validate_command(&scenes),
+        Some(Command::Completions { shell }) => {
+            use clap::CommandFactory;
+            clap_complete::generate(
+                shell,
+                &mut Cli::command(),
+                "raytree",
+                &mut std::io::stdout(),
+            );
+            Ok(())
+        }
         Some(Command::Trace {
             scene,
             pixel,

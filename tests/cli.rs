@@ -27,3 +27,84 @@ fn trace_refuses_a_tree_past_max_nodes_before_writing_it() {
     raytree::cli::trace_command(&path, "1,1", 100_000).unwrap();
     std::fs::remove_file(path).unwrap();
 }
+
+fn raytree(args: &[&str]) -> std::process::Output {
+    std::process::Command::new(env!("CARGO_BIN_EXE_raytree"))
+        .args(args)
+        .output()
+        .unwrap()
+}
+
+#[test]
+fn render_takes_size_and_sample_overrides_and_writes_to_standard_output() {
+    let out = raytree(&[
+        "render",
+        "scenes/whitted.json",
+        "--width",
+        "40",
+        "--height",
+        "30",
+        "--samples",
+        "4",
+        "--threads",
+        "1",
+        "-o",
+        "-",
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let img = image::load_from_memory(&out.stdout).unwrap();
+    assert_eq!((img.width(), img.height()), (40, 30));
+    let said = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        said.contains("4800 primary") && said.contains("standard output"),
+        "{said}"
+    );
+    // A bad override is refused at the path it writes.
+    let out = raytree(&["render", "scenes/whitted.json", "--width", "0", "-o", "-"]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(out.stdout.is_empty());
+    assert!(String::from_utf8_lossy(&out.stderr).contains("camera.width"));
+}
+
+#[test]
+fn validate_prints_each_scene_and_each_error_at_its_path_and_exits_2() {
+    let mut bad = serde_json::json!({
+        "camera": {"eye": [0, 0, 0], "look_at": [0, 0, 1], "width": 3, "height": 3},
+        "objects": [{"type": "sphere", "center": [0, 0, 3], "radius": -1, "material": "m"}],
+        "materials": {"m": {}}
+    });
+    let path = scene_file("invalid", &bad);
+    let out = raytree(&["validate", "scenes/whitted.json", path.to_str().unwrap()]);
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert_eq!(out.status.code(), Some(2), "{text}");
+    assert!(
+        text.contains("scenes/whitted.json: valid, 640x480"),
+        "{text}"
+    );
+    assert!(text.contains("invalid at objects[0].radius"), "{text}");
+    bad["objects"][0]["radius"] = 1.into();
+    std::fs::write(&path, bad.to_string()).unwrap();
+    assert!(
+        raytree(&["validate", path.to_str().unwrap()])
+            .status
+            .success()
+    );
+    std::fs::remove_file(path).unwrap();
+}
+
+#[test]
+fn completions_are_printed_for_the_shells_and_a_taken_port_is_named() {
+    let out = raytree(&["completions", "bash"]);
+    assert!(out.status.success());
+    assert!(String::from_utf8_lossy(&out.stdout).contains("raytree"));
+    let taken = std::net::TcpListener::bind("127.0.0.1:0").unwrap();
+    let addr = taken.local_addr().unwrap().to_string();
+    let out = raytree(&["serve", "--addr", &addr]);
+    assert_eq!(out.status.code(), Some(1));
+    let said = String::from_utf8_lossy(&out.stderr);
+    assert!(said.contains(&format!("cannot listen on {addr}")), "{said}");
+}

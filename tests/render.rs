@@ -90,7 +90,7 @@ fn a_cancelled_render_stops_with_an_error() {
         &s.world,
         raytree::RenderControl {
             cancel: Some(&flag),
-            progress: None,
+            ..Default::default()
         },
     );
     assert!(r.is_err());
@@ -107,8 +107,8 @@ fn progress_reaches_one() {
     render(
         &s.world,
         raytree::RenderControl {
-            cancel: None,
             progress: Some(&cb),
+            ..Default::default()
         },
     )
     .unwrap();

@@ -55,7 +55,7 @@ pub fn to_pov(scene: &Value) -> Result<String, String> {
         angle
     );
     let _ = writeln!(s, "background {{ rgb {} }}", vec(background));
-    for l in scene["lights"].as_array().into_iter().flatten() {
+    for (li, l) in scene["lights"].as_array().into_iter().flatten().enumerate() {
         let color = l.get("color").map(v3).unwrap_or([1.0; 3]);
         match l["type"].as_str() {
             Some("point") => {
@@ -76,7 +76,12 @@ pub fn to_pov(scene: &Value) -> Result<String, String> {
                     vec(color)
                 );
             }
-            other => return Err(format!("light type {other:?} is not supported")),
+            other => {
+                return Err(format!(
+                    "lights[{li}]: type {} is not supported by the POV-Ray writer",
+                    other.unwrap_or("(none)")
+                ));
+            }
         }
     }
     let empty = serde_json::Map::new();
@@ -173,7 +178,9 @@ pub fn to_pov(scene: &Value) -> Result<String, String> {
             }
             other => {
                 return Err(format!(
-                    "objects[{i}]: type {other:?} is not supported by the POV-Ray writer"
+                    "objects[{i}]: type {} is not supported by the POV-Ray writer (spheres, \
+                     planes and boxes are)",
+                    other.unwrap_or("(none)")
                 ));
             }
         }

@@ -117,6 +117,8 @@ struct Control {
     cancel: AtomicBool,
     /// f64 bits of the fraction done.
     progress: AtomicU64,
+    /// The rays counted so far, while it renders.
+    live: Mutex<Stats>,
 }
 
 /// Who owns a job: an API key's name, or None on a server without keys.
@@ -357,6 +359,7 @@ impl JobManager {
                 control: Arc::new(Control {
                     cancel: AtomicBool::new(false),
                     progress: AtomicU64::new(1f64.to_bits()),
+                    live: Mutex::new(Stats::default()),
                 }),
                 png: Some(png),
                 classes,
@@ -478,6 +481,7 @@ impl JobManager {
                 control: Arc::new(Control {
                     cancel: AtomicBool::new(false),
                     progress: AtomicU64::new(0f64.to_bits()),
+                    live: Mutex::new(Stats::default()),
                 }),
                 png: None,
                 classes: None,
@@ -698,6 +702,7 @@ impl JobManager {
                     control: Arc::new(Control {
                         cancel: AtomicBool::new(false),
                         progress: AtomicU64::new(0f64.to_bits()),
+                        live: Mutex::new(Stats::default()),
                     }),
                     png: png.map(Arc::new),
                     classes: None,
@@ -886,9 +891,15 @@ impl JobManager {
         self.pools[lane as usize].spawn(move || {
             let outcome = catch_unwind(AssertUnwindSafe(|| {
                 let progress = |f: f64| ctl.progress.store(f.to_bits(), Ordering::Relaxed);
+                let counted = |s: &Stats| {
+                    if let Ok(mut live) = ctl.live.lock() {
+                        *live += *s;
+                    }
+                };
                 let control = RenderControl {
                     cancel: Some(&ctl.cancel),
                     progress: Some(&progress),
+                    stats: Some(&counted),
                 };
                 let img = renderer(&scene.world, control)?;
                 let png = encode_png(&img.pixels, img.width, img.height, BitDepth::Eight)
@@ -1241,7 +1252,11 @@ fn snapshot(g: &Inner, id: Uuid) -> Option<JobSnapshot> {
             queued_ms: queued_until.duration_since(j.submitted).as_millis() as u64,
             render_ms,
         },
-        stats: j.stats,
+        // While it renders, the rays counted so far.
+        stats: match j.state {
+            JobState::Running => j.control.live.lock().map(|l| *l).unwrap_or(j.stats),
+            _ => j.stats,
+        },
         error: j.error.clone(),
         error_code: j.error_code,
         width: j.width,

@@ -37,7 +37,7 @@ impl JobState {
     }
 }
 
-#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Timings {
     /// Time spent waiting in the queue (so far, while queued).
     pub queued_ms: u64,
@@ -71,7 +71,7 @@ impl ErrorCode {
 }
 
 /// What a client sees of a job at one moment.
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct JobSnapshot {
     pub id: Uuid,
     pub status: JobState,
@@ -83,7 +83,8 @@ pub struct JobSnapshot {
     /// × rays per node): jobs under --short-job-rays wait and render in a lane of their own.
     pub estimated_max_rays: f64,
     pub timings: Timings,
-    /// Rays cast and branch terminations (complete once the job is done).
+    /// Rays cast and branch terminations: those counted so far while it runs, all of them
+    /// once it is done.
     pub stats: Stats,
     pub error: Option<String>,
     /// Why it failed (or the server stopped it): budget_exceeded, wall_time_exceeded,

@@ -103,6 +103,10 @@ pub struct RenderControl<'a> {
     pub cancel: Option<&'a AtomicBool>,
     /// Called with the fraction of rows done (per tile column), from worker threads.
     pub progress: Option<&'a (dyn Fn(f64) + Sync)>,
+    /// Called with the counts of each piece of work as it finishes (a tile's corner grid, a
+    /// row), from worker threads: their sum is the render's stats, so a caller can show
+    /// them while it runs.
+    pub stats: Option<&'a (dyn Fn(&Stats) + Sync)>,
 }
 
 /// Render the whole image on the current rayon pool.
@@ -272,6 +276,9 @@ fn render_rect<R: Recorder + Default>(
     if !budget.charge(tracer.stats.rays.total()) {
         return Err(over());
     }
+    if let Some(report) = control.stats {
+        report(&tracer.stats);
+    }
     // The rows of a tile in parallel too: an adaptive tile's cost follows the picture,
     // and without this the last heavy tile of a render runs on one thread alone.
     let adaptive = grid.is_some();
@@ -307,6 +314,9 @@ fn render_rect<R: Recorder + Default>(
                     return Err(over());
                 }
                 charged = cast;
+            }
+            if let Some(report) = control.stats {
+                report(&tracer.stats);
             }
             let k = rows_done.done.fetch_add(1, Ordering::Relaxed) + 1;
             if let Some(p) = control.progress {

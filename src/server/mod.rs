@@ -145,7 +145,9 @@ pub async fn serve_on(
 
 /// `raytree serve`: bind, log, serve until SIGTERM or Ctrl-C.
 pub async fn serve(config: ServerConfig) -> std::io::Result<()> {
-    let listener = TcpListener::bind(&config.addr).await?;
+    let listener = TcpListener::bind(&config.addr).await.map_err(|e| {
+        std::io::Error::new(e.kind(), format!("cannot listen on {}: {e}", config.addr))
+    })?;
     let addr = listener.local_addr()?;
     tracing::info!(%addr, "raytree listening");
     if config.api_keys.is_none() && !addr.ip().is_loopback() {

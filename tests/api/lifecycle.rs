@@ -347,3 +347,47 @@ async fn health_and_openapi_are_served() {
     );
     app.stop().await;
 }
+
+#[tokio::test]
+async fn a_running_job_shows_the_rays_counted_so_far_in_its_status_and_events() {
+    let app = spawn_app().await;
+    let mut s = scene(640, 480);
+    s["render"]["adaptive"] = serde_json::json!({"threshold": 0.0001, "max_samples": 64});
+    let id = app.submit(&s).await;
+    let start = std::time::Instant::now();
+    let mut seen = None;
+    while start.elapsed() < Duration::from_secs(60) {
+        let (_, v) = app.get_json(&format!("/v1/renders/{id}")).await;
+        if v["status"] == "running" && v["stats"]["rays"]["primary"].as_u64().unwrap_or(0) > 0 {
+            seen = Some(v);
+            break;
+        }
+        assert_ne!(
+            v["status"], "done",
+            "finished before it was seen running: {v}"
+        );
+        tokio::time::sleep(Duration::from_millis(5)).await;
+    }
+    let v = seen.expect("a running job with rays counted");
+    assert!(v["progress"].as_f64().unwrap() < 1.0);
+    // The event stream's progress events carry them too.
+    let r = app
+        .client
+        .get(app.url(&format!("/v1/renders/{id}/events")))
+        .send()
+        .await
+        .unwrap();
+    let mut body = r.bytes_stream();
+    let mut text = String::new();
+    while let Some(Ok(chunk)) = futures_util::StreamExt::next(&mut body).await {
+        text.push_str(&String::from_utf8_lossy(&chunk));
+        if text.contains("\"stats\"") {
+            break;
+        }
+    }
+    assert!(
+        text.contains("event: progress") && text.contains("\"primary\""),
+        "{text}"
+    );
+    app.delete(&id).await;
+}

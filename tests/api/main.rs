@@ -5,6 +5,7 @@ mod helpers;
 mod auth;
 mod bad_input;
 mod cache;
+mod client;
 mod connections;
 mod explorer;
 mod lifecycle;

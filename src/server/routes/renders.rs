@@ -257,7 +257,7 @@ pub async fn renders_events(
             }
             if last != Some(key) {
                 last = Some(key);
-                let ev = Event::default().event("progress").json_data(json!({"id": id, "status": snap.status, "progress": snap.progress, "queue_position": snap.queue_position}));
+                let ev = Event::default().event("progress").json_data(json!({"id": id, "status": snap.status, "progress": snap.progress, "queue_position": snap.queue_position, "stats": snap.stats}));
                 if tx.send(ev.unwrap_or_default()).await.is_err() {
                     break;
                 }
