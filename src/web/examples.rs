@@ -8,6 +8,11 @@ pub struct Example {
 
 pub const EXAMPLES: &[Example] = &[
     Example {
+        name: "first",
+        title: "A first scene: glass and gold over a checkered floor (the README's)",
+        text: include_str!("../../scenes/first.json"),
+    },
+    Example {
         name: "whitted",
         title: "Whitted's scene: a glass and a mirror sphere over a checkered floor",
         text: include_str!("../../scenes/whitted.json"),

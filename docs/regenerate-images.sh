@@ -1,0 +1,12 @@
+#!/usr/bin/env bash
+# Renders every scene of scenes/ into docs/images/NAME.png (the pictures the README shows);
+# tests/docs.rs fails when a committed picture is no longer what the renderer draws.
+# (docs/images/explorer.png is a screenshot: tests/browser.rs writes it to
+# target/browser-screenshots/explorer-tree.png.)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+cargo build --release --quiet
+for scene in scenes/*.json; do
+  name=$(basename "$scene" .json)
+  target/release/raytree render "$scene" -o "docs/images/$name.png"
+done
