@@ -228,8 +228,9 @@ paths:
       description: >-
         A grey PNG the size of the image: 85 where the pixel was smooth (the mean of its
         corners), 170 checked (four more samples agreed), 255 refined (supersampled). Only for
-        a done adaptive job rendered by this process: 404 otherwise (uniform sampling, a job
-        read back after a restart, or one rendered by Redis workers).
+        a done adaptive job rendered by this process: 409 `no_pixel_classes` otherwise
+        (uniform sampling, a job read back after a restart, or one rendered by Redis
+        workers), 409 `not_finished` before it is done.
       operationId: renders_classes
       responses:
         "200":
@@ -322,6 +323,17 @@ paths:
         image and in 3D). Its script and style are served under `/explorer/`; nothing it
         loads comes from elsewhere.
       operationId: index_get
+      security: []
+      responses:
+        "200":
+          description: The page.
+          content:
+            text/html: {schema: {type: string}}
+  /docs:
+    get:
+      summary: The API reference
+      description: This description laid out as a page (from `/openapi.json`, by a script served with it).
+      operationId: docs_get
       security: []
       responses:
         "200":
@@ -436,7 +448,7 @@ components:
       description: The job's result expired (TTL or memory bound) and was discarded.
       content: {application/json: {schema: {$ref: "#/components/schemas/Error"}}}
     Conflict:
-      description: The job has not finished (or did not finish with an image).
+      description: The job has not finished (or did not finish with an image); for pixel classes, also a job that has none (no_pixel_classes).
       content: {application/json: {schema: {$ref: "#/components/schemas/Error"}}}
     Failed:
       description: The render failed inside the server (not caused by the input).
@@ -481,7 +493,7 @@ components:
                 invalid_request, bad_request, body_too_large, body_timeout, uri_too_long,
                 header_too_large, unsupported_media_type, unauthorized, rate_limited,
                 too_many_jobs, too_many_connections, not_found, expired, not_finished,
-                queue_full, shutting_down, recovering, unavailable, method_not_allowed, budget_exceeded,
+                queue_full, shutting_down, recovering, unavailable, no_pixel_classes, method_not_allowed, budget_exceeded,
                 wall_time_exceeded, render_failed, storage_failed, internal.
             message: {type: string}
             path:

@@ -95,8 +95,10 @@ impl ApiError {
             ApiError::Job(JobError::Storage(_)) => {
                 (StatusCode::INTERNAL_SERVER_ERROR, "storage_failed", None)
             }
-            ApiError::Job(JobError::NotFound(_) | JobError::NoPixelClasses(_)) => {
-                (StatusCode::NOT_FOUND, "not_found", None)
+            ApiError::Job(JobError::NotFound(_)) => (StatusCode::NOT_FOUND, "not_found", None),
+            // The job is there; this view of it is not.
+            ApiError::Job(JobError::NoPixelClasses(_)) => {
+                (StatusCode::CONFLICT, "no_pixel_classes", None)
             }
             ApiError::Job(JobError::Gone(_)) => (StatusCode::GONE, "expired", None),
             ApiError::Job(JobError::TooLarge { .. }) => {

@@ -20,8 +20,13 @@ pub fn document(limits: &Limits) -> String {
         .pointer_mut("/components/schemas")
         .and_then(Value::as_object_mut)
     {
-        schemas.insert("Scene".into(), nested(scene, "Scene"));
-        schemas.insert("RayTree".into(), nested(tree, "RayTree"));
+        for (name, schema) in [("Scene", scene), ("RayTree", tree)] {
+            let (top, defs) = hoisted(schema);
+            schemas.insert(name.into(), top);
+            // The generated definitions win over any of the same name in the file: they
+            // are the types the server writes.
+            schemas.extend(defs);
+        }
     }
     // A pixel lies inside an image no side of which exceeds the limit.
     if let Some(params) = spec
@@ -42,14 +47,23 @@ pub fn document(limits: &Limits) -> String {
     spec.to_string()
 }
 
-/// A standalone schema made a component: its `$defs` stay inside it and its references
-/// point there.
-fn nested(mut schema: Value, name: &str) -> Value {
+/// A standalone schema made a component: its `$defs` become components of their own (code
+/// generators look for named schemas there, not inside another) and its references point
+/// there.
+fn hoisted(mut schema: Value) -> (Value, serde_json::Map<String, Value>) {
+    let mut defs = serde_json::Map::new();
     if let Some(o) = schema.as_object_mut() {
         o.remove("$schema");
+        if let Some(Value::Object(d)) = o.remove("$defs") {
+            defs = d;
+        }
     }
-    rewrite_refs(&mut schema, &format!("#/components/schemas/{name}/$defs/"));
-    schema
+    let prefix = "#/components/schemas/";
+    rewrite_refs(&mut schema, prefix);
+    for v in defs.values_mut() {
+        rewrite_refs(v, prefix);
+    }
+    (schema, defs)
 }
 
 fn rewrite_refs(v: &mut Value, prefix: &str) {
@@ -82,7 +96,7 @@ mod tests {
         };
         let doc: Value = serde_json::from_str(&document(&limits)).unwrap();
         assert_eq!(
-            doc.pointer("/components/schemas/Scene/$defs/CameraDesc/properties/width/maximum"),
+            doc.pointer("/components/schemas/CameraDesc/properties/width/maximum"),
             Some(&json!(1000))
         );
         fn refs(v: &Value, out: &mut Vec<String>) {

@@ -17,6 +17,13 @@ pub const INDEX: Asset = Asset {
     body: include_str!("index.html"),
 };
 
+/// The API reference page (`/docs`), laid out from `/openapi.json` by `docs.js`.
+pub const DOCS: Asset = Asset {
+    path: "docs.html",
+    content_type: "text/html; charset=utf-8",
+    body: include_str!("docs.html"),
+};
+
 /// Served under `/explorer/`.
 pub const ASSETS: &[Asset] = &[
     Asset {
@@ -38,6 +45,16 @@ pub const ASSETS: &[Asset] = &[
         path: "geometry.js",
         content_type: "text/javascript; charset=utf-8",
         body: include_str!("geometry.js"),
+    },
+    Asset {
+        path: "docs.js",
+        content_type: "text/javascript; charset=utf-8",
+        body: include_str!("docs.js"),
+    },
+    Asset {
+        path: "docs.css",
+        content_type: "text/css; charset=utf-8",
+        body: include_str!("docs.css"),
     },
     Asset {
         path: "style.css",

@@ -31,7 +31,15 @@ async fn the_page_and_its_files_come_from_the_binary_with_a_same_origin_policy()
     );
     let html = page.text().await.unwrap();
     // Every file the page names is served, and nothing is fetched from elsewhere.
-    for file in ["app.js", "tree.js", "view3d.js", "geometry.js", "style.css"] {
+    for file in [
+        "app.js",
+        "tree.js",
+        "view3d.js",
+        "geometry.js",
+        "style.css",
+        "docs.js",
+        "docs.css",
+    ] {
         let r = app
             .client
             .get(app.url(&format!("/explorer/{file}")))
@@ -46,6 +54,10 @@ async fn the_page_and_its_files_come_from_the_binary_with_a_same_origin_policy()
         );
     }
     assert!(!html.contains("https://") && !html.contains("http://"));
+    let docs = app.client.get(app.url("/docs")).send().await.unwrap();
+    assert_eq!(docs.status(), 200);
+    assert!(docs.headers().contains_key("content-security-policy"));
+    assert!(docs.text().await.unwrap().contains("/explorer/docs.js"));
     let (status, err) = app.get_json("/explorer/nothing.js").await;
     assert_eq!(
         (status, err["error"]["code"].as_str()),
@@ -138,7 +150,11 @@ async fn an_adaptive_job_keeps_its_pixel_classes_and_a_uniform_one_has_none() {
     let (status, err) = app
         .get_json(&format!("/v1/renders/{uniform}/classes"))
         .await;
-    assert_eq!(status, 404, "{err}");
+    assert_eq!(
+        (status, err["error"]["code"].as_str()),
+        (409, Some("no_pixel_classes")),
+        "{err}"
+    );
     assert!(
         err["error"]["message"]
             .as_str()

@@ -339,11 +339,11 @@ async fn health_and_openapi_are_served() {
         spec["components"]["responses"],
         yaml["components"]["responses"]
     );
-    let camera = &spec["components"]["schemas"]["Scene"]["$defs"]["CameraDesc"]["properties"];
+    let camera = &spec["components"]["schemas"]["CameraDesc"]["properties"];
     assert_eq!(camera["width"]["maximum"], config().max_dimension);
     assert_eq!(
         spec["components"]["schemas"]["Scene"]["properties"]["camera"]["$ref"],
-        "#/components/schemas/Scene/$defs/CameraDesc"
+        "#/components/schemas/CameraDesc"
     );
     app.stop().await;
 }

@@ -137,6 +137,18 @@ try {
   await page.check("#show-classes");
   await page.screenshot({ path: `${shots}/explorer-classes.png` });
 
+  step("the API reference lays out every operation");
+  await page.goto(`${base}/docs`);
+  await page.waitForSelector('#reference[data-ready="true"]');
+  const ops = await page.locator("[data-operation]").count();
+  const spec = await (await fetch(`${base}/openapi.json`)).json();
+  const wantOps = Object.values(spec.paths).reduce((n, item) => n + ["get", "post", "delete"].filter((m) => item[m]).length, 0);
+  assert.equal(ops, wantOps, "one card per operation");
+  await page.click('[data-operation="renders_create"] details summary');
+  await page.screenshot({ path: `${shots}/docs.png` });
+  await page.goto(`${base}/`);
+  await page.waitForSelector('#validation[data-state="valid"]');
+
   step("a phone-sized window");
   await page.setViewportSize({ width: 390, height: 844 });
   await page.waitForTimeout(200);

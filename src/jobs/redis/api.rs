@@ -411,7 +411,7 @@ impl JobBackend for RedisJobs {
     }
 
     fn pixel_classes(&self, id: Uuid) -> BoxFuture<'_, Result<Arc<Vec<u8>>, JobError>> {
-        // Workers keep only the tiles' pixels.
+        // Workers keep only the tiles' pixels (409 no_pixel_classes).
         Box::pin(self.with(move |con, inner| {
             let url = &inner.config.url;
             let map: Fields = con

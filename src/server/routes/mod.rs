@@ -36,6 +36,7 @@ pub fn router(state: AppState) -> Router {
         .merge(api)
         // The explorer and its examples: public, like the page they make up.
         .route("/", get(web::index_get))
+        .route("/docs", get(web::docs_get))
         .route("/explorer/{file}", get(web::asset_get))
         .route("/v1/examples", get(web::examples_get))
         .route("/v1/examples/{name}", get(web::example_get))

@@ -35,6 +35,10 @@ pub async fn index_get() -> Response {
     serve(&web::INDEX)
 }
 
+pub async fn docs_get() -> Response {
+    serve(&web::DOCS)
+}
+
 pub async fn asset_get(Path(file): Path<String>) -> Result<Response, ApiError> {
     web::asset(&file).map(serve).ok_or(ApiError::RouteNotFound)
 }
