@@ -83,6 +83,9 @@ enum Command {
         #[arg(required = true)]
         scenes: Vec<PathBuf>,
     },
+    /// Print the OpenAPI document (JSON) a server with the default settings serves at
+    /// /openapi.json (code generators read it; clients/python is made from it).
+    Openapi,
     /// Print a shell completion script, e.g. `raytree completions bash > /etc/bash_completion.d/raytree`.
     Completions { shell: clap_complete::Shell },
     /// Run the numerical stress suite and print its table (every count should be 0).
@@ -271,6 +274,13 @@ fn main() {
             )
         }
         Some(Command::Validate { scenes }) => raytree::cli::validate_command(&scenes),
+        Some(Command::Openapi) => {
+            println!(
+                "{}",
+                raytree::server::openapi_document(&ServerConfig::default())
+            );
+            Ok(())
+        }
         Some(Command::Completions { shell }) => {
             use clap::CommandFactory;
             clap_complete::generate(

@@ -13,6 +13,11 @@ pub use auth::{Tenant, hash_hex, new_key};
 pub use config::ServerConfig;
 pub use error::ApiError;
 
+/// The OpenAPI document a server with `config` serves at `/openapi.json`.
+pub fn openapi_document(config: &ServerConfig) -> String {
+    openapi::document(&config.limits())
+}
+
 use crate::jobs::{JobBackend, JobManager};
 use crate::scene::{Limits, Scene};
 use axum::Router;

@@ -1,0 +1,166 @@
+from __future__ import annotations
+
+from collections.abc import Mapping
+from typing import Any, TypeVar, BinaryIO, TextIO, TYPE_CHECKING, Generator
+
+from attrs import define as _attrs_define
+from attrs import field as _attrs_field
+
+from ..types import UNSET, Unset
+
+from ..types import UNSET, Unset
+from typing import cast
+
+
+
+
+
+
+T = TypeVar("T", bound="HitJson")
+
+
+
+@_attrs_define
+class HitJson:
+    """ 
+        Attributes:
+            inside (bool):
+            material (str):
+            normal (list[float]):
+            object_ (int):
+            point (list[float]):
+            t (float):
+            name (None | str | Unset):
+            primitive (int | None | Unset):
+     """
+
+    inside: bool
+    material: str
+    normal: list[float]
+    object_: int
+    point: list[float]
+    t: float
+    name: None | str | Unset = UNSET
+    primitive: int | None | Unset = UNSET
+    additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
+
+
+
+
+
+    def to_dict(self) -> dict[str, Any]:
+        inside = self.inside
+
+        material = self.material
+
+        normal = self.normal
+
+
+
+        object_ = self.object_
+
+        point = self.point
+
+
+
+        t = self.t
+
+        name: None | str | Unset
+        if isinstance(self.name, Unset):
+            name = UNSET
+        else:
+            name = self.name
+
+        primitive: int | None | Unset
+        if isinstance(self.primitive, Unset):
+            primitive = UNSET
+        else:
+            primitive = self.primitive
+
+
+        field_dict: dict[str, Any] = {}
+        field_dict.update(self.additional_properties)
+        field_dict.update({
+            "inside": inside,
+            "material": material,
+            "normal": normal,
+            "object": object_,
+            "point": point,
+            "t": t,
+        })
+        if name is not UNSET:
+            field_dict["name"] = name
+        if primitive is not UNSET:
+            field_dict["primitive"] = primitive
+
+        return field_dict
+
+
+
+    @classmethod
+    def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
+        d = dict(src_dict)
+        inside = d.pop("inside")
+
+        material = d.pop("material")
+
+        normal = cast(list[float], d.pop("normal"))
+
+
+        object_ = d.pop("object")
+
+        point = cast(list[float], d.pop("point"))
+
+
+        t = d.pop("t")
+
+        def _parse_name(data: object) -> None | str | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            return cast(None | str | Unset, data)
+
+        name = _parse_name(d.pop("name", UNSET))
+
+
+        def _parse_primitive(data: object) -> int | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            return cast(int | None | Unset, data)
+
+        primitive = _parse_primitive(d.pop("primitive", UNSET))
+
+
+        hit_json = cls(
+            inside=inside,
+            material=material,
+            normal=normal,
+            object_=object_,
+            point=point,
+            t=t,
+            name=name,
+            primitive=primitive,
+        )
+
+
+        hit_json.additional_properties = d
+        return hit_json
+
+    @property
+    def additional_keys(self) -> list[str]:
+        return list(self.additional_properties.keys())
+
+    def __getitem__(self, key: str) -> Any:
+        return self.additional_properties[key]
+
+    def __setitem__(self, key: str, value: Any) -> None:
+        self.additional_properties[key] = value
+
+    def __delitem__(self, key: str) -> None:
+        del self.additional_properties[key]
+
+    def __contains__(self, key: str) -> bool:
+        return key in self.additional_properties

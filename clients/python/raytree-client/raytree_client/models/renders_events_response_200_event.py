@@ -1,0 +1,8 @@
+from enum import StrEnum
+
+class RendersEventsResponse200Event(StrEnum):
+    PROGRESS = "progress"
+    STATUS = "status"
+
+    def __str__(self) -> str:
+        return str(self.value)
