@@ -536,34 +536,12 @@ components:
             min_weight: {type: integer, minimum: 0}
             total_internal_reflection: {type: integer, minimum: 0}
     Job:
+      description: >-
+        A job as the server reports it. The served /openapi.json (and api/openapi.json, which
+        is that document for a server with the default settings) has its full schema,
+        generated from the server's own type; the fields are in docs/api.md.
       type: object
       required: [id, status, progress, queue_position, timings, stats, error, links]
-      properties:
-        id: {type: string, format: uuid}
-        status: {type: string, enum: [queued, running, done, failed, cancelled]}
-        progress: {type: number, minimum: 0, maximum: 1}
-        queue_position: {type: [integer, "null"], minimum: 1, description: "1 = next to start in its lane; null unless queued, and always null with --redis (one queue for every node's jobs)."}
-        estimated_max_rays: {type: number, minimum: 0, description: "An upper bound on the rays the render casts (pixels x samples x the largest ray tree x rays per node). Jobs under the server's --short-job-rays wait and render in a lane of their own, beside the long ones."}
-        timings:
-          type: object
-          required: [queued_ms, render_ms]
-          properties:
-            queued_ms: {type: integer, minimum: 0}
-            render_ms: {type: [integer, "null"], minimum: 0}
-        stats: {$ref: "#/components/schemas/Stats"}
-        error: {type: [string, "null"]}
-        error_code: {type: [string, "null"], enum: [budget_exceeded, wall_time_exceeded, render_failed, shutting_down, null], description: "Why the job failed, or why the server stopped it: budget_exceeded (more rays than render.max_rays or --max-rays-per-job), wall_time_exceeded (--max-render-secs), render_failed (a fault of the server), shutting_down."}
-        width: {type: integer, minimum: 1}
-        height: {type: integer, minimum: 1}
-        cached: {type: boolean, description: "Answered from the result cache: the same scene rendered before by this renderer."}
-        links:
-          type: object
-          required: [self, image, trace]
-          properties:
-            self: {type: string}
-            image: {type: string}
-            trace: {type: string}
-            events: {type: string}
     RayTree:
       description: The ray tree of one pixel; the full schema is api/raytree.schema.json.
       type: object

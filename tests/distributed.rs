@@ -91,6 +91,23 @@ fn start_redis_with(port: u16, extra: &[&str]) -> Option<Redis> {
     Some(Redis { child, url })
 }
 
+/// A fresh folder for a Redis's append-only file.
+fn aof_dir(tag: &str) -> std::path::PathBuf {
+    let dir = std::env::temp_dir().join(format!("raytree-{tag}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+/// Persistence on, every write synced before its answer: nothing acknowledged is lost.
+fn aof_args(dir: &std::path::Path) -> Vec<String> {
+    ["--appendonly", "yes", "--appendfsync", "always", "--dir"]
+        .iter()
+        .map(|s| s.to_string())
+        .chain([dir.display().to_string()])
+        .collect()
+}
+
 struct Worker(Child);
 
 impl Drop for Worker {
@@ -285,18 +302,10 @@ fn with_aof_a_redis_killed_mid_job_loses_nothing_and_the_worker_carries_on() {
     if !redis_found() {
         return;
     }
-    let dir = std::env::temp_dir().join(format!("raytree-aof-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = aof_dir("aof");
     let port = free_port();
-    let aof = [
-        "--appendonly",
-        "yes",
-        "--appendfsync",
-        "always",
-        "--dir",
-        dir.to_str().unwrap(),
-    ];
+    let aof = aof_args(&dir);
+    let aof: Vec<&str> = aof.iter().map(String::as_str).collect();
     let mut redis = start_redis_with(port, &aof).unwrap();
     let mut con = redis.connect();
     let text = scene_text(320, 240);

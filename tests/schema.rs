@@ -82,3 +82,18 @@ fn the_openapi_spec_parses_and_names_every_endpoint() {
             .unwrap_or_else(|e| panic!("components.schemas.{name}: {e}"));
     }
 }
+
+#[test]
+fn api_openapi_json_is_the_document_a_default_server_serves() {
+    let served: serde_json::Value = serde_json::from_str(&raytree::server::openapi_document(
+        &raytree::server::ServerConfig::default(),
+    ))
+    .unwrap();
+    let file: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string("api/openapi.json").unwrap()).unwrap();
+    assert!(
+        served == file,
+        "api/openapi.json is stale: run `cargo run --release -- openapi > api/openapi.json` \
+         (then clients/python/generate.sh)"
+    );
+}

@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
-# Generates the Python client (clients/python/raytree-client) from the OpenAPI document
-# raytree serves with its default settings (`raytree openapi`), with openapi-python-client
+# Generates the Python client (clients/python/raytree-client) from api/openapi.json, the
+# document raytree serves with its default settings (`raytree openapi`), with openapi-python-client
 # in a virtualenv of its own. .ci/run runs it into a temporary folder and fails when the
 # committed client differs: regenerate with this script after changing the API.
-#   usage: clients/python/generate.sh [OUT_DIR]   (after cargo build --release)
+#   usage: clients/python/generate.sh [OUT_DIR]
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 out=${1:-clients/python/raytree-client}
@@ -12,9 +12,7 @@ if [ ! -x "$venv/bin/openapi-python-client" ]; then
   python3 -m venv "$venv"
   "$venv/bin/pip" install -q 'openapi-python-client==0.29.1'
 fi
-spec=$(mktemp --suffix .json)
-trap 'rm -f "$spec"' EXIT
-target/release/raytree openapi > "$spec"
+spec=api/openapi.json
 rm -rf "$out"
 # Without ruff on the PATH the generator leaves its output unformatted, the same everywhere.
 # (It warns that it leaves the PNG answers untyped: they are read as bytes, `.content`.)

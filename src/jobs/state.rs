@@ -2,7 +2,7 @@ use crate::render::Stats;
 use serde::{Deserialize, Serialize};
 use uuid::Uuid;
 
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize, schemars::JsonSchema)]
 #[serde(rename_all = "lowercase")]
 pub enum JobState {
     Queued,
@@ -37,7 +37,7 @@ impl JobState {
     }
 }
 
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 pub struct Timings {
     /// Time spent waiting in the queue (so far, while queued).
     pub queued_ms: u64,
@@ -46,7 +46,7 @@ pub struct Timings {
 }
 
 /// Why a job failed or was stopped by the server, as a machine-readable code.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, schemars::JsonSchema)]
 #[serde(rename_all = "snake_case")]
 pub enum ErrorCode {
     /// It cast more rays than its budget (render.max_rays or --max-rays-per-job).
@@ -70,17 +70,22 @@ impl ErrorCode {
     }
 }
 
-/// What a client sees of a job at one moment.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+/// What a client sees of a job at one moment (the API's `Job`, with `links` beside it).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
+#[schemars(rename = "Job")]
 pub struct JobSnapshot {
     pub id: Uuid,
     pub status: JobState,
     /// Fraction of the image rendered, 0..1.
+    #[schemars(range(min = 0.0, max = 1.0))]
     pub progress: f64,
-    /// 1 = the next job to start in its lane; null unless queued.
+    /// 1 = the next job to start in its lane; null unless queued, and always null with
+    /// --redis (one queue for every node's jobs).
+    #[schemars(range(min = 1))]
     pub queue_position: Option<usize>,
     /// An upper bound on the rays the render casts (pixels × samples × the largest ray tree
     /// × rays per node): jobs under --short-job-rays wait and render in a lane of their own.
+    #[schemars(range(min = 0.0))]
     pub estimated_max_rays: f64,
     pub timings: Timings,
     /// Rays cast and branch terminations: those counted so far while it runs, all of them
@@ -90,7 +95,9 @@ pub struct JobSnapshot {
     /// Why it failed (or the server stopped it): budget_exceeded, wall_time_exceeded,
     /// render_failed, shutting_down; null otherwise.
     pub error_code: Option<ErrorCode>,
+    #[schemars(range(min = 1))]
     pub width: u32,
+    #[schemars(range(min = 1))]
     pub height: u32,
     /// Answered from the result cache (the same scene, rendered before by this renderer).
     pub cached: bool,

@@ -16,11 +16,12 @@ pub fn document(limits: &Limits) -> String {
     let scene = crate::scene::schema::scene_schema(Some(limits));
     let tree =
         serde_json::to_value(schemars::schema_for!(crate::render::PixelTree)).unwrap_or_default();
+    let job = job_schema();
     if let Some(schemas) = spec
         .pointer_mut("/components/schemas")
         .and_then(Value::as_object_mut)
     {
-        for (name, schema) in [("Scene", scene), ("RayTree", tree)] {
+        for (name, schema) in [("Scene", scene), ("RayTree", tree), ("Job", job)] {
             let (top, defs) = hoisted(schema);
             schemas.insert(name.into(), top);
             // The generated definitions win over any of the same name in the file: they
@@ -45,6 +46,23 @@ pub fn document(limits: &Limits) -> String {
         px["maximum"] = json!(limits.max_dimension.saturating_sub(1));
     }
     spec.to_string()
+}
+
+/// The job as the routes answer it: the `JobSnapshot` type, and the links beside it.
+fn job_schema() -> Value {
+    let mut job =
+        serde_json::to_value(schemars::schema_for!(crate::jobs::JobSnapshot)).unwrap_or_default();
+    let link = json!({"type": "string"});
+    job["properties"]["links"] = json!({
+        "type": "object",
+        "description": "Where to find the job, its image, a pixel's ray tree (fill in x and y) and its events.",
+        "required": ["self", "image", "trace", "events"],
+        "properties": {"self": link, "image": link, "trace": link, "events": link},
+    });
+    if let Some(req) = job["required"].as_array_mut() {
+        req.push(json!("links"));
+    }
+    job
 }
 
 /// A standalone schema made a component: its `$defs` become components of their own (code

@@ -1,14 +1,7 @@
 // The API reference: /openapi.json (this server's copy, with its limits) read and laid out
 // as a page: every operation with its parameters, body and answers, and the schemas.
 
-const el = (tag, attrs = {}, ...kids) => {
-  const e = document.createElement(tag);
-  for (const [k, v] of Object.entries(attrs)) {
-    if (k === "class") e.className = v; else if (k === "text") e.textContent = v; else e.setAttribute(k, v);
-  }
-  for (const k of kids) if (k !== null && k !== undefined) e.append(k);
-  return e;
-};
+import { el } from "./tree.js";
 
 let spec;
 const resolve = (s) => {

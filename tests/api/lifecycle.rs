@@ -339,6 +339,13 @@ async fn health_and_openapi_are_served() {
         spec["components"]["responses"],
         yaml["components"]["responses"]
     );
+    // With the default limits, what is served is api/openapi.json.
+    let file: Value =
+        serde_json::from_str(&std::fs::read_to_string("api/openapi.json").unwrap()).unwrap();
+    assert!(
+        spec == file,
+        "the served document differs from api/openapi.json"
+    );
     let camera = &spec["components"]["schemas"]["CameraDesc"]["properties"];
     assert_eq!(camera["width"]["maximum"], config().max_dimension);
     assert_eq!(

@@ -373,18 +373,10 @@ fn with_aof_every_job_a_node_accepted_survives_a_redis_crash() {
     if !redis_found() {
         return;
     }
-    let dir = std::env::temp_dir().join(format!("raytree-aof-node-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = aof_dir("aof-node");
     let port = free_port();
-    let aof = [
-        "--appendonly",
-        "yes",
-        "--appendfsync",
-        "always",
-        "--dir",
-        dir.to_str().unwrap(),
-    ];
+    let aof = aof_args(&dir);
+    let aof: Vec<&str> = aof.iter().map(String::as_str).collect();
     let mut redis = start_redis_with(port, &aof).unwrap();
     let api = node(&redis.url, &[]);
     // Accepted (202) while no worker runs, then Redis dies at once, SIGKILL.

@@ -241,6 +241,15 @@ fn owner_name(owner: &Owner) -> String {
     owner.as_deref().unwrap_or("").to_owned()
 }
 
+/// The job's hash, if any client may see it (`visible`).
+fn visible_job(con: &mut redis::Connection, url: &str, id: Uuid) -> Result<Fields, JobError> {
+    let map: Fields = con
+        .hgetall(job_key(&id.to_string()))
+        .map_err(redis_err(url))?;
+    visible(&map, id, None)?;
+    Ok(map)
+}
+
 /// The job as its owner may see it: NotFound when it is unknown, another's, or deleted.
 fn visible(map: &Fields, id: Uuid, owner: Option<&Owner>) -> Result<(), JobError> {
     if map.is_empty() || map.get("deleted").map(String::as_str) == Some("1") {
@@ -383,10 +392,7 @@ impl JobBackend for RedisJobs {
     fn image(&self, id: Uuid) -> BoxFuture<'_, Result<Arc<Vec<u8>>, JobError>> {
         Box::pin(self.with(move |con, inner| {
             let url = &inner.config.url;
-            let map: Fields = con
-                .hgetall(job_key(&id.to_string()))
-                .map_err(redis_err(url))?;
-            visible(&map, id, None)?;
+            let map = visible_job(con, url, id)?;
             let status = map.get("status").map(String::as_str).unwrap_or("");
             if status != "done" {
                 let state = state_of(status).map(JobState::as_str).unwrap_or("unknown");
@@ -413,11 +419,7 @@ impl JobBackend for RedisJobs {
     fn pixel_classes(&self, id: Uuid) -> BoxFuture<'_, Result<Arc<Vec<u8>>, JobError>> {
         // Workers keep only the tiles' pixels (409 no_pixel_classes).
         Box::pin(self.with(move |con, inner| {
-            let url = &inner.config.url;
-            let map: Fields = con
-                .hgetall(job_key(&id.to_string()))
-                .map_err(redis_err(url))?;
-            visible(&map, id, None)?;
+            visible_job(con, &inner.config.url, id)?;
             Err(JobError::NoPixelClasses(id))
         }))
     }
@@ -425,10 +427,7 @@ impl JobBackend for RedisJobs {
     fn scene(&self, id: Uuid) -> BoxFuture<'_, Result<Arc<Scene>, JobError>> {
         Box::pin(self.with(move |con, inner| {
             let url = &inner.config.url;
-            let map: Fields = con
-                .hgetall(job_key(&id.to_string()))
-                .map_err(redis_err(url))?;
-            visible(&map, id, None)?;
+            let map = visible_job(con, url, id)?;
             let key = map
                 .get("key")
                 .cloned()

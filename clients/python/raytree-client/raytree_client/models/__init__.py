@@ -13,12 +13,8 @@ from .health_get_response_200 import HealthGetResponse200
 from .hit_json import HitJson
 from .ior_pair import IorPair
 from .job import Job
-from .job_error_code_type_1 import JobErrorCodeType1
-from .job_error_code_type_2_type_1 import JobErrorCodeType2Type1
-from .job_error_code_type_3_type_1 import JobErrorCodeType3Type1
 from .job_links import JobLinks
-from .job_status import JobStatus
-from .job_timings import JobTimings
+from .job_state import JobState
 from .light_desc_type_0 import LightDescType0
 from .light_desc_type_1 import LightDescType1
 from .material_desc import MaterialDesc
@@ -52,6 +48,7 @@ from .termination import Termination
 from .terminations import Terminations
 from .texture_desc import TextureDesc
 from .texture_kind import TextureKind
+from .timings import Timings
 from .trace_create_body import TraceCreateBody
 from .validate_create_response_200 import ValidateCreateResponse200
 
@@ -69,12 +66,8 @@ __all__ = (
     "HitJson",
     "IorPair",
     "Job",
-    "JobErrorCodeType1",
-    "JobErrorCodeType2Type1",
-    "JobErrorCodeType3Type1",
     "JobLinks",
-    "JobStatus",
-    "JobTimings",
+    "JobState",
     "LightDescType0",
     "LightDescType1",
     "MaterialDesc",
@@ -108,6 +101,7 @@ __all__ = (
     "Terminations",
     "TextureDesc",
     "TextureKind",
+    "Timings",
     "TraceCreateBody",
     "ValidateCreateResponse200",
 )

@@ -8,18 +8,16 @@ from attrs import field as _attrs_field
 
 from ..types import UNSET, Unset
 
-from ..models.job_error_code_type_1 import JobErrorCodeType1
-from ..models.job_error_code_type_2_type_1 import JobErrorCodeType2Type1
-from ..models.job_error_code_type_3_type_1 import JobErrorCodeType3Type1
-from ..models.job_status import JobStatus
+from ..models.job_state import JobState
 from ..types import UNSET, Unset
 from typing import cast
+from typing import Literal, cast
 from uuid import UUID
 
 if TYPE_CHECKING:
   from ..models.job_links import JobLinks
-  from ..models.job_timings import JobTimings
   from ..models.stats import Stats
+  from ..models.timings import Timings
 
 
 
@@ -31,41 +29,43 @@ T = TypeVar("T", bound="Job")
 
 @_attrs_define
 class Job:
-    """ 
+    """ What a client sees of a job at one moment (the API's `Job`, with `links` beside it).
+
         Attributes:
-            error (None | str):
+            cached (bool): Answered from the result cache (the same scene, rendered before by this renderer).
+            estimated_max_rays (float): An upper bound on the rays the render casts (pixels × samples × the largest ray tree
+                × rays per node): jobs under --short-job-rays wait and render in a lane of their own.
+            height (int):
             id (UUID):
-            links (JobLinks):
-            progress (float):
-            queue_position (int | None): 1 = next to start in its lane; null unless queued, and always null with --redis
-                (one queue for every node's jobs).
+            links (JobLinks): Where to find the job, its image, a pixel's ray tree (fill in x and y) and its events.
+            progress (float): Fraction of the image rendered, 0..1.
             stats (Stats):
-            status (JobStatus):
-            timings (JobTimings):
-            cached (bool | Unset): Answered from the result cache: the same scene rendered before by this renderer.
-            error_code (JobErrorCodeType1 | JobErrorCodeType2Type1 | JobErrorCodeType3Type1 | None | Unset): Why the job
-                failed, or why the server stopped it: budget_exceeded (more rays than render.max_rays or --max-rays-per-job),
-                wall_time_exceeded (--max-render-secs), render_failed (a fault of the server), shutting_down.
-            estimated_max_rays (float | Unset): An upper bound on the rays the render casts (pixels x samples x the largest
-                ray tree x rays per node). Jobs under the server's --short-job-rays wait and render in a lane of their own,
-                beside the long ones.
-            height (int | Unset):
-            width (int | Unset):
+            status (JobState):
+            timings (Timings):
+            width (int):
+            error (None | str | Unset):
+            error_code (Literal['budget_exceeded'] | Literal['render_failed'] | Literal['shutting_down'] |
+                Literal['wall_time_exceeded'] | None | Unset): Why it failed (or the server stopped it): budget_exceeded,
+                wall_time_exceeded,
+                render_failed, shutting_down; null otherwise.
+            queue_position (int | None | Unset): 1 = the next job to start in its lane; null unless queued, and always null
+                with
+                --redis (one queue for every node's jobs).
      """
 
-    error: None | str
+    cached: bool
+    estimated_max_rays: float
+    height: int
     id: UUID
     links: JobLinks
     progress: float
-    queue_position: int | None
     stats: Stats
-    status: JobStatus
-    timings: JobTimings
-    cached: bool | Unset = UNSET
-    error_code: JobErrorCodeType1 | JobErrorCodeType2Type1 | JobErrorCodeType3Type1 | None | Unset = UNSET
-    estimated_max_rays: float | Unset = UNSET
-    height: int | Unset = UNSET
-    width: int | Unset = UNSET
+    status: JobState
+    timings: Timings
+    width: int
+    error: None | str | Unset = UNSET
+    error_code: Literal['budget_exceeded'] | Literal['render_failed'] | Literal['shutting_down'] | Literal['wall_time_exceeded'] | None | Unset = UNSET
+    queue_position: int | None | Unset = UNSET
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
 
@@ -74,10 +74,13 @@ class Job:
 
     def to_dict(self) -> dict[str, Any]:
         from ..models.job_links import JobLinks # noqa: PLC0415
-        from ..models.job_timings import JobTimings # noqa: PLC0415
         from ..models.stats import Stats # noqa: PLC0415
-        error: None | str
-        error = self.error
+        from ..models.timings import Timings # noqa: PLC0415
+        cached = self.cached
+
+        estimated_max_rays = self.estimated_max_rays
+
+        height = self.height
 
         id = str(self.id)
 
@@ -85,58 +88,53 @@ class Job:
 
         progress = self.progress
 
-        queue_position: int | None
-        queue_position = self.queue_position
-
         stats = self.stats.to_dict()
 
         status = self.status.value
 
         timings = self.timings.to_dict()
 
-        cached = self.cached
+        width = self.width
 
-        error_code: None | str | Unset
+        error: None | str | Unset
+        if isinstance(self.error, Unset):
+            error = UNSET
+        else:
+            error = self.error
+
+        error_code: Literal['budget_exceeded'] | Literal['render_failed'] | Literal['shutting_down'] | Literal['wall_time_exceeded'] | None | Unset
         if isinstance(self.error_code, Unset):
             error_code = UNSET
-        elif isinstance(self.error_code, JobErrorCodeType1):
-            error_code = self.error_code.value
-        elif isinstance(self.error_code, JobErrorCodeType2Type1):
-            error_code = self.error_code.value
-        elif isinstance(self.error_code, JobErrorCodeType3Type1):
-            error_code = self.error_code.value
         else:
             error_code = self.error_code
 
-        estimated_max_rays = self.estimated_max_rays
-
-        height = self.height
-
-        width = self.width
+        queue_position: int | None | Unset
+        if isinstance(self.queue_position, Unset):
+            queue_position = UNSET
+        else:
+            queue_position = self.queue_position
 
 
         field_dict: dict[str, Any] = {}
         field_dict.update(self.additional_properties)
         field_dict.update({
-            "error": error,
+            "cached": cached,
+            "estimated_max_rays": estimated_max_rays,
+            "height": height,
             "id": id,
             "links": links,
             "progress": progress,
-            "queue_position": queue_position,
             "stats": stats,
             "status": status,
             "timings": timings,
+            "width": width,
         })
-        if cached is not UNSET:
-            field_dict["cached"] = cached
+        if error is not UNSET:
+            field_dict["error"] = error
         if error_code is not UNSET:
             field_dict["error_code"] = error_code
-        if estimated_max_rays is not UNSET:
-            field_dict["estimated_max_rays"] = estimated_max_rays
-        if height is not UNSET:
-            field_dict["height"] = height
-        if width is not UNSET:
-            field_dict["width"] = width
+        if queue_position is not UNSET:
+            field_dict["queue_position"] = queue_position
 
         return field_dict
 
@@ -145,16 +143,14 @@ class Job:
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
         from ..models.job_links import JobLinks # noqa: PLC0415
-        from ..models.job_timings import JobTimings # noqa: PLC0415
         from ..models.stats import Stats # noqa: PLC0415
+        from ..models.timings import Timings # noqa: PLC0415
         d = dict(src_dict)
-        def _parse_error(data: object) -> None | str:
-            if data is None:
-                return data
-            return cast(None | str, data)
+        cached = d.pop("cached")
 
-        error = _parse_error(d.pop("error"))
+        estimated_max_rays = d.pop("estimated_max_rays")
 
+        height = d.pop("height")
 
         id = UUID(d.pop("id"))
 
@@ -168,91 +164,83 @@ class Job:
 
         progress = d.pop("progress")
 
-        def _parse_queue_position(data: object) -> int | None:
-            if data is None:
-                return data
-            return cast(int | None, data)
-
-        queue_position = _parse_queue_position(d.pop("queue_position"))
-
-
         stats = Stats.from_dict(d.pop("stats"))
 
 
 
 
-        status = JobStatus(d.pop("status"))
+        status = JobState(d.pop("status"))
 
 
 
 
-        timings = JobTimings.from_dict(d.pop("timings"))
+        timings = Timings.from_dict(d.pop("timings"))
 
 
 
 
-        cached = d.pop("cached", UNSET)
+        width = d.pop("width")
 
-        def _parse_error_code(data: object) -> JobErrorCodeType1 | JobErrorCodeType2Type1 | JobErrorCodeType3Type1 | None | Unset:
+        def _parse_error(data: object) -> None | str | Unset:
             if data is None:
                 return data
             if isinstance(data, Unset):
                 return data
-            try:
-                if not isinstance(data, str):
-                    raise TypeError()
-                error_code_type_1 = JobErrorCodeType1(data)
+            return cast(None | str | Unset, data)
+
+        error = _parse_error(d.pop("error", UNSET))
 
 
-
-                return error_code_type_1
-            except (TypeError, ValueError, AttributeError, KeyError):
-                pass
-            try:
-                if not isinstance(data, str):
-                    raise TypeError()
-                error_code_type_2_type_1 = JobErrorCodeType2Type1(data)
-
-
-
-                return error_code_type_2_type_1
-            except (TypeError, ValueError, AttributeError, KeyError):
-                pass
-            try:
-                if not isinstance(data, str):
-                    raise TypeError()
-                error_code_type_3_type_1 = JobErrorCodeType3Type1(data)
-
-
-
-                return error_code_type_3_type_1
-            except (TypeError, ValueError, AttributeError, KeyError):
-                pass
-            return cast(JobErrorCodeType1 | JobErrorCodeType2Type1 | JobErrorCodeType3Type1 | None | Unset, data)
+        def _parse_error_code(data: object) -> Literal['budget_exceeded'] | Literal['render_failed'] | Literal['shutting_down'] | Literal['wall_time_exceeded'] | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            componentsschemas_error_code_type_0 = cast(Literal['budget_exceeded'] , data)
+            if componentsschemas_error_code_type_0 != 'budget_exceeded':
+                raise ValueError(f"/components/schemas/ErrorCode_type_0 must match const 'budget_exceeded', got '{componentsschemas_error_code_type_0}'")
+            return componentsschemas_error_code_type_0
+            componentsschemas_error_code_type_1 = cast(Literal['wall_time_exceeded'] , data)
+            if componentsschemas_error_code_type_1 != 'wall_time_exceeded':
+                raise ValueError(f"/components/schemas/ErrorCode_type_1 must match const 'wall_time_exceeded', got '{componentsschemas_error_code_type_1}'")
+            return componentsschemas_error_code_type_1
+            componentsschemas_error_code_type_2 = cast(Literal['render_failed'] , data)
+            if componentsschemas_error_code_type_2 != 'render_failed':
+                raise ValueError(f"/components/schemas/ErrorCode_type_2 must match const 'render_failed', got '{componentsschemas_error_code_type_2}'")
+            return componentsschemas_error_code_type_2
+            componentsschemas_error_code_type_3 = cast(Literal['shutting_down'] , data)
+            if componentsschemas_error_code_type_3 != 'shutting_down':
+                raise ValueError(f"/components/schemas/ErrorCode_type_3 must match const 'shutting_down', got '{componentsschemas_error_code_type_3}'")
+            return componentsschemas_error_code_type_3
+            return cast(Literal['budget_exceeded'] | Literal['render_failed'] | Literal['shutting_down'] | Literal['wall_time_exceeded'] | None | Unset, data)
 
         error_code = _parse_error_code(d.pop("error_code", UNSET))
 
 
-        estimated_max_rays = d.pop("estimated_max_rays", UNSET)
+        def _parse_queue_position(data: object) -> int | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            return cast(int | None | Unset, data)
 
-        height = d.pop("height", UNSET)
+        queue_position = _parse_queue_position(d.pop("queue_position", UNSET))
 
-        width = d.pop("width", UNSET)
 
         job = cls(
-            error=error,
+            cached=cached,
+            estimated_max_rays=estimated_max_rays,
+            height=height,
             id=id,
             links=links,
             progress=progress,
-            queue_position=queue_position,
             stats=stats,
             status=status,
             timings=timings,
-            cached=cached,
-            error_code=error_code,
-            estimated_max_rays=estimated_max_rays,
-            height=height,
             width=width,
+            error=error,
+            error_code=error_code,
+            queue_position=queue_position,
         )
 
 

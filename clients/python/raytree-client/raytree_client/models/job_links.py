@@ -8,7 +8,6 @@ from attrs import field as _attrs_field
 
 from ..types import UNSET, Unset
 
-from ..types import UNSET, Unset
 
 
 
@@ -21,18 +20,19 @@ T = TypeVar("T", bound="JobLinks")
 
 @_attrs_define
 class JobLinks:
-    """ 
+    """ Where to find the job, its image, a pixel's ray tree (fill in x and y) and its events.
+
         Attributes:
+            events (str):
             image (str):
             self_ (str):
             trace (str):
-            events (str | Unset):
      """
 
+    events: str
     image: str
     self_: str
     trace: str
-    events: str | Unset = UNSET
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
 
@@ -40,24 +40,23 @@ class JobLinks:
 
 
     def to_dict(self) -> dict[str, Any]:
+        events = self.events
+
         image = self.image
 
         self_ = self.self_
 
         trace = self.trace
 
-        events = self.events
-
 
         field_dict: dict[str, Any] = {}
         field_dict.update(self.additional_properties)
         field_dict.update({
+            "events": events,
             "image": image,
             "self": self_,
             "trace": trace,
         })
-        if events is not UNSET:
-            field_dict["events"] = events
 
         return field_dict
 
@@ -66,19 +65,19 @@ class JobLinks:
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
         d = dict(src_dict)
+        events = d.pop("events")
+
         image = d.pop("image")
 
         self_ = d.pop("self")
 
         trace = d.pop("trace")
 
-        events = d.pop("events", UNSET)
-
         job_links = cls(
+            events=events,
             image=image,
             self_=self_,
             trace=trace,
-            events=events,
         )
 
 

@@ -8,6 +8,7 @@ from attrs import field as _attrs_field
 
 from ..types import UNSET, Unset
 
+from ..types import UNSET, Unset
 from typing import cast
 
 
@@ -15,20 +16,20 @@ from typing import cast
 
 
 
-T = TypeVar("T", bound="JobTimings")
+T = TypeVar("T", bound="Timings")
 
 
 
 @_attrs_define
-class JobTimings:
+class Timings:
     """ 
         Attributes:
-            queued_ms (int):
-            render_ms (int | None):
+            queued_ms (int): Time spent waiting in the queue (so far, while queued).
+            render_ms (int | None | Unset): Time spent rendering (so far, while running); null before the render starts.
      """
 
     queued_ms: int
-    render_ms: int | None
+    render_ms: int | None | Unset = UNSET
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
 
@@ -38,16 +39,20 @@ class JobTimings:
     def to_dict(self) -> dict[str, Any]:
         queued_ms = self.queued_ms
 
-        render_ms: int | None
-        render_ms = self.render_ms
+        render_ms: int | None | Unset
+        if isinstance(self.render_ms, Unset):
+            render_ms = UNSET
+        else:
+            render_ms = self.render_ms
 
 
         field_dict: dict[str, Any] = {}
         field_dict.update(self.additional_properties)
         field_dict.update({
             "queued_ms": queued_ms,
-            "render_ms": render_ms,
         })
+        if render_ms is not UNSET:
+            field_dict["render_ms"] = render_ms
 
         return field_dict
 
@@ -58,22 +63,24 @@ class JobTimings:
         d = dict(src_dict)
         queued_ms = d.pop("queued_ms")
 
-        def _parse_render_ms(data: object) -> int | None:
+        def _parse_render_ms(data: object) -> int | None | Unset:
             if data is None:
                 return data
-            return cast(int | None, data)
+            if isinstance(data, Unset):
+                return data
+            return cast(int | None | Unset, data)
 
-        render_ms = _parse_render_ms(d.pop("render_ms"))
+        render_ms = _parse_render_ms(d.pop("render_ms", UNSET))
 
 
-        job_timings = cls(
+        timings = cls(
             queued_ms=queued_ms,
             render_ms=render_ms,
         )
 
 
-        job_timings.additional_properties = d
-        return job_timings
+        timings.additional_properties = d
+        return timings
 
     @property
     def additional_keys(self) -> list[str]:

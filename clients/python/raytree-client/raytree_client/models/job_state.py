@@ -1,6 +1,6 @@
 from enum import StrEnum
 
-class JobStatus(StrEnum):
+class JobState(StrEnum):
     CANCELLED = "cancelled"
     DONE = "done"
     FAILED = "failed"
