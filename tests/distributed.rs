@@ -186,6 +186,18 @@ fn group_lag(con: &mut redis::Connection) -> Option<i64> {
     })
 }
 
+/// Until every entry of the stream is read and acknowledged (30 s at most).
+fn wait_drained(con: &mut redis::Connection) {
+    let start = Instant::now();
+    while group_lag(con) != Some(0) || pending(con) != 0 {
+        assert!(
+            start.elapsed() < Duration::from_secs(30),
+            "the stream did not drain"
+        );
+        std::thread::sleep(Duration::from_millis(50));
+    }
+}
+
 /// Entries read by a worker and not yet acknowledged.
 fn pending(con: &mut redis::Connection) -> i64 {
     let v: redis::Value = redis::cmd("XPENDING")
@@ -252,14 +264,7 @@ fn a_cancelled_job_is_dropped_by_the_workers_within_a_tile() {
     distributed::cancel(&mut con, &id).unwrap();
     let at_cancel = distributed::job(&mut con, &id).unwrap().done;
     // Every remaining entry is read and dropped: the stream drains.
-    let start = Instant::now();
-    while group_lag(&mut con) != Some(0) || pending(&mut con) != 0 {
-        assert!(
-            start.elapsed() < Duration::from_secs(30),
-            "the stream did not drain"
-        );
-        std::thread::sleep(Duration::from_millis(50));
-    }
+    wait_drained(&mut con);
     let job = distributed::job(&mut con, &id).unwrap();
     assert_eq!(job.status, "cancelled");
     assert!(

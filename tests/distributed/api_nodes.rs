@@ -248,14 +248,7 @@ fn a_cancel_on_one_node_stops_the_workers_and_the_other_node_sees_it() {
     assert_eq!(a.job(&id).0, 404);
     // The workers drop the rest: the stream drains with the frame unfinished.
     let mut con = redis.connect();
-    let start = Instant::now();
-    while group_lag(&mut con) != Some(0) || pending(&mut con) != 0 {
-        assert!(
-            start.elapsed() < Duration::from_secs(30),
-            "the stream did not drain"
-        );
-        std::thread::sleep(Duration::from_millis(50));
-    }
+    wait_drained(&mut con);
     let job = distributed::job(&mut con, &id).unwrap();
     assert_eq!(job.status, "cancelled");
     assert!(job.done < job.tiles, "{} of {} tiles", job.done, job.tiles);
