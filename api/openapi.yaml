@@ -34,6 +34,12 @@ paths:
   /v1/renders:
     post:
       summary: Queue a render of a scene
+      description: >-
+        The body is a scene v1 (JSON), or an NFF scene (the Standard Procedural Databases'
+        format) sent as `application/x-nff` or `text/plain`, read into scene v1 (see
+        docs/scenes.md, "NFF"): an NFF file that does not read is 400 `malformed_nff` with its
+        line and column; an object that breaks a rule is 422 at its JSON path, its NFF line in
+        the message.
       operationId: renders_create
       parameters:
         - name: wait
@@ -247,7 +253,7 @@ paths:
     post:
       summary: Validate a scene without rendering it
       description: >-
-        The checks a submit makes, and nothing queued: 200 with the image's size and the ray
+        The checks a submit makes (NFF bodies too, as for a submit), and nothing queued: 200 with the image's size and the ray
         bound, or the error a submit would get, at its JSON path. The explorer's editor calls
         it as you type.
       operationId: validate_create
@@ -492,7 +498,7 @@ components:
                 A stable machine-readable code: malformed_json, invalid_scene, limit_exceeded,
                 invalid_request, bad_request, body_too_large, body_timeout, uri_too_long,
                 header_too_large, unsupported_media_type, unauthorized, rate_limited,
-                too_many_jobs, too_many_connections, not_found, expired, not_finished,
+                too_many_jobs, too_many_connections, not_found, expired, not_finished, malformed_nff,
                 queue_full, shutting_down, recovering, unavailable, no_pixel_classes, method_not_allowed, budget_exceeded,
                 wall_time_exceeded, render_failed, storage_failed, internal.
             message: {type: string}

@@ -17,6 +17,11 @@ pub enum CliError {
     },
     #[error("{file}: {source}")]
     Scene { file: String, source: SceneError },
+    #[error("{file}: {source}")]
+    Nff {
+        file: String,
+        source: crate::formats::nff::NffError,
+    },
     #[error("{0}")]
     Usage(String),
     /// Scenes that `validate` found invalid (their errors already printed).
@@ -30,7 +35,10 @@ impl CliError {
     /// 2 for input the user must fix, 1 for everything else.
     pub fn exit_code(&self) -> i32 {
         match self {
-            CliError::Scene { .. } | CliError::Usage(_) | CliError::Invalid(_) => 2,
+            CliError::Scene { .. }
+            | CliError::Nff { .. }
+            | CliError::Usage(_)
+            | CliError::Invalid(_) => 2,
             _ => 1,
         }
     }
@@ -38,10 +46,79 @@ impl CliError {
 
 pub fn load_scene(path: &Path) -> Result<Scene, CliError> {
     let text = read_scene_text(path, &Overrides::default())?;
-    Scene::from_json(&text).map_err(|source| CliError::Scene {
-        file: path.display().to_string(),
-        source,
+    compile(path, &text)
+}
+
+/// The scene of `text` (from `path`), its errors at their JSON path, and for an NFF file
+/// also at the line of the object they concern.
+fn compile(path: &Path, text: &str) -> Result<Scene, CliError> {
+    Scene::from_json(text).map_err(|source| {
+        let source = match nff_lines(path) {
+            Some(lines) => crate::formats::nff::explain(source, &lines),
+            None => source,
+        };
+        CliError::Scene {
+            file: path.display().to_string(),
+            source,
+        }
     })
+}
+
+fn is_nff(path: &Path) -> bool {
+    path.extension()
+        .is_some_and(|e| e.eq_ignore_ascii_case("nff"))
+}
+
+/// The NFF line of each object of an NFF file (read again: only on an error).
+fn nff_lines(path: &Path) -> Option<Vec<usize>> {
+    if !is_nff(path) {
+        return None;
+    }
+    let text = std::fs::read_to_string(path).ok()?;
+    crate::formats::nff::read(&text).ok().map(|c| c.lines)
+}
+
+/// A scene file as scene v1 JSON text: JSON as it is, NFF (`.nff`) converted.
+fn scene_json(path: &Path) -> Result<String, CliError> {
+    let file = path.display().to_string();
+    let text = std::fs::read_to_string(path).map_err(|source| CliError::Io {
+        path: file.clone(),
+        source,
+    })?;
+    if !is_nff(path) {
+        return Ok(text);
+    }
+    crate::formats::nff::read(&text)
+        .map(|c| c.scene.to_string())
+        .map_err(|e| CliError::Nff { file, source: e })
+}
+
+/// `raytree convert IN.nff -o OUT.json`: the NFF scene written as scene v1.
+pub fn convert_command(input: &Path, out: &Path) -> Result<(), CliError> {
+    let file = input.display().to_string();
+    let text = std::fs::read_to_string(input).map_err(|source| CliError::Io {
+        path: file.clone(),
+        source,
+    })?;
+    let converted =
+        crate::formats::nff::read(&text).map_err(|e| CliError::Nff { file, source: e })?;
+    // Checked as a render would check it, so a file that converts also renders.
+    let json = serde_json::to_string_pretty(&converted.scene)
+        .map_err(|e| CliError::Other(e.to_string()))?;
+    Scene::from_json(&json).map_err(|source| CliError::Scene {
+        file: input.display().to_string(),
+        source: crate::formats::nff::explain(source, &converted.lines),
+    })?;
+    write_output(out, json.as_bytes())?;
+    eprintln!(
+        "{} objects, {} materials -> {}",
+        converted.lines.len(),
+        converted.scene["materials"]
+            .as_object()
+            .map_or(0, |m| m.len()),
+        out.display()
+    );
+    Ok(())
 }
 
 /// What `render` changes in the scene file before reading it (`--width`, ...).
@@ -56,10 +133,7 @@ pub struct Overrides {
 /// the file, at its JSON path (`camera.width: ...`).
 pub fn read_scene_text(path: &Path, o: &Overrides) -> Result<String, CliError> {
     let file = path.display().to_string();
-    let text = std::fs::read_to_string(path).map_err(|source| CliError::Io {
-        path: file.clone(),
-        source,
-    })?;
+    let text = scene_json(path)?;
     if o.width.is_none() && o.height.is_none() && o.samples.is_none() {
         return Ok(text);
     }
@@ -135,10 +209,7 @@ pub fn render_command(
     overrides: &Overrides,
 ) -> Result<(), CliError> {
     let text = read_scene_text(scene, overrides)?;
-    let scene = Scene::from_json(&text).map_err(|source| CliError::Scene {
-        file: scene.display().to_string(),
-        source,
-    })?;
+    let scene = compile(scene, &text)?;
     let w = &scene.world;
     let start = Instant::now();
     let bar = progress_bar();

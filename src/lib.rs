@@ -16,6 +16,7 @@ pub mod cli;
 #[cfg(feature = "client")]
 pub mod client;
 pub mod film;
+pub mod formats;
 pub mod geometry;
 pub mod jobs;
 pub mod material;

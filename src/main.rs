@@ -23,7 +23,7 @@ struct Cli {
 enum Command {
     /// Serve the HTTP API (the default).
     Serve(Box<ServerConfig>),
-    /// Render a scene to a PNG.
+    /// Render a scene (scene v1 JSON, or NFF for a .nff file) to a PNG.
     Render {
         scene: PathBuf,
         /// The PNG to write; `-` writes it to standard output.
@@ -76,6 +76,13 @@ enum Command {
         /// at http://ADDR/metrics.
         #[arg(long)]
         metrics_addr: Option<String>,
+    },
+    /// Write an NFF scene (the SPD's format) as scene v1 JSON.
+    Convert {
+        input: PathBuf,
+        /// The JSON file to write; `-` for standard output.
+        #[arg(short, long)]
+        output: PathBuf,
     },
     /// Check scene files as the server would: each one's size and ray bound, or its error at
     /// its JSON path. Exit code 2 when any is invalid.
@@ -274,6 +281,7 @@ fn main() {
             )
         }
         Some(Command::Validate { scenes }) => raytree::cli::validate_command(&scenes),
+        Some(Command::Convert { input, output }) => raytree::cli::convert_command(&input, &output),
         Some(Command::Openapi) => {
             println!(
                 "{}",

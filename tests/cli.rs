@@ -108,3 +108,45 @@ fn completions_are_printed_for_the_shells_and_a_taken_port_is_named() {
     let said = String::from_utf8_lossy(&out.stderr);
     assert!(said.contains(&format!("cannot listen on {addr}")), "{said}");
 }
+
+const NFF: &str = "v\nfrom 0 1 -6\nat 0 1 0\nup 0 1 0\nangle 40\nhither 1\nresolution 32 24\n\
+b 0.2 0.3 0.5\nl -4 8 -6\nf 0.8 0.3 0.2 0.7 0.3 30 0 1\ns 0 1 0 1\n\
+f 0.9 0.9 0.9 0.8 0 1 0 1\np 4\n-9 0 -9\n-9 0 9\n9 0 9\n9 0 -9\n";
+
+#[test]
+fn an_nff_scene_renders_converts_and_names_its_lines_in_errors() {
+    let dir = std::env::temp_dir().join(format!("raytree-nff-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let file = dir.join("small.nff");
+    std::fs::write(&file, NFF).unwrap();
+    let f = file.to_str().unwrap();
+    let out = raytree(&["render", f, "-o", "-"]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let img = image::load_from_memory(&out.stdout).unwrap();
+    assert_eq!((img.width(), img.height()), (32, 24));
+    let out = raytree(&["convert", f, "-o", "-"]);
+    assert!(out.status.success());
+    let scene: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(scene["objects"][0]["type"], "sphere");
+    assert_eq!(scene["objects"][1]["type"], "polygon");
+    // A token that is not a number: its line and column.
+    std::fs::write(&file, NFF.replace("s 0 1 0 1", "s 0 one 0 1")).unwrap();
+    let out = raytree(&["render", f, "-o", "-"]);
+    assert_eq!(out.status.code(), Some(2));
+    let said = String::from_utf8_lossy(&out.stderr);
+    assert!(said.contains("line 11, column 5"), "{said}");
+    // A rule of the scene broken by an object: its JSON path and its NFF line.
+    std::fs::write(&file, NFF.replace("s 0 1 0 1", "s 0 1 0 -1")).unwrap();
+    let out = raytree(&["render", f, "-o", "-"]);
+    assert_eq!(out.status.code(), Some(2));
+    let said = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        said.contains("objects[0].radius") && said.contains("NFF line 11"),
+        "{said}"
+    );
+    std::fs::remove_dir_all(dir).unwrap();
+}

@@ -13,6 +13,9 @@ pub enum ApiError {
     Scene(SceneError, &'static str),
     #[error("{0}")]
     Job(#[from] JobError),
+    /// An NFF body that does not read (its line and column in the message).
+    #[error("NFF {0}")]
+    Nff(crate::formats::nff::NffError),
     #[error("{message}")]
     BadRequest {
         message: String,
@@ -107,6 +110,7 @@ impl ApiError {
             ApiError::Job(JobError::NotFinished { .. }) => {
                 (StatusCode::CONFLICT, "not_finished", None)
             }
+            ApiError::Nff(_) => (StatusCode::BAD_REQUEST, "malformed_nff", None),
             ApiError::BadRequest { path, .. } => {
                 (StatusCode::BAD_REQUEST, "bad_request", path.clone())
             }

@@ -19,6 +19,52 @@ impl FromRequest<AppState> for JsonText {
             Some(ct) if is_json(ct.to_str().unwrap_or("")) => {}
             _ => return Err(ApiError::UnsupportedMediaType),
         }
+        read_limited(req, state).await.map(JsonText)
+    }
+}
+
+/// A scene body as scene v1 JSON text: JSON as sent, or NFF (`application/x-nff` or
+/// `text/plain`) converted, with the NFF line of each object for its errors.
+pub struct SceneBody {
+    pub text: String,
+    pub nff_lines: Option<Vec<usize>>,
+}
+
+impl FromRequest<AppState> for SceneBody {
+    type Rejection = ApiError;
+
+    async fn from_request(req: Request, state: &AppState) -> Result<Self, ApiError> {
+        let ct = req
+            .headers()
+            .get(header::CONTENT_TYPE)
+            .and_then(|c| c.to_str().ok())
+            .unwrap_or("")
+            .to_owned();
+        let nff = crate::formats::is_nff_media_type(&ct);
+        if !nff && !is_json(&ct) {
+            return Err(ApiError::UnsupportedMediaType);
+        }
+        let text = read_limited(req, state).await?;
+        if !nff {
+            return Ok(SceneBody {
+                text,
+                nff_lines: None,
+            });
+        }
+        // A large file is a moment's work: off the async workers.
+        let converted = super::routes::blocking(move || crate::formats::nff::read(&text))
+            .await?
+            .map_err(ApiError::Nff)?;
+        Ok(SceneBody {
+            text: converted.scene.to_string(),
+            nff_lines: Some(converted.lines),
+        })
+    }
+}
+
+/// The body, up to the configured size, at the configured minimum rate.
+async fn read_limited(req: Request, state: &AppState) -> Result<String, ApiError> {
+    {
         let cfg = &state.config;
         let limit = cfg.max_body_bytes;
         let declared = req
@@ -34,15 +80,14 @@ impl FromRequest<AppState> for JsonText {
         // Reserved up front from the declared length: growing by doubling would hold the
         // old and the new buffer at once, up to 3× the body.
         let capacity = declared.map_or(0, |n| n.min(limit as u64) as usize);
-        let text = read_body(
+        read_body(
             req.into_body(),
             limit,
             capacity,
             Duration::from_secs_f64(cfg.body_timeout_secs.max(0.0)),
             cfg.body_min_rate.max(1.0),
         )
-        .await?;
-        Ok(JsonText(text))
+        .await
     }
 }
 

@@ -334,3 +334,66 @@ async fn a_content_type_that_only_starts_like_json_is_415() {
     }
     app.stop().await;
 }
+
+const NFF: &str = "v\nfrom 0 1 -6\nat 0 1 0\nup 0 1 0\nangle 40\nhither 1\nresolution 16 12\n\
+l -4 8 -6\nf 0.8 0.3 0.2 0.7 0.3 30 0 1\ns 0 1 0 1\n";
+
+async fn post_nff(
+    app: &crate::helpers::TestApp,
+    ct: &str,
+    body: &str,
+    path: &str,
+) -> reqwest::Response {
+    app.client
+        .post(app.url(path))
+        .header("content-type", ct)
+        .body(body.to_owned())
+        .send()
+        .await
+        .unwrap()
+}
+
+#[tokio::test]
+async fn nff_bodies_render_and_their_errors_name_lines_with_the_json_scene_rules() {
+    let app = crate::helpers::spawn_app().await;
+    for ct in ["application/x-nff", "text/plain; charset=utf-8"] {
+        let r = post_nff(&app, ct, NFF, "/v1/renders?wait=true").await;
+        assert_eq!(r.status(), 200, "{ct}");
+        let img = image::load_from_memory(&r.bytes().await.unwrap()).unwrap();
+        assert_eq!((img.width(), img.height()), (16, 12));
+    }
+    let r = post_nff(
+        &app,
+        "application/x-nff",
+        &NFF.replace("angle 40", "angle wide"),
+        "/v1/renders",
+    )
+    .await;
+    assert_eq!(r.status(), 400);
+    let e: serde_json::Value = r.json().await.unwrap();
+    assert_eq!(e["error"]["code"], "malformed_nff");
+    assert!(
+        e["error"]["message"]
+            .as_str()
+            .unwrap()
+            .contains("line 5, column 7"),
+        "{e}"
+    );
+    let r = post_nff(
+        &app,
+        "application/x-nff",
+        &NFF.replace("s 0 1 0 1", "s 0 1 0 -1"),
+        "/v1/validate",
+    )
+    .await;
+    assert_eq!(r.status(), 422);
+    let e: serde_json::Value = r.json().await.unwrap();
+    assert_eq!(e["error"]["path"], "objects[0].radius");
+    assert!(
+        e["error"]["message"]
+            .as_str()
+            .unwrap()
+            .contains("NFF line 10"),
+        "{e}"
+    );
+}

@@ -436,15 +436,7 @@ fn mutated_scenes_are_refused_with_a_path_or_render_clean() {
         .ok()
         .and_then(|s| s.parse().ok())
         .unwrap_or(20.0);
-    let seed: u64 = std::env::var("RAYTREE_FUZZ_SEED")
-        .ok()
-        .and_then(|s| s.parse().ok())
-        .unwrap_or_else(|| {
-            std::time::SystemTime::now()
-                .duration_since(std::time::UNIX_EPOCH)
-                .map(|d| d.as_nanos() as u64)
-                .unwrap_or(1)
-        });
+    let seed = fuzz_seed();
     eprintln!("fuzzing for {secs} s from RAYTREE_FUZZ_SEED={seed}");
     let limits = limits();
     // Seeds to mutate: the small ones (the big mesh is replayed, not mutated).
@@ -499,4 +491,136 @@ fn mutated_scenes_are_refused_with_a_path_or_render_clean() {
     eprintln!("{cases} cases, {compiled} compiled and rendered, slowest {slowest:?}");
     assert!(failures.is_empty(), "seed {seed}: {failures:#?}");
     assert!(cases > 100, "only {cases} cases ran");
+}
+
+/// RAYTREE_FUZZ_SEED, or one from the clock (printed, so a failing run can be repeated).
+fn fuzz_seed() -> u64 {
+    std::env::var("RAYTREE_FUZZ_SEED")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or_else(|| {
+            std::time::SystemTime::now()
+                .duration_since(std::time::UNIX_EPOCH)
+                .map(|d| d.as_nanos() as u64)
+                .unwrap_or(1)
+        })
+}
+
+/// NFF seeds: every entity the reader takes, small images.
+const NFF_SEEDS: &[&str] = &[
+    "v\nfrom 0 1 -6\nat 0 1 0\nup 0 1 0\nangle 40\nhither 1\nresolution 12 9\nb 0.2 0.3 0.5\n\
+     l -4 8 -6\nl 4 8 -6 0.5 0.5 0.5\nf 0.8 0.3 0.2 0.7 0.3 30 0 1\ns 0 1 0 1\n\
+     f 1 1 1 0 0.1 100 0.9 1.5\ns 1 1 -1 0.5\n\
+     f 0.9 0.9 0.9 0.8 0 1 0 1\np 4\n-9 0 -9\n-9 0 9\n9 0 9\n9 0 -9\n\
+     pp 3\n-1 0 2 0 0 -1\n1 0 2 0 0 -1\n0 2 2 0 0 -1\n",
+    "# comment\nv\nfrom 1 2 -3\nat 0 0 0\nup 0 0 1\nangle 60\nhither 0.01\nresolution 8 8\n\
+     f 0.5 0.5 0.5 1 0 1 0 1\np 3\n0 0 0\n1 0 0\n0 1 0\n",
+];
+
+const NFF_WORDS: &[&str] = &[
+    "v",
+    "b",
+    "l",
+    "f",
+    "s",
+    "p",
+    "pp",
+    "c",
+    "from",
+    "at",
+    "up",
+    "angle",
+    "hither",
+    "resolution",
+    "nan",
+    "inf",
+    "-inf",
+    "1e999",
+    "-0",
+    "0",
+    "1e-320",
+    "99999999999",
+    "3",
+    "#",
+    "",
+];
+
+#[test]
+fn mutated_nff_is_refused_with_a_line_or_renders_clean() {
+    let secs: f64 = std::env::var("RAYTREE_FUZZ_SECS")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(20.0)
+        / 4.0;
+    let seed = fuzz_seed();
+    eprintln!("fuzzing NFF for {secs} s from RAYTREE_FUZZ_SEED={seed}");
+    let limits = limits();
+    let deadline = Instant::now() + Duration::from_secs_f64(secs);
+    let (mut cases, mut read) = (0u64, 0u64);
+    let mut failures = Vec::new();
+    while Instant::now() < deadline && failures.len() < 5 {
+        let mut r = Rng::new(seed ^ cases.wrapping_mul(0x9E37_79B9_7F4A_7C15));
+        let mut toks: Vec<String> = r
+            .pick(NFF_SEEDS)
+            .split(' ')
+            .flat_map(|l| l.split_inclusive('\n'))
+            .map(str::to_owned)
+            .collect();
+        for _ in 0..1 + r.below(4) {
+            let at = r.below(toks.len());
+            match r.below(4) {
+                0 => {
+                    toks.remove(at);
+                }
+                1 => toks.insert(at, format!("{} ", r.pick(NFF_WORDS))),
+                2 => toks[at] = format!("{} ", r.pick(NFF_WORDS)),
+                _ => {
+                    let t = toks[at].clone();
+                    toks.insert(at, t);
+                }
+            }
+            if toks.is_empty() {
+                toks.push("v".into());
+            }
+        }
+        let text = toks.join(" ");
+        let outcome = catch_unwind(AssertUnwindSafe(|| raytree::formats::nff::read(&text)));
+        match outcome {
+            Err(_) => failures.push(format!(
+                "{}: the NFF reader panicked",
+                save_failure(&text, "nff panic", seed, cases).display()
+            )),
+            Ok(Err(e)) if e.message.is_empty() || e.line == 0 || e.column == 0 => {
+                failures.push(format!(
+                    "{}: an error without place or message: {e:?}",
+                    save_failure(&text, "nff error", seed, cases).display()
+                ))
+            }
+            Ok(Err(_)) => {}
+            Ok(Ok(converted)) => {
+                read += 1;
+                // What it read goes the way of any scene: refused at a path, or rendered clean.
+                let mut scene = converted.scene;
+                if let Some(c) = scene.get_mut("camera").and_then(Value::as_object_mut) {
+                    for (k, most) in [("width", 24), ("height", 18)] {
+                        let small = c.get(k).and_then(Value::as_u64).map(|v| v.min(most));
+                        if let Some(v) = small {
+                            c.insert(k.into(), json!(v));
+                        }
+                    }
+                }
+                let json = scene.to_string();
+                if let Err(why) = exercise(&json, &limits) {
+                    failures.push(format!(
+                        "{}: {why}",
+                        save_failure(&json, &why, seed, cases).display()
+                    ));
+                }
+            }
+        }
+        cases += 1;
+    }
+    eprintln!("{cases} NFF cases, {read} read");
+    assert!(cases > 0 && read > 0, "{cases} cases, {read} read");
+    assert!(failures.is_empty(), "seed {seed}: {failures:#?}");
 }

@@ -3,7 +3,7 @@ use crate::jobs::{ErrorCode, JobError, JobSnapshot, JobState, SHUTDOWN_CANCELLED
 use crate::render::{TreeTooLarge, trace_pixel_limited};
 use crate::scene::Scene;
 use crate::server::error::ApiError;
-use crate::server::extract::JsonText;
+use crate::server::extract::SceneBody;
 use crate::server::{AppState, Tenant};
 use axum::extract::{Extension, Path, Query, State};
 use axum::http::{HeaderValue, StatusCode, header};
@@ -50,9 +50,18 @@ pub async fn renders_create(
     State(state): State<AppState>,
     Extension(tenant): Extension<Tenant>,
     Query(q): Query<HashMap<String, String>>,
-    JsonText(body): JsonText,
+    SceneBody {
+        text: body,
+        nff_lines,
+    }: SceneBody,
 ) -> Result<Response, ApiError> {
     let wait = flag(&q, "wait")?;
+    let lines = Arc::new(nff_lines.unwrap_or_default());
+    let told = {
+        let lines = lines.clone();
+        move |e: crate::scene::SceneError| ApiError::from(crate::formats::nff::explain(e, &lines))
+    };
+    let told_again = told.clone();
     // On by default: the same scene (by its content key) is answered from a stored result.
     let use_cache = !q.contains_key("cache") || flag(&q, "cache")?;
     let limits = state.limits.clone();
@@ -60,7 +69,7 @@ pub async fn renders_create(
     let (desc, key, text) = compiling(&state, move || {
         // The text goes before the compile (unless kept for the store): a large mesh body
         // then never sits beside its compiled world.
-        let desc = Scene::parse(&body)?;
+        let desc = Scene::parse(&body).map_err(told)?;
         let key = desc.content_key();
         Ok::<_, ApiError>((desc, key, keep.then(|| Arc::from(body))))
     })
@@ -79,7 +88,10 @@ pub async fn renders_create(
             snap
         }
         None => {
-            let scene = compiling(&state, move || Scene::from_desc(desc, &limits)).await??;
+            let scene = compiling(&state, move || {
+                Scene::from_desc(desc, &limits).map_err(told_again)
+            })
+            .await??;
             let snap = state.jobs.submit(scene, text, key, tenant.0).await?;
             tracing::info!(job = %snap.id, width = snap.width, height = snap.height, "job queued");
             snap

@@ -4,7 +4,7 @@
 use super::compiling;
 use crate::scene::Scene;
 use crate::server::error::ApiError;
-use crate::server::extract::JsonText;
+use crate::server::extract::SceneBody;
 use crate::server::{AppState, Tenant};
 use crate::web::{self, Asset};
 use axum::extract::{Extension, Path, State};
@@ -62,11 +62,13 @@ pub async fn example_get(Path(name): Path<String>) -> Result<Response, ApiError>
 /// the scene is, or the error a submit would get (at its JSON path).
 pub async fn validate_create(
     State(state): State<AppState>,
-    JsonText(body): JsonText,
+    SceneBody { text, nff_lines }: SceneBody,
 ) -> Result<Response, ApiError> {
     let limits = state.limits.clone();
     let summary = compiling(&state, move || {
-        let scene = Scene::from_json_with_limits(&body, &limits)?;
+        let lines = nff_lines.unwrap_or_default();
+        let scene = Scene::from_json_with_limits(&text, &limits)
+            .map_err(|e| crate::formats::nff::explain(e, &lines))?;
         let world = &scene.world;
         Ok::<_, ApiError>(json!({
             "valid": true,

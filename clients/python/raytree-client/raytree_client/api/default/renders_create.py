@@ -156,6 +156,11 @@ def sync_detailed(
 ) -> Response[Error | Job]:
     """ Queue a render of a scene
 
+     The body is a scene v1 (JSON), or an NFF scene (the Standard Procedural Databases' format) sent as
+    `application/x-nff` or `text/plain`, read into scene v1 (see docs/scenes.md, "NFF"): an NFF file
+    that does not read is 400 `malformed_nff` with its line and column; an object that breaks a rule is
+    422 at its JSON path, its NFF line in the message.
+
     Args:
         wait (bool | Unset):  Default: False.
         cache (bool | Unset):  Default: True.
@@ -195,6 +200,11 @@ def sync(
 ) -> Error | Job | None:
     """ Queue a render of a scene
 
+     The body is a scene v1 (JSON), or an NFF scene (the Standard Procedural Databases' format) sent as
+    `application/x-nff` or `text/plain`, read into scene v1 (see docs/scenes.md, "NFF"): an NFF file
+    that does not read is 400 `malformed_nff` with its line and column; an object that breaks a rule is
+    422 at its JSON path, its NFF line in the message.
+
     Args:
         wait (bool | Unset):  Default: False.
         cache (bool | Unset):  Default: True.
@@ -228,6 +238,11 @@ async def asyncio_detailed(
 
 ) -> Response[Error | Job]:
     """ Queue a render of a scene
+
+     The body is a scene v1 (JSON), or an NFF scene (the Standard Procedural Databases' format) sent as
+    `application/x-nff` or `text/plain`, read into scene v1 (see docs/scenes.md, "NFF"): an NFF file
+    that does not read is 400 `malformed_nff` with its line and column; an object that breaks a rule is
+    422 at its JSON path, its NFF line in the message.
 
     Args:
         wait (bool | Unset):  Default: False.
@@ -267,6 +282,11 @@ async def asyncio(
 
 ) -> Error | Job | None:
     """ Queue a render of a scene
+
+     The body is a scene v1 (JSON), or an NFF scene (the Standard Procedural Databases' format) sent as
+    `application/x-nff` or `text/plain`, read into scene v1 (see docs/scenes.md, "NFF"): an NFF file
+    that does not read is 400 `malformed_nff` with its line and column; an object that breaks a rule is
+    422 at its JSON path, its NFF line in the message.
 
     Args:
         wait (bool | Unset):  Default: False.

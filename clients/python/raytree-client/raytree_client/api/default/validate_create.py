@@ -121,8 +121,9 @@ def sync_detailed(
 ) -> Response[Error | ValidateCreateResponse200]:
     """ Validate a scene without rendering it
 
-     The checks a submit makes, and nothing queued: 200 with the image's size and the ray bound, or the
-    error a submit would get, at its JSON path. The explorer's editor calls it as you type.
+     The checks a submit makes (NFF bodies too, as for a submit), and nothing queued: 200 with the
+    image's size and the ray bound, or the error a submit would get, at its JSON path. The explorer's
+    editor calls it as you type.
 
     Args:
         body (RaytreeSceneV1): A scene, generic over the form of its tagged lists so that parsing
@@ -157,8 +158,9 @@ def sync(
 ) -> Error | ValidateCreateResponse200 | None:
     """ Validate a scene without rendering it
 
-     The checks a submit makes, and nothing queued: 200 with the image's size and the ray bound, or the
-    error a submit would get, at its JSON path. The explorer's editor calls it as you type.
+     The checks a submit makes (NFF bodies too, as for a submit), and nothing queued: 200 with the
+    image's size and the ray bound, or the error a submit would get, at its JSON path. The explorer's
+    editor calls it as you type.
 
     Args:
         body (RaytreeSceneV1): A scene, generic over the form of its tagged lists so that parsing
@@ -188,8 +190,9 @@ async def asyncio_detailed(
 ) -> Response[Error | ValidateCreateResponse200]:
     """ Validate a scene without rendering it
 
-     The checks a submit makes, and nothing queued: 200 with the image's size and the ray bound, or the
-    error a submit would get, at its JSON path. The explorer's editor calls it as you type.
+     The checks a submit makes (NFF bodies too, as for a submit), and nothing queued: 200 with the
+    image's size and the ray bound, or the error a submit would get, at its JSON path. The explorer's
+    editor calls it as you type.
 
     Args:
         body (RaytreeSceneV1): A scene, generic over the form of its tagged lists so that parsing
@@ -224,8 +227,9 @@ async def asyncio(
 ) -> Error | ValidateCreateResponse200 | None:
     """ Validate a scene without rendering it
 
-     The checks a submit makes, and nothing queued: 200 with the image's size and the ray bound, or the
-    error a submit would get, at its JSON path. The explorer's editor calls it as you type.
+     The checks a submit makes (NFF bodies too, as for a submit), and nothing queued: 200 with the
+    image's size and the ray bound, or the error a submit would get, at its JSON path. The explorer's
+    editor calls it as you type.
 
     Args:
         body (RaytreeSceneV1): A scene, generic over the form of its tagged lists so that parsing
