@@ -88,13 +88,28 @@ async fn malformed_json_is_400_and_a_non_json_body_is_415() {
     let r = app
         .client
         .post(app.url("/v1/renders"))
-        .header("content-type", "text/plain")
-        .body("hello")
+        .header("content-type", "application/xml")
+        .body("<scene/>")
         .send()
         .await
         .unwrap();
     let (status, _) = error_of(r).await;
     assert_eq!(status, 415);
+    // text/plain is NFF: "hello" does not read as one.
+    let r = app
+        .client
+        .post(app.url("/v1/renders"))
+        .header("content-type", "text/plain")
+        .body("hello")
+        .send()
+        .await
+        .unwrap();
+    let (status, err) = error_of(r).await;
+    assert_eq!(
+        (status, err["code"].as_str()),
+        (400, Some("malformed_nff")),
+        "{err}"
+    );
     app.stop().await;
 }
 
