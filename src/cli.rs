@@ -415,6 +415,7 @@ pub fn generate_command(
     height: u32,
     out: &Path,
     pov: Option<&Path>,
+    nff: Option<&Path>,
 ) -> Result<(), CliError> {
     if level > 6 {
         return Err(CliError::Usage(format!(
@@ -434,6 +435,13 @@ pub fn generate_command(
     )?;
     if let Some(p) = pov {
         write(p, crate::bench::to_pov(&scene).map_err(CliError::Other)?)?;
+    }
+    if let Some(p) = nff {
+        // The SPD's balls stand on a square of side 24 (the flake's radius is ~1).
+        write(
+            p,
+            crate::formats::nff::write(&scene, 12.0).map_err(CliError::Other)?,
+        )?;
     }
     Ok(())
 }

@@ -170,6 +170,9 @@ enum Command {
         /// Also write the same scene for POV-Ray 3.7.
         #[arg(long)]
         pov: Option<PathBuf>,
+        /// Also write it as NFF (the SPD's format; the floor plane as a square polygon).
+        #[arg(long)]
+        nff: Option<PathBuf>,
     },
     /// Write a scene (spheres, planes, boxes, point lights) in POV-Ray 3.7's language.
     Pov {
@@ -341,7 +344,15 @@ fn main() {
             height,
             output,
             pov,
-        }) => raytree::cli::generate_command(level, width, height, &output, pov.as_deref()),
+            nff,
+        }) => raytree::cli::generate_command(
+            level,
+            width,
+            height,
+            &output,
+            pov.as_deref(),
+            nff.as_deref(),
+        ),
     };
     if let Err(e) = result {
         eprintln!("error: {e}");

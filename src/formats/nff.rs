@@ -283,6 +283,128 @@ pub fn read(text: &str) -> Result<Converted, NffError> {
     })
 }
 
+/// A scene v1 description of spheres, polygons, triangles and planes as NFF (for the SPD's
+/// workloads and other renderers' readers). NFF has no infinite plane: a plane becomes a
+/// square polygon `2 × reach` on a side around the point of the plane nearest the origin; and
+/// no ambient term, which is dropped.
+pub fn write(scene: &Value, reach: f64) -> Result<String, String> {
+    use std::fmt::Write;
+    let v3 = |v: &Value| -> [f64; 3] {
+        let g = |i: usize| v.get(i).and_then(Value::as_f64).unwrap_or(0.0);
+        [g(0), g(1), g(2)]
+    };
+    let f = |x: [f64; 3]| format!("{} {} {}", x[0], x[1], x[2]);
+    let cam = &scene["camera"];
+    let mut out = String::new();
+    let _ = writeln!(
+        out,
+        "v\nfrom {}\nat {}\nup {}\nangle {}\nhither 0.001\nresolution {} {}",
+        f(v3(&cam["eye"])),
+        f(v3(&cam["look_at"])),
+        f(v3(cam.get("up").unwrap_or(&json!([0, 1, 0])))),
+        cam.get("fov_y").and_then(Value::as_f64).unwrap_or(40.0),
+        cam["width"].as_u64().unwrap_or(640),
+        cam["height"].as_u64().unwrap_or(480)
+    );
+    let _ = writeln!(
+        out,
+        "b {}",
+        f(v3(scene.get("background").unwrap_or(&json!([0, 0, 0]))))
+    );
+    for (i, l) in scene["lights"].as_array().into_iter().flatten().enumerate() {
+        if l["type"] != "point" {
+            return Err(format!("lights[{i}]: NFF has point lights only"));
+        }
+        let color = v3(l.get("color").unwrap_or(&json!([1, 1, 1])));
+        let _ = writeln!(out, "l {} {}", f(v3(&l["position"])), f(color));
+    }
+    let mut current: Option<&str> = None;
+    for (i, o) in scene["objects"]
+        .as_array()
+        .into_iter()
+        .flatten()
+        .enumerate()
+    {
+        let name = o["material"].as_str().unwrap_or("");
+        if current != Some(name) {
+            let m = &scene["materials"][name];
+            let num = |k: &str, d: f64| m.get(k).and_then(Value::as_f64).unwrap_or(d);
+            let ior = match m.get("ior") {
+                None => 1.0,
+                Some(v) => v
+                    .as_f64()
+                    .ok_or_else(|| format!("materials.{name}.ior: NFF has one index only"))?,
+            };
+            let _ = writeln!(
+                out,
+                "f {} {} {} {} {} {}",
+                f(v3(m.get("color").unwrap_or(&json!([1, 1, 1])))),
+                num("diffuse", 0.7),
+                num("specular", 0.0),
+                num("shininess", 50.0),
+                num("transmission", 0.0),
+                ior
+            );
+            current = Some(name);
+        }
+        match o["type"].as_str() {
+            Some("sphere") => {
+                let _ = writeln!(
+                    out,
+                    "s {} {}",
+                    f(v3(&o["center"])),
+                    o["radius"].as_f64().unwrap_or(1.0)
+                );
+            }
+            Some("polygon" | "triangle") => {
+                let vs = o["vertices"].as_array().cloned().unwrap_or_default();
+                let _ = writeln!(out, "p {}", vs.len());
+                for v in &vs {
+                    let _ = writeln!(out, "{}", f(v3(v)));
+                }
+            }
+            Some("plane") => {
+                let n = v3(&o["normal"]);
+                let len = (n[0] * n[0] + n[1] * n[1] + n[2] * n[2]).sqrt();
+                if len == 0.0 {
+                    return Err(format!("objects[{i}]: a plane with a zero normal"));
+                }
+                let n = [n[0] / len, n[1] / len, n[2] / len];
+                let d = o.get("offset").and_then(Value::as_f64).unwrap_or(0.0) / len;
+                let p0 = [-n[0] * d, -n[1] * d, -n[2] * d];
+                let a = if n[1].abs() < 0.9 {
+                    [0.0, 1.0, 0.0]
+                } else {
+                    [1.0, 0.0, 0.0]
+                };
+                let cross = |u: [f64; 3], v: [f64; 3]| {
+                    [
+                        u[1] * v[2] - u[2] * v[1],
+                        u[2] * v[0] - u[0] * v[2],
+                        u[0] * v[1] - u[1] * v[0],
+                    ]
+                };
+                let e1 = cross(n, a);
+                let l1 = (e1[0] * e1[0] + e1[1] * e1[1] + e1[2] * e1[2]).sqrt();
+                let e1 = [e1[0] / l1, e1[1] / l1, e1[2] / l1];
+                let e2 = cross(n, e1);
+                let _ = writeln!(out, "p 4");
+                for (s1, s2) in [(-1.0, -1.0), (1.0, -1.0), (1.0, 1.0), (-1.0, 1.0)] {
+                    let q = [0, 1, 2].map(|k| p0[k] + reach * (s1 * e1[k] + s2 * e2[k]));
+                    let _ = writeln!(out, "{}", f(q));
+                }
+            }
+            other => {
+                return Err(format!(
+                    "objects[{i}]: {} has no NFF form (spheres, polygons, triangles and planes do)",
+                    other.unwrap_or("(no type)")
+                ));
+            }
+        }
+    }
+    Ok(out)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -312,6 +434,34 @@ mod tests {
         assert_eq!(c.lines, vec![13, 15, 19]);
         let scene = crate::Scene::from_json(&s.to_string()).unwrap();
         crate::render::render(&scene.world, Default::default()).unwrap();
+    }
+
+    #[test]
+    fn a_written_scene_reads_back_to_the_same_spheres_lights_and_camera() {
+        // Numbers compared as f64 (1 and 1.0 alike).
+        fn floats(v: &Value) -> Value {
+            match v {
+                Value::Number(n) => json!(n.as_f64()),
+                Value::Array(a) => Value::Array(a.iter().map(floats).collect()),
+                Value::Object(o) => o.iter().map(|(k, v)| (k.clone(), floats(v))).collect(),
+                other => other.clone(),
+            }
+        }
+        let original = crate::bench::sphereflake(1, 32, 24);
+        let text = write(&original, 10.0).unwrap();
+        let scene = floats(&original);
+        let read_back = read(&text).unwrap().scene;
+        let back = floats(&read_back);
+        assert_eq!(back["camera"]["eye"], scene["camera"]["eye"]);
+        assert_eq!(back["lights"], scene["lights"]);
+        let n = scene["objects"].as_array().unwrap().len();
+        assert_eq!(back["objects"].as_array().unwrap().len(), n);
+        assert_eq!(back["objects"][1]["center"], scene["objects"][1]["center"]);
+        assert_eq!(
+            back["objects"][0]["type"], "polygon",
+            "the plane, as a square"
+        );
+        crate::Scene::from_json(&read_back.to_string()).unwrap();
     }
 
     #[test]
