@@ -1,7 +1,7 @@
 // The explorer: examples, a scene editor validated by the server as you type, renders
 // followed over server-sent events, the image with zoom and pan, and a pixel's ray tree.
 
-import { sceneCamera, clipNear, treeSegments, sceneReach, locatePath } from "./geometry.js";
+import { sceneCamera, clipNear, treeSegments, sceneReach, locatePath, segmentColour } from "./geometry.js";
 import { renderTree, markTree, renderSum, nodeAt, fmt } from "./tree.js";
 import { View3D } from "./view3d.js";
 
@@ -257,7 +257,6 @@ function zoomAt(f, sx, sy) {
 }
 
 const toScreen = ([x, y]) => [x * state.zoom + state.pan[0], y * state.zoom + state.pan[1]];
-const COLORS = { primary: "#ffffff", reflection: "#56d4ff", refraction: "#ffa657", shadow: "#f2cc60", occluded: "#ff5d5d" };
 
 function draw() {
   const cv = $("canvas"), vp = $("viewport"), dpr = window.devicePixelRatio || 1;
@@ -293,7 +292,7 @@ function drawRays(ctx) {
     const on = state.selected && (seg.path === state.selected || seg.path.startsWith(state.selected + "."));
     const hover = state.hovered === seg.path;
     ctx.globalAlpha = state.selected && !on && !hover ? 0.3 : 1;
-    ctx.strokeStyle = seg.kind === "shadow" ? (seg.occluded ? COLORS.occluded : COLORS.shadow) : COLORS[seg.kind];
+    ctx.strokeStyle = segmentColour(seg);
     ctx.lineWidth = hover ? 3.5 : on ? 2.2 : 1.3;
     ctx.setLineDash(seg.kind === "shadow" ? [4, 3] : []);
     ctx.beginPath(); ctx.moveTo(a[0], a[1]); ctx.lineTo(b[0], b[1]); ctx.stroke();

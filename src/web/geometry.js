@@ -34,6 +34,11 @@ export function clipNear(a, b, near) {
   return [a, b];
 }
 
+/// The colour a segment is drawn in, over the image and in 3D alike (the legend's).
+const COLORS = { primary: "#ffffff", reflection: "#56d4ff", refraction: "#ffa657", shadow: "#f2cc60", occluded: "#ff5d5d" };
+export const segmentColour = (seg) =>
+  seg.kind === "shadow" ? (seg.occluded ? COLORS.occluded : COLORS.shadow) : COLORS[seg.kind];
+
 /// How far to draw a ray that hit nothing: well past everything in the scene.
 export function sceneReach(scene) {
   const pts = [scene.camera.eye, scene.camera.look_at];

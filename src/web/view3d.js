@@ -1,9 +1,8 @@
 // A small orbitable 3D view: the scene's objects as wireframes, its lights and camera, and
 // the pixel's ray tree, drawn with a perspective of its own on a 2D canvas.
 
-import { add, sub, mul, dot, cross, unit, len, clipNear, boxEdges, polyhedronEdges } from "./geometry.js";
+import { add, sub, mul, dot, cross, unit, len, clipNear, boxEdges, polyhedronEdges, segmentColour } from "./geometry.js";
 
-const COLORS = { primary: "#ffffff", reflection: "#56d4ff", refraction: "#ffa657", shadow: "#f2cc60", occluded: "#ff5d5d" };
 
 function sphereRings(c, r) {
   const rings = [];
@@ -174,7 +173,7 @@ export class View3D {
       const on = this.selected && (seg.path === this.selected || seg.path.startsWith(this.selected + "."));
       const hover = this.hovered && seg.path === this.hovered;
       ctx.beginPath();
-      ctx.strokeStyle = seg.kind === "shadow" ? (seg.occluded ? COLORS.occluded : COLORS.shadow) : COLORS[seg.kind];
+      ctx.strokeStyle = segmentColour(seg);
       ctx.globalAlpha = this.selected && !on && !hover ? 0.35 : 1;
       ctx.lineWidth = hover ? 3 : on ? 2 : 1.2;
       ctx.setLineDash(seg.kind === "shadow" ? [3, 3] : []);

@@ -152,41 +152,31 @@ fn read_job(con: &mut redis::Connection, id: Uuid) -> redis::RedisResult<(Fields
     Ok((map, done))
 }
 
-/// The names of a job's ray counters in its hash (workers add each tile's with HINCRBY).
-pub fn stat_fields(s: &Stats) -> [(&'static str, u64); 11] {
-    [
-        ("s:rays.primary", s.rays.primary),
-        ("s:rays.shadow", s.rays.shadow),
-        ("s:rays.reflection", s.rays.reflection),
-        ("s:rays.refraction", s.rays.refraction),
-        ("s:terminated.miss", s.terminated.miss),
-        ("s:terminated.max_depth", s.terminated.max_depth),
-        ("s:terminated.min_weight", s.terminated.min_weight),
-        (
-            "s:terminated.total_internal_reflection",
-            s.terminated.total_internal_reflection,
-        ),
-        ("s:pixels.smooth", s.pixels.smooth),
-        ("s:pixels.checked", s.pixels.checked),
-        ("s:pixels.refined", s.pixels.refined),
-    ]
+/// A job's ray counters as fields of its hash (`s:rays.primary`, ...; workers add each
+/// tile's with HINCRBY): the `Stats` fields as serde names them, so the two cannot drift.
+pub fn stat_fields(s: &Stats) -> Vec<(String, u64)> {
+    let mut out = Vec::new();
+    if let Ok(serde_json::Value::Object(groups)) = serde_json::to_value(s) {
+        for (group, counts) in groups {
+            for (name, n) in counts.as_object().into_iter().flatten() {
+                out.push((format!("s:{group}.{name}"), n.as_u64().unwrap_or(0)));
+            }
+        }
+    }
+    out
 }
 
+/// The counters back from the hash (absent ones 0).
 fn stats_of(map: &Fields) -> Stats {
-    let get = |k: &str| map.get(k).and_then(|v| v.parse().ok()).unwrap_or(0u64);
-    let mut s = Stats::default();
-    s.rays.primary = get("s:rays.primary");
-    s.rays.shadow = get("s:rays.shadow");
-    s.rays.reflection = get("s:rays.reflection");
-    s.rays.refraction = get("s:rays.refraction");
-    s.terminated.miss = get("s:terminated.miss");
-    s.terminated.max_depth = get("s:terminated.max_depth");
-    s.terminated.min_weight = get("s:terminated.min_weight");
-    s.terminated.total_internal_reflection = get("s:terminated.total_internal_reflection");
-    s.pixels.smooth = get("s:pixels.smooth");
-    s.pixels.checked = get("s:pixels.checked");
-    s.pixels.refined = get("s:pixels.refined");
-    s
+    let mut v = serde_json::to_value(Stats::default()).unwrap_or_default();
+    for (key, n) in map {
+        if let Some((group, name)) = key.strip_prefix("s:").and_then(|k| k.split_once('.'))
+            && let Some(slot) = v.get_mut(group).and_then(|g| g.get_mut(name))
+        {
+            *slot = n.parse::<u64>().unwrap_or(0).into();
+        }
+    }
+    serde_json::from_value(v).unwrap_or_default()
 }
 
 fn state_of(s: &str) -> Option<JobState> {
@@ -280,7 +270,7 @@ impl JobBackend for RedisJobs {
             self.with(move |con, inner| {
                 let err = redis_err(&inner.config.url);
                 let ttl = super::expiry_ms(inner.config.queueing.ttl);
-                let hit: i64 = redis::Script::new(scripts::CACHED)
+                let hit: i64 = scripts::CACHED
                     .key(cache_key(&key.hex()))
                     .key(job_key(&id.to_string()))
                     .arg(now_ms())
@@ -459,7 +449,7 @@ impl JobBackend for RedisJobs {
     fn delete(&self, id: Uuid) -> BoxFuture<'_, Result<Option<(JobSnapshot, Watch)>, JobError>> {
         Box::pin(self.with(move |con, inner| {
             let err = redis_err(&inner.config.url);
-            let r: i64 = redis::Script::new(&scripts::cancel())
+            let r: i64 = scripts::CANCEL
                 .key(job_key(&id.to_string()))
                 .arg(now_ms())
                 .arg(id.to_string())

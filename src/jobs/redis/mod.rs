@@ -215,8 +215,7 @@ pub fn enqueue(con: &mut redis::Connection, job: &NewJob, q: &Queueing) -> Resul
             q.max_render.map_or(0, expiry_ms).to_string(),
         ),
     ];
-    let script = redis::Script::new(scripts::SUBMIT);
-    let mut call = script.prepare_invoke();
+    let mut call = scripts::SUBMIT.prepare_invoke();
     call.key(ACTIVE)
         .key(active_key(owner))
         .key(job_key(id))
@@ -309,7 +308,7 @@ pub fn job(con: &mut redis::Connection, id: &str) -> Result<JobInfo, DistError> 
 
 /// Stop a job: workers skip its remaining tiles.
 pub fn cancel(con: &mut redis::Connection, id: &str) -> Result<(), DistError> {
-    let _: i64 = redis::Script::new(&scripts::cancel())
+    let _: i64 = scripts::CANCEL
         .key(job_key(id))
         .arg(now_ms())
         .arg(id)

@@ -3,10 +3,22 @@
 //! job's end, can never be split by another API node or worker. They name keys beyond their
 //! KEYS (a job's tiles), so they assume one Redis, not a cluster.
 
+use redis::Script;
+use std::sync::LazyLock;
+
+// Each script is put together and hashed once per process, not per call (a worker runs the
+// store script for every tile).
+pub static SUBMIT: LazyLock<Script> = LazyLock::new(|| Script::new(SUBMIT_SRC));
+pub static START: LazyLock<Script> = LazyLock::new(|| Script::new(START_SRC));
+pub static STORE: LazyLock<Script> = LazyLock::new(|| Script::new(&store()));
+pub static FAIL: LazyLock<Script> = LazyLock::new(|| Script::new(&fail()));
+pub static CANCEL: LazyLock<Script> = LazyLock::new(|| Script::new(&cancel()));
+pub static CACHED: LazyLock<Script> = LazyLock::new(|| Script::new(CACHED_SRC));
+
 /// KEYS: active set, owner's active set, job hash, scene, stream, counters.
 /// ARGV: capacity (0: none), owner's capacity (0: none), id, tiles, scene text, then the
 /// job hash's field/value pairs. Returns 0 (queued), 1 (queue full), 2 (owner busy).
-pub const SUBMIT: &str = r#"
+const SUBMIT_SRC: &str = r#"
 local cap, ocap = tonumber(ARGV[1]), tonumber(ARGV[2])
 if cap > 0 and redis.call('SCARD', KEYS[1]) >= cap then return 1 end
 if ocap > 0 and redis.call('SCARD', KEYS[2]) >= ocap then return 2 end
@@ -25,7 +37,7 @@ return 0
 
 /// A worker takes a job's first tile: queued becomes running (a cancel that came first is
 /// kept). KEYS: job hash. ARGV: now (ms). Returns the status after.
-pub const START: &str = r#"
+const START_SRC: &str = r#"
 local s = redis.call('HGET', KEYS[1], 'status')
 if s == 'queued' then
   redis.call('HSET', KEYS[1], 'status', 'running', 'started_ms', ARGV[1])
@@ -56,7 +68,7 @@ end
 /// KEYS: tile, done set, job hash. ARGV: tile TTL (ms), index, now (ms), job id, then
 /// stat/value pairs. Returns 1 (counted), 0 (a duplicate), -1 (the pixels are not there: the
 /// SET failed, and the tile is left to be rendered again).
-pub fn store() -> String {
+fn store() -> String {
     END.to_owned()
         + r#"
 if redis.call('EXISTS', KEYS[1]) == 0 then return -1 end
@@ -118,7 +130,7 @@ return added
 
 /// A job that cannot be rendered fails, saying why (once). KEYS: job hash. ARGV: now, id,
 /// error, error code.
-pub fn fail() -> String {
+fn fail() -> String {
     END.to_owned()
         + r#"
 local s = redis.call('HGET', KEYS[1], 'status')
@@ -132,7 +144,7 @@ return 1
 /// DELETE of a job. A queued or running one is cancelled (workers skip its tiles) and kept
 /// a minute, marked deleted, for the event streams following it: returns 1. A finished one
 /// is forgotten: 0. Unknown: -1. KEYS: job hash. ARGV: now, id.
-pub fn cancel() -> String {
+fn cancel() -> String {
     END.to_owned()
         + r#"
 local s = redis.call('HGET', KEYS[1], 'status')
@@ -151,7 +163,7 @@ return 0
 /// A job answered from the result cache: a new job record, done, whose pixels are those of
 /// the job that rendered the scene. KEYS: cache entry, new job hash. ARGV: now, owner, TTL
 /// (ms). Returns 1 (a hit) or 0 (a miss); counts either.
-pub const CACHED: &str = r#"
+const CACHED_SRC: &str = r#"
 local src = redis.call('GET', KEYS[1])
 local job = src and ('raytree:job:' .. src)
 if not src or redis.call('HGET', job, 'status') ~= 'done'

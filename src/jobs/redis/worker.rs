@@ -212,7 +212,7 @@ fn fail(
     why: &str,
     code: ErrorCode,
 ) -> Result<(), DistError> {
-    let _: i64 = redis::Script::new(&scripts::fail())
+    let _: i64 = scripts::FAIL
         .key(job_key(job))
         .arg(now_ms())
         .arg(job)
@@ -278,7 +278,7 @@ fn prepare(
     let rect = tiles_of(w, h, side, e.index).ok_or_else(|| malformed("index"))?;
     if status == "queued" {
         // Queued becomes running in one script, so a cancel that came in between is kept.
-        let now: String = redis::Script::new(scripts::START)
+        let now: String = scripts::START
             .key(job_key(&e.job))
             .arg(now_ms())
             .invoke(con)?;
@@ -327,7 +327,7 @@ fn store(
     // the job's set of done tiles, so a second copy (a reclaimed tile whose first worker had
     // counted it) adds nothing, its ray counts included. The last tile ends the job. Both go
     // in one round trip (EVALSHA; the script is loaded again after a Redis restart).
-    let script = redis::Script::new(&scripts::store());
+    let script = &*scripts::STORE;
     let ttl = config.tile_ttl.as_millis() as u64;
     for attempt in 0..2 {
         let mut pipe = redis::pipe();
@@ -345,8 +345,8 @@ fn store(
             .arg(p.index)
             .arg(now_ms())
             .arg(&p.job);
-        for (name, n) in stat_fields(stats) {
-            if n > 0 {
+        for (name, n) in &stat_fields(stats) {
+            if *n > 0 {
                 eval.arg(name).arg(n);
             }
         }
