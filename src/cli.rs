@@ -52,7 +52,14 @@ pub fn load_scene(path: &Path) -> Result<Scene, CliError> {
 /// The scene of `text` (from `path`), its errors at their JSON path, and for an NFF file
 /// also at the line of the object they concern.
 fn compile(path: &Path, text: &str) -> Result<Scene, CliError> {
-    Scene::from_json(text).map_err(|source| {
+    let limits = crate::scene::Limits::default();
+    let assets = crate::formats::assets::Assets::beside(path);
+    let read = || {
+        let mut desc = Scene::parse(text)?;
+        crate::formats::assets::resolve(&mut desc, &assets, limits.max_triangles)?;
+        Scene::from_desc(desc, &limits)
+    };
+    read().map_err(|source| {
         let source = match nff_lines(path) {
             Some(lines) => crate::formats::nff::explain(source, &lines),
             None => source,

@@ -138,12 +138,20 @@ pub fn to_pov(scene: &Value) -> Result<String, String> {
             ident(name)
         );
     }
+    if scene.get("instances").is_some_and(|v| v != &Value::Null) {
+        return Err("instances: not supported by the POV-Ray writer".into());
+    }
     for (i, o) in scene["objects"]
         .as_array()
         .into_iter()
         .flatten()
         .enumerate()
     {
+        if o.get("transform").is_some() {
+            return Err(format!(
+                "objects[{i}].transform: not supported by the POV-Ray writer"
+            ));
+        }
         let mat = format!(
             "material {{ M_{} }}",
             ident(o["material"].as_str().unwrap_or(""))

@@ -175,13 +175,8 @@ pub fn run(which: BenchMesh, repeat: u32, every: usize) -> String {
         ambient: [0.1; 3],
         lights: Vec::new(),
         materials: [("m".to_owned(), Default::default())].into_iter().collect(),
-        objects: vec![ObjectDesc::Mesh(MeshDesc {
-            positions: pos,
-            triangles: tris,
-            normals: None,
-            material: "m".into(),
-            name: None,
-        })],
+        objects: vec![ObjectDesc::Mesh(MeshDesc::arrays(pos, tris, "m"))],
+        instances: Vec::new(),
     };
     let t = Instant::now();
     let scene = match Scene::from_desc(desc, &Limits::default()) {

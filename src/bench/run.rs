@@ -232,13 +232,8 @@ fn mesh_section(opts: &BenchOptions, out: &mut String) {
         "objects": []
     }))
     .expect("bench scene");
-    desc.objects.push(ObjectDesc::Mesh(MeshDesc {
-        positions: pos,
-        triangles: tris,
-        normals: None,
-        material: "m".into(),
-        name: None,
-    }));
+    desc.objects
+        .push(ObjectDesc::Mesh(MeshDesc::arrays(pos, tris, "m")));
     let (compile_s, scene) = best_of(1, || {
         Scene::from_desc(desc.clone(), &Limits::default()).expect("mesh scene")
     });

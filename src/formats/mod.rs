@@ -1,7 +1,11 @@
 //! Readers of scene files made elsewhere, into scene v1 descriptions (JSON) that `scene`
 //! validates and compiles like any other: they never build runtime objects themselves.
 
+pub mod assets;
+pub mod mesh;
 pub mod nff;
+pub mod obj;
+pub mod ply;
 
 /// Whether a file or a request body is NFF: by its name (`.nff`) or its media type
 /// (`application/x-nff`, or `text/plain`).

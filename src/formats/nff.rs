@@ -12,7 +12,8 @@
 //!   `ambient` and the scene's `ambient` are 0.
 //! - `s x y z r` → a sphere; `p n` + n vertices → a polygon; `pp n` + n vertices with normals
 //!   → a mesh of the polygon's triangle fan with those normals (smooth shading).
-//! - `c` (cones and cylinders) is refused with its line: the renderer has no cone primitive.
+//! - `c` + base `x y z r` + apex `x y z r` → a `cone` (open, no caps, as NFF defines it; equal
+//!   radii make a cylinder).
 //! - `#` starts a comment to the end of the line.
 
 use serde_json::{Value, json};
@@ -250,12 +251,16 @@ pub fn read(text: &str) -> Result<Converted, NffError> {
                 lines.push(line);
             }
             "c" => {
-                return Err(r.err_at(
-                    start,
-                    "cones and cylinders (`c`) are not supported: the renderer has no cone \
-                     primitive yet"
-                        .into(),
-                ));
+                let m = need_material(&material, &r)?;
+                let base = r.vec3("the cone's base point")?;
+                let base_radius = r.number("the cone's base radius")?;
+                let apex = r.vec3("the cone's apex point")?;
+                let apex_radius = r.number("the cone's apex radius")?;
+                objects.push(json!({
+                    "type": "cone", "base": base, "base_radius": base_radius,
+                    "apex": apex, "apex_radius": apex_radius, "material": m
+                }));
+                lines.push(line);
             }
             other => {
                 return Err(r.err_at(
@@ -354,6 +359,16 @@ pub fn write(scene: &Value, reach: f64) -> Result<String, String> {
                     "s {} {}",
                     f(v3(&o["center"])),
                     o["radius"].as_f64().unwrap_or(1.0)
+                );
+            }
+            Some("cone") => {
+                let _ = writeln!(
+                    out,
+                    "c\n{} {}\n{} {}",
+                    f(v3(&o["base"])),
+                    o["base_radius"].as_f64().unwrap_or(1.0),
+                    f(v3(&o["apex"])),
+                    o["apex_radius"].as_f64().unwrap_or(1.0)
                 );
             }
             Some("polygon" | "triangle") => {
@@ -469,9 +484,9 @@ mod tests {
         let e = read("v\nfrom 0 0 -5\nat 0 0 x\n").unwrap_err();
         assert_eq!((e.line, e.column), (3, 8), "{e}");
         assert!(e.message.contains("`x`"), "{e}");
-        let e = read(&SMALL.replace("s 0 0 0 1", "c 0 0 0 1 0 1 0 1")).unwrap_err();
-        assert_eq!(e.line, 13);
-        assert!(e.message.contains("cones"), "{e}");
+        let e = read(&SMALL.replace("s 0 0 0 1", "c 0 0 0 1 0 1 0 x")).unwrap_err();
+        assert_eq!((e.line, e.column), (13, 17), "{e}");
+        assert!(e.message.contains("apex radius"), "{e}");
         let e = read(
             "v\nfrom 0 0 -5\nat 0 0 0\nup 0 1 0\nangle 45\nhither 1\nresolution 8 8\ns 0 0 0 1\n",
         )

@@ -6,6 +6,7 @@
 //! distance epsilon.
 
 mod boxes;
+mod cone;
 mod plane;
 mod polygon;
 mod polyhedron;
@@ -14,6 +15,7 @@ mod sphere;
 mod triangle;
 
 pub use boxes::AxisBox;
+pub use cone::Cone;
 pub use plane::Plane;
 pub use polygon::{Polygon, centroid, newell_normal};
 pub use polyhedron::Polyhedron;
@@ -29,6 +31,9 @@ use crate::math::DVec3;
 pub struct LocalHit {
     pub t: f64,
     pub face: u32,
+    /// For a hit inside a placed copy of an object (an instance): the primitive it hit
+    /// there, as the scene's acceleration structure numbers it. Unused otherwise.
+    pub inner: u32,
     pub uv: [f64; 2],
 }
 
@@ -38,6 +43,7 @@ impl LocalHit {
         LocalHit {
             t,
             face: 0,
+            inner: 0,
             uv: [0.0; 2],
         }
     }
@@ -67,12 +73,14 @@ pub(crate) fn entry_or_exit(t0: f64, f0: u32, t1: f64, f1: u32, t_max: f64) -> O
         Some(LocalHit {
             t: t0,
             face: f0,
+            inner: 0,
             uv: [0.0; 2],
         })
     } else if t1 > 0.0 && t1 < t_max {
         Some(LocalHit {
             t: t1,
             face: f1,
+            inner: 0,
             uv: [0.0; 2],
         })
     } else {

@@ -77,6 +77,7 @@ fn permuted<const KX: usize, const KY: usize, const KZ: usize>(
     Some(LocalHit {
         t,
         face: 0,
+        inner: 0,
         uv: [v * inv, w * inv],
     })
 }

@@ -1,5 +1,6 @@
 //! Rays, bounds, floating-point error bounds and sampling. Knows nothing of scenes.
 
+mod affine;
 mod bounds;
 mod error;
 mod ray;
@@ -7,6 +8,7 @@ mod rgb;
 mod sampling;
 mod sequence;
 
+pub use affine::Placement;
 pub use bounds::Aabb;
 pub use error::{UNIT_ROUNDOFF, gamma, offset_origin};
 pub use ray::Ray;

@@ -100,7 +100,8 @@ impl Tracer<'_> {
                     light: li,
                     direction: dir,
                     distance,
-                    occluded_by: occluder,
+                    // Named as the ray tree names objects (an instance by what it copies).
+                    occluded_by: occluder.map(|o| self.world.objects[o as usize].index),
                     transmittance: vis,
                 });
             }

@@ -40,6 +40,7 @@ pub struct NodeStart<'a> {
 #[derive(Clone, Copy, Debug)]
 pub struct HitRecord<'a> {
     pub object: u32,
+    pub instance: Option<u32>,
     pub name: Option<&'a str>,
     pub primitive: Option<u32>,
     pub t: f64,
@@ -101,6 +102,10 @@ pub struct IorPair {
 #[derive(Clone, Debug, Serialize, PartialEq, schemars::JsonSchema)]
 pub struct HitJson {
     pub object: u32,
+    /// For a hit on an instance: its index in the scene's `instances` (`object` is then the
+    /// object it copies).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub instance: Option<u32>,
     pub name: Option<String>,
     #[serde(skip_serializing_if = "Option::is_none")]
     pub primitive: Option<u32>,
@@ -201,6 +206,7 @@ impl Recorder for RayTree {
         if let Some(n) = self.open.last_mut() {
             n.hit = Some(HitJson {
                 object: h.object,
+                instance: h.instance,
                 name: h.name.map(str::to_owned),
                 primitive: h.primitive,
                 t: h.t,

@@ -204,10 +204,11 @@ impl<'w> Tracer<'w> {
         };
         if R::RECORDS {
             rec.hit(HitRecord {
-                object,
+                object: info.index,
+                instance: info.instance,
                 name: info.name.as_deref(),
                 primitive: if info.is_mesh {
-                    world.geometry.mesh_triangle(hit.prim)
+                    world.geometry.mesh_triangle(&hit)
                 } else {
                     None
                 },

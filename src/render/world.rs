@@ -4,11 +4,11 @@
 use crate::accel::{Visit, WideBvh};
 use crate::camera::Camera;
 use crate::geometry::{
-    AxisBox, LocalHit, Plane, Polygon, Polyhedron, Quadric, Sphere, Surface, intersect_triangle,
-    triangle_surface,
+    AxisBox, Cone, LocalHit, Plane, Polygon, Polyhedron, Quadric, Sphere, Surface,
+    intersect_triangle, triangle_surface,
 };
 use crate::material::Material;
-use crate::math::{Aabb, DVec3, Ray, Rgb, SamplePattern};
+use crate::math::{Aabb, DVec3, Placement, Ray, Rgb, SamplePattern};
 
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Settings {
@@ -55,6 +55,10 @@ pub struct Light {
 
 #[derive(Clone, Debug)]
 pub struct ObjectInfo {
+    /// What the ray tree calls it: the index in the scene's `objects` (for an instance, of
+    /// the object it copies) and, for an instance, its index in `instances`.
+    pub index: u32,
+    pub instance: Option<u32>,
     pub name: Option<String>,
     pub material: u32,
     /// Meshes report the triangle index of a hit.
@@ -190,13 +194,16 @@ pub enum PrimKind {
     Polygon = 4,
     Triangle = 5,
     Plane = 6,
+    /// A placed copy of a prototype's geometry (see `Instance`).
+    Instance = 7,
+    Cone = 8,
 }
 
-/// A primitive: kind in the top 3 bits, index into that kind's array in the low 29.
+/// A primitive: kind in the top 4 bits, index into that kind's array in the low 28.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct PrimRef(u32);
 
-const KIND_SHIFT: u32 = 29;
+const KIND_SHIFT: u32 = 28;
 pub const MAX_PRIMS_PER_KIND: usize = 1 << KIND_SHIFT;
 
 impl PrimRef {
@@ -213,12 +220,19 @@ impl PrimRef {
             3 => PrimKind::Box,
             4 => PrimKind::Polygon,
             5 => PrimKind::Triangle,
-            _ => PrimKind::Plane,
+            6 => PrimKind::Plane,
+            7 => PrimKind::Instance,
+            _ => PrimKind::Cone,
         }
     }
     #[inline]
     pub fn index(self) -> usize {
         (self.0 & ((1 << KIND_SHIFT) - 1)) as usize
+    }
+    /// The reference an instance's hit carries in `LocalHit::inner`.
+    #[inline]
+    pub fn from_raw(raw: u32) -> PrimRef {
+        PrimRef(raw)
     }
 }
 
@@ -227,6 +241,18 @@ fn permute<T>(v: &mut Vec<T>, from: &[usize]) {
     debug_assert_eq!(v.len(), from.len());
     let mut old: Vec<Option<T>> = std::mem::take(v).into_iter().map(Some).collect();
     *v = from.iter().filter_map(|&i| old[i].take()).collect();
+}
+
+/// An object placed by an affine map whose geometry lives once, in `Geometry::protos`: rays
+/// are carried into its object space and its hits back out (a two-level hierarchy; a
+/// prototype holds no instances of its own).
+#[derive(Clone, Debug)]
+pub struct Instance {
+    pub placement: Placement,
+    pub proto: u32,
+    /// The object (in `World::objects`) its hits belong to.
+    pub object: u32,
+    pub bounds: Aabb,
 }
 
 /// A closest hit: the primitive and what its intersector reported.
@@ -246,6 +272,7 @@ pub struct Geometry {
     pub boxes: Vec<(AxisBox, u32)>,
     pub polygons: Vec<(Polygon, u32)>,
     pub planes: Vec<(Plane, u32)>,
+    pub cones: Vec<(Cone, u32)>,
     /// Triangles' vertex indices, and the rest of them, index for index.
     pub tris: Vec<[u32; 3]>,
     pub tri_info: Vec<TriInfo>,
@@ -257,21 +284,45 @@ pub struct Geometry {
     /// Bounded primitives in the BVH's slot order.
     pub prims: Vec<PrimRef>,
     pub bvh: WideBvh,
+    /// Geometry shared by instances, and the instances placing it.
+    pub protos: Vec<Geometry>,
+    pub instances: Vec<Instance>,
+    /// Per object, the object whose vertices its triangles use, where that is another (the
+    /// runs of a mesh with `groups` share the mesh's); an object absent here owns its own.
+    pub vertex_owner: Vec<u32>,
     /// When false, the BVH is ignored and every primitive is tested (the reference path).
     pub use_bvh: bool,
 }
 
 impl Geometry {
+    pub fn set_vertex_owner(&mut self, object: u32, owner: u32) {
+        let o = object as usize;
+        if self.vertex_owner.len() <= o {
+            let n = self.vertex_owner.len() as u32;
+            self.vertex_owner.extend(n..=object);
+        }
+        self.vertex_owner[o] = owner;
+    }
+
+    #[inline]
+    fn owner(&self, object: u32) -> usize {
+        self.vertex_owner
+            .get(object as usize)
+            .map_or(object, |&o| o) as usize
+    }
+
     /// Collect the bounded primitives and build the BVH over them.
     pub fn finish(&mut self) {
         let mut prims = Vec::new();
-        let kinds: [(PrimKind, usize); 6] = [
+        let kinds: [(PrimKind, usize); 8] = [
             (PrimKind::Sphere, self.spheres.len()),
             (PrimKind::Quadric, self.quadrics.len()),
             (PrimKind::Polyhedron, self.polyhedra.len()),
             (PrimKind::Box, self.boxes.len()),
             (PrimKind::Polygon, self.polygons.len()),
             (PrimKind::Triangle, self.tris.len()),
+            (PrimKind::Instance, self.instances.len()),
+            (PrimKind::Cone, self.cones.len()),
         ];
         for (k, n) in kinds {
             prims.extend((0..n).map(|i| PrimRef::new(k, i)));
@@ -281,7 +332,7 @@ impl Geometry {
         self.bvh = bvh;
         // Each kind's primitives stored in slot order: a leaf's primitives, and the next
         // leaf's, are then neighbours in memory (a mesh's vertices too, see `renumber`).
-        let mut moved: [Vec<usize>; 6] = Default::default();
+        let mut moved: [Vec<usize>; 9] = Default::default();
         self.prims = order
             .iter()
             .map(|&i| {
@@ -298,6 +349,8 @@ impl Geometry {
         permute(&mut self.polygons, &moved[PrimKind::Polygon as usize]);
         permute(&mut self.tris, &moved[PrimKind::Triangle as usize]);
         permute(&mut self.tri_info, &moved[PrimKind::Triangle as usize]);
+        permute(&mut self.instances, &moved[PrimKind::Instance as usize]);
+        permute(&mut self.cones, &moved[PrimKind::Cone as usize]);
         self.renumber_vertices();
         self.use_bvh = true;
     }
@@ -314,12 +367,12 @@ impl Geometry {
         let objects = self
             .tri_info
             .iter()
-            .map(|t| t.object as usize + 1)
+            .map(|t| self.owner(t.object) + 1)
             .max()
             .unwrap_or(0);
         let mut range = vec![(u32::MAX, 0u32); objects];
         for (v, t) in self.tris.iter().zip(&self.tri_info) {
-            let r = &mut range[t.object as usize];
+            let r = &mut range[self.owner(t.object)];
             for &k in v {
                 r.0 = r.0.min(k);
                 r.1 = r.1.max(k);
@@ -331,7 +384,7 @@ impl Geometry {
         for (v, t) in self.tris.iter().zip(&self.tri_info) {
             for &k in v {
                 if new_of[k as usize] == NONE {
-                    let c = &mut next[t.object as usize];
+                    let c = &mut next[self.owner(t.object)];
                     new_of[k as usize] = *c;
                     *c += 1;
                 }
@@ -390,6 +443,8 @@ impl Geometry {
             PrimKind::Box => self.boxes[i].0.bounds,
             PrimKind::Polygon => self.polygons[i].0.bounds,
             PrimKind::Plane => Aabb::new(DVec3::NEG_INFINITY, DVec3::INFINITY),
+            PrimKind::Instance => self.instances[i].bounds,
+            PrimKind::Cone => self.cones[i].0.bounds,
             PrimKind::Triangle => {
                 let v = self.tri_vertices(i);
                 Aabb::from_points(v)
@@ -416,7 +471,25 @@ impl Geometry {
                 intersect_triangle(ray, a, b, c, t_max)
             }
             PrimKind::Plane => self.planes[i].0.intersect(ray, t_max),
+            PrimKind::Instance => self.intersect_instance(i, ray, t_max),
+            PrimKind::Cone => self.cones[i].0.intersect(ray, t_max),
         }
+    }
+
+    /// The nearest hit inside instance `i`: the ray carried into its object space (with a
+    /// unit direction, so distances scale by k there), the hit's t carried back.
+    #[cold]
+    fn intersect_instance(&self, i: usize, ray: &Ray, t_max: f64) -> Option<LocalHit> {
+        let inst = &self.instances[i];
+        let (r, k) = inst.placement.object_ray(ray);
+        let h = self.protos[inst.proto as usize].closest(&r, t_max * k)?;
+        let t = h.local.t / k;
+        // The division may round to or past the ends of the interval the hit was inside.
+        (t > 0.0 && t < t_max).then_some(LocalHit {
+            t,
+            inner: h.prim.0,
+            ..h.local
+        })
     }
 
     /// The object a primitive belongs to.
@@ -431,12 +504,22 @@ impl Geometry {
             PrimKind::Polygon => self.polygons[i].1,
             PrimKind::Triangle => self.tri_info[i].object,
             PrimKind::Plane => self.planes[i].1,
+            PrimKind::Instance => self.instances[i].object,
+            PrimKind::Cone => self.cones[i].1,
         }
     }
 
-    /// The triangle's index within its mesh, for triangle primitives.
-    pub fn mesh_triangle(&self, p: PrimRef) -> Option<u32> {
-        (p.kind() == PrimKind::Triangle).then(|| self.tri_info[p.index()].index())
+    /// The triangle's index within its mesh, for triangle primitives (and instances of them).
+    pub fn mesh_triangle(&self, hit: &Hit) -> Option<u32> {
+        match hit.prim.kind() {
+            PrimKind::Triangle => Some(self.tri_info[hit.prim.index()].index()),
+            PrimKind::Instance => {
+                let proto = &self.protos[self.instances[hit.prim.index()].proto as usize];
+                let inner = PrimRef(hit.local.inner);
+                (inner.kind() == PrimKind::Triangle).then(|| proto.tri_info[inner.index()].index())
+            }
+            _ => None,
+        }
     }
 
     /// Nearest hit with 0 < t < t_max over the whole database.
@@ -502,12 +585,33 @@ impl Geometry {
         let i = hit.prim.index();
         let h = &hit.local;
         match hit.prim.kind() {
+            PrimKind::Instance => {
+                let inst = &self.instances[i];
+                let (r, k) = inst.placement.object_ray(ray);
+                // The intersector's own t, but for the two roundings of t/k·k: the point
+                // moves along the unit ray by at most γ₂·t, added to its error box.
+                let t = h.t * k;
+                let inner = Hit {
+                    prim: PrimRef(h.inner),
+                    local: LocalHit { t, ..*h },
+                };
+                let s = self.protos[inst.proto as usize].surface(&r, &inner);
+                let err = s.p_err + r.dir.abs() * (t * crate::math::gamma(2));
+                let (p, p_err) = inst.placement.point_to_world(s.p, err);
+                Surface {
+                    p,
+                    p_err,
+                    n: inst.placement.normal_to_world(s.n),
+                    ns: inst.placement.normal_to_world(s.ns),
+                }
+            }
             PrimKind::Sphere => self.spheres[i].0.surface(ray, h.t),
             PrimKind::Quadric => self.quadrics[i].0.surface(ray, h.t),
             PrimKind::Polyhedron => self.polyhedra[i].0.surface(ray, h),
             PrimKind::Box => self.boxes[i].0.surface(ray, h),
             PrimKind::Polygon => self.polygons[i].0.surface(ray, h.t),
             PrimKind::Plane => self.planes[i].0.surface(ray, h.t),
+            PrimKind::Cone => self.cones[i].0.surface(ray, h.t),
             PrimKind::Triangle => {
                 let (t, idx) = (&self.tri_info[i], self.tris[i]);
                 let v = self.tri_vertices(i);
@@ -559,6 +663,7 @@ impl World {
         g.tris.len() * (size_of::<[u32; 3]>() + size_of::<TriInfo>())
             + (g.positions.len() + g.normals.len()) * size_of::<DVec3>()
             + g.spheres.len() * size_of::<(Sphere, u32)>()
+            + g.cones.len() * size_of::<(Cone, u32)>()
             + g.quadrics.len() * size_of::<(Quadric, u32)>()
             + g.polyhedra
                 .iter()
@@ -570,6 +675,11 @@ impl World {
                 .sum::<usize>()
             + g.prims.len() * 4
             + g.bvh.memory_bytes()
+            + g.instances.len() * size_of::<Instance>()
+            + g.protos
+                .iter()
+                .map(|p| p.tris.len() * 20 + p.positions.len() * 24 + p.bvh.memory_bytes() + 1024)
+                .sum::<usize>()
             + self
                 .objects
                 .iter()

@@ -7,15 +7,17 @@ use super::error::SceneError;
 use super::features::features;
 use super::limits::Limits;
 use super::rules::*;
+use super::transform::transform;
 use crate::camera::Camera;
-use crate::geometry::{AxisBox, Plane, Polygon, Polyhedron, Quadric, Sphere};
+use crate::geometry::{AxisBox, Cone, Plane, Polygon, Polyhedron, Quadric, Sphere};
 use crate::material::{Checker, Dispersion, Ior, Material};
-use crate::math::{Aabb, DVec3, SamplePattern, gamma};
+use crate::math::{Aabb, DVec3, Placement, SamplePattern, gamma};
 use crate::render::world::{
-    Adaptive, Geometry, Light, LightKind, MAX_PRIMS_PER_KIND, ObjectInfo, Settings, SmoothMesh,
-    Tri, World,
+    Adaptive, Geometry, Instance, Light, LightKind, MAX_PRIMS_PER_KIND, ObjectInfo, Settings,
+    SmoothMesh, Tri, World,
 };
-use std::collections::HashMap;
+use glam::DAffine3;
+use std::collections::{HashMap, HashSet};
 
 /// Relative tolerance of the planarity and degeneracy rules: input is refused when its
 /// defect is above this fraction of its own size (well above f64 rounding, well below any
@@ -93,8 +95,16 @@ pub fn compile(desc: &SceneDesc, limits: &Limits) -> R<World> {
         ));
     }
 
+    let instanced = instanced_objects(desc, limits)?;
+    let n = desc.objects.len();
     let mut geo = Geometry::default();
-    let mut objects = Vec::with_capacity(desc.objects.len());
+    let mut objects = Vec::with_capacity(n + desc.instances.len());
+    // Internal objects past the scene's objects and instances: the runs of a mesh's triangles
+    // with a material of their own (`groups`).
+    let mut parts: Vec<ObjectInfo> = Vec::new();
+    // Per object: its own placement, and the prototype holding its geometry when shared.
+    let mut own: Vec<DAffine3> = Vec::with_capacity(n);
+    let mut proto_of: Vec<Option<u32>> = vec![None; n];
     for (i, o) in desc.objects.iter().enumerate() {
         let path = format!("objects[{i}]");
         let Some(&mat) = by_name.get(o.material()) else {
@@ -115,14 +125,117 @@ pub fn compile(desc: &SceneDesc, limits: &Limits) -> R<World> {
         let id = i as u32;
         let is_mesh = matches!(o, ObjectDesc::Mesh(_));
         let closed = encloses(o);
-        object(&path, o, id, closed, &mut geo)?;
+        let m = match o.transform() {
+            Some(t) => transform(&format!("{path}.transform"), t)?,
+            None => DAffine3::IDENTITY,
+        };
+        own.push(m);
+        // Meshes, polygons and planes are placed by mapping their vertices (or equation):
+        // exact geometry in world space, nothing per ray. The solids, and whatever instances
+        // share, keep their own space and are reached through a placement.
+        let bakes = matches!(
+            o,
+            ObjectDesc::Plane(_)
+                | ObjectDesc::Polygon(_)
+                | ObjectDesc::Triangle(_)
+                | ObjectDesc::Mesh(_)
+        );
+        let plane = matches!(o, ObjectDesc::Plane(_));
+        if !plane && (instanced[i] || (o.transform().is_some() && !bakes)) {
+            let mut sub = Geometry::default();
+            let mut no_parts = Parts::none(&by_name);
+            object(&path, o, id, closed, &mut sub, None, &mut no_parts)?;
+            sub.finish();
+            let proto = geo.protos.len() as u32;
+            geo.instances
+                .push(instance(&sub, Placement::new(m), proto, id));
+            geo.protos.push(sub);
+            proto_of[i] = Some(proto);
+        } else {
+            let place = o.transform().map(|_| Placement::new(m));
+            let mut ps = Parts {
+                next: (n + desc.instances.len() + parts.len()) as u32,
+                made: Vec::new(),
+                by_name: &by_name,
+                keep: true,
+            };
+            object(&path, o, id, closed, &mut geo, place.as_ref(), &mut ps)?;
+            for mat in ps.made {
+                parts.push(ObjectInfo {
+                    index: id,
+                    instance: None,
+                    name: o.name().map(str::to_owned),
+                    material: mat,
+                    is_mesh,
+                    encloses: closed,
+                });
+            }
+        }
         objects.push(ObjectInfo {
+            index: id,
+            instance: None,
             name: o.name().map(str::to_owned),
             material: mat,
             is_mesh,
             encloses: closed,
         });
     }
+    for (k, inst) in desc.instances.iter().enumerate() {
+        let path = format!("instances[{k}]");
+        let Some(&i) = instanced.by_name.get(inst.of.as_str()) else {
+            unreachable!("instances are checked by instanced_objects");
+        };
+        let m = match &inst.transform {
+            Some(t) => transform(&format!("{path}.transform"), t)?,
+            None => DAffine3::IDENTITY,
+        };
+        let base = &objects[i];
+        let material = match &inst.material {
+            None => base.material,
+            Some(name) => *by_name.get(name.as_str()).ok_or_else(|| {
+                bad(
+                    &format!("{path}.material"),
+                    format!(
+                        "no material named {name:?} (defined: {})",
+                        sorted(by_name.keys().copied().collect())
+                    ),
+                )
+            })?,
+        };
+        let id = (n + k) as u32;
+        let info = ObjectInfo {
+            index: i as u32,
+            instance: Some(k as u32),
+            name: inst.name.clone().or_else(|| base.name.clone()),
+            material,
+            is_mesh: base.is_mesh,
+            encloses: base.encloses,
+        };
+        let placed = m * own[i];
+        match proto_of[i] {
+            Some(proto) => {
+                let sub = &geo.protos[proto as usize];
+                let inst = instance(sub, Placement::new(placed), proto, id);
+                geo.instances.push(inst);
+            }
+            // A plane is never shared: each copy is its own equation.
+            None => {
+                let mut no_parts = Parts::none(&by_name);
+                let place = Placement::new(placed);
+                object(
+                    &path,
+                    &desc.objects[i],
+                    id,
+                    true,
+                    &mut geo,
+                    Some(&place),
+                    &mut no_parts,
+                )?;
+            }
+        }
+        objects.push(info);
+    }
+    objects.extend(parts);
     geo.finish();
 
     let mut world = World {
@@ -444,7 +557,7 @@ fn check_count(path: &str, n: usize) -> R<()> {
 /// by exactly two of its triangles).
 fn encloses(o: &ObjectDesc) -> bool {
     match o {
-        ObjectDesc::Polygon(_) | ObjectDesc::Triangle(_) => false,
+        ObjectDesc::Polygon(_) | ObjectDesc::Triangle(_) | ObjectDesc::Cone(_) => false,
         ObjectDesc::Mesh(m) => {
             let mut edges = std::collections::HashMap::new();
             for t in &m.triangles {
@@ -458,7 +571,129 @@ fn encloses(o: &ObjectDesc) -> bool {
     }
 }
 
-fn object(path: &str, o: &ObjectDesc, id: u32, closed: bool, geo: &mut Geometry) -> R<()> {
+/// The internal objects a mesh's `groups` make: one per run's material, numbered from `next`.
+/// Where the geometry is shared (instances) there are none: the whole mesh takes the
+/// object's (or the instance's) material; the groups are still checked.
+struct Parts<'a> {
+    next: u32,
+    made: Vec<u32>,
+    by_name: &'a HashMap<&'a str, u32>,
+    keep: bool,
+}
+
+impl<'a> Parts<'a> {
+    fn none(by_name: &'a HashMap<&'a str, u32>) -> Parts<'a> {
+        Parts {
+            next: 0,
+            made: Vec::new(),
+            by_name,
+            keep: false,
+        }
+    }
+}
+
+/// Which objects instances copy (by their `name`, which must then be unique), checked.
+struct Instanced<'a> {
+    flags: Vec<bool>,
+    by_name: HashMap<&'a str, usize>,
+}
+
+impl std::ops::Index<usize> for Instanced<'_> {
+    type Output = bool;
+    fn index(&self, i: usize) -> &bool {
+        &self.flags[i]
+    }
+}
+
+fn instanced_objects<'a>(desc: &'a SceneDesc, limits: &Limits) -> R<Instanced<'a>> {
+    let mut flags = vec![false; desc.objects.len()];
+    let mut by_name = HashMap::new();
+    if desc.instances.is_empty() {
+        return Ok(Instanced { flags, by_name });
+    }
+    if desc.instances.len() > limits.max_objects {
+        return Err(SceneError::limit(
+            "instances",
+            format!(
+                "at most {} instances are allowed (got {})",
+                limits.max_objects,
+                desc.instances.len()
+            ),
+        ));
+    }
+    let mut twice = HashSet::new();
+    for (i, o) in desc.objects.iter().enumerate() {
+        if let Some(name) = o.name()
+            && by_name.insert(name, i).is_some()
+        {
+            twice.insert(name);
+        }
+    }
+    for (k, inst) in desc.instances.iter().enumerate() {
+        let path = format!("instances[{k}].of");
+        let name = inst.of.as_str();
+        if twice.contains(name) {
+            return Err(bad(
+                &path,
+                format!("several objects are named {name:?}: an instance needs one"),
+            ));
+        }
+        let Some(&i) = by_name.get(name) else {
+            let mut known: Vec<&str> = by_name.keys().copied().collect();
+            known.sort_unstable();
+            return Err(bad(
+                &path,
+                format!(
+                    "no object named {name:?} (named objects: {})",
+                    if known.is_empty() {
+                        "none".into()
+                    } else {
+                        known.join(", ")
+                    }
+                ),
+            ));
+        };
+        flags[i] = true;
+    }
+    Ok(Instanced { flags, by_name })
+}
+
+/// The instance placing prototype `proto` (geometry `sub`) by `placement`.
+fn instance(sub: &Geometry, placement: Placement, proto: u32, object: u32) -> Instance {
+    let local = sub
+        .prims
+        .iter()
+        .fold(Aabb::EMPTY, |b, &p| b.union(sub.bounds(p)));
+    Instance {
+        bounds: placement.bounds_to_world(&local),
+        placement,
+        proto,
+        object,
+    }
+}
+
+/// Map an object's points into world space, refusing a placement that overflows.
+fn placed(path: &str, place: Option<&Placement>, v: DVec3) -> R<DVec3> {
+    let Some(pl) = place else { return Ok(v) };
+    let w = pl.to_world.transform_point3(v);
+    if !w.is_finite() {
+        return Err(bad(
+            &format!("{path}.transform"),
+            "places the object beyond the range of f64",
+        ));
+    }
+    Ok(w)
+}
+
+fn object(
+    path: &str,
+    o: &ObjectDesc,
+    id: u32,
+    closed: bool,
+    geo: &mut Geometry,
+    place: Option<&Placement>,
+    parts: &mut Parts,
+) -> R<()> {
     let p = |f: &str| format!("{path}.{f}");
     match o {
         ObjectDesc::Sphere(s) => {
@@ -472,6 +707,24 @@ fn object(path: &str, o: &ObjectDesc, id: u32, closed: bool, geo: &mut Geometry)
             let n = vec3(&p("normal"), pl.normal)?;
             direction(&p("normal"), pl.normal)?;
             let c = num(&p("offset"), pl.offset)?;
+            // n·q + c = 0 with q = A⁻¹w + g: (A⁻ᵀn)·w + (n·g + c) = 0.
+            let (n, c) = match place {
+                None => (n, c),
+                Some(pl) => {
+                    let inv = pl.to_object;
+                    let (n2, c2) = (
+                        inv.matrix3.transpose().mul_vec3(n),
+                        n.dot(inv.translation) + c,
+                    );
+                    if !(n2.is_finite() && c2.is_finite() && n2 != DVec3::ZERO) {
+                        return Err(bad(
+                            &p("transform"),
+                            "places the plane beyond the range of f64",
+                        ));
+                    }
+                    (n2, c2)
+                }
+            };
             geo.planes.push((Plane::new(n, c), id));
         }
         ObjectDesc::Quadric(q) => {
@@ -505,14 +758,49 @@ fn object(path: &str, o: &ObjectDesc, id: u32, closed: bool, geo: &mut Geometry)
         }
         ObjectDesc::Polygon(pg) => {
             check_count(path, geo.polygons.len())?;
-            geo.polygons.push((polygon(path, pg)?, id));
+            let pg = match place {
+                None => std::borrow::Cow::Borrowed(pg),
+                Some(_) => {
+                    let mut moved = pg.clone();
+                    for (i, v) in moved.vertices.iter_mut().enumerate() {
+                        let x = vec3(&format!("{}[{i}]", p("vertices")), *v)?;
+                        *v = placed(path, place, x)?.to_array();
+                    }
+                    std::borrow::Cow::Owned(moved)
+                }
+            };
+            geo.polygons.push((polygon(path, &pg)?, id));
+        }
+        ObjectDesc::Cone(c) => {
+            check_count(path, geo.cones.len())?;
+            let base = vec3(&p("base"), c.base)?;
+            let apex = vec3(&p("apex"), c.apex)?;
+            let r0 = non_negative(&p("base_radius"), c.base_radius)?;
+            let r1 = non_negative(&p("apex_radius"), c.apex_radius)?;
+            if r0 == 0.0 && r1 == 0.0 {
+                return Err(bad(path, "base_radius and apex_radius must not both be 0"));
+            }
+            let h = (apex - base).length();
+            if !(h > SHAPE_TOLERANCE * base.abs().max(apex.abs()).max_element()) || !h.is_finite() {
+                return Err(bad(
+                    &p("apex"),
+                    "must differ from base (the cone has no height)",
+                ));
+            }
+            geo.cones.push((Cone::new(base, r0, apex, r1), id));
         }
         ObjectDesc::Triangle(t) => {
             let v = t
                 .vertices
                 .iter()
                 .enumerate()
-                .map(|(i, v)| vec3_lazy(|| format!("{}[{i}]", p("vertices")), *v))
+                .map(|(i, v)| {
+                    placed(
+                        path,
+                        place,
+                        vec3_lazy(|| format!("{}[{i}]", p("vertices")), *v)?,
+                    )
+                })
                 .collect::<R<Vec<_>>>()?;
             if degenerate(v[0], v[1], v[2]) {
                 return Err(bad(
@@ -520,9 +808,16 @@ fn object(path: &str, o: &ObjectDesc, id: u32, closed: bool, geo: &mut Geometry)
                     "must not be collinear (the triangle has no area)",
                 ));
             }
-            add_mesh(geo, id, &v, None, &[[0, 1, 2]], false, path)?;
+            add_mesh(geo, id, &v, None, &[[0, 1, 2]], false, None, path)?;
         }
         ObjectDesc::Mesh(m) => {
+            if m.obj.is_some() || m.file.is_some() {
+                let field = if m.obj.is_some() { "obj" } else { "file" };
+                return Err(bad(
+                    &p(field),
+                    "a mesh source must be read before the scene is compiled (scene::assets)",
+                ));
+            }
             if m.positions.is_empty() {
                 return Err(bad(&p("positions"), "must have at least 3 positions"));
             }
@@ -535,6 +830,13 @@ fn object(path: &str, o: &ObjectDesc, id: u32, closed: bool, geo: &mut Geometry)
                 .enumerate()
                 .map(|(i, v)| vec3_lazy(|| format!("{}[{i}]", p("positions")), *v))
                 .collect::<R<Vec<_>>>()?;
+            let pos = match place {
+                None => pos,
+                Some(_) => pos
+                    .into_iter()
+                    .map(|v| placed(path, place, v))
+                    .collect::<R<Vec<_>>>()?,
+            };
             for (i, t) in m.triangles.iter().enumerate() {
                 for (k, &ix) in t.iter().enumerate() {
                     if ix as usize >= pos.len() {
@@ -575,11 +877,15 @@ fn object(path: &str, o: &ObjectDesc, id: u32, closed: bool, geo: &mut Geometry)
                     Some(
                         ns.iter()
                             .enumerate()
-                            .map(|(i, n)| direction_lazy(|| format!("{}[{i}]", p("normals")), *n))
+                            .map(|(i, n)| {
+                                let n = direction_lazy(|| format!("{}[{i}]", p("normals")), *n)?;
+                                Ok(place.map_or(n, |pl| pl.normal_to_world(n)))
+                            })
                             .collect::<R<Vec<_>>>()?,
                     )
                 }
             };
+            let owners = groups(path, m, id, parts)?;
             add_mesh(
                 geo,
                 id,
@@ -587,6 +893,7 @@ fn object(path: &str, o: &ObjectDesc, id: u32, closed: bool, geo: &mut Geometry)
                 normals.as_deref(),
                 &m.triangles,
                 closed,
+                owners.as_deref(),
                 path,
             )?;
         }
@@ -594,8 +901,53 @@ fn object(path: &str, o: &ObjectDesc, id: u32, closed: bool, geo: &mut Geometry)
     Ok(())
 }
 
-/// Add a mesh's triangles. A closed mesh wound inside out (negative signed volume) is turned
-/// outward, so that its volume is the inside whichever way it was wound.
+/// The object of each triangle of a mesh with `groups` (None without): a run with a material
+/// other than the mesh's is an internal object of its own, one per material.
+fn groups(path: &str, m: &MeshDesc, id: u32, parts: &mut Parts) -> R<Option<Vec<u32>>> {
+    if m.groups.is_empty() {
+        return Ok(None);
+    }
+    let mut part_of: HashMap<u32, u32> = HashMap::new();
+    let mut owners = vec![id; m.triangles.len()];
+    let mut last_first = None;
+    for (j, g) in m.groups.iter().enumerate() {
+        let gp = format!("{path}.groups[{j}]");
+        if g.first as usize >= m.triangles.len() || last_first.is_some_and(|f| g.first < f) {
+            return Err(bad(
+                &format!("{gp}.first"),
+                format!(
+                    "must be a triangle index (below {}) no smaller than the run before's",
+                    m.triangles.len()
+                ),
+            ));
+        }
+        last_first = Some(g.first);
+        let Some(&mat) = parts.by_name.get(g.material.as_str()) else {
+            return Err(bad(
+                &format!("{gp}.material"),
+                format!("no material named {:?}", g.material),
+            ));
+        };
+        if !parts.keep {
+            continue;
+        }
+        let owner = *part_of.entry(mat).or_insert_with(|| {
+            parts.made.push(mat);
+            parts.next + parts.made.len() as u32 - 1
+        });
+        let end = m.groups.get(j + 1).map_or(m.triangles.len(), |n| {
+            (n.first as usize).min(m.triangles.len())
+        });
+        for o in owners.iter_mut().take(end).skip(g.first as usize) {
+            *o = owner;
+        }
+    }
+    Ok(parts.keep.then_some(owners))
+}
+
+/// Add a mesh's triangles (each of object `owners[i]` when given, else `id`). A closed mesh
+/// wound inside out (negative signed volume) is turned outward, so that its volume is the
+/// inside whichever way it was wound.
 #[allow(clippy::too_many_arguments)]
 fn add_mesh(
     geo: &mut Geometry,
@@ -604,6 +956,7 @@ fn add_mesh(
     normals: Option<&[DVec3]>,
     tris: &[[u32; 3]],
     closed: bool,
+    owners: Option<&[u32]>,
     path: &str,
 ) -> R<()> {
     let base = geo.positions.len();
@@ -614,21 +967,34 @@ fn add_mesh(
         ));
     }
     geo.positions.extend_from_slice(pos);
-    if let Some(n) = normals {
-        if geo.smooth.len() <= id as usize {
-            geo.smooth.resize(id as usize + 1, None);
+    // Parts share the mesh's vertices (and normals): they are numbered as the mesh's.
+    let mut ids: Vec<u32> = owners.map_or_else(Vec::new, |o| o.to_vec());
+    ids.push(id);
+    ids.sort_unstable();
+    ids.dedup();
+    for &o in &ids {
+        if o != id {
+            geo.set_vertex_owner(o, id);
         }
-        geo.smooth[id as usize] = Some(SmoothMesh {
-            vertex_base: base as u32,
-            normal_base: geo.normals.len() as u32,
-        });
+    }
+    if let Some(n) = normals {
+        for &o in &ids {
+            if geo.smooth.len() <= o as usize {
+                geo.smooth.resize(o as usize + 1, None);
+            }
+            geo.smooth[o as usize] = Some(SmoothMesh {
+                vertex_base: base as u32,
+                normal_base: geo.normals.len() as u32,
+            });
+        }
         geo.normals.extend_from_slice(n);
     }
     let inside_out = closed && signed_volume(pos, tris) < 0.0;
     for (i, t) in tris.iter().enumerate() {
         // Zero-area triangles are kept (a generated mesh may have them) but can never be hit:
         // the watertight test's determinant is zero for them.
-        let tri = Tri::new(t.map(|k| k + base as u32), &geo.positions, id, i as u32);
+        let object = owners.map_or(id, |o| o[i]);
+        let tri = Tri::new(t.map(|k| k + base as u32), &geo.positions, object, i as u32);
         let tri = if inside_out { tri.reversed() } else { tri };
         geo.tris.push(tri.v);
         geo.tri_info.push(tri.info);

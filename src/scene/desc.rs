@@ -29,6 +29,9 @@ pub struct SceneOf<L, O> {
     #[serde(default)]
     pub materials: BTreeMap<String, MaterialDesc>,
     pub objects: Vec<O>,
+    /// Copies of named objects placed by a transform of their own, sharing their geometry.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub instances: Vec<InstanceDesc>,
 }
 
 pub type SceneDesc = SceneOf<LightDesc, ObjectDesc>;
@@ -314,6 +317,79 @@ pub struct HalfSpaceDesc {
     pub offset: f64,
 }
 
+/// A run of a mesh's triangles with its own material.
+#[derive(Clone, Debug, Serialize, Deserialize, JsonSchema, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct MeshGroupDesc {
+    /// Index of the run's first triangle.
+    pub first: u32,
+    pub material: String,
+}
+
+/// Another copy of the object named `of`, placed by `transform` (after the object's own).
+#[derive(Clone, Debug, Serialize, Deserialize, JsonSchema, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct InstanceDesc {
+    pub of: String,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub transform: Option<TransformDesc>,
+    /// A material of its own (by name); the object's when absent.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub material: Option<String>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub name: Option<String>,
+}
+
+/// An affine placement: one step, or a list of steps applied first to last.
+#[derive(Clone, Debug, Serialize, Deserialize, JsonSchema, PartialEq)]
+#[serde(
+    untagged,
+    expecting = "a transform: {\"scale\", \"rotate\", \"translate\"} (each optional), {\"matrix\": 4 rows of 4} or a list of those"
+)]
+pub enum TransformDesc {
+    Steps(Vec<TransformStepDesc>),
+    Step(TransformStepDesc),
+}
+
+/// Scale, then rotate, then translate; or a 4×4 matrix (rows; the last must be 0 0 0 1).
+#[derive(Clone, Debug, Serialize, Deserialize, JsonSchema, PartialEq)]
+#[serde(untagged)]
+pub enum TransformStepDesc {
+    Matrix(MatrixDesc),
+    Srt(SrtDesc),
+}
+
+#[derive(Clone, Debug, Serialize, Deserialize, JsonSchema, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct MatrixDesc {
+    pub matrix: [[f64; 4]; 4],
+}
+
+#[derive(Clone, Debug, Serialize, Deserialize, JsonSchema, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct SrtDesc {
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub scale: Option<ScaleDesc>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub rotate: Option<RotateDesc>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub translate: Option<Vec3>,
+}
+
+#[derive(Clone, Debug, Serialize, Deserialize, JsonSchema, PartialEq)]
+#[serde(untagged)]
+pub enum ScaleDesc {
+    Uniform(f64),
+    PerAxis(Vec3),
+}
+
+#[derive(Clone, Debug, Serialize, Deserialize, JsonSchema, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct RotateDesc {
+    pub axis: Vec3,
+    pub degrees: f64,
+}
+
 fn minus_one() -> f64 {
     -1.0
 }
@@ -330,6 +406,9 @@ macro_rules! object_structs {
                 pub material: String,
                 #[serde(default, skip_serializing_if = "Option::is_none")]
                 pub name: Option<String>,
+                /// Placed by this transform (its own coordinates are then object space).
+                #[serde(default, skip_serializing_if = "Option::is_none")]
+                pub transform: Option<TransformDesc>,
             }
         )*
 
@@ -349,6 +428,9 @@ macro_rules! object_structs {
             }
             pub fn name(&self) -> Option<&str> {
                 match self { $( ObjectDesc::$variant(o) => o.name.as_deref(), )* }
+            }
+            pub fn transform(&self) -> Option<&TransformDesc> {
+                match self { $( ObjectDesc::$variant(o) => o.transform.as_ref(), )* }
             }
             /// Type one object given its tag and its other fields as JSON, keeping the path of
             /// any error inside it.
@@ -374,12 +456,44 @@ object_structs! {
     /// Planar and simple (convex or concave), at least 3 vertices.
     Polygon(PolygonDesc, "polygon") { vertices: Vec<Vec3> }
     Triangle(TriangleDesc, "triangle") { vertices: [Vec3; 3] }
+    /// An open cone (no caps): radius `base_radius` at `base`, `apex_radius` at `apex`,
+    /// linear in between; equal radii make a cylinder.
+    Cone(ConeDesc, "cone") { base: Vec3, base_radius: f64, apex: Vec3, apex_radius: f64 }
+    /// Triangles given as arrays, or read from OBJ text (`obj`) or a file (`file`, `.obj` or
+    /// `.ply`, resolved next to the scene file by the CLI and under `--assets` by a server).
     Mesh(MeshDesc, "mesh") {
+        #[serde(default, skip_serializing_if = "Vec::is_empty")]
         positions: Vec<Vec3>,
+        #[serde(default, skip_serializing_if = "Vec::is_empty")]
         triangles: Vec<[u32; 3]>,
         /// Per-vertex normals for smooth shading.
-        #[serde(default)]
-        normals: Option<Vec<Vec3>>
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        normals: Option<Vec<Vec3>>,
+        /// Runs of triangles with a material of their own (an OBJ file's `usemtl`): triangle
+        /// i takes the material of the last run starting at or before it.
+        #[serde(default, skip_serializing_if = "Vec::is_empty")]
+        groups: Vec<MeshGroupDesc>,
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        obj: Option<String>,
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        file: Option<String>
+    }
+}
+
+impl MeshDesc {
+    /// A mesh given as arrays, with nothing else set.
+    pub fn arrays(positions: Vec<Vec3>, triangles: Vec<[u32; 3]>, material: &str) -> MeshDesc {
+        MeshDesc {
+            positions,
+            triangles,
+            normals: None,
+            groups: Vec::new(),
+            obj: None,
+            file: None,
+            material: material.to_owned(),
+            name: None,
+            transform: None,
+        }
     }
 }
 

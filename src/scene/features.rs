@@ -50,7 +50,16 @@ fn shapes(w: &World) -> Vec<Option<Shape>> {
             PrimKind::Sphere | PrimKind::Box | PrimKind::Polyhedron | PrimKind::Polygon => true,
             // A lone triangle is flat; a mesh's triangles merge above into a non-convex whole.
             PrimKind::Triangle => true,
-            PrimKind::Quadric | PrimKind::Plane => false,
+            PrimKind::Quadric | PrimKind::Plane | PrimKind::Cone => false,
+            // A placed convex solid stays convex (an affine map keeps segments segments).
+            PrimKind::Instance => {
+                let sub = &g.protos[g.instances[p.index()].proto as usize];
+                sub.prims.len() == 1
+                    && matches!(
+                        sub.prims[0].kind(),
+                        PrimKind::Sphere | PrimKind::Box | PrimKind::Polyhedron | PrimKind::Polygon
+                    )
+            }
         };
         add(g.object(p), g.bounds(p), convex);
     }

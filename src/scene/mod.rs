@@ -11,6 +11,7 @@ mod parse;
 pub mod rules;
 pub mod schema;
 mod strict;
+mod transform;
 
 pub use compile::MAX_POLYHEDRON_PLANES;
 pub use desc::SceneDesc;
@@ -53,6 +54,11 @@ impl Scene {
     /// before compiling.
     pub fn parse(json: &str) -> Result<SceneDesc, SceneError> {
         parse::parse(json)
+    }
+
+    /// A scene inside a larger JSON body, into its description (see `parse`).
+    pub fn parse_value(v: serde_json::Value) -> Result<SceneDesc, SceneError> {
+        parse::from_value(v)
     }
 
     /// Rough heap size of the compiled scene.

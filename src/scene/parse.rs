@@ -45,6 +45,7 @@ fn from_raw(raw: RawScene) -> Result<SceneDesc, SceneError> {
         lights,
         materials: raw.materials,
         objects,
+        instances: raw.instances,
     })
 }
 

@@ -42,6 +42,11 @@ pub struct ServerConfig {
     /// restarted server resumes the queued and interrupted ones and serves the finished ones.
     #[arg(long, env = "RAYTREE_DATA_DIR")]
     pub data_dir: Option<std::path::PathBuf>,
+    /// Mesh files (`"file"` in a scene) are read from this folder and nowhere else: paths
+    /// relative to it, no `..`, no symlink out of it. Without it the server reads no file
+    /// (a mesh file can still be sent as a multipart part beside the scene).
+    #[arg(long, env = "RAYTREE_ASSETS")]
+    pub assets: Option<std::path::PathBuf>,
     /// Requests per second each key (or, without keys, all clients together) may make to
     /// /v1/ (0 = no limit); past it 429 with Retry-After.
     #[arg(long, env = "RAYTREE_KEY_RATE", default_value_t = 0.0)]

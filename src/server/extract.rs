@@ -5,6 +5,7 @@ use super::error::ApiError;
 use axum::extract::{FromRequest, Request};
 use axum::http::header;
 use futures_util::StreamExt;
+use std::collections::HashMap;
 use std::time::{Duration, Instant};
 
 /// A JSON request body as text: a JSON content type required, read (gzip decoded by the
@@ -24,10 +25,80 @@ impl FromRequest<AppState> for JsonText {
 }
 
 /// A scene body as scene v1 JSON text: JSON as sent, or NFF (`application/x-nff` or
-/// `text/plain`) converted, with the NFF line of each object for its errors.
+/// `text/plain`) converted, with the NFF line of each object for its errors. A
+/// `multipart/form-data` body carries the scene in a part named `scene` and mesh files in
+/// the other parts, by their file name (what a mesh's `"file"` names).
 pub struct SceneBody {
     pub text: String,
     pub nff_lines: Option<Vec<usize>>,
+    pub uploads: HashMap<String, Vec<u8>>,
+}
+
+/// The most parts a multipart scene body may have.
+const MAX_PARTS: usize = 64;
+
+fn bad_multipart(message: impl Into<String>) -> ApiError {
+    ApiError::BadRequest {
+        message: message.into(),
+        path: None,
+    }
+}
+
+/// The `scene` part and the files of a multipart body.
+async fn multipart(
+    bytes: Vec<u8>,
+    boundary: String,
+) -> Result<(String, bool, HashMap<String, Vec<u8>>), ApiError> {
+    let body = axum::body::Bytes::from(bytes);
+    let stream = futures_util::stream::once(async move { Ok::<_, std::io::Error>(body) });
+    let mut parts = multer::Multipart::new(stream, boundary);
+    let mut scene = None;
+    let mut uploads = HashMap::new();
+    let mut count = 0;
+    while let Some(field) = parts
+        .next_field()
+        .await
+        .map_err(|e| bad_multipart(format!("the multipart body does not read: {e}")))?
+    {
+        count += 1;
+        if count > MAX_PARTS {
+            return Err(bad_multipart(format!(
+                "the multipart body has more than {MAX_PARTS} parts"
+            )));
+        }
+        let name = field.name().map(str::to_owned);
+        let file = field.file_name().map(str::to_owned);
+        let nff = field
+            .content_type()
+            .is_some_and(|m| crate::formats::is_nff_media_type(m.as_ref()))
+            || file
+                .as_deref()
+                .is_some_and(|f| f.to_ascii_lowercase().ends_with(".nff"));
+        let data = field
+            .bytes()
+            .await
+            .map_err(|e| bad_multipart(format!("a multipart part does not read: {e}")))?;
+        if name.as_deref() == Some("scene") {
+            let text = String::from_utf8(data.to_vec())
+                .map_err(|_| bad_multipart("the scene part is not UTF-8"))?;
+            scene = Some((text, nff));
+            continue;
+        }
+        let Some(key) = file.or(name) else {
+            return Err(bad_multipart(
+                "a multipart part has neither a name nor a file name",
+            ));
+        };
+        if uploads.insert(key.clone(), data.to_vec()).is_some() {
+            return Err(bad_multipart(format!("two parts are named {key:?}")));
+        }
+    }
+    let Some((text, nff)) = scene else {
+        return Err(bad_multipart(
+            "the multipart body has no part named \"scene\" (the scene JSON or NFF)",
+        ));
+    };
+    Ok((text, nff, uploads))
 }
 
 impl FromRequest<AppState> for SceneBody {
@@ -41,14 +112,23 @@ impl FromRequest<AppState> for SceneBody {
             .unwrap_or("")
             .to_owned();
         let nff = crate::formats::is_nff_media_type(&ct);
-        if !nff && !is_json(&ct) {
+        let boundary = is_multipart(&ct).then(|| multer::parse_boundary(&ct));
+        if !nff && !is_json(&ct) && boundary.is_none() {
             return Err(ApiError::UnsupportedMediaType);
         }
-        let text = read_limited(req, state).await?;
+        let (text, nff, uploads) = match boundary {
+            Some(b) => {
+                let b = b.map_err(|e| bad_multipart(format!("Content-Type: {e}")))?;
+                let bytes = read_limited_bytes(req, state).await?;
+                multipart(bytes, b).await?
+            }
+            None => (read_limited(req, state).await?, nff, HashMap::new()),
+        };
         if !nff {
             return Ok(SceneBody {
                 text,
                 nff_lines: None,
+                uploads,
             });
         }
         // A large file is a moment's work: off the async workers.
@@ -58,12 +138,21 @@ impl FromRequest<AppState> for SceneBody {
         Ok(SceneBody {
             text: converted.scene.to_string(),
             nff_lines: Some(converted.lines),
+            uploads,
         })
     }
 }
 
-/// The body, up to the configured size, at the configured minimum rate.
+/// The body as UTF-8 text, up to the configured size, at the configured minimum rate.
 async fn read_limited(req: Request, state: &AppState) -> Result<String, ApiError> {
+    String::from_utf8(read_limited_bytes(req, state).await?).map_err(|_| ApiError::BadRequest {
+        message: "the request body is not UTF-8".into(),
+        path: None,
+    })
+}
+
+/// The body, up to the configured size, at the configured minimum rate.
+async fn read_limited_bytes(req: Request, state: &AppState) -> Result<Vec<u8>, ApiError> {
     {
         let cfg = &state.config;
         let limit = cfg.max_body_bytes;
@@ -98,7 +187,7 @@ async fn read_body(
     capacity: usize,
     grace: Duration,
     min_rate: f64,
-) -> Result<String, ApiError> {
+) -> Result<Vec<u8>, ApiError> {
     let start = Instant::now();
     let mut stream = body.into_data_stream();
     let mut bytes: Vec<u8> = Vec::with_capacity(capacity);
@@ -130,10 +219,16 @@ async fn read_body(
             }
         }
     }
-    String::from_utf8(bytes).map_err(|_| ApiError::BadRequest {
-        message: "the request body is not UTF-8".into(),
-        path: None,
-    })
+    Ok(bytes)
+}
+
+fn is_multipart(content_type: &str) -> bool {
+    content_type
+        .split(';')
+        .next()
+        .unwrap_or("")
+        .trim()
+        .eq_ignore_ascii_case("multipart/form-data")
 }
 
 /// `application/json` or a `+json` type, parameters (`; charset=utf-8`) aside.

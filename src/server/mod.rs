@@ -43,6 +43,8 @@ pub struct AppState {
     pub rates: Arc<auth::RateLimits>,
     /// `/openapi.json`, with this server's limits.
     pub openapi: Arc<str>,
+    /// Where scenes' mesh files may be read from (`--assets`).
+    pub assets: Arc<crate::formats::assets::Assets>,
 }
 
 /// Concurrent scene compilations (see `AppState::compile_slots`).
@@ -85,7 +87,13 @@ impl AppState {
             None => None,
         };
         let limits = config.limits();
+        let assets = match &config.assets {
+            Some(dir) => crate::formats::assets::Assets::confined(dir)
+                .map_err(|e| std::io::Error::other(format!("--assets {}: {e}", dir.display())))?,
+            None => crate::formats::assets::Assets::none(),
+        };
         Ok(AppState {
+            assets: Arc::new(assets),
             jobs,
             openapi: Arc::from(openapi::document(&limits)),
             limits: Arc::new(limits),

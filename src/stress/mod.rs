@@ -84,10 +84,21 @@ pub fn run_all(mesh_rays: u64) -> Vec<StressRow> {
     ] {
         rows.push(lit_scene_case(name, scale, offset));
     }
+    // The same scene placed by each object's `transform` (scale, a rotation, a move) with the
+    // camera and light mapped alike: the spheres are then reached through placements.
+    for (name, scale, offset) in [
+        ("lit scene by transforms", 1.0, 0.0),
+        ("lit scene by transforms at 1e6", 1.0, 1e6),
+        ("lit scene by transforms, 1e-4 at 1e6", 1e-4, 1e6),
+        ("lit scene by transforms, 1e4", 1e4, 0.0),
+    ] {
+        rows.push(placed_scene_case(name, scale, offset));
+    }
     rows.push(ground_sphere_case());
     rows.push(grazing_case());
     rows.push(inside_case());
-    rows.push(icosphere_case(mesh_rays));
+    rows.push(icosphere_case(mesh_rays, false));
+    rows.push(icosphere_case(mesh_rays / 4, true));
     rows.push(nested_glass_case());
     rows.push(critical_angle_case());
     rows
@@ -188,6 +199,43 @@ fn to_json(r: &RefScene, s: f64, offset: f64) -> Value {
     })
 }
 
+/// The rotation of the placed cases: 30° about a skew axis.
+fn placed_rotation() -> (glam::DQuat, [f64; 3], f64) {
+    let axis = [1.0, 2.0, 0.5];
+    let deg = 30.0;
+    (
+        glam::DQuat::from_axis_angle(DVec3::from_array(axis).normalize(), f64::to_radians(deg)),
+        axis,
+        deg,
+    )
+}
+
+/// The reference scene with every object given a transform (scale `s`, the rotation, a move
+/// by `offset` on each axis) and camera and light mapped by the same.
+fn to_json_placed(r: &RefScene, s: f64, offset: f64) -> Value {
+    let (q, axis, deg) = placed_rotation();
+    let map =
+        glam::DAffine3::from_scale_rotation_translation(DVec3::splat(s), q, DVec3::splat(offset));
+    let tr = |p: DVec3| map.transform_point3(p).to_array();
+    let mut v = to_json(r, 1.0, 0.0);
+    let place = json!({"scale": s, "rotate": {"axis": axis, "degrees": deg}, "translate": [offset, offset, offset]});
+    if let Some(objects) = v["objects"].as_array_mut() {
+        for o in objects {
+            o["transform"] = place.clone();
+        }
+    }
+    v["camera"]["eye"] = json!(tr(r.eye));
+    v["camera"]["look_at"] = json!(tr(r.look_at));
+    v["camera"]["up"] = json!((q * r.up).to_array());
+    v["lights"][0]["position"] = json!(tr(r.light));
+    v
+}
+
+fn placed_scene_case(name: &str, s: f64, offset: f64) -> StressRow {
+    let reference = lit_reference();
+    lit_case(name, &reference, &to_json_placed(&reference, s, offset))
+}
+
 fn scene_of(v: &Value) -> Scene {
     match Scene::from_json(&v.to_string()) {
         Ok(s) => s,
@@ -258,16 +306,43 @@ fn off_surface(world: &World, ray: &Ray) -> Option<bool> {
                 gamma(8) * (s.p.abs().max_element() + v[0].abs().max_element()),
             )
         }
+        // A placed sphere: measured in its own space, where its error box maps to at most
+        // |L⁻¹|·p_err, plus the rounding of mapping the point there.
+        PrimKind::Instance => {
+            let inst = &g.instances[i];
+            let sub = &g.protos[inst.proto as usize];
+            let inner = crate::render::world::PrimRef::from_raw(hit.local.inner);
+            if inner.kind() != PrimKind::Sphere {
+                return Some(false);
+            }
+            let sp = sub.spheres[inner.index()].0;
+            let to = inst.placement.to_object;
+            let q = to.transform_point3(s.p);
+            let m = to.matrix3;
+            let abs_m = glam::DMat3::from_cols(m.x_axis.abs(), m.y_axis.abs(), m.z_axis.abs());
+            let err = abs_m * (s.p_err + (s.p.abs() + to.translation.abs()) * gamma(4));
+            let l = (q - sp.center).length();
+            (
+                (l - sp.radius).abs(),
+                err.length()
+                    + gamma(6)
+                        * (q.abs().max_element() + sp.center.abs().max_element() + sp.radius),
+            )
+        }
         _ => return Some(false),
     };
     Some(dist > s.p_err.length() + eval_err)
 }
 
 fn lit_scene_case(name: &str, s: f64, offset: f64) -> StressRow {
-    let mut row = StressRow::new(name);
     let reference = lit_reference();
+    lit_case(name, &reference, &to_json(&reference, s, offset))
+}
+
+fn lit_case(name: &str, reference: &RefScene, json: &Value) -> StressRow {
+    let mut row = StressRow::new(name);
     let want = to_srgb8(&reference.render());
-    let scene = scene_of(&to_json(&reference, s, offset));
+    let scene = scene_of(json);
     let w = &scene.world;
     let Ok(img) = render(w, Default::default()) else {
         return row;
@@ -529,10 +604,34 @@ pub fn icosphere(level: u32) -> (Vec<[f64; 3]>, Vec<[u32; 3]>) {
     (v.iter().map(|p| p.to_array()).collect(), f)
 }
 
-fn icosphere_case(n_rays: u64) -> StressRow {
-    let mut row = StressRow::new("closed icosphere: vertices and edges");
+/// `shared`: the mesh placed far off by a rotation and a scale, its geometry shared with an
+/// instance (so rays reach it through the placement), the rays mapped alike.
+fn icosphere_case(n_rays: u64, shared: bool) -> StressRow {
+    let mut row = StressRow::new(if shared {
+        "placed shared icosphere, at 1e5"
+    } else {
+        "closed icosphere: vertices and edges"
+    });
     let (pos, tris) = icosphere(3);
-    let v = json!({"camera": {"width": 1, "height": 1}, "materials": {"m": {}}, "objects": [{"type": "mesh", "positions": pos, "triangles": tris, "material": "m"}]});
+    let (q, axis, deg) = placed_rotation();
+    let (scale, at) = (3e2, [1e5, -2e5, 5e4]);
+    let map = if shared {
+        glam::DAffine3::from_scale_rotation_translation(
+            DVec3::splat(scale),
+            q,
+            DVec3::from_array(at),
+        )
+    } else {
+        glam::DAffine3::IDENTITY
+    };
+    let mut mesh = json!({"type": "mesh", "positions": pos, "triangles": tris, "material": "m", "name": "ball"});
+    let mut v = json!({"camera": {"width": 1, "height": 1}, "materials": {"m": {}}, "objects": []});
+    if shared {
+        mesh["transform"] =
+            json!({"scale": scale, "rotate": {"axis": axis, "degrees": deg}, "translate": at});
+        v["instances"] = json!([{"of": "ball", "transform": {"translate": [0, 1e7, 0]}}]);
+    }
+    v["objects"] = json!([mesh]);
     let scene = scene_of(&v);
     let w = &scene.world;
     let p: Vec<DVec3> = pos.iter().map(|a| DVec3::from_array(*a)).collect();
@@ -564,6 +663,14 @@ fn icosphere_case(n_rays: u64) -> StressRow {
         } else {
             let dist = 0.5 + 2.5 * rng.next_f64();
             (Ray::new(target - d * dist, d), dist)
+        };
+        // Mapped to where the mesh is placed (distances scale with it).
+        let (ray, dist) = if shared {
+            let d = map.transform_vector3(ray.dir);
+            let k = d.length();
+            (Ray::new(map.transform_point3(ray.origin), d / k), dist * k)
+        } else {
+            (ray, dist)
         };
         row.rays += 1;
         match w.geometry.closest(&ray, f64::INFINITY) {

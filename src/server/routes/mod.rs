@@ -125,6 +125,24 @@ pub(crate) async fn blocking<T: Send + 'static>(
 
 /// Parse and compile, or build a ray tree, off the async workers, at most `COMPILE_SLOTS` at
 /// a time.
+/// Scene v1 text → its description with every mesh source read (`uploads` first, then the
+/// server's `--assets`); true when a source was read (the text then no longer says it all).
+pub(crate) fn read_scene(
+    text: &str,
+    assets: &crate::formats::assets::Assets,
+    uploads: std::collections::HashMap<String, Vec<u8>>,
+    limits: &crate::scene::Limits,
+) -> Result<(crate::scene::SceneDesc, bool), crate::scene::SceneError> {
+    let mut desc = crate::scene::Scene::parse(text)?;
+    let read = if uploads.is_empty() {
+        crate::formats::assets::resolve(&mut desc, assets, limits.max_triangles)?
+    } else {
+        let assets = assets.clone().with_uploads(uploads);
+        crate::formats::assets::resolve(&mut desc, &assets, limits.max_triangles)?
+    };
+    Ok((desc, read))
+}
+
 pub(crate) async fn compiling<T: Send + 'static>(
     state: &AppState,
     f: impl FnOnce() -> T + Send + 'static,

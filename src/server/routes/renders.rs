@@ -53,6 +53,7 @@ pub async fn renders_create(
     SceneBody {
         text: body,
         nff_lines,
+        uploads,
     }: SceneBody,
 ) -> Result<Response, ApiError> {
     let wait = flag(&q, "wait")?;
@@ -66,12 +67,24 @@ pub async fn renders_create(
     let use_cache = !q.contains_key("cache") || flag(&q, "cache")?;
     let limits = state.limits.clone();
     let keep = state.jobs.wants_text();
+    let assets = state.assets.clone();
+    let read_limits = limits.clone();
     let (desc, key, text) = compiling(&state, move || {
         // The text goes before the compile (unless kept for the store): a large mesh body
         // then never sits beside its compiled world.
-        let desc = Scene::parse(&body).map_err(told)?;
+        let (desc, read) =
+            super::read_scene(&body, &assets, uploads, &read_limits).map_err(told)?;
         let key = desc.content_key();
-        Ok::<_, ApiError>((desc, key, keep.then(|| Arc::from(body))))
+        // A scene whose meshes came from files is kept with them read in: the store, and
+        // workers elsewhere, need nothing but the text.
+        let text = keep.then(|| match read {
+            false => Ok(Arc::from(body)),
+            true => serde_json::to_string(&desc).map(Arc::from),
+        });
+        let text = text
+            .transpose()
+            .map_err(|e| ApiError::Internal(e.to_string()))?;
+        Ok::<_, ApiError>((desc, key, text))
     })
     .await??;
     let cached = if use_cache {

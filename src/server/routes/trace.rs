@@ -16,6 +16,7 @@ pub async fn trace_create(
 ) -> Result<Response, ApiError> {
     // (Behind the key check and rate of every /v1/ route; a trace creates no job to own.)
     let limits = state.limits.clone();
+    let assets = state.assets.clone();
     let (scene, x, y) = compiling(&state, move || -> Result<(Scene, u32, u32), ApiError> {
         // Read as a scene body is: malformed JSON is a 400, a repeated key or a number
         // beyond f64 a 422 at its path.
@@ -41,7 +42,12 @@ pub async fn trace_create(
             path: Some("scene".into()),
         })?;
         let (x, y) = pixel_of(&pixel)?;
-        let scene = Scene::from_value(scene, &limits).map_err(|e| ApiError::Scene(e, "scene"))?;
+        let scene = Scene::parse_value(scene)
+            .and_then(|mut desc| {
+                crate::formats::assets::resolve(&mut desc, &assets, limits.max_triangles)?;
+                Scene::from_desc(desc, &limits)
+            })
+            .map_err(|e| ApiError::Scene(e, "scene"))?;
         let cam = &scene.world.camera;
         for (i, (v, size)) in [(x, cam.width), (y, cam.height)].into_iter().enumerate() {
             if v >= size {

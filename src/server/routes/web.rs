@@ -62,12 +62,18 @@ pub async fn example_get(Path(name): Path<String>) -> Result<Response, ApiError>
 /// the scene is, or the error a submit would get (at its JSON path).
 pub async fn validate_create(
     State(state): State<AppState>,
-    SceneBody { text, nff_lines }: SceneBody,
+    SceneBody {
+        text,
+        nff_lines,
+        uploads,
+    }: SceneBody,
 ) -> Result<Response, ApiError> {
     let limits = state.limits.clone();
+    let assets = state.assets.clone();
     let summary = compiling(&state, move || {
         let lines = nff_lines.unwrap_or_default();
-        let scene = Scene::from_json_with_limits(&text, &limits)
+        let scene = super::read_scene(&text, &assets, uploads, &limits)
+            .and_then(|(desc, _)| Scene::from_desc(desc, &limits))
             .map_err(|e| crate::formats::nff::explain(e, &lines))?;
         let world = &scene.world;
         Ok::<_, ApiError>(json!({

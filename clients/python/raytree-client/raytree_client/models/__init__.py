@@ -11,6 +11,7 @@ from .examples_get_response_200_examples_item import ExamplesGetResponse200Examp
 from .half_space_desc import HalfSpaceDesc
 from .health_get_response_200 import HealthGetResponse200
 from .hit_json import HitJson
+from .instance_desc import InstanceDesc
 from .ior_pair import IorPair
 from .job import Job
 from .job_links import JobLinks
@@ -18,6 +19,8 @@ from .job_state import JobState
 from .light_desc_type_0 import LightDescType0
 from .light_desc_type_1 import LightDescType1
 from .material_desc import MaterialDesc
+from .matrix_desc import MatrixDesc
+from .mesh_group_desc import MeshGroupDesc
 from .node import Node
 from .object_desc_type_0 import ObjectDescType0
 from .object_desc_type_1 import ObjectDescType1
@@ -27,6 +30,7 @@ from .object_desc_type_4 import ObjectDescType4
 from .object_desc_type_5 import ObjectDescType5
 from .object_desc_type_6 import ObjectDescType6
 from .object_desc_type_7 import ObjectDescType7
+from .object_desc_type_8 import ObjectDescType8
 from .openapi_get_response_200 import OpenapiGetResponse200
 from .pixel_counts import PixelCounts
 from .pixel_tree import PixelTree
@@ -38,11 +42,13 @@ from .ready_get_response_200 import ReadyGetResponse200
 from .render_desc import RenderDesc
 from .renders_events_response_200 import RendersEventsResponse200
 from .renders_events_response_200_event import RendersEventsResponse200Event
+from .rotate_desc import RotateDesc
 from .sample_tree import SampleTree
 from .sellmeier_desc import SellmeierDesc
 from .shadow_json import ShadowJson
 from .spectral_ior_desc_type_0 import SpectralIorDescType0
 from .spectral_ior_desc_type_1 import SpectralIorDescType1
+from .srt_desc import SrtDesc
 from .stats import Stats
 from .termination import Termination
 from .terminations import Terminations
@@ -64,6 +70,7 @@ __all__ = (
     "HalfSpaceDesc",
     "HealthGetResponse200",
     "HitJson",
+    "InstanceDesc",
     "IorPair",
     "Job",
     "JobLinks",
@@ -71,6 +78,8 @@ __all__ = (
     "LightDescType0",
     "LightDescType1",
     "MaterialDesc",
+    "MatrixDesc",
+    "MeshGroupDesc",
     "Node",
     "ObjectDescType0",
     "ObjectDescType1",
@@ -80,6 +89,7 @@ __all__ = (
     "ObjectDescType5",
     "ObjectDescType6",
     "ObjectDescType7",
+    "ObjectDescType8",
     "OpenapiGetResponse200",
     "PixelCounts",
     "PixelTree",
@@ -91,11 +101,13 @@ __all__ = (
     "RenderDesc",
     "RendersEventsResponse200",
     "RendersEventsResponse200Event",
+    "RotateDesc",
     "SampleTree",
     "SellmeierDesc",
     "ShadowJson",
     "SpectralIorDescType0",
     "SpectralIorDescType1",
+    "SrtDesc",
     "Stats",
     "Termination",
     "Terminations",

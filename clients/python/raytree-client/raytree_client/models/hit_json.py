@@ -30,6 +30,9 @@ class HitJson:
             object_ (int):
             point (list[float]):
             t (float):
+            instance (int | None | Unset): For a hit on an instance: its index in the scene's `instances` (`object` is then
+                the
+                object it copies).
             name (None | str | Unset):
             primitive (int | None | Unset):
      """
@@ -40,6 +43,7 @@ class HitJson:
     object_: int
     point: list[float]
     t: float
+    instance: int | None | Unset = UNSET
     name: None | str | Unset = UNSET
     primitive: int | None | Unset = UNSET
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
@@ -65,6 +69,12 @@ class HitJson:
 
         t = self.t
 
+        instance: int | None | Unset
+        if isinstance(self.instance, Unset):
+            instance = UNSET
+        else:
+            instance = self.instance
+
         name: None | str | Unset
         if isinstance(self.name, Unset):
             name = UNSET
@@ -88,6 +98,8 @@ class HitJson:
             "point": point,
             "t": t,
         })
+        if instance is not UNSET:
+            field_dict["instance"] = instance
         if name is not UNSET:
             field_dict["name"] = name
         if primitive is not UNSET:
@@ -113,6 +125,16 @@ class HitJson:
 
 
         t = d.pop("t")
+
+        def _parse_instance(data: object) -> int | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            return cast(int | None | Unset, data)
+
+        instance = _parse_instance(d.pop("instance", UNSET))
+
 
         def _parse_name(data: object) -> None | str | Unset:
             if data is None:
@@ -141,6 +163,7 @@ class HitJson:
             object_=object_,
             point=point,
             t=t,
+            instance=instance,
             name=name,
             primitive=primitive,
         )

@@ -12,6 +12,9 @@ from ..types import UNSET, Unset
 from typing import cast
 from typing import Literal, cast
 
+if TYPE_CHECKING:
+  from ..models.matrix_desc import MatrixDesc
+  from ..models.srt_desc import SrtDesc
 
 
 
@@ -30,6 +33,8 @@ class ObjectDescType4:
             min_ (list[float]):
             type_ (Literal['box']):
             name (None | str | Unset):
+            transform (list[MatrixDesc | SrtDesc] | MatrixDesc | None | SrtDesc | Unset): Placed by this transform (its own
+                coordinates are then object space).
      """
 
     material: str
@@ -37,12 +42,15 @@ class ObjectDescType4:
     min_: list[float]
     type_: Literal['box']
     name: None | str | Unset = UNSET
+    transform: list[MatrixDesc | SrtDesc] | MatrixDesc | None | SrtDesc | Unset = UNSET
 
 
 
 
 
     def to_dict(self) -> dict[str, Any]:
+        from ..models.matrix_desc import MatrixDesc # noqa: PLC0415
+        from ..models.srt_desc import SrtDesc # noqa: PLC0415
         material = self.material
 
         max_ = self.max_
@@ -61,6 +69,28 @@ class ObjectDescType4:
         else:
             name = self.name
 
+        transform: dict[str, Any] | list[dict[str, Any]] | None | Unset
+        if isinstance(self.transform, Unset):
+            transform = UNSET
+        elif isinstance(self.transform, list):
+            transform = []
+            for componentsschemas_transform_desc_type_0_item_data in self.transform:
+                componentsschemas_transform_desc_type_0_item: dict[str, Any]
+                if isinstance(componentsschemas_transform_desc_type_0_item_data, MatrixDesc):
+                    componentsschemas_transform_desc_type_0_item = componentsschemas_transform_desc_type_0_item_data.to_dict()
+                else:
+                    componentsschemas_transform_desc_type_0_item = componentsschemas_transform_desc_type_0_item_data.to_dict()
+
+                transform.append(componentsschemas_transform_desc_type_0_item)
+
+
+        elif isinstance(self.transform, MatrixDesc):
+            transform = self.transform.to_dict()
+        elif isinstance(self.transform, SrtDesc):
+            transform = self.transform.to_dict()
+        else:
+            transform = self.transform
+
 
         field_dict: dict[str, Any] = {}
 
@@ -72,6 +102,8 @@ class ObjectDescType4:
         })
         if name is not UNSET:
             field_dict["name"] = name
+        if transform is not UNSET:
+            field_dict["transform"] = transform
 
         return field_dict
 
@@ -79,6 +111,8 @@ class ObjectDescType4:
 
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
+        from ..models.matrix_desc import MatrixDesc # noqa: PLC0415
+        from ..models.srt_desc import SrtDesc # noqa: PLC0415
         d = dict(src_dict)
         material = d.pop("material")
 
@@ -102,12 +136,75 @@ class ObjectDescType4:
         name = _parse_name(d.pop("name", UNSET))
 
 
+        def _parse_transform(data: object) -> list[MatrixDesc | SrtDesc] | MatrixDesc | None | SrtDesc | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, list):
+                    raise TypeError()
+                componentsschemas_transform_desc_type_0 = []
+                _componentsschemas_transform_desc_type_0 = data
+                for componentsschemas_transform_desc_type_0_item_data in (_componentsschemas_transform_desc_type_0):
+                    def _parse_componentsschemas_transform_desc_type_0_item(data: object) -> MatrixDesc | SrtDesc:
+                        try:
+                            if not isinstance(data, dict):
+                                raise TypeError()
+                            componentsschemas_transform_step_desc_type_0 = MatrixDesc.from_dict(data)
+
+
+
+                            return componentsschemas_transform_step_desc_type_0
+                        except (TypeError, ValueError, AttributeError, KeyError):
+                            pass
+                        if not isinstance(data, dict):
+                            raise TypeError()
+                        componentsschemas_transform_step_desc_type_1 = SrtDesc.from_dict(data)
+
+
+
+                        return componentsschemas_transform_step_desc_type_1
+
+                    componentsschemas_transform_desc_type_0_item = _parse_componentsschemas_transform_desc_type_0_item(componentsschemas_transform_desc_type_0_item_data)
+
+                    componentsschemas_transform_desc_type_0.append(componentsschemas_transform_desc_type_0_item)
+
+                return componentsschemas_transform_desc_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                componentsschemas_transform_step_desc_type_0 = MatrixDesc.from_dict(data)
+
+
+
+                return componentsschemas_transform_step_desc_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                componentsschemas_transform_step_desc_type_1 = SrtDesc.from_dict(data)
+
+
+
+                return componentsschemas_transform_step_desc_type_1
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(list[MatrixDesc | SrtDesc] | MatrixDesc | None | SrtDesc | Unset, data)
+
+        transform = _parse_transform(d.pop("transform", UNSET))
+
+
         object_desc_type_4 = cls(
             material=material,
             max_=max_,
             min_=min_,
             type_=type_,
             name=name,
+            transform=transform,
         )
 
         return object_desc_type_4

@@ -12,6 +12,9 @@ from ..types import UNSET, Unset
 from typing import cast
 from typing import Literal, cast
 
+if TYPE_CHECKING:
+  from ..models.matrix_desc import MatrixDesc
+  from ..models.srt_desc import SrtDesc
 
 
 
@@ -23,47 +26,50 @@ T = TypeVar("T", bound="ObjectDescType7")
 
 @_attrs_define
 class ObjectDescType7:
-    """ 
+    """ An open cone (no caps): radius `base_radius` at `base`, `apex_radius` at `apex`,
+    linear in between; equal radii make a cylinder.
+
         Attributes:
+            apex (list[float]):
+            apex_radius (float):
+            base (list[float]):
+            base_radius (float):
             material (str): Name of a material in `materials`.
-            positions (list[list[float]]):
-            triangles (list[list[int]]):
-            type_ (Literal['mesh']):
+            type_ (Literal['cone']):
             name (None | str | Unset):
-            normals (list[list[float]] | None | Unset): Per-vertex normals for smooth shading.
+            transform (list[MatrixDesc | SrtDesc] | MatrixDesc | None | SrtDesc | Unset): Placed by this transform (its own
+                coordinates are then object space).
      """
 
+    apex: list[float]
+    apex_radius: float
+    base: list[float]
+    base_radius: float
     material: str
-    positions: list[list[float]]
-    triangles: list[list[int]]
-    type_: Literal['mesh']
+    type_: Literal['cone']
     name: None | str | Unset = UNSET
-    normals: list[list[float]] | None | Unset = UNSET
+    transform: list[MatrixDesc | SrtDesc] | MatrixDesc | None | SrtDesc | Unset = UNSET
 
 
 
 
 
     def to_dict(self) -> dict[str, Any]:
+        from ..models.matrix_desc import MatrixDesc # noqa: PLC0415
+        from ..models.srt_desc import SrtDesc # noqa: PLC0415
+        apex = self.apex
+
+
+
+        apex_radius = self.apex_radius
+
+        base = self.base
+
+
+
+        base_radius = self.base_radius
+
         material = self.material
-
-        positions = []
-        for positions_item_data in self.positions:
-            positions_item = positions_item_data
-
-
-            positions.append(positions_item)
-
-
-
-        triangles = []
-        for triangles_item_data in self.triangles:
-            triangles_item = triangles_item_data
-
-
-            triangles.append(triangles_item)
-
-
 
         type_ = self.type_
 
@@ -73,34 +79,43 @@ class ObjectDescType7:
         else:
             name = self.name
 
-        normals: list[list[float]] | None | Unset
-        if isinstance(self.normals, Unset):
-            normals = UNSET
-        elif isinstance(self.normals, list):
-            normals = []
-            for normals_type_0_item_data in self.normals:
-                normals_type_0_item = normals_type_0_item_data
+        transform: dict[str, Any] | list[dict[str, Any]] | None | Unset
+        if isinstance(self.transform, Unset):
+            transform = UNSET
+        elif isinstance(self.transform, list):
+            transform = []
+            for componentsschemas_transform_desc_type_0_item_data in self.transform:
+                componentsschemas_transform_desc_type_0_item: dict[str, Any]
+                if isinstance(componentsschemas_transform_desc_type_0_item_data, MatrixDesc):
+                    componentsschemas_transform_desc_type_0_item = componentsschemas_transform_desc_type_0_item_data.to_dict()
+                else:
+                    componentsschemas_transform_desc_type_0_item = componentsschemas_transform_desc_type_0_item_data.to_dict()
+
+                transform.append(componentsschemas_transform_desc_type_0_item)
 
 
-                normals.append(normals_type_0_item)
-
-
+        elif isinstance(self.transform, MatrixDesc):
+            transform = self.transform.to_dict()
+        elif isinstance(self.transform, SrtDesc):
+            transform = self.transform.to_dict()
         else:
-            normals = self.normals
+            transform = self.transform
 
 
         field_dict: dict[str, Any] = {}
 
         field_dict.update({
+            "apex": apex,
+            "apex_radius": apex_radius,
+            "base": base,
+            "base_radius": base_radius,
             "material": material,
-            "positions": positions,
-            "triangles": triangles,
             "type": type_,
         })
         if name is not UNSET:
             field_dict["name"] = name
-        if normals is not UNSET:
-            field_dict["normals"] = normals
+        if transform is not UNSET:
+            field_dict["transform"] = transform
 
         return field_dict
 
@@ -108,28 +123,24 @@ class ObjectDescType7:
 
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
+        from ..models.matrix_desc import MatrixDesc # noqa: PLC0415
+        from ..models.srt_desc import SrtDesc # noqa: PLC0415
         d = dict(src_dict)
+        apex = cast(list[float], d.pop("apex"))
+
+
+        apex_radius = d.pop("apex_radius")
+
+        base = cast(list[float], d.pop("base"))
+
+
+        base_radius = d.pop("base_radius")
+
         material = d.pop("material")
 
-        positions = []
-        _positions = d.pop("positions")
-        for positions_item_data in (_positions):
-            positions_item = cast(list[float], positions_item_data)
-
-            positions.append(positions_item)
-
-
-        triangles = []
-        _triangles = d.pop("triangles")
-        for triangles_item_data in (_triangles):
-            triangles_item = cast(list[int], triangles_item_data)
-
-            triangles.append(triangles_item)
-
-
-        type_ = cast(Literal['mesh'] , d.pop("type"))
-        if type_ != 'mesh':
-            raise ValueError(f"type must match const 'mesh', got '{type_}'")
+        type_ = cast(Literal['cone'] , d.pop("type"))
+        if type_ != 'cone':
+            raise ValueError(f"type must match const 'cone', got '{type_}'")
 
         def _parse_name(data: object) -> None | str | Unset:
             if data is None:
@@ -141,7 +152,7 @@ class ObjectDescType7:
         name = _parse_name(d.pop("name", UNSET))
 
 
-        def _parse_normals(data: object) -> list[list[float]] | None | Unset:
+        def _parse_transform(data: object) -> list[MatrixDesc | SrtDesc] | MatrixDesc | None | SrtDesc | Unset:
             if data is None:
                 return data
             if isinstance(data, Unset):
@@ -149,28 +160,69 @@ class ObjectDescType7:
             try:
                 if not isinstance(data, list):
                     raise TypeError()
-                normals_type_0 = []
-                _normals_type_0 = data
-                for normals_type_0_item_data in (_normals_type_0):
-                    normals_type_0_item = cast(list[float], normals_type_0_item_data)
+                componentsschemas_transform_desc_type_0 = []
+                _componentsschemas_transform_desc_type_0 = data
+                for componentsschemas_transform_desc_type_0_item_data in (_componentsschemas_transform_desc_type_0):
+                    def _parse_componentsschemas_transform_desc_type_0_item(data: object) -> MatrixDesc | SrtDesc:
+                        try:
+                            if not isinstance(data, dict):
+                                raise TypeError()
+                            componentsschemas_transform_step_desc_type_0 = MatrixDesc.from_dict(data)
 
-                    normals_type_0.append(normals_type_0_item)
 
-                return normals_type_0
+
+                            return componentsschemas_transform_step_desc_type_0
+                        except (TypeError, ValueError, AttributeError, KeyError):
+                            pass
+                        if not isinstance(data, dict):
+                            raise TypeError()
+                        componentsschemas_transform_step_desc_type_1 = SrtDesc.from_dict(data)
+
+
+
+                        return componentsschemas_transform_step_desc_type_1
+
+                    componentsschemas_transform_desc_type_0_item = _parse_componentsschemas_transform_desc_type_0_item(componentsschemas_transform_desc_type_0_item_data)
+
+                    componentsschemas_transform_desc_type_0.append(componentsschemas_transform_desc_type_0_item)
+
+                return componentsschemas_transform_desc_type_0
             except (TypeError, ValueError, AttributeError, KeyError):
                 pass
-            return cast(list[list[float]] | None | Unset, data)
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                componentsschemas_transform_step_desc_type_0 = MatrixDesc.from_dict(data)
 
-        normals = _parse_normals(d.pop("normals", UNSET))
+
+
+                return componentsschemas_transform_step_desc_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                componentsschemas_transform_step_desc_type_1 = SrtDesc.from_dict(data)
+
+
+
+                return componentsschemas_transform_step_desc_type_1
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(list[MatrixDesc | SrtDesc] | MatrixDesc | None | SrtDesc | Unset, data)
+
+        transform = _parse_transform(d.pop("transform", UNSET))
 
 
         object_desc_type_7 = cls(
+            apex=apex,
+            apex_radius=apex_radius,
+            base=base,
+            base_radius=base_radius,
             material=material,
-            positions=positions,
-            triangles=triangles,
             type_=type_,
             name=name,
-            normals=normals,
+            transform=transform,
         )
 
         return object_desc_type_7

@@ -13,6 +13,7 @@ from typing import cast
 
 if TYPE_CHECKING:
   from ..models.camera_desc import CameraDesc
+  from ..models.instance_desc import InstanceDesc
   from ..models.light_desc_type_0 import LightDescType0
   from ..models.light_desc_type_1 import LightDescType1
   from ..models.object_desc_type_0 import ObjectDescType0
@@ -23,6 +24,7 @@ if TYPE_CHECKING:
   from ..models.object_desc_type_5 import ObjectDescType5
   from ..models.object_desc_type_6 import ObjectDescType6
   from ..models.object_desc_type_7 import ObjectDescType7
+  from ..models.object_desc_type_8 import ObjectDescType8
   from ..models.raytree_scene_v1_materials import RaytreeSceneV1Materials
   from ..models.render_desc import RenderDesc
 
@@ -42,18 +44,21 @@ class RaytreeSceneV1:
         Attributes:
             camera (CameraDesc):
             objects (list[ObjectDescType0 | ObjectDescType1 | ObjectDescType2 | ObjectDescType3 | ObjectDescType4 |
-                ObjectDescType5 | ObjectDescType6 | ObjectDescType7]):
+                ObjectDescType5 | ObjectDescType6 | ObjectDescType7 | ObjectDescType8]):
             ambient (list[float] | Unset):
             background (list[float] | Unset):
+            instances (list[InstanceDesc] | Unset): Copies of named objects placed by a transform of their own, sharing
+                their geometry.
             lights (list[LightDescType0 | LightDescType1] | Unset):
             materials (RaytreeSceneV1Materials | Unset):
             render (RenderDesc | Unset):
      """
 
     camera: CameraDesc
-    objects: list[ObjectDescType0 | ObjectDescType1 | ObjectDescType2 | ObjectDescType3 | ObjectDescType4 | ObjectDescType5 | ObjectDescType6 | ObjectDescType7]
+    objects: list[ObjectDescType0 | ObjectDescType1 | ObjectDescType2 | ObjectDescType3 | ObjectDescType4 | ObjectDescType5 | ObjectDescType6 | ObjectDescType7 | ObjectDescType8]
     ambient: list[float] | Unset = UNSET
     background: list[float] | Unset = UNSET
+    instances: list[InstanceDesc] | Unset = UNSET
     lights: list[LightDescType0 | LightDescType1] | Unset = UNSET
     materials: RaytreeSceneV1Materials | Unset = UNSET
     render: RenderDesc | Unset = UNSET
@@ -64,6 +69,7 @@ class RaytreeSceneV1:
 
     def to_dict(self) -> dict[str, Any]:
         from ..models.camera_desc import CameraDesc # noqa: PLC0415
+        from ..models.instance_desc import InstanceDesc # noqa: PLC0415
         from ..models.light_desc_type_0 import LightDescType0 # noqa: PLC0415
         from ..models.light_desc_type_1 import LightDescType1 # noqa: PLC0415
         from ..models.object_desc_type_0 import ObjectDescType0 # noqa: PLC0415
@@ -74,6 +80,7 @@ class RaytreeSceneV1:
         from ..models.object_desc_type_5 import ObjectDescType5 # noqa: PLC0415
         from ..models.object_desc_type_6 import ObjectDescType6 # noqa: PLC0415
         from ..models.object_desc_type_7 import ObjectDescType7 # noqa: PLC0415
+        from ..models.object_desc_type_8 import ObjectDescType8 # noqa: PLC0415
         from ..models.raytree_scene_v1_materials import RaytreeSceneV1Materials # noqa: PLC0415
         from ..models.render_desc import RenderDesc # noqa: PLC0415
         camera = self.camera.to_dict()
@@ -95,6 +102,8 @@ class RaytreeSceneV1:
                 objects_item = objects_item_data.to_dict()
             elif isinstance(objects_item_data, ObjectDescType6):
                 objects_item = objects_item_data.to_dict()
+            elif isinstance(objects_item_data, ObjectDescType7):
+                objects_item = objects_item_data.to_dict()
             else:
                 objects_item = objects_item_data.to_dict()
 
@@ -111,6 +120,15 @@ class RaytreeSceneV1:
         background: list[float] | Unset = UNSET
         if not isinstance(self.background, Unset):
             background = self.background
+
+
+
+        instances: list[dict[str, Any]] | Unset = UNSET
+        if not isinstance(self.instances, Unset):
+            instances = []
+            for instances_item_data in self.instances:
+                instances_item = instances_item_data.to_dict()
+                instances.append(instances_item)
 
 
 
@@ -147,6 +165,8 @@ class RaytreeSceneV1:
             field_dict["ambient"] = ambient
         if background is not UNSET:
             field_dict["background"] = background
+        if instances is not UNSET:
+            field_dict["instances"] = instances
         if lights is not UNSET:
             field_dict["lights"] = lights
         if materials is not UNSET:
@@ -161,6 +181,7 @@ class RaytreeSceneV1:
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
         from ..models.camera_desc import CameraDesc # noqa: PLC0415
+        from ..models.instance_desc import InstanceDesc # noqa: PLC0415
         from ..models.light_desc_type_0 import LightDescType0 # noqa: PLC0415
         from ..models.light_desc_type_1 import LightDescType1 # noqa: PLC0415
         from ..models.object_desc_type_0 import ObjectDescType0 # noqa: PLC0415
@@ -171,6 +192,7 @@ class RaytreeSceneV1:
         from ..models.object_desc_type_5 import ObjectDescType5 # noqa: PLC0415
         from ..models.object_desc_type_6 import ObjectDescType6 # noqa: PLC0415
         from ..models.object_desc_type_7 import ObjectDescType7 # noqa: PLC0415
+        from ..models.object_desc_type_8 import ObjectDescType8 # noqa: PLC0415
         from ..models.raytree_scene_v1_materials import RaytreeSceneV1Materials # noqa: PLC0415
         from ..models.render_desc import RenderDesc # noqa: PLC0415
         d = dict(src_dict)
@@ -182,7 +204,7 @@ class RaytreeSceneV1:
         objects = []
         _objects = d.pop("objects")
         for objects_item_data in (_objects):
-            def _parse_objects_item(data: object) -> ObjectDescType0 | ObjectDescType1 | ObjectDescType2 | ObjectDescType3 | ObjectDescType4 | ObjectDescType5 | ObjectDescType6 | ObjectDescType7:
+            def _parse_objects_item(data: object) -> ObjectDescType0 | ObjectDescType1 | ObjectDescType2 | ObjectDescType3 | ObjectDescType4 | ObjectDescType5 | ObjectDescType6 | ObjectDescType7 | ObjectDescType8:
                 try:
                     if not isinstance(data, dict):
                         raise TypeError()
@@ -253,13 +275,23 @@ class RaytreeSceneV1:
                     return componentsschemas_object_desc_type_6
                 except (TypeError, ValueError, AttributeError, KeyError):
                     pass
+                try:
+                    if not isinstance(data, dict):
+                        raise TypeError()
+                    componentsschemas_object_desc_type_7 = ObjectDescType7.from_dict(data)
+
+
+
+                    return componentsschemas_object_desc_type_7
+                except (TypeError, ValueError, AttributeError, KeyError):
+                    pass
                 if not isinstance(data, dict):
                     raise TypeError()
-                componentsschemas_object_desc_type_7 = ObjectDescType7.from_dict(data)
+                componentsschemas_object_desc_type_8 = ObjectDescType8.from_dict(data)
 
 
 
-                return componentsschemas_object_desc_type_7
+                return componentsschemas_object_desc_type_8
 
             objects_item = _parse_objects_item(objects_item_data)
 
@@ -270,6 +302,18 @@ class RaytreeSceneV1:
 
 
         background = cast(list[float], d.pop("background", UNSET))
+
+
+        _instances = d.pop("instances", UNSET)
+        instances: list[InstanceDesc] | Unset = UNSET
+        if _instances is not UNSET:
+            instances = []
+            for instances_item_data in _instances:
+                instances_item = InstanceDesc.from_dict(instances_item_data)
+
+
+
+                instances.append(instances_item)
 
 
         _lights = d.pop("lights", UNSET)
@@ -326,6 +370,7 @@ class RaytreeSceneV1:
             objects=objects,
             ambient=ambient,
             background=background,
+            instances=instances,
             lights=lights,
             materials=materials,
             render=render,
