@@ -39,7 +39,10 @@ paths:
         format) sent as `application/x-nff` or `text/plain`, read into scene v1 (see
         docs/scenes.md, "NFF"): an NFF file that does not read is 400 `malformed_nff` with its
         line and column; an object that breaks a rule is 422 at its JSON path, its NFF line in
-        the message.
+        the message. A `multipart/form-data` body carries the scene (JSON or NFF) in a part
+        named `scene` and mesh files (`.ply`, `.obj`) in other parts, each by the file name a
+        mesh's `"file"` names; without such a part a `"file"` is read from the server's
+        `--assets` folder (never outside it) or refused with 422 at `objects[i].file`.
       operationId: renders_create
       parameters:
         - name: wait

@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Renders every scene of scenes/ into docs/images/NAME.png (the pictures the README shows);
+# Renders every scene of scenes/ into docs/images/NAME.png (the pictures the README shows),
+# and the SPD scenes of scenes/spd/ into docs/images/spd-NAME.png;
 # tests/docs.rs fails when a committed picture is no longer what the renderer draws.
 # (docs/images/explorer.png is a screenshot: tests/browser.rs writes it to
 # target/browser-screenshots/explorer-tree.png.)
@@ -9,4 +10,8 @@ cargo build --release --quiet
 for scene in scenes/*.json; do
   name=$(basename "$scene" .json)
   target/release/raytree render "$scene" -o "docs/images/$name.png"
+done
+for scene in scenes/spd/*.nff; do
+  name=$(basename "$scene" .nff)
+  target/release/raytree render "$scene" -o "docs/images/spd-$name.png"
 done

@@ -415,21 +415,33 @@ pub fn api_key_command(name: &str) -> Result<(), CliError> {
     Ok(())
 }
 
-/// `raytree generate`: the sphereflake scene as JSON, and optionally for POV-Ray.
+/// `raytree generate`: an SPD scene as JSON, and optionally as NFF and for POV-Ray.
 pub fn generate_command(
-    level: u32,
+    name: &str,
+    level: Option<u32>,
     width: u32,
     height: u32,
     out: &Path,
     pov: Option<&Path>,
     nff: Option<&Path>,
 ) -> Result<(), CliError> {
-    if level > 6 {
+    let Some(&(_, default)) = crate::bench::SPD_SCENES.iter().find(|s| s.0 == name) else {
         return Err(CliError::Usage(format!(
-            "--level must be <= 6 (got {level})"
+            "--scene: no SPD scene named {name:?}"
+        )));
+    };
+    let size = level.unwrap_or(default);
+    let max = crate::bench::spd::max_size(name);
+    if size > max {
+        return Err(CliError::Usage(format!(
+            "--level must be <= {max} for {name} (got {size})"
         )));
     }
-    let scene = crate::bench::sphereflake(level, width, height);
+    let Some(scene) = crate::bench::spd(name, size, width, height) else {
+        return Err(CliError::Usage(format!(
+            "--scene: no SPD scene named {name:?}"
+        )));
+    };
     let write = |p: &Path, text: String| {
         std::fs::write(p, text).map_err(|source| CliError::Io {
             path: p.display().to_string(),
@@ -444,7 +456,7 @@ pub fn generate_command(
         write(p, crate::bench::to_pov(&scene).map_err(CliError::Other)?)?;
     }
     if let Some(p) = nff {
-        // The SPD's balls stand on a square of side 24 (the flake's radius is ~1).
+        // The SPD's scenes stand on a square floor of side 24 (their objects within ~10).
         write(
             p,
             crate::formats::nff::write(&scene, 12.0).map_err(CliError::Other)?,

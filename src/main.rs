@@ -156,10 +156,15 @@ enum Command {
         /// The key's name: its jobs are its own.
         name: String,
     },
-    /// Write a generated benchmark scene: the SPD sphereflake of the given level.
+    /// Write a scene of the Standard Procedural Databases (balls, tetra, mount, rings, gears,
+    /// tree) at a size: JSON, and optionally NFF and POV-Ray.
     Generate {
-        #[arg(long, default_value_t = 4)]
-        level: u32,
+        /// Which SPD scene.
+        #[arg(long, default_value = "balls", value_parser = ["balls", "tetra", "mount", "rings", "gears", "tree"])]
+        scene: String,
+        /// The size parameter (balls: the sphereflake's level); each scene's default if absent.
+        #[arg(long, visible_alias = "size")]
+        level: Option<u32>,
         #[arg(long, default_value_t = 640)]
         width: u32,
         #[arg(long, default_value_t = 480)]
@@ -339,6 +344,7 @@ fn main() {
         }) => raytree::cli::bench_rays_command(mesh, repeat, every, export.as_deref()),
         Some(Command::ApiKey { name }) => raytree::cli::api_key_command(&name),
         Some(Command::Generate {
+            scene,
             level,
             width,
             height,
@@ -346,6 +352,7 @@ fn main() {
             pov,
             nff,
         }) => raytree::cli::generate_command(
+            &scene,
             level,
             width,
             height,

@@ -150,3 +150,115 @@ fn an_nff_scene_renders_converts_and_names_its_lines_in_errors() {
     );
     std::fs::remove_dir_all(dir).unwrap();
 }
+
+#[test]
+fn every_spd_nff_scene_renders_the_same_bytes_as_its_conversion() {
+    let dir = std::env::temp_dir().join(format!("raytree-spd-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let mut seen = 0;
+    for e in std::fs::read_dir("scenes/spd").unwrap() {
+        let nff = e.unwrap().path();
+        if nff.extension().is_none_or(|x| x != "nff") {
+            continue;
+        }
+        seen += 1;
+        let n = nff.to_str().unwrap();
+        let json = dir.join(nff.file_stem().unwrap()).with_extension("json");
+        let j = json.to_str().unwrap();
+        let out = raytree(&["convert", n, "-o", j]);
+        assert!(
+            out.status.success(),
+            "{n}: {}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        let small = ["--width", "48", "--height", "36"];
+        let a = raytree(&[&["render", n, "-o", "-"][..], &small].concat());
+        let b = raytree(&[&["render", j, "-o", "-"][..], &small].concat());
+        assert!(a.status.success() && b.status.success(), "{n}");
+        assert!(
+            a.stdout == b.stdout,
+            "{n}: the NFF and its conversion render differently"
+        );
+    }
+    assert_eq!(seen, 6, "balls, tetra, mount, rings, gears, tree");
+    std::fs::remove_dir_all(dir).unwrap();
+}
+
+#[test]
+fn generate_writes_each_spd_scene_and_refuses_a_size_past_its_bound() {
+    let dir = std::env::temp_dir().join(format!("raytree-gen-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    for name in ["balls", "tetra", "mount", "rings", "gears", "tree"] {
+        let json = dir.join(format!("{name}.json"));
+        let nff = dir.join(format!("{name}.nff"));
+        let out = raytree(&[
+            "generate",
+            "--scene",
+            name,
+            "--size",
+            "1",
+            "-o",
+            json.to_str().unwrap(),
+            "--nff",
+            nff.to_str().unwrap(),
+        ]);
+        assert!(
+            out.status.success(),
+            "{name}: {}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        raytree::cli::load_scene(&json).unwrap();
+        raytree::cli::load_scene(&nff).unwrap();
+    }
+    let out = raytree(&["generate", "--scene", "tetra", "--size", "40", "-o", "-"]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("<= 8"));
+    std::fs::remove_dir_all(dir).unwrap();
+}
+
+#[test]
+fn mesh_files_are_read_next_to_the_scene_and_their_errors_name_line_and_column() {
+    let dir = std::env::temp_dir().join(format!("raytree-meshes-{}", std::process::id()));
+    std::fs::create_dir_all(dir.join("models")).unwrap();
+    let obj = "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\n";
+    std::fs::write(dir.join("models/quad.obj"), obj).unwrap();
+    let ply = raytree::formats::ply::write_binary(
+        &[[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]],
+        None,
+        &[[0, 1, 2]],
+    );
+    std::fs::write(dir.join("models/tri.ply"), ply).unwrap();
+    let scene = |file: &str| {
+        serde_json::json!({
+            "camera": {"eye": [0.5, 0.5, -3], "look_at": [0.5, 0.5, 0], "width": 16, "height": 12},
+            "lights": [{"type": "point", "position": [0, 0, -5]}],
+            "materials": {"m": {}},
+            "objects": [{"type": "mesh", "file": file, "material": "m"}]
+        })
+    };
+    for file in ["models/quad.obj", "models/tri.ply"] {
+        let path = dir.join("scene.json");
+        std::fs::write(&path, scene(file).to_string()).unwrap();
+        let out = raytree(&["render", path.to_str().unwrap(), "-o", "-"]);
+        assert!(
+            out.status.success(),
+            "{file}: {}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+    }
+    std::fs::write(
+        dir.join("models/quad.obj"),
+        obj.replace("f 1 2 3 4", "f 1 2 9"),
+    )
+    .unwrap();
+    let path = dir.join("scene.json");
+    std::fs::write(&path, scene("models/quad.obj").to_string()).unwrap();
+    let out = raytree(&["render", path.to_str().unwrap(), "-o", "-"]);
+    assert_eq!(out.status.code(), Some(2));
+    let said = String::from_utf8_lossy(&out.stderr);
+    assert!(said.contains("objects[0].file: line 5, column 7"), "{said}");
+    std::fs::write(&path, scene("models/none.ply").to_string()).unwrap();
+    let out = raytree(&["render", path.to_str().unwrap(), "-o", "-"]);
+    assert!(String::from_utf8_lossy(&out.stderr).contains("cannot be read"));
+    std::fs::remove_dir_all(dir).unwrap();
+}

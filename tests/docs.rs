@@ -7,10 +7,18 @@ use raytree::{Scene, render};
 #[test]
 fn the_pictures_in_docs_images_are_what_the_renderer_draws() {
     let mut stale = Vec::new();
-    for entry in std::fs::read_dir("scenes").unwrap() {
-        let path = entry.unwrap().path();
-        let name = path.file_stem().unwrap().to_string_lossy().into_owned();
-        let scene = Scene::from_json(&std::fs::read_to_string(&path).unwrap()).unwrap();
+    let mut files: Vec<(std::path::PathBuf, String)> = Vec::new();
+    for (dir, ext, prefix) in [("scenes", "json", ""), ("scenes/spd", "nff", "spd-")] {
+        for entry in std::fs::read_dir(dir).unwrap() {
+            let path = entry.unwrap().path();
+            if path.extension().is_some_and(|x| x == ext) {
+                let stem = path.file_stem().unwrap().to_string_lossy().into_owned();
+                files.push((path, format!("{prefix}{stem}")));
+            }
+        }
+    }
+    for (path, name) in files {
+        let scene = raytree::cli::load_scene(&path).unwrap();
         let img = render(&scene.world, Default::default()).unwrap();
         let png = encode_png(&img.pixels, img.width, img.height, BitDepth::Eight).unwrap();
         let committed = std::fs::read(format!("docs/images/{name}.png")).unwrap_or_default();

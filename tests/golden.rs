@@ -24,7 +24,10 @@ fn scene_files() -> Vec<PathBuf> {
 
 pub fn small(path: &Path) -> Scene {
     let text = std::fs::read_to_string(path).unwrap();
-    let mut desc: raytree::scene::SceneDesc = serde_json::from_str(&text).unwrap();
+    let mut desc = Scene::parse(&text).unwrap();
+    // Mesh files are read as the CLI reads them: next to the scene.
+    let assets = raytree::formats::assets::Assets::beside(path);
+    raytree::formats::assets::resolve(&mut desc, &assets, usize::MAX).unwrap();
     desc.camera.width = WIDTH;
     desc.camera.height = HEIGHT;
     Scene::from_desc(desc, &Default::default()).unwrap()

@@ -7,7 +7,9 @@ mod pov;
 pub mod rays;
 mod run;
 mod scenes;
+pub mod spd;
 
 pub use pov::to_pov;
 pub use run::{BenchOptions, run};
 pub use scenes::{bumpy_sphere_mesh, sphereflake, sphereflake_count};
+pub use spd::{SPD_SCENES, spd};

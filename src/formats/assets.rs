@@ -15,6 +15,9 @@ pub struct Assets {
     dir: Option<Dir>,
     /// Files sent with the request, by name: read before the folder.
     uploads: HashMap<String, Vec<u8>>,
+    /// Files every scene may name (a server's example models), read when the folder has no
+    /// file of that name.
+    builtin: &'static [(&'static str, &'static [u8])],
 }
 
 #[derive(Clone, Debug)]
@@ -41,6 +44,7 @@ impl Assets {
                 confined: false,
             }),
             uploads: HashMap::new(),
+            builtin: &[],
         }
     }
 
@@ -52,7 +56,14 @@ impl Assets {
                 confined: true,
             }),
             uploads: HashMap::new(),
+            builtin: &[],
         })
+    }
+
+    /// The same, with `files` available to every scene by those names.
+    pub fn with_builtin(mut self, files: &'static [(&'static str, &'static [u8])]) -> Assets {
+        self.builtin = files;
+        self
     }
 
     /// The same, with files uploaded beside the scene.
@@ -63,6 +74,13 @@ impl Assets {
 
     fn read(&self, path: &str, name: &str) -> Result<std::borrow::Cow<'_, [u8]>, SceneError> {
         if let Some(b) = self.uploads.get(name) {
+            return Ok(std::borrow::Cow::Borrowed(b));
+        }
+        let builtin = self.builtin.iter().find(|(n, _)| *n == name).map(|f| f.1);
+        let in_dir = |d: &Dir| d.root.join(name).exists();
+        if let Some(b) = builtin
+            && self.dir.as_ref().is_none_or(|d| !in_dir(d))
+        {
             return Ok(std::borrow::Cow::Borrowed(b));
         }
         let Some(dir) = &self.dir else {

@@ -323,6 +323,9 @@ pub fn write(scene: &Value, reach: f64) -> Result<String, String> {
         let color = v3(l.get("color").unwrap_or(&json!([1, 1, 1])));
         let _ = writeln!(out, "l {} {}", f(v3(&l["position"])), f(color));
     }
+    if scene.get("instances").is_some_and(|v| !v.is_null()) {
+        return Err("instances: NFF has no instances".into());
+    }
     let mut current: Option<&str> = None;
     for (i, o) in scene["objects"]
         .as_array()
@@ -330,6 +333,11 @@ pub fn write(scene: &Value, reach: f64) -> Result<String, String> {
         .flatten()
         .enumerate()
     {
+        if o.get("transform").is_some() {
+            return Err(format!(
+                "objects[{i}].transform: NFF places nothing by a transform"
+            ));
+        }
         let name = o["material"].as_str().unwrap_or("");
         if current != Some(name) {
             let m = &scene["materials"][name];
@@ -371,6 +379,16 @@ pub fn write(scene: &Value, reach: f64) -> Result<String, String> {
                     o["apex_radius"].as_f64().unwrap_or(1.0)
                 );
             }
+            Some("mesh") => {
+                let pos = o["positions"].as_array().cloned().unwrap_or_default();
+                for t in o["triangles"].as_array().into_iter().flatten() {
+                    let _ = writeln!(out, "p 3");
+                    for k in t.as_array().into_iter().flatten() {
+                        let v = k.as_u64().and_then(|k| pos.get(k as usize));
+                        let _ = writeln!(out, "{}", f(v.map_or([0.0; 3], v3)));
+                    }
+                }
+            }
             Some("polygon" | "triangle") => {
                 let vs = o["vertices"].as_array().cloned().unwrap_or_default();
                 let _ = writeln!(out, "p {}", vs.len());
@@ -411,7 +429,8 @@ pub fn write(scene: &Value, reach: f64) -> Result<String, String> {
             }
             other => {
                 return Err(format!(
-                    "objects[{i}]: {} has no NFF form (spheres, polygons, triangles and planes do)",
+                    "objects[{i}]: {} has no NFF form (spheres, cones, polygons, triangles, \
+                     meshes and planes do)",
                     other.unwrap_or("(no type)")
                 ));
             }

@@ -91,7 +91,8 @@ impl AppState {
             Some(dir) => crate::formats::assets::Assets::confined(dir)
                 .map_err(|e| std::io::Error::other(format!("--assets {}: {e}", dir.display())))?,
             None => crate::formats::assets::Assets::none(),
-        };
+        }
+        .with_builtin(crate::web::examples::MODELS);
         Ok(AppState {
             assets: Arc::new(assets),
             jobs,

@@ -42,7 +42,23 @@ pub const EXAMPLES: &[Example] = &[
         title: "A smooth-shaded triangle mesh",
         text: include_str!("../../scenes/mesh.json"),
     },
+    Example {
+        name: "obj",
+        title: "An OBJ gem (inline, two materials), a placed ellipsoid and cylinders",
+        text: include_str!("../../scenes/obj.json"),
+    },
+    Example {
+        name: "ply",
+        title: "A PLY torus knot and two instances of it",
+        text: include_str!("../../scenes/ply.json"),
+    },
 ];
+
+/// The model files the examples read, which every scene sent to a server may name too.
+pub const MODELS: &[(&str, &[u8])] = &[(
+    "models/knot.ply",
+    include_bytes!("../../scenes/models/knot.ply"),
+)];
 
 pub fn example(name: &str) -> Option<&'static Example> {
     EXAMPLES.iter().find(|e| e.name == name)
@@ -66,8 +82,12 @@ mod tests {
         let mut listed: Vec<String> = EXAMPLES.iter().map(|e| e.name.to_owned()).collect();
         listed.sort();
         assert_eq!(files, listed);
+        let assets = crate::formats::assets::Assets::none().with_builtin(MODELS);
         for e in EXAMPLES {
-            crate::Scene::from_json(e.text).unwrap_or_else(|err| panic!("{}: {err}", e.name));
+            let mut desc = crate::Scene::parse(e.text).unwrap();
+            crate::formats::assets::resolve(&mut desc, &assets, usize::MAX)
+                .and_then(|_| crate::Scene::from_desc(desc, &Default::default()))
+                .unwrap_or_else(|err| panic!("{}: {err}", e.name));
         }
     }
 }

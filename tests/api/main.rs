@@ -10,6 +10,7 @@ mod connections;
 mod explorer;
 mod lifecycle;
 mod limits;
+mod meshes;
 mod persistence;
 mod robustness;
 mod traces;

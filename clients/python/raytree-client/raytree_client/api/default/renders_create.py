@@ -159,7 +159,10 @@ def sync_detailed(
      The body is a scene v1 (JSON), or an NFF scene (the Standard Procedural Databases' format) sent as
     `application/x-nff` or `text/plain`, read into scene v1 (see docs/scenes.md, "NFF"): an NFF file
     that does not read is 400 `malformed_nff` with its line and column; an object that breaks a rule is
-    422 at its JSON path, its NFF line in the message.
+    422 at its JSON path, its NFF line in the message. A `multipart/form-data` body carries the scene
+    (JSON or NFF) in a part named `scene` and mesh files (`.ply`, `.obj`) in other parts, each by the
+    file name a mesh's `"file"` names; without such a part a `"file"` is read from the server's
+    `--assets` folder (never outside it) or refused with 422 at `objects[i].file`.
 
     Args:
         wait (bool | Unset):  Default: False.
@@ -203,7 +206,10 @@ def sync(
      The body is a scene v1 (JSON), or an NFF scene (the Standard Procedural Databases' format) sent as
     `application/x-nff` or `text/plain`, read into scene v1 (see docs/scenes.md, "NFF"): an NFF file
     that does not read is 400 `malformed_nff` with its line and column; an object that breaks a rule is
-    422 at its JSON path, its NFF line in the message.
+    422 at its JSON path, its NFF line in the message. A `multipart/form-data` body carries the scene
+    (JSON or NFF) in a part named `scene` and mesh files (`.ply`, `.obj`) in other parts, each by the
+    file name a mesh's `"file"` names; without such a part a `"file"` is read from the server's
+    `--assets` folder (never outside it) or refused with 422 at `objects[i].file`.
 
     Args:
         wait (bool | Unset):  Default: False.
@@ -242,7 +248,10 @@ async def asyncio_detailed(
      The body is a scene v1 (JSON), or an NFF scene (the Standard Procedural Databases' format) sent as
     `application/x-nff` or `text/plain`, read into scene v1 (see docs/scenes.md, "NFF"): an NFF file
     that does not read is 400 `malformed_nff` with its line and column; an object that breaks a rule is
-    422 at its JSON path, its NFF line in the message.
+    422 at its JSON path, its NFF line in the message. A `multipart/form-data` body carries the scene
+    (JSON or NFF) in a part named `scene` and mesh files (`.ply`, `.obj`) in other parts, each by the
+    file name a mesh's `"file"` names; without such a part a `"file"` is read from the server's
+    `--assets` folder (never outside it) or refused with 422 at `objects[i].file`.
 
     Args:
         wait (bool | Unset):  Default: False.
@@ -286,7 +295,10 @@ async def asyncio(
      The body is a scene v1 (JSON), or an NFF scene (the Standard Procedural Databases' format) sent as
     `application/x-nff` or `text/plain`, read into scene v1 (see docs/scenes.md, "NFF"): an NFF file
     that does not read is 400 `malformed_nff` with its line and column; an object that breaks a rule is
-    422 at its JSON path, its NFF line in the message.
+    422 at its JSON path, its NFF line in the message. A `multipart/form-data` body carries the scene
+    (JSON or NFF) in a part named `scene` and mesh files (`.ply`, `.obj`) in other parts, each by the
+    file name a mesh's `"file"` names; without such a part a `"file"` is read from the server's
+    `--assets` folder (never outside it) or refused with 422 at `objects[i].file`.
 
     Args:
         wait (bool | Unset):  Default: False.
