@@ -45,8 +45,40 @@ impl CliError {
 }
 
 pub fn load_scene(path: &Path) -> Result<Scene, CliError> {
-    let text = read_scene_text(path, &Overrides::default())?;
-    compile(path, &text)
+    load_scene_with(path, &Overrides::default())
+}
+
+/// The scene of a file with `o` written into it. An NFF file is read straight into its
+/// description (no JSON text in between: a large SPD scene loads in a fraction of the time).
+pub fn load_scene_with(path: &Path, o: &Overrides) -> Result<Scene, CliError> {
+    if !is_nff(path) {
+        let text = read_scene_text(path, o)?;
+        return compile(path, &text);
+    }
+    let file = path.display().to_string();
+    let text = std::fs::read_to_string(path).map_err(|source| CliError::Io {
+        path: file.clone(),
+        source,
+    })?;
+    let crate::formats::nff::NffScene { mut desc, lines } = crate::formats::nff::read_scene(&text)
+        .map_err(|e| CliError::Nff {
+            file: file.clone(),
+            source: e,
+        })?;
+    drop(text);
+    if let Some(w) = o.width {
+        desc.camera.width = w;
+    }
+    if let Some(h) = o.height {
+        desc.camera.height = h;
+    }
+    if let Some(n) = o.samples {
+        desc.render.samples = n;
+    }
+    Scene::from_desc(desc, &crate::scene::Limits::default()).map_err(|source| CliError::Scene {
+        file,
+        source: crate::formats::nff::explain(source, &lines),
+    })
 }
 
 /// The scene of `text` (from `path`), its errors at their JSON path, and for an NFF file
@@ -215,8 +247,7 @@ pub fn render_command(
     depth: BitDepth,
     overrides: &Overrides,
 ) -> Result<(), CliError> {
-    let text = read_scene_text(scene, overrides)?;
-    let scene = compile(scene, &text)?;
+    let scene = load_scene_with(scene, overrides)?;
     let w = &scene.world;
     let start = Instant::now();
     let bar = progress_bar();

@@ -123,6 +123,14 @@ enum Command {
         #[arg(long)]
         export: Option<PathBuf>,
     },
+    /// Loading figures: a million-triangle binary PLY, the SPD balls level 5 as NFF and a
+    /// million instances, by phase, best of --repeat.
+    BenchLoad {
+        #[arg(long)]
+        quick: bool,
+        #[arg(long, default_value_t = 3)]
+        repeat: u32,
+    },
     /// Run time against error: setting ladders against a high-sample reference; writes
     /// OUT_DIR/error.csv and OUT_DIR/error.svg and prints the tables.
     BenchError {
@@ -342,6 +350,9 @@ fn main() {
             every,
             export,
         }) => raytree::cli::bench_rays_command(mesh, repeat, every, export.as_deref()),
+        Some(Command::BenchLoad { quick, repeat }) => raytree::bench::load::run(repeat, quick)
+            .map(|s| print!("{s}"))
+            .map_err(raytree::cli::CliError::Other),
         Some(Command::ApiKey { name }) => raytree::cli::api_key_command(&name),
         Some(Command::Generate {
             scene,

@@ -2,6 +2,7 @@
 //! twins, and `raytree bench`: the figures of BENCHMARKS.md.
 
 pub mod error;
+pub mod load;
 pub mod metrics;
 mod pov;
 pub mod rays;

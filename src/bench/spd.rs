@@ -158,7 +158,11 @@ pub fn mount(size: u32, width: u32, height: u32) -> Value {
             }
         }
         for y in (0..=n).step_by(half) {
-            let start = if (y / half).is_multiple_of(2) { half } else { 0 };
+            let start = if (y / half).is_multiple_of(2) {
+                half
+            } else {
+                0
+            };
             for x in (start..=n).step_by(step) {
                 let mut sum = 0.0;
                 let mut k = 0.0;

@@ -16,7 +16,12 @@
 //!   radii make a cylinder).
 //! - `#` starts a comment to the end of the line.
 
+use crate::scene::desc::{
+    CameraDesc, ConeDesc, IorDesc, LightDesc, MaterialDesc, MeshDesc, ObjectDesc, PointLightDesc,
+    PolygonDesc, SceneDesc, SphereDesc,
+};
 use serde_json::{Value, json};
+use std::collections::BTreeMap;
 
 /// What went wrong where: 1-based line and column of the token at fault.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -147,15 +152,34 @@ pub fn explain(mut e: crate::scene::SceneError, lines: &[usize]) -> crate::scene
     e
 }
 
+/// An NFF file read straight into its scene description (no JSON in between: the fast path
+/// of `render` and the server), with each object's line.
+#[derive(Debug)]
+pub struct NffScene {
+    pub desc: SceneDesc,
+    pub lines: Vec<usize>,
+}
+
+/// The NFF file as scene v1 JSON (what `raytree convert` writes).
 pub fn read(text: &str) -> Result<Converted, NffError> {
+    let NffScene { desc, lines } = read_scene(text)?;
+    let scene = serde_json::to_value(&desc).map_err(|e| NffError {
+        line: 1,
+        column: 1,
+        message: format!("the scene does not convert to JSON: {e}"),
+    })?;
+    Ok(Converted { scene, lines })
+}
+
+pub fn read_scene(text: &str) -> Result<NffScene, NffError> {
     let mut r = Reader {
         toks: tokens(text),
         at: 0,
     };
-    let mut camera: Option<Value> = None;
-    let mut background = json!([0, 0, 0]);
+    let mut camera: Option<CameraDesc> = None;
+    let mut background = [0.0; 3];
     let mut lights = Vec::new();
-    let mut materials = serde_json::Map::new();
+    let mut materials = BTreeMap::new();
     let mut objects = Vec::new();
     let mut lines = Vec::new();
     let mut material: Option<String> = None;
@@ -185,11 +209,17 @@ pub fn read(text: &str) -> Result<Converted, NffError> {
                 r.word("resolution")?;
                 let w = r.count("the resolution's width", 1)?;
                 let h = r.count("the resolution's height", 1)?;
-                camera = Some(json!({
-                    "eye": from, "look_at": at, "up": up, "fov_y": angle, "width": w, "height": h
-                }));
+                let dim = |v: usize| u32::try_from(v).unwrap_or(u32::MAX);
+                camera = Some(CameraDesc {
+                    eye: from,
+                    look_at: at,
+                    up,
+                    fov_y: angle,
+                    width: dim(w),
+                    height: dim(h),
+                });
             }
-            "b" => background = json!(r.vec3("the background colour")?),
+            "b" => background = r.vec3("the background colour")?,
             "l" => {
                 let position = r.vec3("the light's position")?;
                 let color = if r.number_follows() {
@@ -197,7 +227,7 @@ pub fn read(text: &str) -> Result<Converted, NffError> {
                 } else {
                     [1.0; 3]
                 };
-                lights.push(json!({"type": "point", "position": position, "color": color}));
+                lights.push(LightDesc::Point(PointLightDesc { position, color }));
             }
             "f" => {
                 let color = r.vec3("the fill colour")?;
@@ -209,10 +239,16 @@ pub fn read(text: &str) -> Result<Converted, NffError> {
                 let name = format!("f{}", materials.len());
                 materials.insert(
                     name.clone(),
-                    json!({
-                        "color": color, "ambient": 0, "diffuse": kd, "specular": ks,
-                        "shininess": shine, "transmission": t, "ior": ior
-                    }),
+                    MaterialDesc {
+                        color,
+                        ambient: 0.0,
+                        diffuse: kd,
+                        specular: ks,
+                        shininess: shine,
+                        transmission: t,
+                        ior: IorDesc::Single(ior),
+                        ..MaterialDesc::default()
+                    },
                 );
                 material = Some(name);
             }
@@ -220,9 +256,13 @@ pub fn read(text: &str) -> Result<Converted, NffError> {
                 let m = need_material(&material, &r)?;
                 let center = r.vec3("the sphere's centre")?;
                 let radius = r.number("the sphere's radius")?;
-                objects.push(
-                    json!({"type": "sphere", "center": center, "radius": radius, "material": m}),
-                );
+                objects.push(ObjectDesc::Sphere(SphereDesc {
+                    center,
+                    radius,
+                    material: m,
+                    name: None,
+                    transform: None,
+                }));
                 lines.push(line);
             }
             "p" => {
@@ -231,7 +271,12 @@ pub fn read(text: &str) -> Result<Converted, NffError> {
                 let vertices = (0..n)
                     .map(|_| r.vec3("a vertex"))
                     .collect::<Result<Vec<_>, _>>()?;
-                objects.push(json!({"type": "polygon", "vertices": vertices, "material": m}));
+                objects.push(ObjectDesc::Polygon(PolygonDesc {
+                    vertices,
+                    material: m,
+                    name: None,
+                    transform: None,
+                }));
                 lines.push(line);
             }
             "pp" => {
@@ -243,11 +288,10 @@ pub fn read(text: &str) -> Result<Converted, NffError> {
                     positions.push(r.vec3("a vertex")?);
                     normals.push(r.vec3("a vertex normal")?);
                 }
-                let triangles: Vec<[usize; 3]> = (1..n - 1).map(|i| [0, i, i + 1]).collect();
-                objects.push(json!({
-                    "type": "mesh", "positions": positions, "triangles": triangles,
-                    "normals": normals, "material": m
-                }));
+                let triangles: Vec<[u32; 3]> = (1..n as u32 - 1).map(|i| [0, i, i + 1]).collect();
+                let mut mesh = MeshDesc::arrays(positions, triangles, &m);
+                mesh.normals = Some(normals);
+                objects.push(ObjectDesc::Mesh(mesh));
                 lines.push(line);
             }
             "c" => {
@@ -256,9 +300,14 @@ pub fn read(text: &str) -> Result<Converted, NffError> {
                 let base_radius = r.number("the cone's base radius")?;
                 let apex = r.vec3("the cone's apex point")?;
                 let apex_radius = r.number("the cone's apex radius")?;
-                objects.push(json!({
-                    "type": "cone", "base": base, "base_radius": base_radius,
-                    "apex": apex, "apex_radius": apex_radius, "material": m
+                objects.push(ObjectDesc::Cone(ConeDesc {
+                    base,
+                    base_radius,
+                    apex,
+                    apex_radius,
+                    material: m,
+                    name: None,
+                    transform: None,
                 }));
                 lines.push(line);
             }
@@ -275,15 +324,17 @@ pub fn read(text: &str) -> Result<Converted, NffError> {
         column: 1,
         message: "no viewpoint: an NFF scene needs a `v` block".into(),
     })?;
-    Ok(Converted {
-        scene: json!({
-            "camera": camera,
-            "background": background,
-            "ambient": [0, 0, 0],
-            "lights": lights,
-            "materials": materials,
-            "objects": objects,
-        }),
+    Ok(NffScene {
+        desc: SceneDesc {
+            camera,
+            render: Default::default(),
+            background,
+            ambient: [0.0; 3],
+            lights,
+            materials,
+            objects,
+            instances: Vec::new(),
+        },
         lines,
     })
 }

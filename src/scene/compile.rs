@@ -105,6 +105,7 @@ pub fn compile(desc: &SceneDesc, limits: &Limits) -> R<World> {
     // Per object: its own placement, and the prototype holding its geometry when shared.
     let mut own: Vec<DAffine3> = Vec::with_capacity(n);
     let mut proto_of: Vec<Option<u32>> = vec![None; n];
+    let mut proto_box: Vec<Aabb> = Vec::new();
     for (i, o) in desc.objects.iter().enumerate() {
         let path = format!("objects[{i}]");
         let Some(&mat) = by_name.get(o.material()) else {
@@ -147,8 +148,10 @@ pub fn compile(desc: &SceneDesc, limits: &Limits) -> R<World> {
             object(&path, o, id, closed, &mut sub, None, &mut no_parts)?;
             sub.finish();
             let proto = geo.protos.len() as u32;
+            let local = proto_bounds(&sub);
             geo.instances
-                .push(instance(&sub, Placement::new(m), proto, id));
+                .push(instance(&local, Placement::new(m), proto, id));
+            proto_box.push(local);
             geo.protos.push(sub);
             proto_of[i] = Some(proto);
         } else {
@@ -214,8 +217,8 @@ pub fn compile(desc: &SceneDesc, limits: &Limits) -> R<World> {
         let placed = m * own[i];
         match proto_of[i] {
             Some(proto) => {
-                let sub = &geo.protos[proto as usize];
-                let inst = instance(sub, Placement::new(placed), proto, id);
+                let local = &proto_box[proto as usize];
+                let inst = instance(local, Placement::new(placed), proto, id);
                 geo.instances.push(inst);
             }
             // A plane is never shared: each copy is its own equation.
@@ -658,14 +661,17 @@ fn instanced_objects<'a>(desc: &'a SceneDesc, limits: &Limits) -> R<Instanced<'a
     Ok(Instanced { flags, by_name })
 }
 
-/// The instance placing prototype `proto` (geometry `sub`) by `placement`.
-fn instance(sub: &Geometry, placement: Placement, proto: u32, object: u32) -> Instance {
-    let local = sub
-        .prims
+/// The bounds of a prototype's geometry in its own space.
+fn proto_bounds(sub: &Geometry) -> Aabb {
+    sub.prims
         .iter()
-        .fold(Aabb::EMPTY, |b, &p| b.union(sub.bounds(p)));
+        .fold(Aabb::EMPTY, |b, &p| b.union(sub.bounds(p)))
+}
+
+/// The instance placing prototype `proto` (whose own bounds are `local`) by `placement`.
+fn instance(local: &Aabb, placement: Placement, proto: u32, object: u32) -> Instance {
     Instance {
-        bounds: placement.bounds_to_world(&local),
+        bounds: placement.bounds_to_world(local),
         placement,
         proto,
         object,

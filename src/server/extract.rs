@@ -29,7 +29,10 @@ impl FromRequest<AppState> for JsonText {
 /// `multipart/form-data` body carries the scene in a part named `scene` and mesh files in
 /// the other parts, by their file name (what a mesh's `"file"` names).
 pub struct SceneBody {
+    /// The JSON text, for a JSON body (empty for NFF).
     pub text: String,
+    /// An NFF body, already read into its description.
+    pub desc: Option<crate::scene::SceneDesc>,
     pub nff_lines: Option<Vec<usize>>,
     pub uploads: HashMap<String, Vec<u8>>,
 }
@@ -127,17 +130,19 @@ impl FromRequest<AppState> for SceneBody {
         if !nff {
             return Ok(SceneBody {
                 text,
+                desc: None,
                 nff_lines: None,
                 uploads,
             });
         }
         // A large file is a moment's work: off the async workers.
-        let converted = super::routes::blocking(move || crate::formats::nff::read(&text))
+        let nff = super::routes::blocking(move || crate::formats::nff::read_scene(&text))
             .await?
             .map_err(ApiError::Nff)?;
         Ok(SceneBody {
-            text: converted.scene.to_string(),
-            nff_lines: Some(converted.lines),
+            text: String::new(),
+            desc: Some(nff.desc),
+            nff_lines: Some(nff.lines),
             uploads,
         })
     }

@@ -127,20 +127,26 @@ pub(crate) async fn blocking<T: Send + 'static>(
 /// a time.
 /// Scene v1 text → its description with every mesh source read (`uploads` first, then the
 /// server's `--assets`); true when a source was read (the text then no longer says it all).
+/// (`desc`: an NFF body already read; it is then not the text either.)
 pub(crate) fn read_scene(
     text: &str,
+    desc: Option<crate::scene::SceneDesc>,
     assets: &crate::formats::assets::Assets,
     uploads: std::collections::HashMap<String, Vec<u8>>,
     limits: &crate::scene::Limits,
 ) -> Result<(crate::scene::SceneDesc, bool), crate::scene::SceneError> {
-    let mut desc = crate::scene::Scene::parse(text)?;
+    let given = desc.is_some();
+    let mut desc = match desc {
+        Some(d) => d,
+        None => crate::scene::Scene::parse(text)?,
+    };
     let read = if uploads.is_empty() {
         crate::formats::assets::resolve(&mut desc, assets, limits.max_triangles)?
     } else {
         let assets = assets.clone().with_uploads(uploads);
         crate::formats::assets::resolve(&mut desc, &assets, limits.max_triangles)?
     };
-    Ok((desc, read))
+    Ok((desc, read || given))
 }
 
 pub(crate) async fn compiling<T: Send + 'static>(

@@ -52,6 +52,7 @@ pub async fn renders_create(
     Query(q): Query<HashMap<String, String>>,
     SceneBody {
         text: body,
+        desc: nff_desc,
         nff_lines,
         uploads,
     }: SceneBody,
@@ -73,7 +74,7 @@ pub async fn renders_create(
         // The text goes before the compile (unless kept for the store): a large mesh body
         // then never sits beside its compiled world.
         let (desc, read) =
-            super::read_scene(&body, &assets, uploads, &read_limits).map_err(told)?;
+            super::read_scene(&body, nff_desc, &assets, uploads, &read_limits).map_err(told)?;
         let key = desc.content_key();
         // A scene whose meshes came from files is kept with them read in: the store, and
         // workers elsewhere, need nothing but the text.

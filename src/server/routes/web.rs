@@ -64,6 +64,7 @@ pub async fn validate_create(
     State(state): State<AppState>,
     SceneBody {
         text,
+        desc,
         nff_lines,
         uploads,
     }: SceneBody,
@@ -72,7 +73,7 @@ pub async fn validate_create(
     let assets = state.assets.clone();
     let summary = compiling(&state, move || {
         let lines = nff_lines.unwrap_or_default();
-        let scene = super::read_scene(&text, &assets, uploads, &limits)
+        let scene = super::read_scene(&text, desc, &assets, uploads, &limits)
             .and_then(|(desc, _)| Scene::from_desc(desc, &limits))
             .map_err(|e| crate::formats::nff::explain(e, &lines))?;
         let world = &scene.world;
