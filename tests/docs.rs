@@ -150,7 +150,14 @@ fn every_scene_and_scene_fragment_in_the_docs_is_one_the_server_takes() {
                 let Some(scene) = scene_around(&value) else {
                     continue;
                 };
-                let scene = Scene::from_json(&scene.to_string())
+                // Mesh sources read as a server reads them (no folder; its example models).
+                let assets = raytree::formats::assets::Assets::none()
+                    .with_builtin(raytree::web::examples::MODELS);
+                let scene = Scene::parse(&scene.to_string())
+                    .and_then(|mut d| {
+                        raytree::formats::assets::resolve(&mut d, &assets, usize::MAX)?;
+                        Scene::from_desc(d, &Default::default())
+                    })
                     .unwrap_or_else(|e| panic!("{file}:{line}: refused: {e}\n{value}"));
                 // Rendered small: that it renders is the point, not its picture.
                 let mut world = scene.world;

@@ -562,13 +562,16 @@ fn encloses(o: &ObjectDesc) -> bool {
     match o {
         ObjectDesc::Polygon(_) | ObjectDesc::Triangle(_) | ObjectDesc::Cone(_) => false,
         ObjectDesc::Mesh(m) => {
-            let mut edges = std::collections::HashMap::new();
+            // Every undirected edge, sorted: closed when each appears exactly twice (a sort
+            // of 3n packed keys is several times faster than counting them in a hash map).
+            let mut edges: Vec<u64> = Vec::with_capacity(m.triangles.len() * 3);
             for t in &m.triangles {
                 for (a, b) in [(t[0], t[1]), (t[1], t[2]), (t[2], t[0])] {
-                    *edges.entry((a.min(b), a.max(b))).or_insert(0u32) += 1;
+                    edges.push((u64::from(a.min(b)) << 32) | u64::from(a.max(b)));
                 }
             }
-            !edges.is_empty() && edges.values().all(|&n| n == 2)
+            edges.sort_unstable();
+            !edges.is_empty() && edges.chunk_by(|a, b| a == b).all(|run| run.len() == 2)
         }
         _ => true,
     }
