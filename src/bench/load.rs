@@ -2,24 +2,12 @@
 //! million-triangle binary PLY, the SPD balls at level 5 as NFF, a million instances — by
 //! phase, best of `repeat`, and what the compiled world holds in memory.
 
+use super::run::best_of as best;
 use super::{bumpy_sphere_mesh, sphereflake};
 use crate::formats::assets::{Assets, resolve};
 use crate::scene::{Limits, Scene};
 use serde_json::json;
 use std::fmt::Write;
-use std::time::Instant;
-
-fn best<T>(repeat: u32, mut f: impl FnMut() -> T) -> (f64, T) {
-    let mut best = f64::INFINITY;
-    let mut out = None;
-    for _ in 0..repeat.max(1) {
-        let t = Instant::now();
-        let r = f();
-        best = best.min(t.elapsed().as_secs_f64());
-        out = Some(r);
-    }
-    (best, out.expect("ran once"))
-}
 
 fn ms(s: f64) -> String {
     format!("{:.0} ms", s * 1e3)

@@ -20,7 +20,7 @@ pub struct BenchOptions {
     pub repeat: u32,
 }
 
-fn best_of<T>(n: u32, mut f: impl FnMut() -> T) -> (f64, T) {
+pub(super) fn best_of<T>(n: u32, mut f: impl FnMut() -> T) -> (f64, T) {
     let mut best = f64::INFINITY;
     let mut last = None;
     for _ in 0..n.max(1) {

@@ -145,3 +145,42 @@ export function locatePath(text, path) {
   };
   try { return find(0); } catch { return null; }
 }
+
+/// The map of a scene `transform` (a step or a list of steps, first applied first) as a
+/// function of a point: scale, then rotate about an axis through the origin, then translate;
+/// or a 4×4 row-major matrix. Undefined: the identity.
+export function placement(t) {
+  if (!t) return (p) => p;
+  const steps = Array.isArray(t) ? t : [t];
+  const maps = steps.map((s) => {
+    if (s.matrix) {
+      const m = s.matrix;
+      return (p) => [0, 1, 2].map((r) => m[r][0] * p[0] + m[r][1] * p[1] + m[r][2] * p[2] + m[r][3]);
+    }
+    const k = s.scale === undefined ? [1, 1, 1] : Array.isArray(s.scale) ? s.scale : [s.scale, s.scale, s.scale];
+    const axis = s.rotate ? unit(s.rotate.axis) : [0, 0, 1];
+    const ang = s.rotate ? (s.rotate.degrees * Math.PI) / 180 : 0;
+    const tr = s.translate || [0, 0, 0];
+    return (p) => {
+      const q = [p[0] * k[0], p[1] * k[1], p[2] * k[2]];
+      // Rodrigues: q cos + (a × q) sin + a (a·q)(1 − cos).
+      const c = Math.cos(ang), sn = Math.sin(ang);
+      const r = add(add(mul(q, c), mul(cross(axis, q), sn)), mul(axis, dot(axis, q) * (1 - c)));
+      return add(r, tr);
+    };
+  });
+  return (p) => maps.reduce((q, f) => f(q), p);
+}
+
+/// The edges of an open cone: its two rims and four lines between them.
+export function coneEdges(base, r0, apex, r1) {
+  const axis = sub(apex, base), a = unit(axis);
+  const u = unit(Math.abs(a[1]) < 0.9 ? cross(a, [0, 1, 0]) : cross(a, [1, 0, 0])), v = cross(a, u);
+  const n = 24, edges = [];
+  const rim = (c, r, i) => add(c, add(mul(u, Math.cos((2 * Math.PI * i) / n) * r), mul(v, Math.sin((2 * Math.PI * i) / n) * r)));
+  for (let i = 0; i < n; i++) {
+    edges.push([rim(base, r0, i), rim(base, r0, i + 1)], [rim(apex, r1, i), rim(apex, r1, i + 1)]);
+    if (i % 6 === 0) edges.push([rim(base, r0, i), rim(apex, r1, i)]);
+  }
+  return edges;
+}

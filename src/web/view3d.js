@@ -1,7 +1,7 @@
 // A small orbitable 3D view: the scene's objects as wireframes, its lights and camera, and
 // the pixel's ray tree, drawn with a perspective of its own on a 2D canvas.
 
-import { add, sub, mul, dot, cross, unit, len, clipNear, boxEdges, polyhedronEdges, segmentColour } from "./geometry.js";
+import { add, sub, mul, dot, cross, unit, len, clipNear, boxEdges, polyhedronEdges, segmentColour, placement, coneEdges } from "./geometry.js";
 
 
 function sphereRings(c, r) {
@@ -44,6 +44,7 @@ function objectEdges(scene, centre, size) {
       case "box": edges = boxEdges(o.min, o.max); break;
       case "quadric": edges = boxEdges(o.bounds.min, o.bounds.max); break;
       case "polyhedron": edges = polyhedronEdges(o.planes); break;
+      case "cone": edges = coneEdges(o.base, o.base_radius, o.apex, o.apex_radius); break;
       case "polygon": case "triangle":
         edges = o.vertices.map((v, k) => [v, o.vertices[(k + 1) % o.vertices.length]]); break;
       case "mesh": {
@@ -58,7 +59,20 @@ function objectEdges(scene, centre, size) {
       }
       default: break;
     }
+    // A placed object's edges, in scene space.
+    const place = placement(o.transform);
+    edges = edges.map(([p, q]) => [place(p), place(q)]);
     out.push({ index: i, dashed: o.type === "quadric", edges });
+  }
+  // Instances: the edges of the object they copy, in its space, placed by the instance.
+  const byName = new Map();
+  for (const [i, o] of (scene.objects || []).entries()) if (o.name !== undefined) byName.set(o.name, i);
+  for (const inst of scene.instances || []) {
+    const i = byName.get(inst.of);
+    if (i === undefined) continue;
+    // out[i] holds the object placed by its own transform: the instance's applies after it.
+    const place = placement(inst.transform);
+    out.push({ index: i, dashed: out[i].dashed, edges: out[i].edges.map(([p, q]) => [place(p), place(q)]) });
   }
   return out;
 }
