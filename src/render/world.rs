@@ -478,7 +478,6 @@ impl Geometry {
 
     /// The nearest hit inside instance `i`: the ray carried into its object space (with a
     /// unit direction, so distances scale by k there), the hit's t carried back.
-    #[cold]
     fn intersect_instance(&self, i: usize, ray: &Ray, t_max: f64) -> Option<LocalHit> {
         let inst = &self.instances[i];
         let (r, k) = inst.placement.object_ray(ray);
