@@ -23,6 +23,19 @@ fn triangle_ply() -> Vec<u8> {
     )
 }
 
+async fn post_form(
+    app: &crate::helpers::TestApp,
+    path: &str,
+    form: reqwest::multipart::Form,
+) -> reqwest::Response {
+    app.client
+        .post(app.url(path))
+        .multipart(form)
+        .send()
+        .await
+        .unwrap()
+}
+
 async fn refusal(resp: reqwest::Response) -> (u16, Value) {
     let status = resp.status().as_u16();
     let body: Value = resp.json().await.unwrap_or(Value::Null);
@@ -44,13 +57,7 @@ async fn a_binary_ply_uploaded_beside_the_scene_renders() {
             "mesh",
             reqwest::multipart::Part::bytes(triangle_ply()).file_name("tri.ply"),
         );
-    let r = app
-        .client
-        .post(app.url("/v1/renders?wait=true"))
-        .multipart(form)
-        .send()
-        .await
-        .unwrap();
+    let r = post_form(&app, "/v1/renders?wait=true", form).await;
     assert_eq!(r.status(), 200);
     let png = r.bytes().await.unwrap();
     let img = image::load_from_memory(&png).unwrap().to_rgb8();
@@ -66,15 +73,7 @@ async fn a_binary_ply_uploaded_beside_the_scene_renders() {
             "mesh",
             reqwest::multipart::Part::bytes(bad).file_name("tri.ply"),
         );
-    let (status, err) = refusal(
-        app.client
-            .post(app.url("/v1/renders"))
-            .multipart(form)
-            .send()
-            .await
-            .unwrap(),
-    )
-    .await;
+    let (status, err) = refusal(post_form(&app, "/v1/renders", form).await).await;
     assert_eq!(status, 422, "{err}");
     assert_eq!(err["path"], "objects[0].file");
     assert!(err["message"].as_str().unwrap().contains("byte"), "{err}");
@@ -84,15 +83,7 @@ async fn a_binary_ply_uploaded_beside_the_scene_renders() {
         "mesh",
         reqwest::multipart::Part::bytes(triangle_ply()).file_name("tri.ply"),
     );
-    let (status, err) = refusal(
-        app.client
-            .post(app.url("/v1/renders"))
-            .multipart(form)
-            .send()
-            .await
-            .unwrap(),
-    )
-    .await;
+    let (status, err) = refusal(post_form(&app, "/v1/renders", form).await).await;
     assert_eq!(status, 400, "{err}");
     assert!(err["message"].as_str().unwrap().contains("scene"), "{err}");
 }
