@@ -99,14 +99,14 @@ pub fn run(repeat: u32, quick: bool) -> Result<String, String> {
     let (inst_s, scene) = best(repeat.min(2), || Scene::from_json(&text));
     let scene = scene.map_err(|e| e.to_string())?;
     let w = &scene.world;
-    let mesh_bytes = w.geometry.protos.first().map_or(0, |g| {
-        g.tris.len() * 20 + g.positions.len() * 24 + g.bvh.memory_bytes()
-    });
+    let mesh_bytes = w.geometry.protos.first().map_or(0, |g| g.approx_bytes());
     let _ = writeln!(
         out,
-        "{n} instances of a {}-triangle mesh: parse and compile {}; compiled world {:.0} MB, of \
-         which the mesh {:.2} MB once ({} copies of it would be {:.0} GB); {:.0} bytes per instance",
+        "{n} instances of a {}-triangle mesh ({:.0} MB of JSON): parse and compile {}; compiled \
+         world {:.0} MB, of which the mesh {:.2} MB once ({} copies of it would be {:.0} GB); \
+         {:.0} bytes per instance",
         t.len(),
+        text.len() as f64 / 1e6,
         ms(inst_s),
         w.approx_bytes() as f64 / 1e6,
         mesh_bytes as f64 / 1e6,

@@ -5,7 +5,7 @@
 //! placement carries the error bounds back (see `math::Placement::point_to_world`).
 
 use super::{LocalHit, Quadric, Surface};
-use crate::math::{Aabb, DVec3, Placement, Ray, gamma};
+use crate::math::{Aabb, DVec3, Placement, Ray};
 use glam::{DAffine3, DQuat};
 
 #[derive(Clone, Copy, Debug)]
@@ -60,19 +60,13 @@ impl Cone {
     pub fn intersect(&self, ray: &Ray, t_max: f64) -> Option<LocalHit> {
         let (r, k) = self.frame.object_ray(ray);
         let h = self.local.intersect(&r, t_max * k)?;
-        let t = h.t / k;
-        (t > 0.0 && t < t_max).then_some(LocalHit::at(t))
+        Placement::t_to_world(h.t, k, t_max).map(LocalHit::at)
     }
 
     pub fn surface(&self, ray: &Ray, t: f64) -> Surface {
         let (r, k) = self.frame.object_ray(ray);
-        let tl = t * k;
-        let s = self.local.surface(&r, tl);
-        // t/k·k is off by two roundings: the point moves along the unit ray by γ₂·t.
-        let err = s.p_err + r.dir.abs() * (tl * gamma(2));
-        let (p, p_err) = self.frame.point_to_world(s.p, err);
-        let n = self.frame.normal_to_world(s.n);
-        Surface::flat(p, p_err, n)
+        let tl = Placement::object_t(t, k);
+        super::surface_to_world(&self.frame, self.local.surface(&r, tl), &r, tl)
     }
 }
 

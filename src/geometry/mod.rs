@@ -65,6 +65,26 @@ impl Surface {
     }
 }
 
+/// The surface `s` an intersector found at `t_object` along the object ray `r` of placement
+/// `pl`, in world space: the two roundings of t/k·k moved the point along the unit object ray
+/// by at most γ₂·t, added to its error box before `Placement::point_to_world` carries it out.
+#[inline]
+pub fn surface_to_world(
+    pl: &crate::math::Placement,
+    s: Surface,
+    r: &crate::math::Ray,
+    t_object: f64,
+) -> Surface {
+    let err = s.p_err + r.dir.abs() * (t_object * crate::math::gamma(2));
+    let (p, p_err) = pl.point_to_world(s.p, err);
+    Surface {
+        p,
+        p_err,
+        n: pl.normal_to_world(s.n),
+        ns: pl.normal_to_world(s.ns),
+    }
+}
+
 /// The hit of a convex solid whose ray interval is [t0, t1], entering through face f0 and
 /// leaving through f1: the entry when it lies ahead, else the exit (a ray from inside).
 #[inline]

@@ -40,6 +40,27 @@ impl Placement {
         (Ray::new(o, d / k), k)
     }
 
+    /// An object-space hit's t (of `object_ray`'s ray, scale `k`) as a world t, if it is
+    /// still inside (0, t_max) once divided (the division may round to or past an end).
+    #[inline]
+    pub fn t_to_world(t_object: f64, k: f64, t_max: f64) -> Option<f64> {
+        let t = t_object / k;
+        (t > 0.0 && t < t_max).then_some(t)
+    }
+
+    /// A world hit's t as the object ray's (what its intersector is given back).
+    #[inline]
+    pub fn object_t(t: f64, k: f64) -> f64 {
+        t * k
+    }
+
+    /// A world point's error box `err` as an object-space one: |L⁻¹|·err plus the rounding
+    /// of mapping the point there (γ₄, as in `point_to_world`).
+    pub fn error_to_object(&self, p: DVec3, err: DVec3) -> DVec3 {
+        abs(self.to_object.matrix3)
+            * (err + (p.abs() + self.to_object.translation.abs()) * gamma(4))
+    }
+
     /// The world point of an object point `p` whose error box is `err`, and the error box
     /// of the world point, wide enough that a ray spawned outside it starts outside the
     /// object-space box once mapped back.

@@ -5,7 +5,7 @@ use crate::accel::{Visit, WideBvh};
 use crate::camera::Camera;
 use crate::geometry::{
     AxisBox, Cone, LocalHit, Plane, Polygon, Polyhedron, Quadric, Sphere, Surface,
-    intersect_triangle, triangle_surface,
+    intersect_triangle, surface_to_world, triangle_surface,
 };
 use crate::material::Material;
 use crate::math::{Aabb, DVec3, Placement, Ray, Rgb, SamplePattern};
@@ -482,9 +482,8 @@ impl Geometry {
         let inst = &self.instances[i];
         let (r, k) = inst.placement.object_ray(ray);
         let h = self.protos[inst.proto as usize].closest(&r, t_max * k)?;
-        let t = h.local.t / k;
-        // The division may round to or past the ends of the interval the hit was inside.
-        (t > 0.0 && t < t_max).then_some(LocalHit {
+        let t = Placement::t_to_world(h.local.t, k, t_max)?;
+        Some(LocalHit {
             t,
             inner: h.prim.0,
             ..h.local
@@ -587,22 +586,13 @@ impl Geometry {
             PrimKind::Instance => {
                 let inst = &self.instances[i];
                 let (r, k) = inst.placement.object_ray(ray);
-                // The intersector's own t, but for the two roundings of t/k·k: the point
-                // moves along the unit ray by at most γ₂·t, added to its error box.
-                let t = h.t * k;
+                let t = Placement::object_t(h.t, k);
                 let inner = Hit {
                     prim: PrimRef(h.inner),
                     local: LocalHit { t, ..*h },
                 };
                 let s = self.protos[inst.proto as usize].surface(&r, &inner);
-                let err = s.p_err + r.dir.abs() * (t * crate::math::gamma(2));
-                let (p, p_err) = inst.placement.point_to_world(s.p, err);
-                Surface {
-                    p,
-                    p_err,
-                    n: inst.placement.normal_to_world(s.n),
-                    ns: inst.placement.normal_to_world(s.ns),
-                }
+                surface_to_world(&inst.placement, s, &r, t)
             }
             PrimKind::Sphere => self.spheres[i].0.surface(ray, h.t),
             PrimKind::Quadric => self.quadrics[i].0.surface(ray, h.t),
@@ -658,7 +648,21 @@ impl World {
     /// Rough heap size of the compiled scene, for the result store's memory bound.
     pub fn approx_bytes(&self) -> usize {
         use std::mem::size_of;
-        let g = &self.geometry;
+        self.geometry.approx_bytes()
+            + self
+                .objects
+                .iter()
+                .map(|o| size_of::<ObjectInfo>() + o.name.as_ref().map_or(0, String::len))
+                .sum::<usize>()
+            + 4096
+    }
+}
+
+impl Geometry {
+    /// Rough heap size of the primitives, their BVH and the prototypes instances share.
+    pub fn approx_bytes(&self) -> usize {
+        use std::mem::size_of;
+        let g = self;
         g.tris.len() * (size_of::<[u32; 3]>() + size_of::<TriInfo>())
             + (g.positions.len() + g.normals.len()) * size_of::<DVec3>()
             + g.spheres.len() * size_of::<(Sphere, u32)>()
@@ -675,15 +679,6 @@ impl World {
             + g.prims.len() * 4
             + g.bvh.memory_bytes()
             + g.instances.len() * size_of::<Instance>()
-            + g.protos
-                .iter()
-                .map(|p| p.tris.len() * 20 + p.positions.len() * 24 + p.bvh.memory_bytes() + 1024)
-                .sum::<usize>()
-            + self
-                .objects
-                .iter()
-                .map(|o| size_of::<ObjectInfo>() + o.name.as_ref().map_or(0, String::len))
-                .sum::<usize>()
-            + 4096
+            + g.protos.iter().map(Geometry::approx_bytes).sum::<usize>()
     }
 }

@@ -316,11 +316,8 @@ fn off_surface(world: &World, ray: &Ray) -> Option<bool> {
                 return Some(false);
             }
             let sp = sub.spheres[inner.index()].0;
-            let to = inst.placement.to_object;
-            let q = to.transform_point3(s.p);
-            let m = to.matrix3;
-            let abs_m = glam::DMat3::from_cols(m.x_axis.abs(), m.y_axis.abs(), m.z_axis.abs());
-            let err = abs_m * (s.p_err + (s.p.abs() + to.translation.abs()) * gamma(4));
+            let q = inst.placement.to_object.transform_point3(s.p);
+            let err = inst.placement.error_to_object(s.p, s.p_err);
             let l = (q - sp.center).length();
             (
                 (l - sp.radius).abs(),
