@@ -3,7 +3,8 @@
 # machine's load, to judge a change to the tracer. For each scene: the whole command's
 # instructions at 640x480 minus those at 1x1 (parsing, building, writing the PNG: the same in
 # both), over the rays the render reports. For the mesh: closest-hit traversal alone, over
-# every 20th ray of `bench-rays` (heightfield and sphere).
+# every 20th ray of `bench-rays` (heightfield and sphere): single rays (camera and random),
+# and camera rays in packets (every 20th packet of 64).
 #   usage: bench/callgrind.sh   (after cargo build --release; needs valgrind)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -34,9 +35,17 @@ for s in scenes/whitted.json "$OUT/sphereflake-4.json" scenes/mesh.json scenes/d
   printf "%-16s %12d %14d %10.0f\n" "$name" "$rays" $((big - small)) "$(echo "($big - $small) / $rays" | bc -l)"
 done
 for mesh in heightfield sphere; do
-  rays=$($BIN bench-rays --mesh $mesh --repeat 1 --every 20 | awk '/camera_closest|random_closest/ {gsub("\\)","",$6); n+=$6} END {print n}')
-  total=$(RAYON_NUM_THREADS=1 valgrind --tool=callgrind --callgrind-out-file=/dev/null \
-    --toggle-collect='raytree::render::world::Geometry::closest' $BIN bench-rays --mesh $mesh --repeat 1 --every 20 2>&1 >/dev/null \
-    | sed -n 's/.*Collected : \([0-9]*\).*/\1/p')
-  printf "%-16s %12d %14d %10.0f\n" "$mesh mesh" "$rays" "$total" "$(echo "$total / $rays" | bc -l)"
+  # Rays of a set: the count after "of" on its line of bench-rays.
+  count() { $BIN bench-rays --mesh $mesh --repeat 1 --every 20 | awk -v k="$1" '$1 == k {gsub("[);]","",$6); print $6}'; }
+  under() { # instructions inside one function
+    RAYON_NUM_THREADS=1 valgrind --tool=callgrind --callgrind-out-file=/dev/null \
+      --toggle-collect="raytree::render::world::Geometry::$1" $BIN bench-rays --mesh $mesh --repeat 1 --every 20 2>&1 >/dev/null \
+      | sed -n 's/.*Collected : \([0-9]*\).*/\1/p'
+  }
+  single=$(( $(count camera_single_closest_mrays) + $(count random_closest_mrays) ))
+  total=$(under closest)
+  printf "%-16s %12d %14d %10.0f\n" "$mesh mesh" "$single" "$total" "$(echo "$total / $single" | bc -l)"
+  packets=$(count camera_closest_mrays)
+  total=$(under closest_packet)
+  printf "%-16s %12d %14d %10.0f\n" "$mesh, packets" "$packets" "$total" "$(echo "$total / $packets" | bc -l)"
 done

@@ -5,7 +5,7 @@
 //! let image = raytree::render(&scene.world, Default::default()).unwrap();
 //! let tree = raytree::trace_pixel(&scene.world, 10, 20);
 //! ```
-#![forbid(unsafe_code)]
+#![deny(unsafe_code)]
 // `!(x > y)` is deliberate throughout: it is true for NaN, which must fail every check.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 

@@ -116,7 +116,8 @@ enum Command {
         mesh: raytree::bench::rays::BenchMesh,
         #[arg(long, default_value_t = 3)]
         repeat: u32,
-        /// Trace every n-th ray of each set only (instruction counts under callgrind).
+        /// Trace every n-th ray of each set only (of the camera rays, every n-th packet of 64),
+        /// for instruction counts under callgrind.
         #[arg(long, default_value_t = 1)]
         every: usize,
         /// Write positions.f64, triangles.u32 and rays-*.f64 to this folder instead.

@@ -15,7 +15,8 @@ if [ ! -x "$VENV/bin/python" ]; then
   "$VENV/bin/pip" install -q embreex numpy
 fi
 mkdir -p "$DATA"
-[ -f "$DATA/rays-random.f64" ] || $BIN bench-rays --mesh "$MESH" --export "$DATA"
+# Written every time: the files follow the ray sets of this build (camera rays in 8×8 blocks).
+$BIN bench-rays --mesh "$MESH" --export "$DATA"
 declare -A rt em
 keep() { # array figure value: keep the larger rate
   local -n a=$1
@@ -25,7 +26,10 @@ for _ in $(seq "$ROUNDS"); do
   while read -r k v _; do keep rt "$k" "$v"; done < <($BIN bench-rays --mesh "$MESH" | grep _mrays)
   while read -r k v _; do keep em "$k" "$v"; done < <("$VENV/bin/python" bench/embree/trace.py "$DATA" | grep _mrays)
 done
-printf "%-22s %12s %12s %8s\n" "$MESH mesh, M rays/s" raytree embree ratio
-for k in camera_closest_mrays random_closest_mrays random_any_mrays; do
-  printf "%-22s %12.3f %12.3f %8.2f\n" "$k" "${rt[$k]}" "${em[$k]}" "$(echo "${rt[$k]} / ${em[$k]}" | bc -l)"
+printf "%-28s %12s %12s %8s\n" "$MESH mesh, M rays/s" raytree embree ratio
+# raytree's camera rays twice: in packets of 64 (its render path) and one by one; Embree's
+# one by one (rtcIntersect1) in the same order.
+for k in camera_closest_mrays camera_single_closest_mrays random_closest_mrays random_any_mrays; do
+  e=${k/camera_single/camera}
+  printf "%-28s %12.3f %12.3f %8.2f\n" "$k" "${rt[$k]}" "${em[$e]}" "$(echo "${rt[$k]} / ${em[$e]}" | bc -l)"
 done

@@ -6,4 +6,4 @@ mod bvh;
 mod wide;
 
 pub use bvh::{Bvh, Visit};
-pub use wide::WideBvh;
+pub use wide::{PACKET, WideBvh};

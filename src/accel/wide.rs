@@ -35,6 +35,8 @@ const INLINE: usize = 32;
 /// Marks a child reference as a leaf (its primitives start at the low bits' slot).
 const LEAF: u32 = 1 << 31;
 const EMPTY: u32 = u32::MAX;
+/// Rays in a packet of `closest_packet`: one bit each in a u64 mask.
+pub const PACKET: usize = 64;
 
 /// Four children: their boxes per axis (lanes 0..4), and what each is.
 #[derive(Clone, Copy, Debug)]
@@ -120,6 +122,7 @@ impl<T: Copy> Stack<T> {
 }
 
 /// A ray prepared for the f32 slab test of four boxes.
+#[derive(Clone, Copy)]
 struct WideRay {
     /// Per axis: the origin rounded for the near planes and for the far ones.
     o_near: [f32; 3],
@@ -255,6 +258,142 @@ fn nearest_first(mask: u32, t0: [f32; 4]) -> ([usize; 4], usize) {
         k += 1;
     }
     (order, k)
+}
+
+/// The one place that needs `unsafe`: calling the AVX2 compilation of `Packet::test_lanes`.
+#[allow(unsafe_code)]
+mod simd {
+    use super::{Node, Packet};
+
+    #[inline(always)]
+    pub(super) fn has_avx2() -> bool {
+        #[cfg(target_arch = "x86_64")]
+        {
+            std::arch::is_x86_feature_detected!("avx2")
+        }
+        #[cfg(not(target_arch = "x86_64"))]
+        {
+            false
+        }
+    }
+
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    fn test_avx2(p: &Packet, n: &Node, mask: u64) -> ([u64; 4], [f32; 4]) {
+        p.test_lanes(n, mask)
+    }
+
+    /// `Packet::test_lanes` compiled for AVX2; only called where `has_avx2()` said so.
+    #[cfg(target_arch = "x86_64")]
+    #[inline(always)]
+    pub(super) fn packet_test_avx2(p: &Packet, n: &Node, mask: u64) -> ([u64; 4], [f32; 4]) {
+        debug_assert!(has_avx2());
+        // SAFETY: `Packet::avx2` is set from `has_avx2()`, the processor's own answer.
+        unsafe { test_avx2(p, n, mask) }
+    }
+}
+
+/// Rays of a packet per chunk of `CHUNK`, structure of arrays, for testing one box against
+/// many rays at once (`Packet::test`).
+const CHUNK: usize = 8;
+const CHUNKS: usize = PACKET / CHUNK;
+
+/// A packet's rays prepared for the f32 slab test of one box against all of them. The form
+/// without the direction's sign: per axis t = (b − o')·inv', entry the smaller of the two
+/// planes' values and exit the larger. The origin is rounded up for the minimum plane and
+/// down for the maximum one, which is the conservative direction whatever the sign: forward,
+/// the minimum plane gives the entry, lowered by a larger origin, and the maximum plane the
+/// exit, raised by a smaller one; backward, the minimum plane gives the exit (o − b)/|d|,
+/// raised by a larger origin, and the maximum the entry, lowered by a smaller one. The
+/// products carry the same three roundings as `WideRay::test`'s and get the same slack, so
+/// each ray's verdict on each box is the one `WideRay::test` gives it.
+struct Packet {
+    o_up: [[[f32; CHUNK]; CHUNKS]; 3],
+    o_down: [[[f32; CHUNK]; CHUNKS]; 3],
+    inv: [[[f32; CHUNK]; CHUNKS]; 3],
+    t_far: [[f32; CHUNK]; CHUNKS],
+    /// Rays the f32 test does not apply to (`WideRay::fast`): tested one by one in f64.
+    slow: u64,
+    avx2: bool,
+}
+
+impl Packet {
+    fn new(rays: &[Ray], t_max: &[f64]) -> Self {
+        let mut p = Packet {
+            o_up: [[[0.0; CHUNK]; CHUNKS]; 3],
+            o_down: [[[0.0; CHUNK]; CHUNKS]; 3],
+            // Rays past the packet's end: a slab test no box passes (t_far = −∞ below).
+            inv: [[[1.0; CHUNK]; CHUNKS]; 3],
+            t_far: [[f32::NEG_INFINITY; CHUNK]; CHUNKS],
+            slow: 0,
+            avx2: simd::has_avx2(),
+        };
+        for (k, r) in rays.iter().enumerate().take(PACKET) {
+            let (c, j) = (k / CHUNK, k % CHUNK);
+            let w = WideRay::new(r);
+            for a in 0..3 {
+                let o = r.origin[a];
+                p.o_up[a][c][j] = round_f32(o, true);
+                p.o_down[a][c][j] = round_f32(o, false);
+                p.inv[a][c][j] = w.inv[a];
+            }
+            p.t_far[c][j] = round_f32(t_max[k], true);
+            p.slow |= (!w.fast as u64) << k;
+        }
+        p
+    }
+
+    /// Which rays of `mask` (the fast ones) enter each of the node's four boxes before their
+    /// `t_far`, and the least entry over them per box: with AVX2 where the processor has it
+    /// (the same IEEE operations, eight lanes wide, so the same bits), else SSE2.
+    #[inline(always)]
+    fn test(&self, n: &Node, mask: u64) -> ([u64; 4], [f32; 4]) {
+        #[cfg(target_arch = "x86_64")]
+        if self.avx2 {
+            return simd::packet_test_avx2(self, n, mask);
+        }
+        self.test_lanes(n, mask)
+    }
+
+    #[inline(always)]
+    fn test_lanes(&self, n: &Node, mask: u64) -> ([u64; 4], [f32; 4]) {
+        let mut lanes = [0u64; 4];
+        let mut entry = [f32::INFINITY; 4];
+        for i in 0..4 {
+            if n.child[i] == EMPTY {
+                continue;
+            }
+            let lo = [n.b[0][i], n.b[1][i], n.b[2][i]];
+            let hi = [n.b[3][i], n.b[4][i], n.b[5][i]];
+            let mut least = [f32::INFINITY; CHUNK];
+            for c in 0..CHUNKS {
+                if (mask >> (c * CHUNK)) as u8 == 0 {
+                    continue;
+                }
+                let mut t0 = [0.0f32; CHUNK];
+                let mut t1 = self.t_far[c];
+                for a in 0..3 {
+                    let (ou, od, inv) = (&self.o_up[a][c], &self.o_down[a][c], &self.inv[a][c]);
+                    for j in 0..CHUNK {
+                        let x = (lo[a] - ou[j]) * inv[j];
+                        let y = (hi[a] - od[j]) * inv[j];
+                        t0[j] = max(t0[j], min(x, y));
+                        t1[j] = min(t1[j], max(x, y));
+                    }
+                }
+                let mut bits = 0u32;
+                for j in 0..CHUNK {
+                    let e = t0[j] * (1.0 - SLACK);
+                    let h = e <= t1[j] * (1.0 + SLACK);
+                    bits |= (h as u32) << j;
+                    least[j] = if h { min(least[j], e) } else { least[j] };
+                }
+                lanes[i] |= (bits as u64) << (c * CHUNK);
+            }
+            entry[i] = least.iter().fold(f32::INFINITY, |m, &v| min(m, v));
+        }
+        (lanes, entry)
+    }
 }
 
 /// f32 bounds containing the f64 box: each coordinate rounded outward.
@@ -441,6 +580,101 @@ impl WideBvh {
                 };
                 if entry as f64 <= t_max {
                     next = (child, count);
+                    break;
+                }
+            }
+        }
+    }
+
+    /// Closest hits of up to `PACKET` rays at once: each node is fetched once for all the rays
+    /// that reach it, each ray tests its four boxes with its own distance bound, and only the
+    /// rays that hit a child go on into it (a bit mask per deferred child). The children are
+    /// visited in the order of their nearest entry over the packet; a deferred child is
+    /// dropped, when popped, for the rays whose hit is nearer than every ray's entry to it.
+    ///
+    /// `hit(ray, slot, t_max)` is as for `closest`, and `t_max[k]` holds ray k's bound in and
+    /// its nearest t out. Every ray is handed every slot `closest` would hand it (a leaf is
+    /// skipped only for a ray whose box test or entry bound rules it out, the same
+    /// conservative tests) and maybe more, in another order: so a caller whose choice among
+    /// equal distances does not depend on the order finds exactly the hits `closest` finds.
+    pub fn closest_packet(
+        &self,
+        rays: &[Ray],
+        t_max: &mut [f64],
+        mut hit: impl FnMut(usize, u32, f64) -> Option<f64>,
+    ) {
+        let n = rays.len().min(t_max.len()).min(PACKET);
+        if self.nodes.is_empty() {
+            for k in 0..n {
+                t_max[k] = self.closest(&rays[k], t_max[k], |slot, tm| hit(k, slot, tm));
+            }
+            return;
+        }
+        let mut p = Packet::new(&rays[..n], t_max);
+        let all = if n == PACKET {
+            u64::MAX
+        } else {
+            (1u64 << n) - 1
+        };
+        let mut stack = Stack::new((0u32, 0u32, 0u64, 0f32));
+        let mut next = (0u32, 0u32, all);
+        loop {
+            let (child, count, mask) = next;
+            if child & LEAF != 0 {
+                let first = child & !LEAF;
+                for slot in first..first + count {
+                    let mut m = mask;
+                    while m != 0 {
+                        let k = m.trailing_zeros() as usize;
+                        m &= m - 1;
+                        if let Some(t) = hit(k, slot, t_max[k]) {
+                            t_max[k] = t;
+                            p.t_far[k / CHUNK][k % CHUNK] = round_f32(t, true);
+                        }
+                    }
+                }
+            } else {
+                let node = &self.nodes[child as usize];
+                let (mut lanes, mut entry) = p.test(node, mask & !p.slow);
+                let mut m = mask & p.slow;
+                while m != 0 {
+                    let k = m.trailing_zeros() as usize;
+                    m &= m - 1;
+                    let far = p.t_far[k / CHUNK][k % CHUNK];
+                    let (hits, t0) = WideRay::new(&rays[k]).test_f64(node, far as f64);
+                    for i in 0..4 {
+                        if (hits >> i) & 1 != 0 {
+                            lanes[i] |= 1 << k;
+                            entry[i] = min(entry[i], t0[i]);
+                        }
+                    }
+                }
+                let hit_lanes = (0..4).fold(0u32, |acc, i| acc | ((lanes[i] != 0) as u32) << i);
+                if hit_lanes != 0 {
+                    let (order, k) = nearest_first(hit_lanes, entry);
+                    for &i in order[1..k].iter().rev() {
+                        stack.push((node.child[i], node.count[i], lanes[i], entry[i]));
+                    }
+                    let i = order[0];
+                    next = (node.child[i], node.count[i], lanes[i]);
+                    continue;
+                }
+            }
+            loop {
+                let Some((child, count, mask, entry)) = stack.pop() else {
+                    return;
+                };
+                // `entry` is below every ray's own entry to the child: a ray whose hit is
+                // nearer than it cannot meet anything there.
+                let mut live = 0u64;
+                let mut m = mask;
+                while m != 0 {
+                    let k = m.trailing_zeros() as usize;
+                    m &= m - 1;
+                    live |= ((entry as f64 <= t_max[k]) as u64) << k;
+                }
+                if live != 0 {
+                    next = (child, count, live);
                     break;
                 }
             }

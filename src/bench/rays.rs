@@ -6,8 +6,10 @@
 //! (m × 3), and per ray set `rays-NAME.f64` (k × 6: origin, unit direction).
 
 use super::bumpy_sphere_mesh;
+use crate::accel::PACKET;
 use crate::camera::Camera;
 use crate::math::{DVec3, Ray, Rng};
+use crate::render::world::Hit;
 use crate::scene::desc::{MeshDesc, ObjectDesc, SceneDesc};
 use crate::scene::{Limits, Scene};
 use rayon::prelude::*;
@@ -85,16 +87,24 @@ pub fn mesh(which: BenchMesh) -> (Vec<[f64; 3]>, Vec<[u32; 3]>, Camera) {
     }
 }
 
-/// Camera rays through every pixel centre (coherent), and a million random rays between
-/// points of the mesh's neighbourhood (incoherent).
+/// Side of the square blocks of pixels whose camera rays are listed together (one packet).
+const BLOCK: u32 = 8;
+
+/// Camera rays through every pixel centre (coherent), block by block of 8×8 pixels (the
+/// blocks in rows, the pixels of a block in rows), and a million random rays between points
+/// of the mesh's neighbourhood (incoherent).
 pub fn ray_sets(cam: &Camera) -> Vec<RaySet> {
     let mut camera = Vec::with_capacity((WIDTH * HEIGHT) as usize);
-    for y in 0..HEIGHT {
-        for x in 0..WIDTH {
-            let r = cam.ray(x as f64 + 0.5, y as f64 + 0.5);
-            camera.push([
-                r.origin.x, r.origin.y, r.origin.z, r.dir.x, r.dir.y, r.dir.z,
-            ]);
+    for by in (0..HEIGHT).step_by(BLOCK as usize) {
+        for bx in (0..WIDTH).step_by(BLOCK as usize) {
+            for y in by..(by + BLOCK).min(HEIGHT) {
+                for x in bx..(bx + BLOCK).min(WIDTH) {
+                    let r = cam.ray(x as f64 + 0.5, y as f64 + 0.5);
+                    camera.push([
+                        r.origin.x, r.origin.y, r.origin.z, r.dir.x, r.dir.y, r.dir.z,
+                    ]);
+                }
+            }
         }
     }
     let mut rng = Rng::for_pixel(42, 0, 0);
@@ -163,6 +173,33 @@ fn rate(rays: &[Ray], repeat: u32, f: impl Fn(&Ray) -> bool + Sync) -> (f64, usi
     (rays.len() as f64 / best, hits)
 }
 
+/// `rate` for a tracer of packets: `f(rays, hits)` over consecutive runs of `PACKET` rays.
+fn rate_packets(
+    rays: &[Ray],
+    repeat: u32,
+    f: impl Fn(&[Ray], &mut [Option<Hit>]) + Sync,
+) -> (f64, usize) {
+    let mut best = f64::INFINITY;
+    let mut hits = 0;
+    for _ in 0..repeat.max(1) {
+        let t = Instant::now();
+        hits = rays
+            .par_chunks(4096)
+            .map(|c| {
+                let mut out = [None; PACKET];
+                c.chunks(PACKET)
+                    .map(|p| {
+                        f(p, &mut out);
+                        out[..p.len()].iter().filter(|h| h.is_some()).count()
+                    })
+                    .sum::<usize>()
+            })
+            .sum();
+        best = best.min(t.elapsed().as_secs_f64());
+    }
+    (rays.len() as f64 / best, hits)
+}
+
 /// Trace the ray sets through the mesh: closest hit for every set, any hit for the random one.
 /// `every` > 1 keeps every n-th ray of each set (for instruction counts under callgrind).
 pub fn run(which: BenchMesh, repeat: u32, every: usize) -> String {
@@ -195,14 +232,37 @@ pub fn run(which: BenchMesh, repeat: u32, every: usize) -> String {
         let rays: Vec<Ray> = set
             .rays
             .iter()
-            .step_by(every.max(1))
             .map(|r| Ray::new(DVec3::new(r[0], r[1], r[2]), DVec3::new(r[3], r[4], r[5])))
             .collect();
+        let rays: Vec<Ray> = if set.name == "camera" {
+            // Whole blocks (packets) kept, so that a thinned set is as coherent as the whole.
+            rays.chunks(PACKET)
+                .step_by(every.max(1))
+                .flatten()
+                .copied()
+                .collect()
+        } else {
+            rays.into_iter().step_by(every.max(1)).collect()
+        };
+        if set.name == "camera" {
+            let (packets, hits) = rate_packets(&rays, repeat, |p, out| g.closest_packet(p, out));
+            let _ = writeln!(
+                out,
+                "{}_closest_mrays {:.3} (hits {hits} of {}; packets of {PACKET})",
+                set.name,
+                packets / 1e6,
+                rays.len()
+            );
+        }
         let (closest, hits) = rate(&rays, repeat, |r| g.closest(r, f64::INFINITY).is_some());
+        let name = if set.name == "camera" {
+            "camera_single"
+        } else {
+            set.name
+        };
         let _ = writeln!(
             out,
-            "{}_closest_mrays {:.3} (hits {hits} of {})",
-            set.name,
+            "{name}_closest_mrays {:.3} (hits {hits} of {})",
             closest / 1e6,
             rays.len()
         );

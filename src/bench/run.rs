@@ -5,7 +5,7 @@ use crate::accel::{Bvh, Visit};
 use crate::math::Rgb;
 use crate::math::{Aabb, DVec3, Ray, Rng};
 use crate::render::record::{HitRecord, NodeStart, Recorder, ShadowRecord, Termination};
-use crate::render::{World, render, render_with};
+use crate::render::{RenderControl, World, render, render_with};
 use crate::scene::desc::{MeshDesc, ObjectDesc, SceneDesc};
 use crate::scene::{Limits, Scene};
 use rayon::prelude::*;
@@ -350,10 +350,21 @@ fn render_figure(opts: &BenchOptions, w: &World) -> (f64, u64) {
     (s, img.stats.rays.total())
 }
 
+/// `render_figure`, and the best time with camera rays traced one by one.
+fn render_figures(opts: &BenchOptions, w: &World) -> (f64, u64, f64) {
+    let (s, rays) = render_figure(opts, w);
+    let single = RenderControl {
+        single_rays: true,
+        ..Default::default()
+    };
+    let (s1, _) = best_of(opts.repeat, || render(w, single).expect("not cancelled"));
+    (s, rays, s1)
+}
+
 fn scenes_section(opts: &BenchOptions, out: &mut String) {
     let _ = writeln!(
         out,
-        "## Scenes\n\n| scene | primitives | size | time | rays | M rays/s |\n| --- | --- | --- | --- | --- | --- |"
+        "## Scenes\n\n| scene | primitives | size | time | rays | M rays/s | time, camera rays one by one |\n| --- | --- | --- | --- | --- | --- | --- |"
     );
     let sizes: &[(u32, u32)] = if opts.quick {
         &[(160, 120)]
@@ -364,25 +375,29 @@ fn scenes_section(opts: &BenchOptions, out: &mut String) {
     for &level in levels {
         for &(w, h) in sizes {
             let s = compile(&sphereflake(level, w, h));
-            let (t, rays) = render_figure(opts, &s.world);
+            let (t, rays, t1) = render_figures(opts, &s.world);
             let _ = writeln!(
                 out,
-                "| sphereflake {level} | {} | {w}×{h} | {t:.3} s | {rays} | {:.2} |",
+                "| sphereflake {level} | {} | {w}×{h} | {t:.3} s | {rays} | {:.2} | {t1:.3} s |",
                 sphereflake_count(level) + 1,
                 rays as f64 / t / 1e6
             );
         }
     }
-    let text = std::fs::read_to_string("scenes/whitted.json").unwrap_or_default();
-    if let Ok(mut desc) = serde_json::from_str::<SceneDesc>(&text) {
-        (desc.camera.width, desc.camera.height) =
-            if opts.quick { (192, 108) } else { (1920, 1080) };
+    for (name, full) in [("whitted", (1920, 1080)), ("mesh", (1280, 960))] {
+        let path = format!("scenes/{name}.json");
+        let text = std::fs::read_to_string(&path).unwrap_or_default();
+        let Ok(mut desc) = serde_json::from_str::<SceneDesc>(&text) else {
+            continue;
+        };
+        (desc.camera.width, desc.camera.height) = if opts.quick { (192, 108) } else { full };
         let (w, h) = (desc.camera.width, desc.camera.height);
         if let Ok(s) = Scene::from_desc(desc, &Limits::default()) {
-            let (t, rays) = render_figure(opts, &s.world);
+            let prims = s.world.geometry.prims.len() + s.world.geometry.planes.len();
+            let (t, rays, t1) = render_figures(opts, &s.world);
             let _ = writeln!(
                 out,
-                "| whitted | 3 | {w}×{h} | {t:.3} s | {rays} | {:.2} |",
+                "| {name} | {prims} | {w}×{h} | {t:.3} s | {rays} | {:.2} | {t1:.3} s |",
                 rays as f64 / t / 1e6
             );
         }

@@ -900,6 +900,7 @@ impl JobManager {
                     cancel: Some(&ctl.cancel),
                     progress: Some(&progress),
                     stats: Some(&counted),
+                    ..Default::default()
                 };
                 let img = renderer(&scene.world, control)?;
                 let png = encode_png(&img.pixels, img.width, img.height, BitDepth::Eight)

@@ -7,6 +7,7 @@ use super::record::{NoRecord, Node, RayTree, Recorder};
 use super::stats::{PixelCounts, Stats};
 use super::tracer::Tracer;
 use super::world::World;
+use crate::accel::PACKET;
 use crate::math::{Rgb, pixel_samples};
 use rayon::prelude::*;
 use serde::Serialize;
@@ -16,6 +17,9 @@ use std::sync::atomic::{AtomicBool, AtomicU64, AtomicUsize, Ordering};
 /// itself for its edge pixels' decisions ((w + 3)² for w² pixels: 64, 10% more; 16, 41%).
 const TILE: u32 = 16;
 const ADAPTIVE_TILE: u32 = 64;
+/// Rows of a tile traced together with uniform sampling: a band of 4 × 16 pixels is one
+/// packet of camera rays per sample.
+const BAND: u32 = 4;
 
 /// A finished render: linear colours, top row first.
 #[derive(Clone, Debug)]
@@ -107,6 +111,9 @@ pub struct RenderControl<'a> {
     /// row), from worker threads: their sum is the render's stats, so a caller can show
     /// them while it runs.
     pub stats: Option<&'a (dyn Fn(&Stats) + Sync)>,
+    /// Trace every camera ray on its own, never in packets: the reference the packet path
+    /// is checked against (the two give the same bytes).
+    pub single_rays: bool,
 }
 
 /// Render the whole image on the current rayon pool.
@@ -282,43 +289,75 @@ fn render_rect<R: Recorder + Default>(
     // The rows of a tile in parallel too: an adaptive tile's cost follows the picture,
     // and without this the last heavy tile of a render runs on one thread alone.
     let adaptive = grid.is_some();
+    // Uniform sampling goes by bands of rows, their camera rays in packets; adaptive sampling
+    // (and the reference path) by single rows of single rays.
+    let packets = !adaptive && !control.single_rays;
+    let band = if packets { BAND } else { 1 };
     let rows: Vec<Block> = (y0..y1)
+        .step_by(band as usize)
+        .collect::<Vec<_>>()
         .into_par_iter()
         .map(|y| {
+            let y_end = (y + band).min(y1);
             let mut tracer = Tracer::cancellable(world, control.cancel);
             let mut permutation = Vec::new();
             let mut rec = R::default();
-            let mut row = Vec::with_capacity((x1 - x0) as usize);
+            let mut row = Vec::with_capacity(((x1 - x0) * (y_end - y)) as usize);
             let mut classes = Vec::with_capacity(if adaptive { (x1 - x0) as usize } else { 0 });
-            let mut charged = 0;
-            for x in x0..x1 {
-                let before = tracer.stats.pixels;
-                row.push(shade_pixel(
+            if packets {
+                let mut scratch = BandScratch::default();
+                shade_band(
                     &mut tracer,
-                    x,
-                    y,
-                    &mut permutation,
                     &mut rec,
-                    grid.as_ref().map(|g| g.pixel(x, y)),
-                    |_, _, _| {},
-                ));
-                if adaptive {
-                    classes.push(PixelClass::between(before, tracer.stats.pixels));
-                }
-                // Once cancelled, the samples since came back black: drop the image.
+                    Rect {
+                        x0,
+                        y0: y,
+                        x1,
+                        y1: y_end,
+                    },
+                    &mut scratch,
+                    &mut row,
+                );
                 if tracer.cancelled() {
                     return Err(Stopped::Cancelled);
                 }
-                let cast = tracer.stats.rays.total();
-                if !budget.charge(cast - charged) {
+                if !budget.charge(tracer.stats.rays.total()) {
                     return Err(over());
                 }
-                charged = cast;
+            } else {
+                let mut charged = 0;
+                for x in x0..x1 {
+                    let before = tracer.stats.pixels;
+                    row.push(shade_pixel(
+                        &mut tracer,
+                        x,
+                        y,
+                        &mut permutation,
+                        &mut rec,
+                        grid.as_ref().map(|g| g.pixel(x, y)),
+                        |_, _, _| {},
+                    ));
+                    if adaptive {
+                        classes.push(PixelClass::between(before, tracer.stats.pixels));
+                    }
+                    // Once cancelled, the samples since came back black: drop the image.
+                    if tracer.cancelled() {
+                        return Err(Stopped::Cancelled);
+                    }
+                    let cast = tracer.stats.rays.total();
+                    if !budget.charge(cast - charged) {
+                        return Err(over());
+                    }
+                    charged = cast;
+                }
             }
             if let Some(report) = control.stats {
                 report(&tracer.stats);
             }
-            let k = rows_done.done.fetch_add(1, Ordering::Relaxed) + 1;
+            let k = rows_done
+                .done
+                .fetch_add((y_end - y) as usize, Ordering::Relaxed)
+                + (y_end - y) as usize;
             if let Some(p) = control.progress {
                 p(k as f64 / rows_done.total as f64);
             }
@@ -374,6 +413,63 @@ fn shade_pixel<R: Recorder>(
         sum += sample(tracer, rec, &mut after_sample, px, py);
     });
     sum * (1.0 / pattern.count() as f64)
+}
+
+/// Buffers of `shade_band`, kept for a band's pixels.
+#[derive(Default)]
+struct BandScratch {
+    permutation: Vec<u32>,
+    /// Every pixel's sample positions, pixel after pixel.
+    positions: Vec<[f64; 2]>,
+    sums: Vec<Rgb>,
+}
+
+/// Uniform sampling of the pixels of `rect` (a band of a tile), row by row into `out`: sample
+/// i of every pixel traced together, the camera rays in packets of `PACKET` (4 rows of 16
+/// pixels: one packet per sample). Each pixel's colour is its samples summed in their order
+/// and scaled, exactly as `shade_pixel` computes it.
+fn shade_band<R: Recorder>(
+    tracer: &mut Tracer<'_>,
+    rec: &mut R,
+    Rect { x0, y0, x1, y1 }: Rect,
+    scratch: &mut BandScratch,
+    out: &mut Vec<Rgb>,
+) {
+    let s = tracer.world.settings;
+    let BandScratch {
+        permutation,
+        positions,
+        sums,
+    } = scratch;
+    positions.clear();
+    for y in y0..y1 {
+        for x in x0..x1 {
+            pixel_samples(s.samples, s.seed, x, y, permutation, |px, py| {
+                positions.push([px, py])
+            });
+        }
+    }
+    let pixels = ((x1 - x0) * (y1 - y0)) as usize;
+    let n = s.samples.count() as usize;
+    debug_assert_eq!(positions.len(), pixels * n);
+    sums.clear();
+    sums.resize(pixels, Rgb::BLACK);
+    let mut pos = [[0.0; 2]; PACKET];
+    let mut colour = [Rgb::BLACK; PACKET];
+    for i in 0..n {
+        for start in (0..pixels).step_by(PACKET) {
+            let m = (pixels - start).min(PACKET);
+            for k in 0..m {
+                pos[k] = positions[(start + k) * n + i];
+            }
+            tracer.primaries(&pos[..m], &mut colour[..m], rec);
+            for k in 0..m {
+                sums[start + k] += colour[k];
+            }
+        }
+    }
+    let scale = 1.0 / n as f64;
+    out.extend(sums.iter().map(|&c| c * scale));
 }
 
 /// One primary ray through film position (px, py): a pure function of the position.

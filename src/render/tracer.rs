@@ -5,7 +5,8 @@
 use super::media::{Media, Split, SubRay};
 use super::record::{HitRecord, NodeStart, RayKind, Recorder, Termination};
 use super::stats::Stats;
-use super::world::{LightKind, PrimRef, World};
+use super::world::{Hit, LightKind, PrimRef, World};
+use crate::accel::PACKET;
 use crate::geometry::Surface;
 use crate::material::{Band, Material, fresnel_dielectric, fresnel_sheet, reflect, refract};
 use crate::math::{DVec3, Ray, Rgb, Rng, offset_origin};
@@ -126,8 +127,51 @@ impl<'w> Tracer<'w> {
         self.trace(&ray, RayState::primary(), rec)
     }
 
+    /// `primary` for several film positions at once (at most `PACKET`), their camera rays'
+    /// closest hits found as one packet: `out[k]` is `primary(pos[k])`, the same colour, the
+    /// same recorder calls and stats, the samples taken in order.
+    pub fn primaries<R: Recorder>(&mut self, pos: &[[f64; 2]], out: &mut [Rgb], rec: &mut R) {
+        let n = pos.len().min(out.len()).min(PACKET);
+        if self.cancelled() {
+            out[..n].fill(Rgb::BLACK);
+            return;
+        }
+        let camera = &self.world.camera;
+        let mut rays = [camera.ray(pos[0][0], pos[0][1]); PACKET];
+        for k in 1..n {
+            rays[k] = camera.ray(pos[k][0], pos[k][1]);
+        }
+        let mut hits = [None; PACKET];
+        self.world
+            .geometry
+            .closest_packet(&rays[..n], &mut hits[..n]);
+        for k in 0..n {
+            if self.cancelled() {
+                out[k] = Rgb::BLACK;
+                continue;
+            }
+            if self.world.features.spectral {
+                self.wavelength_jitter =
+                    wavelength_jitter(self.world.settings.seed, pos[k][0], pos[k][1]);
+            }
+            out[k] = self.trace_from(&rays[k], RayState::primary(), Some(hits[k]), rec);
+        }
+    }
+
     /// The colour seen along `ray`: step 1–5 of the contract's `intensity`.
     pub fn trace<R: Recorder>(&mut self, ray: &Ray, st: RayState, rec: &mut R) -> Rgb {
+        self.trace_from(ray, st, None, rec)
+    }
+
+    /// `trace`, with the ray's closest hit already found when `found` is given.
+    #[inline(always)]
+    fn trace_from<R: Recorder>(
+        &mut self,
+        ray: &Ray,
+        st: RayState,
+        found: Option<Option<Hit>>,
+        rec: &mut R,
+    ) -> Rgb {
         let world = self.world;
         if rec.exhausted() {
             return world.background;
@@ -137,7 +181,7 @@ impl<'w> Tracer<'w> {
             rec.end(world.background, Some(why));
             return world.background;
         }
-        let Some(site) = self.hit(ray, rec) else {
+        let Some(site) = self.hit(ray, found, rec) else {
             self.stats.terminated.miss += 1;
             let c = self.escaped(ray.dir);
             rec.end(c, Some(Termination::Miss));
@@ -177,9 +221,14 @@ impl<'w> Tracer<'w> {
 
     /// Step 2: the closest hit and the surface there, normals turned to face the ray.
     #[inline]
-    fn hit<R: Recorder>(&mut self, ray: &Ray, rec: &mut R) -> Option<Site> {
+    fn hit<R: Recorder>(
+        &mut self,
+        ray: &Ray,
+        found: Option<Option<Hit>>,
+        rec: &mut R,
+    ) -> Option<Site> {
         let world = self.world;
-        let hit = world.geometry.closest(ray, f64::INFINITY)?;
+        let hit = found.unwrap_or_else(|| world.geometry.closest(ray, f64::INFINITY))?;
         let surf = world.geometry.surface(ray, &hit);
         let object = world.geometry.object(hit.prim);
         let info = &world.objects[object as usize];

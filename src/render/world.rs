@@ -1,7 +1,7 @@
 //! The compiled scene the tracer runs on: plain data, already validated, with unit normals,
 //! material indices and precomputed constants. Built only by `scene::compile`.
 
-use crate::accel::{Visit, WideBvh};
+use crate::accel::{PACKET, Visit, WideBvh};
 use crate::camera::Camera;
 use crate::geometry::{
     AxisBox, Cone, LocalHit, Plane, Polygon, Polyhedron, Quadric, Sphere, Surface,
@@ -254,6 +254,9 @@ pub struct Instance {
     pub object: u32,
     pub bounds: Aabb,
 }
+
+/// No BVH slot (no tree primitive is the best hit yet).
+const NO_SLOT: u32 = u32::MAX;
 
 /// A closest hit: the primitive and what its intersector reported.
 #[derive(Clone, Copy, Debug)]
@@ -520,10 +523,55 @@ impl Geometry {
         }
     }
 
-    /// Nearest hit with 0 < t < t_max over the whole database.
+    /// Nearest hit with 0 < t < t_max over the whole database. Among hits at the very same
+    /// distance the first plane wins, then the primitive of the lowest BVH slot (`take`), so
+    /// the answer does not depend on the order the tree is walked in: `closest_packet` and
+    /// the reference path without the tree find the same hit.
     #[inline]
     pub fn closest(&self, ray: &Ray, t_max: f64) -> Option<Hit> {
-        let mut best: Option<Hit> = None;
+        let mut best = self.closest_plane(ray, t_max);
+        let mut t_best = best.map_or(t_max, |h| h.local.t);
+        let mut slot_best = NO_SLOT;
+        if self.use_bvh {
+            self.bvh.closest(ray, t_best, |slot, tm| {
+                self.take(ray, slot, tm, &mut best, &mut slot_best)
+            });
+        } else {
+            for slot in 0..self.prims.len() as u32 {
+                if let Some(t) = self.take(ray, slot, t_best, &mut best, &mut slot_best) {
+                    t_best = t;
+                }
+            }
+        }
+        best
+    }
+
+    /// `closest` for each of up to `PACKET` rays (coherent ones: camera rays of a tile), the
+    /// tree walked once for all of them: `out[k]` is exactly `closest(&rays[k], ∞)`.
+    pub fn closest_packet(&self, rays: &[Ray], out: &mut [Option<Hit>]) {
+        let n = rays.len().min(out.len()).min(PACKET);
+        if !self.use_bvh {
+            for k in 0..n {
+                out[k] = self.closest(&rays[k], f64::INFINITY);
+            }
+            return;
+        }
+        let mut t_best = [f64::INFINITY; PACKET];
+        let mut slot_best = [NO_SLOT; PACKET];
+        for k in 0..n {
+            out[k] = self.closest_plane(&rays[k], f64::INFINITY);
+            t_best[k] = out[k].map_or(f64::INFINITY, |h| h.local.t);
+        }
+        self.bvh
+            .closest_packet(&rays[..n], &mut t_best[..n], |k, slot, tm| {
+                self.take(&rays[k], slot, tm, &mut out[k], &mut slot_best[k])
+            });
+    }
+
+    /// The nearest plane hit below `t_max` (the first plane of equal ones).
+    #[inline]
+    fn closest_plane(&self, ray: &Ray, t_max: f64) -> Option<Hit> {
+        let mut best = None;
         let mut t_best = t_max;
         for (i, (pl, _)) in self.planes.iter().enumerate() {
             if let Some(h) = pl.intersect(ray, t_best) {
@@ -534,22 +582,32 @@ impl Geometry {
                 });
             }
         }
-        let mut test = |p: PrimRef, tm: f64| {
-            let h = self.intersect(p, ray, tm)?;
-            best = Some(Hit { prim: p, local: h });
-            Some(h.t)
-        };
-        if self.use_bvh {
-            self.bvh
-                .closest(ray, t_best, |i, tm| test(self.prims[i as usize], tm));
-        } else {
-            for &p in &self.prims {
-                if let Some(t) = test(p, t_best) {
-                    t_best = t;
-                }
-            }
-        }
         best
+    }
+
+    /// Slot `slot`'s hit if it beats `best` (nearer than `tm`, the best distance so far; or
+    /// at exactly that distance with a lower slot than the best's, a primitive of the tree):
+    /// the order-free choice among ties that `closest` promises.
+    #[inline(always)]
+    fn take(
+        &self,
+        ray: &Ray,
+        slot: u32,
+        tm: f64,
+        best: &mut Option<Hit>,
+        slot_best: &mut u32,
+    ) -> Option<f64> {
+        let p = self.prims[slot as usize];
+        let tie_possible = *slot_best != NO_SLOT;
+        // Intersectors take hits strictly below their bound: the next double up admits a tie.
+        let bound = if tie_possible { tm.next_up() } else { tm };
+        let h = self.intersect(p, ray, bound)?;
+        if h.t == tm && slot > *slot_best {
+            return None;
+        }
+        *slot_best = slot;
+        *best = Some(Hit { prim: p, local: h });
+        Some(h.t)
     }
 
     /// Every primitive hit by the segment (0, t_max), in no particular order, until `visit`

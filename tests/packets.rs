@@ -1,0 +1,195 @@
+//! Camera rays traced in packets give the very image, stats and hits that single rays give:
+//! every example scene, the SPD scenes, several sample counts, and a mesh whose shared edges
+//! the camera rays run through (hits at exactly equal distances on two triangles).
+
+use raytree::cli::{Overrides, load_scene_with};
+use raytree::math::{DVec3, Ray, Rng};
+use raytree::render::world::Geometry;
+use raytree::{RenderControl, Rendered, Scene, World, render};
+use std::path::Path;
+
+fn load(path: &Path, w: u32, h: u32, samples: Option<u32>) -> Scene {
+    let o = Overrides {
+        width: Some(w),
+        height: Some(h),
+        samples,
+    };
+    load_scene_with(path, &o).unwrap_or_else(|e| panic!("{}: {e}", path.display()))
+}
+
+fn both(world: &World) -> (Rendered, Rendered) {
+    let packets = render(world, RenderControl::default()).unwrap();
+    let single = render(
+        world,
+        RenderControl {
+            single_rays: true,
+            ..Default::default()
+        },
+    )
+    .unwrap();
+    (packets, single)
+}
+
+fn assert_same(name: &str, (a, b): (Rendered, Rendered)) {
+    assert_eq!(a.pixels.len(), b.pixels.len());
+    for (i, (p, q)) in a.pixels.iter().zip(&b.pixels).enumerate() {
+        let bits = |c: &raytree::math::Rgb| c.0.map(f64::to_bits);
+        assert_eq!(bits(p), bits(q), "{name}: pixel {i} differs");
+    }
+    assert_eq!(a.stats, b.stats, "{name}: stats differ");
+}
+
+#[test]
+fn every_example_scene_renders_the_same_bytes_with_and_without_packets() {
+    let mut paths: Vec<_> = std::fs::read_dir("scenes")
+        .unwrap()
+        .chain(std::fs::read_dir("scenes/spd").unwrap())
+        .map(|e| e.unwrap().path())
+        .filter(|p| matches!(p.extension().and_then(|e| e.to_str()), Some("json" | "nff")))
+        .collect();
+    paths.sort();
+    assert!(paths.len() >= 10, "{paths:?}");
+    for p in &paths {
+        // Sizes that are not multiples of a tile or a band, and 1, 4 (a grid) and 3 samples.
+        for (w, h, samples) in [(37, 29, Some(1)), (20, 13, Some(4)), (9, 7, Some(3))] {
+            let s = load(p, w, h, samples);
+            if s.world.settings.adaptive.is_some() {
+                continue;
+            }
+            assert_same(&format!("{} {w}x{h}", p.display()), both(&s.world));
+        }
+    }
+}
+
+#[test]
+fn a_sphereflake_renders_the_same_bytes_with_and_without_packets() {
+    let v = raytree::bench::sphereflake(3, 64, 48);
+    let s = Scene::from_desc(serde_json::from_value(v).unwrap(), &Default::default()).unwrap();
+    assert_same("sphereflake 3", both(&s.world));
+}
+
+/// A flat grid of n×n unit squares, two triangles each, in the plane y = 0.
+fn grid_mesh(n: u32) -> serde_json::Value {
+    let mut v = Vec::new();
+    for j in 0..=n {
+        for i in 0..=n {
+            v.push(serde_json::json!([
+                i as f64 - n as f64 / 2.0,
+                0.0,
+                j as f64 - n as f64 / 2.0
+            ]));
+        }
+    }
+    let mut t = Vec::new();
+    for j in 0..n {
+        for i in 0..n {
+            let a = j * (n + 1) + i;
+            t.push(serde_json::json!([a, a + n + 1, a + 1]));
+            t.push(serde_json::json!([a + 1, a + n + 1, a + n + 2]));
+        }
+    }
+    serde_json::json!({"type": "mesh", "positions": v, "triangles": t, "material": "m"})
+}
+
+fn grid_scene() -> Scene {
+    let desc = serde_json::json!({
+        "camera": {"eye": [0.0, 10.0, 0.0], "look_at": [0.0, 0.0, 0.0], "up": [0.0, 0.0, 1.0],
+                   "fov_y": 60.0, "width": 32, "height": 32},
+        "lights": [{"type": "point", "position": [1.0, 5.0, 2.0], "color": [1.0, 1.0, 1.0]}],
+        "materials": {"m": {"color": [0.8, 0.7, 0.6], "diffuse": 0.8}},
+        "objects": [grid_mesh(40)]
+    });
+    Scene::from_desc(serde_json::from_value(desc).unwrap(), &Default::default()).unwrap()
+}
+
+/// Rays from above through the grid's vertices and along its edges and diagonals: several
+/// triangles meet each of them at exactly the same distance.
+fn edge_rays() -> Vec<Ray> {
+    let mut rays = Vec::new();
+    for j in -8i32..8 {
+        for i in -8..8 {
+            let (x, z) = (i as f64, j as f64);
+            let target = match (i + j).rem_euclid(4) {
+                0 => DVec3::new(x, 0.0, z),
+                1 => DVec3::new(x + 0.5, 0.0, z),
+                2 => DVec3::new(x, 0.0, z + 0.5),
+                _ => DVec3::new(x + 0.5, 0.0, z + 0.5),
+            };
+            let eye = DVec3::new(x * 0.25, 3.0, z * 0.25);
+            rays.push(Ray::new(eye, (target - eye).normalize()));
+        }
+    }
+    rays
+}
+
+fn assert_packets_match(g: &Geometry, rays: &[Ray], what: &str) {
+    let mut reference = g.clone();
+    reference.use_bvh = false;
+    for chunk in rays.chunks(raytree::accel::PACKET) {
+        let mut out = vec![None; chunk.len()];
+        g.closest_packet(chunk, &mut out);
+        for (r, packet) in chunk.iter().zip(&out) {
+            let single = g.closest(r, f64::INFINITY);
+            let brute = reference.closest(r, f64::INFINITY);
+            let key =
+                |h: &Option<raytree::render::world::Hit>| h.map(|h| (h.prim, h.local.t.to_bits()));
+            assert_eq!(
+                key(packet),
+                key(&single),
+                "{what}: packet against single ray {r:?}"
+            );
+            assert_eq!(
+                key(&single),
+                key(&brute),
+                "{what}: tree against every primitive {r:?}"
+            );
+        }
+    }
+}
+
+#[test]
+fn rays_through_shared_edges_find_the_same_triangle_in_packets_and_alone() {
+    let s = grid_scene();
+    let rays = edge_rays();
+    let g = &s.world.geometry;
+    let mut ties = 0;
+    for r in &rays {
+        let hits = (0..g.prims.len())
+            .filter(|&i| {
+                g.intersect(g.prims[i], r, f64::INFINITY)
+                    .is_some_and(|h| Some(h.t) == g.closest(r, f64::INFINITY).map(|b| b.local.t))
+            })
+            .count();
+        ties += (hits > 1) as usize;
+    }
+    assert!(
+        ties > 20,
+        "only {ties} rays meet two triangles at one distance"
+    );
+    assert_packets_match(g, &rays, "grid");
+    assert_same("grid", both(&s.world));
+}
+
+#[test]
+fn incoherent_and_axis_parallel_packets_find_the_single_ray_hits() {
+    let v = raytree::bench::sphereflake(3, 16, 16);
+    let s = Scene::from_desc(serde_json::from_value(v).unwrap(), &Default::default()).unwrap();
+    let g = &s.world.geometry;
+    let mut rng = Rng::for_pixel(7, 7, 7);
+    let mut rays = Vec::new();
+    for k in 0..1000 {
+        let o = DVec3::new(rng.next_f64(), rng.next_f64(), rng.next_f64()) * 6.0 - 3.0;
+        let d = match k % 5 {
+            // Axis-parallel rays take the packet's f64 path.
+            0 => DVec3::Y,
+            1 => -DVec3::X,
+            _ => (DVec3::new(rng.next_f64(), rng.next_f64(), rng.next_f64()) - 0.5).normalize(),
+        };
+        rays.push(Ray::new(o, d));
+    }
+    // An origin beyond f32's range, in the middle of a packet.
+    rays[70] = Ray::new(DVec3::new(1e39, 0.1, 0.2), -DVec3::X);
+    assert_packets_match(g, &rays, "sphereflake");
+    // Packets shorter than a whole one.
+    assert_packets_match(g, &rays[..13], "sphereflake, 13 rays");
+}
