@@ -193,3 +193,27 @@ fn incoherent_and_axis_parallel_packets_find_the_single_ray_hits() {
     // Packets shorter than a whole one.
     assert_packets_match(g, &rays[..13], "sphereflake, 13 rays");
 }
+
+#[test]
+fn an_opaque_scene_with_three_kinds_of_light_renders_the_same_bytes_with_and_without_packets() {
+    // Point lights above and one below the floor (every feeler to it from above is blocked
+    // by the plane), a directional light, spheres and a mesh that shadow each other.
+    let mut v = raytree::bench::sphereflake(2, 48, 40);
+    v["lights"] = serde_json::json!([
+        {"type": "point", "position": [3.0, 6.0, -4.0], "color": [0.6, 0.6, 0.6]},
+        {"type": "point", "position": [0.0, -8.0, 0.0], "color": [0.5, 0.2, 0.2]},
+        {"type": "directional", "direction": [-0.3, -1.0, 0.2], "color": [0.3, 0.3, 0.4]}
+    ]);
+    let objects = v["objects"].as_array_mut().unwrap();
+    objects.push(serde_json::json!({"type": "plane", "normal": [0.0, 1.0, 0.0], "offset": 1.2, "material": objects[0]["material"].clone()}));
+    let mut grid = grid_mesh(6);
+    grid["material"] = objects[0]["material"].clone();
+    grid["transform"] = serde_json::json!({"scale": 0.2, "translate": [0.0, 0.9, 0.0]});
+    objects.push(grid);
+    let s = Scene::from_desc(serde_json::from_value(v).unwrap(), &Default::default())
+        .unwrap_or_else(|e| panic!("{e}"));
+    assert!(!s.world.features.transmissive);
+    let (a, b) = both(&s.world);
+    assert!(a.stats.rays.shadow > 1000, "{:?}", a.stats);
+    assert_same("opaque, three lights", (a, b));
+}

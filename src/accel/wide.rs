@@ -1,7 +1,10 @@
 //! A 4-wide BVH: the binned-SAH binary tree of `bvh.rs` collapsed so that every node holds up
 //! to four children, their boxes stored structure-of-arrays in f32 and tested together (the
-//! loops over the four lanes are written for the compiler's vectoriser: SSE on any x86-64,
-//! without `unsafe`). Children are visited nearest first from a fixed-size stack.
+//! loops over the four lanes are written for the compiler's vectoriser: SSE on any x86-64).
+//! Children are visited nearest first from a fixed-size stack. Packets of up to 64 coherent
+//! rays (`closest_packet`) walk the tree together: one box against eight rays at a time, in
+//! AVX2 where the processor has it (the only `unsafe` of the crate: calling that compilation
+//! after the processor said it can run it).
 //!
 //! The f32 slab test is conservative: a box the ray touches in exact arithmetic is never
 //! culled, so the tree can only hand the f64 intersectors more candidates, never fewer, and
@@ -277,10 +280,52 @@ mod simd {
         }
     }
 
+    /// `Packet::test_lanes` in AVX2 intrinsics, eight rays a vector: the same operations in
+    /// the same order (`_mm256_min_ps(a, b)` is `if a < b { a } else { b }`, as `min` is, and
+    /// the comparison is the ordered ≤), so the same bits and entries.
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx2")]
     fn test_avx2(p: &Packet, n: &Node, mask: u64) -> ([u64; 4], [f32; 4]) {
-        p.test_lanes(n, mask)
+        use super::{CHUNK, CHUNKS, EMPTY, SLACK, min};
+        use std::arch::x86_64::*;
+        // SAFETY (loads): every pointer is to an array of exactly CHUNK = 8 f32.
+        let load = |v: &[f32; CHUNK]| unsafe { _mm256_loadu_ps(v.as_ptr()) };
+        let (below, above) = (_mm256_set1_ps(1.0 - SLACK), _mm256_set1_ps(1.0 + SLACK));
+        let inf = _mm256_set1_ps(f32::INFINITY);
+        let mut lanes = [0u64; 4];
+        let mut entry = [f32::INFINITY; 4];
+        for i in 0..4 {
+            if n.child[i] == EMPTY {
+                continue;
+            }
+            let lo = [0, 1, 2].map(|a| _mm256_set1_ps(n.b[a][i]));
+            let hi = [0, 1, 2].map(|a| _mm256_set1_ps(n.b[a + 3][i]));
+            let mut least = inf;
+            for c in 0..CHUNKS {
+                if (mask >> (c * CHUNK)) as u8 == 0 {
+                    continue;
+                }
+                let mut t0 = _mm256_setzero_ps();
+                let mut t1 = load(&p.t_far[c]);
+                for a in 0..3 {
+                    let inv = load(&p.inv[a][c]);
+                    let x = _mm256_mul_ps(_mm256_sub_ps(lo[a], load(&p.o_up[a][c])), inv);
+                    let y = _mm256_mul_ps(_mm256_sub_ps(hi[a], load(&p.o_down[a][c])), inv);
+                    // max(t0, min(x, y)) and min(t1, max(x, y)), operands in `min`'s order.
+                    t0 = _mm256_max_ps(t0, _mm256_min_ps(x, y));
+                    t1 = _mm256_min_ps(t1, _mm256_max_ps(x, y));
+                }
+                let e = _mm256_mul_ps(t0, below);
+                let h = _mm256_cmp_ps::<_CMP_LE_OQ>(e, _mm256_mul_ps(t1, above));
+                lanes[i] |= (_mm256_movemask_ps(h) as u32 as u64) << (c * CHUNK);
+                least = _mm256_min_ps(least, _mm256_blendv_ps(inf, e, h));
+            }
+            let mut v = [0.0f32; CHUNK];
+            // SAFETY: `v` holds 8 f32.
+            unsafe { _mm256_storeu_ps(v.as_mut_ptr(), least) };
+            entry[i] = v.iter().fold(f32::INFINITY, |m, &x| min(m, x));
+        }
+        (lanes, entry)
     }
 
     /// `Packet::test_lanes` compiled for AVX2; only called where `has_avx2()` said so.
@@ -353,6 +398,26 @@ impl Packet {
             return simd::packet_test_avx2(self, n, mask);
         }
         self.test_lanes(n, mask)
+    }
+
+    /// `test` for the fast rays of `mask`, and the f64 test one by one for the others.
+    #[inline(always)]
+    fn test_all(&self, n: &Node, mask: u64, rays: &[Ray]) -> ([u64; 4], [f32; 4]) {
+        let (mut lanes, mut entry) = self.test(n, mask & !self.slow);
+        let mut m = mask & self.slow;
+        while m != 0 {
+            let k = m.trailing_zeros() as usize;
+            m &= m - 1;
+            let far = self.t_far[k / CHUNK][k % CHUNK];
+            let (hits, t0) = WideRay::new(&rays[k]).test_f64(n, far as f64);
+            for i in 0..4 {
+                if (hits >> i) & 1 != 0 {
+                    lanes[i] |= 1 << k;
+                    entry[i] = min(entry[i], t0[i]);
+                }
+            }
+        }
+        (lanes, entry)
     }
 
     #[inline(always)]
@@ -541,12 +606,23 @@ impl WideBvh {
         if self.nodes.is_empty() {
             return t_max;
         }
-        let r = WideRay::new(ray);
+        // The root is interior (a one-leaf tree is handled above).
+        self.closest_below(&WideRay::new(ray), (0, 0), t_max, &mut hit)
+    }
+
+    /// `closest` in the subtree of child reference `start` (an interior node or a leaf).
+    #[inline(always)]
+    fn closest_below(
+        &self,
+        r: &WideRay,
+        start: (u32, u32),
+        mut t_max: f64,
+        hit: &mut impl FnMut(u32, f64) -> Option<f64>,
+    ) -> f64 {
         // t_max rounded up to f32, for the box tests; kept in step with t_max.
         let mut t_far = round_f32(t_max, true);
         let mut stack = Stack::new((0u32, 0u32, 0f32));
-        // The root is interior (a one-leaf tree is handled above).
-        let mut next = (0u32, 0u32);
+        let mut next = start;
         loop {
             let (child, count) = next;
             if child & LEAF != 0 {
@@ -611,6 +687,7 @@ impl WideBvh {
             return;
         }
         let mut p = Packet::new(&rays[..n], t_max);
+        let rays = &rays[..n];
         let all = if n == PACKET {
             u64::MAX
         } else {
@@ -635,20 +712,7 @@ impl WideBvh {
                 }
             } else {
                 let node = &self.nodes[child as usize];
-                let (mut lanes, mut entry) = p.test(node, mask & !p.slow);
-                let mut m = mask & p.slow;
-                while m != 0 {
-                    let k = m.trailing_zeros() as usize;
-                    m &= m - 1;
-                    let far = p.t_far[k / CHUNK][k % CHUNK];
-                    let (hits, t0) = WideRay::new(&rays[k]).test_f64(node, far as f64);
-                    for i in 0..4 {
-                        if (hits >> i) & 1 != 0 {
-                            lanes[i] |= 1 << k;
-                            entry[i] = min(entry[i], t0[i]);
-                        }
-                    }
-                }
+                let (lanes, entry) = p.test_all(node, mask, rays);
                 let hit_lanes = (0..4).fold(0u32, |acc, i| acc | ((lanes[i] != 0) as u32) << i);
                 if hit_lanes != 0 {
                     let (order, k) = nearest_first(hit_lanes, entry);
@@ -883,6 +947,70 @@ mod tests {
             slots[i as usize].intersect(&r, tm).map(|h| h.t)
         });
         assert!(t < f64::INFINITY);
+    }
+
+    #[test]
+    fn packets_find_what_single_rays_find_at_every_scale() {
+        for (n, scale, offset) in [
+            (1, 1.0, 0.0),
+            (3, 1.0, 0.0),
+            (20_000, 1.0, 0.0),
+            (5000, 1e-4, 1e6),
+        ] {
+            let s = spheres(n, scale, offset);
+            let (bvh, slots) = build(&s);
+            let mut rng = Rng::for_pixel(4, 5, 6);
+            // A camera-like fan of rays, and a packet of unrelated ones.
+            let eye = DVec3::new(0.0, 0.0, -30.0) * scale + DVec3::splat(offset);
+            let mut rays: Vec<Ray> = (0..64)
+                .map(|k| {
+                    let d = DVec3::new((k % 8) as f64 - 3.5, (k / 8) as f64 - 3.5, 40.0);
+                    Ray::new(eye, d.normalize())
+                })
+                .collect();
+            rays.extend((0..64).map(|_| {
+                let o = (DVec3::new(rng.next_f64(), rng.next_f64(), rng.next_f64()) * 30.0 - 15.0)
+                    * scale
+                    + DVec3::splat(offset);
+                let d =
+                    (DVec3::new(rng.next_f64(), rng.next_f64(), rng.next_f64()) - 0.5).normalize();
+                Ray::new(o, d)
+            }));
+            for packet in rays.chunks(PACKET) {
+                let mut t = vec![f64::INFINITY; packet.len()];
+                bvh.closest_packet(packet, &mut t, |k, i, tm| {
+                    slots[i as usize].intersect(&packet[k], tm).map(|h| h.t)
+                });
+                for (r, &tp) in packet.iter().zip(&t) {
+                    let single = bvh.closest(r, f64::INFINITY, |i, tm| {
+                        slots[i as usize].intersect(r, tm).map(|h| h.t)
+                    });
+                    assert_eq!(tp, single, "{n} spheres at scale {scale}");
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn the_avx2_and_the_portable_packet_tests_agree() {
+        let s = spheres(2000, 1.0, 0.0);
+        let (bvh, _) = build(&s);
+        let mut rng = Rng::for_pixel(1, 1, 1);
+        let rays: Vec<Ray> = (0..PACKET)
+            .map(|_| {
+                let o = DVec3::new(rng.next_f64(), rng.next_f64(), rng.next_f64()) * 30.0 - 15.0;
+                Ray::new(o, (DVec3::ZERO - o).normalize())
+            })
+            .collect();
+        let p = Packet::new(&rays, &[f64::INFINITY; PACKET]);
+        for node in &bvh.nodes {
+            let portable = p.test_lanes(node, u64::MAX);
+            assert_eq!(portable, p.test(node, u64::MAX));
+            #[cfg(target_arch = "x86_64")]
+            if simd::has_avx2() {
+                assert_eq!(portable, simd::packet_test_avx2(&p, node, u64::MAX));
+            }
+        }
     }
 
     #[test]
