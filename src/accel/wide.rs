@@ -74,6 +74,8 @@ pub struct WideBvh {
     /// The whole tree is one leaf (no node): its slot count.
     root_leaf: Option<u32>,
     bounds: Aabb,
+    /// The packet test's AVX2 kernel runs here: decided once, when the tree is built.
+    avx2: bool,
 }
 
 impl Default for WideBvh {
@@ -82,6 +84,7 @@ impl Default for WideBvh {
             nodes: Vec::new(),
             root_leaf: None,
             bounds: Aabb::EMPTY,
+            avx2: false,
         }
     }
 }
@@ -263,7 +266,8 @@ fn nearest_first(mask: u32, t0: [f32; 4]) -> ([usize; 4], usize) {
     (order, k)
 }
 
-/// The one place that needs `unsafe`: calling the AVX2 compilation of `Packet::test_lanes`.
+/// The one place that needs `unsafe`: the AVX2 kernel of `Packet::test` (its vector loads and
+/// stores, and calling it once the processor said it has AVX2).
 #[allow(unsafe_code)]
 mod simd {
     use super::{Node, Packet};
@@ -328,12 +332,13 @@ mod simd {
         (lanes, entry)
     }
 
-    /// `Packet::test_lanes` compiled for AVX2; only called where `has_avx2()` said so.
+    /// `test_avx2`, for trees whose `avx2` flag `has_avx2()` set when they were built.
     #[cfg(target_arch = "x86_64")]
     #[inline(always)]
     pub(super) fn packet_test_avx2(p: &Packet, n: &Node, mask: u64) -> ([u64; 4], [f32; 4]) {
         debug_assert!(has_avx2());
-        // SAFETY: `Packet::avx2` is set from `has_avx2()`, the processor's own answer.
+        // SAFETY: `Packet::avx2` comes from `WideBvh::avx2`, set from `has_avx2()` (the
+        // processor's own answer) by the process that built the tree and traces it.
         unsafe { test_avx2(p, n, mask) }
     }
 }
@@ -363,7 +368,7 @@ struct Packet {
 }
 
 impl Packet {
-    fn new(rays: &[Ray], t_max: &[f64]) -> Self {
+    fn new(rays: &[Ray], t_max: &[f64], avx2: bool) -> Self {
         let mut p = Packet {
             o_up: [[[0.0; CHUNK]; CHUNKS]; 3],
             o_down: [[[0.0; CHUNK]; CHUNKS]; 3],
@@ -371,7 +376,7 @@ impl Packet {
             inv: [[[1.0; CHUNK]; CHUNKS]; 3],
             t_far: [[f32::NEG_INFINITY; CHUNK]; CHUNKS],
             slow: 0,
-            avx2: simd::has_avx2(),
+            avx2,
         };
         for (k, r) in rays.iter().enumerate().take(PACKET) {
             let (c, j) = (k / CHUNK, k % CHUNK);
@@ -511,6 +516,7 @@ impl WideBvh {
             nodes: Vec::with_capacity(bounds.len() / 6 + 1),
             root_leaf: None,
             bounds: tree.bounds(),
+            avx2: simd::has_avx2(),
         };
         match tree {
             Build::Leaf { items, .. } => {
@@ -686,7 +692,7 @@ impl WideBvh {
             }
             return;
         }
-        let mut p = Packet::new(&rays[..n], t_max);
+        let mut p = Packet::new(&rays[..n], t_max, self.avx2);
         let rays = &rays[..n];
         let all = if n == PACKET {
             u64::MAX
@@ -1002,7 +1008,7 @@ mod tests {
                 Ray::new(o, (DVec3::ZERO - o).normalize())
             })
             .collect();
-        let p = Packet::new(&rays, &[f64::INFINITY; PACKET]);
+        let p = Packet::new(&rays, &[f64::INFINITY; PACKET], simd::has_avx2());
         for node in &bvh.nodes {
             let portable = p.test_lanes(node, u64::MAX);
             assert_eq!(portable, p.test(node, u64::MAX));

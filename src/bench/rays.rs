@@ -158,46 +158,39 @@ pub fn export(which: BenchMesh, dir: &Path) -> std::io::Result<()> {
     Ok(())
 }
 
-/// Rays per second of `f` over `rays` on the rayon pool, best of `repeat`, and how many hit.
-fn rate(rays: &[Ray], repeat: u32, f: impl Fn(&Ray) -> bool + Sync) -> (f64, usize) {
+/// Rays per second over `rays` on the rayon pool, best of `repeat`, and how many hit:
+/// `hits(chunk)` traces a chunk of rays and counts its hits.
+fn rate_chunks(rays: &[Ray], repeat: u32, hits: impl Fn(&[Ray]) -> usize + Sync) -> (f64, usize) {
     let mut best = f64::INFINITY;
-    let mut hits = 0;
+    let mut n = 0;
     for _ in 0..repeat.max(1) {
         let t = Instant::now();
-        hits = rays
-            .par_chunks(4096)
-            .map(|c| c.iter().filter(|r| f(r)).count())
-            .sum();
+        n = rays.par_chunks(4096).map(&hits).sum();
         best = best.min(t.elapsed().as_secs_f64());
     }
-    (rays.len() as f64 / best, hits)
+    (rays.len() as f64 / best, n)
 }
 
-/// `rate` for a tracer of packets: `f(rays, hits)` over consecutive runs of `PACKET` rays.
+/// `rate_chunks` for a test of one ray.
+fn rate(rays: &[Ray], repeat: u32, f: impl Fn(&Ray) -> bool + Sync) -> (f64, usize) {
+    rate_chunks(rays, repeat, |c| c.iter().filter(|r| f(r)).count())
+}
+
+/// `rate_chunks` for a tracer of packets: `f(rays, hits)` over consecutive runs of `PACKET` rays.
 fn rate_packets(
     rays: &[Ray],
     repeat: u32,
     f: impl Fn(&[Ray], &mut [Option<Hit>]) + Sync,
 ) -> (f64, usize) {
-    let mut best = f64::INFINITY;
-    let mut hits = 0;
-    for _ in 0..repeat.max(1) {
-        let t = Instant::now();
-        hits = rays
-            .par_chunks(4096)
-            .map(|c| {
-                let mut out = [None; PACKET];
-                c.chunks(PACKET)
-                    .map(|p| {
-                        f(p, &mut out);
-                        out[..p.len()].iter().filter(|h| h.is_some()).count()
-                    })
-                    .sum::<usize>()
+    rate_chunks(rays, repeat, |c| {
+        let mut out = [None; PACKET];
+        c.chunks(PACKET)
+            .map(|p| {
+                f(p, &mut out);
+                out[..p.len()].iter().filter(|h| h.is_some()).count()
             })
-            .sum();
-        best = best.min(t.elapsed().as_secs_f64());
-    }
-    (rays.len() as f64 / best, hits)
+            .sum()
+    })
 }
 
 /// Trace the ray sets through the mesh: closest hit for every set, any hit for the random one.

@@ -302,6 +302,32 @@ fn mesh_section(opts: &BenchOptions, out: &mut String) {
         hits,
         side * side
     );
+    // The same rays 8×8 pixels a packet, as the renderer traces camera rays.
+    let (pkt_s, pkt_hits) = best_of(opts.repeat, || {
+        (0..side / 8)
+            .into_par_iter()
+            .map(|by| {
+                let mut rays = [cam.ray(0.5, 0.5); crate::accel::PACKET];
+                let mut found = [None; crate::accel::PACKET];
+                (0..side / 8)
+                    .map(|bx| {
+                        for (k, r) in rays.iter_mut().enumerate() {
+                            let (x, y) = (bx * 8 + k as u32 % 8, by * 8 + k as u32 / 8);
+                            *r = cam.ray(x as f64 + 0.5, y as f64 + 0.5);
+                        }
+                        g.closest_packet(&rays, &mut found);
+                        found.iter().filter(|h| h.is_some()).count()
+                    })
+                    .sum::<usize>()
+            })
+            .sum::<usize>()
+    });
+    let _ = writeln!(
+        out,
+        "| closest hit, the same rays in packets of 8×8 | {:.2} M rays/s ({} hit) |",
+        coherent / pkt_s / 1e6,
+        pkt_hits
+    );
     let rays = random_rays(if opts.quick { 100_000 } else { 1_000_000 });
     let (inc_s, _) = best_of(opts.repeat, || {
         rays.par_iter()
