@@ -393,9 +393,10 @@ impl Packet {
         p
     }
 
-    /// Which rays of `mask` (the fast ones) enter each of the node's four boxes before their
-    /// `t_far`, and the least entry over them per box: with AVX2 where the processor has it
-    /// (the same IEEE operations, eight lanes wide, so the same bits), else SSE2.
+    /// Per box, which rays of the chunks that hold rays of `mask` (fast ones) enter it before
+    /// their `t_far`, and the least entry over those: a lower bound of the entries of `mask`'s
+    /// rays. With AVX2 where the processor has it (the same IEEE operations, eight lanes wide,
+    /// so the same bits), else SSE2.
     #[inline(always)]
     fn test(&self, n: &Node, mask: u64) -> ([u64; 4], [f32; 4]) {
         #[cfg(target_arch = "x86_64")]
@@ -405,10 +406,15 @@ impl Packet {
         self.test_lanes(n, mask)
     }
 
-    /// `test` for the fast rays of `mask`, and the f64 test one by one for the others.
+    /// The rays of `mask` that enter each box (`test` for the fast ones, the f64 test one by
+    /// one for the others), and a lower bound of their entries.
     #[inline(always)]
     fn test_all(&self, n: &Node, mask: u64, rays: &[Ray]) -> ([u64; 4], [f32; 4]) {
         let (mut lanes, mut entry) = self.test(n, mask & !self.slow);
+        // The chunks' other rays are not this node's (or are tested below).
+        for l in &mut lanes {
+            *l &= mask & !self.slow;
+        }
         let mut m = mask & self.slow;
         while m != 0 {
             let k = m.trailing_zeros() as usize;

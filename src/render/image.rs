@@ -1,6 +1,7 @@
 //! The parallel render loop: tiles over rayon, a progress callback, a cancellation flag
-//! (checked per tile, per pixel, and by the tracer per sample), and the per-pixel sample loop
-//! shared with the ray-tree endpoint.
+//! (checked per tile, per pixel or band of pixels, and by the tracer per sample), the
+//! per-pixel sample loop shared with the ray-tree endpoint, and the band loop that traces
+//! camera rays in packets.
 
 use super::adaptive::{self, Base, BaseGrid};
 use super::record::{NoRecord, Node, RayTree, Recorder};
@@ -70,7 +71,8 @@ pub enum Stopped {
     BudgetExceeded { limit: u64 },
 }
 
-/// Rays cast so far against the render's budget (`Settings::max_rays`), charged per pixel.
+/// Rays cast so far against the render's budget (`Settings::max_rays`), charged per pixel
+/// (per band of a tile, 4 rows, when camera rays go in packets).
 struct Budget {
     limit: u64,
     used: AtomicU64,

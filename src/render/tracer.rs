@@ -132,6 +132,9 @@ impl<'w> Tracer<'w> {
     /// same recorder calls and stats, the samples taken in order.
     pub fn primaries<R: Recorder>(&mut self, pos: &[[f64; 2]], out: &mut [Rgb], rec: &mut R) {
         let n = pos.len().min(out.len()).min(PACKET);
+        if n == 0 {
+            return;
+        }
         if self.cancelled() {
             out[..n].fill(Rgb::BLACK);
             return;
