@@ -2,6 +2,7 @@
 
 use crate::math::Rgb;
 use std::io::Cursor;
+use std::sync::OnceLock;
 
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub enum BitDepth {
@@ -30,14 +31,46 @@ pub fn srgb_decode(v: f64) -> f64 {
     }
 }
 
-/// Each channel clamped to [0, 1], encoded, rounded to the nearest 8-bit value.
+/// The 8-bit code of a linear value in [0, 1] by the formula: round(255·encode(v)).
+#[inline]
+fn srgb8_by_formula(v: f64) -> u8 {
+    (srgb_encode(v) * 255.0).round() as u8
+}
+
+/// Where the 8-bit code steps up: `steps[k]` is the least double in [0, 1] whose code is
+/// above k. Found once by bisection over the doubles' bits (non-negative doubles order as
+/// their bit patterns do), with the formula itself.
+fn srgb8_steps() -> &'static [f64; 255] {
+    static STEPS: OnceLock<[f64; 255]> = OnceLock::new();
+    STEPS.get_or_init(|| {
+        std::array::from_fn(|k| {
+            let (mut lo, mut hi) = (0u64, 1.0f64.to_bits());
+            // Invariant: code(lo) ≤ k < code(hi).
+            while hi - lo > 1 {
+                let mid = lo + (hi - lo) / 2;
+                if srgb8_by_formula(f64::from_bits(mid)) as usize > k {
+                    hi = mid;
+                } else {
+                    lo = mid;
+                }
+            }
+            f64::from_bits(hi)
+        })
+    })
+}
+
+/// Each channel clamped to [0, 1], encoded, rounded to the nearest 8-bit value: the number of
+/// code steps at or below the value, eight comparisons instead of a `powf` per channel (a
+/// tenth of a small scene's whole command). The same bytes as the formula wherever the
+/// formula is monotone (a test checks it densely and at every step).
 pub fn to_srgb8(pixels: &[Rgb]) -> Vec<u8> {
+    let steps = srgb8_steps();
     pixels
         .iter()
         .flat_map(|c| {
             c.clamp01()
                 .0
-                .map(|v| (srgb_encode(v) * 255.0).round() as u8)
+                .map(|v| steps.partition_point(|&t| t <= v) as u8)
         })
         .collect()
 }
@@ -103,6 +136,30 @@ pub fn encode_classes_png(classes: &[u8], width: u32, height: u32) -> Result<Vec
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn eight_bit_codes_by_steps_are_the_formula_s() {
+        let code = |v: f64| to_srgb8(&[Rgb::splat(v)])[0];
+        // Every step, and the doubles right around it.
+        for &t in srgb8_steps() {
+            let mut v = t.next_down().next_down();
+            for _ in 0..5 {
+                assert_eq!(code(v), srgb8_by_formula(v.clamp(0.0, 1.0)), "at {v:e}");
+                v = v.next_up();
+            }
+        }
+        // A dense sweep of [0, 1], and the ends.
+        for i in 0..=200_000 {
+            let v = i as f64 / 200_000.0;
+            assert_eq!(code(v), srgb8_by_formula(v), "at {v}");
+        }
+        assert_eq!(
+            (code(0.0), code(1.0), code(-1.0), code(2.0)),
+            (0, 255, 0, 255)
+        );
+        assert_eq!(code(f64::NAN), srgb8_by_formula(f64::NAN));
+        assert!(srgb8_steps().windows(2).all(|w| w[0] < w[1]));
+    }
 
     #[test]
     fn srgb_round_trips_and_hits_known_values() {
