@@ -146,15 +146,38 @@ struct WideRay {
 /// `v` rounded to f32 towards +∞ (`up`) or −∞.
 #[inline(always)]
 fn round_f32(v: f64, up: bool) -> f32 {
+    let (down, upper) = round_f32_both(v);
+    if up { upper } else { down }
+}
+
+/// `v` rounded to f32 towards −∞ and towards +∞: the nearest f32, and where it lies on the
+/// wrong side of `v`, its neighbour. Per ray, for its origin's two roundings per axis: one
+/// conversion and at most one step.
+#[inline(always)]
+fn round_f32_both(v: f64) -> (f32, f32) {
     let f = v as f32;
-    let (f64v, step_up, step_down) = (f as f64, f.next_up(), f.next_down());
-    if up {
-        if f64v < v { step_up } else { f }
-    } else if f64v > v {
-        step_down
+    let back = f as f64;
+    if back < v {
+        (f, step_f32(f, true))
+    } else if back > v {
+        (step_f32(f, false), f)
     } else {
-        f
+        (f, f)
     }
+}
+
+/// `f32::next_up` (`up`) or `next_down` of `f`, without the tests for NaN and for stepping
+/// beyond an infinity (`round_f32_both` steps towards a non-NaN f64 only, so never +∞ up or
+/// −∞ down): one more or one less on the magnitude's bits, from ±0 the least subnormal of
+/// the direction's sign (±MAX steps out to ±∞ and ±∞ in to ±MAX, as the bits do).
+#[inline(always)]
+fn step_f32(f: f32, up: bool) -> f32 {
+    if f == 0.0 {
+        let tiny = f32::from_bits(1);
+        return if up { tiny } else { -tiny };
+    }
+    let b = f.to_bits();
+    f32::from_bits(if (f > 0.0) == up { b + 1 } else { b - 1 })
 }
 
 #[inline(always)]
@@ -185,8 +208,8 @@ impl WideRay {
             let forward = !inv64[a].is_sign_negative();
             // Going forward, a larger origin gives a smaller entry (b_lo − o) and a smaller
             // origin a larger exit (b_hi − o); backward, the other way round.
-            w.o_near[a] = round_f32(o[a], forward);
-            w.o_far[a] = round_f32(o[a], !forward);
+            let (down, up) = round_f32_both(o[a]);
+            (w.o_near[a], w.o_far[a]) = if forward { (up, down) } else { (down, up) };
             w.inv[a] = inv64[a] as f32;
             w.neg[a] = !forward;
             w.fast &= o[a].abs() <= f32::MAX as f64 && w.inv[a].is_finite();
@@ -383,8 +406,7 @@ impl Packet {
             let w = WideRay::new(r);
             for a in 0..3 {
                 let o = r.origin[a];
-                p.o_up[a][c][j] = round_f32(o, true);
-                p.o_down[a][c][j] = round_f32(o, false);
+                (p.o_down[a][c][j], p.o_up[a][c][j]) = round_f32_both(o);
                 p.inv[a][c][j] = w.inv[a];
             }
             p.t_far[c][j] = round_f32(t_max[k], true);
@@ -1022,6 +1044,57 @@ mod tests {
             if simd::has_avx2() {
                 assert_eq!(portable, simd::packet_test_avx2(&p, node, u64::MAX));
             }
+        }
+    }
+
+    #[test]
+    fn f32_steps_and_roundings_are_the_standard_ones() {
+        let mut rng = Rng::for_pixel(5, 6, 7);
+        let specials = [
+            0.0f32,
+            -0.0,
+            f32::MAX,
+            -f32::MAX,
+            f32::INFINITY,
+            f32::NEG_INFINITY,
+        ]
+        .into_iter()
+        .chain([
+            f32::MIN_POSITIVE,
+            f32::from_bits(1),
+            -f32::from_bits(1),
+            1.0,
+            -1.0,
+        ]);
+        let random = (0..200_000).map(|_| f32::from_bits(rng.next_u64() as u32));
+        for f in specials.chain(random).filter(|f| !f.is_nan()) {
+            if f != f32::INFINITY {
+                assert_eq!(
+                    step_f32(f, true).to_bits(),
+                    f.next_up().to_bits(),
+                    "{f:e} up"
+                );
+            }
+            if f != f32::NEG_INFINITY {
+                assert_eq!(
+                    step_f32(f, false).to_bits(),
+                    f.next_down().to_bits(),
+                    "{f:e}"
+                );
+            }
+        }
+        for _ in 0..200_000 {
+            // Any double half the time, else one of ordinary size.
+            let bits = f64::from_bits(rng.next_u64());
+            let ordinary = (rng.next_f64() - 0.5) * 10f64.powi(rng.below(40) as i32 - 20);
+            let v = if rng.below(2) == 0 { bits } else { ordinary };
+            if !v.is_finite() {
+                continue;
+            }
+            let (down, up) = round_f32_both(v);
+            // The largest f32 at or below v and the least at or above it.
+            assert!((down as f64) <= v && (down.next_up() as f64) > v, "{v:e}");
+            assert!((up as f64) >= v && (up.next_down() as f64) < v, "{v:e}");
         }
     }
 
