@@ -180,6 +180,14 @@ fn step_f32(f: f32, up: bool) -> f32 {
     f32::from_bits(if (f > 0.0) == up { b + 1 } else { b - 1 })
 }
 
+/// One axis of a ray for the f32 test: its inverse direction in f32, and whether the f32 test
+/// applies on it (the origin fits in f32 and the inverse is finite, so no 0·∞ can arise).
+#[inline(always)]
+fn f32_inverse(origin: f64, inv: f64) -> (f32, bool) {
+    let i = inv as f32;
+    (i, origin.abs() <= f32::MAX as f64 && i.is_finite())
+}
+
 #[inline(always)]
 fn max(a: f32, b: f32) -> f32 {
     if a > b { a } else { b }
@@ -210,9 +218,10 @@ impl WideRay {
             // origin a larger exit (b_hi − o); backward, the other way round.
             let (down, up) = round_f32_both(o[a]);
             (w.o_near[a], w.o_far[a]) = if forward { (up, down) } else { (down, up) };
-            w.inv[a] = inv64[a] as f32;
+            let (inv, fast) = f32_inverse(o[a], inv64[a]);
+            w.inv[a] = inv;
             w.neg[a] = !forward;
-            w.fast &= o[a].abs() <= f32::MAX as f64 && w.inv[a].is_finite();
+            w.fast &= fast;
         }
         w
     }
@@ -403,14 +412,16 @@ impl Packet {
         };
         for (k, r) in rays.iter().enumerate().take(PACKET) {
             let (c, j) = (k / CHUNK, k % CHUNK);
-            let w = WideRay::new(r);
+            let mut fast = true;
             for a in 0..3 {
                 let o = r.origin[a];
                 (p.o_down[a][c][j], p.o_up[a][c][j]) = round_f32_both(o);
-                p.inv[a][c][j] = w.inv[a];
+                let (inv, f) = f32_inverse(o, r.inv_dir[a]);
+                p.inv[a][c][j] = inv;
+                fast &= f;
             }
             p.t_far[c][j] = round_f32(t_max[k], true);
-            p.slow |= (!w.fast as u64) << k;
+            p.slow |= (!fast as u64) << k;
         }
         p
     }
