@@ -17,6 +17,7 @@ use crate::render::world::{
 };
 use glam::DAffine3;
 use std::collections::{HashMap, HashSet};
+use std::fmt::Display;
 
 /// Cameras with `up` within this angle (radians, as its sine) of the view direction are
 /// refused: the image's right vector would be mostly rounding.
@@ -32,8 +33,8 @@ pub fn compile(desc: &SceneDesc, limits: &Limits) -> R<World> {
         .values()
         .any(|m| matches!(m.ior, IorDesc::Spectral(_)));
     let settings = settings(&desc.render, limits, spectral)?;
-    let background = radiance("background", desc.background)?;
-    let ambient = radiance("ambient", desc.ambient)?;
+    let background = radiance(&"background", desc.background)?;
+    let ambient = radiance(&"ambient", desc.ambient)?;
     if desc.lights.len() > limits.max_lights {
         return Err(SceneError::limit(
             "lights",
@@ -102,7 +103,7 @@ pub fn compile(desc: &SceneDesc, limits: &Limits) -> R<World> {
     let mut proto_of: Vec<Option<u32>> = vec![None; n];
     let mut proto_box: Vec<Aabb> = Vec::new();
     for (i, o) in desc.objects.iter().enumerate() {
-        let path = format!("objects[{i}]");
+        let path = Index(&"objects", i);
         let Some(&mat) = by_name.get(o.material()) else {
             let known: Vec<&str> = by_name.keys().copied().collect();
             return Err(bad(
@@ -131,7 +132,7 @@ pub fn compile(desc: &SceneDesc, limits: &Limits) -> R<World> {
             encloses: closed,
         };
         let m = match o.transform() {
-            Some(t) => transform(&format!("{path}.transform"), t)?,
+            Some(t) => transform(&Field(&path, "transform"), t)?,
             None => DAffine3::IDENTITY,
         };
         own.push(m);
@@ -263,12 +264,12 @@ fn material_path(name: &str) -> String {
 }
 
 fn camera(c: &CameraDesc, limits: &Limits) -> R<Camera> {
-    let eye = vec3("camera.eye", c.eye)?;
-    let look_at = vec3("camera.look_at", c.look_at)?;
-    let up = direction("camera.up", c.up)?;
+    let eye = vec3(&"camera.eye", c.eye)?;
+    let look_at = vec3(&"camera.look_at", c.look_at)?;
+    let up = direction(&"camera.up", c.up)?;
     if !(c.fov_y.is_finite() && c.fov_y > 0.0 && c.fov_y < 180.0) {
         return Err(bad(
-            "camera.fov_y",
+            &"camera.fov_y",
             format!(
                 "must be a number in (0, 180) degrees (got {})",
                 short(c.fov_y)
@@ -279,13 +280,13 @@ fn camera(c: &CameraDesc, limits: &Limits) -> R<Camera> {
     let len = f.length();
     if !(len > 0.0 && len.is_finite()) {
         return Err(bad(
-            "camera.look_at",
+            &"camera.look_at",
             "must differ from camera.eye (the view direction is zero)",
         ));
     }
     if (f / len).cross(up).length() < CAMERA_PARALLEL_SINE {
         return Err(bad(
-            "camera.up",
+            &"camera.up",
             "must not be parallel to the view direction (look_at - eye)",
         ));
     }
@@ -323,9 +324,9 @@ fn settings(r: &RenderDesc, limits: &Limits, spectral: bool) -> R<Settings> {
             format!("must be <= {} (got {})", limits.max_depth, r.max_depth),
         ));
     }
-    non_negative("render.min_weight", r.min_weight)?;
+    non_negative(&"render.min_weight", r.min_weight)?;
     if r.samples == 0 {
-        return Err(bad("render.samples", "must be an integer >= 1 (got 0)"));
+        return Err(bad(&"render.samples", "must be an integer >= 1 (got 0)"));
     }
     if r.samples > limits.max_samples {
         return Err(SceneError::limit(
@@ -334,10 +335,10 @@ fn settings(r: &RenderDesc, limits: &Limits, spectral: bool) -> R<Settings> {
         ));
     }
     let adaptive = if let Some(a) = &r.adaptive {
-        positive("render.adaptive.threshold", a.threshold)?;
+        positive(&"render.adaptive.threshold", a.threshold)?;
         if a.max_samples == 0 {
             return Err(bad(
-                "render.adaptive.max_samples",
+                &"render.adaptive.max_samples",
                 "must be an integer >= 1 (got 0)",
             ));
         }
@@ -356,7 +357,10 @@ fn settings(r: &RenderDesc, limits: &Limits, spectral: bool) -> R<Settings> {
         None
     };
     if r.wavelengths == 0 {
-        return Err(bad("render.wavelengths", "must be an integer >= 1 (got 0)"));
+        return Err(bad(
+            &"render.wavelengths",
+            "must be an integer >= 1 (got 0)",
+        ));
     }
     let default = r.wavelengths == RenderDesc::default().wavelengths;
     if (spectral || !default) && r.wavelengths > limits.max_wavelengths {
@@ -380,7 +384,7 @@ fn settings(r: &RenderDesc, limits: &Limits, spectral: bool) -> R<Settings> {
         ));
     }
     if r.max_rays == Some(0) {
-        return Err(bad("render.max_rays", "must be an integer >= 1 (got 0)"));
+        return Err(bad(&"render.max_rays", "must be an integer >= 1 (got 0)"));
     }
     Ok(Settings {
         max_depth: r.max_depth,
@@ -393,7 +397,7 @@ fn settings(r: &RenderDesc, limits: &Limits, spectral: bool) -> R<Settings> {
     })
 }
 
-fn light(path: &str, l: &LightDesc) -> R<Light> {
+fn light(path: &dyn Display, l: &LightDesc) -> R<Light> {
     Ok(match l {
         LightDesc::Point(p) => Light {
             kind: LightKind::Point {
@@ -427,7 +431,7 @@ fn light(path: &str, l: &LightDesc) -> R<Light> {
     })
 }
 
-fn material(path: &str, m: &MaterialDesc) -> R<Material> {
+fn material(path: &dyn Display, m: &MaterialDesc) -> R<Material> {
     let p = |f: &str| format!("{path}.{f}");
     let ior = match m.ior {
         IorDesc::Single(v) => Ior::Single(ior(&p("ior"), v)?),
@@ -467,7 +471,7 @@ fn material(path: &str, m: &MaterialDesc) -> R<Material> {
 
 /// A dispersion formula whose index is real, finite and positive over the whole visible
 /// range, with each step of the argument below.
-fn dispersion(path: &str, s: SpectralIorDesc) -> R<Dispersion> {
+fn dispersion(path: &dyn Display, s: SpectralIorDesc) -> R<Dispersion> {
     use crate::material::spectrum::{LAMBDA_MAX, LAMBDA_MIN};
     let (lo, hi) = (LAMBDA_MIN * 1e-3, LAMBDA_MAX * 1e-3);
     let d = match s {

@@ -164,8 +164,8 @@ impl LightDesc {
         rest: super::strict::Json,
     ) -> Option<Result<Self, serde_path_to_error::Error<serde_json::Error>>> {
         Some(match tag {
-            "point" => super::strict::typed(rest).map(LightDesc::Point),
-            "directional" => super::strict::typed(rest).map(LightDesc::Directional),
+            "point" => super::strict::typed(&rest).map(LightDesc::Point),
+            "directional" => super::strict::typed(&rest).map(LightDesc::Directional),
             _ => return None,
         })
     }
@@ -436,7 +436,7 @@ macro_rules! object_structs {
             /// any error inside it.
             pub(crate) fn from_tagged(tag: &str, rest: super::strict::Json) -> Option<Result<Self, serde_path_to_error::Error<serde_json::Error>>> {
                 Some(match tag {
-                    $( $tag => super::strict::typed(rest).map(ObjectDesc::$variant), )*
+                    $( $tag => super::strict::typed(&rest).map(ObjectDesc::$variant), )*
                     _ => return None,
                 })
             }

@@ -9,16 +9,17 @@ use crate::geometry::{AxisBox, Cone, Plane, Polygon, Polyhedron, Quadric, Sphere
 use crate::math::{Aabb, DVec3, Placement, gamma};
 use crate::render::world::{Geometry, MAX_PRIMS_PER_KIND, SmoothMesh, Tri};
 use std::collections::HashMap;
+use std::fmt::Display;
 
 /// Relative tolerance of the planarity and degeneracy rules: input is refused when its
 /// defect is above this fraction of its own size (well above f64 rounding, well below any
 /// deviation a person would mean).
 const SHAPE_TOLERANCE: f64 = 1e-9;
 
-fn check_count(path: &str, n: usize) -> R<()> {
+fn check_count(path: &dyn Display, n: usize) -> R<()> {
     if n >= MAX_PRIMS_PER_KIND {
         return Err(SceneError::limit(
-            path,
+            path.to_string(),
             format!(
                 "too many primitives of this kind (at most {})",
                 MAX_PRIMS_PER_KIND - 1
@@ -72,12 +73,12 @@ impl<'a> Parts<'a> {
 }
 
 /// Map an object's points into world space, refusing a placement that overflows.
-fn placed(path: &str, place: Option<&Placement>, v: DVec3) -> R<DVec3> {
+fn placed(path: &dyn Display, place: Option<&Placement>, v: DVec3) -> R<DVec3> {
     let Some(pl) = place else { return Ok(v) };
     let w = pl.to_world.transform_point3(v);
     if !w.is_finite() {
         return Err(bad(
-            &format!("{path}.transform"),
+            &Field(path, "transform"),
             "places the object beyond the range of f64",
         ));
     }
@@ -85,7 +86,7 @@ fn placed(path: &str, place: Option<&Placement>, v: DVec3) -> R<DVec3> {
 }
 
 pub(super) fn object(
-    path: &str,
+    path: &dyn Display,
     o: &ObjectDesc,
     id: u32,
     closed: bool,
@@ -93,7 +94,7 @@ pub(super) fn object(
     place: Option<&Placement>,
     parts: &mut Parts,
 ) -> R<()> {
-    let p = |f: &str| format!("{path}.{f}");
+    let p = |f| Field(path, f);
     match o {
         ObjectDesc::Sphere(s) => {
             check_count(path, geo.spheres.len())?;
@@ -129,7 +130,7 @@ pub(super) fn object(
         ObjectDesc::Quadric(q) => {
             check_count(path, geo.quadrics.len())?;
             for (i, k) in q.coefficients.iter().enumerate() {
-                num(&format!("{}[{i}]", p("coefficients")), *k)?;
+                num(&Index(&p("coefficients"), i), *k)?;
             }
             if q.coefficients[..9].iter().all(|k| *k == 0.0) {
                 return Err(bad(
@@ -162,7 +163,7 @@ pub(super) fn object(
                 Some(_) => {
                     let mut moved = pg.clone();
                     for (i, v) in moved.vertices.iter_mut().enumerate() {
-                        let x = vec3(&format!("{}[{i}]", p("vertices")), *v)?;
+                        let x = vec3(&Index(&p("vertices"), i), *v)?;
                         *v = placed(path, place, x)?.to_array();
                     }
                     std::borrow::Cow::Owned(moved)
@@ -302,7 +303,7 @@ pub(super) fn object(
 
 /// The object of each triangle of a mesh with `groups` (None without): a run with a material
 /// other than the mesh's is an internal object of its own, one per material.
-fn groups(path: &str, m: &MeshDesc, id: u32, parts: &mut Parts) -> R<Option<Vec<u32>>> {
+fn groups(path: &dyn Display, m: &MeshDesc, id: u32, parts: &mut Parts) -> R<Option<Vec<u32>>> {
     if m.groups.is_empty() {
         return Ok(None);
     }
@@ -356,12 +357,12 @@ fn add_mesh(
     tris: &[[u32; 3]],
     closed: bool,
     owners: Option<&[u32]>,
-    path: &str,
+    path: &dyn Display,
 ) -> R<()> {
     let base = geo.positions.len();
     if base + pos.len() > u32::MAX as usize || geo.tris.len() + tris.len() >= MAX_PRIMS_PER_KIND {
         return Err(SceneError::limit(
-            path,
+            path.to_string(),
             "too many vertices or triangles in the scene",
         ));
     }
@@ -426,9 +427,9 @@ fn degenerate(a: DVec3, b: DVec3, c: DVec3) -> bool {
     !(area2 > SHAPE_TOLERANCE * scale * scale)
 }
 
-fn bounds(path: &str, b: &BoundsDesc) -> R<Aabb> {
-    let min = vec3(&format!("{path}.min"), b.min)?;
-    let max = vec3(&format!("{path}.max"), b.max)?;
+fn bounds(path: &dyn Display, b: &BoundsDesc) -> R<Aabb> {
+    let min = vec3(&Field(path, "min"), b.min)?;
+    let max = vec3(&Field(path, "max"), b.max)?;
     for i in 0..3 {
         if !(min[i] < max[i]) {
             return Err(bad(
@@ -447,7 +448,7 @@ fn bounds(path: &str, b: &BoundsDesc) -> R<Aabb> {
 /// The most half-spaces a polyhedron may have: finding its vertices tries every triple.
 pub const MAX_POLYHEDRON_PLANES: usize = 128;
 
-fn polyhedron(path: &str, ph: &PolyhedronDesc) -> R<Polyhedron> {
+fn polyhedron(path: &dyn Display, ph: &PolyhedronDesc) -> R<Polyhedron> {
     let n = ph.planes.len();
     if n < 4 {
         return Err(bad(
@@ -584,7 +585,7 @@ fn vertices(planes: &[Plane]) -> Vec<DVec3> {
     out
 }
 
-fn polygon(path: &str, pg: &PolygonDesc) -> R<Polygon> {
+fn polygon(path: &dyn Display, pg: &PolygonDesc) -> R<Polygon> {
     let vp = format!("{path}.vertices");
     if pg.vertices.len() < 3 {
         return Err(bad(

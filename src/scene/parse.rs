@@ -19,8 +19,26 @@ pub fn from_value(v: Value) -> Result<SceneDesc, SceneError> {
     from_json(Json::from(v))
 }
 
-fn from_json(v: Json) -> Result<SceneDesc, SceneError> {
-    let raw: RawScene = strict::typed(v).map_err(|e| path_error("", e))?;
+fn from_json(mut v: Json) -> Result<SceneDesc, SceneError> {
+    // The two tagged lists are moved out, not copied through serde into the raw scene: typing
+    // an array of `Json` as `Vec<Json>` cannot fail, so an empty array in their place leaves
+    // every other error where it was.
+    let mut take = |key: &str| match &mut v {
+        Json::Object(fields) => match fields.iter_mut().find(|(k, _)| k == key) {
+            Some((_, Json::Array(items))) => Some(std::mem::take(items)),
+            _ => None,
+        },
+        _ => None,
+    };
+    let (lights, objects) = (take("lights"), take("objects"));
+    let mut raw: RawScene = strict::typed(&v).map_err(|e| path_error("", e))?;
+    drop(v);
+    if let Some(lights) = lights {
+        raw.lights = lights;
+    }
+    if let Some(objects) = objects {
+        raw.objects = objects;
+    }
     from_raw(raw)
 }
 
@@ -57,41 +75,49 @@ fn typed_list<T>(
     types: &[&str],
     from_tagged: Tagged<T>,
 ) -> Result<Vec<T>, SceneError> {
-    items
-        .into_iter()
-        .enumerate()
-        .map(|(i, v)| {
-            let at = format!("{list}[{i}]");
-            let Json::Object(mut map) = v else {
+    // Collected into a vector of the known length: grown by doubling, a list of large
+    // descriptions was copied and its pages touched several times over.
+    let mut out = Vec::with_capacity(items.len());
+    for (i, v) in items.into_iter().enumerate() {
+        // The path is only spelled out for an error.
+        let at = || format!("{list}[{i}]");
+        let Json::Object(mut fields) = v else {
+            return Err(SceneError::invalid(
+                at(),
+                format!("must be an object (got {})", json_kind(&v)),
+            ));
+        };
+        let tag = match fields
+            .iter()
+            .position(|(k, _)| k == "type")
+            .map(|at| fields.remove(at).1)
+        {
+            Some(Json::String(s)) => s,
+            Some(other) => {
                 return Err(SceneError::invalid(
-                    at,
-                    format!("must be an object (got {})", json_kind(&v)),
+                    format!("{}.type", at()),
+                    format!("must be a string (got {})", json_kind(&other)),
                 ));
-            };
-            let tag = match map.remove("type") {
-                Some(Json::String(s)) => s,
-                Some(other) => {
-                    return Err(SceneError::invalid(
-                        format!("{at}.type"),
-                        format!("must be a string (got {})", json_kind(&other)),
-                    ));
-                }
-                None => {
-                    return Err(SceneError::invalid(
-                        format!("{at}.type"),
-                        format!("is required: one of {}", types.join(", ")),
-                    ));
-                }
-            };
-            match from_tagged(&tag, Json::Object(map)) {
-                Some(r) => r.map_err(|e| path_error(&at, e)),
-                None => Err(SceneError::invalid(
-                    format!("{at}.type"),
-                    format!("unknown type {tag:?}: must be one of {}", types.join(", ")),
-                )),
             }
-        })
-        .collect()
+            None => {
+                return Err(SceneError::invalid(
+                    format!("{}.type", at()),
+                    format!("is required: one of {}", types.join(", ")),
+                ));
+            }
+        };
+        match from_tagged(&tag, Json::Object(fields)) {
+            Some(Ok(t)) => out.push(t),
+            Some(Err(e)) => return Err(path_error(&at(), e)),
+            None => {
+                return Err(SceneError::invalid(
+                    format!("{}.type", at()),
+                    format!("unknown type {tag:?}: must be one of {}", types.join(", ")),
+                ));
+            }
+        }
+    }
+    Ok(out)
 }
 
 pub(crate) fn syntax(e: &serde_json::Error) -> SceneError {
@@ -211,6 +237,27 @@ mod tests {
         ));
         assert_eq!(e.path, "objects[1].radius");
         assert!(e.message.contains("invalid type"), "{e}");
+    }
+
+    #[test]
+    fn lists_moved_out_before_typing_keep_every_error_where_it_was() {
+        let e = err(r#"{"camera": {}, "objects": 5}"#);
+        assert_eq!(e.path, "objects");
+        let e = err(r#"{"camera": {}, "lights": {"type": "point"}, "objects": []}"#);
+        assert_eq!(e.path, "lights");
+        let e = err(r#"{"camera": {"fov_y": "x"}, "objects": [{"type": "torus"}]}"#);
+        assert_eq!(e.path, "camera.fov_y");
+        let e = err(r#"{"camera": {}, "objects": [[1, 2, 3]]}"#);
+        assert_eq!(e.path, "objects[0]");
+        assert_eq!(err(r#"{"camera": {}}"#).path, "objects");
+        let d = parse(r#"{"camera": {}, "objects": []}"#).unwrap();
+        assert!(d.objects.is_empty() && d.lights.is_empty());
+        let d = parse(
+            r#"{"camera": {}, "lights": [{"type": "point", "position": [0, 1, 0]}],
+                "objects": [{"type": "sphere", "center": [0, 0, 0], "radius": 1, "material": "m"}]}"#,
+        )
+        .unwrap();
+        assert_eq!((d.lights.len(), d.objects.len()), (1, 1));
     }
 
     #[test]

@@ -12,6 +12,7 @@
 use super::desc::{Color, Vec3};
 use super::error::SceneError;
 use crate::math::{DVec3, Rgb};
+use std::fmt::Display;
 
 pub(super) type R<T> = Result<T, SceneError>;
 
@@ -26,8 +27,28 @@ pub(super) const MAX_SHININESS: f64 = 1e6;
 /// Indices of refraction, also each wavelength's of a dispersion formula.
 pub(super) const IOR_RANGE: (f64, f64) = (0.01, 100.0);
 
-pub(super) fn bad(path: &str, rule: impl Into<String>) -> SceneError {
-    SceneError::invalid(path, rule)
+pub(super) fn bad(path: &dyn Display, rule: impl Into<String>) -> SceneError {
+    SceneError::invalid(path.to_string(), rule)
+}
+
+/// The path `base.field`, spelled out only when an error needs it: a scene of many objects
+/// checks every number of every one, and formatting each path up front cost more than the
+/// checks.
+pub(super) struct Field<'a>(pub &'a dyn Display, pub &'a str);
+
+impl Display for Field<'_> {
+    fn fmt(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+        write!(f, "{}.{}", self.0, self.1)
+    }
+}
+
+/// The path `base[index]`, spelled out only when an error needs it.
+pub(super) struct Index<'a>(pub &'a dyn Display, pub usize);
+
+impl Display for Index<'_> {
+    fn fmt(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+        write!(f, "{}[{}]", self.0, self.1)
+    }
 }
 
 /// A number as a person reads it: `1e300`, not three hundred digits.
@@ -40,7 +61,7 @@ pub fn short(v: f64) -> String {
 }
 
 /// `lo <= v <= hi`, `v` finite; the message names the bound that is broken.
-pub(super) fn within(path: &str, v: f64, lo: f64, hi: f64) -> R<f64> {
+pub(super) fn within(path: &dyn Display, v: f64, lo: f64, hi: f64) -> R<f64> {
     if v.is_finite() && v >= lo && v <= hi {
         return Ok(v);
     }
@@ -55,7 +76,7 @@ pub(super) fn within(path: &str, v: f64, lo: f64, hi: f64) -> R<f64> {
 }
 
 /// `0 < v <= hi`, `v` finite.
-pub(super) fn positive_up_to(path: &str, v: f64, hi: f64) -> R<f64> {
+pub(super) fn positive_up_to(path: &dyn Display, v: f64, hi: f64) -> R<f64> {
     if v.is_finite() && v > 0.0 && v <= hi {
         return Ok(v);
     }
@@ -68,23 +89,23 @@ pub(super) fn positive_up_to(path: &str, v: f64, hi: f64) -> R<f64> {
 }
 
 /// A coordinate, offset or coefficient: |v| <= 1e100.
-pub(super) fn num(path: &str, v: f64) -> R<f64> {
+pub(super) fn num(path: &dyn Display, v: f64) -> R<f64> {
     within(path, v, -MAX_MAGNITUDE, MAX_MAGNITUDE)
 }
 
 /// A size: 0 < v <= 1e100.
-pub(super) fn positive(path: &str, v: f64) -> R<f64> {
+pub(super) fn positive(path: &dyn Display, v: f64) -> R<f64> {
     positive_up_to(path, v, MAX_MAGNITUDE)
 }
 
 /// 0 <= v <= 1e100.
-pub(super) fn non_negative(path: &str, v: f64) -> R<f64> {
+pub(super) fn non_negative(path: &dyn Display, v: f64) -> R<f64> {
     within(path, v, 0.0, MAX_MAGNITUDE)
 }
 
-pub(super) fn vec3(path: &str, v: Vec3) -> R<DVec3> {
+pub(super) fn vec3(path: &dyn Display, v: Vec3) -> R<DVec3> {
     for (i, c) in v.iter().enumerate() {
-        num(&format!("{path}[{i}]"), *c)?;
+        num(&Index(path, i), *c)?;
     }
     Ok(DVec3::from_array(v))
 }
@@ -115,7 +136,7 @@ pub(super) fn min_length() -> f64 {
     f64::MIN_POSITIVE.sqrt()
 }
 
-pub(super) fn direction(path: &str, v: Vec3) -> R<DVec3> {
+pub(super) fn direction(path: &dyn Display, v: Vec3) -> R<DVec3> {
     let d = vec3(path, v)?;
     let len = d.length();
     if d == DVec3::ZERO {
@@ -135,7 +156,7 @@ pub(super) fn direction(path: &str, v: Vec3) -> R<DVec3> {
 }
 
 /// A reflectance: each channel in [0, 1].
-pub(super) fn reflectance(path: &str, v: Color) -> R<Rgb> {
+pub(super) fn reflectance(path: &dyn Display, v: Color) -> R<Rgb> {
     for (i, c) in v.iter().enumerate() {
         within(&format!("{path}[{i}]"), *c, 0.0, 1.0)?;
     }
@@ -143,7 +164,7 @@ pub(super) fn reflectance(path: &str, v: Color) -> R<Rgb> {
 }
 
 /// A light colour, the ambient light or the background: each channel in [0, 1e6].
-pub(super) fn radiance(path: &str, v: Color) -> R<Rgb> {
+pub(super) fn radiance(path: &dyn Display, v: Color) -> R<Rgb> {
     for (i, c) in v.iter().enumerate() {
         within(&format!("{path}[{i}]"), *c, 0.0, MAX_RADIANCE)?;
     }
@@ -151,7 +172,7 @@ pub(super) fn radiance(path: &str, v: Color) -> R<Rgb> {
 }
 
 /// An index of refraction.
-pub(super) fn ior(path: &str, v: f64) -> R<f64> {
+pub(super) fn ior(path: &dyn Display, v: f64) -> R<f64> {
     within(path, v, IOR_RANGE.0, IOR_RANGE.1)
 }
 
@@ -164,10 +185,10 @@ mod tests {
         assert_eq!(short(1e300), "1e300");
         assert_eq!(short(0.25), "0.25");
         assert_eq!(short(-3e-9), "-3e-9");
-        let e = radiance("lights[0].color", [1.0, 1e200, 0.0]).unwrap_err();
+        let e = radiance(&"lights[0].color", [1.0, 1e200, 0.0]).unwrap_err();
         assert_eq!(e.path, "lights[0].color[1]");
         assert_eq!(e.message, "must be at most 1e6 (got 1e200)");
-        let e = positive("objects[3].radius", -1.0).unwrap_err();
+        let e = positive(&"objects[3].radius", -1.0).unwrap_err();
         assert_eq!(e.message, "must be a finite number > 0 (got -1)");
     }
 }

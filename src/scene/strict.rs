@@ -8,13 +8,14 @@
 
 use super::error::SceneError;
 use super::parse::{path_error, syntax};
-use serde::de::value::StringDeserializer;
+use serde::de::value::StrDeserializer;
 use serde::de::{
     self, DeserializeOwned, DeserializeSeed, Deserializer, IntoDeserializer, MapAccess, SeqAccess,
     Visitor,
 };
 use serde_json::{Number, Value};
-use std::collections::BTreeMap;
+use std::borrow::Cow;
+use std::collections::HashSet;
 use std::fmt;
 
 /// The message of a repeated key; `parse::path_error` turns it into the key's path.
@@ -31,7 +32,9 @@ pub(crate) enum Json {
     Number(Number),
     String(String),
     Array(Vec<Json>),
-    Object(BTreeMap<String, Json>),
+    /// Entries in the order of the text, keys unique. A vector, not a map: a scene's objects
+    /// have a handful of keys each, and a B-tree node was ~600 bytes of fresh memory apiece.
+    Object(Vec<(String, Json)>),
     Triples(Box<Triples>),
 }
 
@@ -96,6 +99,13 @@ impl Triples {
         )
     }
 
+    fn items(&self) -> impl ExactSizeIterator<Item = Json> + '_ {
+        self.values
+            .iter()
+            .zip(&self.kinds)
+            .map(|(v, k)| Triples::triple(*v, *k))
+    }
+
     fn into_items(self) -> impl ExactSizeIterator<Item = Json> {
         self.values
             .into_iter()
@@ -130,6 +140,8 @@ impl ArrayBuilder {
         match self.items {
             Some(items) => Json::Array(items),
             None if self.packed.len() == 0 => Json::Array(Vec::new()),
+            // One triple is smaller unpacked (one allocation, not three).
+            None if self.packed.len() == 1 => Json::Array(self.packed.into_items().collect()),
             None => Json::Triples(Box::new(self.packed)),
         }
     }
@@ -174,6 +186,15 @@ impl From<Json> for Value {
 
 /// JSON text → `Json`, refusing repeated keys, with the path of any error.
 pub(crate) fn read(json: &str) -> Result<Json, SceneError> {
+    // Tracking the path costs a third of the reading (a key copied at every level), and
+    // almost every scene is well formed: read without it, and only after an error read again
+    // with it, which stops at the same place (the same reader, only observed).
+    let mut de = serde_json::Deserializer::from_str(json);
+    if let Ok(v) = <Json as de::Deserialize>::deserialize(&mut de)
+        && de.end().is_ok()
+    {
+        return Ok(v);
+    }
     let mut de = serde_json::Deserializer::from_str(json);
     let v: Json = serde_path_to_error::deserialize(&mut de).map_err(|e| path_error("", e))?;
     de.end().map_err(|e| syntax(&e))?;
@@ -187,9 +208,13 @@ pub(crate) fn read_value(json: &str) -> Result<Value, SceneError> {
 
 /// `Json` → `T`, refusing an array (or anything else) where `T` has a struct.
 pub(crate) fn typed<T: DeserializeOwned>(
-    v: Json,
+    v: &Json,
 ) -> Result<T, serde_path_to_error::Error<serde_json::Error>> {
-    serde_path_to_error::deserialize(Strict(v))
+    // As in `read`: the path is only tracked to explain an error.
+    if let Ok(t) = T::deserialize(Strict(Cow::Borrowed(v))) {
+        return Ok(t);
+    }
+    serde_path_to_error::deserialize(Strict(Cow::Borrowed(v)))
 }
 
 pub(crate) fn json_kind(v: &Json) -> &'static str {
@@ -211,6 +236,9 @@ impl<'de> de::Deserialize<'de> for Json {
 
 /// Reads any JSON value into `Json`, refusing repeated keys.
 struct JsonVisitor;
+
+/// Objects up to this many keys are searched for a repeat key by key.
+const SCANNED_KEYS: usize = 16;
 
 impl<'de> Visitor<'de> for JsonVisitor {
     type Value = Json;
@@ -254,25 +282,38 @@ impl<'de> Visitor<'de> for JsonVisitor {
         Ok(b.finish())
     }
     fn visit_map<A: MapAccess<'de>>(self, mut map: A) -> Result<Json, A::Error> {
-        let mut out = BTreeMap::new();
+        let mut out: Vec<(String, Json)> = Vec::new();
+        // Repeats are looked for by a scan while the object is small, by a set beyond.
+        let mut seen: Option<HashSet<String>> = None;
         while let Some(key) = map.next_key::<String>()? {
-            if out.contains_key(&key) {
+            let repeated = match &mut seen {
+                Some(set) => !set.insert(key.clone()),
+                None => out.iter().any(|(k, _)| *k == key),
+            };
+            if repeated {
                 return Err(de::Error::custom(format!("{DUPLICATE_KEY}{key}`")));
             }
+            if seen.is_none() && out.len() >= SCANNED_KEYS {
+                let mut set: HashSet<String> = out.iter().map(|(k, _)| k.clone()).collect();
+                set.insert(key.clone());
+                seen = Some(set);
+            }
             let v: Json = map.next_value()?;
-            out.insert(key, v);
+            out.push((key, v));
         }
         Ok(Json::Object(out))
     }
 }
 
-/// A deserializer over `Json` whose structs must be JSON objects.
-struct Strict(Json);
+/// A deserializer over `Json` whose structs must be JSON objects. It reads the tree in place
+/// (owned only for the triples it unpacks), so that a failed untracked attempt can be run again
+/// with the path tracked.
+struct Strict<'a>(Cow<'a, Json>);
 
 type Error = serde_json::Error;
 
 /// Visits a sequence, and refuses one the visitor did not read to its end.
-fn visit_items<'de, V: Visitor<'de>, I: ExactSizeIterator<Item = Json>>(
+fn visit_items<'de, 'a, V: Visitor<'de>, I: ExactSizeIterator<Item = Cow<'a, Json>>>(
     visitor: V,
     items: I,
 ) -> Result<V::Value, Error> {
@@ -286,21 +327,21 @@ fn visit_items<'de, V: Visitor<'de>, I: ExactSizeIterator<Item = Json>>(
     }
 }
 
-impl<'de> Deserializer<'de> for Strict {
+impl<'de> Deserializer<'de> for Strict<'_> {
     type Error = Error;
 
     fn deserialize_any<V: Visitor<'de>>(self, visitor: V) -> Result<V::Value, Error> {
-        match self.0 {
+        match &*self.0 {
             Json::Null => visitor.visit_unit(),
-            Json::Bool(b) => visitor.visit_bool(b),
-            Json::Number(n) => n.deserialize_any(visitor),
-            Json::String(s) => visitor.visit_string(s),
-            Json::Array(items) => visit_items(visitor, items.into_iter()),
-            Json::Triples(t) => visit_items(visitor, t.into_items()),
+            Json::Bool(b) => visitor.visit_bool(*b),
+            Json::Number(n) => n.clone().deserialize_any(visitor),
+            Json::String(s) => visitor.visit_str(s),
+            Json::Array(items) => visit_items(visitor, items.iter().map(Cow::Borrowed)),
+            Json::Triples(t) => visit_items(visitor, t.items().map(Cow::Owned)),
             Json::Object(map) => {
                 let len = map.len();
                 let mut access = Entries {
-                    iter: map.into_iter(),
+                    iter: map.iter(),
                     value: None,
                 };
                 let out = visitor.visit_map(&mut access)?;
@@ -319,17 +360,17 @@ impl<'de> Deserializer<'de> for Strict {
         _fields: &'static [&'static str],
         visitor: V,
     ) -> Result<V::Value, Error> {
-        match self.0 {
+        match &*self.0 {
             Json::Object(_) => self.deserialize_any(visitor),
             other => Err(de::Error::custom(format!(
                 "must be an object (got {})",
-                json_kind(&other)
+                json_kind(other)
             ))),
         }
     }
 
     fn deserialize_option<V: Visitor<'de>>(self, visitor: V) -> Result<V::Value, Error> {
-        match self.0 {
+        match &*self.0 {
             Json::Null => visitor.visit_none(),
             _ => visitor.visit_some(self),
         }
@@ -350,7 +391,7 @@ impl<'de> Deserializer<'de> for Strict {
         visitor: V,
     ) -> Result<V::Value, Error> {
         // The scene's enums are plain strings (texture kinds): small, read as `Value` reads them.
-        Value::from(self.0).deserialize_enum(name, variants, visitor)
+        Value::from(self.0.into_owned()).deserialize_enum(name, variants, visitor)
     }
 
     serde::forward_to_deserialize_any! {
@@ -361,7 +402,7 @@ impl<'de> Deserializer<'de> for Strict {
 
 struct Seq<I>(I);
 
-impl<'de, I: ExactSizeIterator<Item = Json>> SeqAccess<'de> for Seq<I> {
+impl<'de, 'a, I: ExactSizeIterator<Item = Cow<'a, Json>>> SeqAccess<'de> for Seq<I> {
     type Error = Error;
 
     fn next_element_seed<T: DeserializeSeed<'de>>(
@@ -379,12 +420,12 @@ impl<'de, I: ExactSizeIterator<Item = Json>> SeqAccess<'de> for Seq<I> {
     }
 }
 
-struct Entries {
-    iter: std::collections::btree_map::IntoIter<String, Json>,
-    value: Option<Json>,
+struct Entries<'a> {
+    iter: std::slice::Iter<'a, (String, Json)>,
+    value: Option<&'a Json>,
 }
 
-impl<'de> MapAccess<'de> for Entries {
+impl<'de> MapAccess<'de> for Entries<'_> {
     type Error = Error;
 
     fn next_key_seed<K: DeserializeSeed<'de>>(
@@ -395,13 +436,13 @@ impl<'de> MapAccess<'de> for Entries {
             return Ok(None);
         };
         self.value = Some(v);
-        let key: StringDeserializer<Error> = k.into_deserializer();
+        let key: StrDeserializer<Error> = k.as_str().into_deserializer();
         seed.deserialize(key).map(Some)
     }
 
     fn next_value_seed<V: DeserializeSeed<'de>>(&mut self, seed: V) -> Result<V::Value, Error> {
         match self.value.take() {
-            Some(v) => seed.deserialize(Strict(v)),
+            Some(v) => seed.deserialize(Strict(Cow::Borrowed(v))),
             None => Err(de::Error::custom("value requested before its key")),
         }
     }
@@ -425,6 +466,34 @@ mod tests {
     }
 
     #[test]
+    fn a_repeat_among_many_keys_is_found_and_keys_keep_their_order() {
+        let keys: Vec<String> = (0..40).map(|i| format!("\"k{i}\": {i}")).collect();
+        let ok = read(&format!("{{{}}}", keys.join(", "))).unwrap();
+        let Json::Object(fields) = &ok else {
+            panic!("{ok:?}")
+        };
+        let names: Vec<&str> = fields.iter().map(|(k, _)| k.as_str()).collect();
+        let want: Vec<String> = (0..40).map(|i| format!("k{i}")).collect();
+        assert_eq!(names, want);
+        // A repeat before, at and after the switch from a scan to a set.
+        for repeat in [3, 16, 17, 39] {
+            let mut with = keys.clone();
+            with.push(format!("\"k{repeat}\": 0"));
+            let e = read(&format!(r#"{{"a": [{{{}}}]}}"#, with.join(", "))).unwrap_err();
+            assert_eq!(e.path, format!("a[0].k{repeat}"));
+        }
+    }
+
+    #[test]
+    fn typing_in_place_leaves_the_tree_for_a_second_attempt() {
+        let v = read(r#"{"eye": [0, 0, 5], "width": "wide"}"#).unwrap();
+        let e = typed::<CameraDesc>(&v).unwrap_err();
+        assert_eq!(e.path().to_string(), "width");
+        let again = typed::<CameraDesc>(&v).unwrap_err();
+        assert_eq!(again.to_string(), e.to_string());
+    }
+
+    #[test]
     fn a_number_beyond_f64_is_named_by_its_path() {
         let e = read(r#"{"scene": {"objects": [{"radius": 1e400}]}}"#).unwrap_err();
         assert_eq!(e.path, "scene.objects[0].radius");
@@ -440,10 +509,10 @@ mod tests {
     #[test]
     fn a_struct_must_be_an_object_not_an_array_of_its_fields() {
         let v = read(r#"[[0, 0, 5], [0, 0, 0], [0, 1, 0], 45, 8, 6]"#).unwrap();
-        let e = typed::<CameraDesc>(v).unwrap_err();
+        let e = typed::<CameraDesc>(&v).unwrap_err();
         assert!(e.inner().to_string().contains("must be an object"), "{e}");
         let v = read(r#"{"eye": [0, 0, 5], "width": 8}"#).unwrap();
-        let c: CameraDesc = typed(v).unwrap();
+        let c: CameraDesc = typed(&v).unwrap();
         assert_eq!((c.eye, c.width), ([0.0, 0.0, 5.0], 8));
     }
 
@@ -466,27 +535,27 @@ mod tests {
 
     #[test]
     fn packed_integers_stay_integers_and_errors_keep_their_path() {
-        let ok: Vec<[u32; 3]> = typed(read("[[0, 1, 2], [3, 4, 5]]").unwrap()).unwrap();
+        let ok: Vec<[u32; 3]> = typed(&read("[[0, 1, 2], [3, 4, 5]]").unwrap()).unwrap();
         assert_eq!(ok, [[0, 1, 2], [3, 4, 5]]);
-        let f: Vec<[f64; 3]> = typed(read("[[0, 1, 2.5]]").unwrap()).unwrap();
+        let f: Vec<[f64; 3]> = typed(&read("[[0, 1, 2.5]]").unwrap()).unwrap();
         assert_eq!(f, [[0.0, 1.0, 2.5]]);
         for (text, at) in [
             ("[[0, 1, 2], [3, 4.0, 5]]", "[1][1]"),
             ("[[0, 1, -2]]", "[0][2]"),
         ] {
-            let e = typed::<Vec<[u32; 3]>>(read(text).unwrap()).unwrap_err();
+            let e = typed::<Vec<[u32; 3]>>(&read(text).unwrap()).unwrap_err();
             assert_eq!(e.path().to_string(), at, "{text}: {e}");
         }
-        let e = typed::<Vec<[f64; 2]>>(read("[[0, 1, 2]]").unwrap()).unwrap_err();
+        let e = typed::<Vec<[f64; 2]>>(&read("[[0, 1, 2]]").unwrap()).unwrap_err();
         assert_eq!(e.path().to_string(), "[0]");
     }
 
     #[test]
     fn arrays_keep_their_length_checks() {
         let v = read(r#"{"eye": [0, 0, 5, 1]}"#).unwrap();
-        let e = typed::<CameraDesc>(v).unwrap_err();
+        let e = typed::<CameraDesc>(&v).unwrap_err();
         assert_eq!(e.path().to_string(), "eye");
         let v = read(r#"{"eye": [0, 0]}"#).unwrap();
-        assert!(typed::<CameraDesc>(v).is_err());
+        assert!(typed::<CameraDesc>(&v).is_err());
     }
 }

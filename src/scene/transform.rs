@@ -5,13 +5,14 @@ use super::desc::{ScaleDesc, TransformDesc, TransformStepDesc};
 use super::rules::*;
 use crate::math::DVec3;
 use glam::{DAffine3, DMat3, DQuat};
+use std::fmt::Display;
 
 /// A linear part is refused as singular when its determinant is below this fraction of the
 /// product of its column lengths (the volume it keeps of a unit cube, relative to its
 /// stretch): below it, inverting it loses all but a few significant digits.
 const SINGULAR: f64 = 1e-12;
 
-pub(super) fn transform(path: &str, t: &TransformDesc) -> R<DAffine3> {
+pub(super) fn transform(path: &dyn Display, t: &TransformDesc) -> R<DAffine3> {
     let m = match t {
         TransformDesc::Step(s) => step(path, s)?,
         // Applied first to last: the first step is the innermost.
@@ -26,7 +27,7 @@ pub(super) fn transform(path: &str, t: &TransformDesc) -> R<DAffine3> {
     check(path, m)
 }
 
-fn step(path: &str, s: &TransformStepDesc) -> R<DAffine3> {
+fn step(path: &dyn Display, s: &TransformStepDesc) -> R<DAffine3> {
     let m = match s {
         TransformStepDesc::Matrix(m) => {
             let rows = m.matrix;
@@ -77,7 +78,7 @@ fn step(path: &str, s: &TransformStepDesc) -> R<DAffine3> {
     check(path, m)
 }
 
-fn check(path: &str, m: DAffine3) -> R<DAffine3> {
+fn check(path: &dyn Display, m: DAffine3) -> R<DAffine3> {
     let l = m.matrix3;
     let finite = l.is_finite() && m.translation.is_finite();
     let stretch = l.x_axis.length() * l.y_axis.length() * l.z_axis.length();
@@ -109,21 +110,21 @@ mod tests {
     #[test]
     fn scale_rotate_translate_apply_in_that_order_and_lists_first_to_last() {
         let m = transform(
-            "t",
+            &"t",
             &parse(r#"{"scale": 2, "rotate": {"axis": [0, 0, 1], "degrees": 90}, "translate": [1, 0, 0]}"#),
         )
         .unwrap();
         let p = m.transform_point3(DVec3::new(1.0, 0.0, 0.0));
         assert!((p - DVec3::new(1.0, 2.0, 0.0)).length() < 1e-12, "{p}");
         let m = transform(
-            "t",
+            &"t",
             &parse(r#"[{"translate": [1, 0, 0]}, {"scale": [2, 1, 1]}]"#),
         )
         .unwrap();
         let p = m.transform_point3(DVec3::ZERO);
         assert_eq!(p, DVec3::new(2.0, 0.0, 0.0));
         let m = transform(
-            "t",
+            &"t",
             &parse(r#"{"matrix": [[1, 0, 0, 5], [0, 1, 0, 6], [0, 0, 1, 7], [0, 0, 0, 1]]}"#),
         )
         .unwrap();
@@ -132,28 +133,28 @@ mod tests {
 
     #[test]
     fn bad_maps_are_refused_at_their_path() {
-        let e = transform("objects[0].transform", &parse(r#"{"scale": [1, 0, 1]}"#)).unwrap_err();
+        let e = transform(&"objects[0].transform", &parse(r#"{"scale": [1, 0, 1]}"#)).unwrap_err();
         assert_eq!(e.path, "objects[0].transform.scale");
         let e = transform(
-            "t",
+            &"t",
             &parse(r#"{"matrix": [[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 1, 1]]}"#),
         )
         .unwrap_err();
         assert_eq!(e.path, "t.matrix[3]");
         let e = transform(
-            "t",
+            &"t",
             &parse(r#"{"matrix": [[1, 2, 3, 0], [2, 4, 6, 0], [0, 0, 1, 0], [0, 0, 0, 1]]}"#),
         )
         .unwrap_err();
         assert!(e.message.contains("invertible"), "{e}");
         let e = transform(
-            "t",
+            &"t",
             &parse(r#"[{}, {"rotate": {"axis": [0, 0, 0], "degrees": 3}}]"#),
         )
         .unwrap_err();
         assert_eq!(e.path, "t[1].rotate.axis");
         let e = transform(
-            "t",
+            &"t",
             &parse(r#"[{"scale": 1e100}, {"scale": 1e100}, {"scale": 1e100}, {"scale": 1e100}]"#),
         )
         .unwrap_err();
