@@ -22,17 +22,37 @@ pub const fn gamma(n: u32) -> f64 {
 pub fn offset_origin(p: DVec3, p_err: DVec3, n: DVec3, dir: DVec3) -> DVec3 {
     let d = n.abs().dot(p_err);
     let n = if dir.dot(n) < 0.0 { -n } else { n };
-    let mut po = p + n * d;
+    let po = p + n * d;
     // One more ulp away from the surface on every axis the normal has a part in: this
     // covers the rounding of the addition above, and a point exactly on the surface (d = 0).
-    for i in 0..3 {
-        if n[i] > 0.0 {
-            po[i] = po[i].next_up();
-        } else if n[i] < 0.0 {
-            po[i] = po[i].next_down();
-        }
+    DVec3::new(
+        step_towards(po.x, n.x),
+        step_towards(po.y, n.y),
+        step_towards(po.z, n.z),
+    )
+}
+
+/// `x.next_up()` for `s > 0`, `x.next_down()` for `s < 0`, and `x` for `s` = ±0 or NaN, for
+/// a finite `x` (a hit point). Without std's tests for NaN and infinity, and with selects, not
+/// branches: these steps run on every axis of every secondary ray's origin, on signs no
+/// predictor learns. From ±0 the least subnormal of
+/// `s`'s sign; otherwise the bits one up when `x` and `s` share a sign (away from 0), one down
+/// when not (±MAX steps out to ±∞, as next_up does).
+#[inline(always)]
+fn step_towards(x: f64, s: f64) -> f64 {
+    let x0 = if x == 0.0 { 0.0f64.copysign(s) } else { x };
+    let b = x0.to_bits();
+    let stepped = if (b ^ s.to_bits()) >> 63 == 0 {
+        b.wrapping_add(1)
+    } else {
+        b.wrapping_sub(1)
+    };
+    // False for ±0 and NaN.
+    if s.abs() > 0.0 {
+        f64::from_bits(stepped)
+    } else {
+        x
     }
-    po
 }
 
 #[cfg(test)]
@@ -54,6 +74,48 @@ mod tests {
         let down = offset_origin(p, err, n, DVec3::new(0.0, -1.0, 1.0));
         assert!(up.y > 1e-9 && down.y < -1e-9);
         assert_eq!(up.x, p.x);
+    }
+
+    #[test]
+    fn steps_towards_a_sign_are_std_s_next_up_and_next_down() {
+        let want = |x: f64, s: f64| {
+            if s > 0.0 {
+                x.next_up()
+            } else if s < 0.0 {
+                x.next_down()
+            } else {
+                x
+            }
+        };
+        let specials = [
+            0.0,
+            -0.0,
+            f64::from_bits(1),
+            -f64::from_bits(1),
+            f64::MIN_POSITIVE,
+            -f64::MIN_POSITIVE,
+            f64::MAX,
+            f64::MIN,
+            1.0,
+            -1.0,
+            1e300,
+            -1e-300,
+        ];
+        let signs = [1.0, -1.0, 0.0, -0.0, 1e-320, -3e300, f64::NAN];
+        // A small xorshift: finite doubles of every exponent, and both signs.
+        let mut state = 0x9e37_79b9_7f4a_7c15u64;
+        let random = (0..200_000).filter_map(|_| {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            Some(f64::from_bits(state)).filter(|x| x.is_finite())
+        });
+        for x in specials.into_iter().chain(random) {
+            for s in signs {
+                let (got, w) = (step_towards(x, s), want(x, s));
+                assert_eq!(got.to_bits(), w.to_bits(), "x = {x:e}, s = {s}");
+            }
+        }
     }
 
     #[test]
