@@ -59,20 +59,55 @@ fn srgb8_steps() -> &'static [f64; 255] {
     })
 }
 
-/// Each channel clamped to [0, 1], encoded, rounded to the nearest 8-bit value: the number of
-/// code steps at or below the value, eight comparisons instead of a `powf` per channel (a
-/// tenth of a small scene's whole command). The same bytes as the formula wherever the
-/// formula is monotone (a test checks it densely and at every step).
-pub fn to_srgb8(pixels: &[Rgb]) -> Vec<u8> {
-    let steps = srgb8_steps();
-    pixels
-        .iter()
-        .flat_map(|c| {
-            c.clamp01()
-                .0
-                .map(|v| steps.partition_point(|&t| t <= v) as u8)
+/// Buckets of [0, 1] for the code search. The code rises by at most 12.92 · 255 per unit
+/// (the slope of sRGB's linear segment, its steepest), under one code a bucket: from a
+/// bucket's first code at most a step or two remain.
+const SRGB8_BUCKETS: usize = 4096;
+
+/// Per bucket, the code of its least value `b / SRGB8_BUCKETS`.
+fn srgb8_first() -> &'static [u8; SRGB8_BUCKETS] {
+    static FIRST: OnceLock<[u8; SRGB8_BUCKETS]> = OnceLock::new();
+    FIRST.get_or_init(|| {
+        let steps = srgb8_steps();
+        std::array::from_fn(|b| {
+            let low = b as f64 / SRGB8_BUCKETS as f64;
+            steps.partition_point(|&t| t <= low) as u8
         })
-        .collect()
+    })
+}
+
+/// The number of code steps at or below `v` (in [0, 1], or NaN: code 0).
+#[inline]
+fn srgb8_code(steps: &[f64; 255], first: &[u8; SRGB8_BUCKETS], v: f64) -> u8 {
+    // v · 2¹² is exact, so the bucket's least value is ≤ v and its code a lower bound.
+    let b = ((v * SRGB8_BUCKETS as f64) as usize).min(SRGB8_BUCKETS - 1);
+    let mut code = first[b] as usize;
+    while code < steps.len() && steps[code] <= v {
+        code += 1;
+    }
+    code as u8
+}
+
+/// Each channel clamped to [0, 1], encoded, rounded to the nearest 8-bit value: the number of
+/// code steps at or below the value, found from its bucket's first code in a step or two
+/// instead of a `powf` per channel (a tenth of a small scene's whole command), in parallel
+/// over rows of pixels. The same bytes as the formula wherever the formula is monotone (a
+/// test checks it densely and at every step).
+pub fn to_srgb8(pixels: &[Rgb]) -> Vec<u8> {
+    use rayon::prelude::*;
+    /// Pixels per parallel piece: enough to outweigh a task's cost.
+    const PIECE: usize = 16 * 1024;
+    let (steps, first) = (srgb8_steps(), srgb8_first());
+    let mut out = vec![0u8; pixels.len() * 3];
+    out.par_chunks_mut(3 * PIECE)
+        .zip(pixels.par_chunks(PIECE))
+        .for_each(|(bytes, px)| {
+            for (b, c) in bytes.chunks_exact_mut(3).zip(px) {
+                let [r, g, bl] = c.clamp01().0.map(|v| srgb8_code(steps, first, v));
+                b.copy_from_slice(&[r, g, bl]);
+            }
+        });
+    out
 }
 
 #[derive(Debug, thiserror::Error)]
@@ -159,6 +194,32 @@ mod tests {
         );
         assert_eq!(code(f64::NAN), srgb8_by_formula(f64::NAN));
         assert!(srgb8_steps().windows(2).all(|w| w[0] < w[1]));
+        // Each bucket's edges, and the claim that a bucket spans at most one code step.
+        for b in 0..=SRGB8_BUCKETS {
+            let edge = b as f64 / SRGB8_BUCKETS as f64;
+            for v in [edge.next_down(), edge, edge.next_up()] {
+                assert_eq!(code(v), srgb8_by_formula(v.clamp(0.0, 1.0)), "at {v:e}");
+            }
+        }
+        assert!(srgb8_first().windows(2).all(|w| w[1] - w[0] <= 1));
+    }
+
+    #[test]
+    fn eight_bit_codes_of_a_long_image_come_in_pixel_order() {
+        // Longer than several parallel pieces, each pixel different.
+        let n = 100_003;
+        let pixels: Vec<Rgb> = (0..n)
+            .map(|i| {
+                let v = i as f64 / n as f64;
+                Rgb([v, 1.0 - v, (v * 7.0).fract()])
+            })
+            .collect();
+        let bytes = to_srgb8(&pixels);
+        assert_eq!(bytes.len(), 3 * n);
+        for (i, c) in pixels.iter().enumerate() {
+            let want = c.0.map(srgb8_by_formula);
+            assert_eq!(bytes[3 * i..3 * i + 3], want, "pixel {i}");
+        }
     }
 
     #[test]

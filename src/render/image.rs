@@ -160,22 +160,26 @@ pub fn render_with<R: Recorder + Default>(
         })
         .collect::<Result<_, _>>()?;
 
-    let mut pixels = vec![Rgb::BLACK; (w * h) as usize];
     let adaptive = world.settings.adaptive.is_some();
-    let mut classes = vec![0u8; if adaptive { (w * h) as usize } else { 0 }];
     let mut stats = Stats::default();
-    for (i, (block, st, kinds)) in tiles.into_iter().enumerate() {
-        stats += st;
-        let (tx, ty) = (i as u32 % tiles_x, i as u32 / tiles_x);
-        let (x0, y0) = (tx * tile, ty * tile);
-        let tw = (x0 + tile).min(w) - x0;
-        for (j, row) in block.chunks(tw as usize).enumerate() {
-            let start = ((y0 + j as u32) * w + x0) as usize;
-            pixels[start..start + tw as usize].copy_from_slice(row);
-        }
-        for (j, row) in kinds.chunks(tw as usize).enumerate() {
-            let start = ((y0 + j as u32) * w + x0) as usize;
-            classes[start..start + tw as usize].copy_from_slice(row);
+    for (_, st, _) in &tiles {
+        stats += *st;
+    }
+    // The image assembled row by row from the tiles' rows: each pixel written once, into
+    // memory the allocator hands over untouched (filled first and then overwritten, the
+    // frame's pages were walked twice, a tenth of a large frame's whole command).
+    let (n, tile_w) = ((w * h) as usize, tile as usize);
+    let mut pixels = Vec::with_capacity(n);
+    let mut classes = Vec::with_capacity(if adaptive { n } else { 0 });
+    for y in 0..h {
+        let (ty, j) = ((y / tile) as usize, (y % tile) as usize);
+        for tx in 0..tiles_x as usize {
+            let (block, _, kinds) = &tiles[ty * tiles_x as usize + tx];
+            let tw = (w as usize - tx * tile_w).min(tile_w);
+            pixels.extend_from_slice(&block[j * tw..(j + 1) * tw]);
+            if adaptive {
+                classes.extend_from_slice(&kinds[j * tw..(j + 1) * tw]);
+            }
         }
     }
     Ok(Rendered {
