@@ -1,6 +1,9 @@
 use super::{LocalHit, Surface};
 use crate::math::{Aabb, DVec3, Ray, gamma};
 
+/// 1 + 8u, u the unit roundoff (see `Sphere::intersect`).
+const CLEAR_MISS: f64 = 1.0 + 4.0 * f64::EPSILON;
+
 #[derive(Clone, Copy, Debug)]
 pub struct Sphere {
     pub center: DVec3,
@@ -21,7 +24,15 @@ impl Sphere {
         let f = ray.origin - self.center;
         let b = -f.dot(ray.dir);
         let l = f + ray.dir * b;
-        let ll = l.length();
+        let ll2 = l.length_squared();
+        // A clear miss without the square root: below, ll = fl(√ll2) and the test is ll > r.
+        // If ll2 > fl(fl(r²)·(1 + 8u)) ≥ r²(1 − u)²(1 + 8u) > r²(1 + u)², then √ll2 > r(1 + u),
+        // beyond the midpoint from r to the next double (at most 2u·r above it), so the
+        // rounded root exceeds r too: this never refuses a ray the full test takes.
+        if ll2 > self.radius * self.radius * CLEAR_MISS {
+            return None;
+        }
+        let ll = ll2.sqrt();
         let disc = (self.radius - ll) * (self.radius + ll);
         if disc < 0.0 {
             return None;
@@ -147,5 +158,68 @@ mod tests {
         assert!((h.t - (10.0 - 1e-4)).abs() < 1e-9);
         let surf = s.surface(&r, h.t);
         assert!(((surf.p - s.center).length() - 1e-4).abs() <= surf.p_err.length());
+    }
+
+    /// The test without the clear-miss shortcut, as it was before it.
+    fn full_test(s: &Sphere, ray: &Ray, t_max: f64) -> Option<f64> {
+        let f = ray.origin - s.center;
+        let b = -f.dot(ray.dir);
+        let l = f + ray.dir * b;
+        let ll = l.length();
+        let disc = (s.radius - ll) * (s.radius + ll);
+        if disc < 0.0 {
+            return None;
+        }
+        let c = (f.length() - s.radius) * (f.length() + s.radius);
+        let q = b + disc.sqrt().copysign(b);
+        let (t0, t1) = if q == 0.0 { (0.0, 0.0) } else { (c / q, q) };
+        let (near, far) = if t0 <= t1 { (t0, t1) } else { (t1, t0) };
+        [near, far].into_iter().find(|&t| t > 0.0 && t < t_max)
+    }
+
+    #[test]
+    fn the_clear_miss_shortcut_refuses_no_ray_the_full_test_takes() {
+        // Rays grazing the silhouette within a few ulps, at scales from 1e-80 to 1e80: the
+        // verdicts and distances must be the full test's, bit for bit.
+        let mut state = 0x2545_f491_4f6c_dd1du64;
+        let mut unit_random = || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            (state >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let (mut hits, mut misses) = (0, 0);
+        for scale in [1e-80, 1e-3, 1.0, 0.7, 3.0, 1e5, 1e80] {
+            for _ in 0..20_000 {
+                let r = scale * (0.5 + unit_random());
+                let s = Sphere {
+                    center: DVec3::new(unit_random(), unit_random(), unit_random()) * scale,
+                    radius: r,
+                };
+                let dir = DVec3::new(unit_random() - 0.5, unit_random() - 0.5, 1.0).normalize();
+                let side = dir.any_orthonormal_vector();
+                let ulps = (unit_random() * 32.0).floor() - 16.0;
+                let reach = r * (1.0 + ulps * f64::EPSILON);
+                let origin = s.center + side * reach - dir * (4.0 * r);
+                let ray = Ray::new(origin, dir);
+                let got = s.intersect(&ray, f64::INFINITY).map(|h| h.t);
+                let want = full_test(&s, &ray, f64::INFINITY);
+                assert_eq!(
+                    got.map(f64::to_bits),
+                    want.map(f64::to_bits),
+                    "{s:?} {ray:?}"
+                );
+                if want.is_some() {
+                    hits += 1
+                } else {
+                    misses += 1
+                }
+            }
+        }
+        // Both verdicts occur, so the comparison covers the boundary.
+        assert!(
+            hits > 10_000 && misses > 10_000,
+            "{hits} hits, {misses} misses"
+        );
     }
 }
