@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # raytree against POV-Ray 3.7 on the same machine: the sphereflake (SPD "balls") at levels
-# 3, 4 and 5 and the Whitted scene, same camera, lights and materials, anti-aliasing off,
+# 3, 4 and 5 and the Whitted scene (1280x960 and 1920x1080), same camera, lights and materials, anti-aliasing off,
 # two threads. The two programs run in alternation, REPS times each; the best time counts.
 # "net" subtracts each program's start-up, measured on a 1×1 render of an empty scene.
 #   usage: bench/povray/compare.sh [REPS]   (after cargo build --release; needs povray)
@@ -49,11 +49,15 @@ for level in 3 4 5; do
     run "sphereflake-$level" "$OUT/sf$level-$size.json" "$OUT/sf$level-$size.pov" "$w" "$h"
   done
 done
-python3 - "$OUT/whitted.json" <<'PY'
+# The Whitted scene at the issue's 1280x960 and at 1920x1080.
+for size in 1280x960 1920x1080; do
+  w=${size%x*}; h=${size#*x}
+  python3 - "$OUT/whitted-$size.json" "$w" "$h" <<'PY'
 import json, sys
-s = json.load(open("scenes/whitted.json")); s["camera"]["width"], s["camera"]["height"] = 1920, 1080
+s = json.load(open("scenes/whitted.json")); s["camera"]["width"], s["camera"]["height"] = int(sys.argv[2]), int(sys.argv[3])
 json.dump(s, open(sys.argv[1], "w"))
 PY
-$BIN pov "$OUT/whitted.json" -o "$OUT/whitted.pov"
-run whitted "$OUT/whitted.json" "$OUT/whitted.pov" 1920 1080
+  $BIN pov "$OUT/whitted-$size.json" -o "$OUT/whitted-$size.pov"
+  run whitted "$OUT/whitted-$size.json" "$OUT/whitted-$size.pov" "$w" "$h"
+done
 echo "pictures: $OUT/*-pov.png and $OUT/*-rt.png; start-up: povray ${pov_start}s, raytree ${rt_start}s"
