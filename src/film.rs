@@ -60,8 +60,8 @@ fn srgb8_steps() -> &'static [f64; 255] {
 }
 
 /// Buckets of [0, 1] for the code search. The code rises by at most 12.92 · 255 per unit
-/// (the slope of sRGB's linear segment, its steepest), under one code a bucket: from a
-/// bucket's first code at most a step or two remain.
+/// (the slope of sRGB's linear segment, its steepest), 0.8 of a code a bucket: from a
+/// bucket's first code at most one step remains (a test checks it).
 const SRGB8_BUCKETS: usize = 4096;
 
 /// Per bucket, the code of its least value `b / SRGB8_BUCKETS`.
@@ -91,7 +91,7 @@ fn srgb8_code(steps: &[f64; 255], first: &[u8; SRGB8_BUCKETS], v: f64) -> u8 {
 /// Each channel clamped to [0, 1], encoded, rounded to the nearest 8-bit value: the number of
 /// code steps at or below the value, found from its bucket's first code in a step or two
 /// instead of a `powf` per channel (a tenth of a small scene's whole command), in parallel
-/// over rows of pixels. The same bytes as the formula wherever the formula is monotone (a
+/// over pieces of the frame. The same bytes as the formula wherever the formula is monotone (a
 /// test checks it densely and at every step).
 pub fn to_srgb8(pixels: &[Rgb]) -> Vec<u8> {
     use rayon::prelude::*;

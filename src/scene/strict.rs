@@ -186,7 +186,7 @@ impl From<Json> for Value {
 
 /// JSON text → `Json`, refusing repeated keys, with the path of any error.
 pub(crate) fn read(json: &str) -> Result<Json, SceneError> {
-    // Tracking the path costs a third of the reading (a key copied at every level), and
+    // Tracking the path costs a quarter of the reading (a key copied at every level), and
     // almost every scene is well formed: read without it, and only after an error read again
     // with it, which stops at the same place (the same reader, only observed).
     let mut de = serde_json::Deserializer::from_str(json);
