@@ -173,12 +173,12 @@ pub fn compile(desc: &SceneDesc, limits: &Limits) -> R<World> {
         objects.push(info_in(mat));
     }
     for (k, inst) in desc.instances.iter().enumerate() {
-        let path = format!("instances[{k}]");
+        let path = Index(&"instances", k);
         let Some(&i) = instanced.by_name.get(inst.of.as_str()) else {
-            return Err(bad(&format!("{path}.of"), "no object of that name"));
+            return Err(bad(&Field(&path, "of"), "no object of that name"));
         };
         let m = match &inst.transform {
-            Some(t) => transform(&format!("{path}.transform"), t)?,
+            Some(t) => transform(&Field(&path, "transform"), t)?,
             None => DAffine3::IDENTITY,
         };
         let base = &objects[i];
@@ -186,7 +186,7 @@ pub fn compile(desc: &SceneDesc, limits: &Limits) -> R<World> {
             None => base.material,
             Some(name) => *by_name.get(name.as_str()).ok_or_else(|| {
                 bad(
-                    &format!("{path}.material"),
+                    &Field(&path, "material"),
                     format!(
                         "no material named {name:?} (defined: {})",
                         sorted(by_name.keys().copied().collect())
@@ -572,7 +572,7 @@ fn instanced_objects<'a>(desc: &'a SceneDesc, limits: &Limits) -> R<Instanced<'a
         }
     }
     for (k, inst) in desc.instances.iter().enumerate() {
-        let path = format!("instances[{k}].of");
+        let path = Field(&Index(&"instances", k), "of");
         let name = inst.of.as_str();
         if twice.contains(name) {
             return Err(bad(

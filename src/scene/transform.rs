@@ -19,7 +19,7 @@ pub(super) fn transform(path: &dyn Display, t: &TransformDesc) -> R<DAffine3> {
         TransformDesc::Steps(list) => {
             let mut m = DAffine3::IDENTITY;
             for (i, s) in list.iter().enumerate() {
-                m = step(&format!("{path}[{i}]"), s)? * m;
+                m = step(&Index(path, i), s)? * m;
             }
             m
         }
@@ -33,7 +33,7 @@ fn step(path: &dyn Display, s: &TransformStepDesc) -> R<DAffine3> {
             let rows = m.matrix;
             for (i, r) in rows.iter().enumerate() {
                 for (j, v) in r.iter().enumerate() {
-                    num(&format!("{path}.matrix[{i}][{j}]"), *v)?;
+                    num(&Index(&Index(&Field(path, "matrix"), i), j), *v)?;
                 }
             }
             if rows[3] != [0.0, 0.0, 0.0, 1.0] {
@@ -51,8 +51,8 @@ fn step(path: &dyn Display, s: &TransformStepDesc) -> R<DAffine3> {
         TransformStepDesc::Srt(s) => {
             let scale = match &s.scale {
                 None => DVec3::ONE,
-                Some(ScaleDesc::Uniform(k)) => DVec3::splat(num(&format!("{path}.scale"), *k)?),
-                Some(ScaleDesc::PerAxis(v)) => vec3(&format!("{path}.scale"), *v)?,
+                Some(ScaleDesc::Uniform(k)) => DVec3::splat(num(&Field(path, "scale"), *k)?),
+                Some(ScaleDesc::PerAxis(v)) => vec3(&Field(path, "scale"), *v)?,
             };
             if scale.cmpeq(DVec3::ZERO).any() {
                 return Err(bad(
@@ -63,14 +63,15 @@ fn step(path: &dyn Display, s: &TransformStepDesc) -> R<DAffine3> {
             let rotation = match &s.rotate {
                 None => DQuat::IDENTITY,
                 Some(r) => {
-                    let axis = direction(&format!("{path}.rotate.axis"), r.axis)?;
-                    let deg = num(&format!("{path}.rotate.degrees"), r.degrees)?;
+                    let rotate = Field(path, "rotate");
+                    let axis = direction(&Field(&rotate, "axis"), r.axis)?;
+                    let deg = num(&Field(&rotate, "degrees"), r.degrees)?;
                     DQuat::from_axis_angle(axis, deg.to_radians())
                 }
             };
             let translate = match s.translate {
                 None => DVec3::ZERO,
-                Some(v) => vec3(&format!("{path}.translate"), v)?,
+                Some(v) => vec3(&Field(path, "translate"), v)?,
             };
             DAffine3::from_scale_rotation_translation(scale, rotation, translate)
         }
