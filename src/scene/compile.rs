@@ -49,7 +49,7 @@ pub fn compile(desc: &SceneDesc, limits: &Limits) -> R<World> {
         .lights
         .iter()
         .enumerate()
-        .map(|(i, l)| light(&format!("lights[{i}]"), l))
+        .map(|(i, l)| light(&Index(&"lights", i), l))
         .collect::<R<Vec<_>>>()?;
 
     let mut materials = Vec::with_capacity(desc.materials.len());

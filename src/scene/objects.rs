@@ -194,13 +194,7 @@ pub(super) fn object(
                 .vertices
                 .iter()
                 .enumerate()
-                .map(|(i, v)| {
-                    placed(
-                        path,
-                        place,
-                        vec3_lazy(|| format!("{}[{i}]", p("vertices")), *v)?,
-                    )
-                })
+                .map(|(i, v)| placed(path, place, vec3(&Index(&p("vertices"), i), *v)?))
                 .collect::<R<Vec<_>>>()?;
             if degenerate(v[0], v[1], v[2]) {
                 return Err(bad(
@@ -228,7 +222,7 @@ pub(super) fn object(
                 .positions
                 .iter()
                 .enumerate()
-                .map(|(i, v)| vec3_lazy(|| format!("{}[{i}]", p("positions")), *v))
+                .map(|(i, v)| vec3(&Index(&p("positions"), i), *v))
                 .collect::<R<Vec<_>>>()?;
             let pos = match place {
                 None => pos,
@@ -278,7 +272,7 @@ pub(super) fn object(
                         ns.iter()
                             .enumerate()
                             .map(|(i, n)| {
-                                let n = direction_lazy(|| format!("{}[{i}]", p("normals")), *n)?;
+                                let n = direction(&Index(&p("normals"), i), *n)?;
                                 Ok(place.map_or(n, |pl| pl.normal_to_world(n)))
                             })
                             .collect::<R<Vec<_>>>()?,

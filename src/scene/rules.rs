@@ -110,26 +110,6 @@ pub(super) fn vec3(path: &dyn Display, v: Vec3) -> R<DVec3> {
     Ok(DVec3::from_array(v))
 }
 
-/// `vec3` for long lists: the path is only built when the value is bad.
-pub(super) fn vec3_lazy(path: impl FnOnce() -> String, v: Vec3) -> R<DVec3> {
-    if v.iter().all(|c| c.is_finite() && c.abs() <= MAX_MAGNITUDE) {
-        Ok(DVec3::from_array(v))
-    } else {
-        vec3(&path(), v)
-    }
-}
-
-/// `direction` for long lists: the path is only built when the value is bad.
-pub(super) fn direction_lazy(path: impl Fn() -> String, v: Vec3) -> R<DVec3> {
-    let d = vec3_lazy(&path, v)?;
-    let len = d.length();
-    if len >= min_length() && len.is_finite() {
-        Ok(d / len)
-    } else {
-        direction(&path(), v)
-    }
-}
-
 /// The shortest direction that normalises exactly: below √(smallest normal f64) the squares
 /// underflow and the length loses its digits.
 pub(super) fn min_length() -> f64 {
@@ -158,7 +138,7 @@ pub(super) fn direction(path: &dyn Display, v: Vec3) -> R<DVec3> {
 /// A reflectance: each channel in [0, 1].
 pub(super) fn reflectance(path: &dyn Display, v: Color) -> R<Rgb> {
     for (i, c) in v.iter().enumerate() {
-        within(&format!("{path}[{i}]"), *c, 0.0, 1.0)?;
+        within(&Index(path, i), *c, 0.0, 1.0)?;
     }
     Ok(Rgb(v))
 }
@@ -166,7 +146,7 @@ pub(super) fn reflectance(path: &dyn Display, v: Color) -> R<Rgb> {
 /// A light colour, the ambient light or the background: each channel in [0, 1e6].
 pub(super) fn radiance(path: &dyn Display, v: Color) -> R<Rgb> {
     for (i, c) in v.iter().enumerate() {
-        within(&format!("{path}[{i}]"), *c, 0.0, MAX_RADIANCE)?;
+        within(&Index(path, i), *c, 0.0, MAX_RADIANCE)?;
     }
     Ok(Rgb(v))
 }
