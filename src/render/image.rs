@@ -12,6 +12,7 @@ use crate::accel::PACKET;
 use crate::math::{Rgb, pixel_samples};
 use rayon::prelude::*;
 use serde::Serialize;
+use std::mem::MaybeUninit;
 use std::sync::atomic::{AtomicBool, AtomicU64, AtomicUsize, Ordering};
 
 /// Tile side. Adaptive tiles are larger: each traces a one-pixel ring of corners around
@@ -55,9 +56,6 @@ impl PixelClass {
         }
     }
 }
-
-/// The tiles' pixels and classes, and the stats, of `render_rect`.
-type Block = (Vec<Rgb>, Stats, Vec<u8>);
 
 /// Why a render stopped before the end.
 #[derive(Debug, thiserror::Error, PartialEq, Eq, Clone, Copy)]
@@ -145,9 +143,26 @@ pub fn render_with<R: Recorder + Default>(
         done: &rows_done,
         total: n_rows,
     };
-    let tiles: Vec<Block> = (0..n_tiles)
+    let adaptive = world.settings.adaptive.is_some();
+    // Every tile writes its own rows of the frame: each pixel written once, by the worker
+    // that traced it, into memory the allocator hands over untouched. (Tiles returned as
+    // blocks and copied into the frame after, the frame's fresh pages were first touched on
+    // one thread, serially, and the blocks' 24 bytes a pixel walked a second time: a tenth of
+    // a large frame's whole command.)
+    let n = (w * h) as usize;
+    let mut frame = unwritten_frame(n);
+    let mut classes = vec![0u8; if adaptive { n } else { 0 }];
+    let (w_, tile_) = (w as usize, tile as usize);
+    let pixel_tiles = tile_rows(&mut frame, w_, tile_);
+    let class_tiles = match adaptive {
+        true => tile_rows(&mut classes, w_, tile_),
+        false => (0..n_tiles).map(|_| Vec::new()).collect(),
+    };
+    let tile_stats: Vec<Stats> = pixel_tiles
         .into_par_iter()
-        .map(|i| {
+        .zip(class_tiles)
+        .enumerate()
+        .map(|(i, (pixels, classes))| {
             let (tx, ty) = (i as u32 % tiles_x, i as u32 / tiles_x);
             let (x0, y0) = (tx * tile, ty * tile);
             let rect = Rect {
@@ -156,39 +171,61 @@ pub fn render_with<R: Recorder + Default>(
                 x1: (x0 + tile).min(w),
                 y1: (y0 + tile).min(h),
             };
-            render_rect::<R>(world, control, &budget, &rows, rect)
+            let out = RectOut { pixels, classes };
+            render_rect::<R>(world, control, &budget, &rows, rect, out)
         })
         .collect::<Result<_, _>>()?;
-
-    let adaptive = world.settings.adaptive.is_some();
     let mut stats = Stats::default();
-    for (_, st, _) in &tiles {
+    for st in &tile_stats {
         stats += *st;
-    }
-    // The image assembled row by row from the tiles' rows: each pixel written once, into
-    // memory the allocator hands over untouched (filled first and then overwritten, the
-    // frame's pages were walked twice, a tenth of a large frame's whole command).
-    let (n, tile_w) = ((w * h) as usize, tile as usize);
-    let mut pixels = Vec::with_capacity(n);
-    let mut classes = Vec::with_capacity(if adaptive { n } else { 0 });
-    for y in 0..h {
-        let (ty, j) = ((y / tile) as usize, (y % tile) as usize);
-        for tx in 0..tiles_x as usize {
-            let (block, _, kinds) = &tiles[ty * tiles_x as usize + tx];
-            let tw = (w as usize - tx * tile_w).min(tile_w);
-            pixels.extend_from_slice(&block[j * tw..(j + 1) * tw]);
-            if adaptive {
-                classes.extend_from_slice(&kinds[j * tw..(j + 1) * tw]);
-            }
-        }
     }
     Ok(Rendered {
         width: w,
         height: h,
-        pixels,
+        pixels: written(frame),
         stats,
         classes,
     })
+}
+
+/// A frame of `n` pixels yet to be written, in memory the allocator hands over untouched
+/// (zeroing it would touch every page on this thread, before the render).
+fn unwritten_frame(n: usize) -> Box<[MaybeUninit<Rgb>]> {
+    Box::new_uninit_slice(n)
+}
+
+/// The frame once every pixel is written: `render_rect` returns `Ok` only after it has
+/// written every pixel of the rows it was given (each through one `MaybeUninit::write`; the
+/// rows are disjoint slices of the frame, which together cover it), and its callers come here
+/// only once every one of their rectangles returned `Ok`.
+#[allow(unsafe_code)]
+fn written(frame: Box<[MaybeUninit<Rgb>]>) -> Vec<Rgb> {
+    // SAFETY: every element was written (above).
+    unsafe { frame.assume_init() }.into_vec()
+}
+
+/// The rows of a `w`-wide frame cut at the edges of `tile`-square tiles: per tile, in the
+/// tiles' row-major order, its rows (clipped to the frame).
+fn tile_rows<T>(frame: &mut [T], w: usize, tile: usize) -> Vec<Vec<&mut [T]>> {
+    let tiles_x = w.div_ceil(tile);
+    let mut tiles: Vec<Vec<&mut [T]>> = Vec::new();
+    for (y, row) in frame.chunks_mut(w).enumerate() {
+        if y % tile == 0 {
+            tiles.extend((0..tiles_x).map(|_| Vec::with_capacity(tile)));
+        }
+        let first = tiles.len() - tiles_x;
+        for (piece, rows) in row.chunks_mut(tile).zip(&mut tiles[first..]) {
+            rows.push(piece);
+        }
+    }
+    tiles
+}
+
+/// Where a rectangle's pixels go: its rows in the frame, and its rows of pixel classes
+/// (adaptive sampling; empty otherwise).
+struct RectOut<'a> {
+    pixels: Vec<&'a mut [MaybeUninit<Rgb>]>,
+    classes: Vec<&'a mut [u8]>,
 }
 
 /// A rectangle of pixels, `x0..x1` × `y0..y1`.
@@ -254,24 +291,40 @@ pub fn render_region_within(
         done: &done,
         total: height as usize,
     };
-    let (pixels, stats, classes) = render_rect::<NoRecord>(world, control, &budget, &rows, rect)?;
+    let n = (width * height) as usize;
+    let mut frame = unwritten_frame(n);
+    let mut classes = vec![
+        0u8;
+        if world.settings.adaptive.is_some() {
+            n
+        } else {
+            0
+        }
+    ];
+    let out = RectOut {
+        pixels: frame.chunks_mut(width as usize).collect(),
+        classes: classes.chunks_mut(width as usize).collect(),
+    };
+    let stats = render_rect::<NoRecord>(world, control, &budget, &rows, rect, out)?;
     Ok(Rendered {
         width,
         height,
-        pixels,
+        pixels: written(frame),
         stats,
         classes,
     })
 }
 
-/// The pixels of one rectangle (a tile of `render`, or `render_region`'s), rows in parallel.
+/// The pixels of one rectangle (a tile of `render`, or `render_region`'s), rows in parallel,
+/// written into `out`; its stats.
 fn render_rect<R: Recorder + Default>(
     world: &World,
     control: RenderControl<'_>,
     budget: &Budget,
     rows_done: &Rows<'_>,
     Rect { x0, y0, x1, y1 }: Rect,
-) -> Result<Block, Stopped> {
+    mut out: RectOut<'_>,
+) -> Result<Stats, Stopped> {
     let over = || Stopped::BudgetExceeded {
         limit: budget.limit,
     };
@@ -299,17 +352,19 @@ fn render_rect<R: Recorder + Default>(
     // (and the reference path) by single rows of single rays.
     let packets = !adaptive && !control.single_rays;
     let band = if packets { BAND } else { 1 };
-    let rows: Vec<Block> = (y0..y1)
-        .step_by(band as usize)
-        .collect::<Vec<_>>()
+    let mut class_rows = out.classes.iter_mut();
+    let bands: Vec<_> = out
+        .pixels
+        .chunks_mut(band as usize)
+        .zip(y0..)
+        .map(|(rows, i)| (y0 + (i - y0) * band, rows, class_rows.next()))
+        .collect();
+    let band_stats: Vec<Stats> = bands
         .into_par_iter()
-        .map(|y| {
+        .map(|(y, rows, classes)| {
             let y_end = (y + band).min(y1);
             let mut tracer = Tracer::cancellable(world, control.cancel);
-            let mut permutation = Vec::new();
             let mut rec = R::default();
-            let mut row = Vec::with_capacity(((x1 - x0) * (y_end - y)) as usize);
-            let mut classes = Vec::with_capacity(if adaptive { (x1 - x0) as usize } else { 0 });
             if packets {
                 let mut scratch = BandScratch::default();
                 shade_band(
@@ -322,7 +377,7 @@ fn render_rect<R: Recorder + Default>(
                         y1: y_end,
                     },
                     &mut scratch,
-                    &mut row,
+                    rows,
                 );
                 if tracer.cancelled() {
                     return Err(Stopped::Cancelled);
@@ -331,10 +386,12 @@ fn render_rect<R: Recorder + Default>(
                     return Err(over());
                 }
             } else {
+                let mut permutation = Vec::new();
                 let mut charged = 0;
-                for x in x0..x1 {
+                let mut classes = classes.map(|c| c.iter_mut());
+                for (x, px) in (x0..x1).zip(rows[0].iter_mut()) {
                     let before = tracer.stats.pixels;
-                    row.push(shade_pixel(
+                    px.write(shade_pixel(
                         &mut tracer,
                         x,
                         y,
@@ -343,8 +400,8 @@ fn render_rect<R: Recorder + Default>(
                         grid.as_ref().map(|g| g.pixel(x, y)),
                         |_, _, _| {},
                     ));
-                    if adaptive {
-                        classes.push(PixelClass::between(before, tracer.stats.pixels));
+                    if let Some(class) = classes.as_mut().and_then(|c| c.next()) {
+                        *class = PixelClass::between(before, tracer.stats.pixels);
                     }
                     // Once cancelled, the samples since came back black: drop the image.
                     if tracer.cancelled() {
@@ -367,17 +424,13 @@ fn render_rect<R: Recorder + Default>(
             if let Some(p) = control.progress {
                 p(k as f64 / rows_done.total as f64);
             }
-            Ok((row, tracer.stats, classes))
+            Ok(tracer.stats)
         })
         .collect::<Result<_, _>>()?;
-    let mut out = Vec::with_capacity(((x1 - x0) * (y1 - y0)) as usize);
-    let mut kinds = Vec::new();
-    for (row, st, classes) in rows {
-        out.extend(row);
-        kinds.extend(classes);
+    for st in band_stats {
         tracer.stats += st;
     }
-    Ok((out, tracer.stats, kinds))
+    Ok(tracer.stats)
 }
 
 /// The colour of pixel (x, y). `after_sample(position, colour)` runs after each sample so a
@@ -430,7 +483,7 @@ struct BandScratch {
     sums: Vec<Rgb>,
 }
 
-/// Uniform sampling of the pixels of `rect` (a band of a tile), row by row into `out`: sample
+/// Uniform sampling of the pixels of `rect` (a band of a tile), into its rows `out`: sample
 /// i of every pixel traced together, the camera rays in packets of `PACKET` (4 rows of 16
 /// pixels: one packet per sample). Each pixel's colour is its samples summed in their order
 /// and scaled, exactly as `shade_pixel` computes it.
@@ -439,7 +492,7 @@ fn shade_band<R: Recorder>(
     rec: &mut R,
     Rect { x0, y0, x1, y1 }: Rect,
     scratch: &mut BandScratch,
-    out: &mut Vec<Rgb>,
+    out: &mut [&mut [MaybeUninit<Rgb>]],
 ) {
     let s = tracer.world.settings;
     let BandScratch {
@@ -475,7 +528,11 @@ fn shade_band<R: Recorder>(
         }
     }
     let scale = 1.0 / n as f64;
-    out.extend(sums.iter().map(|&c| c * scale));
+    for (row, sums) in out.iter_mut().zip(sums.chunks_exact((x1 - x0) as usize)) {
+        for (px, &sum) in row.iter_mut().zip(sums) {
+            px.write(sum * scale);
+        }
+    }
 }
 
 /// One primary ray through film position (px, py): a pure function of the position.

@@ -130,6 +130,7 @@ impl<'w> Tracer<'w> {
     /// `primary` for several film positions at once (at most `PACKET`), their camera rays'
     /// closest hits found as one packet: `out[k]` is `primary(pos[k])`, the same colour, the
     /// same recorder calls and stats, the samples taken in order.
+    #[inline]
     pub fn primaries<R: Recorder>(&mut self, pos: &[[f64; 2]], out: &mut [Rgb], rec: &mut R) {
         let n = pos.len().min(out.len()).min(PACKET);
         if n == 0 {
