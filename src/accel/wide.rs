@@ -28,12 +28,13 @@
 
 use super::bvh::{Build, Visit, build_tree};
 use crate::math::{Aabb, Ray};
+use smallvec::SmallVec;
 
 /// Relative slack on the f32 entry and exit distances: 2⁻²¹ > γ₃ in f32 (see the module).
 const SLACK: f32 = 1.0 / (1u32 << 21) as f32;
 /// Deferred children kept on the traversal's own stack frame. Three a level at most, so more
 /// only in a tree deeper than ten levels where every node has four hit children; beyond it they
-/// go to a vector (allocated only then). Small, because the array is filled for every ray.
+/// go to the heap (allocated only then).
 const INLINE: usize = 32;
 /// Marks a child reference as a leaf (its primitives start at the low bits' slot).
 const LEAF: u32 = 1 << 31;
@@ -89,41 +90,23 @@ impl Default for WideBvh {
     }
 }
 
-/// A LIFO of deferred children: a fixed array first, a vector beyond it.
-struct Stack<T: Copy> {
-    inline: [T; INLINE],
-    len: usize,
-    spill: Vec<T>,
-}
+/// A LIFO of deferred children: on the traversal's stack frame up to `INLINE`, on the heap
+/// beyond (allocated only then). Its slots are not filled when it is made (a fixed array
+/// was, for every ray: 2% of a sphereflake's instructions).
+struct Stack<T: Copy>(SmallVec<[T; INLINE]>);
 
 impl<T: Copy> Stack<T> {
     #[inline(always)]
-    fn new(fill: T) -> Self {
-        Stack {
-            inline: [fill; INLINE],
-            len: 0,
-            spill: Vec::new(),
-        }
+    fn new() -> Self {
+        Stack(SmallVec::new())
     }
     #[inline(always)]
     fn push(&mut self, v: T) {
-        if self.len < INLINE {
-            self.inline[self.len] = v;
-            self.len += 1;
-        } else {
-            self.spill.push(v);
-        }
+        self.0.push(v);
     }
     #[inline(always)]
     fn pop(&mut self) -> Option<T> {
-        if let Some(v) = self.spill.pop() {
-            return Some(v);
-        }
-        if self.len == 0 {
-            return None;
-        }
-        self.len -= 1;
-        Some(self.inline[self.len])
+        self.0.pop()
     }
 }
 
@@ -150,34 +133,23 @@ fn round_f32(v: f64, up: bool) -> f32 {
     if up { upper } else { down }
 }
 
-/// `v` rounded to f32 towards −∞ and towards +∞: the nearest f32, and where it lies on the
-/// wrong side of `v`, its neighbour. Per ray, for its origin's two roundings per axis: one
-/// conversion and at most one step.
+/// `v` (not NaN) rounded to f32 towards −∞ and towards +∞: the nearest f32 `f`, and where it
+/// lies on the wrong side of `v`, its neighbour on the other side, one step of the bits away,
+/// by selects rather than branches (every ray's origin is rounded so, per axis). Adding one
+/// to the bits steps away from zero: up for a non-negative `f`, down for a negative one. The
+/// step that would go wrong, from a zero of the other sign, never arises: nearest rounding
+/// keeps the sign, so `f` = +0 only for v ≥ 0 (never stepped down) and −0 only for v ≤ 0
+/// (never stepped up). Beyond ±f32::MAX, `f` is ±∞, which steps in to ±MAX.
 #[inline(always)]
 fn round_f32_both(v: f64) -> (f32, f32) {
     let f = v as f32;
     let back = f as f64;
-    if back < v {
-        (f, step_f32(f, true))
-    } else if back > v {
-        (step_f32(f, false), f)
-    } else {
-        (f, f)
-    }
-}
-
-/// `f32::next_up` (`up`) or `next_down` of `f`, without the tests for NaN and for stepping
-/// beyond an infinity (`round_f32_both` steps towards a non-NaN f64 only, so never +∞ up or
-/// −∞ down): one more or one less on the magnitude's bits, from ±0 the least subnormal of
-/// the direction's sign (±MAX steps out to ±∞ and ±∞ in to ±MAX, as the bits do).
-#[inline(always)]
-fn step_f32(f: f32, up: bool) -> f32 {
-    if f == 0.0 {
-        let tiny = f32::from_bits(1);
-        return if up { tiny } else { -tiny };
-    }
-    let b = f.to_bits();
-    f32::from_bits(if (f > 0.0) == up { b + 1 } else { b - 1 })
+    let bits = f.to_bits();
+    // +1 or −1 (wrapping) on the bits: the step up.
+    let step = 1u32.wrapping_sub((bits >> 31) << 1);
+    let up = bits.wrapping_add(step.wrapping_mul((back < v) as u32));
+    let down = bits.wrapping_sub(step.wrapping_mul((back > v) as u32));
+    (f32::from_bits(down), f32::from_bits(up))
 }
 
 /// One axis of a ray for the f32 test: its inverse direction in f32, and whether the f32 test
@@ -666,7 +638,7 @@ impl WideBvh {
     ) -> f64 {
         // t_max rounded up to f32, for the box tests; kept in step with t_max.
         let mut t_far = round_f32(t_max, true);
-        let mut stack = Stack::new((0u32, 0u32, 0f32));
+        let mut stack = Stack::new();
         let mut next = start;
         loop {
             let (child, count) = next;
@@ -738,7 +710,7 @@ impl WideBvh {
         } else {
             (1u64 << n) - 1
         };
-        let mut stack = Stack::new((0u32, 0u32, 0u64, 0f32));
+        let mut stack = Stack::new();
         let mut next = (0u32, 0u32, all);
         loop {
             let (child, count, mask) = next;
@@ -810,7 +782,7 @@ impl WideBvh {
         }
         let r = WideRay::new(ray);
         let t_far = round_f32(t_max, true);
-        let mut stack = Stack::new((0u32, 0u32));
+        let mut stack = Stack::new();
         self.any_from(&r, t_far, &mut stack, &mut visit)
     }
 
@@ -1059,38 +1031,43 @@ mod tests {
     }
 
     #[test]
-    fn f32_steps_and_roundings_are_the_standard_ones() {
+    fn f32_roundings_are_the_directed_ones() {
         let mut rng = Rng::for_pixel(5, 6, 7);
-        let specials = [
-            0.0f32,
+        // The edges: zeros of both signs, values that round to a zero, to the least
+        // subnormal, to ±f32::MAX and beyond it, and exact f32s.
+        let tiny = f32::from_bits(1) as f64;
+        let max = f32::MAX as f64;
+        let edges = [
+            0.0,
             -0.0,
-            f32::MAX,
-            -f32::MAX,
-            f32::INFINITY,
-            f32::NEG_INFINITY,
-        ]
-        .into_iter()
-        .chain([
-            f32::MIN_POSITIVE,
-            f32::from_bits(1),
-            -f32::from_bits(1),
+            tiny / 4.0,
+            -tiny / 4.0,
+            tiny * 0.75,
+            -tiny * 0.75,
+            tiny,
+            -tiny,
+            f32::MIN_POSITIVE as f64,
             1.0,
             -1.0,
-        ]);
-        let random = (0..200_000).map(|_| f32::from_bits(rng.next_u64() as u32));
-        for f in specials.chain(random).filter(|f| !f.is_nan()) {
-            if f != f32::INFINITY {
+            1.0 + f64::EPSILON,
+            -1.0 - f64::EPSILON,
+            max,
+            -max,
+            max * (1.0 + f64::EPSILON),
+            -max * (1.0 + f64::EPSILON),
+            max * 1.5,
+            -max * 1.5,
+            f64::MAX,
+            -f64::MAX,
+        ];
+        for v in edges {
+            let (down, up) = round_f32_both(v);
+            assert!((down as f64) <= v && (down.next_up() as f64) > v, "{v:e}");
+            assert!((up as f64) >= v && (up.next_down() as f64) < v, "{v:e}");
+            if (v as f32) as f64 == v {
                 assert_eq!(
-                    step_f32(f, true).to_bits(),
-                    f.next_up().to_bits(),
-                    "{f:e} up"
-                );
-            }
-            if f != f32::NEG_INFINITY {
-                assert_eq!(
-                    step_f32(f, false).to_bits(),
-                    f.next_down().to_bits(),
-                    "{f:e}"
+                    (down.to_bits(), up.to_bits()),
+                    ((v as f32).to_bits(), (v as f32).to_bits())
                 );
             }
         }
