@@ -22,12 +22,23 @@ impl Checker {
         // Where the true surface is in q: p_err / size (itself rounded: one more γ₁), plus
         // the rounding of q's own division (γ₁·|q|).
         let q_err = p_err / self.size * (1.0 + gamma(1)) + q.abs() * gamma(1);
-        let c = offset_origin(q, q_err, outward, -outward).floor();
-        let k = (c.x as i64)
-            .wrapping_add(c.y as i64)
-            .wrapping_add(c.z as i64);
+        let c = offset_origin(q, q_err, outward, -outward);
+        let k = floor_i64(c.x)
+            .wrapping_add(floor_i64(c.y))
+            .wrapping_add(floor_i64(c.z));
         self.colors[(k & 1) as usize]
     }
+}
+
+/// `x.floor() as i64`, without calling `floor` (a library call on x86-64 without SSE4.1, three
+/// per checker lookup): truncate, and step down once where that rounded up (a negative
+/// non-integer). Saturating as the cast is: the step from i64::MIN, for x below −2⁶³, stays
+/// there; from x ≥ 2⁶³ none is taken (its truncation, 2⁶³ as a double, is not above it); NaN
+/// gives 0 both ways.
+#[inline]
+fn floor_i64(x: f64) -> i64 {
+    let t = x as i64;
+    t.saturating_sub((x < t as f64) as i64)
 }
 
 #[cfg(test)]
@@ -38,6 +49,43 @@ mod tests {
         Checker {
             size,
             colors: [Rgb::BLACK, Rgb::WHITE],
+        }
+    }
+
+    #[test]
+    fn floor_i64_is_floor_then_cast() {
+        let mut rng = crate::math::Rng::for_pixel(11, 12, 13);
+        let edges = [
+            0.0,
+            -0.0,
+            0.5,
+            -0.5,
+            1.0,
+            -1.0,
+            f64::MIN_POSITIVE,
+            -f64::MIN_POSITIVE,
+            4503599627370495.5,
+            -4503599627370495.5,
+            9007199254740993.0,
+            9.223372036854775807e18,
+            -9.223372036854775807e18,
+            9.3e18,
+            -9.3e18,
+            f64::MAX,
+            f64::MIN,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            f64::NAN,
+        ];
+        let random = (0..200_000).map(|i| match i % 2 {
+            0 => f64::from_bits(rng.next_u64()),
+            _ => (rng.next_f64() - 0.5) * 10f64.powi(rng.below(40) as i32 - 20),
+        });
+        for x in edges.into_iter().chain(random) {
+            assert_eq!(floor_i64(x), x.floor() as i64, "{x:e}");
+            for y in [x.next_up(), x.next_down()] {
+                assert_eq!(floor_i64(y), y.floor() as i64, "{y:e}");
+            }
         }
     }
 
