@@ -32,12 +32,21 @@ impl Sphere {
         if ll2 > self.radius * self.radius * CLEAR_MISS {
             return None;
         }
+        // Leaving the sphere, or moving away from it: the closest approach is behind the
+        // origin (b < 0) and the origin not inside (|f| ≥ r). Then, below, q = b − √disc < 0
+        // and c = (|f| − r)(|f| + r) ≥ 0, so both roots c/q and q are ≤ 0 and the full test
+        // refuses the ray too; refused here without two roots and a division. Every shadow
+        // feeler and reflected ray meets this first, at the surface it leaves.
+        let len = f.length();
+        if b < 0.0 && len >= self.radius {
+            return None;
+        }
         let ll = ll2.sqrt();
         let disc = (self.radius - ll) * (self.radius + ll);
         if disc < 0.0 {
             return None;
         }
-        let c = (f.length() - self.radius) * (f.length() + self.radius);
+        let c = (len - self.radius) * (len + self.radius);
         let q = b + disc.sqrt().copysign(b);
         let (t0, t1) = if q == 0.0 { (0.0, 0.0) } else { (c / q, q) };
         let (near, far) = if t0 <= t1 { (t0, t1) } else { (t1, t0) };
@@ -217,6 +226,59 @@ mod tests {
             }
         }
         // Both verdicts occur, so the comparison covers the boundary.
+        assert!(
+            hits > 10_000 && misses > 10_000,
+            "{hits} hits, {misses} misses"
+        );
+    }
+
+    #[test]
+    fn rays_leaving_or_moving_away_are_refused_as_the_full_test_refuses_them() {
+        // Origins on the surface (within a few ulps of the radius, inside and out) and a
+        // little off it, directions all round: leaving, entering, grazing, at scales from
+        // 1e-80 to 1e80. Verdicts and distances must be the full test's, bit for bit.
+        let mut state = 0x9e37_79b9_7f4a_7c15u64;
+        let mut unit_random = || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            (state >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let (mut hits, mut misses) = (0, 0);
+        for scale in [1e-80, 1e-3, 1.0, 0.7, 3.0, 1e5, 1e80] {
+            for i in 0..20_000 {
+                let r = scale * (0.5 + unit_random());
+                let s = Sphere {
+                    center: DVec3::new(unit_random(), unit_random(), unit_random()) * scale,
+                    radius: r,
+                };
+                let mut v = [0.0; 6];
+                v.iter_mut().for_each(|x| *x = unit_random() - 0.5);
+                let n = DVec3::new(v[0], v[1], v[2]).normalize();
+                let ulps = (unit_random() * 32.0).floor() - 16.0;
+                let off = match i % 4 {
+                    0 => 1.0 + ulps * f64::EPSILON,
+                    1 => 1.0 + unit_random() * 1e-6,
+                    2 => 1.0 - unit_random() * 1e-6,
+                    _ => 1.0 + 2.0 * unit_random(),
+                };
+                let origin = s.center + n * (r * off);
+                let dir = (DVec3::new(v[3], v[4], v[5]) + n * (unit_random() - 0.5)).normalize();
+                let ray = Ray::new(origin, dir);
+                let got = s.intersect(&ray, f64::INFINITY).map(|h| h.t);
+                let want = full_test(&s, &ray, f64::INFINITY);
+                assert_eq!(
+                    got.map(f64::to_bits),
+                    want.map(f64::to_bits),
+                    "{s:?} {ray:?}"
+                );
+                if want.is_some() {
+                    hits += 1
+                } else {
+                    misses += 1
+                }
+            }
+        }
         assert!(
             hits > 10_000 && misses > 10_000,
             "{hits} hits, {misses} misses"
