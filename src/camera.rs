@@ -41,10 +41,15 @@ impl Camera {
     /// The primary ray through film position (px, py), y counted down from the top row.
     #[inline]
     pub fn ray(&self, px: f64, py: f64) -> Ray {
+        Ray::new(self.eye, self.direction(px, py))
+    }
+
+    /// The unit direction of `ray(px, py)`.
+    #[inline]
+    pub fn direction(&self, px: f64, py: f64) -> DVec3 {
         let sx = 2.0 * px / self.width as f64 - 1.0;
         let sy = 1.0 - 2.0 * py / self.height as f64;
-        let d = (self.forward + self.right * sx + self.up * sy).normalize();
-        Ray::new(self.eye, d)
+        (self.forward + self.right * sx + self.up * sy).normalize()
     }
 }
 

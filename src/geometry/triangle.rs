@@ -143,6 +143,28 @@ mod tests {
     }
 
     #[test]
+    fn a_ray_made_without_the_shear_meets_no_triangle() {
+        // Rays through the interior from all round, each hitting with its shear and missing
+        // without it: a scene whose rays are made so must have no triangles of its own.
+        let mut hits = 0;
+        for i in 0..2000 {
+            let a = i as f64 * 0.618_033_988_749_895;
+            let target = DVec3::new(0.1 + 0.3 * a.fract(), 0.1 + 0.3 * (a * 7.0).fract(), 0.0);
+            let from = DVec3::new(a.cos() * 3.0, a.sin() * 2.0, (a * 3.0).cos() * 4.0 + 0.5);
+            let dir = (target - from).normalize();
+            let full = Ray::new(from, dir);
+            let bare = Ray::without_shear(from, dir);
+            hits += intersect_triangle(&full, V[0], V[1], V[2], f64::INFINITY).is_some() as u32;
+            assert!(intersect_triangle(&bare, V[0], V[1], V[2], f64::INFINITY).is_none());
+            assert_eq!(
+                (bare.origin, bare.dir, bare.inv_dir),
+                (full.origin, full.dir, full.inv_dir)
+            );
+        }
+        assert!(hits > 1900, "{hits}");
+    }
+
+    #[test]
     fn ray_outside_misses() {
         assert!(intersect_triangle(&down(0.8, 0.8), V[0], V[1], V[2], f64::INFINITY).is_none());
     }

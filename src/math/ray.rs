@@ -39,6 +39,22 @@ impl Ray {
         }
     }
 
+    /// `new` without the triangle test's frame: `perm` the identity and `shear` NaN, with
+    /// which no triangle test can pass (every comparison of its edge functions and distance
+    /// is false). For a scene with no triangles of its own (an instance's are met by a ray
+    /// made anew in its object space), where the dominant axis, a branch on every ray's
+    /// direction, and two divisions are spared.
+    #[inline]
+    pub fn without_shear(origin: DVec3, dir: DVec3) -> Self {
+        Ray {
+            origin,
+            dir,
+            inv_dir: dir.recip(),
+            perm: [0, 1, 2],
+            shear: DVec3::NAN,
+        }
+    }
+
     #[inline]
     pub fn at(&self, t: f64) -> DVec3 {
         self.origin + self.dir * t

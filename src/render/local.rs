@@ -93,7 +93,7 @@ impl Tracer<'_> {
                 (Rgb::WHITE, None)
             } else {
                 self.stats.rays.shadow += 1;
-                self.transmittance::<R>(li, &Ray::new(origin, dir), t_max)
+                self.transmittance::<R>(li, &world.geometry.ray(origin, dir), t_max)
             };
             if R::RECORDS {
                 rec.shadow(ShadowRecord {

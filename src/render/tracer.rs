@@ -123,7 +123,11 @@ impl<'w> Tracer<'w> {
         if self.world.features.spectral {
             self.wavelength_jitter = wavelength_jitter(self.world.settings.seed, px, py);
         }
-        let ray = self.world.camera.ray(px, py);
+        let camera = &self.world.camera;
+        let ray = self
+            .world
+            .geometry
+            .ray(camera.eye, camera.direction(px, py));
         self.trace(&ray, RayState::primary(), rec)
     }
 
@@ -141,9 +145,11 @@ impl<'w> Tracer<'w> {
             return;
         }
         let camera = &self.world.camera;
-        let mut rays = [camera.ray(pos[0][0], pos[0][1]); PACKET];
+        let geometry = &self.world.geometry;
+        let ray = |[px, py]: [f64; 2]| geometry.ray(camera.eye, camera.direction(px, py));
+        let mut rays = [ray(pos[0]); PACKET];
         for k in 1..n {
-            rays[k] = camera.ray(pos[k][0], pos[k][1]);
+            rays[k] = ray(pos[k]);
         }
         let mut hits = [None; PACKET];
         self.world
@@ -341,7 +347,7 @@ impl<'w> Tracer<'w> {
                 media: st.media,
                 ior: None,
             };
-            let r_col = self.trace(&Ray::new(origin, refl_dir), child, rec);
+            let r_col = self.trace(&self.world.geometry.ray(origin, refl_dir), child, rec);
             *color += refl_coef * r_col;
         }
     }
@@ -460,7 +466,10 @@ impl<'w> Tracer<'w> {
                     });
                     self.stats.terminated.total_internal_reflection += 1;
                     if R::RECORDS {
-                        let r = Ray::new(site.surf.p, reflect(v, n).normalize());
+                        let r = self
+                            .world
+                            .geometry
+                            .ray(site.surf.p, reflect(v, n).normalize());
                         rec.begin(NodeStart {
                             kind: RayKind::Refraction,
                             band: sub.band,
@@ -566,7 +575,7 @@ impl<'w> Tracer<'w> {
             media,
             ior: Some(ior),
         };
-        let c = self.trace(&Ray::new(origin, dir), child, rec);
+        let c = self.trace(&self.world.geometry.ray(origin, dir), child, rec);
         *color += coef * c;
     }
 }

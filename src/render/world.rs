@@ -298,6 +298,17 @@ pub struct Geometry {
 }
 
 impl Geometry {
+    /// A ray from `origin` along the unit `dir` for this geometry: with the triangle test's
+    /// frame only where the geometry has triangles of its own (`Ray::without_shear`).
+    #[inline(always)]
+    pub fn ray(&self, origin: DVec3, dir: DVec3) -> Ray {
+        if self.tris.is_empty() {
+            Ray::without_shear(origin, dir)
+        } else {
+            Ray::new(origin, dir)
+        }
+    }
+
     pub fn set_vertex_owner(&mut self, object: u32, owner: u32) {
         let o = object as usize;
         if self.vertex_owner.len() <= o {
