@@ -356,8 +356,8 @@ fn render_rect<R: Recorder + Default>(
     let bands: Vec<_> = out
         .pixels
         .chunks_mut(band as usize)
-        .zip(y0..)
-        .map(|(rows, i)| (y0 + (i - y0) * band, rows, class_rows.next()))
+        .zip((y0..y1).step_by(band as usize))
+        .map(|(rows, y)| (y, rows, class_rows.next()))
         .collect();
     let band_stats: Vec<Stats> = bands
         .into_par_iter()
