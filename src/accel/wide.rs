@@ -3,8 +3,8 @@
 //! loops over the four lanes are written for the compiler's vectoriser: SSE on any x86-64).
 //! Children are visited nearest first from a fixed-size stack. Packets of up to 64 coherent
 //! rays (`closest_packet`) walk the tree together: one box against eight rays at a time, in
-//! AVX2 where the processor has it (the only `unsafe` of the crate: calling that compilation
-//! after the processor said it can run it).
+//! AVX2 where the processor has it (`unsafe`, as in one other place of the crate, the frame's
+//! unwritten memory: calling that compilation after the processor said it can run it).
 //!
 //! The f32 slab test is conservative: a box the ray touches in exact arithmetic is never
 //! culled, so the tree can only hand the f64 intersectors more candidates, never fewer, and
@@ -270,7 +270,7 @@ fn nearest_first(mask: u32, t0: [f32; 4]) -> ([usize; 4], usize) {
     (order, k)
 }
 
-/// The one place that needs `unsafe`: the AVX2 kernel of `Packet::test` (its vector loads and
+/// The traversal's one use of `unsafe`: the AVX2 kernel of `Packet::test` (its vector loads and
 /// stores, and calling it once the processor said it has AVX2).
 #[allow(unsafe_code)]
 mod simd {

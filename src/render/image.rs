@@ -158,7 +158,7 @@ pub fn render_with<R: Recorder + Default>(
         true => tile_rows(&mut classes, w_, tile_),
         false => (0..n_tiles).map(|_| Vec::new()).collect(),
     };
-    let tile_stats: Vec<Stats> = pixel_tiles
+    let tile_stats: Vec<(Stats, usize)> = pixel_tiles
         .into_par_iter()
         .zip(class_tiles)
         .enumerate()
@@ -176,13 +176,15 @@ pub fn render_with<R: Recorder + Default>(
         })
         .collect::<Result<_, _>>()?;
     let mut stats = Stats::default();
-    for st in &tile_stats {
+    let mut writes = 0;
+    for (st, n) in &tile_stats {
         stats += *st;
+        writes += n;
     }
     Ok(Rendered {
         width: w,
         height: h,
-        pixels: written(frame),
+        pixels: written(frame, writes),
         stats,
         classes,
     })
@@ -194,12 +196,13 @@ fn unwritten_frame(n: usize) -> Box<[MaybeUninit<Rgb>]> {
     Box::new_uninit_slice(n)
 }
 
-/// The frame once every pixel is written: `render_rect` returns `Ok` only after it has
-/// written every pixel of the rows it was given (each through one `MaybeUninit::write`; the
-/// rows are disjoint slices of the frame, which together cover it), and its callers come here
-/// only once every one of their rectangles returned `Ok`.
+/// The frame once every pixel is written, `writes` the pixels written into it as
+/// `render_rect` counts them. The rows it hands out are disjoint slices of the frame, and
+/// each is walked once, by one iterator, each step writing one pixel: no pixel is written
+/// twice, so as many writes as pixels mean every pixel was written.
 #[allow(unsafe_code)]
-fn written(frame: Box<[MaybeUninit<Rgb>]>) -> Vec<Rgb> {
+fn written(frame: Box<[MaybeUninit<Rgb>]>, writes: usize) -> Vec<Rgb> {
+    assert_eq!(writes, frame.len(), "a render left pixels unwritten");
     // SAFETY: every element was written (above).
     unsafe { frame.assume_init() }.into_vec()
 }
@@ -305,18 +308,18 @@ pub fn render_region_within(
         pixels: frame.chunks_mut(width as usize).collect(),
         classes: classes.chunks_mut(width as usize).collect(),
     };
-    let stats = render_rect::<NoRecord>(world, control, &budget, &rows, rect, out)?;
+    let (stats, writes) = render_rect::<NoRecord>(world, control, &budget, &rows, rect, out)?;
     Ok(Rendered {
         width,
         height,
-        pixels: written(frame),
+        pixels: written(frame, writes),
         stats,
         classes,
     })
 }
 
 /// The pixels of one rectangle (a tile of `render`, or `render_region`'s), rows in parallel,
-/// written into `out`; its stats.
+/// written into `out`; its stats and the pixels written (all of them when it returns `Ok`).
 fn render_rect<R: Recorder + Default>(
     world: &World,
     control: RenderControl<'_>,
@@ -324,7 +327,7 @@ fn render_rect<R: Recorder + Default>(
     rows_done: &Rows<'_>,
     Rect { x0, y0, x1, y1 }: Rect,
     mut out: RectOut<'_>,
-) -> Result<Stats, Stopped> {
+) -> Result<(Stats, usize), Stopped> {
     let over = || Stopped::BudgetExceeded {
         limit: budget.limit,
     };
@@ -359,15 +362,16 @@ fn render_rect<R: Recorder + Default>(
         .zip((y0..y1).step_by(band as usize))
         .map(|(rows, y)| (y, rows, class_rows.next()))
         .collect();
-    let band_stats: Vec<Stats> = bands
+    let band_stats: Vec<(Stats, usize)> = bands
         .into_par_iter()
         .map(|(y, rows, classes)| {
             let y_end = (y + band).min(y1);
             let mut tracer = Tracer::cancellable(world, control.cancel);
             let mut rec = R::default();
+            let mut writes = 0;
             if packets {
                 let mut scratch = BandScratch::default();
-                shade_band(
+                writes = shade_band(
                     &mut tracer,
                     &mut rec,
                     Rect {
@@ -400,6 +404,7 @@ fn render_rect<R: Recorder + Default>(
                         grid.as_ref().map(|g| g.pixel(x, y)),
                         |_, _, _| {},
                     ));
+                    writes += 1;
                     if let Some(class) = classes.as_mut().and_then(|c| c.next()) {
                         *class = PixelClass::between(before, tracer.stats.pixels);
                     }
@@ -424,13 +429,15 @@ fn render_rect<R: Recorder + Default>(
             if let Some(p) = control.progress {
                 p(k as f64 / rows_done.total as f64);
             }
-            Ok(tracer.stats)
+            Ok((tracer.stats, writes))
         })
         .collect::<Result<_, _>>()?;
-    for st in band_stats {
+    let mut writes = 0;
+    for (st, n) in band_stats {
         tracer.stats += st;
+        writes += n;
     }
-    Ok(tracer.stats)
+    Ok((tracer.stats, writes))
 }
 
 /// The colour of pixel (x, y). `after_sample(position, colour)` runs after each sample so a
@@ -483,17 +490,17 @@ struct BandScratch {
     sums: Vec<Rgb>,
 }
 
-/// Uniform sampling of the pixels of `rect` (a band of a tile), into its rows `out`: sample
-/// i of every pixel traced together, the camera rays in packets of `PACKET` (4 rows of 16
-/// pixels: one packet per sample). Each pixel's colour is its samples summed in their order
-/// and scaled, exactly as `shade_pixel` computes it.
+/// Uniform sampling of the pixels of `rect` (a band of a tile) into its rows `out`; returns
+/// the pixels written. Sample i of every pixel traced together, the camera rays in packets of
+/// `PACKET` (4 rows of 16 pixels: one packet per sample). Each pixel's colour is its samples
+/// summed in their order and scaled, exactly as `shade_pixel` computes it.
 fn shade_band<R: Recorder>(
     tracer: &mut Tracer<'_>,
     rec: &mut R,
     Rect { x0, y0, x1, y1 }: Rect,
     scratch: &mut BandScratch,
     out: &mut [&mut [MaybeUninit<Rgb>]],
-) {
+) -> usize {
     let s = tracer.world.settings;
     let BandScratch {
         permutation,
@@ -528,11 +535,14 @@ fn shade_band<R: Recorder>(
         }
     }
     let scale = 1.0 / n as f64;
+    let mut writes = 0;
     for (row, sums) in out.iter_mut().zip(sums.chunks_exact((x1 - x0) as usize)) {
         for (px, &sum) in row.iter_mut().zip(sums) {
             px.write(sum * scale);
+            writes += 1;
         }
     }
+    writes
 }
 
 /// One primary ray through film position (px, py): a pure function of the position.
