@@ -186,59 +186,16 @@ mod tests {
         [near, far].into_iter().find(|&t| t > 0.0 && t < t_max)
     }
 
-    #[test]
-    fn the_clear_miss_shortcut_refuses_no_ray_the_full_test_takes() {
-        // Rays grazing the silhouette within a few ulps, at scales from 1e-80 to 1e80: the
-        // verdicts and distances must be the full test's, bit for bit.
-        let mut state = 0x2545_f491_4f6c_dd1du64;
-        let mut unit_random = || {
-            state ^= state << 13;
-            state ^= state >> 7;
-            state ^= state << 17;
-            (state >> 11) as f64 / (1u64 << 53) as f64
-        };
-        let (mut hits, mut misses) = (0, 0);
-        for scale in [1e-80, 1e-3, 1.0, 0.7, 3.0, 1e5, 1e80] {
-            for _ in 0..20_000 {
-                let r = scale * (0.5 + unit_random());
-                let s = Sphere {
-                    center: DVec3::new(unit_random(), unit_random(), unit_random()) * scale,
-                    radius: r,
-                };
-                let dir = DVec3::new(unit_random() - 0.5, unit_random() - 0.5, 1.0).normalize();
-                let side = dir.any_orthonormal_vector();
-                let ulps = (unit_random() * 32.0).floor() - 16.0;
-                let reach = r * (1.0 + ulps * f64::EPSILON);
-                let origin = s.center + side * reach - dir * (4.0 * r);
-                let ray = Ray::new(origin, dir);
-                let got = s.intersect(&ray, f64::INFINITY).map(|h| h.t);
-                let want = full_test(&s, &ray, f64::INFINITY);
-                assert_eq!(
-                    got.map(f64::to_bits),
-                    want.map(f64::to_bits),
-                    "{s:?} {ray:?}"
-                );
-                if want.is_some() {
-                    hits += 1
-                } else {
-                    misses += 1
-                }
-            }
-        }
-        // Both verdicts occur, so the comparison covers the boundary.
-        assert!(
-            hits > 10_000 && misses > 10_000,
-            "{hits} hits, {misses} misses"
-        );
-    }
-
-    #[test]
-    fn rays_leaving_or_moving_away_are_refused_as_the_full_test_refuses_them() {
-        // Origins on the surface (within a few ulps of the radius, inside and out) and a
-        // little off it, directions all round: leaving, entering, grazing, at scales from
-        // 1e-80 to 1e80. Verdicts and distances must be the full test's, bit for bit.
-        let mut state = 0x9e37_79b9_7f4a_7c15u64;
-        let mut unit_random = || {
+    /// For 20 000 random spheres at each scale from 1e-80 to 1e80, the ray `aim` makes for
+    /// sphere number i (from `unit_random`'s draws): the verdict and the distance must be the
+    /// full test's, bit for bit, and both verdicts must occur often enough to cover the
+    /// boundary between them.
+    fn agrees_with_full_test(
+        seed: u64,
+        mut aim: impl FnMut(&Sphere, usize, &mut dyn FnMut() -> f64) -> Ray,
+    ) {
+        let mut state = seed;
+        let mut unit_random = move || {
             state ^= state << 13;
             state ^= state >> 7;
             state ^= state << 17;
@@ -252,19 +209,7 @@ mod tests {
                     center: DVec3::new(unit_random(), unit_random(), unit_random()) * scale,
                     radius: r,
                 };
-                let mut v = [0.0; 6];
-                v.iter_mut().for_each(|x| *x = unit_random() - 0.5);
-                let n = DVec3::new(v[0], v[1], v[2]).normalize();
-                let ulps = (unit_random() * 32.0).floor() - 16.0;
-                let off = match i % 4 {
-                    0 => 1.0 + ulps * f64::EPSILON,
-                    1 => 1.0 + unit_random() * 1e-6,
-                    2 => 1.0 - unit_random() * 1e-6,
-                    _ => 1.0 + 2.0 * unit_random(),
-                };
-                let origin = s.center + n * (r * off);
-                let dir = (DVec3::new(v[3], v[4], v[5]) + n * (unit_random() - 0.5)).normalize();
-                let ray = Ray::new(origin, dir);
+                let ray = aim(&s, i, &mut unit_random);
                 let got = s.intersect(&ray, f64::INFINITY).map(|h| h.t);
                 let want = full_test(&s, &ray, f64::INFINITY);
                 assert_eq!(
@@ -283,5 +228,38 @@ mod tests {
             hits > 10_000 && misses > 10_000,
             "{hits} hits, {misses} misses"
         );
+    }
+
+    #[test]
+    fn the_clear_miss_shortcut_refuses_no_ray_the_full_test_takes() {
+        // Rays grazing the silhouette within a few ulps.
+        agrees_with_full_test(0x2545_f491_4f6c_dd1d, |s, _, unit_random| {
+            let dir = DVec3::new(unit_random() - 0.5, unit_random() - 0.5, 1.0).normalize();
+            let side = dir.any_orthonormal_vector();
+            let ulps = (unit_random() * 32.0).floor() - 16.0;
+            let reach = s.radius * (1.0 + ulps * f64::EPSILON);
+            Ray::new(s.center + side * reach - dir * (4.0 * s.radius), dir)
+        });
+    }
+
+    #[test]
+    fn rays_leaving_or_moving_away_are_refused_as_the_full_test_refuses_them() {
+        // Origins on the surface (within a few ulps of the radius, inside and out) and a
+        // little off it, directions all round: leaving, entering, grazing.
+        agrees_with_full_test(0x9e37_79b9_7f4a_7c15, |s, i, unit_random| {
+            let mut v = [0.0; 6];
+            v.iter_mut().for_each(|x| *x = unit_random() - 0.5);
+            let n = DVec3::new(v[0], v[1], v[2]).normalize();
+            let ulps = (unit_random() * 32.0).floor() - 16.0;
+            let off = match i % 4 {
+                0 => 1.0 + ulps * f64::EPSILON,
+                1 => 1.0 + unit_random() * 1e-6,
+                2 => 1.0 - unit_random() * 1e-6,
+                _ => 1.0 + 2.0 * unit_random(),
+            };
+            let origin = s.center + n * (s.radius * off);
+            let dir = (DVec3::new(v[3], v[4], v[5]) + n * (unit_random() - 0.5)).normalize();
+            Ray::new(origin, dir)
+        });
     }
 }
