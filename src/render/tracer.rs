@@ -123,12 +123,17 @@ impl<'w> Tracer<'w> {
         if self.world.features.spectral {
             self.wavelength_jitter = wavelength_jitter(self.world.settings.seed, px, py);
         }
-        let camera = &self.world.camera;
-        let ray = self
-            .world
-            .geometry
-            .ray(camera.eye, camera.direction(px, py));
+        let ray = self.camera_ray([px, py]);
         self.trace(&ray, RayState::primary(), rec)
+    }
+
+    /// The camera ray through film position `[px, py]`, made for this scene's geometry.
+    #[inline(always)]
+    fn camera_ray(&self, [px, py]: [f64; 2]) -> Ray {
+        let camera = &self.world.camera;
+        self.world
+            .geometry
+            .ray(camera.eye, camera.direction(px, py))
     }
 
     /// `primary` for several film positions at once (at most `PACKET`), their camera rays'
@@ -144,12 +149,9 @@ impl<'w> Tracer<'w> {
             out[..n].fill(Rgb::BLACK);
             return;
         }
-        let camera = &self.world.camera;
-        let geometry = &self.world.geometry;
-        let ray = |[px, py]: [f64; 2]| geometry.ray(camera.eye, camera.direction(px, py));
-        let mut rays = [ray(pos[0]); PACKET];
+        let mut rays = [self.camera_ray(pos[0]); PACKET];
         for k in 1..n {
-            rays[k] = ray(pos[k]);
+            rays[k] = self.camera_ray(pos[k]);
         }
         let mut hits = [None; PACKET];
         self.world
