@@ -55,13 +55,15 @@ impl Tracer<'_> {
         let mut local = base * world.ambient * mat.ambient;
         let view = -ray.dir;
         for (li, light) in world.lights.iter().enumerate() {
-            let (to_light, distance) = match light.kind {
+            // `toward` is the way to the light unnormalised: the feeler's side of the surface
+            // is its sign against the normal, known before the square root and the division.
+            let (to_light, distance, toward) = match light.kind {
                 LightKind::Point { position } => {
                     let d = position - p;
                     let len = d.length();
-                    (d / len, Some(len))
+                    (d / len, Some(len), d)
                 }
-                LightKind::Directional { to_light, .. } => (to_light, None),
+                LightKind::Directional { to_light, .. } => (to_light, None, to_light),
             };
             let n_dot_l = ns.dot(to_light);
             if n_dot_l <= 0.0 {
@@ -77,7 +79,7 @@ impl Tracer<'_> {
                     * Self::diffuse_and_highlight(mat, base, n_dot_l, to_light, ns, view);
                 continue;
             }
-            let origin = offset_origin(p, p_err, ng, to_light);
+            let origin = offset_origin(p, p_err, ng, toward);
             let (dir, t_max) = match (light.kind, distance) {
                 (LightKind::Point { position }, Some(_)) => {
                     let d = position - origin;
