@@ -148,7 +148,10 @@ pub fn encode_png(
 /// A PNG of 8-bit sRGB triples, rows top first (`to_srgb8`'s output, or tiles of it).
 pub fn encode_srgb8_png(rgb: &[u8], width: u32, height: u32) -> Result<Vec<u8>, EncodeError> {
     use image::ImageEncoder;
-    let mut out = Vec::new();
+    // Room for the PNG at its largest (the samples stored, a filter byte a row, the zlib and
+    // chunk framing well within 64 KiB), so the buffer is never grown: each growth copied
+    // what was written into fresh memory, a serial cost at the end of every render.
+    let mut out = Vec::with_capacity(rgb.len() + height as usize + (64 << 10));
     image::codecs::png::PngEncoder::new(Cursor::new(&mut out))
         .write_image(rgb, width, height, image::ExtendedColorType::Rgb8)
         .map_err(|e| EncodeError(e.to_string()))?;
