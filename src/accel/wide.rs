@@ -794,33 +794,37 @@ impl WideBvh {
         stack: &mut Stack<(u32, u32)>,
         visit: &mut impl FnMut(u32) -> Visit,
     ) -> bool {
-        let mut node = 0usize;
+        // The root is interior (a one-leaf tree is handled by `any`).
+        let mut next = (0u32, 0u32);
         loop {
-            let n = &self.nodes[node];
-            let (mask, t0) = r.test(n, t_far);
-            // Nearest first: an occluder of a shadow feeler is most often right next to the
-            // surface it leaves (a neighbour in the same cluster of objects): measured 12%
-            // fewer instructions for a sphereflake than children in lane order.
-            let (order, k) = nearest_first(mask, t0);
-            for &i in order[..k].iter().rev() {
-                stack.push((n.child[i], n.count[i]));
-            }
-            loop {
-                let Some((child, count)) = stack.pop() else {
-                    return false;
-                };
-                if child & LEAF != 0 {
-                    let first = child & !LEAF;
-                    for slot in first..first + count {
-                        if let Visit::Stop = visit(slot) {
-                            return true;
-                        }
+            let (child, count) = next;
+            if child & LEAF != 0 {
+                let first = child & !LEAF;
+                for slot in first..first + count {
+                    if let Visit::Stop = visit(slot) {
+                        return true;
                     }
+                }
+            } else {
+                let n = &self.nodes[child as usize];
+                let (mask, t0) = r.test(n, t_far);
+                if mask != 0 {
+                    // Nearest first: an occluder of a shadow feeler is most often right next
+                    // to the surface it leaves (a neighbour in the same cluster of objects):
+                    // measured 12% fewer instructions for a sphereflake than lane order. The
+                    // nearest is visited next, without a trip through the stack.
+                    let (order, k) = nearest_first(mask, t0);
+                    for &i in order[1..k].iter().rev() {
+                        stack.push((n.child[i], n.count[i]));
+                    }
+                    next = (n.child[order[0]], n.count[order[0]]);
                     continue;
                 }
-                node = child as usize;
-                break;
             }
+            let Some(pending) = stack.pop() else {
+                return false;
+            };
+            next = pending;
         }
     }
 }
