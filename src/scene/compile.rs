@@ -94,6 +94,12 @@ pub fn compile(desc: &SceneDesc, limits: &Limits) -> R<World> {
     let instanced = instanced_objects(desc, limits)?;
     let n = desc.objects.len();
     let mut geo = Geometry::default();
+    // The spheres' list at its full length at once (an upper bound: some may go into a
+    // prototype): grown by doubling, a sphereflake's 66 000 were copied into fresh memory
+    // again and again, a tenth of its load.
+    let spheres = desc.objects.iter();
+    geo.spheres
+        .reserve(spheres.filter(|o| matches!(o, ObjectDesc::Sphere(_))).count());
     let mut objects = Vec::with_capacity(n + desc.instances.len());
     // Internal objects past the scene's objects and instances: the runs of a mesh's triangles
     // with a material of their own (`groups`).
