@@ -407,8 +407,10 @@ macro_rules! object_structs {
                 #[serde(default, skip_serializing_if = "Option::is_none")]
                 pub name: Option<String>,
                 /// Placed by this transform (its own coordinates are then object space).
+                /// Boxed: inline, its 4×4 matrix made every object of a scene ~130 bytes larger,
+                /// which a list of 66 000 spheres wrote into fresh memory at load.
                 #[serde(default, skip_serializing_if = "Option::is_none")]
-                pub transform: Option<TransformDesc>,
+                pub transform: Option<Box<TransformDesc>>,
             }
         )*
 
@@ -430,7 +432,7 @@ macro_rules! object_structs {
                 match self { $( ObjectDesc::$variant(o) => o.name.as_deref(), )* }
             }
             pub fn transform(&self) -> Option<&TransformDesc> {
-                match self { $( ObjectDesc::$variant(o) => o.transform.as_ref(), )* }
+                match self { $( ObjectDesc::$variant(o) => o.transform.as_deref(), )* }
             }
             /// Type one object given its tag and its other fields as JSON, keeping the path of
             /// any error inside it.
