@@ -134,7 +134,23 @@ pub(super) fn build_tree(bounds: &[Aabb]) -> Option<Build> {
     if items.is_empty() {
         return None;
     }
-    Some(build_rec(&mut items, 0))
+    let (b, cb) = extents(&items);
+    Some(build_rec(&mut items, 0, b, cb))
+}
+
+/// The union of the items' boxes and the bounds of their centroids.
+fn extents(items: &[Item]) -> (Aabb, Aabb) {
+    items.iter().fold((Aabb::EMPTY, Aabb::EMPTY), |(b, c), it| {
+        (b.union(it.bounds), c.grow(it.centroid))
+    })
+}
+
+/// Where `sah_split` cuts: the right half's first index, and each half's box and centroid
+/// bounds (found on the way, so the halves need no pass of their own for them).
+struct Split {
+    mid: usize,
+    left: (Aabb, Aabb),
+    right: (Aabb, Aabb),
 }
 
 impl Bvh {
@@ -309,22 +325,29 @@ impl Bvh {
     }
 }
 
-fn build_rec(items: &mut [Item], depth: usize) -> Build {
-    let bounds = items.iter().fold(Aabb::EMPTY, |b, it| b.union(it.bounds));
+/// The subtree over `items`, whose boxes' union is `bounds` and centroids' bounds `cb`.
+fn build_rec(items: &mut [Item], depth: usize, bounds: Aabb, cb: Aabb) -> Build {
     let n = items.len();
     let split = if n <= MAX_LEAF || depth >= MAX_DEPTH - 2 {
         None
     } else {
-        sah_split(items, &bounds)
+        sah_split(items, &bounds, &cb)
     };
     let split = match split {
         Some(s) => Some(s),
         // Many primitives with coincident centroids (no SAH split exists): halve by count so
         // leaves stay small.
-        None if n > MAX_LEAF * 64 => Some((0, n / 2)),
+        None if n > MAX_LEAF * 64 => {
+            let mid = n / 2;
+            Some(Split {
+                mid,
+                left: extents(&items[..mid]),
+                right: extents(&items[mid..]),
+            })
+        }
         None => None,
     };
-    let Some((_, mid)) = split else {
+    let Some(Split { mid, left: lb, right: rb }) = split else {
         return Build::Leaf {
             bounds,
             items: items.iter().map(|it| it.index).collect(),
@@ -333,11 +356,14 @@ fn build_rec(items: &mut [Item], depth: usize) -> Build {
     let (left, right) = items.split_at_mut(mid);
     let (l, r) = if n >= PARALLEL_MIN {
         rayon::join(
-            || build_rec(left, depth + 1),
-            || build_rec(right, depth + 1),
+            || build_rec(left, depth + 1, lb.0, lb.1),
+            || build_rec(right, depth + 1, rb.0, rb.1),
         )
     } else {
-        (build_rec(left, depth + 1), build_rec(right, depth + 1))
+        (
+            build_rec(left, depth + 1, lb.0, lb.1),
+            build_rec(right, depth + 1, rb.0, rb.1),
+        )
     };
     Build::Interior {
         bounds,
@@ -345,10 +371,9 @@ fn build_rec(items: &mut [Item], depth: usize) -> Build {
     }
 }
 
-/// Best binned-SAH split of `items` (reordered in place): the axis and the index where the
-/// right half starts. None when a leaf is cheaper or all centroids coincide.
-fn sah_split(items: &mut [Item], bounds: &Aabb) -> Option<(usize, usize)> {
-    let cb = items.iter().fold(Aabb::EMPTY, |b, it| b.grow(it.centroid));
+/// Best binned-SAH split of `items` (reordered in place), their boxes' union `bounds` and
+/// centroids' bounds `cb`. None when a leaf is cheaper or all centroids coincide.
+fn sah_split(items: &mut [Item], bounds: &Aabb, cb: &Aabb) -> Option<Split> {
     let ext = cb.extent();
     let axis = if ext.x >= ext.y && ext.x >= ext.z {
         0
@@ -413,7 +438,15 @@ fn sah_split(items: &mut [Item], bounds: &Aabb) -> Option<(usize, usize)> {
             mid += 1;
         }
     }
-    Some((axis, mid))
+    // The halves' boxes are their bins' unions (exact: min and max do not round), so only
+    // their centroids' bounds take a pass over the items.
+    let union = |bins: &[Aabb]| bins.iter().fold(Aabb::EMPTY, |a, b| a.union(*b));
+    let centroids = |items: &[Item]| items.iter().fold(Aabb::EMPTY, |c, it| c.grow(it.centroid));
+    Some(Split {
+        mid,
+        left: (union(&bin_bounds[..=best.1]), centroids(&items[..mid])),
+        right: (union(&bin_bounds[best.1 + 1..]), centroids(&items[mid..])),
+    })
 }
 
 #[cfg(test)]
