@@ -347,7 +347,12 @@ fn build_rec(items: &mut [Item], depth: usize, bounds: Aabb, cb: Aabb) -> Build 
         }
         None => None,
     };
-    let Some(Split { mid, left: lb, right: rb }) = split else {
+    let Some(Split {
+        mid,
+        left: lb,
+        right: rb,
+    }) = split
+    else {
         return Build::Leaf {
             bounds,
             items: items.iter().map(|it| it.index).collect(),

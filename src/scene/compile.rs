@@ -95,11 +95,9 @@ pub fn compile(desc: &SceneDesc, limits: &Limits) -> R<World> {
     let n = desc.objects.len();
     let mut geo = Geometry::default();
     // The spheres' list at its full length at once (an upper bound: some may go into a
-    // prototype): grown by doubling, a sphereflake's 66 000 were copied into fresh memory
-    // again and again, a tenth of its load.
-    let spheres = desc.objects.iter();
-    geo.spheres
-        .reserve(spheres.filter(|o| matches!(o, ObjectDesc::Sphere(_))).count());
+    // prototype), not grown by doubling, each doubling a copy into fresh memory.
+    let spheres = desc.objects.iter().filter(|o| matches!(o, ObjectDesc::Sphere(_)));
+    geo.spheres.reserve(spheres.count());
     let mut objects = Vec::with_capacity(n + desc.instances.len());
     // Internal objects past the scene's objects and instances: the runs of a mesh's triangles
     // with a material of their own (`groups`).
