@@ -96,7 +96,10 @@ pub fn compile(desc: &SceneDesc, limits: &Limits) -> R<World> {
     let mut geo = Geometry::default();
     // The spheres' list at its full length at once (an upper bound: some may go into a
     // prototype), not grown by doubling, each doubling a copy into fresh memory.
-    let spheres = desc.objects.iter().filter(|o| matches!(o, ObjectDesc::Sphere(_)));
+    let spheres = desc
+        .objects
+        .iter()
+        .filter(|o| matches!(o, ObjectDesc::Sphere(_)));
     geo.spheres.reserve(spheres.count());
     let mut objects = Vec::with_capacity(n + desc.instances.len());
     // Internal objects past the scene's objects and instances: the runs of a mesh's triangles
