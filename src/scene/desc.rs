@@ -407,8 +407,8 @@ macro_rules! object_structs {
                 #[serde(default, skip_serializing_if = "Option::is_none")]
                 pub name: Option<String>,
                 /// Placed by this transform (its own coordinates are then object space).
-                /// Boxed: inline, its 4×4 matrix made every object of a scene ~130 bytes larger,
-                /// which a list of 66 000 spheres wrote into fresh memory at load.
+                // Boxed: inline, its 4×4 matrix made every object of a scene ~130 bytes larger,
+                // which a list of 66 000 spheres wrote into fresh memory at load.
                 #[serde(default, skip_serializing_if = "Option::is_none")]
                 pub transform: Option<Box<TransformDesc>>,
             }
