@@ -270,6 +270,31 @@ fn nearest_first(mask: u32, t0: [f32; 4]) -> ([usize; 4], usize) {
     (order, k)
 }
 
+/// One step down from node `n` for a single ray: its boxes tested, the hit children but the
+/// nearest deferred on `stack` farthest first (each as `deferred` makes it from the child's
+/// reference and entry), and the nearest returned, to be visited next without a trip through
+/// the stack; None when no box is hit. Nearest first for the any-hit walk too: an occluder of a
+/// shadow feeler is most often right next to the surface it leaves (a neighbour in the same
+/// cluster of objects), measured 12% fewer instructions for a sphereflake than lane order.
+#[inline(always)]
+fn descend<T: Copy>(
+    n: &Node,
+    r: &WideRay,
+    t_far: f32,
+    stack: &mut Stack<T>,
+    deferred: impl Fn((u32, u32), f32) -> T,
+) -> Option<(u32, u32)> {
+    let (mask, t0) = r.test(n, t_far);
+    if mask == 0 {
+        return None;
+    }
+    let (order, k) = nearest_first(mask, t0);
+    for &i in order[1..k].iter().rev() {
+        stack.push(deferred((n.child[i], n.count[i]), t0[i]));
+    }
+    Some((n.child[order[0]], n.count[order[0]]))
+}
+
 /// The traversal's one use of `unsafe`: the AVX2 kernel of `Packet::test` (its vector loads and
 /// stores, and calling it once the processor said it has AVX2).
 #[allow(unsafe_code)]
@@ -653,18 +678,13 @@ impl WideBvh {
                 if t_max != before {
                     t_far = round_f32(t_max, true);
                 }
-            } else {
-                let n = &self.nodes[child as usize];
-                let (mask, t0) = r.test(n, t_far);
-                if mask != 0 {
-                    // The nearest is visited next, the others deferred farthest first.
-                    let (order, k) = nearest_first(mask, t0);
-                    for &i in order[1..k].iter().rev() {
-                        stack.push((n.child[i], n.count[i], t0[i]));
-                    }
-                    next = (n.child[order[0]], n.count[order[0]]);
-                    continue;
-                }
+            } else if let Some(nearest) =
+                descend(&self.nodes[child as usize], r, t_far, &mut stack, |c, t| {
+                    (c.0, c.1, t)
+                })
+            {
+                next = nearest;
+                continue;
             }
             // The nearest pending child whose entry is not beyond the current hit.
             loop {
@@ -805,21 +825,11 @@ impl WideBvh {
                         return true;
                     }
                 }
-            } else {
-                let n = &self.nodes[child as usize];
-                let (mask, t0) = r.test(n, t_far);
-                if mask != 0 {
-                    // Nearest first: an occluder of a shadow feeler is most often right next
-                    // to the surface it leaves (a neighbour in the same cluster of objects):
-                    // measured 12% fewer instructions for a sphereflake than lane order. The
-                    // nearest is visited next, without a trip through the stack.
-                    let (order, k) = nearest_first(mask, t0);
-                    for &i in order[1..k].iter().rev() {
-                        stack.push((n.child[i], n.count[i]));
-                    }
-                    next = (n.child[order[0]], n.count[order[0]]);
-                    continue;
-                }
+            } else if let Some(nearest) =
+                descend(&self.nodes[child as usize], r, t_far, stack, |c, _| c)
+            {
+                next = nearest;
+                continue;
             }
             let Some(pending) = stack.pop() else {
                 return false;
