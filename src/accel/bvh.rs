@@ -145,8 +145,8 @@ fn extents(items: &[Item]) -> (Aabb, Aabb) {
     })
 }
 
-/// Where `sah_split` cuts: the right half's first index, and each half's box and centroid
-/// bounds (found on the way, so the halves need no pass of their own for them).
+/// Where `sah_split` cuts: the right half's first index, and each half's box (the union of
+/// its bins, so no pass over its items) and centroid bounds.
 struct Split {
     mid: usize,
     left: (Aabb, Aabb),

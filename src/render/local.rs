@@ -57,6 +57,8 @@ impl Tracer<'_> {
         for (li, light) in world.lights.iter().enumerate() {
             // `toward` is the way to the light unnormalised: the feeler's side of the surface
             // is its sign against the normal, known before the square root and the division.
+            // It can differ from the normalised direction's sign only where that dot product
+            // is at the level of its own rounding, where neither side is the better one.
             let (to_light, distance, toward) = match light.kind {
                 LightKind::Point { position } => {
                     let d = position - p;
