@@ -286,6 +286,10 @@ pub struct Geometry {
     pub smooth: Vec<Option<SmoothMesh>>,
     /// Bounded primitives in the BVH's slot order.
     pub prims: Vec<PrimRef>,
+    /// Set when every bounded primitive is of this one kind: slot i is then that kind's
+    /// primitive i (each kind is stored in slot order), found without reading `prims`, whose
+    /// load would otherwise sit between a leaf's node and its primitive's data.
+    pub uniform: Option<PrimKind>,
     pub bvh: WideBvh,
     /// Geometry shared by instances, and the instances placing it.
     pub protos: Vec<Geometry>,
@@ -366,7 +370,20 @@ impl Geometry {
         permute(&mut self.instances, &moved[PrimKind::Instance as usize]);
         permute(&mut self.cones, &moved[PrimKind::Cone as usize]);
         self.renumber_vertices();
+        self.uniform = match self.prims.first() {
+            Some(p) if self.prims.iter().all(|q| q.kind() == p.kind()) => Some(p.kind()),
+            _ => None,
+        };
         self.use_bvh = true;
+    }
+
+    /// The primitive in slot `slot`.
+    #[inline(always)]
+    fn slot_prim(&self, slot: u32) -> PrimRef {
+        match self.uniform {
+            Some(k) => PrimRef::new(k, slot as usize),
+            None => self.prims[slot as usize],
+        }
     }
 
     /// Number each mesh's vertices in the order its triangles (now in slot order) first use
@@ -608,7 +625,7 @@ impl Geometry {
         best: &mut Option<Hit>,
         slot_best: &mut u32,
     ) -> Option<f64> {
-        let p = self.prims[slot as usize];
+        let p = self.slot_prim(slot);
         let tie_possible = *slot_best != NO_SLOT;
         // Intersectors take hits strictly below their bound: the next double up admits a tie.
         let bound = if tie_possible { tm.next_up() } else { tm };
@@ -642,7 +659,7 @@ impl Geometry {
             None => Visit::Continue,
         };
         if self.use_bvh {
-            self.bvh.any(ray, t_max, |i| test(self.prims[i as usize]))
+            self.bvh.any(ray, t_max, |i| test(self.slot_prim(i)))
         } else {
             self.prims.iter().any(|&p| matches!(test(p), Visit::Stop))
         }
