@@ -41,30 +41,32 @@ const LEAF: u32 = 1 << 31;
 const EMPTY: u32 = u32::MAX;
 /// Rays in a packet of `closest_packet`: one bit each in a u64 mask.
 pub const PACKET: usize = 64;
+/// Children a node: lanes of the boxes' test.
+const W: usize = 4;
 
-/// Four children: their boxes per axis (lanes 0..4), and what each is.
+/// W children: their boxes per axis (lanes 0..W), and what each is.
 #[derive(Clone, Copy, Debug)]
 #[repr(C, align(64))]
 struct Node {
     /// Rows 0..3: the children's minima on x, y, z; rows 3..6: their maxima.
-    b: [[f32; 4]; 6],
+    b: [[f32; W]; 6],
     /// Interior: node index. Leaf: LEAF | first slot. Unused lane: EMPTY.
-    child: [u32; 4],
+    child: [u32; W],
     /// Primitives of a leaf lane (0 otherwise).
-    count: [u32; 4],
+    count: [u32; W],
 }
 
 const EMPTY_NODE: Node = Node {
     b: [
-        [f32::INFINITY; 4],
-        [f32::INFINITY; 4],
-        [f32::INFINITY; 4],
-        [f32::NEG_INFINITY; 4],
-        [f32::NEG_INFINITY; 4],
-        [f32::NEG_INFINITY; 4],
+        [f32::INFINITY; W],
+        [f32::INFINITY; W],
+        [f32::INFINITY; W],
+        [f32::NEG_INFINITY; W],
+        [f32::NEG_INFINITY; W],
+        [f32::NEG_INFINITY; W],
     ],
-    child: [EMPTY; 4],
-    count: [0; 4],
+    child: [EMPTY; W],
+    count: [0; W],
 };
 
 /// The tree over primitive *slots*: slot i is the i-th primitive of `WideBvh::build`'s returned
@@ -201,23 +203,23 @@ impl WideRay {
     /// The four children's hit mask and entry distances, for the segment (0, t_max).
     #[inline(always)]
     /// `t_far` is t_max rounded up to f32 (the f64 test reads it back: exact for it).
-    fn test(&self, n: &Node, t_far: f32) -> (u32, [f32; 4]) {
+    fn test(&self, n: &Node, t_far: f32) -> (u32, [f32; W]) {
         if !self.fast {
             return self.test_f64(n, t_far as f64);
         }
-        let mut t0 = [0.0f32; 4];
-        let mut t1 = [t_far; 4];
+        let mut t0 = [0.0f32; W];
+        let mut t1 = [t_far; W];
         for a in 0..3 {
             let neg = self.neg[a] as usize;
             let (near, far) = (&n.b[a + 3 * neg], &n.b[a + 3 * (1 - neg)]);
             let (on, of, inv) = (self.o_near[a], self.o_far[a], self.inv[a]);
-            for i in 0..4 {
+            for i in 0..W {
                 t0[i] = max(t0[i], (near[i] - on) * inv);
                 t1[i] = min(t1[i], (far[i] - of) * inv);
             }
         }
         let mut mask = 0;
-        for i in 0..4 {
+        for i in 0..W {
             t0[i] *= 1.0 - SLACK;
             mask |= ((t0[i] <= t1[i] * (1.0 + SLACK)) as u32) << i;
         }
@@ -228,11 +230,11 @@ impl WideRay {
     /// directions (the robust slab test of the binary tree: the exit enlarged by 1 + 2γ₃ in
     /// f64; a ray lying in a slab plane gives 0·∞ = NaN there, which f64::max/min ignore).
     #[cold]
-    fn test_f64(&self, n: &Node, t_max: f64) -> (u32, [f32; 4]) {
+    fn test_f64(&self, n: &Node, t_max: f64) -> (u32, [f32; W]) {
         const GROW: f64 = 1.0 + 2.0 * crate::math::gamma(3);
         let mut mask = 0;
-        let mut entry = [0.0f32; 4];
-        for i in 0..4 {
+        let mut entry = [0.0f32; W];
+        for i in 0..W {
             let (mut t0, mut t1) = (0.0f64, t_max);
             for a in 0..3 {
                 let neg = self.neg[a] as usize;
@@ -249,11 +251,11 @@ impl WideRay {
     }
 }
 
-/// The lanes set in `mask`, ordered by entry distance (insertion sort of at most four), and
+/// The lanes set in `mask`, ordered by entry distance (insertion sort of at most W), and
 /// how many there are.
 #[inline(always)]
-fn nearest_first(mask: u32, t0: [f32; 4]) -> ([usize; 4], usize) {
-    let mut order = [0usize; 4];
+fn nearest_first(mask: u32, t0: [f32; W]) -> ([usize; W], usize) {
+    let mut order = [0usize; W];
     let mut k = 0;
     let mut m = mask;
     while m != 0 {
@@ -299,7 +301,7 @@ fn descend<T: Copy>(
 /// stores, and calling it once the processor said it has AVX2).
 #[allow(unsafe_code)]
 mod simd {
-    use super::{Node, Packet};
+    use super::{Node, Packet, W};
 
     #[inline(always)]
     pub(super) fn has_avx2() -> bool {
@@ -318,16 +320,16 @@ mod simd {
     /// the comparison is the ordered ≤), so the same bits and entries.
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx2")]
-    fn test_avx2(p: &Packet, n: &Node, mask: u64) -> ([u64; 4], [f32; 4]) {
+    fn test_avx2(p: &Packet, n: &Node, mask: u64) -> ([u64; W], [f32; W]) {
         use super::{CHUNK, CHUNKS, EMPTY, SLACK, min};
         use std::arch::x86_64::*;
         // SAFETY (loads): every pointer is to an array of exactly CHUNK = 8 f32.
         let load = |v: &[f32; CHUNK]| unsafe { _mm256_loadu_ps(v.as_ptr()) };
         let (below, above) = (_mm256_set1_ps(1.0 - SLACK), _mm256_set1_ps(1.0 + SLACK));
         let inf = _mm256_set1_ps(f32::INFINITY);
-        let mut lanes = [0u64; 4];
-        let mut entry = [f32::INFINITY; 4];
-        for i in 0..4 {
+        let mut lanes = [0u64; W];
+        let mut entry = [f32::INFINITY; W];
+        for i in 0..W {
             if n.child[i] == EMPTY {
                 continue;
             }
@@ -364,7 +366,7 @@ mod simd {
     /// `test_avx2`, for trees whose `avx2` flag `has_avx2()` set when they were built.
     #[cfg(target_arch = "x86_64")]
     #[inline(always)]
-    pub(super) fn packet_test_avx2(p: &Packet, n: &Node, mask: u64) -> ([u64; 4], [f32; 4]) {
+    pub(super) fn packet_test_avx2(p: &Packet, n: &Node, mask: u64) -> ([u64; W], [f32; W]) {
         debug_assert!(has_avx2());
         // SAFETY: `Packet::avx2` comes from `WideBvh::avx2`, set from `has_avx2()` (the
         // processor's own answer) by the process that built the tree and traces it.
@@ -428,7 +430,7 @@ impl Packet {
     /// rays. With AVX2 where the processor has it (the same IEEE operations, eight lanes wide,
     /// so the same bits), else SSE2.
     #[inline(always)]
-    fn test(&self, n: &Node, mask: u64) -> ([u64; 4], [f32; 4]) {
+    fn test(&self, n: &Node, mask: u64) -> ([u64; W], [f32; W]) {
         #[cfg(target_arch = "x86_64")]
         if self.avx2 {
             return simd::packet_test_avx2(self, n, mask);
@@ -439,7 +441,7 @@ impl Packet {
     /// The rays of `mask` that enter each box (`test` for the fast ones, the f64 test one by
     /// one for the others), and a lower bound of their entries.
     #[inline(always)]
-    fn test_all(&self, n: &Node, mask: u64, rays: &[Ray]) -> ([u64; 4], [f32; 4]) {
+    fn test_all(&self, n: &Node, mask: u64, rays: &[Ray]) -> ([u64; W], [f32; W]) {
         let (mut lanes, mut entry) = self.test(n, mask & !self.slow);
         // The chunks' other rays are not this node's (or are tested below).
         for l in &mut lanes {
@@ -451,7 +453,7 @@ impl Packet {
             m &= m - 1;
             let far = self.t_far[k / CHUNK][k % CHUNK];
             let (hits, t0) = WideRay::new(&rays[k]).test_f64(n, far as f64);
-            for i in 0..4 {
+            for i in 0..W {
                 if (hits >> i) & 1 != 0 {
                     lanes[i] |= 1 << k;
                     entry[i] = min(entry[i], t0[i]);
@@ -462,10 +464,10 @@ impl Packet {
     }
 
     #[inline(always)]
-    fn test_lanes(&self, n: &Node, mask: u64) -> ([u64; 4], [f32; 4]) {
-        let mut lanes = [0u64; 4];
-        let mut entry = [f32::INFINITY; 4];
-        for i in 0..4 {
+    fn test_lanes(&self, n: &Node, mask: u64) -> ([u64; W], [f32; W]) {
+        let mut lanes = [0u64; W];
+        let mut entry = [f32::INFINITY; W];
+        for i in 0..W {
             if n.child[i] == EMPTY {
                 continue;
             }
@@ -509,8 +511,8 @@ fn widen(b: &Aabb) -> ([f32; 3], [f32; 3]) {
     (lo, hi)
 }
 
-/// Children of a binary subtree collapsed into at most four: the interior child with the
-/// largest surface area is opened until there are four or only leaves are left.
+/// Children of a binary subtree collapsed into at most W: the interior child with the
+/// largest surface area is opened until there are W or only leaves are left.
 fn collapse(b: Build) -> Vec<Build> {
     let mut kids = match b {
         Build::Interior { children, .. } => {
@@ -519,7 +521,7 @@ fn collapse(b: Build) -> Vec<Build> {
         }
         leaf => return vec![leaf],
     };
-    while kids.len() < 4 {
+    while kids.len() < W {
         let best = kids
             .iter()
             .enumerate()
@@ -750,7 +752,7 @@ impl WideBvh {
             } else {
                 let node = &self.nodes[child as usize];
                 let (lanes, entry) = p.test_all(node, mask, rays);
-                let hit_lanes = (0..4).fold(0u32, |acc, i| acc | ((lanes[i] != 0) as u32) << i);
+                let hit_lanes = (0..W).fold(0u32, |acc, i| acc | ((lanes[i] != 0) as u32) << i);
                 if hit_lanes != 0 {
                     let (order, k) = nearest_first(hit_lanes, entry);
                     for &i in order[1..k].iter().rev() {
