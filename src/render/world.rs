@@ -768,3 +768,47 @@ impl Geometry {
             + g.protos.iter().map(Geometry::approx_bytes).sum::<usize>()
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::geometry::Sphere;
+
+    /// `n` spheres on a scattered grid (object 0), and a geometry holding them.
+    fn spheres(n: usize) -> Geometry {
+        let mut g = Geometry::default();
+        for i in 0..n {
+            let c = DVec3::new((i * 7 % 13) as f64, (i * 5 % 11) as f64, (i % 3) as f64);
+            g.spheres.push((
+                Sphere {
+                    center: c,
+                    radius: 0.4,
+                },
+                0,
+            ));
+        }
+        g
+    }
+
+    /// The shortcut past `prims` holds only where every slot's primitive is the one `prims`
+    /// names: in a scene of one kind it is taken, in a mixed one it must not be.
+    #[test]
+    fn a_slot_is_found_without_the_primitive_list_only_in_a_scene_of_one_kind() {
+        let mut one = spheres(300);
+        one.finish();
+        assert_eq!(one.uniform, Some(PrimKind::Sphere));
+        let mut mixed = spheres(300);
+        mixed.positions = vec![DVec3::ZERO, DVec3::X, DVec3::Y];
+        let t = Tri::new([0, 1, 2], &mixed.positions, 1, 0);
+        mixed.tris.push(t.v);
+        mixed.tri_info.push(t.info);
+        mixed.finish();
+        assert_eq!(mixed.uniform, None);
+        for g in [&one, &mixed] {
+            assert_eq!(g.prims.len(), g.spheres.len() + g.tris.len());
+            for slot in 0..g.prims.len() as u32 {
+                assert_eq!(g.slot_prim(slot), g.prims[slot as usize]);
+            }
+        }
+    }
+}
