@@ -240,7 +240,11 @@ impl PrimRef {
 fn permute<T>(v: &mut Vec<T>, from: &[usize]) {
     debug_assert_eq!(v.len(), from.len());
     let mut old: Vec<Option<T>> = std::mem::take(v).into_iter().map(Some).collect();
-    *v = from.iter().filter_map(|&i| old[i].take()).collect();
+    // Sized once: collected from the filter, the list would start empty and grow by doubling,
+    // each time into fresh memory.
+    let mut out = Vec::with_capacity(from.len());
+    out.extend(from.iter().filter_map(|&i| old[i].take()));
+    *v = out;
 }
 
 /// An object placed by an affine map whose geometry lives once, in `Geometry::protos`: rays
