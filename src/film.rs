@@ -121,37 +121,46 @@ pub fn encode_png(
     height: u32,
     depth: BitDepth,
 ) -> Result<Vec<u8>, EncodeError> {
-    let mut out = Vec::new();
-    let cur = Cursor::new(&mut out);
-    let enc = image::codecs::png::PngEncoder::new(cur);
     use image::ImageEncoder;
     match depth {
-        BitDepth::Eight => return encode_srgb8_png(&to_srgb8(pixels), width, height),
+        BitDepth::Eight => encode_srgb8_png(&to_srgb8(pixels), width, height),
         BitDepth::Sixteen => {
-            let bytes: Vec<u8> = pixels
-                .iter()
-                .flat_map(|c| {
-                    c.clamp01()
-                        .0
-                        .map(|v| (srgb_encode(v) * 65535.0).round() as u16)
-                })
-                // The encoder takes native-endian samples and writes PNG's big-endian itself.
-                .flat_map(u16::to_ne_bytes)
-                .collect();
-            enc.write_image(&bytes, width, height, image::ExtendedColorType::Rgb16)
+            // Sized once (a flattening collect would start empty and grow by doubling).
+            let mut bytes = Vec::with_capacity(pixels.len() * 6);
+            bytes.extend(
+                pixels
+                    .iter()
+                    .flat_map(|c| {
+                        c.clamp01()
+                            .0
+                            .map(|v| (srgb_encode(v) * 65535.0).round() as u16)
+                    })
+                    // The encoder takes native-endian samples and writes PNG's big-endian
+                    // itself.
+                    .flat_map(u16::to_ne_bytes),
+            );
+            let mut out = Vec::with_capacity(png_room(bytes.len(), height));
+            image::codecs::png::PngEncoder::new(Cursor::new(&mut out))
+                .write_image(&bytes, width, height, image::ExtendedColorType::Rgb16)
                 .map_err(|e| EncodeError(e.to_string()))?;
+            Ok(out)
         }
     }
-    Ok(out)
+}
+
+/// Room for a PNG at its largest: the samples stored uncompressed with a filter byte a row,
+/// deflate's stored blocks (5 bytes a 65 535: below a 1024th), and the zlib and chunk framing
+/// (within 64 KiB). A buffer of it is not grown: each growth copied what was written into
+/// fresh memory, a serial cost at the end of every render.
+fn png_room(sample_bytes: usize, height: u32) -> usize {
+    let stored = sample_bytes + height as usize;
+    stored + stored / 1024 + (64 << 10)
 }
 
 /// A PNG of 8-bit sRGB triples, rows top first (`to_srgb8`'s output, or tiles of it).
 pub fn encode_srgb8_png(rgb: &[u8], width: u32, height: u32) -> Result<Vec<u8>, EncodeError> {
     use image::ImageEncoder;
-    // Room for the PNG at its largest (the samples stored, a filter byte a row, the zlib and
-    // chunk framing well within 64 KiB), so the buffer is never grown: each growth copied
-    // what was written into fresh memory, a serial cost at the end of every render.
-    let mut out = Vec::with_capacity(rgb.len() + height as usize + (64 << 10));
+    let mut out = Vec::with_capacity(png_room(rgb.len(), height));
     image::codecs::png::PngEncoder::new(Cursor::new(&mut out))
         .write_image(rgb, width, height, image::ExtendedColorType::Rgb8)
         .map_err(|e| EncodeError(e.to_string()))?;
