@@ -32,9 +32,9 @@ use smallvec::SmallVec;
 
 /// Relative slack on the f32 entry and exit distances: 2⁻²¹ > γ₃ in f32 (see the module).
 const SLACK: f32 = 1.0 / (1u32 << 21) as f32;
-/// Deferred children kept on the traversal's own stack frame. Three a level at most, so more
-/// only in a tree deeper than ten levels where every node has four hit children; beyond it they
-/// go to the heap (allocated only then).
+/// Deferred children kept on the traversal's own stack frame. W − 1 a level at most (three),
+/// so more only in a tree deeper than ten levels where every node has all its children hit;
+/// beyond it they go to the heap (allocated only then).
 const INLINE: usize = 32;
 /// Marks a child reference as a leaf (its primitives start at the low bits' slot).
 const LEAF: u32 = 1 << 31;
@@ -200,7 +200,7 @@ impl WideRay {
         w
     }
 
-    /// The four children's hit mask and entry distances, for the segment (0, t_max).
+    /// The W children's hit mask and entry distances, for the segment (0, t_max).
     #[inline(always)]
     /// `t_far` is t_max rounded up to f32 (the f64 test reads it back: exact for it).
     fn test(&self, n: &Node, t_far: f32) -> (u32, [f32; W]) {

@@ -293,7 +293,7 @@ pub struct Geometry {
     /// Set when every bounded primitive is of this one kind: slot i is then that kind's
     /// primitive i (each kind is stored in slot order), found without reading `prims`, whose
     /// load would otherwise sit between a leaf's node and its primitive's data.
-    pub uniform: Option<PrimKind>,
+    uniform: Option<PrimKind>,
     pub bvh: WideBvh,
     /// Geometry shared by instances, and the instances placing it.
     pub protos: Vec<Geometry>,
