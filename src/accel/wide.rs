@@ -301,7 +301,7 @@ fn descend<T: Copy>(
 /// stores, and calling it once the processor said it has AVX2).
 #[allow(unsafe_code)]
 mod simd {
-    use super::{Node, Packet, W};
+    use super::{Node, Packet, Ray, W};
 
     #[inline(always)]
     pub(super) fn has_avx2() -> bool {
@@ -363,6 +363,91 @@ mod simd {
         (lanes, entry)
     }
 
+    /// `Packet::new`'s roundings for the rays of whole groups of four (the first 4⌊n/4⌋):
+    /// `round_f32_both` of the origin, the inverse in f32 and `f32_inverse`'s test, t_max
+    /// rounded up, four rays per instruction. The same IEEE conversions (nearest, as `as f32`
+    /// rounds) and the same integer steps on their bits, as selects: the same bits as the
+    /// scalar code. Returns how many rays it set up.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    fn setup_avx2(p: &mut Packet, rays: &[Ray], t_max: &[f64]) -> usize {
+        use super::CHUNK;
+        use std::arch::x86_64::*;
+        // The low halves of four 64-bit lanes' masks, packed into four 32-bit lanes.
+        let pack = _mm256_setr_epi32(0, 2, 4, 6, 1, 3, 5, 7);
+        let narrow = |m: __m256d| {
+            _mm256_castsi256_si128(_mm256_permutevar8x32_epi32(_mm256_castpd_si256(m), pack))
+        };
+        // (round down, round up) of four doubles, as `round_f32_both`.
+        let both = |v: __m256d| {
+            let f = _mm256_cvtpd_ps(v);
+            let back = _mm256_cvtps_pd(f);
+            let bits = _mm_castps_si128(f);
+            // +1 or −1 on the bits: the step up (the sign bit spread, or 1).
+            let step = _mm_or_si128(_mm_srai_epi32::<31>(bits), _mm_set1_epi32(1));
+            let lt = narrow(_mm256_cmp_pd::<_CMP_LT_OQ>(back, v));
+            let gt = narrow(_mm256_cmp_pd::<_CMP_GT_OQ>(back, v));
+            let up = _mm_add_epi32(bits, _mm_and_si128(step, lt));
+            let down = _mm_sub_epi32(bits, _mm_and_si128(step, gt));
+            (_mm_castsi128_ps(down), _mm_castsi128_ps(up))
+        };
+        let sign = _mm256_set1_pd(-0.0);
+        let f32_max = _mm256_set1_pd(f32::MAX as f64);
+        let inf = _mm_set1_ps(f32::INFINITY);
+        // SAFETY (stores): each pointer is to four f32 inside an array of CHUNK = 8, at an
+        // offset of 0 or 4 (g is a multiple of 4).
+        let store = |row: &mut [f32; CHUNK], j: usize, v: __m128| unsafe {
+            _mm_storeu_ps(row[j..j + 4].as_mut_ptr(), v)
+        };
+        let groups = rays.len().min(t_max.len()) / 4;
+        for g in (0..groups).map(|g| 4 * g) {
+            let (c, j) = (g / CHUNK, g % CHUNK);
+            let r = &rays[g..g + 4];
+            let mut fast = _mm_set1_epi32(-1);
+            for a in 0..3 {
+                let o = _mm256_setr_pd(
+                    r[0].origin[a],
+                    r[1].origin[a],
+                    r[2].origin[a],
+                    r[3].origin[a],
+                );
+                let (down, up) = both(o);
+                store(&mut p.o_down[a][c], j, down);
+                store(&mut p.o_up[a][c], j, up);
+                let inv64 = _mm256_setr_pd(
+                    r[0].inv_dir[a],
+                    r[1].inv_dir[a],
+                    r[2].inv_dir[a],
+                    r[3].inv_dir[a],
+                );
+                let inv = _mm256_cvtpd_ps(inv64);
+                store(&mut p.inv[a][c], j, inv);
+                // |o| ≤ f32::MAX and the inverse finite (false for NaN, as in `f32_inverse`).
+                let fits = narrow(_mm256_cmp_pd::<_CMP_LE_OQ>(
+                    _mm256_andnot_pd(sign, o),
+                    f32_max,
+                ));
+                let abs_inv = _mm_andnot_ps(_mm_set1_ps(-0.0), inv);
+                let finite = _mm_castps_si128(_mm_cmp_ps::<_CMP_LT_OQ>(abs_inv, inf));
+                fast = _mm_and_si128(fast, _mm_and_si128(fits, finite));
+            }
+            let far = _mm256_setr_pd(t_max[g], t_max[g + 1], t_max[g + 2], t_max[g + 3]);
+            store(&mut p.t_far[c], j, both(far).1);
+            let fast = _mm_movemask_ps(_mm_castsi128_ps(fast)) as u64;
+            p.slow |= (!fast & 0xf) << g;
+        }
+        4 * groups
+    }
+
+    /// `setup_avx2`, for packets whose `avx2` flag came from `has_avx2()`.
+    #[cfg(target_arch = "x86_64")]
+    #[inline(always)]
+    pub(super) fn packet_setup_avx2(p: &mut Packet, rays: &[Ray], t_max: &[f64]) -> usize {
+        debug_assert!(has_avx2());
+        // SAFETY: as for `packet_test_avx2`: the flag is the processor's own answer.
+        unsafe { setup_avx2(p, rays, t_max) }
+    }
+
     /// `test_avx2`, for trees whose `avx2` flag `has_avx2()` set when they were built.
     #[cfg(target_arch = "x86_64")]
     #[inline(always)]
@@ -409,7 +494,18 @@ impl Packet {
             slow: 0,
             avx2,
         };
-        for (k, r) in rays.iter().enumerate().take(PACKET) {
+        let n = rays.len().min(t_max.len()).min(PACKET);
+        // Four rays at a time with AVX2 (the same conversions and selects), the rest here.
+        #[cfg(target_arch = "x86_64")]
+        let done = if avx2 {
+            simd::packet_setup_avx2(&mut p, &rays[..n], &t_max[..n])
+        } else {
+            0
+        };
+        #[cfg(not(target_arch = "x86_64"))]
+        let done = 0;
+        for k in done..n {
+            let r = &rays[k];
             let (c, j) = (k / CHUNK, k % CHUNK);
             let mut fast = true;
             for a in 0..3 {
@@ -1019,6 +1115,71 @@ mod tests {
                         slots[i as usize].intersect(r, tm).map(|h| h.t)
                     });
                     assert_eq!(tp, single, "{n} spheres at scale {scale}");
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn the_avx2_and_the_portable_packet_setups_agree() {
+        #[cfg(target_arch = "x86_64")]
+        if simd::has_avx2() {
+            let mut rng = Rng::for_pixel(2, 3, 4);
+            let tiny = f32::from_bits(1) as f64;
+            let edges = [
+                0.0,
+                -0.0,
+                tiny * 0.75,
+                -tiny / 4.0,
+                1.0,
+                -1.0 - f64::EPSILON,
+                f32::MAX as f64,
+                -(f32::MAX as f64) * (1.0 + f64::EPSILON),
+                1e39,
+                -1e300,
+            ];
+            let pick = |rng: &mut Rng| match rng.below(3) {
+                0 => edges[rng.below(edges.len() as u32) as usize],
+                1 => f64::from_bits(rng.next_u64()),
+                _ => (rng.next_f64() - 0.5) * 10f64.powi(rng.below(40) as i32 - 20),
+            };
+            let dirs = [
+                DVec3::X,
+                -DVec3::Y,
+                DVec3::new(0.0, 0.6, -0.8),
+                DVec3::new(1e-30, 1.0, 0.0).normalize(),
+            ];
+            for _ in 0..200 {
+                let mut rays = Vec::new();
+                let mut t_max = Vec::new();
+                for _ in 0..PACKET {
+                    let mut o = DVec3::new(pick(&mut rng), pick(&mut rng), pick(&mut rng));
+                    if !o.is_finite() {
+                        o = DVec3::splat(0.5);
+                    }
+                    let d = if rng.below(3) == 0 {
+                        dirs[rng.below(4) as usize]
+                    } else {
+                        (DVec3::new(rng.next_f64(), rng.next_f64(), rng.next_f64()) - 0.5)
+                            .normalize()
+                    };
+                    rays.push(Ray::new(o, d));
+                    let t = pick(&mut rng).abs();
+                    t_max.push(if t.is_nan() { f64::INFINITY } else { t });
+                }
+                for n in [PACKET, 13, 4, 3] {
+                    let a = Packet::new(&rays[..n], &t_max[..n], true);
+                    let b = Packet::new(&rays[..n], &t_max[..n], false);
+                    let bits = |p: &Packet| {
+                        let rows = [&p.o_up, &p.o_down, &p.inv];
+                        let mut v: Vec<u32> = rows
+                            .iter()
+                            .flat_map(|r| r.iter().flatten().flatten().map(|x| x.to_bits()))
+                            .collect();
+                        v.extend(p.t_far.iter().flatten().map(|x| x.to_bits()));
+                        (v, p.slow)
+                    };
+                    assert_eq!(bits(&a), bits(&b), "{n} rays");
                 }
             }
         }
