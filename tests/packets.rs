@@ -194,10 +194,9 @@ fn incoherent_and_axis_parallel_packets_find_the_single_ray_hits() {
     assert_packets_match(g, &rays[..13], "sphereflake, 13 rays");
 }
 
-#[test]
-fn an_opaque_scene_with_three_kinds_of_light_renders_the_same_bytes_with_and_without_packets() {
-    // Point lights above and one below the floor (every feeler to it from above is blocked
-    // by the plane), a directional light, spheres and a mesh that shadow each other.
+/// Point lights above and one below the floor (every feeler to it from above is blocked by
+/// the plane), a directional light, spheres and a mesh that shadow each other.
+fn opaque_scene() -> Scene {
     let mut v = raytree::bench::sphereflake(2, 48, 40);
     v["lights"] = serde_json::json!([
         {"type": "point", "position": [3.0, 6.0, -4.0], "color": [0.6, 0.6, 0.6]},
@@ -210,10 +209,64 @@ fn an_opaque_scene_with_three_kinds_of_light_renders_the_same_bytes_with_and_wit
     grid["material"] = objects[0]["material"].clone();
     grid["transform"] = serde_json::json!({"scale": 0.2, "translate": [0.0, 0.9, 0.0]});
     objects.push(grid);
-    let s = Scene::from_desc(serde_json::from_value(v).unwrap(), &Default::default())
-        .unwrap_or_else(|e| panic!("{e}"));
+    Scene::from_desc(serde_json::from_value(v).unwrap(), &Default::default())
+        .unwrap_or_else(|e| panic!("{e}"))
+}
+
+#[test]
+fn an_opaque_scene_with_three_kinds_of_light_renders_the_same_bytes_with_and_without_packets() {
+    // The primary hits' shadow feelers are cast as packets there (the scene is opaque).
+    let s = opaque_scene();
     assert!(!s.world.features.transmissive);
     let (a, b) = both(&s.world);
     assert!(a.stats.rays.shadow > 1000, "{:?}", a.stats);
     assert_same("opaque, three lights", (a, b));
+}
+
+#[test]
+fn feeler_packets_find_the_blockers_single_feelers_find() {
+    let s = opaque_scene();
+    let g = &s.world.geometry;
+    let mut rng = Rng::for_pixel(3, 1, 4);
+    let (mut rays, mut t_max) = (Vec::new(), Vec::new());
+    for k in 0..1000 {
+        let o = DVec3::new(rng.next_f64(), rng.next_f64(), rng.next_f64()) * 4.0 - 2.0;
+        // To one point (a point light's feelers), or anywhere, some of them unbounded.
+        let to = if k % 3 == 0 {
+            DVec3::new(3.0, 6.0, -4.0)
+        } else {
+            DVec3::new(rng.next_f64(), rng.next_f64(), rng.next_f64()) * 8.0 - 4.0
+        };
+        rays.push(Ray::new(o, (to - o).normalize()));
+        t_max.push(if k % 5 == 0 {
+            f64::INFINITY
+        } else {
+            (to - o).length()
+        });
+    }
+    let mut blocked_rays = 0;
+    for (packet, t) in rays.chunks(64).zip(t_max.chunks(64)) {
+        let (got, blocker) = g.occluded_packet(packet, t);
+        for (k, (r, &t)) in packet.iter().zip(t).enumerate() {
+            let single = g.each_hit(r, t, |_, _| raytree::accel::Visit::Stop);
+            assert_eq!(got >> k & 1 == 1, single, "ray {k}: {r:?} to {t}");
+        }
+        blocked_rays += got.count_ones();
+        // The blocker named blocks one of the blocked rays.
+        if let Some(b) = blocker {
+            assert!(
+                packet
+                    .iter()
+                    .zip(t)
+                    .enumerate()
+                    .any(|(k, (r, &t))| got >> k & 1 == 1 && g.intersect(b, r, t).is_some())
+            );
+        } else {
+            assert_eq!(got, 0);
+        }
+    }
+    assert!(
+        blocked_rays > 100 && blocked_rays < 900,
+        "{blocked_rays} of 1000 blocked"
+    );
 }

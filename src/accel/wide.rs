@@ -880,6 +880,101 @@ impl WideBvh {
         }
     }
 
+    /// Any hit for each of up to `PACKET` rays at once (shadow feelers of neighbouring
+    /// points): the rays whose bit is set in `done` start answered; `hit(ray, slot)` tests
+    /// one primitive against ray k's segment (0, t_max[k]) and says whether it blocks it.
+    /// Returns `done` with the bit of every ray that met a blocker. A ray once blocked leaves
+    /// the packet: its box tests fail from then on (its bound is −∞) and it is handed no more
+    /// slots. Every other ray is handed every slot `any` would hand it (the same conservative
+    /// box tests, ray by ray), so whether it is blocked is what `any` finds.
+    pub fn any_packet(
+        &self,
+        rays: &[Ray],
+        t_max: &[f64],
+        mut done: u64,
+        mut hit: impl FnMut(usize, u32) -> bool,
+    ) -> u64 {
+        let n = rays.len().min(t_max.len()).min(PACKET);
+        let all = if n == PACKET {
+            u64::MAX
+        } else {
+            (1u64 << n) - 1
+        };
+        done &= all;
+        if self.root_leaf.is_some() || self.nodes.is_empty() {
+            for k in 0..n {
+                if done >> k & 1 == 0
+                    && self.any(&rays[k], t_max[k], |slot| match hit(k, slot) {
+                        true => Visit::Stop,
+                        false => Visit::Continue,
+                    })
+                {
+                    done |= 1 << k;
+                }
+            }
+            return done;
+        }
+        let rays = &rays[..n];
+        let mut p = Packet::new(rays, &t_max[..n], self.avx2);
+        let mut m = done;
+        while m != 0 {
+            let k = m.trailing_zeros() as usize;
+            m &= m - 1;
+            p.t_far[k / CHUNK][k % CHUNK] = f32::NEG_INFINITY;
+        }
+        let mut stack: Stack<(u32, u32, u64)> = Stack::new();
+        let mut next = (0u32, 0u32, all & !done);
+        if next.2 == 0 {
+            return done;
+        }
+        loop {
+            let (child, count, mask) = next;
+            if child & LEAF != 0 {
+                let first = child & !LEAF;
+                for slot in first..first + count {
+                    let mut m = mask & !done;
+                    if m == 0 {
+                        break;
+                    }
+                    while m != 0 {
+                        let k = m.trailing_zeros() as usize;
+                        m &= m - 1;
+                        if hit(k, slot) {
+                            done |= 1 << k;
+                            p.t_far[k / CHUNK][k % CHUNK] = f32::NEG_INFINITY;
+                        }
+                    }
+                }
+                if done == all {
+                    return done;
+                }
+            } else {
+                let node = &self.nodes[child as usize];
+                let (lanes, entry) = p.test_all(node, mask, rays);
+                let hit_lanes = (0..W).fold(0u32, |acc, i| acc | ((lanes[i] != 0) as u32) << i);
+                if hit_lanes != 0 {
+                    let (order, k) = nearest_first(hit_lanes, entry);
+                    for &i in order[1..k].iter().rev() {
+                        stack.push((node.child[i], node.count[i], lanes[i]));
+                    }
+                    let i = order[0];
+                    next = (node.child[i], node.count[i], lanes[i]);
+                    continue;
+                }
+            }
+            loop {
+                let Some((child, count, mask)) = stack.pop() else {
+                    return done;
+                };
+                let live = mask & !done;
+                if live != 0 {
+                    next = (child, count, live);
+                    break;
+                }
+            }
+        }
+    }
+
     /// Every slot whose leaf box the segment (0, t_max) touches, until `visit` says stop.
     /// Returns true if it stopped early.
     #[inline]
@@ -1117,6 +1212,75 @@ mod tests {
                     assert_eq!(tp, single, "{n} spheres at scale {scale}");
                 }
             }
+        }
+    }
+
+    #[test]
+    fn any_hit_packets_find_what_single_rays_find_at_every_scale() {
+        for (n, scale, offset) in [
+            (1, 1.0, 0.0),
+            (3, 1.0, 0.0),
+            (20_000, 1.0, 0.0),
+            (5000, 1e-4, 1e6),
+        ] {
+            let s = spheres(n, scale, offset);
+            let (bvh, slots) = build(&s);
+            let mut rng = Rng::for_pixel(8, 9, 10);
+            // Feelers from the spheres' neighbourhood to one point (converging, as to a point
+            // light), then unrelated ones; segments of every length, some ending short.
+            let light = DVec3::new(3.0, 20.0, -10.0) * scale + DVec3::splat(offset);
+            let mut rays = Vec::new();
+            let mut t_max = Vec::new();
+            for k in 0..192 {
+                let o = (DVec3::new(rng.next_f64(), rng.next_f64(), rng.next_f64()) * 30.0 - 15.0)
+                    * scale
+                    + DVec3::splat(offset);
+                let (d, t) = if k < 128 {
+                    ((light - o).normalize(), (light - o).length())
+                } else {
+                    let d = DVec3::new(rng.next_f64(), rng.next_f64(), rng.next_f64()) - 0.5;
+                    (d.normalize(), rng.next_f64() * 20.0 * scale)
+                };
+                rays.push(Ray::new(o, d));
+                t_max.push(if k % 7 == 0 { f64::INFINITY } else { t });
+            }
+            let mut blocked_rays = 0;
+            for (packet, t) in rays.chunks(PACKET).zip(t_max.chunks(PACKET)) {
+                let single: u64 = packet
+                    .iter()
+                    .zip(t)
+                    .enumerate()
+                    .fold(0, |acc, (k, (r, &t))| {
+                        let blocked = bvh.any(r, t, |i| match slots[i as usize].intersect(r, t) {
+                            Some(_) => Visit::Stop,
+                            None => Visit::Continue,
+                        });
+                        acc | (blocked as u64) << k
+                    });
+                blocked_rays += single.count_ones();
+                for done in [0u64, 0x8000_0000_0000_0001, rng.next_u64()] {
+                    let mut handed_after_blocked = false;
+                    let mut blocked = done;
+                    let got = bvh.any_packet(packet, t, done, |k, i| {
+                        handed_after_blocked |= blocked >> k & 1 == 1;
+                        let hit = slots[i as usize].intersect(&packet[k], t[k]).is_some();
+                        blocked |= (hit as u64) << k;
+                        hit
+                    });
+                    let all = if packet.len() == PACKET {
+                        u64::MAX
+                    } else {
+                        (1u64 << packet.len()) - 1
+                    };
+                    assert_eq!(got, (single | done) & all, "{n} spheres at scale {scale}");
+                    assert!(
+                        !handed_after_blocked,
+                        "a blocked ray was handed another slot"
+                    );
+                }
+            }
+            // Both answers arise, not only one.
+            assert!(n < 100 || (0 < blocked_rays && blocked_rays < rays.len() as u32));
         }
     }
 

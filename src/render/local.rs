@@ -3,10 +3,20 @@
 
 use super::record::{Recorder, ShadowRecord};
 use super::tracer::{Site, Tracer};
-use super::world::{LightKind, PrimRef};
-use crate::accel::Visit;
+use super::world::{Light, LightKind, PrimRef, World};
+use crate::accel::{PACKET, Visit};
 use crate::material::{Material, reflect};
 use crate::math::{DVec3, Ray, Rgb, gamma, offset_origin};
+
+/// The way from a hit point to a light it faces.
+struct Aim {
+    /// Unit, and unnormalised (see `Tracer::aim`).
+    to_light: DVec3,
+    toward: DVec3,
+    /// To a point light.
+    distance: Option<f64>,
+    n_dot_l: f64,
+}
 
 impl Tracer<'_> {
     /// The base colour at the hit: the material's colour times its texture, read just inside
@@ -37,13 +47,122 @@ impl Tracer<'_> {
         }
     }
 
-    /// The Phong local term with shadow feelers.
+    /// The way from surface point `p` with shading normal `ns` to `light`, or None where the
+    /// surface faces away from it (no feeler, no light).
+    #[inline(always)]
+    fn aim(light: &Light, p: DVec3, ns: DVec3) -> Option<Aim> {
+        // `toward` is the way to the light unnormalised: the feeler's side of the surface
+        // is its sign against the normal, known before the square root and the division.
+        // It can differ from the normalised direction's sign only where that dot product
+        // is at the level of its own rounding, where neither side is the better one.
+        let (to_light, distance, toward) = match light.kind {
+            LightKind::Point { position } => {
+                let d = position - p;
+                let len = d.length();
+                (d / len, Some(len), d)
+            }
+            LightKind::Directional { to_light, .. } => (to_light, None, to_light),
+        };
+        let n_dot_l = ns.dot(to_light);
+        (n_dot_l > 0.0).then_some(Aim {
+            to_light,
+            distance,
+            toward,
+            n_dot_l,
+        })
+    }
+
+    /// The shadow feeler toward `light` from the hit point `p` (error box `p_err`, geometric
+    /// normal `ng`), and the distance it stops at.
+    #[inline(always)]
+    fn feeler(
+        world: &World,
+        light: &Light,
+        p: DVec3,
+        p_err: DVec3,
+        ng: DVec3,
+        aim: &Aim,
+    ) -> (Ray, f64) {
+        let origin = offset_origin(p, p_err, ng, aim.toward);
+        let (dir, t_max) = match (light.kind, aim.distance) {
+            (LightKind::Point { position }, Some(_)) => {
+                let d = position - origin;
+                let len = d.length();
+                // Stop short of the light by the rounding bound of |light − origin|
+                // (subtract, square, sum, root: γ₄), so nothing at the light's own
+                // position can count as an occluder.
+                (d / len, len * (1.0 - gamma(4)))
+            }
+            _ => (aim.to_light, f64::INFINITY),
+        };
+        (world.geometry.ray(origin, dir), t_max)
+    }
+
+    /// Whether the packet path may cast the shadow feelers of a packet's primary hits
+    /// together (`cast_feelers`): an opaque scene (a feeler's answer is then one bit, found in
+    /// any order), with a tree to walk, not recording.
+    #[inline]
+    pub(super) fn feelers_in_packets<R: Recorder>(&self) -> bool {
+        let w = self.world;
+        !R::RECORDS && !w.features.transmissive && w.geometry.use_bvh && !w.lights.is_empty()
+    }
+
+    /// The shadow feelers `local` would cast from each of `sites` (a packet's primary hits),
+    /// cast light by light as packets: afterwards bit k of `feelers_blocked[light]` says
+    /// whether site k's feeler to that light is blocked (where `local` casts one). The same
+    /// feelers as `local` makes, the same answers as `transmittance` gives (the cached
+    /// blocker first, then the tree), so the colour is the same to the bit.
+    pub(super) fn cast_feelers(&mut self, sites: &[Option<Site>]) {
+        let world = self.world;
+        let n = sites.len().min(PACKET);
+        for (li, light) in world.lights.iter().enumerate() {
+            let mut blocked = 0u64;
+            let mut rays = [Ray::without_shear(DVec3::ZERO, DVec3::Z); PACKET];
+            let mut t_max = [0.0; PACKET];
+            let mut owner = [0u8; PACKET];
+            let mut m = 0;
+            for (k, site) in sites[..n].iter().enumerate() {
+                let Some(site) = site else { continue };
+                let Some(aim) = Self::aim(light, site.surf.p, site.ns) else {
+                    continue;
+                };
+                if !site.inside && world.features.unshadowed(site.object, li) {
+                    continue;
+                }
+                let (ray, tm) =
+                    Self::feeler(world, light, site.surf.p, site.surf.p_err, site.ng, &aim);
+                if let Some(p) = self.shadow_cache[li]
+                    && world.geometry.intersect(p, &ray, tm).is_some()
+                {
+                    blocked |= 1 << k;
+                    continue;
+                }
+                (rays[m], t_max[m], owner[m]) = (ray, tm, k as u8);
+                m += 1;
+            }
+            let (hit, blocker) = world.geometry.occluded_packet(&rays[..m], &t_max[..m]);
+            let mut b = hit;
+            while b != 0 {
+                let j = b.trailing_zeros() as usize;
+                b &= b - 1;
+                blocked |= 1 << owner[j];
+            }
+            if blocker.is_some() {
+                self.shadow_cache[li] = blocker;
+            }
+            self.feelers_blocked[li] = blocked;
+        }
+    }
+
+    /// The Phong local term with shadow feelers. With `cast` = Some(k) the feelers were cast
+    /// already, as site k of `cast_feelers`.
     #[inline]
     pub(super) fn local<R: Recorder>(
         &mut self,
         ray: &Ray,
         site: &Site,
         mat: &Material,
+        cast: Option<usize>,
         rec: &mut R,
     ) -> Rgb {
         let world = self.world;
@@ -55,22 +174,9 @@ impl Tracer<'_> {
         let mut local = base * world.ambient * mat.ambient;
         let view = -ray.dir;
         for (li, light) in world.lights.iter().enumerate() {
-            // `toward` is the way to the light unnormalised: the feeler's side of the surface
-            // is its sign against the normal, known before the square root and the division.
-            // It can differ from the normalised direction's sign only where that dot product
-            // is at the level of its own rounding, where neither side is the better one.
-            let (to_light, distance, toward) = match light.kind {
-                LightKind::Point { position } => {
-                    let d = position - p;
-                    let len = d.length();
-                    (d / len, Some(len), d)
-                }
-                LightKind::Directional { to_light, .. } => (to_light, None, to_light),
-            };
-            let n_dot_l = ns.dot(to_light);
-            if n_dot_l <= 0.0 {
+            let Some(aim) = Self::aim(light, p, ns) else {
                 continue;
-            }
+            };
             // Nothing can stand between this surface and this light (see scene::features):
             // the feeler's answer is known without casting it.
             let unshadowed = outside_of.is_some_and(|o| world.features.unshadowed(o, li));
@@ -78,32 +184,40 @@ impl Tracer<'_> {
                 // WHITE × colour is the colour exactly: the same bits as the cast path.
                 local += Rgb::WHITE
                     * light.color
-                    * Self::diffuse_and_highlight(mat, base, n_dot_l, to_light, ns, view);
+                    * Self::diffuse_and_highlight(mat, base, aim.n_dot_l, aim.to_light, ns, view);
                 continue;
             }
-            let origin = offset_origin(p, p_err, ng, toward);
-            let (dir, t_max) = match (light.kind, distance) {
-                (LightKind::Point { position }, Some(_)) => {
-                    let d = position - origin;
-                    let len = d.length();
-                    // Stop short of the light by the rounding bound of |light − origin|
-                    // (subtract, square, sum, root: γ₄), so nothing at the light's own
-                    // position can count as an occluder.
-                    (d / len, len * (1.0 - gamma(4)))
+            // The feeler was cast already, with its neighbours' (`cast_feelers`; never when
+            // recording): its answer is a bit, as in an opaque scene the answer is.
+            if let Some(k) = cast {
+                self.stats.rays.shadow += 1;
+                if self.feelers_blocked[li] >> k & 1 == 0 {
+                    local += Rgb::WHITE
+                        * light.color
+                        * Self::diffuse_and_highlight(
+                            mat,
+                            base,
+                            aim.n_dot_l,
+                            aim.to_light,
+                            ns,
+                            view,
+                        );
                 }
-                _ => (to_light, f64::INFINITY),
-            };
+                continue;
+            }
+            let (feeler, t_max) = Self::feeler(world, light, p, p_err, ng, &aim);
+            let dir = feeler.dir;
             let (vis, occluder) = if unshadowed {
                 (Rgb::WHITE, None)
             } else {
                 self.stats.rays.shadow += 1;
-                self.transmittance::<R>(li, &world.geometry.ray(origin, dir), t_max)
+                self.transmittance::<R>(li, &feeler, t_max)
             };
             if R::RECORDS {
                 rec.shadow(ShadowRecord {
                     light: li,
                     direction: dir,
-                    distance,
+                    distance: aim.distance,
                     // Named as the ray tree names objects (an instance by what it copies).
                     occluded_by: occluder.map(|o| self.world.objects[o as usize].index),
                     transmittance: vis,
@@ -114,7 +228,7 @@ impl Tracer<'_> {
             }
             local += vis
                 * light.color
-                * Self::diffuse_and_highlight(mat, base, n_dot_l, to_light, ns, view);
+                * Self::diffuse_and_highlight(mat, base, aim.n_dot_l, aim.to_light, ns, view);
         }
         local
     }

@@ -57,6 +57,28 @@ pub fn wavelength_jitter(seed: u64, px: f64, py: f64) -> f64 {
     Rng::for_sample(seed, px, py).next_f64()
 }
 
+/// How far a ray's tracing was done before `trace_from`.
+#[derive(Clone, Copy)]
+enum Start {
+    /// Nothing: find the closest hit.
+    Search,
+    /// Its closest hit (None: a miss).
+    Hit(Option<Hit>),
+    /// Its hit's site, and its shadow feelers cast as site k of `cast_feelers`.
+    Shaded(Site, usize),
+}
+
+impl Start {
+    /// The closest hit, where it was found.
+    #[inline(always)]
+    fn found(self) -> Option<Option<Hit>> {
+        match self {
+            Start::Hit(h) => Some(h),
+            _ => None,
+        }
+    }
+}
+
 /// Where a ray met a surface, as the shading steps see it.
 #[derive(Clone, Copy, Debug)]
 pub(super) struct Site {
@@ -80,6 +102,9 @@ pub struct Tracer<'w> {
     pub(super) shadow_cache: Vec<Option<PrimRef>>,
     /// Scratch of `transmittance`.
     pub(super) seen_transparent: Vec<u32>,
+    /// Per light, which of a packet's primary hits have their shadow feeler blocked (bit k,
+    /// written by `cast_feelers`, read by `local`).
+    pub(super) feelers_blocked: Vec<u64>,
     /// A render's cancel flag: once set, `primary` returns black at once (the caller then
     /// throws the image away), so a cancel waits for one sample, not for a row of them.
     cancel: Option<&'w AtomicBool>,
@@ -94,6 +119,7 @@ impl<'w> Tracer<'w> {
             stats: Stats::default(),
             shadow_cache: vec![None; world.lights.len()],
             seen_transparent: Vec::new(),
+            feelers_blocked: vec![0; world.lights.len()],
             cancel: None,
             wavelength_jitter: 0.5,
         }
@@ -157,7 +183,34 @@ impl<'w> Tracer<'w> {
         self.world
             .geometry
             .closest_packet(&rays[..n], &mut hits[..n]);
-        for k in 0..n {
+        // The primary hits' shadow feelers cast as packets too, where that gives the same
+        // answers (`feelers_in_packets`) and the primary rays are not cut off at once.
+        if self.feelers_in_packets::<R>() && self.stop(&RayState::primary()).is_none() {
+            let mut sites = [None; PACKET];
+            for k in 0..n {
+                sites[k] = self.hit(&rays[k], Some(hits[k]), rec);
+            }
+            self.cast_feelers(&sites[..n]);
+            self.shade_primaries(&rays[..n], pos, out, rec, |k| match sites[k] {
+                Some(site) => Start::Shaded(site, k),
+                None => Start::Hit(None),
+            });
+        } else {
+            self.shade_primaries(&rays[..n], pos, out, rec, |k| Start::Hit(hits[k]));
+        }
+    }
+
+    /// The rest of `primaries`: each ray traced on from `start(k)`, in order.
+    #[inline(always)]
+    fn shade_primaries<R: Recorder>(
+        &mut self,
+        rays: &[Ray],
+        pos: &[[f64; 2]],
+        out: &mut [Rgb],
+        rec: &mut R,
+        start: impl Fn(usize) -> Start,
+    ) {
+        for k in 0..rays.len() {
             if self.cancelled() {
                 out[k] = Rgb::BLACK;
                 continue;
@@ -166,22 +219,22 @@ impl<'w> Tracer<'w> {
                 self.wavelength_jitter =
                     wavelength_jitter(self.world.settings.seed, pos[k][0], pos[k][1]);
             }
-            out[k] = self.trace_from(&rays[k], RayState::primary(), Some(hits[k]), rec);
+            out[k] = self.trace_from(&rays[k], RayState::primary(), start(k), rec);
         }
     }
 
     /// The colour seen along `ray`: step 1–5 of the contract's `intensity`.
     pub fn trace<R: Recorder>(&mut self, ray: &Ray, st: RayState, rec: &mut R) -> Rgb {
-        self.trace_from(ray, st, None, rec)
+        self.trace_from(ray, st, Start::Search, rec)
     }
 
-    /// `trace`, with the ray's closest hit already found when `found` is given.
+    /// `trace`, from as far as `start` says the work was done already.
     #[inline(always)]
     fn trace_from<R: Recorder>(
         &mut self,
         ray: &Ray,
         st: RayState,
-        found: Option<Option<Hit>>,
+        start: Start,
         rec: &mut R,
     ) -> Rgb {
         let world = self.world;
@@ -193,14 +246,19 @@ impl<'w> Tracer<'w> {
             rec.end(world.background, Some(why));
             return world.background;
         }
-        let Some(site) = self.hit(ray, found, rec) else {
+        let (site, cast) = match start {
+            Start::Shaded(site, k) => (Some(site), Some(k)),
+            // One call of `hit` for both (it is inlined here).
+            other => (self.hit(ray, other.found(), rec), None),
+        };
+        let Some(site) = site else {
             self.stats.terminated.miss += 1;
             let c = self.escaped(ray.dir);
             rec.end(c, Some(Termination::Miss));
             return c;
         };
         let mat = &world.materials[site.material as usize];
-        let local = self.local(ray, &site, mat, rec);
+        let local = self.local(ray, &site, mat, cast, rec);
         rec.local(local);
         let mut color = local;
         if mat.specular > 0.0 || mat.transmission > 0.0 {
@@ -210,18 +268,29 @@ impl<'w> Tracer<'w> {
         color
     }
 
-    /// Step 1: the depth limit and the weight cutoff (counted), else the ray is counted as cast.
-    #[inline]
-    fn terminated(&mut self, st: &RayState) -> Option<Termination> {
+    /// Whether step 1 stops a ray: the depth limit, else the weight cutoff.
+    #[inline(always)]
+    fn stop(&self, st: &RayState) -> Option<Termination> {
         let s = &self.world.settings;
         if st.depth > s.max_depth {
-            self.stats.terminated.max_depth += 1;
             return Some(Termination::MaxDepth);
         }
         // The largest channel in magnitude: a spectral ray's weight can be negative in one.
         if st.weight.max_abs_channel() < s.min_weight {
-            self.stats.terminated.min_weight += 1;
             return Some(Termination::MinWeight);
+        }
+        None
+    }
+
+    /// Step 1: the depth limit and the weight cutoff (counted), else the ray is counted as cast.
+    #[inline]
+    fn terminated(&mut self, st: &RayState) -> Option<Termination> {
+        if let Some(why) = self.stop(st) {
+            match why {
+                Termination::MaxDepth => self.stats.terminated.max_depth += 1,
+                _ => self.stats.terminated.min_weight += 1,
+            }
+            return Some(why);
         }
         match st.kind {
             RayKind::Primary => self.stats.rays.primary += 1,

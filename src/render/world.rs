@@ -669,6 +669,45 @@ impl Geometry {
         }
     }
 
+    /// For each of up to `PACKET` segments (0, t_max[k]) whether some primitive meets it
+    /// (bit k), and one primitive that did: `each_hit` stopped at its first hit, for many
+    /// rays at once, the tree walked once for all of them.
+    pub fn occluded_packet(&self, rays: &[Ray], t_max: &[f64]) -> (u64, Option<PrimRef>) {
+        let n = rays.len().min(t_max.len()).min(PACKET);
+        let mut blocked = 0u64;
+        let mut blocker = None;
+        for k in 0..n {
+            for (i, (pl, _)) in self.planes.iter().enumerate() {
+                if pl.intersect(&rays[k], t_max[k]).is_some() {
+                    blocked |= 1 << k;
+                    blocker = Some(PrimRef::new(PrimKind::Plane, i));
+                    break;
+                }
+            }
+        }
+        let mut test = |k: usize, p: PrimRef| {
+            let hit = self.intersect(p, &rays[k], t_max[k]).is_some();
+            if hit {
+                blocker = Some(p);
+            }
+            hit
+        };
+        if self.use_bvh {
+            blocked = self
+                .bvh
+                .any_packet(&rays[..n], &t_max[..n], blocked, |k, slot| {
+                    test(k, self.slot_prim(slot))
+                });
+        } else {
+            for k in 0..n {
+                if blocked >> k & 1 == 0 && self.prims.iter().any(|&p| test(k, p)) {
+                    blocked |= 1 << k;
+                }
+            }
+        }
+        (blocked, blocker)
+    }
+
     pub fn surface(&self, ray: &Ray, hit: &Hit) -> Surface {
         let i = hit.prim.index();
         let h = &hit.local;
