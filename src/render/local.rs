@@ -115,11 +115,12 @@ impl Tracer<'_> {
     pub(super) fn cast_feelers(&mut self, sites: &[Option<Site>]) {
         let world = self.world;
         let n = sites.len().min(PACKET);
+        // Filled again for each light, up to the count `m` of its feelers.
+        let mut rays = [Ray::without_shear(DVec3::ZERO, DVec3::Z); PACKET];
+        let mut t_max = [0.0; PACKET];
+        let mut owner = [0u8; PACKET];
         for (li, light) in world.lights.iter().enumerate() {
             let mut blocked = 0u64;
-            let mut rays = [Ray::without_shear(DVec3::ZERO, DVec3::Z); PACKET];
-            let mut t_max = [0.0; PACKET];
-            let mut owner = [0u8; PACKET];
             let mut m = 0;
             for (k, site) in sites[..n].iter().enumerate() {
                 let Some(site) = site else { continue };
