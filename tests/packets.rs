@@ -62,6 +62,36 @@ fn every_example_scene_renders_the_same_bytes_with_and_without_packets() {
 }
 
 #[test]
+fn adaptive_renders_give_the_same_bytes_with_and_without_packets() {
+    // The corners of a tile and the samples of a pixel go in packets: a pixel's four probes
+    // (below the least packet), then its refinement (above it, for up to 16 samples).
+    let whitted = load(Path::new("scenes/whitted.json"), 40, 30, Some(1));
+    let sphereflake = {
+        let v = raytree::bench::sphereflake(3, 48, 40);
+        Scene::from_desc(serde_json::from_value(v).unwrap(), &Default::default()).unwrap()
+    };
+    for (name, scene) in [
+        ("whitted", whitted),
+        ("sphereflake 3", sphereflake),
+        ("opaque", opaque_scene()),
+    ] {
+        for (threshold, max_samples) in [(0.1, 16), (0.3, 4), (0.02, 40)] {
+            let mut world = scene.world.clone();
+            world.settings.adaptive = Some(raytree::render::world::Adaptive {
+                threshold,
+                max_samples,
+            });
+            let (a, b) = both(&world);
+            assert!(a.stats.pixels.refined > 0, "{name}: {:?}", a.stats.pixels);
+            assert_same(
+                &format!("{name}, adaptive {threshold} {max_samples}"),
+                (a, b),
+            );
+        }
+    }
+}
+
+#[test]
 fn a_sphereflake_renders_the_same_bytes_with_and_without_packets() {
     let v = raytree::bench::sphereflake(3, 64, 48);
     let s = Scene::from_desc(serde_json::from_value(v).unwrap(), &Default::default()).unwrap();

@@ -13,6 +13,7 @@ use super::record::NoRecord;
 use super::stats::PixelCounts;
 use super::tracer::Tracer;
 use super::world::Adaptive;
+use crate::accel::PACKET;
 use crate::math::{Progressive, Rgb, Rng};
 
 /// A sample's colour and its sRGB encoding, which the contrast test reads.
@@ -171,13 +172,17 @@ impl BaseGrid {
         let seed = world.settings.seed;
         let (gx, gy) = (x0 as i64 - 1, y0 as i64 - 1);
         let (w, h) = ((x1 - x0 + 2) as usize, (y1 - y0 + 2) as usize);
-        let mut shoot = |px: f64, py: f64| Probe::new(tracer.primary(px, py, &mut NoRecord));
-        let mut corners = Vec::with_capacity((w + 1) * (h + 1));
-        for j in 0..=h as i64 {
-            for i in 0..=w as i64 {
-                let [px, py] = corner(seed, gx + i, gy + j);
-                corners.push(shoot(px, py));
-            }
+        // Row after row of corners, traced as packets (`primaries`: the colours `primary`
+        // gives, in the same order): a packet is a few rows of a tile, a compact patch.
+        let positions: Vec<[f64; 2]> = (0..=h as i64)
+            .flat_map(|j| (0..=w as i64).map(move |i| corner(seed, gx + i, gy + j)))
+            .collect();
+        let mut corners = Vec::with_capacity(positions.len());
+        let mut colour = [Rgb::BLACK; PACKET];
+        for packet in positions.chunks(PACKET) {
+            let out = &mut colour[..packet.len()];
+            tracer.primaries(packet, out, &mut NoRecord);
+            corners.extend(out.iter().map(|&c| Probe::new(c)));
         }
         let cw = w + 1;
         let (busy, faint) = (0..w * h)
@@ -253,8 +258,10 @@ impl Treatment {
 const QUADRANT_PROBES: u32 = 4;
 
 /// The colour of pixel (x, y) from its base samples, supersampling it where they differ,
-/// and what was done. `shoot(px, py)` traces one sample. The colour is the mean of the corners
-/// and the samples `shoot` traced, or of the latter alone when the pixel was refined.
+/// and what was done. `shoot(positions, colours)` traces the samples at those film positions,
+/// in order (several at once: they lie in one pixel, a coherent packet). The colour is the
+/// mean of the corners and the samples `shoot` traced, or of the latter alone when the pixel
+/// was refined.
 ///
 /// Supersamples are the points of the pixel's `Progressive` sequence, in order (every prefix
 /// is well spread, the first four lie one per quadrant). A pixel that is only next to a busy
@@ -269,7 +276,7 @@ pub(super) fn shade(
     x: u32,
     y: u32,
     base: &Base,
-    mut shoot: impl FnMut(f64, f64) -> Rgb,
+    mut shoot: impl FnMut(&[[f64; 2]], &mut [Rgb]),
 ) -> (Rgb, Treatment) {
     if !base.busy && base.busy_neighbours == 0 && !base.faint {
         return (base.mean(), Treatment::Smooth);
@@ -277,9 +284,21 @@ pub(super) fn shade(
     let m = a.max_samples;
     let sequence = Progressive::for_pixel(seed, x, y, m);
     let (fx, fy) = (x as f64, y as f64);
-    let mut shoot = |i: u32| {
-        let [u, v] = sequence.point(i);
-        shoot(fx + u, fy + v)
+    // Samples from..to of the sequence, a packet at a time, each colour handed to `each` in
+    // the sequence's order.
+    let (mut pos, mut colour) = ([[0.0; 2]; PACKET], [Rgb::BLACK; PACKET]);
+    let mut shoot_range = |from: u32, to: u32, each: &mut dyn FnMut(Rgb)| {
+        let mut i = from;
+        while i < to {
+            let n = ((to - i) as usize).min(PACKET);
+            for (k, p) in pos[..n].iter_mut().enumerate() {
+                let [u, v] = sequence.point(i + k as u32);
+                *p = [fx + u, fy + v];
+            }
+            shoot(&pos[..n], &mut colour[..n]);
+            colour[..n].iter().for_each(|&c| each(c));
+            i += n as u32;
+        }
     };
     let mut sum = Rgb::BLACK;
     let probes = QUADRANT_PROBES.min(m);
@@ -289,13 +308,14 @@ pub(super) fn shade(
     for p in &base.corners {
         range.add(p);
     }
-    for i in 0..probes {
-        let c = shoot(i);
+    // Untested, the probes are only the first samples of the pattern: traced with the rest.
+    let first = if tested { probes } else { m };
+    shoot_range(0, first, &mut |c| {
         if tested {
             range.add(&Probe::new(c));
         }
         sum += c;
-    }
+    });
     if tested && range.contrast() <= a.threshold {
         let k = Base::CORNERS as f64;
         return (
@@ -303,9 +323,7 @@ pub(super) fn shade(
             Treatment::Checked,
         );
     }
-    for i in probes..m {
-        sum += shoot(i);
-    }
+    shoot_range(first, m, &mut |c| sum += c);
     (sum * (1.0 / m as f64), Treatment::Refined)
 }
 
@@ -333,10 +351,12 @@ mod tests {
         };
         let mut v = Vec::new();
         let mut sum = 0.0;
-        let (mean, treatment) = shade(&a, 7, 0, 0, base, |x, y| {
-            v.push([x, y]);
-            sum += colour(x, y);
-            Rgb([colour(x, y); 3])
+        let (mean, treatment) = shade(&a, 7, 0, 0, base, |pos, out| {
+            for ([x, y], o) in pos.iter().copied().zip(out) {
+                v.push([x, y]);
+                sum += colour(x, y);
+                *o = Rgb([colour(x, y); 3]);
+            }
         });
         let refined = v.len() == max_samples as usize;
         let corners: f64 = base.corners.iter().map(|p| p.linear.0[0]).sum();

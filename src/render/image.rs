@@ -335,6 +335,7 @@ fn render_rect<R: Recorder + Default>(
         return Err(Stopped::Cancelled);
     }
     let mut tracer = Tracer::cancellable(world, control.cancel);
+    tracer.single_rays = control.single_rays;
     let grid = world
         .settings
         .adaptive
@@ -352,7 +353,8 @@ fn render_rect<R: Recorder + Default>(
     // and without this the last heavy tile of a render runs on one thread alone.
     let adaptive = grid.is_some();
     // Uniform sampling goes by bands of rows, their camera rays in packets; adaptive sampling
-    // (and the reference path) by single rows of single rays.
+    // by single rows (its corners and each pixel's samples in packets, `primaries`), and the
+    // reference path by single rows of single rays.
     let packets = !adaptive && !control.single_rays;
     let band = if packets { BAND } else { 1 };
     let mut class_rows = out.classes.iter_mut();
@@ -367,6 +369,7 @@ fn render_rect<R: Recorder + Default>(
         .map(|(y, rows, classes)| {
             let y_end = (y + band).min(y1);
             let mut tracer = Tracer::cancellable(world, control.cancel);
+            tracer.single_rays = control.single_rays;
             let mut rec = R::default();
             let mut writes = 0;
             if packets {
@@ -467,8 +470,18 @@ fn shade_pixel<R: Recorder>(
             }
             grid.pixel(x, y)
         });
-        let (colour, treatment) = adaptive::shade(&a, s.seed, x, y, &base, |px, py| {
-            sample(tracer, rec, &mut after_sample, px, py)
+        let (colour, treatment) = adaptive::shade(&a, s.seed, x, y, &base, |pos, out| {
+            if R::RECORDS {
+                // One by one: the recorder sees each sample's tree, then `after_sample`.
+                for (&[px, py], o) in pos.iter().zip(out) {
+                    *o = sample(tracer, rec, &mut after_sample, px, py);
+                }
+            } else {
+                tracer.primaries(pos, out, rec);
+                for (&p, &c) in pos.iter().zip(out.iter()) {
+                    after_sample(rec, p, c);
+                }
+            }
         });
         treatment.count(&mut tracer.stats.pixels);
         return colour;

@@ -57,6 +57,11 @@ pub fn wavelength_jitter(seed: u64, px: f64, py: f64) -> f64 {
     Rng::for_sample(seed, px, py).next_f64()
 }
 
+/// The fewest rays `primaries` traces as a packet: below it a packet's walk costs more than
+/// the rays' own (measured: an adaptive sphereflake 4 with up to 4 samples a pixel, whose
+/// probes come in fours, took 13% more instructions as packets).
+const MIN_PACKET: usize = 8;
+
 /// How far a ray's tracing was done before `trace_from`.
 #[derive(Clone, Copy)]
 enum Start {
@@ -105,6 +110,9 @@ pub struct Tracer<'w> {
     /// Per light, which of a packet's primary hits have their shadow feeler blocked (bit k,
     /// written by `cast_feelers`, read by `local`).
     pub(super) feelers_blocked: Vec<u64>,
+    /// `primaries` traces each ray on its own (the reference the packet path is tested
+    /// against: `RenderControl::single_rays`).
+    pub single_rays: bool,
     /// A render's cancel flag: once set, `primary` returns black at once (the caller then
     /// throws the image away), so a cancel waits for one sample, not for a row of them.
     cancel: Option<&'w AtomicBool>,
@@ -120,6 +128,7 @@ impl<'w> Tracer<'w> {
             shadow_cache: vec![None; world.lights.len()],
             seen_transparent: Vec::new(),
             feelers_blocked: vec![0; world.lights.len()],
+            single_rays: false,
             cancel: None,
             wavelength_jitter: 0.5,
         }
@@ -173,6 +182,12 @@ impl<'w> Tracer<'w> {
         }
         if self.cancelled() {
             out[..n].fill(Rgb::BLACK);
+            return;
+        }
+        if n < MIN_PACKET || self.single_rays {
+            for k in 0..n {
+                out[k] = self.primary(pos[k][0], pos[k][1], rec);
+            }
             return;
         }
         let mut rays = [self.camera_ray(pos[0]); PACKET];
@@ -301,7 +316,7 @@ impl<'w> Tracer<'w> {
     }
 
     /// Step 2: the closest hit and the surface there, normals turned to face the ray.
-    #[inline]
+    #[inline(always)]
     fn hit<R: Recorder>(
         &mut self,
         ray: &Ray,
