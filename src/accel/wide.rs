@@ -1068,9 +1068,7 @@ mod tests {
             let (bvh, slots) = build(&s);
             let mut rng = Rng::for_pixel(9, 9, 9);
             for _ in 0..2000 {
-                let o = (DVec3::new(rng.next_f64(), rng.next_f64(), rng.next_f64()) * 30.0 - 15.0)
-                    * scale
-                    + DVec3::splat(offset);
+                let o = around(&mut rng, scale, offset);
                 let d =
                     (DVec3::new(rng.next_f64(), rng.next_f64(), rng.next_f64()) - 0.5).normalize();
                 let r = Ray::new(o, d);
@@ -1173,14 +1171,25 @@ mod tests {
         assert!(t < f64::INFINITY);
     }
 
+    /// The packet tests' trees: one sphere, a few, many, and many small ones far from the
+    /// origin (sphere count, scale, offset as for `spheres`).
+    const PACKET_CASES: [(usize, f64, f64); 4] = [
+        (1, 1.0, 0.0),
+        (3, 1.0, 0.0),
+        (20_000, 1.0, 0.0),
+        (5000, 1e-4, 1e6),
+    ];
+
+    /// A random point of the cube of side 30 around the spheres (theirs is 20), scaled and
+    /// offset as they are.
+    fn around(rng: &mut Rng, scale: f64, offset: f64) -> DVec3 {
+        (DVec3::new(rng.next_f64(), rng.next_f64(), rng.next_f64()) * 30.0 - 15.0) * scale
+            + DVec3::splat(offset)
+    }
+
     #[test]
     fn packets_find_what_single_rays_find_at_every_scale() {
-        for (n, scale, offset) in [
-            (1, 1.0, 0.0),
-            (3, 1.0, 0.0),
-            (20_000, 1.0, 0.0),
-            (5000, 1e-4, 1e6),
-        ] {
+        for (n, scale, offset) in PACKET_CASES {
             let s = spheres(n, scale, offset);
             let (bvh, slots) = build(&s);
             let mut rng = Rng::for_pixel(4, 5, 6);
@@ -1193,9 +1202,7 @@ mod tests {
                 })
                 .collect();
             rays.extend((0..64).map(|_| {
-                let o = (DVec3::new(rng.next_f64(), rng.next_f64(), rng.next_f64()) * 30.0 - 15.0)
-                    * scale
-                    + DVec3::splat(offset);
+                let o = around(&mut rng, scale, offset);
                 let d =
                     (DVec3::new(rng.next_f64(), rng.next_f64(), rng.next_f64()) - 0.5).normalize();
                 Ray::new(o, d)
@@ -1217,12 +1224,7 @@ mod tests {
 
     #[test]
     fn any_hit_packets_find_what_single_rays_find_at_every_scale() {
-        for (n, scale, offset) in [
-            (1, 1.0, 0.0),
-            (3, 1.0, 0.0),
-            (20_000, 1.0, 0.0),
-            (5000, 1e-4, 1e6),
-        ] {
+        for (n, scale, offset) in PACKET_CASES {
             let s = spheres(n, scale, offset);
             let (bvh, slots) = build(&s);
             let mut rng = Rng::for_pixel(8, 9, 10);
@@ -1232,9 +1234,7 @@ mod tests {
             let mut rays = Vec::new();
             let mut t_max = Vec::new();
             for k in 0..192 {
-                let o = (DVec3::new(rng.next_f64(), rng.next_f64(), rng.next_f64()) * 30.0 - 15.0)
-                    * scale
-                    + DVec3::splat(offset);
+                let o = around(&mut rng, scale, offset);
                 let (d, t) = if k < 128 {
                     ((light - o).normalize(), (light - o).length())
                 } else {
