@@ -10,8 +10,9 @@ use crate::math::{DVec3, Ray, Rgb, gamma, offset_origin};
 
 /// The way from a hit point to a light it faces.
 struct Aim {
-    /// Unit, and unnormalised (see `Tracer::aim`).
+    /// Unit.
     to_light: DVec3,
+    /// Unnormalised: its sign against the normal picks the feeler's side (see `Tracer::aim`).
     toward: DVec3,
     /// To a point light.
     distance: Option<f64>,

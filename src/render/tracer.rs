@@ -112,7 +112,7 @@ pub struct Tracer<'w> {
     pub(super) feelers_blocked: Vec<u64>,
     /// `primaries` traces each ray on its own (the reference the packet path is tested
     /// against: `RenderControl::single_rays`).
-    pub single_rays: bool,
+    pub(super) single_rays: bool,
     /// A render's cancel flag: once set, `primary` returns black at once (the caller then
     /// throws the image away), so a cancel waits for one sample, not for a row of them.
     cancel: Option<&'w AtomicBool>,
@@ -172,8 +172,10 @@ impl<'w> Tracer<'w> {
     }
 
     /// `primary` for several film positions at once (at most `PACKET`), their camera rays'
-    /// closest hits found as one packet: `out[k]` is `primary(pos[k])`, the same colour, the
-    /// same recorder calls and stats, the samples taken in order.
+    /// closest hits found as one packet, and in an opaque scene their hits' shadow feelers
+    /// too (`cast_feelers`); fewer than `MIN_PACKET` are traced one by one. `out[k]` is
+    /// `primary(pos[k])`: the same colour, the same recorder calls and stats, the samples
+    /// taken in order.
     #[inline]
     pub fn primaries<R: Recorder>(&mut self, pos: &[[f64; 2]], out: &mut [Rgb], rec: &mut R) {
         let n = pos.len().min(out.len()).min(PACKET);
