@@ -914,6 +914,10 @@ impl WideBvh {
             }
             return done;
         }
+        // Every ray answered already (its feeler's cached blocker, say): no packet to build.
+        if all & !done == 0 {
+            return done;
+        }
         let rays = &rays[..n];
         let mut p = Packet::new(rays, &t_max[..n], self.avx2);
         let mut m = done;
@@ -924,9 +928,6 @@ impl WideBvh {
         }
         let mut stack: Stack<(u32, u32, u64)> = Stack::new();
         let mut next = (0u32, 0u32, all & !done);
-        if next.2 == 0 {
-            return done;
-        }
         loop {
             let (child, count, mask) = next;
             if child & LEAF != 0 {
