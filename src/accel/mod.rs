@@ -6,4 +6,5 @@ mod bvh;
 mod wide;
 
 pub use bvh::{Bvh, Visit};
+pub use wide::simd::prefetch;
 pub use wide::{PACKET, WideBvh};

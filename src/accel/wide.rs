@@ -4,7 +4,9 @@
 //! Children are visited nearest first from a fixed-size stack. Packets of up to 64 coherent
 //! rays (`closest_packet`) walk the tree together: one box against eight rays at a time, in
 //! AVX2 where the processor has it (`unsafe`, as in one other place of the crate, the frame's
-//! unwritten memory: calling that compilation after the processor said it can run it).
+//! unwritten memory: calling that compilation after the processor said it can run it). In a
+//! tree too big for the caches, single rays ask ahead for the memory of the children they
+//! will visit (a prefetch hint, in the same `unsafe` module).
 //!
 //! The f32 slab test is conservative: a box the ray touches in exact arithmetic is never
 //! culled, so the tree can only hand the f64 intersectors more candidates, never fewer, and
@@ -43,6 +45,11 @@ const EMPTY: u32 = u32::MAX;
 pub const PACKET: usize = 64;
 /// Children a node: lanes of the boxes' test.
 const W: usize = 4;
+/// Trees of more node bytes than this have their single-ray walks ask ahead for the next
+/// nodes and leaves (`descend`). Asking costs instructions (3.4% more for a sphereflake of
+/// 7k spheres, whose tree of 160 kB stays in cache) and pays where a node is a trip to
+/// memory: a million triangles, random rays 4–7% faster.
+const PREFETCH_ABOVE: usize = 1 << 20;
 
 /// W children: their boxes per axis (lanes 0..W), and what each is.
 #[derive(Clone, Copy, Debug)]
@@ -79,6 +86,9 @@ pub struct WideBvh {
     bounds: Aabb,
     /// The packet test's AVX2 kernel runs here: decided once, when the tree is built.
     avx2: bool,
+    /// The single-ray walks ask ahead for the nodes and leaves they will visit: in a tree
+    /// too big for the caches (see `PREFETCH_ABOVE`).
+    prefetch: bool,
 }
 
 impl Default for WideBvh {
@@ -88,6 +98,7 @@ impl Default for WideBvh {
             root_leaf: None,
             bounds: Aabb::EMPTY,
             avx2: false,
+            prefetch: false,
         }
     }
 }
@@ -280,28 +291,59 @@ fn nearest_first(mask: u32, t0: [f32; W]) -> ([usize; W], usize) {
 /// cluster of objects), measured 12% fewer instructions for a sphereflake than lane order.
 #[inline(always)]
 fn descend<T: Copy>(
+    ahead: Option<&[Node]>,
     n: &Node,
     r: &WideRay,
     t_far: f32,
     stack: &mut Stack<T>,
     deferred: impl Fn((u32, u32), f32) -> T,
+    touch: &impl Fn(u32),
 ) -> Option<(u32, u32)> {
     let (mask, t0) = r.test(n, t_far);
     if mask == 0 {
         return None;
     }
     let (order, k) = nearest_first(mask, t0);
+    // The children's memory asked for together: the nearest is read next, the others soon.
+    if let Some(nodes) = ahead {
+        for &i in order[..k].iter() {
+            let c = n.child[i];
+            if c & LEAF != 0 {
+                touch(c & !LEAF);
+            } else if let Some(c) = nodes.get(c as usize) {
+                simd::prefetch(c);
+            }
+        }
+    }
     for &i in order[1..k].iter().rev() {
         stack.push(deferred((n.child[i], n.count[i]), t0[i]));
     }
     Some((n.child[order[0]], n.count[order[0]]))
 }
 
-/// The traversal's one use of `unsafe`: the AVX2 kernel of `Packet::test` (its vector loads and
-/// stores, and calling it once the processor said it has AVX2).
+/// The traversal's one use of `unsafe`: the AVX2 kernels of `Packet` (their vector loads and
+/// stores, and calling them once the processor said it has AVX2), and the prefetch hint.
 #[allow(unsafe_code)]
-mod simd {
+pub(crate) mod simd {
     use super::{Node, Packet, Ray, W};
+
+    /// Asks for the two cache lines from `n` on (a node's two, or a leaf's first triangles),
+    /// to be read soon.
+    #[inline(always)]
+    pub fn prefetch<T>(n: &T) {
+        #[cfg(target_arch = "x86_64")]
+        {
+            use std::arch::x86_64::{_MM_HINT_T0, _mm_prefetch};
+            let p = (n as *const T).cast::<i8>();
+            // SAFETY: a prefetch is a hint: it reads nothing the program sees and never faults.
+            unsafe {
+                _mm_prefetch::<_MM_HINT_T0>(p);
+                _mm_prefetch::<_MM_HINT_T0>(p.wrapping_add(64));
+            }
+        }
+        #[cfg(not(target_arch = "x86_64"))]
+        let _ = n;
+    }
 
     #[inline(always)]
     pub(super) fn has_avx2() -> bool {
@@ -651,6 +693,7 @@ impl WideBvh {
             root_leaf: None,
             bounds: tree.bounds(),
             avx2: simd::has_avx2(),
+            prefetch: false,
         };
         match tree {
             Build::Leaf { items, .. } => {
@@ -661,6 +704,7 @@ impl WideBvh {
                 bvh.flatten(interior, &mut order);
             }
         }
+        bvh.prefetch = bvh.memory_bytes() > PREFETCH_ABOVE;
         (bvh, order)
     }
 
@@ -726,11 +770,19 @@ impl WideBvh {
     /// boxes are tested at once; the hit children are visited nearest first, and a deferred
     /// one whose entry is beyond the current hit is skipped when it is popped.
     #[inline]
-    pub fn closest(
+    pub fn closest(&self, ray: &Ray, t_max: f64, hit: impl FnMut(u32, f64) -> Option<f64>) -> f64 {
+        self.closest_touching(ray, t_max, hit, |_| {})
+    }
+
+    /// `closest`, calling `touch(first slot)` for each leaf whose box the ray is found to
+    /// enter, before it is visited: where its primitives' data can be asked for ahead.
+    #[inline]
+    pub fn closest_touching(
         &self,
         ray: &Ray,
         mut t_max: f64,
         mut hit: impl FnMut(u32, f64) -> Option<f64>,
+        touch: impl Fn(u32),
     ) -> f64 {
         if let Some(n) = self.root_leaf {
             if !self.enters_root(ray, t_max) {
@@ -747,20 +799,28 @@ impl WideBvh {
             return t_max;
         }
         // The root is interior (a one-leaf tree is handled above).
-        self.closest_below(&WideRay::new(ray), (0, 0), t_max, &mut hit)
+        // Two compilations: the walk without asking ahead is the one it was before.
+        let r = WideRay::new(ray);
+        if self.prefetch {
+            self.closest_below::<true>(&r, (0, 0), t_max, &mut hit, &touch)
+        } else {
+            self.closest_below::<false>(&r, (0, 0), t_max, &mut hit, &touch)
+        }
     }
 
     /// `closest` in the subtree of child reference `start` (an interior node or a leaf).
     #[inline(always)]
-    fn closest_below(
+    fn closest_below<const AHEAD: bool>(
         &self,
         r: &WideRay,
         start: (u32, u32),
         mut t_max: f64,
         hit: &mut impl FnMut(u32, f64) -> Option<f64>,
+        touch: &impl Fn(u32),
     ) -> f64 {
         // t_max rounded up to f32, for the box tests; kept in step with t_max.
         let mut t_far = round_f32(t_max, true);
+        let ahead = AHEAD.then_some(&self.nodes[..]);
         let mut stack = Stack::new();
         let mut next = start;
         loop {
@@ -776,11 +836,15 @@ impl WideBvh {
                 if t_max != before {
                     t_far = round_f32(t_max, true);
                 }
-            } else if let Some(nearest) =
-                descend(&self.nodes[child as usize], r, t_far, &mut stack, |c, t| {
-                    (c.0, c.1, t)
-                })
-            {
+            } else if let Some(nearest) = descend(
+                ahead,
+                &self.nodes[child as usize],
+                r,
+                t_far,
+                &mut stack,
+                |c, t| (c.0, c.1, t),
+                touch,
+            ) {
                 next = nearest;
                 continue;
             }
@@ -979,7 +1043,19 @@ impl WideBvh {
     /// Every slot whose leaf box the segment (0, t_max) touches, until `visit` says stop.
     /// Returns true if it stopped early.
     #[inline]
-    pub fn any(&self, ray: &Ray, t_max: f64, mut visit: impl FnMut(u32) -> Visit) -> bool {
+    pub fn any(&self, ray: &Ray, t_max: f64, visit: impl FnMut(u32) -> Visit) -> bool {
+        self.any_touching(ray, t_max, visit, |_| {})
+    }
+
+    /// `any`, calling `touch` as `closest_touching` does.
+    #[inline]
+    pub fn any_touching(
+        &self,
+        ray: &Ray,
+        t_max: f64,
+        mut visit: impl FnMut(u32) -> Visit,
+        touch: impl Fn(u32),
+    ) -> bool {
         if let Some(n) = self.root_leaf {
             if !self.enters_root(ray, t_max) {
                 return false;
@@ -997,19 +1073,25 @@ impl WideBvh {
         let r = WideRay::new(ray);
         let t_far = round_f32(t_max, true);
         let mut stack = Stack::new();
-        self.any_from(&r, t_far, &mut stack, &mut visit)
+        if self.prefetch {
+            self.any_from::<true>(&r, t_far, &mut stack, &mut visit, &touch)
+        } else {
+            self.any_from::<false>(&r, t_far, &mut stack, &mut visit, &touch)
+        }
     }
 
     #[inline(always)]
-    fn any_from(
+    fn any_from<const AHEAD: bool>(
         &self,
         r: &WideRay,
         t_far: f32,
         stack: &mut Stack<(u32, u32)>,
         visit: &mut impl FnMut(u32) -> Visit,
+        touch: &impl Fn(u32),
     ) -> bool {
         // The root is interior (a one-leaf tree is handled by `any`).
         let mut next = (0u32, 0u32);
+        let ahead = AHEAD.then_some(&self.nodes[..]);
         loop {
             let (child, count) = next;
             if child & LEAF != 0 {
@@ -1019,9 +1101,15 @@ impl WideBvh {
                         return true;
                     }
                 }
-            } else if let Some(nearest) =
-                descend(&self.nodes[child as usize], r, t_far, stack, |c, _| c)
-            {
+            } else if let Some(nearest) = descend(
+                ahead,
+                &self.nodes[child as usize],
+                r,
+                t_far,
+                stack,
+                |c, _| c,
+                touch,
+            ) {
                 next = nearest;
                 continue;
             }
@@ -1083,6 +1171,67 @@ mod tests {
                 });
                 assert_eq!(brute, fast, "{n} spheres at scale {scale}, offset {offset}");
             }
+        }
+    }
+
+    #[test]
+    fn walks_that_ask_ahead_find_what_the_others_find_and_touch_every_leaf_they_visit() {
+        // A tree too small to ask ahead on its own, made to: the same walk otherwise.
+        let s = spheres(3000, 1.0, 0.0);
+        let (plain, slots) = build(&s);
+        assert!(!plain.prefetch);
+        let ahead = WideBvh {
+            prefetch: true,
+            ..plain.clone()
+        };
+        // The first slot of the leaf holding slot i.
+        let leaf_of = |i: u32| {
+            let lanes = plain
+                .nodes
+                .iter()
+                .flat_map(|n| n.child.iter().zip(&n.count));
+            lanes
+                .filter(|&(&c, _)| c != EMPTY && c & LEAF != 0)
+                .map(|(&c, &k)| (c & !LEAF, k))
+                .find(|&(f, k)| f <= i && i < f + k)
+                .map(|(f, _)| f)
+                .expect("every slot is in a leaf")
+        };
+        let mut rng = Rng::for_pixel(4, 5, 6);
+        for _ in 0..2000 {
+            let o = around(&mut rng, 1.0, 0.0);
+            let d = (DVec3::new(rng.next_f64(), rng.next_f64(), rng.next_f64()) - 0.5).normalize();
+            let r = Ray::new(o, d);
+            let test = |i: u32, tm: f64| slots[i as usize].intersect(&r, tm).map(|h| h.t);
+            // Leaves are known by their first slot; a slot is visited inside one.
+            let touched = std::cell::RefCell::new(Vec::new());
+            let visited = std::cell::RefCell::new(Vec::new());
+            let t = ahead.closest_touching(
+                &r,
+                f64::INFINITY,
+                |i, tm| {
+                    visited.borrow_mut().push(i);
+                    test(i, tm)
+                },
+                |first| touched.borrow_mut().push(first),
+            );
+            assert_eq!(t, plain.closest(&r, f64::INFINITY, test));
+            let touched = touched.into_inner();
+            for &i in visited.borrow().iter() {
+                let first = leaf_of(i);
+                assert!(
+                    touched.contains(&first),
+                    "slot {i}'s leaf {first} not touched"
+                );
+            }
+            let blocked = |i: u32| match slots[i as usize].intersect(&r, t) {
+                Some(_) => Visit::Stop,
+                None => Visit::Continue,
+            };
+            assert_eq!(
+                ahead.any_touching(&r, t, blocked, |_| {}),
+                plain.any(&r, t, blocked)
+            );
         }
     }
 

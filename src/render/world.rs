@@ -487,6 +487,17 @@ impl Geometry {
         }
     }
 
+    /// Asks ahead for the data of the leaf whose first slot is `first`, in a tree of
+    /// triangles alone: its triangles' vertex indices.
+    #[inline(always)]
+    fn touch(&self, first: u32) {
+        if self.uniform == Some(PrimKind::Triangle)
+            && let Some(t) = self.tris.get(first as usize)
+        {
+            crate::accel::prefetch(t);
+        }
+    }
+
     #[inline]
     pub fn tri_vertices(&self, i: usize) -> [DVec3; 3] {
         self.tris[i].map(|k| self.positions[k as usize])
@@ -565,9 +576,12 @@ impl Geometry {
         let mut t_best = best.map_or(t_max, |h| h.local.t);
         let mut slot_best = NO_SLOT;
         if self.use_bvh {
-            self.bvh.closest(ray, t_best, |slot, tm| {
-                self.take(ray, slot, tm, &mut best, &mut slot_best)
-            });
+            self.bvh.closest_touching(
+                ray,
+                t_best,
+                |slot, tm| self.take(ray, slot, tm, &mut best, &mut slot_best),
+                |first| self.touch(first),
+            );
         } else {
             for slot in 0..self.prims.len() as u32 {
                 if let Some(t) = self.take(ray, slot, t_best, &mut best, &mut slot_best) {
@@ -663,7 +677,12 @@ impl Geometry {
             None => Visit::Continue,
         };
         if self.use_bvh {
-            self.bvh.any(ray, t_max, |i| test(self.slot_prim(i)))
+            self.bvh.any_touching(
+                ray,
+                t_max,
+                |i| test(self.slot_prim(i)),
+                |first| self.touch(first),
+            )
         } else {
             self.prims.iter().any(|&p| matches!(test(p), Visit::Stop))
         }
