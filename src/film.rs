@@ -110,6 +110,30 @@ pub fn to_srgb8(pixels: &[Rgb]) -> Vec<u8> {
     out
 }
 
+/// Each channel clamped to [0, 1], encoded and rounded to 16 bits, as native-endian bytes
+/// (the encoder writes PNG's big-endian itself), in parallel over pieces of the frame: a
+/// `powf` per channel, done serially after the render, was a tenth of a small scene's whole
+/// command.
+fn to_srgb16_ne(pixels: &[Rgb]) -> Vec<u8> {
+    use rayon::prelude::*;
+    const PIECE: usize = 16 * 1024;
+    let mut out = vec![0u8; pixels.len() * 6];
+    out.par_chunks_mut(6 * PIECE)
+        .zip(pixels.par_chunks(PIECE))
+        .for_each(|(bytes, px)| {
+            for (b, c) in bytes.chunks_exact_mut(6).zip(px) {
+                let codes = c
+                    .clamp01()
+                    .0
+                    .map(|v| (srgb_encode(v) * 65535.0).round() as u16);
+                for (b, code) in b.chunks_exact_mut(2).zip(codes) {
+                    b.copy_from_slice(&code.to_ne_bytes());
+                }
+            }
+        });
+    out
+}
+
 #[derive(Debug, thiserror::Error)]
 #[error("PNG encoding failed: {0}")]
 pub struct EncodeError(String);
@@ -125,20 +149,7 @@ pub fn encode_png(
     match depth {
         BitDepth::Eight => encode_srgb8_png(&to_srgb8(pixels), width, height),
         BitDepth::Sixteen => {
-            // Sized once (a flattening collect would start empty and grow by doubling).
-            let mut bytes = Vec::with_capacity(pixels.len() * 6);
-            bytes.extend(
-                pixels
-                    .iter()
-                    .flat_map(|c| {
-                        c.clamp01()
-                            .0
-                            .map(|v| (srgb_encode(v) * 65535.0).round() as u16)
-                    })
-                    // The encoder takes native-endian samples and writes PNG's big-endian
-                    // itself.
-                    .flat_map(u16::to_ne_bytes),
-            );
+            let bytes = to_srgb16_ne(pixels);
             let mut out = Vec::with_capacity(png_room(bytes.len(), height));
             image::codecs::png::PngEncoder::new(Cursor::new(&mut out))
                 .write_image(&bytes, width, height, image::ExtendedColorType::Rgb16)
