@@ -5,9 +5,9 @@
 //!
 //! A pixel's colour is the plain mean of its samples, as the contract has it. A smooth pixel's
 //! samples are its four corners, so one ray per pixel renders the flat parts of a picture; a
-//! checked pixel adds four inside; a refined pixel is its first `max_samples` alone, its
-//! corners then only probes (they lie on the boundary of four pixels, and counting them next
-//! to the pattern would weight the boundary over the inside).
+//! checked pixel adds four inside (`max_samples`, if fewer); a refined pixel is its first
+//! `max_samples` alone, its corners then only probes (they lie on the boundary of four
+//! pixels, and counting them next to the pattern would weight the boundary over the inside).
 
 use super::record::NoRecord;
 use super::stats::PixelCounts;
@@ -265,8 +265,8 @@ const QUADRANT_PROBES: u32 = 4;
 ///
 /// Supersamples are the points of the pixel's `Progressive` sequence, in order (every prefix
 /// is well spread, the first four lie one per quadrant). A pixel that is only next to a busy
-/// one, or whose corners differ faintly, first takes those four: if they agree with its
-/// corners within the threshold it stops there. Otherwise, and for a busy or surrounded pixel,
+/// one, or whose corners differ faintly, first takes those four (or the first `max_samples`,
+/// when that is fewer): if they agree with its corners within the threshold it stops there. Otherwise, and for a busy or surrounded pixel,
 /// it goes on to the first `max_samples` (the four reused). Neighbours are checked because a
 /// feature thinner than a pixel (a checkerboard towards the horizon) can slip between all four
 /// corners of one pixel but rarely between those of three in a row.
@@ -303,7 +303,9 @@ pub(super) fn shade(
     let mut sum = Rgb::BLACK;
     let probes = QUADRANT_PROBES.min(m);
     // Busy and surrounded pixels are refined whatever their probes show: no test for them.
-    let tested = !base.busy && base.busy_neighbours < SURROUNDED && probes < m;
+    // The others are tested even where the probes are the whole pattern (`max_samples` <= 4):
+    // the same rays, and a pixel they find quiet keeps its corners, twice the samples.
+    let tested = !base.busy && base.busy_neighbours < SURROUNDED;
     let mut range = Range::EMPTY;
     for p in &base.corners {
         range.add(p);
@@ -358,19 +360,19 @@ mod tests {
                 *o = Rgb([colour(x, y); 3]);
             }
         });
-        let refined = v.len() == max_samples as usize;
+        let refined = treatment == Treatment::Refined;
         let corners: f64 = base.corners.iter().map(|p| p.linear.0[0]).sum();
         let plain = match refined {
             true => sum / v.len() as f64,
             false => (corners + sum) / (v.len() + 4) as f64,
         };
         assert!((mean.0[0] - plain).abs() <= 1e-15, "{mean:?} vs {plain}");
-        let expected = match v.len() {
-            0 => Treatment::Smooth,
-            _ if refined => Treatment::Refined,
-            _ => Treatment::Checked,
+        let expected = match treatment {
+            Treatment::Smooth => 0,
+            Treatment::Checked => QUADRANT_PROBES.min(max_samples),
+            Treatment::Refined => max_samples,
         };
-        assert_eq!(treatment, expected, "{} samples", v.len());
+        assert_eq!(v.len(), expected as usize, "{treatment:?}");
         v
     }
 
@@ -425,16 +427,36 @@ mod tests {
         let sequence = Progressive::for_pixel(7, 0, 0, 25);
         let busy = shot(&base_of(|_, _| 0.5, true, 0), 25, |_, _| 0.5);
         assert_eq!(busy, (0..25).map(|i| sequence.point(i)).collect::<Vec<_>>());
-        // Below five samples there is nothing between the probes and the whole pattern.
+        // Below five samples the probes are the whole pattern: a busy pixel is the mean of
+        // them alone, a quiet neighbour whose probes agree keeps its corners too.
+        let edge = |x: f64, _: f64| if x > 0.5 { 1.0 } else { 0.5 };
         for m in [1, 3, 4] {
-            assert_eq!(
-                shot(&base_of(|_, _| 0.5, true, 0), m, |_, _| 0.5).len(),
-                m as usize
-            );
-            assert_eq!(
-                shot(&base_of(|_, _| 0.5, false, 1), m, |_, _| 0.5).len(),
-                m as usize
-            );
+            let treated = |base: &Base, colour: &dyn Fn(f64, f64) -> f64| {
+                let a = Adaptive {
+                    threshold: 0.05,
+                    max_samples: m,
+                };
+                shade(&a, 7, 0, 0, base, |pos, out| {
+                    for (&[x, y], o) in pos.iter().zip(out) {
+                        *o = Rgb([colour(x, y); 3]);
+                    }
+                })
+                .1
+            };
+            let busy = base_of(|_, _| 0.5, true, 0);
+            let quiet = base_of(|_, _| 0.5, false, 1);
+            assert_eq!(shot(&busy, m, |_, _| 0.5).len(), m as usize);
+            assert_eq!(treated(&busy, &|_, _| 0.5), Treatment::Refined);
+            assert_eq!(shot(&quiet, m, |_, _| 0.5).len(), m as usize);
+            assert_eq!(treated(&quiet, &|_, _| 0.5), Treatment::Checked);
+            // Probes that see an edge: the pixel is all of them, its corners dropped (with
+            // one probe, on the side of the corners, none is seen).
+            let seen = shot(&quiet, m, edge).iter().any(|&[x, _]| x > 0.5);
+            let want = match seen {
+                true => Treatment::Refined,
+                false => Treatment::Checked,
+            };
+            assert_eq!(treated(&quiet, &edge), want, "max {m}");
         }
     }
 
