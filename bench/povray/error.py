@@ -148,8 +148,8 @@ def one_by_one(path, dst):
 
 RT_LADDER = [("uniform", f"samples {n}", {"samples": n}) for n in (1, 4, 16, 64)] + [
     ("adaptive", f"threshold {t}, max {m}", {"adaptive": {"threshold": t, "max_samples": m}})
-    for t, m in ((0.3, 4), (0.2, 8), (0.1, 8), (0.2, 16), (0.1, 16), (0.1, 24), (0.05, 24),
-                 (0.05, 32), (0.02, 64))
+    for t, m in ((0.3, 4), (0.5, 8), (0.3, 8), (0.2, 8), (0.1, 8), (0.2, 16), (0.1, 16), (0.1, 24),
+                 (0.05, 24), (0.05, 32), (0.02, 64))
 ]
 POV_LADDER = [("none", "-A", ["-A"])] + [
     ("method 1", f"+AM1 +A0 +J +R{n}", ["+AM1", "+A0.0", "+J", f"+R{n}"]) for n in (2, 3, 4, 6)
