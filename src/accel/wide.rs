@@ -48,7 +48,7 @@ const W: usize = 4;
 /// Trees of more node bytes than this have their single-ray walks ask ahead for the next
 /// nodes and leaves (`descend`). Asking costs instructions (3.4% more for a sphereflake of
 /// 7k spheres, whose tree of 160 kB stays in cache) and pays where a node is a trip to
-/// memory: a million triangles, random rays 4–7% faster.
+/// memory: a million triangles, random rays 5–12% faster.
 const PREFETCH_ABOVE: usize = 1 << 20;
 
 /// W children: their boxes per axis (lanes 0..W), and what each is.
