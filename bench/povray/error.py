@@ -12,7 +12,7 @@ adaptive (threshold, maximum); POV-Ray no anti-aliasing, method 1 (uniform jitte
 and method 2 (adaptive, recursive) at several thresholds and depths. Writes a CSV, a Markdown
 table with each frontier and the time ratio at matched error, and an SVG of both frontiers.
 
-    usage: bench/povray/error.py [--size 320x240] [--reps 2] [--out bench/povray]
+    usage: bench/povray/error.py [--size 320x240] [--reps 5] [--out bench/povray]
            (after cargo build --release; needs povray)
 """
 import argparse
@@ -219,7 +219,7 @@ def svg(results, path):
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--size", default="320x240")
-    ap.add_argument("--reps", type=int, default=2)
+    ap.add_argument("--reps", type=int, default=5)  # fewer leave the start-up's noise in
     ap.add_argument("--out", default=os.path.join(ROOT, "bench", "povray"))
     a = ap.parse_args()
     w, h = map(int, a.size.split("x"))
