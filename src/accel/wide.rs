@@ -46,10 +46,11 @@ pub const PACKET: usize = 64;
 /// Children a node: lanes of the boxes' test.
 const W: usize = 4;
 /// Trees of more node bytes than this have their single-ray walks ask ahead for the next
-/// nodes and leaves (`descend`). Asking costs instructions (3.4% more for a sphereflake of
-/// 7k spheres, whose tree of 160 kB stays in cache) and pays where a node is a trip to
-/// memory: a million triangles, random rays 5–12% faster.
-const PREFETCH_ABOVE: usize = 1 << 20;
+/// nodes and leaves (`descend`). Asking costs instructions and pays only where a node is a
+/// trip to memory: a million triangles (a tree of 18.7 MB), random rays 5–12% faster; the
+/// 66k spheres of sphereflake 5 (1.2 MB, held by the last-level cache) 3.4% more
+/// instructions for no time saved.
+const PREFETCH_ABOVE: usize = 4 << 20;
 
 /// W children: their boxes per axis (lanes 0..W), and what each is.
 #[derive(Clone, Copy, Debug)]
