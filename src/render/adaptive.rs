@@ -266,8 +266,9 @@ const QUADRANT_PROBES: u32 = 4;
 /// Supersamples are the points of the pixel's `Progressive` sequence, in order (every prefix
 /// is well spread, the first four lie one per quadrant). A pixel that is only next to a busy
 /// one, or whose corners differ faintly, first takes those four (or the first `max_samples`,
-/// when that is fewer): if they agree with its corners within the threshold it stops there. Otherwise, and for a busy or surrounded pixel,
-/// it goes on to the first `max_samples` (the four reused). Neighbours are checked because a
+/// when that is fewer): if they agree with its corners within the threshold it stops there.
+/// Otherwise, and for a busy or surrounded pixel, it goes on to the first `max_samples` (the
+/// four reused). Neighbours are checked because a
 /// feature thinner than a pixel (a checkerboard towards the horizon) can slip between all four
 /// corners of one pixel but rarely between those of three in a row.
 pub(super) fn shade(
@@ -345,8 +346,17 @@ mod tests {
 
     /// The samples `shade` traced, after checking that it reports what it did and that its
     /// colour is the plain mean of its samples: the corners and those, or those alone when
-    /// they are the whole pattern.
+    /// the pixel was refined.
     fn shot(base: &Base, max_samples: u32, colour: impl Fn(f64, f64) -> f64) -> Vec<[f64; 2]> {
+        shot_treated(base, max_samples, colour).0
+    }
+
+    /// `shot`, and what `shade` did.
+    fn shot_treated(
+        base: &Base,
+        max_samples: u32,
+        colour: impl Fn(f64, f64) -> f64,
+    ) -> (Vec<[f64; 2]>, Treatment) {
         let a = Adaptive {
             threshold: 0.05,
             max_samples,
@@ -373,7 +383,7 @@ mod tests {
             Treatment::Refined => max_samples,
         };
         assert_eq!(v.len(), expected as usize, "{treatment:?}");
-        v
+        (v, treatment)
     }
 
     #[test]
@@ -430,34 +440,22 @@ mod tests {
         // Below five samples the probes are the whole pattern: a busy pixel is the mean of
         // them alone, a quiet neighbour whose probes agree keeps its corners too.
         let edge = |x: f64, _: f64| if x > 0.5 { 1.0 } else { 0.5 };
+        let mut refined_at_edge = 0;
         for m in [1, 3, 4] {
-            let treated = |base: &Base, colour: &dyn Fn(f64, f64) -> f64| {
-                let a = Adaptive {
-                    threshold: 0.05,
-                    max_samples: m,
-                };
-                shade(&a, 7, 0, 0, base, |pos, out| {
-                    for (&[x, y], o) in pos.iter().zip(out) {
-                        *o = Rgb([colour(x, y); 3]);
-                    }
-                })
-                .1
-            };
             let busy = base_of(|_, _| 0.5, true, 0);
             let quiet = base_of(|_, _| 0.5, false, 1);
-            assert_eq!(shot(&busy, m, |_, _| 0.5).len(), m as usize);
-            assert_eq!(treated(&busy, &|_, _| 0.5), Treatment::Refined);
-            assert_eq!(shot(&quiet, m, |_, _| 0.5).len(), m as usize);
-            assert_eq!(treated(&quiet, &|_, _| 0.5), Treatment::Checked);
-            // Probes that see an edge: the pixel is all of them, its corners dropped (with
-            // one probe, on the side of the corners, none is seen).
-            let seen = shot(&quiet, m, edge).iter().any(|&[x, _]| x > 0.5);
-            let want = match seen {
-                true => Treatment::Refined,
-                false => Treatment::Checked,
-            };
-            assert_eq!(treated(&quiet, &edge), want, "max {m}");
+            let (s, t) = shot_treated(&busy, m, |_, _| 0.5);
+            assert_eq!((s.len(), t), (m as usize, Treatment::Refined));
+            let (s, t) = shot_treated(&quiet, m, |_, _| 0.5);
+            assert_eq!((s.len(), t), (m as usize, Treatment::Checked));
+            // Probes that see the edge make the pixel all of them, its corners dropped; a
+            // probe may fall on the corners' side and see none.
+            let (s, t) = shot_treated(&quiet, m, edge);
+            let seen = s.iter().any(|&[x, _]| x > 0.5);
+            assert_eq!(t == Treatment::Refined, seen, "max {m}");
+            refined_at_edge += seen as u32;
         }
+        assert!(refined_at_edge >= 2);
     }
 
     #[test]
