@@ -90,45 +90,40 @@ fn srgb8_code(steps: &[f64; 255], first: &[u8; SRGB8_BUCKETS], v: f64) -> u8 {
 
 /// Each channel clamped to [0, 1], encoded, rounded to the nearest 8-bit value: the number of
 /// code steps at or below the value, found from its bucket's first code in a step or two
-/// instead of a `powf` per channel (a tenth of a small scene's whole command), in parallel
-/// over pieces of the frame. The same bytes as the formula wherever the formula is monotone (a
-/// test checks it densely and at every step).
+/// instead of a `powf` per channel (a tenth of a small scene's whole command). The same bytes
+/// as the formula wherever the formula is monotone (a test checks it densely and at every
+/// step).
 pub fn to_srgb8(pixels: &[Rgb]) -> Vec<u8> {
-    use rayon::prelude::*;
-    /// Pixels per parallel piece: enough to outweigh a task's cost.
-    const PIECE: usize = 16 * 1024;
     let (steps, first) = (srgb8_steps(), srgb8_first());
-    let mut out = vec![0u8; pixels.len() * 3];
-    out.par_chunks_mut(3 * PIECE)
-        .zip(pixels.par_chunks(PIECE))
-        .for_each(|(bytes, px)| {
-            for (b, c) in bytes.chunks_exact_mut(3).zip(px) {
-                let [r, g, bl] = c.clamp01().0.map(|v| srgb8_code(steps, first, v));
-                b.copy_from_slice(&[r, g, bl]);
-            }
-        });
-    out
+    encode_pieces(pixels, |c| c.0.map(|v| srgb8_code(steps, first, v)))
 }
 
 /// Each channel clamped to [0, 1], encoded and rounded to 16 bits, as native-endian bytes
-/// (the encoder writes PNG's big-endian itself), in parallel over pieces of the frame: a
-/// `powf` per channel, done serially after the render, was a tenth of a small scene's whole
-/// command.
+/// (the encoder writes PNG's big-endian itself): a `powf` per channel, which done serially
+/// after the render was a tenth of a small 16-bit render's instructions.
 fn to_srgb16_ne(pixels: &[Rgb]) -> Vec<u8> {
+    encode_pieces(pixels, |c| {
+        let [r, g, b] =
+            c.0.map(|v| ((srgb_encode(v) * 65535.0).round() as u16).to_ne_bytes());
+        [r[0], r[1], g[0], g[1], b[0], b[1]]
+    })
+}
+
+/// `BYTES` bytes a pixel, `pixel(its colour clamped to [0, 1])`, in parallel over pieces of
+/// the frame.
+fn encode_pieces<const BYTES: usize>(
+    pixels: &[Rgb],
+    pixel: impl Fn(Rgb) -> [u8; BYTES] + Sync,
+) -> Vec<u8> {
     use rayon::prelude::*;
+    /// Pixels per parallel piece: enough to outweigh a task's cost.
     const PIECE: usize = 16 * 1024;
-    let mut out = vec![0u8; pixels.len() * 6];
-    out.par_chunks_mut(6 * PIECE)
+    let mut out = vec![0u8; pixels.len() * BYTES];
+    out.par_chunks_mut(BYTES * PIECE)
         .zip(pixels.par_chunks(PIECE))
         .for_each(|(bytes, px)| {
-            for (b, c) in bytes.chunks_exact_mut(6).zip(px) {
-                let codes = c
-                    .clamp01()
-                    .0
-                    .map(|v| (srgb_encode(v) * 65535.0).round() as u16);
-                for (b, code) in b.chunks_exact_mut(2).zip(codes) {
-                    b.copy_from_slice(&code.to_ne_bytes());
-                }
+            for (b, c) in bytes.as_chunks_mut::<BYTES>().0.iter_mut().zip(px) {
+                *b = pixel(c.clamp01());
             }
         });
     out
