@@ -37,6 +37,7 @@ fn assert_same(name: &str, (a, b): (Rendered, Rendered)) {
         assert_eq!(bits(p), bits(q), "{name}: pixel {i} differs");
     }
     assert_eq!(a.stats, b.stats, "{name}: stats differ");
+    assert_eq!(a.classes, b.classes, "{name}: adaptive classes differ");
 }
 
 #[test]
@@ -63,9 +64,11 @@ fn every_example_scene_renders_the_same_bytes_with_and_without_packets() {
 
 #[test]
 fn adaptive_renders_give_the_same_bytes_with_and_without_packets() {
-    // The corners of a tile and the samples of a pixel go in packets: a pixel's four probes
-    // (below the least packet), then its refinement (above it, for up to 16 samples).
-    let whitted = load(Path::new("scenes/whitted.json"), 40, 30, Some(1));
+    // The corners of a tile go in packets, and so do the stages of a band's pixels: the
+    // probes of many pixels together, then the refinement of those whose probes disagreed
+    // (one by one on the reference path).
+    // Neither side a multiple of a band (4 rows) or of a strip (8 columns).
+    let whitted = load(Path::new("scenes/whitted.json"), 43, 29, Some(1));
     let sphereflake = {
         let v = raytree::bench::sphereflake(3, 48, 40);
         Scene::from_desc(serde_json::from_value(v).unwrap(), &Default::default()).unwrap()

@@ -271,6 +271,8 @@ const QUADRANT_PROBES: u32 = 4;
 /// four reused). Neighbours are checked because a
 /// feature thinner than a pixel (a checkerboard towards the horizon) can slip between all four
 /// corners of one pixel but rarely between those of three in a row.
+///
+/// The same steps as `Pending`, which the render loop drives for many pixels at once.
 pub(super) fn shade(
     a: &Adaptive,
     seed: u64,
@@ -279,55 +281,129 @@ pub(super) fn shade(
     base: &Base,
     mut shoot: impl FnMut(&[[f64; 2]], &mut [Rgb]),
 ) -> (Rgb, Treatment) {
-    if !base.busy && base.busy_neighbours == 0 && !base.faint {
-        return (base.mean(), Treatment::Smooth);
-    }
-    let m = a.max_samples;
-    let sequence = Progressive::for_pixel(seed, x, y, m);
-    let (fx, fy) = (x as f64, y as f64);
-    // Samples from..to of the sequence, a packet at a time, each colour handed to `each` in
-    // the sequence's order.
     let (mut pos, mut colour) = ([[0.0; 2]; PACKET], [Rgb::BLACK; PACKET]);
-    let mut shoot_range = |from: u32, to: u32, each: &mut dyn FnMut(Rgb)| {
-        let mut i = from;
-        while i < to {
-            let n = ((to - i) as usize).min(PACKET);
-            for (k, p) in pos[..n].iter_mut().enumerate() {
-                let [u, v] = sequence.point(i + k as u32);
-                *p = [fx + u, fy + v];
+    let mut step = Pending::start(a, seed, x, y, base);
+    loop {
+        let mut p = match step {
+            Step::Done(c, t) => return (c, t),
+            Step::Shoot(p) => p,
+        };
+        // The stage's samples, a packet at a time, in the sequence's order.
+        let stage = p.stage();
+        let mut i = stage.start;
+        while i < stage.end {
+            let n = ((stage.end - i) as usize).min(PACKET);
+            for (k, q) in pos[..n].iter_mut().enumerate() {
+                *q = p.position(i + k as u32);
             }
             shoot(&pos[..n], &mut colour[..n]);
-            colour[..n].iter().for_each(|&c| each(c));
+            colour[..n].iter().for_each(|&c| p.take(c));
             i += n as u32;
         }
-    };
-    let mut sum = Rgb::BLACK;
-    let probes = QUADRANT_PROBES.min(m);
-    // Busy and surrounded pixels are refined whatever their probes show: no test for them.
-    // The others are tested even where the probes are the whole pattern (`max_samples` <= 4):
-    // the same rays, and a pixel they find quiet keeps its corners, twice the samples.
-    let tested = !base.busy && base.busy_neighbours < SURROUNDED;
-    let mut range = Range::EMPTY;
-    for p in &base.corners {
-        range.add(p);
+        step = p.next(a.threshold);
     }
-    // Untested, the probes are only the first samples of the pattern: traced with the rest.
-    let first = if tested { probes } else { m };
-    shoot_range(0, first, &mut |c| {
-        if tested {
-            range.add(&Probe::new(c));
+}
+
+/// What a pixel needs next: nothing (its colour and treatment), or the samples of
+/// `Pending::stage` traced.
+pub(super) enum Step {
+    Done(Rgb, Treatment),
+    Shoot(Pending),
+}
+
+/// A pixel being supersampled (see `shade`), between its stages: the samples it has taken
+/// and what it must take next. Its samples are handed to `take` in the sequence's order.
+#[derive(Clone, Copy)]
+pub(super) struct Pending {
+    sequence: Progressive,
+    at: [f64; 2],
+    max: u32,
+    /// Busy and surrounded pixels are refined whatever their probes show: no test for them.
+    tested: bool,
+    /// The corners' mean, kept with the probes when they agree.
+    corners: Rgb,
+    /// The corners' and probes' range, for the test.
+    range: Range,
+    sum: Rgb,
+    /// Samples taken, and the end of the current stage.
+    taken: u32,
+    until: u32,
+}
+
+impl Pending {
+    /// The first step of pixel (x, y): done if it is smooth, else its first stage (the probes
+    /// of a tested pixel, or the whole pattern).
+    pub fn start(a: &Adaptive, seed: u64, x: u32, y: u32, base: &Base) -> Step {
+        if !base.busy && base.busy_neighbours == 0 && !base.faint {
+            return Step::Done(base.mean(), Treatment::Smooth);
         }
-        sum += c;
-    });
-    if tested && range.contrast() <= a.threshold {
-        let k = Base::CORNERS as f64;
-        return (
-            (base.mean() * k + sum) * (1.0 / (k + probes as f64)),
-            Treatment::Checked,
-        );
+        let max = a.max_samples;
+        // The others are tested even where the probes are the whole pattern (`max_samples`
+        // <= 4): the same rays, and a pixel they find quiet keeps its corners, twice the
+        // samples.
+        let tested = !base.busy && base.busy_neighbours < SURROUNDED;
+        let mut range = Range::EMPTY;
+        for p in &base.corners {
+            range.add(p);
+        }
+        Step::Shoot(Pending {
+            sequence: Progressive::for_pixel(seed, x, y, max),
+            at: [x as f64, y as f64],
+            max,
+            tested,
+            corners: base.mean(),
+            range,
+            sum: Rgb::BLACK,
+            taken: 0,
+            // Untested, the probes are only the first samples of the pattern: traced with
+            // the rest.
+            until: if tested { Self::probes(max) } else { max },
+        })
     }
-    shoot_range(first, m, &mut |c| sum += c);
-    (sum * (1.0 / m as f64), Treatment::Refined)
+
+    fn probes(max: u32) -> u32 {
+        QUADRANT_PROBES.min(max)
+    }
+
+    /// The indices of the samples this stage takes.
+    pub fn stage(&self) -> std::ops::Range<u32> {
+        self.taken..self.until
+    }
+
+    /// Film position of sample `i`.
+    #[inline]
+    pub fn position(&self, i: u32) -> [f64; 2] {
+        let [u, v] = self.sequence.point(i);
+        [self.at[0] + u, self.at[1] + v]
+    }
+
+    /// The colour of the next sample of the stage.
+    #[inline]
+    pub fn take(&mut self, c: Rgb) {
+        if self.tested && self.taken < Self::probes(self.max) {
+            self.range.add(&Probe::new(c));
+        }
+        self.sum += c;
+        self.taken += 1;
+    }
+
+    /// After the stage's samples were taken: the pixel's colour, or its next stage.
+    pub fn next(mut self, threshold: f64) -> Step {
+        debug_assert_eq!(self.taken, self.until);
+        let probes = Self::probes(self.max);
+        if self.tested && self.taken == probes && self.range.contrast() <= threshold {
+            let k = Base::CORNERS as f64;
+            return Step::Done(
+                (self.corners * k + self.sum) * (1.0 / (k + probes as f64)),
+                Treatment::Checked,
+            );
+        }
+        if self.taken == self.max {
+            return Step::Done(self.sum * (1.0 / self.max as f64), Treatment::Refined);
+        }
+        self.until = self.max;
+        Step::Shoot(self)
+    }
 }
 
 #[cfg(test)]

@@ -3,11 +3,11 @@
 //! per-pixel sample loop shared with the ray-tree endpoint, and the band loop that traces
 //! camera rays in packets.
 
-use super::adaptive::{self, Base, BaseGrid};
+use super::adaptive::{self, Base, BaseGrid, Pending, Step, Treatment};
 use super::record::{NoRecord, Node, RayTree, Recorder};
 use super::stats::{PixelCounts, Stats};
 use super::tracer::Tracer;
-use super::world::World;
+use super::world::{Adaptive, World};
 use crate::accel::PACKET;
 use crate::math::{Rgb, pixel_samples};
 use rayon::prelude::*;
@@ -45,6 +45,15 @@ pub enum PixelClass {
 }
 
 impl PixelClass {
+    /// The class of a pixel adaptive sampling treated so.
+    fn of(t: Treatment) -> u8 {
+        (match t {
+            Treatment::Smooth => PixelClass::Smooth,
+            Treatment::Checked => PixelClass::Checked,
+            Treatment::Refined => PixelClass::Refined,
+        }) as u8
+    }
+
     /// The class of the pixel shaded between two readings of the counters.
     fn between(before: PixelCounts, after: PixelCounts) -> u8 {
         if after.refined > before.refined {
@@ -351,18 +360,19 @@ fn render_rect<R: Recorder + Default>(
     }
     // The rows of a tile in parallel too: an adaptive tile's cost follows the picture,
     // and without this the last heavy tile of a render runs on one thread alone.
-    let adaptive = grid.is_some();
-    // Uniform sampling goes by bands of rows, their camera rays in packets; adaptive sampling
-    // by single rows (its corners and each pixel's samples in packets, `primaries`), and the
-    // reference path by single rows of single rays.
-    let packets = !adaptive && !control.single_rays;
+    // Sampling goes by bands of rows, their camera rays in packets (uniform: sample i of every
+    // pixel; adaptive: each stage of every pixel that needs one), the reference path and
+    // recorded adaptive renders (whose recorder takes a pixel's samples together) by single
+    // rows, pixel by pixel.
+    let recorded_adaptive = grid.is_some() && R::RECORDS;
+    let packets = !control.single_rays && !recorded_adaptive;
     let band = if packets { BAND } else { 1 };
-    let mut class_rows = out.classes.iter_mut();
+    let mut class_bands = out.classes.chunks_mut(band as usize);
     let bands: Vec<_> = out
         .pixels
         .chunks_mut(band as usize)
         .zip((y0..y1).step_by(band as usize))
-        .map(|(rows, y)| (y, rows, class_rows.next()))
+        .map(|(rows, y)| (y, rows, class_bands.next()))
         .collect();
     let band_stats: Vec<(Stats, usize)> = bands
         .into_par_iter()
@@ -373,19 +383,30 @@ fn render_rect<R: Recorder + Default>(
             let mut rec = R::default();
             let mut writes = 0;
             if packets {
-                let mut scratch = BandScratch::default();
-                writes = shade_band(
-                    &mut tracer,
-                    &mut rec,
-                    Rect {
-                        x0,
-                        y0: y,
-                        x1,
-                        y1: y_end,
-                    },
-                    &mut scratch,
-                    rows,
-                );
+                let rect = Rect {
+                    x0,
+                    y0: y,
+                    x1,
+                    y1: y_end,
+                };
+                writes = match (&grid, world.settings.adaptive) {
+                    (Some(grid), Some(a)) => shade_adaptive_band(
+                        &mut tracer,
+                        &mut rec,
+                        (grid, &a),
+                        rect,
+                        &mut AdaptiveScratch::default(),
+                        rows,
+                        classes,
+                    ),
+                    _ => shade_band(
+                        &mut tracer,
+                        &mut rec,
+                        rect,
+                        &mut BandScratch::default(),
+                        rows,
+                    ),
+                };
                 if tracer.cancelled() {
                     return Err(Stopped::Cancelled);
                 }
@@ -395,7 +416,7 @@ fn render_rect<R: Recorder + Default>(
             } else {
                 let mut permutation = Vec::new();
                 let mut charged = 0;
-                let mut classes = classes.map(|c| c.iter_mut());
+                let mut classes = classes.and_then(|c| c.first_mut()).map(|c| c.iter_mut());
                 for (x, px) in (x0..x1).zip(rows[0].iter_mut()) {
                     let before = tracer.stats.pixels;
                     px.write(shade_pixel(
@@ -492,6 +513,89 @@ fn shade_pixel<R: Recorder>(
         sum += sample(tracer, rec, &mut after_sample, px, py);
     });
     sum * (1.0 / pattern.count() as f64)
+}
+
+/// Buffers of `shade_adaptive_band`, kept for a band's pixels.
+#[derive(Default)]
+struct AdaptiveScratch {
+    /// Pixels still sampling: where they are, and what they took.
+    pending: Vec<(u32, u32, Pending)>,
+    /// The samples of the current stage: their pixel's place in `pending`, and where.
+    queue: Vec<(u32, [f64; 2])>,
+}
+
+/// Columns of the strips a band's pixels are taken in: a packet of probes (four a pixel)
+/// then comes from a patch of 8 × 2 pixels, not from a stretch of one row.
+const STRIP: u32 = 8;
+
+/// Adaptive sampling of the pixels of `rect` (a band of an adaptive tile) into its rows `out`
+/// and `classes`; returns the pixels written. The pixels' stages (`Pending`) run side by
+/// side: the first stage of every pixel that needs one, its samples in packets of `PACKET`
+/// across pixels (`adaptive::shade` alone gives a pixel's four probes, too few for a packet),
+/// then the refinement of those whose probes disagreed. A pixel takes its samples in its own
+/// order, so its colour and treatment are those `shade` gives.
+fn shade_adaptive_band<R: Recorder>(
+    tracer: &mut Tracer<'_>,
+    rec: &mut R,
+    (grid, a): (&BaseGrid, &Adaptive),
+    Rect { x0, y0, x1, y1 }: Rect,
+    scratch: &mut AdaptiveScratch,
+    out: &mut [&mut [MaybeUninit<Rgb>]],
+    mut classes: Option<&mut [&mut [u8]]>,
+) -> usize {
+    let seed = tracer.world.settings.seed;
+    let AdaptiveScratch { pending, queue } = scratch;
+    let mut writes = 0;
+    let mut finish = |tracer: &mut Tracer<'_>, x: u32, y: u32, colour: Rgb, t: Treatment| {
+        let (i, j) = ((x - x0) as usize, (y - y0) as usize);
+        out[j][i].write(colour);
+        if let Some(c) = classes.as_mut() {
+            c[j][i] = PixelClass::of(t);
+        }
+        t.count(&mut tracer.stats.pixels);
+        writes += 1;
+    };
+    pending.clear();
+    for sx in (x0..x1).step_by(STRIP as usize) {
+        for y in y0..y1 {
+            for x in sx..(sx + STRIP).min(x1) {
+                match Pending::start(a, seed, x, y, &grid.pixel(x, y)) {
+                    Step::Done(c, t) => finish(tracer, x, y, c, t),
+                    Step::Shoot(p) => pending.push((x, y, p)),
+                }
+            }
+        }
+    }
+    let (mut pos, mut colour) = ([[0.0; 2]; PACKET], [Rgb::BLACK; PACKET]);
+    while !pending.is_empty() {
+        queue.clear();
+        for (j, (_, _, p)) in pending.iter().enumerate() {
+            queue.extend(p.stage().map(|i| (j as u32, p.position(i))));
+        }
+        for chunk in queue.chunks(PACKET) {
+            let n = chunk.len();
+            for (q, &(_, at)) in pos.iter_mut().zip(chunk) {
+                *q = at;
+            }
+            tracer.primaries(&pos[..n], &mut colour[..n], rec);
+            for (&(j, _), &c) in chunk.iter().zip(&colour[..n]) {
+                pending[j as usize].2.take(c);
+            }
+        }
+        let mut kept = 0;
+        for j in 0..pending.len() {
+            let (x, y, p) = pending[j];
+            match p.next(a.threshold) {
+                Step::Done(c, t) => finish(tracer, x, y, c, t),
+                Step::Shoot(p) => {
+                    pending[kept] = (x, y, p);
+                    kept += 1;
+                }
+            }
+        }
+        pending.truncate(kept);
+    }
+    writes
 }
 
 /// Buffers of `shade_band`, kept for a band's pixels.
