@@ -132,6 +132,9 @@ fn corner(seed: u64, i: i64, j: i64) -> [f64; 2] {
 /// run).
 const SURROUNDED: u8 = 5;
 
+/// Side of the blocks of corners traced together: 8 × 8 = `PACKET`.
+const CORNER_BLOCK: usize = 8;
+
 /// The corners of a block of pixels and of a one-pixel ring around it (the ring only steers
 /// the decision of the block's edge pixels).
 pub(super) struct BaseGrid {
@@ -172,19 +175,29 @@ impl BaseGrid {
         let seed = world.settings.seed;
         let (gx, gy) = (x0 as i64 - 1, y0 as i64 - 1);
         let (w, h) = ((x1 - x0 + 2) as usize, (y1 - y0 + 2) as usize);
-        // Row after row of corners, traced as packets (`primaries`: the colours `primary`
-        // gives, in the same order): a packet is a few rows of a tile, a compact patch.
-        let positions: Vec<[f64; 2]> = (0..=h as i64)
-            .flat_map(|j| (0..=w as i64).map(move |i| corner(seed, gx + i, gy + j)))
-            .collect();
-        let mut corners = Vec::with_capacity(positions.len());
-        let mut colour = [Rgb::BLACK; PACKET];
-        for packet in positions.chunks(PACKET) {
-            let out = &mut colour[..packet.len()];
-            tracer.primaries(packet, out, &mut NoRecord);
-            corners.extend(out.iter().map(|&c| Probe::new(c)));
-        }
+        // The corners traced as packets (`primaries`: the colours `primary` gives), a block
+        // of 8 × 8 at a time: a compact patch of the picture, where a packet along a row
+        // would be a thin line of it.
         let cw = w + 1;
+        let mut corners = vec![Probe::new(Rgb::BLACK); cw * (h + 1)];
+        let (mut pos, mut colour) = ([[0.0; 2]; PACKET], [Rgb::BLACK; PACKET]);
+        let mut index = [0usize; PACKET];
+        for bj in (0..=h).step_by(CORNER_BLOCK) {
+            for bi in (0..cw).step_by(CORNER_BLOCK) {
+                let mut n = 0;
+                for j in bj..(bj + CORNER_BLOCK).min(h + 1) {
+                    for i in bi..(bi + CORNER_BLOCK).min(cw) {
+                        pos[n] = corner(seed, gx + i as i64, gy + j as i64);
+                        index[n] = j * cw + i;
+                        n += 1;
+                    }
+                }
+                tracer.primaries(&pos[..n], &mut colour[..n], &mut NoRecord);
+                for (&k, &c) in index[..n].iter().zip(&colour[..n]) {
+                    corners[k] = Probe::new(c);
+                }
+            }
+        }
         let (busy, faint) = (0..w * h)
             .map(|k| {
                 let (i, j) = (k % w, k / w);
