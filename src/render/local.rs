@@ -111,8 +111,11 @@ impl Tracer<'_> {
     /// The shadow feelers `local` would cast from each of `sites` (a packet's primary hits),
     /// cast light by light as packets: afterwards bit k of `feelers_blocked[light]` says
     /// whether site k's feeler to that light is blocked (where `local` casts one). The same
-    /// feelers as `local` makes, the same answers as `transmittance` gives (the cached
-    /// blocker first, then the tree), so the colour is the same to the bit.
+    /// feelers as `local` makes, the same answers as `transmittance` gives, so the colour is
+    /// the same to the bit. The tree alone answers them: trying each feeler against the last
+    /// blocker first (as `transmittance` does) cost more than the walk it saved, which the
+    /// packet shares (sphereflake 4, 4 samples: 1.0% more instructions). A blocker found
+    /// is still kept for the single feelers that follow.
     pub(super) fn cast_feelers(&mut self, sites: &[Option<Site>]) {
         let world = self.world;
         let n = sites.len().min(PACKET);
@@ -133,12 +136,6 @@ impl Tracer<'_> {
                 }
                 let (ray, tm) =
                     Self::feeler(world, light, site.surf.p, site.surf.p_err, site.ng, &aim);
-                if let Some(p) = self.shadow_cache[li]
-                    && world.geometry.intersect(p, &ray, tm).is_some()
-                {
-                    blocked |= 1 << k;
-                    continue;
-                }
                 (rays[m], t_max[m], owner[m]) = (ray, tm, k as u8);
                 m += 1;
             }
