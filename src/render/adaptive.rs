@@ -351,9 +351,9 @@ impl Pending {
             return Step::Done(base.mean(), Treatment::Smooth);
         }
         let max = a.max_samples;
-        // The others are tested even where the probes are the whole pattern (`max_samples`
-        // <= 4): the same rays, and a pixel they find quiet keeps its corners, twice the
-        // samples.
+        // The others are tested, even where the probes are the whole pattern
+        // (`max_samples` <= 4): the same rays, and a pixel they find quiet keeps its corners,
+        // twice the samples.
         let tested = !base.busy && base.busy_neighbours < SURROUNDED;
         let mut range = Range::EMPTY;
         for p in &base.corners {
