@@ -1,7 +1,7 @@
 //! The parallel render loop: tiles over rayon, a progress callback, a cancellation flag
 //! (checked per tile, per pixel or band of pixels, and by the tracer per sample), the
-//! per-pixel sample loop shared with the ray-tree endpoint, and the band loop that traces
-//! camera rays in packets.
+//! per-pixel sample loop shared with the ray-tree endpoint, and the band loops that trace
+//! camera rays in packets (uniform sampling's, and adaptive sampling's across pixels).
 
 use super::adaptive::{self, Base, BaseGrid, Pending, Step, Treatment};
 use super::record::{NoRecord, Node, RayTree, Recorder};
