@@ -21,6 +21,30 @@ pub fn srgb_encode(v: f64) -> f64 {
     }
 }
 
+/// Intervals of [0, 1] in `srgb_encode_close`'s table.
+const SRGB_CLOSE_STEPS: usize = 4096;
+
+/// `srgb_encode` of a value in [0, 1] within 2·10⁻⁵, from a table of exact values at k/4096
+/// and a straight line between them, in f32: for comparisons of encoded values (adaptive
+/// sampling's contrast test) several times a pixel, where a `powf` a channel was 4% of an
+/// adaptive render's instructions. The bound: on the linear segment the line is exact; above
+/// it, a chord's error is at most h²/8 · max|f''| with h = 2⁻¹² and |f''| = 1.055 · (5/12) ·
+/// (7/12) · v^(−19/12) ≤ 2.4·10³ (at the segment's end, 0.0031308), so below 1.8·10⁻⁵; on
+/// the interval across that end, at most h/4 times the jump in slope (12.92 against 12.73),
+/// 1.2·10⁻⁵; f32 adds 6·10⁻⁸ (a test checks the bound densely).
+#[inline]
+pub fn srgb_encode_close(v: f64) -> f32 {
+    static TABLE: OnceLock<[f32; SRGB_CLOSE_STEPS + 1]> = OnceLock::new();
+    let table = TABLE.get_or_init(|| {
+        std::array::from_fn(|k| srgb_encode(k as f64 / SRGB_CLOSE_STEPS as f64) as f32)
+    });
+    let x = v.clamp(0.0, 1.0) as f32 * SRGB_CLOSE_STEPS as f32;
+    // x < 4096 except where v rounds to 1 in f32, which takes the last interval's end.
+    let k = (x as usize).min(SRGB_CLOSE_STEPS - 1);
+    let f = x - k as f32;
+    table[k] + f * (table[k + 1] - table[k])
+}
+
 /// Inverse of `srgb_encode`.
 #[inline]
 pub fn srgb_decode(v: f64) -> f64 {
@@ -248,6 +272,25 @@ mod tests {
         for v in [0.001, 0.2, 0.9] {
             assert!((srgb_decode(srgb_encode(v)) - v).abs() < 1e-12);
         }
+    }
+
+    #[test]
+    fn the_close_encoding_is_within_its_bound() {
+        // Densely (a million points, prime spacing) and at every table point and between.
+        let n = 1_000_003;
+        let dense = (0..=n).map(|i| i as f64 / n as f64);
+        let table = (0..=2 * SRGB_CLOSE_STEPS).map(|i| i as f64 / (2 * SRGB_CLOSE_STEPS) as f64);
+        let mut worst = 0.0f64;
+        for v in dense
+            .chain(table)
+            .chain([0.003_130_8, 0.003_130_9, 1e-300, 1.0])
+        {
+            worst = worst.max((srgb_encode_close(v) as f64 - srgb_encode(v)).abs());
+        }
+        assert!(worst < 2e-5, "worst error {worst:e}");
+        assert!(worst > 1e-6, "the bound is not vacuous: {worst:e}");
+        assert_eq!(srgb_encode_close(-1.0), 0.0);
+        assert_eq!(srgb_encode_close(2.0), 1.0);
     }
 
     #[test]

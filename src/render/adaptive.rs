@@ -27,9 +27,7 @@ impl Probe {
     fn new(linear: Rgb) -> Self {
         Probe {
             linear,
-            seen: std::array::from_fn(|k| {
-                crate::film::srgb_encode(linear.0[k].clamp(0.0, 1.0)) as f32
-            }),
+            seen: linear.0.map(crate::film::srgb_encode_close),
         }
     }
 }
