@@ -238,10 +238,18 @@ impl BaseGrid {
             ],
             busy: self.busy[k],
             faint: self.faint[k],
-            busy_neighbours: (j - 1..=j + 1)
-                .flat_map(|jj| (i - 1..=i + 1).map(move |ii| (ii, jj)))
-                .filter(|&(ii, jj)| (ii, jj) != (i, j) && self.busy[jj * self.w + ii])
-                .count() as u8,
+            busy_neighbours: {
+                // The rows above and below, and the two beside (an iterator over the 3 × 3
+                // was 3% of a coarse adaptive render's instructions).
+                let row = |r: usize| &self.busy[r * self.w + i - 1..r * self.w + i + 2];
+                let (above, level, below) = (row(j - 1), row(j), row(j + 1));
+                [
+                    above[0], above[1], above[2], level[0], level[2], below[0], below[1], below[2],
+                ]
+                .iter()
+                .map(|&b| b as u8)
+                .sum()
+            },
         }
     }
 }
