@@ -122,13 +122,66 @@ pub fn to_srgb8(pixels: &[Rgb]) -> Vec<u8> {
     encode_pieces(pixels, |c| c.0.map(|v| srgb8_code(steps, first, v)))
 }
 
+/// Intervals of [0, 1] in the 16-bit code's table.
+const SRGB16_STEPS: usize = 4096;
+
+/// sRGB's power branch, 1.055·v^(1/2.4) − 0.055, and its slope, at k/4096 (k ≥ 1).
+fn srgb16_table() -> &'static [[f64; 2]; SRGB16_STEPS + 1] {
+    static TABLE: OnceLock<[[f64; 2]; SRGB16_STEPS + 1]> = OnceLock::new();
+    TABLE.get_or_init(|| {
+        std::array::from_fn(|k| {
+            let v = (k.max(1)) as f64 / SRGB16_STEPS as f64;
+            [
+                1.055 * v.powf(1.0 / 2.4) - 0.055,
+                1.055 / 2.4 * v.powf(1.0 / 2.4 - 1.0),
+            ]
+        })
+    })
+}
+
+/// Codes whose value lies this close to a half (in codes) are found by the formula itself.
+/// Above the linear segment, the cubic through two table points with their slopes is within
+/// h⁴/384 · max|f⁗| of the curve (h = 2⁻¹²; |f⁗| = 1.055 · (5/12)(7/12)(19/12)(31/12) ·
+/// v^(−43/12) ≤ 1.3·10⁹ from v = 12/4096, the first interval that reaches above the
+/// segment): 1.2·10⁻⁸, 7.6·10⁻⁴ of a code. Outside the margin, the nearest code of the cubic's
+/// value is then the formula's.
+const SRGB16_MARGIN: f64 = 1e-3;
+
+/// `round(65535 · srgb_encode(v))` for v in [0, 1] (or NaN: 0), the same as the formula to the
+/// bit, from a cubic between table points instead of a `powf`.
+#[inline]
+fn srgb16_code(table: &[[f64; 2]; SRGB16_STEPS + 1], v: f64) -> u16 {
+    let by_formula = |v: f64| (srgb_encode(v) * 65535.0).round() as u16;
+    if !(v > 0.003_130_8) {
+        return by_formula(v); // the linear segment: no `powf` there
+    }
+    let x = v * SRGB16_STEPS as f64; // exact: a power of two
+    let k = (x as usize).min(SRGB16_STEPS - 1);
+    let s = x - k as f64;
+    let ([p0, d0], [p1, d1]) = (table[k], table[k + 1]);
+    let h = 1.0 / SRGB16_STEPS as f64;
+    // Hermite's basis: the values at both ends and the slopes (times h) there.
+    let (s2, s3) = (s * s, s * s * s);
+    let y = (2.0 * s3 - 3.0 * s2 + 1.0) * p0
+        + (s3 - 2.0 * s2 + s) * h * d0
+        + (3.0 * s2 - 2.0 * s3) * p1
+        + (s3 - s2) * h * d1;
+    let a = y * 65535.0;
+    let whole = a as u32; // a > 0: the segment's end encodes to 0.04
+    let frac = a - whole as f64;
+    if (frac - 0.5).abs() < SRGB16_MARGIN {
+        return by_formula(v);
+    }
+    (whole + (frac > 0.5) as u32) as u16
+}
+
 /// Each channel clamped to [0, 1], encoded and rounded to 16 bits, as native-endian bytes
-/// (the encoder writes PNG's big-endian itself): a `powf` per channel, which done serially
-/// after the render was a tenth of a small 16-bit render's instructions.
+/// (the encoder writes PNG's big-endian itself). `srgb16_code` spares a `powf` a channel,
+/// which was a sixth of a small 16-bit render's whole command.
 fn to_srgb16_ne(pixels: &[Rgb]) -> Vec<u8> {
+    let table = srgb16_table();
     encode_pieces(pixels, |c| {
-        let [r, g, b] =
-            c.0.map(|v| ((srgb_encode(v) * 65535.0).round() as u16).to_ne_bytes());
+        let [r, g, b] = c.0.map(|v| srgb16_code(table, v).to_ne_bytes());
         [r[0], r[1], g[0], g[1], b[0], b[1]]
     })
 }
@@ -272,6 +325,34 @@ mod tests {
         for v in [0.001, 0.2, 0.9] {
             assert!((srgb_decode(srgb_encode(v)) - v).abs() < 1e-12);
         }
+    }
+
+    #[test]
+    fn sixteen_bit_codes_are_the_formulas() {
+        let table = srgb16_table();
+        let formula = |v: f64| (srgb_encode(v) * 65535.0).round() as u16;
+        let mut checked = 0;
+        // Densely, then at and beside every value that encodes to a half code (the ties and
+        // near-ties, where the cubic must defer to the formula).
+        let n = 2_000_003;
+        for v in (0..=n)
+            .map(|i| i as f64 / n as f64)
+            .chain([0.003_130_8, 1.0, 0.0])
+        {
+            assert_eq!(srgb16_code(table, v), formula(v), "at {v:e}");
+            checked += 1;
+        }
+        for c in 0..65535 {
+            let half = srgb_decode((c as f64 + 0.5) / 65535.0);
+            for v in [half.next_down(), half, half.next_up()] {
+                if (0.0..=1.0).contains(&v) {
+                    assert_eq!(srgb16_code(table, v), formula(v), "at {v:e}");
+                    checked += 1;
+                }
+            }
+        }
+        assert!(checked > 2_100_000);
+        assert_eq!(srgb16_code(table, f64::NAN), 0);
     }
 
     #[test]
