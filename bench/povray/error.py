@@ -5,7 +5,8 @@ The same scenes for both programs (`raytree generate --pov`, `raytree pov`), eac
 against its own converged reference: raytree's is its uniform 256-sample render, POV-Ray's its
 jittered 9×9 supersampling (+AM1 +A0 +R9, the most its method 1 takes) at twice the size, box
 filtered down (324 samples a pixel). Error: RMSE of the sRGB-encoded 16-bit images in [0, 1].
-Time: the best wall time of the whole command (parse, build, render, PNG) over REPS runs, less
+Time: the best wall time of the whole command (parse, build, render, PNG) over REPS rounds (each
+round runs every command of the scene once, so that the machine's slow phases fall on all), less
 the same program's time for the scene at 1×1 (start-up, parsing, building), so that POV-Ray's
 0.7 s of start-up does not count against it. Settings: raytree uniform 1, 4, 16, 64 samples and
 adaptive (threshold, maximum); POV-Ray no anti-aliasing, method 1 (uniform jittered n×n, +A0)
@@ -238,23 +239,38 @@ def main():
                        stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
         pw, ph, px = read_png16(ref_pov)
         pov_ref = downsample2(pw, ph, px)
-        rt_start = timed([BIN, "render", one_by_one(sj, sj[:-5] + "-1.json"), "-o", os.path.join(work, "one.png")], a.reps)
-        pov_start = timed(pov_cmd(sp, os.path.join(work, "one.png"), 1, 1, ["-A"]), a.reps)
-        rows = []
-        for family, label, render in RT_LADDER:
-            j = with_render(sj, os.path.join(work, "rung.json"), **render)
-            png = os.path.join(work, "rung-rt.png")
-            t = timed([BIN, "render", j, "-o", png, "--sixteen-bit"], a.reps) - rt_start
-            rows.append({"family": family, "setting": label, "time": t, "rmse": rmse(read_png16(png)[2], rt_ref)})
-            print(f"  raytree {label}: {t:.3f} s, {rows[-1]['rmse']:.5f}", file=sys.stderr)
-        results[(name, "raytree")] = rows
-        rows = []
-        for family, label, aa in POV_LADDER:
-            png = os.path.join(work, "rung-pov.png")
-            t = timed(pov_cmd(sp, png, w, h, aa), a.reps) - pov_start
-            rows.append({"family": family, "setting": label, "time": t, "rmse": rmse(read_png16(png)[2], pov_ref)})
-            print(f"  povray {label}: {t:.3f} s, {rows[-1]['rmse']:.5f}", file=sys.stderr)
-        results[(name, "povray")] = rows
+        # Every command of the scene (both start-ups, every setting of both programs) runs once
+        # a round, REPS rounds, and each keeps its best: the machine's slow and fast phases
+        # (minutes long) then fall on all settings alike, where REPS runs in a row left a
+        # setting wholly to the phase it met.
+        jobs = [("start", "raytree", None, [BIN, "render", one_by_one(sj, sj[:-5] + "-1.json"), "-o",
+                                            os.path.join(work, "one-rt.png")]),
+                ("start", "povray", None, pov_cmd(sp, os.path.join(work, "one-pov.png"), 1, 1, ["-A"]))]
+        for i, (family, label, render) in enumerate(RT_LADDER):
+            j = with_render(sj, os.path.join(work, f"rung-{i}.json"), **render)
+            png = os.path.join(work, f"rung-rt-{i}.png")
+            jobs.append(((family, label), "raytree", png, [BIN, "render", j, "-o", png, "--sixteen-bit"]))
+        for i, (family, label, aa) in enumerate(POV_LADDER):
+            png = os.path.join(work, f"rung-pov-{i}.png")
+            jobs.append(((family, label), "povray", png, pov_cmd(sp, png, w, h, aa)))
+        best = [float("inf")] * len(jobs)
+        for r in range(a.reps):
+            print(f"  round {r + 1} of {a.reps}", file=sys.stderr)
+            for k, (_, _, _, cmd) in enumerate(jobs):
+                best[k] = min(best[k], timed(cmd, 1))
+        start = {prog: best[k] for k, (what, prog, _, _) in enumerate(jobs) if what == "start"}
+        refs = {"raytree": rt_ref, "povray": pov_ref}
+        for prog in ("raytree", "povray"):
+            rows = []
+            for k, (what, p, png, _) in enumerate(jobs):
+                if p != prog or what == "start":
+                    continue
+                t = best[k] - start[prog]
+                rows.append({"family": what[0], "setting": what[1], "time": t,
+                             "rmse": rmse(read_png16(png)[2], refs[prog])})
+                print(f"  {prog} {what[1]}: {t:.3f} s, {rows[-1]['rmse']:.5f}", file=sys.stderr)
+            results[(name, prog)] = rows
+        rt_start, pov_start = start["raytree"], start["povray"]
         print(f"  start-up: raytree {rt_start:.3f} s, povray {pov_start:.3f} s", file=sys.stderr)
 
     with open(os.path.join(a.out, "error.csv"), "w") as f:
