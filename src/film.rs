@@ -26,8 +26,8 @@ const SRGB_CLOSE_STEPS: usize = 4096;
 
 /// `srgb_encode` of a value in [0, 1] within 2·10⁻⁵, from a table of exact values at k/4096
 /// and a straight line between them, in f32: for comparisons of encoded values (adaptive
-/// sampling's contrast test) several times a pixel, where a `powf` a channel was 4% of an
-/// adaptive render's instructions. The bound: on the linear segment the line is exact; above
+/// sampling's contrast test) several times a pixel, where a `powf` a channel was 4% of a
+/// coarse adaptive render's instructions. The bound: on the linear segment the line is exact; above
 /// it, a chord's error is at most h²/8 · max|f''| with h = 2⁻¹² and |f''| = 1.055 · (5/12) ·
 /// (7/12) · v^(−19/12) ≤ 2.4·10³ (at the segment's end, 0.0031308), so below 1.8·10⁻⁵; on
 /// the interval across that end, at most h/4 times the jump in slope (12.92 against 12.73),
@@ -130,7 +130,7 @@ fn srgb16_table() -> &'static [[f64; 2]; SRGB16_STEPS + 1] {
     static TABLE: OnceLock<[[f64; 2]; SRGB16_STEPS + 1]> = OnceLock::new();
     TABLE.get_or_init(|| {
         std::array::from_fn(|k| {
-            let v = (k.max(1)) as f64 / SRGB16_STEPS as f64;
+            let v = k.max(1) as f64 / SRGB16_STEPS as f64;
             [
                 1.055 * v.powf(1.0 / 2.4) - 0.055,
                 1.055 / 2.4 * v.powf(1.0 / 2.4 - 1.0),
@@ -177,7 +177,7 @@ fn srgb16_code(table: &[[f64; 2]; SRGB16_STEPS + 1], v: f64) -> u16 {
 
 /// Each channel clamped to [0, 1], encoded and rounded to 16 bits, as native-endian bytes
 /// (the encoder writes PNG's big-endian itself). `srgb16_code` spares a `powf` a channel,
-/// which was a sixth of a small 16-bit render's whole command.
+/// which was 7% of a one-sample 320×240 Whitted render's whole command.
 fn to_srgb16_ne(pixels: &[Rgb]) -> Vec<u8> {
     let table = srgb16_table();
     encode_pieces(pixels, |c| {
