@@ -240,7 +240,7 @@ impl BaseGrid {
             faint: self.faint[k],
             busy_neighbours: {
                 // The rows above and below, and the two beside (an iterator over the 3 × 3
-                // was 3% of a coarse adaptive render's instructions).
+                // was 1–3% of a coarse adaptive render's instructions).
                 let row = |r: usize| &self.busy[r * self.w + i - 1..r * self.w + i + 2];
                 let (above, level, below) = (row(j - 1), row(j), row(j + 1));
                 [
