@@ -21,30 +21,6 @@ pub fn srgb_encode(v: f64) -> f64 {
     }
 }
 
-/// Intervals of [0, 1] in `srgb_encode_close`'s table.
-const SRGB_CLOSE_STEPS: usize = 4096;
-
-/// `srgb_encode` of a value in [0, 1] within 2·10⁻⁵, from a table of exact values at k/4096
-/// and a straight line between them, in f32: for comparisons of encoded values (adaptive
-/// sampling's contrast test) several times a pixel, where a `powf` a channel was 4% of a
-/// coarse adaptive render's instructions. The bound: on the linear segment the line is exact; above
-/// it, a chord's error is at most h²/8 · max|f''| with h = 2⁻¹² and |f''| = 1.055 · (5/12) ·
-/// (7/12) · v^(−19/12) ≤ 2.4·10³ (at the segment's end, 0.0031308), so below 1.8·10⁻⁵; on
-/// the interval across that end, at most h/4 times the jump in slope (12.92 against 12.73),
-/// 1.2·10⁻⁵; f32 adds 6·10⁻⁸ (a test checks the bound densely).
-#[inline]
-pub fn srgb_encode_close(v: f64) -> f32 {
-    static TABLE: OnceLock<[f32; SRGB_CLOSE_STEPS + 1]> = OnceLock::new();
-    let table = TABLE.get_or_init(|| {
-        std::array::from_fn(|k| srgb_encode(k as f64 / SRGB_CLOSE_STEPS as f64) as f32)
-    });
-    let x = v.clamp(0.0, 1.0) as f32 * SRGB_CLOSE_STEPS as f32;
-    // x < 4096 except where v rounds to 1 in f32, which takes the last interval's end.
-    let k = (x as usize).min(SRGB_CLOSE_STEPS - 1);
-    let f = x - k as f32;
-    table[k] + f * (table[k + 1] - table[k])
-}
-
 /// Inverse of `srgb_encode`.
 #[inline]
 pub fn srgb_decode(v: f64) -> f64 {
@@ -122,15 +98,15 @@ pub fn to_srgb8(pixels: &[Rgb]) -> Vec<u8> {
     encode_pieces(pixels, |c| c.0.map(|v| srgb8_code(steps, first, v)))
 }
 
-/// Intervals of [0, 1] in the 16-bit code's table.
-const SRGB16_STEPS: usize = 4096;
+/// Intervals of [0, 1] in the table of `srgb_encode_close` and `srgb_encode_chord`.
+const SRGB_STEPS: usize = 4096;
 
 /// sRGB's power branch, 1.055·v^(1/2.4) − 0.055, and its slope, at k/4096 (k ≥ 1).
-fn srgb16_table() -> &'static [[f64; 2]; SRGB16_STEPS + 1] {
-    static TABLE: OnceLock<[[f64; 2]; SRGB16_STEPS + 1]> = OnceLock::new();
+fn srgb_table() -> &'static [[f64; 2]; SRGB_STEPS + 1] {
+    static TABLE: OnceLock<[[f64; 2]; SRGB_STEPS + 1]> = OnceLock::new();
     TABLE.get_or_init(|| {
         std::array::from_fn(|k| {
-            let v = k.max(1) as f64 / SRGB16_STEPS as f64;
+            let v = k.max(1) as f64 / SRGB_STEPS as f64;
             [
                 1.055 * v.powf(1.0 / 2.4) - 0.055,
                 1.055 / 2.4 * v.powf(1.0 / 2.4 - 1.0),
@@ -139,38 +115,70 @@ fn srgb16_table() -> &'static [[f64; 2]; SRGB16_STEPS + 1] {
     })
 }
 
-/// Codes whose value lies this close to a half (in codes) are found by the formula itself.
-/// Above the linear segment, the cubic through two table points with their slopes is within
-/// h⁴/384 · max|f⁗| of the curve (h = 2⁻¹²; |f⁗| = 1.055 · (5/12)(7/12)(19/12)(31/12) ·
-/// v^(−43/12) ≤ 1.3·10⁹ from v = 12/4096, the first interval that reaches above the
-/// segment): 1.2·10⁻⁸, 7.6·10⁻⁴ of a code. Outside the margin, the nearest code of the cubic's
-/// value is then the formula's.
-const SRGB16_MARGIN: f64 = 1e-3;
+/// How far `srgb_encode_close` may be from `srgb_encode`. Above the linear segment, the cubic
+/// through two table points with their slopes is within h⁴/384 · max|f⁗| of the curve
+/// (h = 2⁻¹²; |f⁗| = 1.055 · (5/12)(7/12)(19/12)(31/12) · v^(−43/12) ≤ 1.3·10⁹ from
+/// v = 12/4096, the first interval that reaches above the segment): 1.2·10⁻⁸; the linear
+/// segment is the formula itself. A test checks it densely.
+const SRGB_CLOSE_ERROR: f64 = 1.2e-8;
 
-/// `round(65535 · srgb_encode(v))` for v in [0, 1] (or NaN: 0), the same as the formula to the
-/// bit, from a cubic between table points instead of a `powf`.
+/// `srgb_encode` of v clamped to [0, 1] (NaN stays NaN), within `SRGB_CLOSE_ERROR`, without a
+/// `powf`: for every pixel of a 16-bit PNG (`srgb16_code`).
 #[inline]
-fn srgb16_code(table: &[[f64; 2]; SRGB16_STEPS + 1], v: f64) -> u16 {
-    let by_formula = |v: f64| (srgb_encode(v) * 65535.0).round() as u16;
+pub fn srgb_encode_close(v: f64) -> f64 {
+    let v = v.clamp(0.0, 1.0);
     if !(v > 0.003_130_8) {
-        return by_formula(v); // the linear segment: no `powf` there
+        return srgb_encode(v); // the linear segment: no `powf` there
     }
-    let x = v * SRGB16_STEPS as f64; // exact: a power of two
-    let k = (x as usize).min(SRGB16_STEPS - 1);
+    let x = v * SRGB_STEPS as f64; // exact: a power of two
+    let k = (x as usize).min(SRGB_STEPS - 1);
     let s = x - k as f64;
-    let ([p0, d0], [p1, d1]) = (table[k], table[k + 1]);
-    let h = 1.0 / SRGB16_STEPS as f64;
+    let t = srgb_table();
+    let ([p0, d0], [p1, d1]) = (t[k], t[k + 1]);
+    let h = 1.0 / SRGB_STEPS as f64;
     // Hermite's basis: the values at both ends and the slopes (times h) there.
     let (s2, s3) = (s * s, s * s * s);
-    let y = (2.0 * s3 - 3.0 * s2 + 1.0) * p0
+    (2.0 * s3 - 3.0 * s2 + 1.0) * p0
         + (s3 - 2.0 * s2 + s) * h * d0
         + (3.0 * s2 - 2.0 * s3) * p1
-        + (s3 - s2) * h * d1;
-    let a = y * 65535.0;
-    let whole = a as u32; // a > 0: the segment's end encodes to 0.04
+        + (s3 - s2) * h * d1
+}
+
+/// `srgb_encode` of v clamped to [0, 1] within 1.8·10⁻⁵, from the chord between the same table
+/// points: for adaptive sampling's contrast test, which reads it for every corner and probe
+/// and needs no more (1/200 of an 8-bit step; the cubic cost 1.5–3.6% more instructions of a
+/// coarse adaptive render). Above the linear segment a chord's error is at most
+/// h²/8 · max|f''| with h = 2⁻¹² and |f''| = 1.055 · (5/12)(7/12) · v^(−19/12) ≤ 2.4·10³ (at the
+/// segment's end; a test checks the bound).
+#[inline]
+pub fn srgb_encode_chord(v: f64) -> f32 {
+    let v = v.clamp(0.0, 1.0);
+    if !(v > 0.003_130_8) {
+        return srgb_encode(v) as f32;
+    }
+    let x = v * SRGB_STEPS as f64;
+    let k = (x as usize).min(SRGB_STEPS - 1);
+    let t = srgb_table();
+    let (p0, p1) = (t[k][0], t[k + 1][0]);
+    (p0 + (x - k as f64) * (p1 - p0)) as f32
+}
+
+/// Codes whose close value lies this near a half are found by the formula itself: above
+/// `SRGB_CLOSE_ERROR` · 65535 (7.6·10⁻⁴ of a code), so that elsewhere the nearest code of the
+/// close value is the formula's.
+const SRGB16_MARGIN: f64 = 1e-3;
+const _: () = assert!(SRGB_CLOSE_ERROR * 65535.0 < SRGB16_MARGIN);
+
+/// `round(65535 · srgb_encode(v))` for v in [0, 1] (or NaN: 0), the same as the formula to the
+/// bit, from `srgb_encode_close` instead of a `powf`.
+#[inline]
+fn srgb16_code(v: f64) -> u16 {
+    let a = srgb_encode_close(v) * 65535.0;
+    // The cast takes NaN to 0, as the formula's does; a ≥ 0 otherwise.
+    let whole = a as u32;
     let frac = a - whole as f64;
     if (frac - 0.5).abs() < SRGB16_MARGIN {
-        return by_formula(v);
+        return (srgb_encode(v) * 65535.0).round() as u16;
     }
     (whole + (frac > 0.5) as u32) as u16
 }
@@ -179,9 +187,8 @@ fn srgb16_code(table: &[[f64; 2]; SRGB16_STEPS + 1], v: f64) -> u16 {
 /// (the encoder writes PNG's big-endian itself). `srgb16_code` spares a `powf` a channel,
 /// which was 7% of a one-sample 320×240 Whitted render's whole command.
 fn to_srgb16_ne(pixels: &[Rgb]) -> Vec<u8> {
-    let table = srgb16_table();
     encode_pieces(pixels, |c| {
-        let [r, g, b] = c.0.map(|v| srgb16_code(table, v).to_ne_bytes());
+        let [r, g, b] = c.0.map(|v| srgb16_code(v).to_ne_bytes());
         [r[0], r[1], g[0], g[1], b[0], b[1]]
     })
 }
@@ -329,7 +336,6 @@ mod tests {
 
     #[test]
     fn sixteen_bit_codes_are_the_formulas() {
-        let table = srgb16_table();
         let formula = |v: f64| (srgb_encode(v) * 65535.0).round() as u16;
         let mut checked = 0;
         // Densely, then at and beside every value that encodes to a half code (the ties and
@@ -339,39 +345,45 @@ mod tests {
             .map(|i| i as f64 / n as f64)
             .chain([0.003_130_8, 1.0, 0.0])
         {
-            assert_eq!(srgb16_code(table, v), formula(v), "at {v:e}");
+            assert_eq!(srgb16_code(v), formula(v), "at {v:e}");
             checked += 1;
         }
         for c in 0..65535 {
             let half = srgb_decode((c as f64 + 0.5) / 65535.0);
             for v in [half.next_down(), half, half.next_up()] {
                 if (0.0..=1.0).contains(&v) {
-                    assert_eq!(srgb16_code(table, v), formula(v), "at {v:e}");
+                    assert_eq!(srgb16_code(v), formula(v), "at {v:e}");
                     checked += 1;
                 }
             }
         }
         assert!(checked > 2_100_000);
-        assert_eq!(srgb16_code(table, f64::NAN), 0);
+        assert_eq!(srgb16_code(f64::NAN), 0);
     }
 
     #[test]
-    fn the_close_encoding_is_within_its_bound() {
+    fn the_close_encodings_are_within_their_bounds() {
         // Densely (a million points, prime spacing) and at every table point and between.
         let n = 1_000_003;
         let dense = (0..=n).map(|i| i as f64 / n as f64);
-        let table = (0..=2 * SRGB_CLOSE_STEPS).map(|i| i as f64 / (2 * SRGB_CLOSE_STEPS) as f64);
-        let mut worst = 0.0f64;
+        let table = (0..=2 * SRGB_STEPS).map(|i| i as f64 / (2 * SRGB_STEPS) as f64);
+        let (mut cubic, mut chord) = (0.0f64, 0.0f64);
         for v in dense
             .chain(table)
             .chain([0.003_130_8, 0.003_130_9, 1e-300, 1.0])
         {
-            worst = worst.max((srgb_encode_close(v) as f64 - srgb_encode(v)).abs());
+            cubic = cubic.max((srgb_encode_close(v) - srgb_encode(v)).abs());
+            chord = chord.max((srgb_encode_chord(v) as f64 - srgb_encode(v)).abs());
         }
-        assert!(worst < 2e-5, "worst error {worst:e}");
-        assert!(worst > 1e-6, "the bound is not vacuous: {worst:e}");
+        assert!(cubic < SRGB_CLOSE_ERROR, "cubic's worst error {cubic:e}");
+        assert!(chord < 1.8e-5 + 6e-8, "chord's worst error {chord:e}");
+        // Neither bound is vacuous.
+        assert!(cubic > 1e-11 && chord > 1e-6, "{cubic:e} {chord:e}");
         assert_eq!(srgb_encode_close(-1.0), 0.0);
-        assert_eq!(srgb_encode_close(2.0), 1.0);
+        assert_eq!(srgb_encode_close(2.0), srgb_encode(1.0));
+        assert!(srgb_encode_close(f64::NAN).is_nan());
+        assert_eq!(srgb_encode_chord(-1.0), 0.0);
+        assert_eq!(srgb_encode_chord(2.0), 1.0);
     }
 
     #[test]

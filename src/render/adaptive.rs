@@ -27,7 +27,7 @@ impl Probe {
     fn new(linear: Rgb) -> Self {
         Probe {
             linear,
-            seen: linear.0.map(crate::film::srgb_encode_close),
+            seen: linear.0.map(crate::film::srgb_encode_chord),
         }
     }
 }
