@@ -76,26 +76,34 @@ fn srgb8_first() -> &'static [u8; SRGB8_BUCKETS] {
     })
 }
 
-/// The number of code steps at or below `v` (in [0, 1], or NaN: code 0).
+/// `srgb8_steps`, and +∞ for the step above 255 that no value takes: indexed by any code.
+fn srgb8_next_step() -> &'static [f64; 256] {
+    static NEXT: OnceLock<[f64; 256]> = OnceLock::new();
+    NEXT.get_or_init(|| {
+        let steps = srgb8_steps();
+        std::array::from_fn(|k| steps.get(k).copied().unwrap_or(f64::INFINITY))
+    })
+}
+
+/// The number of code steps at or below `v` (in [0, 1], or NaN: code 0): its bucket's first
+/// code, and the one step that may remain, without a branch. The bucket index converts to
+/// u32, whose saturating cast is a few instructions fewer than usize's.
 #[inline]
-fn srgb8_code(steps: &[f64; 255], first: &[u8; SRGB8_BUCKETS], v: f64) -> u8 {
+fn srgb8_code(next: &[f64; 256], first: &[u8; SRGB8_BUCKETS], v: f64) -> u8 {
     // v · 2¹² is exact, so the bucket's least value is ≤ v and its code a lower bound.
-    let b = ((v * SRGB8_BUCKETS as f64) as usize).min(SRGB8_BUCKETS - 1);
-    let mut code = first[b] as usize;
-    while code < steps.len() && steps[code] <= v {
-        code += 1;
-    }
-    code as u8
+    let b = ((v * SRGB8_BUCKETS as f64) as u32).min(SRGB8_BUCKETS as u32 - 1);
+    let code = first[b as usize];
+    code + (next[code as usize] <= v) as u8
 }
 
 /// Each channel clamped to [0, 1], encoded, rounded to the nearest 8-bit value: the number of
-/// code steps at or below the value, found from its bucket's first code in a step or two
+/// code steps at or below the value, found from its bucket's first code in at most one step
 /// instead of a `powf` per channel (a tenth of a small scene's whole command). The same bytes
 /// as the formula wherever the formula is monotone (a test checks it densely and at every
 /// step).
 pub fn to_srgb8(pixels: &[Rgb]) -> Vec<u8> {
-    let (steps, first) = (srgb8_steps(), srgb8_first());
-    encode_pieces(pixels, |c| c.0.map(|v| srgb8_code(steps, first, v)))
+    let (next, first) = (srgb8_next_step(), srgb8_first());
+    encode_pieces(pixels, |c| c.0.map(|v| srgb8_code(next, first, v)))
 }
 
 /// Intervals of [0, 1] in the table of `srgb_encode_close` and `srgb_encode_chord`.
