@@ -89,3 +89,22 @@ fn shadow_feelers_nothing_can_block_are_not_cast() {
         "the ball cannot be shadowed by the floor or the box"
     );
 }
+
+#[test]
+fn balls_on_a_floor_lit_from_above_cast_no_feelers_where_nothing_can_reach_their_light() {
+    // The Whitted scene: both balls rest on the floor, and the mirror ball stands behind the
+    // glass one as the light sees them, their cones from it 1.1° apart.
+    let s = small(
+        &std::fs::read_to_string("scenes/whitted.json").unwrap(),
+        32,
+        24,
+    );
+    let f = &s.world.features;
+    assert!(!f.unshadowed(0, 0), "the balls can shadow the floor");
+    assert!(f.unshadowed(1, 0), "nothing can shadow the mirror ball");
+    assert!(f.unshadowed(2, 0), "nothing can shadow the glass ball");
+    let fast = render(&s.world, Default::default()).unwrap();
+    let slow = render(&general(&s), Default::default()).unwrap();
+    assert!(fast.pixels == slow.pixels);
+    assert!(fast.stats.rays.shadow < slow.stats.rays.shadow);
+}

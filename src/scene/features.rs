@@ -1,6 +1,6 @@
 //! What a compiled scene uses, so the tracer can skip what it does not need.
 
-use crate::math::{Aabb, DVec3};
+use crate::math::{Aabb, DVec3, UNIT_ROUNDOFF};
 use crate::render::world::{Features, LightKind, PrimKind, World};
 
 /// Scenes with more objects than this are not analysed pairwise for shadowing (quadratic);
@@ -30,6 +30,21 @@ enum Shape {
     Plane(DVec3, f64),
     /// Bounded; `convex` when a point lit from outside cannot be shadowed by the object itself.
     Bounded { bounds: Aabb, convex: bool },
+    /// One sphere (convex), whose lit cap and whose cone from a light are known exactly.
+    Sphere {
+        bounds: Aabb,
+        center: DVec3,
+        radius: f64,
+    },
+}
+
+impl Shape {
+    fn bounds(&self) -> Option<Aabb> {
+        match *self {
+            Shape::Plane(..) => None,
+            Shape::Bounded { bounds, .. } | Shape::Sphere { bounds, .. } => Some(bounds),
+        }
+    }
 }
 
 fn shapes(w: &World) -> Vec<Option<Shape>> {
@@ -62,6 +77,21 @@ fn shapes(w: &World) -> Vec<Option<Shape>> {
             }
         };
         add(g.object(p), g.bounds(p), convex);
+    }
+    // An object of one sphere is that sphere (its box as above, for the other tests).
+    let mut prims_of = vec![0u32; w.objects.len()];
+    for &p in &g.prims {
+        prims_of[g.object(p) as usize] += 1;
+    }
+    for (sphere, object) in &g.spheres {
+        let o = *object as usize;
+        if let (1, Some(Shape::Bounded { bounds, .. })) = (prims_of[o], out[o]) {
+            out[o] = Some(Shape::Sphere {
+                bounds,
+                center: sphere.center,
+                radius: sphere.radius,
+            });
+        }
     }
     for (pl, object) in &g.planes {
         out[*object as usize] = Some(Shape::Plane(pl.n, pl.c));
@@ -129,32 +159,151 @@ fn may_shadow(shapes: &[Option<Shape>], a: usize, b: usize, light: &LightKind) -
         // A feeler leaves a lit point towards the light's side: a convex or flat surface is
         // never in its way again (the tracer starts it outside the error bound).
         return match sa {
-            Shape::Plane(..) => false,
+            Shape::Plane(..) | Shape::Sphere { .. } => false,
             Shape::Bounded { convex, .. } => !convex,
         };
     }
     match (sa, sb) {
-        // A plane blocks only points on the other side of it from the light.
-        (Shape::Bounded { bounds, .. }, Shape::Plane(n, c)) => {
+        // A plane blocks only points on the other side of it from the light: for a sphere,
+        // only if its lit cap reaches there; for other solids, if their box does.
+        (_, Shape::Plane(n, c)) => {
+            let Some(bounds) = sa.bounds() else {
+                return plane_may_shadow_plane(sa, n, c, light);
+            };
+            if let Shape::Sphere { center, radius, .. } = sa
+                && cap_clear_of_plane(center, radius, n, c, light)
+            {
+                return false;
+            }
             let side = light_side(n, c, light);
             side == 0.0
                 || corners(&bounds)
                     .iter()
                     .any(|p| (p.dot(n) + c) * side <= 0.0)
         }
-        (Shape::Plane(na, ca), Shape::Plane(nb, cb)) => {
-            // Parallel planes with the receiver on the light's side cannot interfere.
-            let side = light_side(nb, cb, light);
-            let parallel = na.cross(nb).length() == 0.0;
-            let offset = if na.dot(nb) > 0.0 { cb - ca } else { cb + ca };
-            !(parallel && side != 0.0 && offset * side > 0.0)
+        (Shape::Plane(..), _) => true,
+        // A bounded blocker must touch the region between the receiver and the light, and a
+        // sphere the cone from the light around a receiving sphere.
+        _ => {
+            if let (
+                Shape::Sphere {
+                    center: ca,
+                    radius: ra,
+                    ..
+                },
+                Shape::Sphere {
+                    center: cb,
+                    radius: rb,
+                    ..
+                },
+            ) = (sa, sb)
+                && cones_apart(ca, ra, cb, rb, light)
+            {
+                return false;
+            }
+            match (sa.bounds(), sb.bounds()) {
+                (Some(ra), Some(rb)) => swept(&ra, light).overlaps(&rb),
+                _ => true,
+            }
         }
-        // A bounded blocker must touch the region between the receiver and the light.
-        (Shape::Bounded { bounds: ra, .. }, Shape::Bounded { bounds: rb, .. }) => {
-            swept(&ra, light).overlaps(&rb)
-        }
-        (Shape::Plane(..), Shape::Bounded { .. }) => true,
     }
+}
+
+/// Parallel planes with the receiver on the light's side cannot interfere.
+fn plane_may_shadow_plane(sa: Shape, nb: DVec3, cb: f64, light: &LightKind) -> bool {
+    let Shape::Plane(na, ca) = sa else {
+        return true;
+    };
+    let side = light_side(nb, cb, light);
+    let parallel = na.cross(nb).length() == 0.0;
+    let offset = if na.dot(nb) > 0.0 { cb - ca } else { cb + ca };
+    !(parallel && side != 0.0 && offset * side > 0.0)
+}
+
+/// How far the analysis' own trigonometry may be off, in units of a cosine: a cosine or sine
+/// found as √(1 − x²) from an x that carries a few roundings (k·u, k ≤ 4) is off by at most
+/// √(2k·u) = √(8u) ≈ 3·10⁻⁸ (the root's sensitivity where x nears 1), and each test combines
+/// at most four such terms.
+fn trig_slack() -> f64 {
+    4.0 * (8.0 * UNIT_ROUNDOFF).sqrt()
+}
+
+/// How far the tracer's own rounding may carry a feeler from the exact segment, relative to
+/// the scene's magnitudes `m`: the hit point is within its error bound of the surface
+/// (γ₅·|p − c| + γ₁·|p|), the feeler's origin is moved off it by about that again, and its
+/// direction and the blocker's test carry a few roundings more; 64u · m covers them all with
+/// room (each is below 16u · m).
+fn tracer_slack(m: f64) -> f64 {
+    64.0 * UNIT_ROUNDOFF * m
+}
+
+/// Whether every feeler from the lit cap of sphere (c, r) towards `light` stays on the
+/// light's side of the plane p·n + k = 0, so the plane cannot block it. The cap is the points
+/// c + r·u with u·a ≥ cos θ (a the way from c to a point light at distance d, cos θ = r/d; for
+/// a directional light a = the way to it and θ = 90°): where the light's ray meets the sphere
+/// from outside. Its lowest point over the plane is at the angle φ + θ from the normal (φ the
+/// angle between n and a), at most π: c·n + k + r·cos(min(π, φ + θ)). The segment from a cap
+/// point to a point light has both ends on the light's side, so all of it is there; a
+/// directional light's feeler goes along `to_light`, away from the plane.
+fn cap_clear_of_plane(c: DVec3, r: f64, n: DVec3, k: f64, light: &LightKind) -> bool {
+    let side = light_side(n, k, light);
+    if side == 0.0 {
+        return false;
+    }
+    let (n, k) = (n * side, k * side);
+    let (a, cos_t, m) = match *light {
+        LightKind::Point { position } => {
+            let d = (position - c).length();
+            if !(d > r) {
+                return false;
+            }
+            (
+                (position - c) / d,
+                r / d,
+                c.abs().max_element() + r + position.abs().max_element(),
+            )
+        }
+        LightKind::Directional { to_light, .. } => (to_light, 0.0, c.abs().max_element() + r),
+    };
+    let cos_p = n.dot(a).clamp(-1.0, 1.0);
+    let (sin_p, sin_t) = ((1.0 - cos_p * cos_p).sqrt(), (1.0 - cos_t * cos_t).sqrt());
+    // cos(φ + θ), or −1 where φ + θ passes π (sin(φ + θ) < 0 with φ, θ in [0, π]).
+    let sin_sum = sin_p * cos_t + cos_p * sin_t;
+    let cos_sum = if sin_sum < 0.0 {
+        -1.0
+    } else {
+        cos_p * cos_t - sin_p * sin_t
+    };
+    let lowest = c.dot(n) + k + r * (cos_sum - trig_slack());
+    lowest > tracer_slack(m + k.abs())
+}
+
+/// Whether sphere (cb, rb) cannot block any feeler from sphere (ca, ra) to a point light:
+/// every such segment lies in the cone from the light around ca of half-angle asin(ra/da),
+/// and the blocker in the cone around cb of half-angle asin(rb/db). Cones whose axes are
+/// further apart than the two half-angles meet only at the light, which no feeler reaches
+/// (it stops short of it) and the blocker does not hold (db > rb). Nor can a blocker wholly
+/// beyond the lit cap's farthest point from the light (the tangent length √(da² − ra²)).
+/// Directional lights are left to the box test.
+fn cones_apart(ca: DVec3, ra: f64, cb: DVec3, rb: f64, light: &LightKind) -> bool {
+    let LightKind::Point { position: l } = *light else {
+        return false;
+    };
+    let (da, db) = ((ca - l).length(), (cb - l).length());
+    if !(da > ra && db > rb) {
+        return false;
+    }
+    let m = l.abs().max_element() + ca.abs().max_element() + cb.abs().max_element() + ra + rb;
+    if db - rb > (da * da - ra * ra).sqrt() + tracer_slack(m) * 2.0 {
+        return true;
+    }
+    let cos_g = ((ca - l) / da).dot((cb - l) / db);
+    let (sin_a, sin_b) = (ra / da, rb / db);
+    let (cos_a, cos_b) = ((1.0 - sin_a * sin_a).sqrt(), (1.0 - sin_b * sin_b).sqrt());
+    // The feeler and blocker may sit off their exact cones by the tracer's rounding, as an
+    // angle: that distance over the distance from the light.
+    let off = tracer_slack(m) / da + tracer_slack(m) / db;
+    cos_g < cos_a * cos_b - sin_a * sin_b - trig_slack() - off
 }
 
 /// A box holding every segment from the receiver's box to the light.
@@ -172,5 +321,120 @@ fn swept(b: &Aabb, light: &LightKind) -> Aabb {
             }
             out
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::geometry::{Plane, Sphere};
+    use crate::math::{Ray, Rng, gamma, offset_origin};
+
+    /// Points of sphere `s`'s lit cap as the tracer finds them (a ray from the light to a
+    /// point of the cap, its hit and error bound) and the feelers the tracer casts from them
+    /// back to the light (`Tracer::feeler`): their origin off the surface, their direction,
+    /// their stopping distance.
+    fn feelers(s: &Sphere, light: DVec3, rng: &mut Rng, n: usize) -> Vec<(Ray, f64)> {
+        let mut out = Vec::new();
+        let a = (light - s.center).normalize();
+        while out.len() < n {
+            let u = (DVec3::new(rng.next_f64(), rng.next_f64(), rng.next_f64()) - 0.5).normalize();
+            // Near the cap's rim most often, where a blocker comes closest.
+            let u = (u + a * (rng.next_f64() * 0.3)).normalize();
+            let ray = Ray::new(light, (s.center + u * s.radius - light).normalize());
+            let Some(h) = s.intersect(&ray, f64::INFINITY) else {
+                continue;
+            };
+            let surf = s.surface(&ray, h.t);
+            let toward = light - surf.p;
+            if surf.n.dot(toward) <= 0.0 {
+                continue;
+            }
+            let origin = offset_origin(surf.p, surf.p_err, surf.n, toward);
+            let d = light - origin;
+            let len = d.length();
+            out.push((Ray::new(origin, d / len), len * (1.0 - gamma(4))));
+        }
+        out
+    }
+
+    /// For random spheres, planes and lights at scales from 1e-100 to 1e100: wherever the
+    /// analysis says a plane or a second sphere cannot shadow a sphere's lit cap, no feeler
+    /// the tracer casts from it is blocked; and both verdicts come often (the tests decide
+    /// something).
+    #[test]
+    fn what_cannot_shadow_a_sphere_blocks_none_of_its_feelers() {
+        let mut rng = Rng::for_pixel(17, 3, 5);
+        let (mut clear, mut not_clear, mut blocked) = ([0; 2], [0; 2], [0u32; 2]);
+        for scale in [1e-100, 1e-3, 1.0, 7.0, 1e5, 1e100] {
+            for _ in 0..300 {
+                let mut v = || DVec3::new(rng.next_f64(), rng.next_f64(), rng.next_f64());
+                let (c, r) = (v() * 4.0 * scale, (0.2 + v().x) * scale);
+                let light = (v() * 10.0 + DVec3::new(-5.0, 2.0, -5.0)) * scale;
+                let receiver = Sphere {
+                    center: c,
+                    radius: r,
+                };
+                if (light - c).length() <= r * 1.01 {
+                    continue;
+                }
+                // A plane under the sphere, tilted, from a little below its lowest point to
+                // halfway up (the light may be under it too).
+                let n = (DVec3::Y + (v() - 0.5) * 0.6).normalize();
+                let plane = Plane::new(n, -(c.dot(n) - r * (1.02 - 0.52 * v().x)));
+                let b = Sphere {
+                    center: c + (v() - 0.5) * 6.0 * scale,
+                    radius: (0.2 + v().x) * scale,
+                };
+                let point = LightKind::Point { position: light };
+                let cases = [
+                    cap_clear_of_plane(c, r, plane.n, plane.c, &point),
+                    cones_apart(c, r, b.center, b.radius, &point),
+                ];
+                for (k, verdict) in cases.into_iter().enumerate() {
+                    match verdict {
+                        true => clear[k] += 1,
+                        false => not_clear[k] += 1,
+                    }
+                    for (ray, t_max) in feelers(&receiver, light, &mut rng, 40) {
+                        let hit = match k {
+                            0 => plane.intersect(&ray, t_max).is_some(),
+                            _ => b.intersect(&ray, t_max).is_some(),
+                        };
+                        assert!(
+                            !(hit && verdict),
+                            "case {k} at scale {scale}: {c} {r} {light} {ray:?}"
+                        );
+                        blocked[k] += hit as u32;
+                    }
+                }
+            }
+        }
+        assert!(
+            clear.iter().chain(&not_clear).all(|&n| n > 100),
+            "{clear:?} {not_clear:?}"
+        );
+        // Where the analysis cannot rule a blocker out, the feelers often do meet it.
+        assert!(blocked.iter().all(|&n| n > 1000), "{blocked:?}");
+    }
+
+    #[test]
+    fn a_sphere_resting_on_a_floor_lit_from_above_is_not_shadowed_by_it() {
+        let point = LightKind::Point {
+            position: DVec3::new(-4.0, 8.0, -6.0),
+        };
+        // The Whitted scene's glass ball on its floor: the lit cap is above y = 0.4.
+        let (c, r) = (DVec3::new(-0.6, 1.0, -0.8), 1.0);
+        assert!(cap_clear_of_plane(c, r, DVec3::Y, 0.0, &point));
+        // Lit from beside, low, the cap reaches below y = 0.2 (though not down to 0).
+        let low = LightKind::Point {
+            position: DVec3::new(-40.0, 0.5, -0.8),
+        };
+        assert!(!cap_clear_of_plane(c, r, DVec3::Y, -0.2, &low));
+        assert!(cap_clear_of_plane(c, r, DVec3::Y, -0.2, &point));
+        assert!(cap_clear_of_plane(c, r, DVec3::Y, 0.0, &low));
+        // Its mirror ball neighbour is 1.1° clear of the glass ball's cone from the light.
+        assert!(cones_apart(DVec3::new(1.0, 1.3, 2.2), 1.3, c, r, &point));
+        assert!(!cones_apart(DVec3::new(1.0, 1.3, 2.2), 1.6, c, r, &point));
     }
 }
