@@ -186,6 +186,13 @@ impl Tracer<'_> {
                     * Self::diffuse_and_highlight(mat, base, aim.n_dot_l, aim.to_light, ns, view);
                 continue;
             }
+            // A surface this light cannot brighten (no diffuse term, and its highlight
+            // turned away) takes nothing from it, seen or not: the feeler's answer would be
+            // multiplied by zero, so it is not cast, nor counted where a packet cast it
+            // (when recording it is, for the tree).
+            if !R::RECORDS && Self::dark_to(mat, aim.to_light, ns, view) {
+                continue;
+            }
             // The feeler was cast already, with its neighbours' (`cast_feelers`; never when
             // recording): its answer is a bit, as in an opaque scene the answer is.
             if let Some(k) = cast {
@@ -230,6 +237,17 @@ impl Tracer<'_> {
                 * Self::diffuse_and_highlight(mat, base, aim.n_dot_l, aim.to_light, ns, view);
         }
         local
+    }
+
+    /// Whether `diffuse_and_highlight` is exactly zero for this light: no diffuse term, and
+    /// no highlight (none, or mirrored away from the eye with S > 0, where max(0, c)^S is 0).
+    /// Then the light adds vis × colour × 0 = +0 to a non-negative sum: nothing, whatever the
+    /// feeler would find.
+    #[inline]
+    fn dark_to(mat: &Material, to_light: DVec3, ns: DVec3, view: DVec3) -> bool {
+        mat.diffuse == 0.0
+            && (mat.specular == 0.0
+                || (mat.shininess != 0.0 && reflect(-to_light, ns).dot(view) <= 0.0))
     }
 
     /// Kd·base·(N·L) + Ks·max(0, R_L·V)^S for one light.
