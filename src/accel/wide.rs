@@ -739,7 +739,7 @@ impl WideBvh {
     /// own tests are the box test; more are behind an f64 slab test on their bounds (robust:
     /// the exit enlarged by 1 + 2γ₃; a ray in a slab plane gives a NaN that max/min ignore).
     #[inline]
-    fn enters_root(&self, ray: &Ray, t_max: f64) -> bool {
+    pub fn enters_root(&self, ray: &Ray, t_max: f64) -> bool {
         const GROW: f64 = 1.0 + 2.0 * crate::math::gamma(3);
         if self.root_leaf.is_some_and(|n| n <= 4) {
             return true;
@@ -752,6 +752,11 @@ impl WideBvh {
             t1 = t1.min(x.max(y) * GROW);
         }
         t0 <= t1
+    }
+
+    /// The primitive count of a tree that is one leaf (the slots 0..n), else None.
+    pub fn root_leaf(&self) -> Option<u32> {
+        self.root_leaf
     }
 
     pub fn is_empty(&self) -> bool {

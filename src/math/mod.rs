@@ -2,6 +2,7 @@
 
 mod affine;
 mod bounds;
+pub mod cone;
 mod error;
 mod ray;
 mod rgb;

@@ -8,6 +8,7 @@ use crate::geometry::{
     intersect_triangle, surface_to_world, triangle_surface,
 };
 use crate::material::Material;
+use crate::math::cone::{self, HalfAngle, tracer_slack};
 use crate::math::{Aabb, DVec3, Placement, Ray, Rgb, SamplePattern};
 
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -233,6 +234,55 @@ impl PrimRef {
     #[inline]
     pub fn from_raw(raw: u32) -> PrimRef {
         PrimRef(raw)
+    }
+}
+
+/// The directions of a packet of rays from one origin (camera rays), as a cone around their
+/// mean: what a sphere outside it cannot meet.
+struct RayCone {
+    origin: DVec3,
+    axis: DVec3,
+    half: HalfAngle,
+    /// |origin|, for the rounding the rays carry.
+    reach: f64,
+}
+
+impl RayCone {
+    /// None unless every ray starts at the very same point.
+    fn of(rays: &[Ray]) -> Option<Self> {
+        let origin = rays.first()?.origin;
+        if rays.iter().any(|r| r.origin != origin) {
+            return None;
+        }
+        let axis = rays.iter().fold(DVec3::ZERO, |s, r| s + r.dir).normalize();
+        if !axis.is_finite() {
+            return None;
+        }
+        let cos = rays.iter().fold(1.0f64, |m, r| m.min(axis.dot(r.dir)));
+        Some(RayCone {
+            origin,
+            axis,
+            half: HalfAngle::of_cos(cos),
+            reach: origin.abs().max_element(),
+        })
+    }
+
+    /// Whether no ray of the cone can meet sphere `s`: the origin outside it and the cone
+    /// from the origin around it apart from this one, by the rays' rounding (the sphere
+    /// test's, as an angle at the sphere's distance) and the trigonometry's.
+    fn clear_of(&self, s: &Sphere) -> bool {
+        let v = s.center - self.origin;
+        let d = v.length();
+        let m = self.reach + s.center.abs().max_element() + s.radius;
+        if !(d > s.radius + tracer_slack(m)) {
+            return false;
+        }
+        cone::apart(
+            self.axis.dot(v / d),
+            self.half,
+            HalfAngle::around_ball(s.radius, d),
+            tracer_slack(m) / d,
+        )
     }
 }
 
@@ -608,6 +658,30 @@ impl Geometry {
             out[k] = self.closest_plane(&rays[k], f64::INFINITY);
             t_best[k] = out[k].map_or(f64::INFINITY, |h| h.local.t);
         }
+        if let Some(slots) = self.bvh.root_leaf() {
+            // A tree of one leaf (a scene of a few objects): each ray is handed every slot in
+            // order, as `closest` hands them, but a sphere the packet's cone of directions
+            // passes clear of is skipped for all its rays (its test would refuse each).
+            let cone = RayCone::of(&rays[..n]);
+            let entering: [bool; PACKET] =
+                std::array::from_fn(|k| k < n && self.bvh.enters_root(&rays[k], t_best[k]));
+            for slot in 0..slots {
+                let p = self.slot_prim(slot);
+                if let (Some(cone), PrimKind::Sphere) = (&cone, p.kind())
+                    && cone.clear_of(&self.spheres[p.index()].0)
+                {
+                    continue;
+                }
+                for k in (0..n).filter(|&k| entering[k]) {
+                    let found =
+                        self.take(&rays[k], slot, t_best[k], &mut out[k], &mut slot_best[k]);
+                    if let Some(t) = found {
+                        t_best[k] = t;
+                    }
+                }
+            }
+            return;
+        }
         self.bvh
             .closest_packet(&rays[..n], &mut t_best[..n], |k, slot, tm| {
                 self.take(&rays[k], slot, tm, &mut out[k], &mut slot_best[k])
@@ -835,6 +909,49 @@ impl Geometry {
 mod tests {
     use super::*;
     use crate::geometry::Sphere;
+
+    /// Packets of rays from one point, narrow and wide, and spheres around them at scales
+    /// from 1e-100 to 1e100: a sphere the packet's cone is said to pass clear of is met by
+    /// none of its rays, and both verdicts come often.
+    #[test]
+    fn a_sphere_clear_of_a_packets_cone_is_met_by_none_of_its_rays() {
+        let mut rng = crate::math::Rng::for_pixel(9, 8, 7);
+        let (mut clear, mut met) = (0, 0);
+        for scale in [1e-100, 1e-3, 1.0, 1e5, 1e100] {
+            for i in 0..400 {
+                let mut v = || DVec3::new(rng.next_f64(), rng.next_f64(), rng.next_f64()) - 0.5;
+                let eye = v() * 10.0 * scale;
+                let axis = v().normalize();
+                let spread = [0.01, 0.1, 0.5][i % 3];
+                let rays: Vec<Ray> = (0..PACKET)
+                    .map(|_| Ray::new(eye, (axis + v() * spread).normalize()))
+                    .collect();
+                let s = Sphere {
+                    center: eye + (axis + v() * 1.5).normalize() * (3.0 + v().x) * scale,
+                    radius: (0.6 + v().x) * 0.5 * scale,
+                };
+                let Some(cone) = RayCone::of(&rays) else {
+                    panic!("one origin")
+                };
+                let hits = rays
+                    .iter()
+                    .filter(|r| s.intersect(r, f64::INFINITY).is_some());
+                if cone.clear_of(&s) {
+                    clear += 1;
+                    assert_eq!(hits.count(), 0, "{s:?} from {eye} at scale {scale}");
+                } else {
+                    met += (hits.count() > 0) as u32;
+                }
+            }
+        }
+        assert!(clear > 300 && met > 150, "{clear} clear, {met} met");
+        // Rays from two origins make no cone.
+        let two = [
+            Ray::new(DVec3::ZERO, DVec3::Z),
+            Ray::new(DVec3::X, DVec3::Z),
+        ];
+        assert!(RayCone::of(&two).is_none());
+    }
 
     /// `n` spheres on a scattered grid (object 0), and a geometry holding them.
     fn spheres(n: usize) -> Geometry {

@@ -1,6 +1,7 @@
 //! What a compiled scene uses, so the tracer can skip what it does not need.
 
-use crate::math::{Aabb, DVec3, UNIT_ROUNDOFF};
+use crate::math::cone::{self, HalfAngle, tracer_slack, trig_slack};
+use crate::math::{Aabb, DVec3};
 use crate::render::world::{Features, LightKind, PrimKind, World};
 
 /// Scenes with more objects than this are not analysed pairwise for shadowing (quadratic);
@@ -220,23 +221,6 @@ fn plane_may_shadow_plane(sa: Shape, nb: DVec3, cb: f64, light: &LightKind) -> b
     !(parallel && side != 0.0 && offset * side > 0.0)
 }
 
-/// How far the analysis' own trigonometry may be off, in units of a cosine: a cosine or sine
-/// found as √(1 − x²) from an x that carries a few roundings (k·u, k ≤ 4) is off by at most
-/// √(2k·u) = √(8u) ≈ 3·10⁻⁸ (the root's sensitivity where x nears 1), and each test combines
-/// at most four such terms.
-fn trig_slack() -> f64 {
-    4.0 * (8.0 * UNIT_ROUNDOFF).sqrt()
-}
-
-/// How far the tracer's own rounding may carry a feeler from the exact segment, relative to
-/// the scene's magnitudes `m`: the hit point is within its error bound of the surface
-/// (γ₅·|p − c| + γ₁·|p|), the feeler's origin is moved off it by about that again, and its
-/// direction and the blocker's test carry a few roundings more; 64u · m covers them all with
-/// room (each is below 16u · m).
-fn tracer_slack(m: f64) -> f64 {
-    64.0 * UNIT_ROUNDOFF * m
-}
-
 /// Whether every feeler from the lit cap of sphere (c, r) towards `light` stays on the
 /// light's side of the plane p·n + k = 0, so the plane cannot block it. The cap is the points
 /// c + r·u with u·a ≥ cos θ (a the way from c to a point light at distance d, cos θ = r/d; for
@@ -298,12 +282,15 @@ fn cones_apart(ca: DVec3, ra: f64, cb: DVec3, rb: f64, light: &LightKind) -> boo
         return true;
     }
     let cos_g = ((ca - l) / da).dot((cb - l) / db);
-    let (sin_a, sin_b) = (ra / da, rb / db);
-    let (cos_a, cos_b) = ((1.0 - sin_a * sin_a).sqrt(), (1.0 - sin_b * sin_b).sqrt());
     // The feeler and blocker may sit off their exact cones by the tracer's rounding, as an
     // angle: that distance over the distance from the light.
     let off = tracer_slack(m) / da + tracer_slack(m) / db;
-    cos_g < cos_a * cos_b - sin_a * sin_b - trig_slack() - off
+    cone::apart(
+        cos_g,
+        HalfAngle::around_ball(ra, da),
+        HalfAngle::around_ball(rb, db),
+        off,
+    )
 }
 
 /// A box holding every segment from the receiver's box to the light.

@@ -1,0 +1,76 @@
+//! Cones from one apex (a light, an eye) and how far rounding lets two be told apart: the
+//! scene analysis proves a sphere cannot shadow another this way, and a packet of camera rays
+//! that a sphere lies outside of skips its test.
+
+use super::UNIT_ROUNDOFF;
+
+/// How far the analysis' own trigonometry may be off, in units of a cosine: a cosine or sine
+/// found as √(1 − x²) from an x that carries a few roundings (k·u, k ≤ 4) is off by at most
+/// √(2k·u) = √(8u) ≈ 3·10⁻⁸ (the root's sensitivity where x nears 1), and each test combines
+/// at most four such terms.
+pub fn trig_slack() -> f64 {
+    4.0 * (8.0 * UNIT_ROUNDOFF).sqrt()
+}
+
+/// How far the tracer's own rounding may carry a ray from the exact one, relative to the
+/// scene's magnitudes `m`: a hit point is within its error bound of the surface
+/// (γ₅·|p − c| + γ₁·|p|), a ray's origin is moved off it by about that again, and its
+/// direction and the primitive's test carry a few roundings more; 64u · m covers them all with
+/// room (each is below 16u · m).
+pub fn tracer_slack(m: f64) -> f64 {
+    64.0 * UNIT_ROUNDOFF * m
+}
+
+/// A cone's half-angle by its sine and cosine.
+#[derive(Clone, Copy, Debug)]
+pub struct HalfAngle {
+    pub sin: f64,
+    pub cos: f64,
+}
+
+impl HalfAngle {
+    /// The half-angle of the cone from a point at distance `d` around a ball of radius r < d.
+    pub fn around_ball(r: f64, d: f64) -> Self {
+        let sin = r / d;
+        HalfAngle {
+            sin,
+            cos: (1.0 - sin * sin).sqrt(),
+        }
+    }
+
+    /// From its cosine.
+    pub fn of_cos(cos: f64) -> Self {
+        let cos = cos.clamp(-1.0, 1.0);
+        HalfAngle {
+            sin: (1.0 - cos * cos).sqrt(),
+            cos,
+        }
+    }
+}
+
+/// Whether two cones from one apex, their axes at an angle of cosine `cos_between`, share no
+/// direction: the axes further apart than the two half-angles together (which stay below π),
+/// by the trigonometry's slack and `off` more (the rays' own rounding, as an angle).
+pub fn apart(cos_between: f64, a: HalfAngle, b: HalfAngle, off: f64) -> bool {
+    // sin(α + β) < 0: together they pass π and cover every direction.
+    let sin_sum = a.sin * b.cos + a.cos * b.sin;
+    sin_sum >= 0.0 && cos_between < a.cos * b.cos - a.sin * b.sin - trig_slack() - off
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn cones_apart_by_more_than_their_half_angles_are_told_apart() {
+        let deg = |x: f64| x.to_radians();
+        let h = |x: f64| HalfAngle::of_cos(deg(x).cos());
+        assert!(apart(deg(30.0).cos(), h(10.0), h(19.0), 0.0));
+        assert!(!apart(deg(30.0).cos(), h(10.0), h(21.0), 0.0));
+        // Half-angles past π together cover everything.
+        assert!(!apart(-1.0, h(100.0), h(85.0), 0.0));
+        // The ball's cone: radius 1 at distance 2 is 30°.
+        let b = HalfAngle::around_ball(1.0, 2.0);
+        assert!((b.sin - 0.5).abs() < 1e-15 && (b.cos - deg(30.0).cos()).abs() < 1e-15);
+    }
+}
