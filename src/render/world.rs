@@ -659,33 +659,47 @@ impl Geometry {
             t_best[k] = out[k].map_or(f64::INFINITY, |h| h.local.t);
         }
         if let Some(slots) = self.bvh.root_leaf() {
-            // A tree of one leaf (a scene of a few objects): each ray is handed every slot in
-            // order, as `closest` hands them, but a sphere the packet's cone of directions
-            // passes clear of is skipped for all its rays (its test would refuse each).
-            let cone = RayCone::of(&rays[..n]);
-            let entering: [bool; PACKET] =
-                std::array::from_fn(|k| k < n && self.bvh.enters_root(&rays[k], t_best[k]));
-            for slot in 0..slots {
-                let p = self.slot_prim(slot);
-                if let (Some(cone), PrimKind::Sphere) = (&cone, p.kind())
-                    && cone.clear_of(&self.spheres[p.index()].0)
-                {
-                    continue;
-                }
-                for k in (0..n).filter(|&k| entering[k]) {
-                    let found =
-                        self.take(&rays[k], slot, t_best[k], &mut out[k], &mut slot_best[k]);
-                    if let Some(t) = found {
-                        t_best[k] = t;
-                    }
-                }
-            }
-            return;
+            return self.closest_packet_one_leaf(slots, rays, &mut t_best, out, &mut slot_best);
         }
         self.bvh
             .closest_packet(&rays[..n], &mut t_best[..n], |k, slot, tm| {
                 self.take(&rays[k], slot, tm, &mut out[k], &mut slot_best[k])
             });
+    }
+
+    /// `closest_packet`'s rays in a tree of one leaf of `slots` primitives (a scene of a few
+    /// objects), their plane hits found: out of line, so that the tree walk's code is laid out
+    /// as it was without it.
+    #[inline(never)]
+    fn closest_packet_one_leaf(
+        &self,
+        slots: u32,
+        rays: &[Ray],
+        t_best: &mut [f64; PACKET],
+        out: &mut [Option<Hit>],
+        slot_best: &mut [u32; PACKET],
+    ) {
+        let n = rays.len().min(out.len()).min(PACKET);
+        // A tree of one leaf (a scene of a few objects): each ray is handed every slot in
+        // order, as `closest` hands them, but a sphere the packet's cone of directions
+        // passes clear of is skipped for all its rays (its test would refuse each).
+        let cone = RayCone::of(&rays[..n]);
+        let entering: [bool; PACKET] =
+            std::array::from_fn(|k| k < n && self.bvh.enters_root(&rays[k], t_best[k]));
+        for slot in 0..slots {
+            let p = self.slot_prim(slot);
+            if let (Some(cone), PrimKind::Sphere) = (&cone, p.kind())
+                && cone.clear_of(&self.spheres[p.index()].0)
+            {
+                continue;
+            }
+            for k in (0..n).filter(|&k| entering[k]) {
+                let found = self.take(&rays[k], slot, t_best[k], &mut out[k], &mut slot_best[k]);
+                if let Some(t) = found {
+                    t_best[k] = t;
+                }
+            }
+        }
     }
 
     /// The nearest plane hit below `t_max` (the first plane of equal ones).
