@@ -2,7 +2,7 @@
 //! scene analysis proves a sphere cannot shadow another this way, and a packet of camera rays
 //! that a sphere lies outside of skips its test.
 
-use super::UNIT_ROUNDOFF;
+use super::{DVec3, UNIT_ROUNDOFF};
 
 /// How far the analysis' own trigonometry may be off, in units of a cosine: a cosine or sine
 /// found as √(1 − x²) from an x that carries a few roundings (k·u, k ≤ 4) is off by at most
@@ -19,6 +19,14 @@ pub fn trig_slack() -> f64 {
 /// room (each is below 16u · m).
 pub fn tracer_slack(m: f64) -> f64 {
     64.0 * UNIT_ROUNDOFF * m
+}
+
+/// Whether the length of `v` comes out to within a few roundings: its largest component
+/// between 1e-150 and 1e150, so that the squares summed neither overflow nor lose digits to
+/// underflow (the squares of components far below the largest are below u of the sum).
+/// Outside that range the tests here give no answer (they say "may meet").
+pub fn measurable(v: DVec3) -> bool {
+    (1e-150..=1e150).contains(&v.abs().max_element())
 }
 
 /// A cone's half-angle by its sine and cosine.
@@ -72,5 +80,9 @@ mod tests {
         // The ball's cone: radius 1 at distance 2 is 30°.
         let b = HalfAngle::around_ball(1.0, 2.0);
         assert!((b.sin - 0.5).abs() < 1e-15 && (b.cos - deg(30.0).cos()).abs() < 1e-15);
+        // Lengths whose squares would underflow or overflow are not measured.
+        assert!(measurable(DVec3::new(1e-150, 0.0, 0.0)) && measurable(DVec3::splat(-1e150)));
+        assert!(!measurable(DVec3::splat(1e-160)) && !measurable(DVec3::new(0.0, 1e160, 1.0)));
+        assert!(!measurable(DVec3::ZERO) && !measurable(DVec3::splat(f64::NAN)));
     }
 }

@@ -272,6 +272,9 @@ impl RayCone {
     /// test's, as an angle at the sphere's distance) and the trigonometry's.
     fn clear_of(&self, s: &Sphere) -> bool {
         let v = s.center - self.origin;
+        if !cone::measurable(v) {
+            return false;
+        }
         let d = v.length();
         let m = self.reach + s.center.abs().max_element() + s.radius;
         if !(d > s.radius + tracer_slack(m)) {

@@ -237,6 +237,9 @@ fn cap_clear_of_plane(c: DVec3, r: f64, n: DVec3, k: f64, light: &LightKind) -> 
     let (n, k) = (n * side, k * side);
     let (a, cos_t, m) = match *light {
         LightKind::Point { position } => {
+            if !cone::measurable(position - c) {
+                return false;
+            }
             let d = (position - c).length();
             if !(d > r) {
                 return false;
@@ -273,24 +276,27 @@ fn cones_apart(ca: DVec3, ra: f64, cb: DVec3, rb: f64, light: &LightKind) -> boo
     let LightKind::Point { position: l } = *light else {
         return false;
     };
+    if !(cone::measurable(ca - l) && cone::measurable(cb - l)) {
+        return false;
+    }
     let (da, db) = ((ca - l).length(), (cb - l).length());
     if !(da > ra && db > rb) {
         return false;
     }
+    let (half_a, half_b) = (
+        HalfAngle::around_ball(ra, da),
+        HalfAngle::around_ball(rb, db),
+    );
     let m = l.abs().max_element() + ca.abs().max_element() + cb.abs().max_element() + ra + rb;
-    if db - rb > (da * da - ra * ra).sqrt() + tracer_slack(m) * 2.0 {
+    // The tangent length da·cos α, without squaring da.
+    if db - rb > da * half_a.cos + tracer_slack(m) * 2.0 {
         return true;
     }
     let cos_g = ((ca - l) / da).dot((cb - l) / db);
     // The feeler and blocker may sit off their exact cones by the tracer's rounding, as an
     // angle: that distance over the distance from the light.
     let off = tracer_slack(m) / da + tracer_slack(m) / db;
-    cone::apart(
-        cos_g,
-        HalfAngle::around_ball(ra, da),
-        HalfAngle::around_ball(rb, db),
-        off,
-    )
+    cone::apart(cos_g, half_a, half_b, off)
 }
 
 /// A box holding every segment from the receiver's box to the light.
@@ -423,5 +429,22 @@ mod tests {
         // Its mirror ball neighbour is 1.1° clear of the glass ball's cone from the light.
         assert!(cones_apart(DVec3::new(1.0, 1.3, 2.2), 1.3, c, r, &point));
         assert!(!cones_apart(DVec3::new(1.0, 1.3, 2.2), 1.6, c, r, &point));
+        // Scaled down to 1e-170, lengths lose their digits to underflow: no answer.
+        let k = 1e-170;
+        let tiny = LightKind::Point {
+            position: DVec3::new(-4.0, 8.0, -6.0) * k,
+        };
+        assert!(!cap_clear_of_plane(c * k, r * k, DVec3::Y, 0.0, &tiny));
+        let mirror = DVec3::new(1.0, 1.3, 2.2) * k;
+        assert!(!cones_apart(mirror, 1.3 * k, c * k, r * k, &tiny));
+        assert!(cones_apart(
+            mirror * 1e20,
+            1.3e-150,
+            c * 1e20,
+            1e-150,
+            &LightKind::Point {
+                position: DVec3::new(-4.0, 8.0, -6.0) * 1e-150,
+            }
+        ));
     }
 }
