@@ -56,13 +56,18 @@ impl HalfAngle {
     }
 }
 
-/// Whether two cones from one apex, their axes at an angle of cosine `cos_between`, share no
-/// direction: the axes further apart than the two half-angles together (which stay below π),
-/// by the trigonometry's slack and `off` more (the rays' own rounding, as an angle).
-pub fn apart(cos_between: f64, a: HalfAngle, b: HalfAngle, off: f64) -> bool {
-    // sin(α + β) < 0: together they pass π and cover every direction.
+/// cos(α + β) for angles α, β in [0, π], or None where α + β passes π (sin(α + β) < 0).
+pub fn cos_of_sum(a: HalfAngle, b: HalfAngle) -> Option<f64> {
     let sin_sum = a.sin * b.cos + a.cos * b.sin;
-    sin_sum >= 0.0 && cos_between < a.cos * b.cos - a.sin * b.sin - trig_slack() - off
+    (sin_sum >= 0.0).then_some(a.cos * b.cos - a.sin * b.sin)
+}
+
+/// Whether two cones from one apex, their axes at an angle of cosine `cos_between`, share no
+/// direction: the axes further apart than the two half-angles together (which must stay
+/// below π: past it they cover every direction), by the trigonometry's slack and `off` more
+/// (the rays' own rounding, as an angle).
+pub fn apart(cos_between: f64, a: HalfAngle, b: HalfAngle, off: f64) -> bool {
+    cos_of_sum(a, b).is_some_and(|c| cos_between < c - trig_slack() - off)
 }
 
 #[cfg(test)]

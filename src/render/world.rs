@@ -686,7 +686,9 @@ impl Geometry {
         // A tree of one leaf (a scene of a few objects): each ray is handed every slot in
         // order, as `closest` hands them, but a sphere the packet's cone of directions
         // passes clear of is skipped for all its rays (its test would refuse each).
-        let cone = RayCone::of(&rays[..n]);
+        let cone = (!self.spheres.is_empty())
+            .then(|| RayCone::of(&rays[..n]))
+            .flatten();
         let entering: [bool; PACKET] =
             std::array::from_fn(|k| k < n && self.bvh.enters_root(&rays[k], t_best[k]));
         for slot in 0..slots {

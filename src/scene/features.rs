@@ -235,6 +235,7 @@ fn cap_clear_of_plane(c: DVec3, r: f64, n: DVec3, k: f64, light: &LightKind) -> 
         return false;
     }
     let (n, k) = (n * side, k * side);
+    // θ by its cosine r/d (the complement of the cone's half-angle from the light).
     let (a, cos_t, m) = match *light {
         LightKind::Point { position } => {
             if !cone::measurable(position - c) {
@@ -252,15 +253,9 @@ fn cap_clear_of_plane(c: DVec3, r: f64, n: DVec3, k: f64, light: &LightKind) -> 
         }
         LightKind::Directional { to_light, .. } => (to_light, 0.0, c.abs().max_element() + r),
     };
-    let cos_p = n.dot(a).clamp(-1.0, 1.0);
-    let (sin_p, sin_t) = ((1.0 - cos_p * cos_p).sqrt(), (1.0 - cos_t * cos_t).sqrt());
-    // cos(φ + θ), or −1 where φ + θ passes π (sin(φ + θ) < 0 with φ, θ in [0, π]).
-    let sin_sum = sin_p * cos_t + cos_p * sin_t;
-    let cos_sum = if sin_sum < 0.0 {
-        -1.0
-    } else {
-        cos_p * cos_t - sin_p * sin_t
-    };
+    // cos(min(π, φ + θ)).
+    let cos_sum =
+        cone::cos_of_sum(HalfAngle::of_cos(n.dot(a)), HalfAngle::of_cos(cos_t)).unwrap_or(-1.0);
     let lowest = c.dot(n) + k + r * (cos_sum - trig_slack());
     lowest > tracer_slack(m + k.abs())
 }
