@@ -10,11 +10,12 @@
 //! pixels, and counting them next to the pattern would weight the boundary over the inside).
 
 use super::record::NoRecord;
-use super::stats::PixelCounts;
+use super::stats::{PixelCounts, Stats};
 use super::tracer::Tracer;
 use super::world::Adaptive;
 use crate::accel::PACKET;
 use crate::math::{Progressive, Rgb, Rng};
+use rayon::prelude::*;
 
 /// A sample's colour and its sRGB encoding, which the contrast test reads.
 #[derive(Clone, Copy, Debug)]
@@ -169,8 +170,7 @@ impl BaseGrid {
         x1: u32,
         y1: u32,
     ) -> Self {
-        let world = tracer.world;
-        let seed = world.settings.seed;
+        let seed = tracer.world.settings.seed;
         let (gx, gy) = (x0 as i64 - 1, y0 as i64 - 1);
         let (w, h) = ((x1 - x0 + 2) as usize, (y1 - y0 + 2) as usize);
         // The corners traced as packets (`primaries`: the colours `primary` gives), a block
@@ -178,23 +178,37 @@ impl BaseGrid {
         // would be a thin line of it.
         let cw = w + 1;
         let mut corners = vec![Probe::new(Rgb::BLACK); cw * (h + 1)];
-        let (mut pos, mut colour) = ([[0.0; 2]; PACKET], [Rgb::BLACK; PACKET]);
-        let mut index = [0usize; PACKET];
-        for bj in (0..=h).step_by(CORNER_BLOCK) {
-            for bi in (0..cw).step_by(CORNER_BLOCK) {
-                let mut n = 0;
-                for j in bj..(bj + CORNER_BLOCK).min(h + 1) {
-                    for i in bi..(bi + CORNER_BLOCK).min(cw) {
-                        pos[n] = corner(seed, gx + i as i64, gy + j as i64);
-                        index[n] = j * cw + i;
-                        n += 1;
+        // Each row of blocks on its own tracer, in parallel. On one thread, a tile's corners
+        // held its rows back (they need them) while the other threads had no other tile to
+        // take: an image or region of one tile, as a distributed worker renders, took 15%
+        // longer (sphereflake 4 at 64×64, threshold 0.3, max 8: 20 against 17 ms).
+        let stats: Vec<Stats> = corners
+            .par_chunks_mut(cw * CORNER_BLOCK)
+            .enumerate()
+            .map(|(b, rows)| {
+                let mut own = tracer.sibling();
+                let bj = b * CORNER_BLOCK;
+                let (mut pos, mut colour) = ([[0.0; 2]; PACKET], [Rgb::BLACK; PACKET]);
+                let mut index = [0usize; PACKET];
+                for bi in (0..cw).step_by(CORNER_BLOCK) {
+                    let mut n = 0;
+                    for j in bj..(bj + CORNER_BLOCK).min(h + 1) {
+                        for i in bi..(bi + CORNER_BLOCK).min(cw) {
+                            pos[n] = corner(seed, gx + i as i64, gy + j as i64);
+                            index[n] = (j - bj) * cw + i;
+                            n += 1;
+                        }
+                    }
+                    own.primaries(&pos[..n], &mut colour[..n], &mut NoRecord);
+                    for (&k, &c) in index[..n].iter().zip(&colour[..n]) {
+                        rows[k] = Probe::new(c);
                     }
                 }
-                tracer.primaries(&pos[..n], &mut colour[..n], &mut NoRecord);
-                for (&k, &c) in index[..n].iter().zip(&colour[..n]) {
-                    corners[k] = Probe::new(c);
-                }
-            }
+                own.stats
+            })
+            .collect();
+        for st in stats {
+            tracer.stats += st;
         }
         let (busy, faint) = (0..w * h)
             .map(|k| {

@@ -142,6 +142,15 @@ impl<'w> Tracer<'w> {
         }
     }
 
+    /// A fresh tracer for the same render (its world, cancel flag and packet choice), for work
+    /// split off to another thread; its stats start at zero.
+    pub fn sibling(&self) -> Self {
+        Tracer {
+            single_rays: self.single_rays,
+            ..Tracer::cancellable(self.world, self.cancel)
+        }
+    }
+
     /// Whether the render this tracer works for was cancelled.
     #[inline]
     pub fn cancelled(&self) -> bool {
