@@ -130,10 +130,37 @@ fn srgb_table() -> &'static [[f64; 2]; SRGB_STEPS + 1] {
 /// segment is the formula itself. A test checks it densely.
 const SRGB_CLOSE_ERROR: f64 = 1.2e-8;
 
+/// Per interval k of the table, the coefficients c₀..c₃ of the cubic through its two ends with
+/// their slopes, in s = 4096·v − k ∈ [0, 1] (Hermite's basis gathered by powers of s, so that
+/// `srgb_encode_close` takes three multiply-adds).
+fn srgb_cubics() -> &'static [[f64; 4]; SRGB_STEPS] {
+    static CUBICS: OnceLock<[[f64; 4]; SRGB_STEPS]> = OnceLock::new();
+    CUBICS.get_or_init(|| {
+        let t = srgb_table();
+        let h = 1.0 / SRGB_STEPS as f64;
+        std::array::from_fn(|k| {
+            let ([p0, d0], [p1, d1]) = (t[k], t[k + 1]);
+            let (m0, m1) = (h * d0, h * d1);
+            [
+                p0,
+                m0,
+                3.0 * (p1 - p0) - 2.0 * m0 - m1,
+                2.0 * (p0 - p1) + m0 + m1,
+            ]
+        })
+    })
+}
+
 /// `srgb_encode` of v clamped to [0, 1] (NaN stays NaN), within `SRGB_CLOSE_ERROR`, without a
 /// `powf`: for every pixel of a 16-bit PNG (`srgb16_code`).
 #[inline]
 pub fn srgb_encode_close(v: f64) -> f64 {
+    srgb_encode_close_by(srgb_cubics(), v)
+}
+
+/// `srgb_encode_close` with the table in hand (read once for a whole frame).
+#[inline]
+fn srgb_encode_close_by(cubics: &[[f64; 4]; SRGB_STEPS], v: f64) -> f64 {
     let v = v.clamp(0.0, 1.0);
     if !(v > 0.003_130_8) {
         return srgb_encode(v); // the linear segment: no `powf` there
@@ -141,15 +168,10 @@ pub fn srgb_encode_close(v: f64) -> f64 {
     let x = v * SRGB_STEPS as f64; // exact: a power of two
     let k = (x as usize).min(SRGB_STEPS - 1);
     let s = x - k as f64;
-    let t = srgb_table();
-    let ([p0, d0], [p1, d1]) = (t[k], t[k + 1]);
-    let h = 1.0 / SRGB_STEPS as f64;
-    // Hermite's basis: the values at both ends and the slopes (times h) there.
-    let (s2, s3) = (s * s, s * s * s);
-    (2.0 * s3 - 3.0 * s2 + 1.0) * p0
-        + (s3 - 2.0 * s2 + s) * h * d0
-        + (3.0 * s2 - 2.0 * s3) * p1
-        + (s3 - s2) * h * d1
+    let [c0, c1, c2, c3] = cubics[k];
+    // Horner's rounding, a few units of 2⁻⁵³ on values below 1, is far inside the margin
+    // `SRGB16_MARGIN` leaves beyond `SRGB_CLOSE_ERROR` (2·10⁻⁴ of a 16-bit code).
+    ((c3 * s + c2) * s + c1) * s + c0
 }
 
 /// `srgb_encode` of v clamped to [0, 1] within 1.8·10⁻⁵, from the chord between the same table
@@ -180,8 +202,8 @@ const _: () = assert!(SRGB_CLOSE_ERROR * 65535.0 < SRGB16_MARGIN);
 /// `round(65535 · srgb_encode(v))` for v in [0, 1] (or NaN: 0), the same as the formula to the
 /// bit, from `srgb_encode_close` instead of a `powf`.
 #[inline]
-fn srgb16_code(v: f64) -> u16 {
-    let a = srgb_encode_close(v) * 65535.0;
+fn srgb16_code(cubics: &[[f64; 4]; SRGB_STEPS], v: f64) -> u16 {
+    let a = srgb_encode_close_by(cubics, v) * 65535.0;
     // The cast takes NaN to 0, as the formula's does; a ≥ 0 otherwise.
     let whole = a as u32;
     let frac = a - whole as f64;
@@ -195,8 +217,9 @@ fn srgb16_code(v: f64) -> u16 {
 /// (the encoder writes PNG's big-endian itself). `srgb16_code` spares a `powf` a channel,
 /// which was 7% of a one-sample 320×240 Whitted render's whole command.
 fn to_srgb16_ne(pixels: &[Rgb]) -> Vec<u8> {
+    let cubics = srgb_cubics();
     encode_pieces(pixels, |c| {
-        let [r, g, b] = c.0.map(|v| srgb16_code(v).to_ne_bytes());
+        let [r, g, b] = c.0.map(|v| srgb16_code(cubics, v).to_ne_bytes());
         [r[0], r[1], g[0], g[1], b[0], b[1]]
     })
 }
@@ -353,20 +376,20 @@ mod tests {
             .map(|i| i as f64 / n as f64)
             .chain([0.003_130_8, 1.0, 0.0])
         {
-            assert_eq!(srgb16_code(v), formula(v), "at {v:e}");
+            assert_eq!(srgb16_code(srgb_cubics(), v), formula(v), "at {v:e}");
             checked += 1;
         }
         for c in 0..65535 {
             let half = srgb_decode((c as f64 + 0.5) / 65535.0);
             for v in [half.next_down(), half, half.next_up()] {
                 if (0.0..=1.0).contains(&v) {
-                    assert_eq!(srgb16_code(v), formula(v), "at {v:e}");
+                    assert_eq!(srgb16_code(srgb_cubics(), v), formula(v), "at {v:e}");
                     checked += 1;
                 }
             }
         }
         assert!(checked > 2_100_000);
-        assert_eq!(srgb16_code(f64::NAN), 0);
+        assert_eq!(srgb16_code(srgb_cubics(), f64::NAN), 0);
     }
 
     #[test]
