@@ -263,25 +263,39 @@ impl WideRay {
     }
 }
 
-/// The lanes set in `mask`, ordered by entry distance (insertion sort of at most W), and
-/// how many there are.
+/// The lanes set in `mask`, ordered by entry distance (ties by lane), and how many there are.
+/// Sorted without a branch: each lane's key is its entry's bits above its lane number (an
+/// entry is ≥ 0, whose bits order as its values do; + 0.0 turns −0 into +0), a missed lane's
+/// key the largest, and five compare-exchanges of a sorting network put the four in order.
+/// The same order as the insertion sort it replaced, whose branches an incoherent ray
+/// mispredicts; a node with one child hit (or none) skips the sort. Measured with bench-rays
+/// (alternating, best of six), against the insertion sort: the bumpy sphere's random rays
+/// +9% (closest) and +25% (any hit), its camera rays one by one +10%; the heightfield's
+/// +3%, +6% and +8%.
 #[inline(always)]
 fn nearest_first(mask: u32, t0: [f32; W]) -> ([usize; W], usize) {
-    let mut order = [0usize; W];
-    let mut k = 0;
-    let mut m = mask;
-    while m != 0 {
-        let i = m.trailing_zeros() as usize;
-        m &= m - 1;
-        let mut j = k;
-        while j > 0 && t0[order[j - 1]] > t0[i] {
-            order[j] = order[j - 1];
-            j -= 1;
-        }
-        order[j] = i;
-        k += 1;
+    if mask & mask.wrapping_sub(1) == 0 {
+        return (
+            [mask.trailing_zeros() as usize & 3, 0, 0, 0],
+            mask.count_ones() as usize,
+        );
     }
-    (order, k)
+    let key: [u64; W] = std::array::from_fn(|i| {
+        if mask >> i & 1 != 0 {
+            ((t0[i] + 0.0).to_bits() as u64) << 2 | i as u64
+        } else {
+            u64::MAX
+        }
+    });
+    let [mut a, mut b, mut c, mut d] = key;
+    let exchange = |x: &mut u64, y: &mut u64| (*x, *y) = ((*x).min(*y), (*x).max(*y));
+    exchange(&mut a, &mut b);
+    exchange(&mut c, &mut d);
+    exchange(&mut a, &mut c);
+    exchange(&mut b, &mut d);
+    exchange(&mut b, &mut c);
+    let order = [a, b, c, d].map(|k| (k & 3) as usize);
+    (order, mask.count_ones() as usize)
 }
 
 /// One step down from node `n` for a single ray: its boxes tested, the hit children but the
@@ -1580,6 +1594,36 @@ mod tests {
             // The largest f32 at or below v and the least at or above it.
             assert!((down as f64) <= v && (down.next_up() as f64) > v, "{v:e}");
             assert!((up as f64) >= v && (up.next_down() as f64) < v, "{v:e}");
+        }
+    }
+
+    #[test]
+    fn the_sorting_network_orders_lanes_as_an_insertion_sort_does() {
+        // The reference: lanes in mask order, each inserted after the entries not above it.
+        let insertion = |mask: u32, t0: [f32; W]| {
+            let mut order = Vec::new();
+            for i in (0..W).filter(|&i| mask >> i & 1 != 0) {
+                let at = order
+                    .iter()
+                    .take_while(|&&j: &&usize| t0[j] <= t0[i])
+                    .count();
+                order.insert(at, i);
+            }
+            order
+        };
+        let mut rng = Rng::for_pixel(5, 0, 0);
+        // Few distinct values, so that ties (and −0 against +0) are common.
+        let values = [0.0f32, -0.0, 1e-30, 0.5, 0.5f32.next_up(), 2.0, 3.0e38];
+        for _ in 0..20_000 {
+            let mask = (rng.next_f64() * 16.0) as u32 & 15;
+            let t0: [f32; W] =
+                std::array::from_fn(|_| values[(rng.next_f64() * values.len() as f64) as usize]);
+            let (order, k) = nearest_first(mask, t0);
+            assert_eq!(
+                order[..k],
+                insertion(mask, t0)[..],
+                "mask {mask:b}, entries {t0:?}"
+            );
         }
     }
 
