@@ -42,7 +42,11 @@ fn permuted<const KX: usize, const KY: usize, const KZ: usize>(
     let u = cx * by - cy * bx;
     let v = ax * cy - ay * cx;
     let w = bx * ay - by * ax;
-    if (u < 0.0 || v < 0.0 || w < 0.0) && (u > 0.0 || v > 0.0 || w > 0.0) {
+    // The signs combined without short-circuits: one branch, where six made by an incoherent
+    // ray's triangles went either way (a quarter of them mispredicted, by valgrind's model).
+    let negative = (u < 0.0) | (v < 0.0) | (w < 0.0);
+    let positive = (u > 0.0) | (v > 0.0) | (w > 0.0);
+    if negative & positive {
         return None;
     }
     let det = u + v + w;
