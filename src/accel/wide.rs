@@ -269,9 +269,9 @@ impl WideRay {
 /// key the largest, and five compare-exchanges of a sorting network put the four in order.
 /// The same order as the insertion sort it replaced, whose branches an incoherent ray
 /// mispredicts; a node with one child hit (or none) skips the sort. Measured with bench-rays
-/// (alternating, best of six), against the insertion sort: the bumpy sphere's random rays
-/// +9% (closest) and +25% (any hit), its camera rays one by one +10%; the heightfield's
-/// +3%, +6% and +8%.
+/// (alternating, best of six rounds, four on the heightfield), against the insertion sort: the
+/// bumpy sphere's random rays +9% (closest) and +25% (any hit), its camera rays one by one
+/// +10%; the heightfield's +3%, +6% and +8%.
 #[inline(always)]
 fn nearest_first(mask: u32, t0: [f32; W]) -> ([usize; W], usize) {
     if mask & mask.wrapping_sub(1) == 0 {
