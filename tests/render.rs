@@ -129,7 +129,12 @@ fn adaptive_sampling_is_deterministic_and_the_ray_tree_matches_it() {
     let s = adaptive("whitted.json", 40, 30, 0.05, 16);
     let (one, many) = (render_on(1, &s.world), render_on(4, &s.world));
     assert!(one.pixels == many.pixels);
+    // The corner grid's rows of blocks are traced on tracers of their own: their counts
+    // summed in any order are the same.
+    assert_eq!(one.stats, many.stats);
     let mut kinds = std::collections::BTreeMap::new();
+    // Camera rays beyond the corners, pixel by pixel.
+    let mut beyond_corners = 0u64;
     let mut counted = raytree::render::stats::PixelCounts::default();
     for y in 0..30 {
         for x in 0..40 {
@@ -167,6 +172,7 @@ fn adaptive_sampling_is_deterministic_and_the_ray_tree_matches_it() {
                 assert!((mean - t.color.0[c]).abs() <= 1e-12, "({x}, {y})");
             }
             *kinds.entry(n).or_insert(0) += 1;
+            beyond_corners += if refined { n as u64 } else { n as u64 - 4 };
             // The pixel's stats say which it was.
             let p = t.stats.pixels;
             assert_eq!(
@@ -183,6 +189,13 @@ fn adaptive_sampling_is_deterministic_and_the_ray_tree_matches_it() {
     assert_eq!(
         one.stats.pixels, counted,
         "the render counts what the trees show"
+    );
+    // One tile: the corners of its 40 × 30 pixels and of their one-pixel ring, each traced
+    // once and counted once, and every sample beyond them.
+    assert_eq!(
+        one.stats.rays.primary,
+        43 * 33 + beyond_corners,
+        "the render counts every camera ray once"
     );
 }
 
