@@ -8,6 +8,14 @@ use crate::accel::{PACKET, Visit};
 use crate::material::{Material, reflect};
 use crate::math::{DVec3, Ray, Rgb, gamma, offset_origin};
 
+/// The most a feeler's transmittance may grow to. Each transparent object it passes
+/// multiplies it by Kt × colour, up to 1000 (`scene::rules`), so a feeler through many of them
+/// could overflow to ∞ however few levels of recursion there are. Held here, a light's term
+/// stays below 1e12 × 1e50 and the scene's colours below the bound `scene::rules` derives,
+/// times 1e50: under 1e300. Only a feeler through a chain of objects with Kt × colour above 1
+/// (which no physical material has) can reach it.
+pub(super) const MAX_TRANSMITTANCE: f64 = 1e50;
+
 /// The way from a hit point to a light it faces.
 struct Aim {
     /// Unit.
@@ -339,7 +347,9 @@ impl Tracer<'_> {
                 return Visit::Continue;
             }
             seen.push(object);
-            vis *= mat.shadow_filter();
+            vis = Rgb((vis * mat.shadow_filter())
+                .0
+                .map(|c| c.min(MAX_TRANSMITTANCE)));
             Visit::Continue
         });
         if blocker.is_some() {

@@ -7,6 +7,10 @@
 //! - Ks and Kt up to 1000: a level of recursion multiplies a colour by at most Ks + 3·Kt
 //!   (three channel rays of a split, or N wavelengths carrying 1/N each), so 64 levels (the
 //!   deepest `max_depth`) stay below 4000⁶⁴ ≈ 1e230;
+//! - a shadow feeler's transmittance, a product over the transparent objects it passes (Kt ×
+//!   colour each, up to 1000), is held at `render::local::MAX_TRANSMITTANCE` (1e50), so that
+//!   with 10 000 lights (`Limits::max_lights`) a local term stays below 1e6 · 1e6 · 1e4 · 1e50
+//!   and a colour below 1e300;
 //! - indices of refraction between 0.01 and 100, shininess up to 1e6.
 
 use super::desc::{Color, Vec3};
