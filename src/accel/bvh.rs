@@ -7,8 +7,10 @@
 use crate::math::{Aabb, DVec3, Ray, gamma};
 
 const BINS: usize = 16;
-const MAX_LEAF: usize = 4;
-/// Cost of one node visit relative to one primitive test, for the SAH.
+/// Most weight of primitives a leaf is made with where a split pays (see `build_tree`): four
+/// triangles, or one of anything else.
+pub const MAX_LEAF: usize = 4;
+/// Cost of one node visit relative to a primitive of weight one, for the SAH.
 const TRAVERSAL_COST: f64 = 1.0;
 /// Traversal stack depth. The builder stops splitting at MAX_DEPTH − 2 levels, so no
 /// traversal ever needs more.
@@ -98,6 +100,8 @@ struct Item {
     bounds: Aabb,
     centroid: DVec3,
     index: u32,
+    /// Its test's cost in the SAH, and its share of a leaf's `MAX_LEAF`.
+    weight: u32,
 }
 
 /// A subtree under construction (before flattening).
@@ -120,8 +124,13 @@ impl Build {
     }
 }
 
-/// The binned-SAH binary tree over `bounds` (None when there are none).
-pub(super) fn build_tree(bounds: &[Aabb]) -> Option<Build> {
+/// The binned-SAH binary tree over `bounds` (None when there are none), primitive i of
+/// weight `weight(i)` (1 to `MAX_LEAF`): what its test costs the SAH, against a node visit's
+/// `TRAVERSAL_COST`, and how much of a leaf it fills. Leaves are made at most `MAX_LEAF` in
+/// weight, or up to four times that where the SAH finds no split that pays. A tree of up to
+/// `MAX_LEAF` primitives, of any weight, is one leaf (a scene of a few objects is then tested
+/// object by object, with no box test at all).
+pub(super) fn build_tree(bounds: &[Aabb], weight: impl Fn(usize) -> u32) -> Option<Build> {
     let mut items: Vec<Item> = bounds
         .iter()
         .enumerate()
@@ -129,13 +138,29 @@ pub(super) fn build_tree(bounds: &[Aabb]) -> Option<Build> {
             bounds: *b,
             centroid: b.centroid(),
             index: i as u32,
+            weight: weight(i).clamp(1, MAX_LEAF as u32),
         })
         .collect();
     if items.is_empty() {
         return None;
     }
     let (b, cb) = extents(&items);
-    Some(build_rec(&mut items, 0, b, cb))
+    if items.len() <= MAX_LEAF {
+        return Some(leaf(&items, b));
+    }
+    let w = weight_of(&items);
+    Some(build_rec(&mut items, 0, b, cb, w))
+}
+
+fn leaf(items: &[Item], bounds: Aabb) -> Build {
+    Build::Leaf {
+        bounds,
+        items: items.iter().map(|it| it.index).collect(),
+    }
+}
+
+fn weight_of(items: &[Item]) -> u64 {
+    items.iter().map(|it| it.weight as u64).sum()
 }
 
 /// The union of the items' boxes and the bounds of their centroids.
@@ -146,17 +171,17 @@ fn extents(items: &[Item]) -> (Aabb, Aabb) {
 }
 
 /// Where `sah_split` cuts: the right half's first index, and each half's box (the union of
-/// its bins, so no pass over its items) and centroid bounds.
+/// its bins, so no pass over its items), centroid bounds and weight.
 struct Split {
     mid: usize,
-    left: (Aabb, Aabb),
-    right: (Aabb, Aabb),
+    left: (Aabb, Aabb, u64),
+    right: (Aabb, Aabb, u64),
 }
 
 impl Bvh {
     /// Build over `bounds`; returns the tree and the slot order (slot → input index).
     pub fn build(bounds: &[Aabb]) -> (Self, Vec<u32>) {
-        let Some(tree) = build_tree(bounds) else {
+        let Some(tree) = build_tree(bounds, |_| 1) else {
             return (Bvh::default(), Vec::new());
         };
         let mut bvh = Bvh {
@@ -325,13 +350,14 @@ impl Bvh {
     }
 }
 
-/// The subtree over `items`, whose boxes' union is `bounds` and centroids' bounds `cb`.
-fn build_rec(items: &mut [Item], depth: usize, bounds: Aabb, cb: Aabb) -> Build {
+/// The subtree over `items`, whose boxes' union is `bounds`, centroids' bounds `cb` and
+/// weights' sum `w`.
+fn build_rec(items: &mut [Item], depth: usize, bounds: Aabb, cb: Aabb, w: u64) -> Build {
     let n = items.len();
-    let split = if n <= MAX_LEAF || depth >= MAX_DEPTH - 2 {
+    let split = if w <= MAX_LEAF as u64 || depth >= MAX_DEPTH - 2 {
         None
     } else {
-        sah_split(items, &bounds, &cb)
+        sah_split(items, &bounds, &cb, w)
     };
     let split = match split {
         Some(s) => Some(s),
@@ -341,8 +367,8 @@ fn build_rec(items: &mut [Item], depth: usize, bounds: Aabb, cb: Aabb) -> Build 
             let mid = n / 2;
             Some(Split {
                 mid,
-                left: extents(&items[..mid]),
-                right: extents(&items[mid..]),
+                left: half(&items[..mid]),
+                right: half(&items[mid..]),
             })
         }
         None => None,
@@ -353,21 +379,18 @@ fn build_rec(items: &mut [Item], depth: usize, bounds: Aabb, cb: Aabb) -> Build 
         right: rb,
     }) = split
     else {
-        return Build::Leaf {
-            bounds,
-            items: items.iter().map(|it| it.index).collect(),
-        };
+        return leaf(items, bounds);
     };
     let (left, right) = items.split_at_mut(mid);
     let (l, r) = if n >= PARALLEL_MIN {
         rayon::join(
-            || build_rec(left, depth + 1, lb.0, lb.1),
-            || build_rec(right, depth + 1, rb.0, rb.1),
+            || build_rec(left, depth + 1, lb.0, lb.1, lb.2),
+            || build_rec(right, depth + 1, rb.0, rb.1, rb.2),
         )
     } else {
         (
-            build_rec(left, depth + 1, lb.0, lb.1),
-            build_rec(right, depth + 1, rb.0, rb.1),
+            build_rec(left, depth + 1, lb.0, lb.1, lb.2),
+            build_rec(right, depth + 1, rb.0, rb.1, rb.2),
         )
     };
     Build::Interior {
@@ -378,7 +401,7 @@ fn build_rec(items: &mut [Item], depth: usize, bounds: Aabb, cb: Aabb) -> Build 
 
 /// Best binned-SAH split of `items` (reordered in place), their boxes' union `bounds` and
 /// centroids' bounds `cb`. None when a leaf is cheaper or all centroids coincide.
-fn sah_split(items: &mut [Item], bounds: &Aabb, cb: &Aabb) -> Option<Split> {
+fn sah_split(items: &mut [Item], bounds: &Aabb, cb: &Aabb, w: u64) -> Option<Split> {
     let ext = cb.extent();
     let axis = if ext.x >= ext.y && ext.x >= ext.z {
         0
@@ -390,37 +413,54 @@ fn sah_split(items: &mut [Item], bounds: &Aabb, cb: &Aabb) -> Option<Split> {
     if !(ext[axis] > 0.0) {
         return None;
     }
+    if items.len() <= MAX_LEAF {
+        return small_split(items, bounds, axis, w);
+    }
     let lo = cb.min[axis];
     let scale = BINS as f64 / ext[axis];
-    let bin_of = |c: f64| (((c - lo) * scale) as usize).min(BINS - 1);
+    // Through i32, not usize: the same bin for the values here (0 to BINS), in fewer
+    // instructions than a conversion to 64 bits unsigned.
+    let bin_of = |c: f64| (((c - lo) * scale) as i32).min(BINS as i32 - 1) as usize;
     let mut bin_bounds = [Aabb::EMPTY; BINS];
-    let mut bin_count = [0usize; BINS];
+    // Weights, not counts: a bin is empty exactly when its weight is 0 (each is ≥ 1).
+    let mut bin_weight = [0u64; BINS];
     for it in items.iter() {
         let b = bin_of(it.centroid[axis]);
         bin_bounds[b] = bin_bounds[b].union(it.bounds);
-        bin_count[b] += 1;
+        bin_weight[b] += it.weight as u64;
     }
-    // Sweep from the right for suffix areas, then from the left choosing the cheapest plane.
+    // Only a bin that is not empty can end a cut's left side: a cut after an empty bin has
+    // the halves of the cut before it, so the same cost, and the sweep keeps the first of
+    // equal costs. Sweeping those bins alone finds the same cut in fewer steps where most
+    // are empty, as in the many small sets near the leaves.
+    let mut used = [0usize; BINS];
+    let mut k = 0;
+    for (b, &bw) in bin_weight.iter().enumerate() {
+        if bw > 0 {
+            used[k] = b;
+            k += 1;
+        }
+    }
+    let used = &used[..k];
+    // Sweep from the right for suffix areas (over used[j..]), then from the left choosing the
+    // cheapest cut.
     let mut right_area = [0.0; BINS];
-    let mut right_count = [0usize; BINS];
-    let (mut acc, mut cnt) = (Aabb::EMPTY, 0);
-    for i in (1..BINS).rev() {
-        acc = acc.union(bin_bounds[i]);
-        cnt += bin_count[i];
-        right_area[i] = acc.surface_area();
-        right_count[i] = cnt;
+    let mut right_weight = [0u64; BINS];
+    let (mut acc, mut sum) = (Aabb::EMPTY, 0);
+    for j in (1..k).rev() {
+        acc = acc.union(bin_bounds[used[j]]);
+        sum += bin_weight[used[j]];
+        right_area[j] = acc.surface_area();
+        right_weight[j] = sum;
     }
     let mut best = (f64::INFINITY, 0usize);
-    let (mut acc, mut cnt) = (Aabb::EMPTY, 0);
-    for i in 0..BINS - 1 {
-        acc = acc.union(bin_bounds[i]);
-        cnt += bin_count[i];
-        if cnt == 0 || right_count[i + 1] == 0 {
-            continue;
-        }
-        let cost = acc.surface_area() * cnt as f64 + right_area[i + 1] * right_count[i + 1] as f64;
+    let (mut acc, mut sum) = (Aabb::EMPTY, 0);
+    for j in 0..k.saturating_sub(1) {
+        acc = acc.union(bin_bounds[used[j]]);
+        sum += bin_weight[used[j]];
+        let cost = acc.surface_area() * sum as f64 + right_area[j + 1] * right_weight[j + 1] as f64;
         if cost < best.0 {
-            best = (cost, i);
+            best = (cost, used[j]);
         }
     }
     let parent_area = bounds.surface_area();
@@ -429,11 +469,11 @@ fn sah_split(items: &mut [Item], bounds: &Aabb, cb: &Aabb) -> Option<Split> {
         + if parent_area > 0.0 {
             best.0 / parent_area
         } else {
-            n as f64
+            w as f64
         };
     // A leaf when splitting does not pay, but only for small sets: big leaves cost more in
     // practice than the SAH's linear model says.
-    if best.0.is_infinite() || (split_cost >= n as f64 && n <= MAX_LEAF * 4) {
+    if best.0.is_infinite() || (split_cost >= w as f64 && w <= MAX_LEAF as u64 * 4) {
         return None;
     }
     let mut mid = 0;
@@ -447,11 +487,57 @@ fn sah_split(items: &mut [Item], bounds: &Aabb, cb: &Aabb) -> Option<Split> {
     // their centroids' bounds take a pass over the items.
     let union = |bins: &[Aabb]| bins.iter().fold(Aabb::EMPTY, |a, b| a.union(*b));
     let centroids = |items: &[Item]| items.iter().fold(Aabb::EMPTY, |c, it| c.grow(it.centroid));
+    let left_w: u64 = bin_weight[..=best.1].iter().sum();
     Some(Split {
         mid,
-        left: (union(&bin_bounds[..=best.1]), centroids(&items[..mid])),
-        right: (union(&bin_bounds[best.1 + 1..]), centroids(&items[mid..])),
+        left: (
+            union(&bin_bounds[..=best.1]),
+            centroids(&items[..mid]),
+            left_w,
+        ),
+        right: (
+            union(&bin_bounds[best.1 + 1..]),
+            centroids(&items[mid..]),
+            w - left_w,
+        ),
     })
+}
+
+/// `sah_split` for a set of at most `MAX_LEAF` items (so one of them weighs more than one:
+/// lighter sets are leaves already), on the same axis: every cut between neighbours in
+/// centroid order, with no bins to fill and sweep, and the same rule for a leaf.
+fn small_split(items: &mut [Item], bounds: &Aabb, axis: usize, w: u64) -> Option<Split> {
+    items.sort_by(|a, b| a.centroid[axis].total_cmp(&b.centroid[axis]));
+    let mut best: Option<(f64, usize)> = None;
+    for mid in 1..items.len() {
+        let (l, r) = (half(&items[..mid]), half(&items[mid..]));
+        let cost = l.0.surface_area() * l.2 as f64 + r.0.surface_area() * r.2 as f64;
+        if best.is_none_or(|b| cost < b.0) {
+            best = Some((cost, mid));
+        }
+    }
+    let (cost, mid) = best?;
+    let parent_area = bounds.surface_area();
+    let split_cost = TRAVERSAL_COST
+        + if parent_area > 0.0 {
+            cost / parent_area
+        } else {
+            w as f64
+        };
+    if split_cost >= w as f64 && w <= MAX_LEAF as u64 * 4 {
+        return None;
+    }
+    Some(Split {
+        mid,
+        left: half(&items[..mid]),
+        right: half(&items[mid..]),
+    })
+}
+
+/// A run of items' boxes' union, centroids' bounds and weight.
+fn half(items: &[Item]) -> (Aabb, Aabb, u64) {
+    let (b, c) = extents(items);
+    (b, c, weight_of(items))
 }
 
 #[cfg(test)]
@@ -511,6 +597,151 @@ mod tests {
             Visit::Continue
         });
         assert_eq!(seen, brute);
+    }
+
+    fn items_of(bounds: &[Aabb], weight: u32) -> Vec<Item> {
+        bounds
+            .iter()
+            .enumerate()
+            .map(|(i, b)| Item {
+                bounds: *b,
+                centroid: b.centroid(),
+                index: i as u32,
+                weight,
+            })
+            .collect()
+    }
+
+    /// Leaves of `b`: (their items, their weight) given each input's weight.
+    fn leaves(b: &Build, weight: &dyn Fn(u32) -> u32, out: &mut Vec<(usize, u32)>) {
+        match b {
+            Build::Leaf { items, .. } => {
+                out.push((items.len(), items.iter().map(|&i| weight(i)).sum()));
+            }
+            Build::Interior { children, .. } => {
+                leaves(&children.0, weight, out);
+                leaves(&children.1, weight, out);
+            }
+        }
+    }
+
+    #[test]
+    fn heavy_primitives_are_leaves_alone_unless_no_split_pays() {
+        let s = spheres(5000);
+        let bounds: Vec<Aabb> = s.iter().map(|s| s.bounds()).collect();
+        // Every third primitive light (a triangle's weight), the others heavy.
+        let weight = |i: u32| {
+            if i.is_multiple_of(3) {
+                1
+            } else {
+                MAX_LEAF as u32
+            }
+        };
+        let tree = build_tree(&bounds, |i| weight(i as u32)).unwrap();
+        let mut out = Vec::new();
+        leaves(&tree, &weight, &mut out);
+        assert_eq!(out.iter().map(|l| l.0).sum::<usize>(), 5000);
+        assert!(out.iter().all(|&(_, w)| w <= 4 * MAX_LEAF as u32));
+        let over = out.iter().filter(|&&(_, w)| w > MAX_LEAF as u32).count();
+        assert!(
+            over * 20 < out.len(),
+            "{over} of {} leaves over MAX_LEAF",
+            out.len()
+        );
+        // All light: leaves of up to four, as before weights.
+        let tree = build_tree(&bounds, |_| 1).unwrap();
+        let mut light = Vec::new();
+        leaves(&tree, &|_| 1, &mut light);
+        assert!(light.len() * 2 < out.len());
+    }
+
+    #[test]
+    fn a_few_primitives_of_any_weight_are_one_leaf() {
+        let s = spheres(MAX_LEAF);
+        let bounds: Vec<Aabb> = s.iter().map(|s| s.bounds()).collect();
+        let tree = build_tree(&bounds, |_| MAX_LEAF as u32).unwrap();
+        assert!(matches!(tree, Build::Leaf { ref items, .. } if items.len() == MAX_LEAF));
+        let more = spheres(MAX_LEAF + 1);
+        let bounds: Vec<Aabb> = more.iter().map(|s| s.bounds()).collect();
+        assert!(matches!(
+            build_tree(&bounds, |_| MAX_LEAF as u32).unwrap(),
+            Build::Interior { .. }
+        ));
+    }
+
+    /// The sweep `sah_split` had before it skipped empty bins: every bin a cut candidate.
+    fn full_sweep_cut(items: &[Item], cb: &Aabb) -> Option<(f64, usize)> {
+        let ext = cb.extent();
+        let axis = if ext.x >= ext.y && ext.x >= ext.z {
+            0
+        } else if ext.y >= ext.z {
+            1
+        } else {
+            2
+        };
+        let lo = cb.min[axis];
+        let scale = BINS as f64 / ext[axis];
+        let bin_of = |c: f64| (((c - lo) * scale) as usize).min(BINS - 1);
+        let mut bb = [Aabb::EMPTY; BINS];
+        let mut bw = [0u64; BINS];
+        for it in items {
+            let b = bin_of(it.centroid[axis]);
+            bb[b] = bb[b].union(it.bounds);
+            bw[b] += it.weight as u64;
+        }
+        let mut best = None::<(f64, usize)>;
+        for i in 0..BINS - 1 {
+            let l = bb[..=i].iter().fold(Aabb::EMPTY, |a, b| a.union(*b));
+            let r = bb[i + 1..].iter().fold(Aabb::EMPTY, |a, b| a.union(*b));
+            let (wl, wr): (u64, u64) = (bw[..=i].iter().sum(), bw[i + 1..].iter().sum());
+            if wl == 0 || wr == 0 {
+                continue;
+            }
+            let cost = l.surface_area() * wl as f64 + r.surface_area() * wr as f64;
+            if best.is_none_or(|b| cost < b.0) {
+                best = Some((cost, i));
+            }
+        }
+        best
+    }
+
+    #[test]
+    fn the_sweep_over_filled_bins_cuts_where_a_sweep_over_all_bins_does() {
+        let mut rng = Rng::for_pixel(4, 5, 6);
+        for case in 0..300 {
+            // A few clusters of boxes, so that most bins are empty.
+            let n = 5 + case % 60;
+            let clusters: Vec<DVec3> = (0..1 + case % 4)
+                .map(|_| DVec3::new(rng.next_f64(), rng.next_f64(), rng.next_f64()) * 100.0)
+                .collect();
+            let bounds: Vec<Aabb> = (0..n)
+                .map(|i| {
+                    let c = clusters[i % clusters.len()]
+                        + DVec3::new(rng.next_f64(), rng.next_f64(), rng.next_f64());
+                    Aabb::new(c, c + DVec3::splat(0.1 + rng.next_f64()))
+                })
+                .collect();
+            let mut items = items_of(&bounds, 1 + (case % 4) as u32);
+            let (b, cb) = extents(&items);
+            let w = weight_of(&items);
+            let Some((_, i)) = full_sweep_cut(&items, &cb) else {
+                continue;
+            };
+            let ext = cb.extent();
+            let axis = (0..3).fold(0, |m, a| if ext[a] > ext[m] { a } else { m });
+            let left = items
+                .iter()
+                .filter(|it| {
+                    let x = (it.centroid[axis] - cb.min[axis]) * (BINS as f64 / ext[axis]);
+                    (x as usize).min(BINS - 1) <= i
+                })
+                .count();
+            match sah_split(&mut items, &b, &cb, w) {
+                Some(split) => assert_eq!(split.mid, left, "case {case}"),
+                // A leaf: the rule is the same for both sweeps; check it holds.
+                None => assert!(w <= 4 * MAX_LEAF as u64, "case {case}"),
+            }
+        }
     }
 
     #[test]

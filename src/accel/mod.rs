@@ -5,6 +5,6 @@
 mod bvh;
 mod wide;
 
-pub use bvh::{Bvh, Visit};
+pub use bvh::{Bvh, MAX_LEAF, Visit};
 pub use wide::simd::prefetch;
 pub use wide::{PACKET, WideBvh};

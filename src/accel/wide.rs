@@ -697,10 +697,16 @@ fn collapse(b: Build) -> Vec<Build> {
 }
 
 impl WideBvh {
-    /// Build over `bounds`; returns the tree and the slot order (slot → input index).
+    /// Build over `bounds`, every primitive of weight one; returns the tree and the slot
+    /// order (slot → input index).
     pub fn build(bounds: &[Aabb]) -> (Self, Vec<u32>) {
+        Self::build_weighted(bounds, |_| 1)
+    }
+
+    /// Build over `bounds`, primitive i of weight `weight(i)` (see `bvh::build_tree`).
+    pub fn build_weighted(bounds: &[Aabb], weight: impl Fn(usize) -> u32) -> (Self, Vec<u32>) {
         let mut order = Vec::with_capacity(bounds.len());
-        let Some(tree) = build_tree(bounds) else {
+        let Some(tree) = build_tree(bounds, weight) else {
             return (WideBvh::default(), order);
         };
         let mut bvh = WideBvh {
@@ -1166,15 +1172,20 @@ mod tests {
 
     #[test]
     fn closest_hit_matches_brute_force_at_every_scale() {
-        for (n, scale, offset) in [
-            (1, 1.0, 0.0),
-            (3, 1.0, 0.0),
-            (20_000, 1.0, 0.0),
-            (5000, 1e-4, 1e6),
-            (5000, 1e5, -1e7),
+        for (n, scale, offset, weight) in [
+            (1, 1.0, 0.0, 1),
+            (3, 1.0, 0.0, 1),
+            (20_000, 1.0, 0.0, 1),
+            (20_000, 1.0, 0.0, 4),
+            (5000, 1e-4, 1e6, 1),
+            (5000, 1e5, -1e7, 4),
         ] {
             let s = spheres(n, scale, offset);
-            let (bvh, slots) = build(&s);
+            let (bvh, order) =
+                WideBvh::build_weighted(&s.iter().map(|s| s.bounds()).collect::<Vec<_>>(), |_| {
+                    weight
+                });
+            let slots: Vec<Sphere> = order.iter().map(|&i| s[i as usize]).collect();
             let mut rng = Rng::for_pixel(9, 9, 9);
             for _ in 0..2000 {
                 let o = around(&mut rng, scale, offset);

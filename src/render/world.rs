@@ -200,6 +200,22 @@ pub enum PrimKind {
     Cone = 8,
 }
 
+impl PrimKind {
+    /// Its weight for the tree's builder (`bvh::build_tree`): what its test costs the SAH
+    /// against a node visit, and how much of a leaf it fills. A triangle's test is a few
+    /// products, and four make a leaf. Any other primitive's test (a sphere's roots in f64,
+    /// an instance's own tree) costs more than the lane of a node's box test that would pick
+    /// it out alone, so it is a leaf alone unless no split pays. Measured against leaves of up
+    /// to four of anything: sphereflake 4 takes 7% fewer instructions a ray (1164 → 1083);
+    /// and triangles one to a leaf made the million-triangle mesh's random rays 7–28% slower.
+    pub fn leaf_weight(self) -> u32 {
+        match self {
+            PrimKind::Triangle => 1,
+            _ => crate::accel::MAX_LEAF as u32,
+        }
+    }
+}
+
 /// A primitive: kind in the top 4 bits, index into that kind's array in the low 28.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct PrimRef(u32);
@@ -403,7 +419,7 @@ impl Geometry {
             prims.extend((0..n).map(|i| PrimRef::new(k, i)));
         }
         let bounds: Vec<Aabb> = prims.iter().map(|&p| self.bounds(p)).collect();
-        let (bvh, order) = WideBvh::build(&bounds);
+        let (bvh, order) = WideBvh::build_weighted(&bounds, |i| prims[i].kind().leaf_weight());
         self.bvh = bvh;
         // Each kind's primitives stored in slot order: a leaf's primitives, and the next
         // leaf's, are then neighbours in memory (a mesh's vertices too, see `renumber`).
