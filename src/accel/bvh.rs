@@ -131,16 +131,7 @@ impl Build {
 /// `MAX_LEAF` primitives, of any weight, is one leaf (a scene of a few objects is then tested
 /// object by object, with no box test at all).
 pub(super) fn build_tree(bounds: &[Aabb], weight: impl Fn(usize) -> u32) -> Option<Build> {
-    let mut items: Vec<Item> = bounds
-        .iter()
-        .enumerate()
-        .map(|(i, b)| Item {
-            bounds: *b,
-            centroid: b.centroid(),
-            index: i as u32,
-            weight: weight(i).clamp(1, MAX_LEAF as u32),
-        })
-        .collect();
+    let mut items = items_of(bounds, weight);
     if items.is_empty() {
         return None;
     }
@@ -150,6 +141,19 @@ pub(super) fn build_tree(bounds: &[Aabb], weight: impl Fn(usize) -> u32) -> Opti
     }
     let w = weight_of(&items);
     Some(build_rec(&mut items, 0, b, cb, w))
+}
+
+fn items_of(bounds: &[Aabb], weight: impl Fn(usize) -> u32) -> Vec<Item> {
+    bounds
+        .iter()
+        .enumerate()
+        .map(|(i, b)| Item {
+            bounds: *b,
+            centroid: b.centroid(),
+            index: i as u32,
+            weight: weight(i).clamp(1, MAX_LEAF as u32),
+        })
+        .collect()
 }
 
 fn leaf(items: &[Item], bounds: Aabb) -> Build {
@@ -599,19 +603,6 @@ mod tests {
         assert_eq!(seen, brute);
     }
 
-    fn items_of(bounds: &[Aabb], weight: u32) -> Vec<Item> {
-        bounds
-            .iter()
-            .enumerate()
-            .map(|(i, b)| Item {
-                bounds: *b,
-                centroid: b.centroid(),
-                index: i as u32,
-                weight,
-            })
-            .collect()
-    }
-
     /// Leaves of `b`: (their items, their weight) given each input's weight.
     fn leaves(b: &Build, weight: &dyn Fn(u32) -> u32, out: &mut Vec<(usize, u32)>) {
         match b {
@@ -721,7 +712,7 @@ mod tests {
                     Aabb::new(c, c + DVec3::splat(0.1 + rng.next_f64()))
                 })
                 .collect();
-            let mut items = items_of(&bounds, 1 + (case % 4) as u32);
+            let mut items = items_of(&bounds, |_| 1 + (case % 4) as u32);
             let (b, cb) = extents(&items);
             let w = weight_of(&items);
             let Some((_, i)) = full_sweep_cut(&items, &cb) else {
