@@ -467,19 +467,10 @@ fn sah_split(items: &mut [Item], bounds: &Aabb, cb: &Aabb, w: u64) -> Option<Spl
             best = (cost, used[j]);
         }
     }
-    let parent_area = bounds.surface_area();
-    let n = items.len();
-    let split_cost = TRAVERSAL_COST
-        + if parent_area > 0.0 {
-            best.0 / parent_area
-        } else {
-            w as f64
-        };
-    // A leaf when splitting does not pay, but only for small sets: big leaves cost more in
-    // practice than the SAH's linear model says.
-    if best.0.is_infinite() || (split_cost >= w as f64 && w <= MAX_LEAF as u64 * 4) {
+    if best.0.is_infinite() || leaf_pays(best.0, bounds, w) {
         return None;
     }
+    let n = items.len();
     let mut mid = 0;
     for i in 0..n {
         if bin_of(items[i].centroid[axis]) <= best.1 {
@@ -521,14 +512,7 @@ fn small_split(items: &mut [Item], bounds: &Aabb, axis: usize, w: u64) -> Option
         }
     }
     let (cost, mid) = best?;
-    let parent_area = bounds.surface_area();
-    let split_cost = TRAVERSAL_COST
-        + if parent_area > 0.0 {
-            cost / parent_area
-        } else {
-            w as f64
-        };
-    if split_cost >= w as f64 && w <= MAX_LEAF as u64 * 4 {
+    if leaf_pays(cost, bounds, w) {
         return None;
     }
     Some(Split {
@@ -536,6 +520,20 @@ fn small_split(items: &mut [Item], bounds: &Aabb, axis: usize, w: u64) -> Option
         left: half(&items[..mid]),
         right: half(&items[mid..]),
     })
+}
+
+/// Whether a set of weight `w` in `bounds` is better a leaf than split at the cut of SAH cost
+/// `cost` (the halves' areas times their weights). Only for small sets: big leaves cost more
+/// in practice than the SAH's linear model says.
+fn leaf_pays(cost: f64, bounds: &Aabb, w: u64) -> bool {
+    let parent_area = bounds.surface_area();
+    let split_cost = TRAVERSAL_COST
+        + if parent_area > 0.0 {
+            cost / parent_area
+        } else {
+            w as f64
+        };
+    split_cost >= w as f64 && w <= MAX_LEAF as u64 * 4
 }
 
 /// A run of items' boxes' union, centroids' bounds and weight.
