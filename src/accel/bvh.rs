@@ -106,9 +106,13 @@ struct Item {
 
 /// A subtree under construction (before flattening).
 pub(super) enum Build {
+    /// Its items are `count` from `first` in the build's final item order (`build_tree`'s
+    /// index): a range, not a vector a leaf, so a tree of many small leaves is not as many
+    /// allocations.
     Leaf {
         bounds: Aabb,
-        items: Vec<u32>,
+        first: u32,
+        count: u32,
     },
     Interior {
         bounds: Aabb,
@@ -122,6 +126,11 @@ impl Build {
             Build::Leaf { bounds, .. } | Build::Interior { bounds, .. } => *bounds,
         }
     }
+
+    /// A leaf's input indices, from the build's `index`.
+    pub(super) fn items(first: u32, count: u32, index: &[u32]) -> &[u32] {
+        &index[first as usize..(first + count) as usize]
+    }
 }
 
 /// The binned-SAH binary tree over `bounds` (None when there are none), primitive i of
@@ -129,18 +138,25 @@ impl Build {
 /// `TRAVERSAL_COST`, and how much of a leaf it fills. Leaves are made at most `MAX_LEAF` in
 /// weight, or up to four times that where the SAH finds no split that pays. A tree of up to
 /// `MAX_LEAF` primitives, of any weight, is one leaf (a scene of a few objects is then tested
-/// object by object, with no box test at all).
-pub(super) fn build_tree(bounds: &[Aabb], weight: impl Fn(usize) -> u32) -> Option<Build> {
+/// object by object, with no box test at all). With the tree, the input index of each item
+/// in the order the build left them, which its leaves' ranges index.
+pub(super) fn build_tree(
+    bounds: &[Aabb],
+    weight: impl Fn(usize) -> u32,
+) -> Option<(Build, Vec<u32>)> {
     let mut items = items_of(bounds, weight);
     if items.is_empty() {
         return None;
     }
     let (b, cb) = extents(&items);
-    if items.len() <= MAX_LEAF {
-        return Some(leaf(&items, b));
-    }
-    let w = weight_of(&items);
-    Some(build_rec(&mut items, 0, b, cb, w))
+    let mut index = vec![0; items.len()];
+    let tree = if items.len() <= MAX_LEAF {
+        leaf(&items, &mut index, 0, b)
+    } else {
+        let w = weight_of(&items);
+        build_rec(&mut items, &mut index, 0, 0, b, cb, w)
+    };
+    Some((tree, index))
 }
 
 fn items_of(bounds: &[Aabb], weight: impl Fn(usize) -> u32) -> Vec<Item> {
@@ -156,10 +172,17 @@ fn items_of(bounds: &[Aabb], weight: impl Fn(usize) -> u32) -> Vec<Item> {
         .collect()
 }
 
-fn leaf(items: &[Item], bounds: Aabb) -> Build {
+/// A leaf of `items`, which start at `offset` in the build's item order; their input indices
+/// written to `index`, their place in the build's index (while they are in cache, and on the
+/// thread that built the subtree).
+fn leaf(items: &[Item], index: &mut [u32], offset: usize, bounds: Aabb) -> Build {
+    for (slot, it) in index.iter_mut().zip(items) {
+        *slot = it.index;
+    }
     Build::Leaf {
         bounds,
-        items: items.iter().map(|it| it.index).collect(),
+        first: offset as u32,
+        count: items.len() as u32,
     }
 }
 
@@ -185,27 +208,31 @@ struct Split {
 impl Bvh {
     /// Build over `bounds`; returns the tree and the slot order (slot → input index).
     pub fn build(bounds: &[Aabb]) -> (Self, Vec<u32>) {
-        let Some(tree) = build_tree(bounds, |_| 1) else {
+        let Some((tree, index)) = build_tree(bounds, |_| 1) else {
             return (Bvh::default(), Vec::new());
         };
         let mut bvh = Bvh {
             nodes: Vec::with_capacity(2 * bounds.len() / MAX_LEAF + 1),
         };
         let mut order = Vec::with_capacity(bounds.len());
-        bvh.flatten(tree, &mut order);
+        bvh.flatten(tree, &index, &mut order);
         (bvh, order)
     }
 
-    fn flatten(&mut self, b: Build, order: &mut Vec<u32>) {
+    fn flatten(&mut self, b: Build, index: &[u32], order: &mut Vec<u32>) {
         match b {
-            Build::Leaf { bounds, items } => {
+            Build::Leaf {
+                bounds,
+                first,
+                count,
+            } => {
                 let (min, max) = widen(&bounds);
                 self.nodes.push(Node {
                     b: [min, max],
                     offset: order.len() as u32,
-                    count: items.len() as u32,
+                    count,
                 });
-                order.extend(items);
+                order.extend_from_slice(Build::items(first, count, index));
             }
             Build::Interior { bounds, children } => {
                 let (min, max) = widen(&bounds);
@@ -216,9 +243,9 @@ impl Bvh {
                     count: 0,
                 });
                 let (l, r) = *children;
-                self.flatten(l, order);
+                self.flatten(l, index, order);
                 self.nodes[idx].offset = self.nodes.len() as u32;
-                self.flatten(r, order);
+                self.flatten(r, index, order);
             }
         }
     }
@@ -355,8 +382,17 @@ impl Bvh {
 }
 
 /// The subtree over `items`, whose boxes' union is `bounds`, centroids' bounds `cb` and
-/// weights' sum `w`.
-fn build_rec(items: &mut [Item], depth: usize, bounds: Aabb, cb: Aabb, w: u64) -> Build {
+/// weights' sum `w`; `items` start at `offset` in the whole build's items, and `index` is
+/// their part of the build's index.
+fn build_rec(
+    items: &mut [Item],
+    index: &mut [u32],
+    offset: usize,
+    depth: usize,
+    bounds: Aabb,
+    cb: Aabb,
+    w: u64,
+) -> Build {
     let n = items.len();
     let split = if w <= MAX_LEAF as u64 || depth >= MAX_DEPTH - 2 {
         None
@@ -383,18 +419,37 @@ fn build_rec(items: &mut [Item], depth: usize, bounds: Aabb, cb: Aabb, w: u64) -
         right: rb,
     }) = split
     else {
-        return leaf(items, bounds);
+        return leaf(items, index, offset, bounds);
     };
     let (left, right) = items.split_at_mut(mid);
+    let (left_index, right_index) = index.split_at_mut(mid);
     let (l, r) = if n >= PARALLEL_MIN {
         rayon::join(
-            || build_rec(left, depth + 1, lb.0, lb.1, lb.2),
-            || build_rec(right, depth + 1, rb.0, rb.1, rb.2),
+            || build_rec(left, left_index, offset, depth + 1, lb.0, lb.1, lb.2),
+            || {
+                build_rec(
+                    right,
+                    right_index,
+                    offset + mid,
+                    depth + 1,
+                    rb.0,
+                    rb.1,
+                    rb.2,
+                )
+            },
         )
     } else {
         (
-            build_rec(left, depth + 1, lb.0, lb.1, lb.2),
-            build_rec(right, depth + 1, rb.0, rb.1, rb.2),
+            build_rec(left, left_index, offset, depth + 1, lb.0, lb.1, lb.2),
+            build_rec(
+                right,
+                right_index,
+                offset + mid,
+                depth + 1,
+                rb.0,
+                rb.1,
+                rb.2,
+            ),
         )
     };
     Build::Interior {
@@ -601,15 +656,17 @@ mod tests {
         assert_eq!(seen, brute);
     }
 
-    /// Leaves of `b`: (their items, their weight) given each input's weight.
-    fn leaves(b: &Build, weight: &dyn Fn(u32) -> u32, out: &mut Vec<(usize, u32)>) {
+    /// Leaves of `b` (its build's item order `index`): (their items, their weight) given
+    /// each input's weight.
+    fn leaves(b: &Build, index: &[u32], weight: &dyn Fn(u32) -> u32, out: &mut Vec<(usize, u32)>) {
         match b {
-            Build::Leaf { items, .. } => {
+            Build::Leaf { first, count, .. } => {
+                let items = Build::items(*first, *count, index);
                 out.push((items.len(), items.iter().map(|&i| weight(i)).sum()));
             }
             Build::Interior { children, .. } => {
-                leaves(&children.0, weight, out);
-                leaves(&children.1, weight, out);
+                leaves(&children.0, index, weight, out);
+                leaves(&children.1, index, weight, out);
             }
         }
     }
@@ -626,9 +683,9 @@ mod tests {
                 MAX_LEAF as u32
             }
         };
-        let tree = build_tree(&bounds, |i| weight(i as u32)).unwrap();
+        let (tree, index) = build_tree(&bounds, |i| weight(i as u32)).unwrap();
         let mut out = Vec::new();
-        leaves(&tree, &weight, &mut out);
+        leaves(&tree, &index, &weight, &mut out);
         assert_eq!(out.iter().map(|l| l.0).sum::<usize>(), 5000);
         assert!(out.iter().all(|&(_, w)| w <= 4 * MAX_LEAF as u32));
         let over = out.iter().filter(|&&(_, w)| w > MAX_LEAF as u32).count();
@@ -638,9 +695,9 @@ mod tests {
             out.len()
         );
         // All light: leaves of up to four, as before weights.
-        let tree = build_tree(&bounds, |_| 1).unwrap();
+        let (tree, index) = build_tree(&bounds, |_| 1).unwrap();
         let mut light = Vec::new();
-        leaves(&tree, &|_| 1, &mut light);
+        leaves(&tree, &index, &|_| 1, &mut light);
         assert!(light.len() * 2 < out.len());
     }
 
@@ -648,12 +705,12 @@ mod tests {
     fn a_few_primitives_of_any_weight_are_one_leaf() {
         let s = spheres(MAX_LEAF);
         let bounds: Vec<Aabb> = s.iter().map(|s| s.bounds()).collect();
-        let tree = build_tree(&bounds, |_| MAX_LEAF as u32).unwrap();
-        assert!(matches!(tree, Build::Leaf { ref items, .. } if items.len() == MAX_LEAF));
+        let (tree, _) = build_tree(&bounds, |_| MAX_LEAF as u32).unwrap();
+        assert!(matches!(tree, Build::Leaf { count, .. } if count as usize == MAX_LEAF));
         let more = spheres(MAX_LEAF + 1);
         let bounds: Vec<Aabb> = more.iter().map(|s| s.bounds()).collect();
         assert!(matches!(
-            build_tree(&bounds, |_| MAX_LEAF as u32).unwrap(),
+            build_tree(&bounds, |_| MAX_LEAF as u32).unwrap().0,
             Build::Interior { .. }
         ));
     }

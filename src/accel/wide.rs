@@ -706,7 +706,7 @@ impl WideBvh {
     /// Build over `bounds`, primitive i of weight `weight(i)` (see `bvh::build_tree`).
     pub fn build_weighted(bounds: &[Aabb], weight: impl Fn(usize) -> u32) -> (Self, Vec<u32>) {
         let mut order = Vec::with_capacity(bounds.len());
-        let Some(tree) = build_tree(bounds, weight) else {
+        let Some((tree, index)) = build_tree(bounds, weight) else {
             return (WideBvh::default(), order);
         };
         let mut bvh = WideBvh {
@@ -717,12 +717,12 @@ impl WideBvh {
             prefetch: false,
         };
         match tree {
-            Build::Leaf { items, .. } => {
-                bvh.root_leaf = Some(items.len() as u32);
-                order.extend(items);
+            Build::Leaf { first, count, .. } => {
+                bvh.root_leaf = Some(count);
+                order.extend_from_slice(Build::items(first, count, &index));
             }
             interior => {
-                bvh.flatten(interior, &mut order);
+                bvh.flatten(interior, &index, &mut order);
             }
         }
         bvh.prefetch = bvh.memory_bytes() > PREFETCH_ABOVE;
@@ -730,7 +730,7 @@ impl WideBvh {
     }
 
     /// Write the wide node of an interior binary node (depth first: children after it).
-    fn flatten(&mut self, b: Build, order: &mut Vec<u32>) -> u32 {
+    fn flatten(&mut self, b: Build, index: &[u32], order: &mut Vec<u32>) -> u32 {
         let idx = self.nodes.len();
         self.nodes.push(EMPTY_NODE);
         let mut node = EMPTY_NODE;
@@ -741,13 +741,13 @@ impl WideBvh {
                 node.b[a + 3][i] = hi[a];
             }
             match kid {
-                Build::Leaf { items, .. } => {
+                Build::Leaf { first, count, .. } => {
                     node.child[i] = LEAF | order.len() as u32;
-                    node.count[i] = items.len() as u32;
-                    order.extend(items);
+                    node.count[i] = count;
+                    order.extend_from_slice(Build::items(first, count, index));
                 }
                 interior => {
-                    node.child[i] = self.flatten(interior, order);
+                    node.child[i] = self.flatten(interior, index, order);
                 }
             }
         }
