@@ -423,34 +423,13 @@ fn build_rec(
     };
     let (left, right) = items.split_at_mut(mid);
     let (left_index, right_index) = index.split_at_mut(mid);
+    let d = depth + 1;
+    let mut left = move || build_rec(left, left_index, offset, d, lb.0, lb.1, lb.2);
+    let mut right = move || build_rec(right, right_index, offset + mid, d, rb.0, rb.1, rb.2);
     let (l, r) = if n >= PARALLEL_MIN {
-        rayon::join(
-            || build_rec(left, left_index, offset, depth + 1, lb.0, lb.1, lb.2),
-            || {
-                build_rec(
-                    right,
-                    right_index,
-                    offset + mid,
-                    depth + 1,
-                    rb.0,
-                    rb.1,
-                    rb.2,
-                )
-            },
-        )
+        rayon::join(left, right)
     } else {
-        (
-            build_rec(left, left_index, offset, depth + 1, lb.0, lb.1, lb.2),
-            build_rec(
-                right,
-                right_index,
-                offset + mid,
-                depth + 1,
-                rb.0,
-                rb.1,
-                rb.2,
-            ),
-        )
+        (left(), right())
     };
     Build::Interior {
         bounds,
