@@ -107,7 +107,7 @@ struct Item {
 /// A subtree under construction (before flattening).
 pub(super) enum Build {
     /// Its items are `count` from `first` in the build's final item order (`build_tree`'s
-    /// index): a range, not a vector a leaf, so a tree of many small leaves is not as many
+    /// index): a range, not a vector per leaf, so a tree of many small leaves is not as many
     /// allocations.
     Leaf {
         bounds: Aabb,
@@ -129,7 +129,7 @@ impl Build {
 
     /// A leaf's input indices, from the build's `index`.
     pub(super) fn items(first: u32, count: u32, index: &[u32]) -> &[u32] {
-        &index[first as usize..(first + count) as usize]
+        &index[first as usize..first as usize + count as usize]
     }
 }
 
