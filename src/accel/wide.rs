@@ -256,7 +256,11 @@ impl WideRay {
             }
             if t0 <= t1 {
                 mask |= 1 << i;
-                entry[i] = round_f32(t0, false);
+                // Lowered as the f32 test lowers its entries (by 2⁻²¹, far beyond the three
+                // roundings of t0 here and the intersectors' own error in t): a deferred child
+                // is never dropped for holding a hit at the very distance of the best one (a
+                // triangle lying in its box's face, met where the box is entered).
+                entry[i] = round_f32(t0 * (1.0 - SLACK as f64), false);
             }
         }
         (mask, entry)
