@@ -1,5 +1,5 @@
 //! Acceleration structure. The BVH sees only primitive bounds and an intersect callback: the
-//! binary binned-SAH tree (`bvh.rs`, the scalar reference) and the 4-wide tree collapsed from
+//! binary binned-SAH tree (`bvh.rs`, the scalar reference) and the 8-wide tree collapsed from
 //! it (`wide.rs`), which the tracer uses.
 
 mod bvh;

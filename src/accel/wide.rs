@@ -1,6 +1,8 @@
-//! A 4-wide BVH: the binned-SAH binary tree of `bvh.rs` collapsed so that every node holds up
-//! to four children, their boxes stored structure-of-arrays in f32 and tested together (the
-//! loops over the four lanes are written for the compiler's vectoriser: SSE on any x86-64).
+//! An 8-wide BVH: the binned-SAH binary tree of `bvh.rs` collapsed so that every node holds up
+//! to eight children, their boxes stored structure-of-arrays in f32 and tested together. Where
+//! the processor has AVX2 the single-ray walks are compiled for it, and a node's test and the
+//! sort of its hit children are AVX2 intrinsics (`simd`); elsewhere the loops over the lanes
+//! are written for the compiler's vectoriser (SSE on any x86-64), with the same results.
 //! Children are visited nearest first from a fixed-size stack. Packets of up to 64 coherent
 //! rays (`closest_packet`) walk the tree together: one box against eight rays at a time, in
 //! AVX2 where the processor has it (`unsafe`, as in one other place of the crate, the frame's
@@ -34,22 +36,25 @@ use smallvec::SmallVec;
 
 /// Relative slack on the f32 entry and exit distances: 2⁻²¹ > γ₃ in f32 (see the module).
 const SLACK: f32 = 1.0 / (1u32 << 21) as f32;
-/// Deferred children kept on the traversal's own stack frame. W − 1 a level at most (three),
-/// so more only in a tree deeper than ten levels where every node has all its children hit;
+/// Deferred children kept on the traversal's own stack frame. W − 1 a level at most (seven),
+/// so more only in a tree deeper than nine levels where every node has all its children hit;
 /// beyond it they go to the heap (allocated only then).
-const INLINE: usize = 32;
+const INLINE: usize = 64;
 /// Marks a child reference as a leaf (its primitives start at the low bits' slot).
 const LEAF: u32 = 1 << 31;
 const EMPTY: u32 = u32::MAX;
 /// Rays in a packet of `closest_packet`: one bit each in a u64 mask.
 pub const PACKET: usize = 64;
-/// Children a node: lanes of the boxes' test.
-const W: usize = 4;
+/// Children a node: lanes of the boxes' test, one AVX2 register of f32. Eight against four
+/// (measured, alternating `bench-rays --mesh heightfield`, four rounds): random rays 15–23%
+/// faster (closest) and 8–38% (any hit), with fewer levels to wait on memory for; packets
+/// and camera rays one by one as fast, where the single-ray walks run in AVX2.
+const W: usize = 8;
 /// Trees of more node bytes than this have their single-ray walks ask ahead for the next
 /// nodes and leaves (`descend`). Asking costs instructions and pays only where a node is a
-/// trip to memory: a million triangles (a tree of 18.7 MB), random rays 5–12% faster; the
-/// 66k spheres of sphereflake 5 (1.2 MB, held by the last-level cache) 3.4% more
-/// instructions for no time saved.
+/// trip to memory. Measured with 4-wide nodes: a million triangles (a tree of 18.7 MB),
+/// random rays 5–12% faster; the 66k spheres of sphereflake 5 (1.2 MB, held by the
+/// last-level cache) 3.4% more instructions for no time saved.
 const PREFETCH_ABOVE: usize = 4 << 20;
 
 /// W children: their boxes per axis (lanes 0..W), and what each is.
@@ -124,7 +129,7 @@ impl<T: Copy> Stack<T> {
     }
 }
 
-/// A ray prepared for the f32 slab test of four boxes.
+/// A ray prepared for the f32 slab test of a node's boxes.
 #[derive(Clone, Copy)]
 struct WideRay {
     /// Per axis: the origin rounded for the near planes and for the far ones.
@@ -138,6 +143,8 @@ struct WideRay {
     fast: bool,
     o64: [f64; 3],
     inv64: [f64; 3],
+    /// The box test runs in AVX2 (`simd::ray_test`): set only for the walks compiled for it.
+    avx2: bool,
 }
 
 /// `v` rounded to f32 towards +∞ (`up`) or −∞.
@@ -197,6 +204,7 @@ impl WideRay {
             fast: true,
             o64: o,
             inv64,
+            avx2: false,
         };
         for a in 0..3 {
             let forward = !inv64[a].is_sign_negative();
@@ -218,6 +226,10 @@ impl WideRay {
     fn test(&self, n: &Node, t_far: f32) -> (u32, [f32; W]) {
         if !self.fast {
             return self.test_f64(n, t_far as f64);
+        }
+        #[cfg(target_arch = "x86_64")]
+        if self.avx2 {
+            return simd::ray_test(self, n, t_far);
         }
         let mut t0 = [0.0f32; W];
         let mut t1 = [t_far; W];
@@ -267,39 +279,59 @@ impl WideRay {
     }
 }
 
+/// `nearest_first`, in AVX2 where `avx2` says the processor has it (the same order).
+#[inline(always)]
+fn ordered(avx2: bool, mask: u32, t0: [f32; W]) -> ([usize; W], usize) {
+    #[cfg(target_arch = "x86_64")]
+    if avx2 {
+        return simd::nearest_first(mask, t0);
+    }
+    let _ = avx2;
+    nearest_first(mask, t0)
+}
+
+/// A lane's key: its entry's bits with the lowest three replaced by its lane number.
+const LANE: u32 = W as u32 - 1;
+/// Batcher's odd-even merge sort of eight: nineteen exchanges in six layers of disjoint pairs.
+const _: () = assert!(W == 8, "the network sorts eight lanes");
+const NETWORK: [&[(usize, usize)]; 6] = [
+    &[(0, 1), (2, 3), (4, 5), (6, 7)],
+    &[(0, 2), (1, 3), (4, 6), (5, 7)],
+    &[(1, 2), (5, 6)],
+    &[(0, 4), (1, 5), (2, 6), (3, 7)],
+    &[(2, 4), (3, 5)],
+    &[(1, 2), (3, 4), (5, 6)],
+];
+
 /// The lanes set in `mask`, ordered by entry distance (ties by lane), and how many there are.
-/// Sorted without a branch: each lane's key is its entry's bits above its lane number (an
-/// entry is ≥ 0, whose bits order as its values do; + 0.0 turns −0 into +0), a missed lane's
-/// key the largest, and five compare-exchanges of a sorting network put the four in order.
-/// The same order as the insertion sort it replaced, whose branches an incoherent ray
-/// mispredicts; a node with one child hit (or none) skips the sort. Measured with bench-rays
-/// (alternating, best of six rounds, four on the heightfield), against the insertion sort: the
-/// bumpy sphere's random rays +9% (closest) and +25% (any hit), its camera rays one by one
-/// +10%; the heightfield's +3%, +6% and +8%.
+/// Sorted without a branch: each lane's key is its entry's bits (an entry is ≥ 0, whose bits
+/// order as its values do; + 0.0 turns −0 into +0) with the lowest three bits replaced by its
+/// lane number, a missed lane's key the largest, and the network's exchanges put the eight in
+/// order. Entries within eight units in the last place of each other count as equal: the
+/// order only decides which child is visited first, never which hit is found. 32-bit keys, so
+/// that AVX2 sorts all eight in one register (`simd::nearest_first`, the same keys and
+/// network). The branchless sort replaced an insertion sort whose branches an incoherent ray
+/// mispredicts; a node with one child hit (or none) skips it.
 #[inline(always)]
 fn nearest_first(mask: u32, t0: [f32; W]) -> ([usize; W], usize) {
     if mask & mask.wrapping_sub(1) == 0 {
-        return (
-            [mask.trailing_zeros() as usize & 3, 0, 0, 0],
-            mask.count_ones() as usize,
-        );
+        let mut order = [0; W];
+        order[0] = mask.trailing_zeros() as usize & (W - 1);
+        return (order, mask.count_ones() as usize);
     }
-    let key: [u64; W] = std::array::from_fn(|i| {
+    let mut key: [u32; W] = std::array::from_fn(|i| {
         if mask >> i & 1 != 0 {
-            ((t0[i] + 0.0).to_bits() as u64) << 2 | i as u64
+            (t0[i] + 0.0).to_bits() & !LANE | i as u32
         } else {
-            u64::MAX
+            u32::MAX
         }
     });
-    let [mut a, mut b, mut c, mut d] = key;
-    let exchange = |x: &mut u64, y: &mut u64| (*x, *y) = ((*x).min(*y), (*x).max(*y));
-    exchange(&mut a, &mut b);
-    exchange(&mut c, &mut d);
-    exchange(&mut a, &mut c);
-    exchange(&mut b, &mut d);
-    exchange(&mut b, &mut c);
-    let order = [a, b, c, d].map(|k| (k & 3) as usize);
-    (order, mask.count_ones() as usize)
+    for layer in NETWORK {
+        for &(x, y) in layer {
+            (key[x], key[y]) = (key[x].min(key[y]), key[x].max(key[y]));
+        }
+    }
+    (key.map(|k| (k & LANE) as usize), mask.count_ones() as usize)
 }
 
 /// One step down from node `n` for a single ray: its boxes tested, the hit children but the
@@ -322,7 +354,7 @@ fn descend<T: Copy>(
     if mask == 0 {
         return None;
     }
-    let (order, k) = nearest_first(mask, t0);
+    let (order, k) = ordered(r.avx2, mask, t0);
     // The children's memory asked for together: the nearest is read next, the others soon.
     if let Some(nodes) = ahead {
         for &i in order[..k].iter() {
@@ -330,7 +362,7 @@ fn descend<T: Copy>(
             if c & LEAF != 0 {
                 touch(c & !LEAF);
             } else if let Some(c) = nodes.get(c as usize) {
-                simd::prefetch(c);
+                simd::prefetch_node(c);
             }
         }
     }
@@ -340,28 +372,188 @@ fn descend<T: Copy>(
     Some((n.child[order[0]], n.count[order[0]]))
 }
 
-/// The traversal's one use of `unsafe`: the AVX2 kernels of `Packet` (their vector loads and
-/// stores, and calling them once the processor said it has AVX2), and the prefetch hint.
+/// The traversal's one use of `unsafe`: the AVX2 kernels (a packet's and a single ray's box
+/// tests, the sort of a node's hit children: their vector loads and stores) and the
+/// single-ray walks compiled for AVX2, called once the processor said it has AVX2; and the
+/// prefetch hint.
 #[allow(unsafe_code)]
 pub(crate) mod simd {
     use super::{Node, Packet, Ray, W};
 
-    /// Asks for the two cache lines from `n` on (a node's two, or a leaf's first triangles),
-    /// to be read soon.
+    /// Asks for the two cache lines from `n` on (a leaf's first triangles), to be read soon.
     #[inline(always)]
     pub fn prefetch<T>(n: &T) {
+        ask(n, 2);
+    }
+
+    /// Asks for the four cache lines of a node.
+    #[inline(always)]
+    pub(super) fn prefetch_node(n: &Node) {
+        ask(n, std::mem::size_of::<Node>() / 64);
+    }
+
+    #[inline(always)]
+    fn ask<T>(n: &T, lines: usize) {
         #[cfg(target_arch = "x86_64")]
         {
             use std::arch::x86_64::{_MM_HINT_T0, _mm_prefetch};
             let p = (n as *const T).cast::<i8>();
-            // SAFETY: a prefetch is a hint: it reads nothing the program sees and never faults.
-            unsafe {
-                _mm_prefetch::<_MM_HINT_T0>(p);
-                _mm_prefetch::<_MM_HINT_T0>(p.wrapping_add(64));
+            for l in 0..lines {
+                // SAFETY: a prefetch is a hint: it reads nothing the program sees and never
+                // faults, wherever the address points.
+                unsafe { _mm_prefetch::<_MM_HINT_T0>(p.wrapping_add(64 * l)) };
             }
         }
         #[cfg(not(target_arch = "x86_64"))]
-        let _ = n;
+        let _ = (n, lines);
+    }
+
+    /// `WideRay::test` in AVX2, eight boxes at once: the same operations in the same order
+    /// (`_mm256_max_ps(a, b)` is `if a > b { a } else { b }`, as `max` is), so the same bits.
+    /// Only the walks compiled for AVX2 set `WideRay::avx2`, so this is inlined there.
+    #[cfg(target_arch = "x86_64")]
+    #[inline(always)]
+    pub(super) fn ray_test(r: &super::WideRay, n: &Node, t_far: f32) -> (u32, [f32; W]) {
+        #[target_feature(enable = "avx2")]
+        #[inline]
+        fn test(r: &super::WideRay, n: &Node, t_far: f32) -> (u32, [f32; W]) {
+            use super::SLACK;
+            use std::arch::x86_64::*;
+            const { assert!(W == 8) };
+            // SAFETY (loads, store): each row of `n.b` and `out` is exactly 8 f32.
+            let load = |row: &[f32; W]| unsafe { _mm256_loadu_ps(row.as_ptr()) };
+            let mut t0 = _mm256_setzero_ps();
+            let mut t1 = _mm256_set1_ps(t_far);
+            for a in 0..3 {
+                let neg = r.neg[a] as usize;
+                let (near, far) = (load(&n.b[a + 3 * neg]), load(&n.b[a + 3 * (1 - neg)]));
+                let inv = _mm256_set1_ps(r.inv[a]);
+                let x = _mm256_mul_ps(_mm256_sub_ps(near, _mm256_set1_ps(r.o_near[a])), inv);
+                let y = _mm256_mul_ps(_mm256_sub_ps(far, _mm256_set1_ps(r.o_far[a])), inv);
+                t0 = _mm256_max_ps(t0, x);
+                t1 = _mm256_min_ps(t1, y);
+            }
+            let e = _mm256_mul_ps(t0, _mm256_set1_ps(1.0 - SLACK));
+            let h = _mm256_cmp_ps::<_CMP_LE_OQ>(e, _mm256_mul_ps(t1, _mm256_set1_ps(1.0 + SLACK)));
+            let mut out = [0.0f32; W];
+            unsafe { _mm256_storeu_ps(out.as_mut_ptr(), e) };
+            (_mm256_movemask_ps(h) as u32, out)
+        }
+        debug_assert!(r.avx2 && has_avx2());
+        // SAFETY: `WideRay::avx2` is set only where `WideBvh::avx2` is, from `has_avx2()`.
+        unsafe { test(r, n, t_far) }
+    }
+
+    /// `super::nearest_first` in AVX2: the same keys, sorted by the same network a layer at
+    /// a time (each lane against its partner's, by a permutation; the pair's lower lane keeps
+    /// the minimum), so the same order.
+    #[cfg(target_arch = "x86_64")]
+    #[inline(always)]
+    pub(super) fn nearest_first(mask: u32, t0: [f32; W]) -> ([usize; W], usize) {
+        #[target_feature(enable = "avx2")]
+        #[inline]
+        fn sort(mask: u32, t0: [f32; W]) -> [u32; W] {
+            use super::{LANE, NETWORK};
+            use std::arch::x86_64::*;
+            // SAFETY (load, store): `t0` and `out` are 8 lanes of 4 bytes.
+            let e = unsafe { _mm256_loadu_ps(t0.as_ptr()) };
+            let bits = _mm256_castps_si256(_mm256_add_ps(e, _mm256_setzero_ps()));
+            let lanes = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
+            let key = _mm256_or_si256(
+                _mm256_andnot_si256(_mm256_set1_epi32(LANE as i32), bits),
+                lanes,
+            );
+            let bit = _mm256_setr_epi32(1, 2, 4, 8, 16, 32, 64, 128);
+            let hit =
+                _mm256_cmpeq_epi32(_mm256_and_si256(_mm256_set1_epi32(mask as i32), bit), bit);
+            let mut key = _mm256_blendv_epi8(_mm256_set1_epi32(-1), key, hit);
+            for layer in NETWORK {
+                let mut partner = [0i32, 1, 2, 3, 4, 5, 6, 7];
+                let mut upper = [0i32; W];
+                for &(x, y) in layer {
+                    (partner[x], partner[y]) = (y as i32, x as i32);
+                    upper[y] = -1;
+                }
+                // SAFETY: both arrays are 8 lanes of 4 bytes.
+                let (p, u) = unsafe {
+                    (
+                        _mm256_loadu_si256(partner.as_ptr().cast()),
+                        _mm256_loadu_si256(upper.as_ptr().cast()),
+                    )
+                };
+                let other = _mm256_permutevar8x32_epi32(key, p);
+                let (lo, hi) = (_mm256_min_epu32(key, other), _mm256_max_epu32(key, other));
+                key = _mm256_blendv_epi8(lo, hi, u);
+            }
+            let mut out = [0u32; W];
+            unsafe { _mm256_storeu_si256(out.as_mut_ptr().cast(), key) };
+            out
+        }
+        if mask & mask.wrapping_sub(1) == 0 {
+            let mut order = [0; W];
+            order[0] = mask.trailing_zeros() as usize & (W - 1);
+            return (order, mask.count_ones() as usize);
+        }
+        // SAFETY: called only where the ray's or the tree's `avx2` flag is set, which only
+        // `has_avx2()`, the processor's own answer, sets.
+        let key = unsafe { sort(mask, t0) };
+        (
+            key.map(|k| (k & super::LANE) as usize),
+            mask.count_ones() as usize,
+        )
+    }
+
+    /// `closest_below` from the root, compiled for AVX2 (the same operations: Rust never fuses
+    /// a product and a sum, so the same bits), for trees whose `avx2` flag `has_avx2()` set.
+    #[cfg(target_arch = "x86_64")]
+    #[inline(always)]
+    pub(super) fn closest_below_avx2<const AHEAD: bool>(
+        bvh: &super::WideBvh,
+        r: &super::WideRay,
+        t_max: f64,
+        hit: &mut impl FnMut(u32, f64) -> Option<f64>,
+        touch: &impl Fn(u32),
+    ) -> f64 {
+        #[target_feature(enable = "avx2")]
+        fn walk<const AHEAD: bool>(
+            bvh: &super::WideBvh,
+            r: &super::WideRay,
+            t_max: f64,
+            hit: &mut impl FnMut(u32, f64) -> Option<f64>,
+            touch: &impl Fn(u32),
+        ) -> f64 {
+            bvh.closest_below::<AHEAD>(r, (0, 0), t_max, hit, touch)
+        }
+        debug_assert!(bvh.avx2);
+        // SAFETY: `WideBvh::avx2` is set from `has_avx2()`, the processor's own answer.
+        unsafe { walk::<AHEAD>(bvh, r, t_max, hit, touch) }
+    }
+
+    /// `any_from`, compiled for AVX2, as `closest_below_avx2`.
+    #[cfg(target_arch = "x86_64")]
+    #[inline(always)]
+    pub(super) fn any_from_avx2<const AHEAD: bool>(
+        bvh: &super::WideBvh,
+        r: &super::WideRay,
+        t_far: f32,
+        stack: &mut super::Stack<(u32, u32)>,
+        visit: &mut impl FnMut(u32) -> super::Visit,
+        touch: &impl Fn(u32),
+    ) -> bool {
+        #[target_feature(enable = "avx2")]
+        fn walk<const AHEAD: bool>(
+            bvh: &super::WideBvh,
+            r: &super::WideRay,
+            t_far: f32,
+            stack: &mut super::Stack<(u32, u32)>,
+            visit: &mut impl FnMut(u32) -> super::Visit,
+            touch: &impl Fn(u32),
+        ) -> bool {
+            bvh.any_from::<AHEAD>(r, t_far, stack, visit, touch)
+        }
+        debug_assert!(bvh.avx2);
+        // SAFETY: `WideBvh::avx2` is set from `has_avx2()`, the processor's own answer.
+        unsafe { walk::<AHEAD>(bvh, r, t_far, stack, visit, touch) }
     }
 
     #[inline(always)]
@@ -796,7 +988,7 @@ impl WideBvh {
     }
 
     /// Closest hit: `hit(slot, t_max)` tests one primitive and returns its t when it is hit
-    /// nearer than `t_max`. Returns the nearest t found (or `t_max` if none). Each node's four
+    /// nearer than `t_max`. Returns the nearest t found (or `t_max` if none). Each node's
     /// boxes are tested at once; the hit children are visited nearest first, and a deferred
     /// one whose entry is beyond the current hit is skipped when it is popped.
     #[inline]
@@ -828,9 +1020,18 @@ impl WideBvh {
         if self.nodes.is_empty() {
             return t_max;
         }
-        // The root is interior (a one-leaf tree is handled above).
-        // Two compilations: the walk without asking ahead is the one it was before.
-        let r = WideRay::new(ray);
+        // The root is interior (a one-leaf tree is handled above). Four compilations: for
+        // AVX2 or not, asking ahead or not.
+        let mut r = WideRay::new(ray);
+        #[cfg(target_arch = "x86_64")]
+        if self.avx2 {
+            r.avx2 = true;
+            return if self.prefetch {
+                simd::closest_below_avx2::<true>(self, &r, t_max, &mut hit, &touch)
+            } else {
+                simd::closest_below_avx2::<false>(self, &r, t_max, &mut hit, &touch)
+            };
+        }
         if self.prefetch {
             self.closest_below::<true>(&r, (0, 0), t_max, &mut hit, &touch)
         } else {
@@ -892,7 +1093,7 @@ impl WideBvh {
     }
 
     /// Closest hits of up to `PACKET` rays at once: each node is fetched once for all the rays
-    /// that reach it, each ray tests its four boxes with its own distance bound, and only the
+    /// that reach it, each ray tests its boxes with its own distance bound, and only the
     /// rays that hit a child go on into it (a bit mask per deferred child). The children are
     /// visited in the order of their nearest entry over the packet; a deferred child is
     /// dropped, when popped, for the rays whose hit is nearer than every ray's entry to it.
@@ -944,7 +1145,7 @@ impl WideBvh {
                 let (lanes, entry) = p.test_all(node, mask, rays);
                 let hit_lanes = (0..W).fold(0u32, |acc, i| acc | ((lanes[i] != 0) as u32) << i);
                 if hit_lanes != 0 {
-                    let (order, k) = nearest_first(hit_lanes, entry);
+                    let (order, k) = ordered(self.avx2, hit_lanes, entry);
                     for &i in order[1..k].iter().rev() {
                         stack.push((node.child[i], node.count[i], lanes[i], entry[i]));
                     }
@@ -1048,7 +1249,7 @@ impl WideBvh {
                 let (lanes, entry) = p.test_all(node, mask, rays);
                 let hit_lanes = (0..W).fold(0u32, |acc, i| acc | ((lanes[i] != 0) as u32) << i);
                 if hit_lanes != 0 {
-                    let (order, k) = nearest_first(hit_lanes, entry);
+                    let (order, k) = ordered(self.avx2, hit_lanes, entry);
                     for &i in order[1..k].iter().rev() {
                         stack.push((node.child[i], node.count[i], lanes[i]));
                     }
@@ -1100,9 +1301,18 @@ impl WideBvh {
         if self.nodes.is_empty() {
             return false;
         }
-        let r = WideRay::new(ray);
+        let mut r = WideRay::new(ray);
         let t_far = round_f32(t_max, true);
         let mut stack = Stack::new();
+        #[cfg(target_arch = "x86_64")]
+        if self.avx2 {
+            r.avx2 = true;
+            return if self.prefetch {
+                simd::any_from_avx2::<true>(self, &r, t_far, &mut stack, &mut visit, &touch)
+            } else {
+                simd::any_from_avx2::<false>(self, &r, t_far, &mut stack, &mut visit, &touch)
+            };
+        }
         if self.prefetch {
             self.any_from::<true>(&r, t_far, &mut stack, &mut visit, &touch)
         } else {
@@ -1557,6 +1767,32 @@ mod tests {
     }
 
     #[test]
+    fn the_avx2_and_the_portable_single_ray_tests_agree() {
+        #[cfg(target_arch = "x86_64")]
+        if simd::has_avx2() {
+            let s = spheres(2000, 1.0, 0.0);
+            let (bvh, _) = build(&s);
+            let mut rng = Rng::for_pixel(2, 2, 2);
+            for _ in 0..200 {
+                let o = around(&mut rng, 1.0, 0.0);
+                let d =
+                    (DVec3::new(rng.next_f64(), rng.next_f64(), rng.next_f64()) - 0.5).normalize();
+                let portable = WideRay::new(&Ray::new(o, d));
+                let wide = WideRay {
+                    avx2: true,
+                    ..portable
+                };
+                let t_far = round_f32(rng.next_f64() * 40.0, true);
+                for node in &bvh.nodes {
+                    for far in [t_far, f32::INFINITY] {
+                        assert_eq!(portable.test(node, far), wide.test(node, far));
+                    }
+                }
+            }
+        }
+    }
+
+    #[test]
     fn f32_roundings_are_the_directed_ones() {
         let mut rng = Rng::for_pixel(5, 6, 7);
         // The edges: zeros of both signs, values that round to a zero, to the least
@@ -1614,36 +1850,57 @@ mod tests {
 
     #[test]
     fn the_sorting_network_orders_lanes_as_an_insertion_sort_does() {
-        // The reference: lanes in mask order, each inserted after the entries not above it.
+        // The reference: lanes in mask order, each inserted after the entries not above it,
+        // entries compared as the keys do: to eight units in the last place (their lowest
+        // three bits dropped), −0 as +0.
+        let coarse = |t: f32| (t + 0.0).to_bits() & !LANE;
         let insertion = |mask: u32, t0: [f32; W]| {
             let mut order = Vec::new();
             for i in (0..W).filter(|&i| mask >> i & 1 != 0) {
                 let at = order
                     .iter()
-                    .take_while(|&&j: &&usize| t0[j] <= t0[i])
+                    .take_while(|&&j: &&usize| coarse(t0[j]) <= coarse(t0[i]))
                     .count();
                 order.insert(at, i);
             }
             order
         };
         let mut rng = Rng::for_pixel(5, 0, 0);
-        // Few distinct values, so that ties (and −0 against +0) are common.
-        let values = [0.0f32, -0.0, 1e-30, 0.5, 0.5f32.next_up(), 2.0, 3.0e38];
-        for _ in 0..20_000 {
-            let mask = (rng.next_f64() * 16.0) as u32 & 15;
+        // Few distinct values, so that ties (and −0 against +0, and entries a few units in
+        // the last place apart) are common.
+        let half = 0.5f32;
+        let values = [
+            0.0f32,
+            -0.0,
+            1e-30,
+            half,
+            half.next_up(),
+            f32::from_bits(half.to_bits() + 8),
+            f32::from_bits(half.to_bits() + 9),
+            2.0,
+            3.0e38,
+        ];
+        for _ in 0..50_000 {
+            let mask = (rng.next_f64() * (1 << W) as f64) as u32 & ((1 << W) - 1);
             let t0: [f32; W] =
                 std::array::from_fn(|_| values[(rng.next_f64() * values.len() as f64) as usize]);
             let (order, k) = nearest_first(mask, t0);
+            assert_eq!(k, mask.count_ones() as usize);
             assert_eq!(
                 order[..k],
                 insertion(mask, t0)[..],
                 "mask {mask:b}, entries {t0:?}"
             );
+            #[cfg(target_arch = "x86_64")]
+            if simd::has_avx2() {
+                assert_eq!(simd::nearest_first(mask, t0), (order, k), "{mask:b} {t0:?}");
+            }
         }
     }
 
     #[test]
-    fn nodes_are_two_cache_lines() {
-        assert_eq!(std::mem::size_of::<Node>(), 128);
+    fn nodes_are_four_cache_lines() {
+        assert_eq!(std::mem::size_of::<Node>(), 256);
+        assert_eq!(std::mem::align_of::<Node>(), 64);
     }
 }
