@@ -1481,6 +1481,45 @@ mod tests {
     }
 
     #[test]
+    fn the_portable_walks_find_what_the_avx2_ones_find() {
+        // On a processor with AVX2 the trees walk in AVX2; the same tree told otherwise takes
+        // the portable code, whose slots, order and hits must be the same.
+        for (n, scale, offset) in [(3000, 1.0, 0.0), (2000, 1e-4, 1e6)] {
+            let s = spheres(n, scale, offset);
+            let (bvh, slots) = build(&s);
+            let portable = WideBvh {
+                avx2: false,
+                ..bvh.clone()
+            };
+            let mut rng = Rng::for_pixel(7, 8, 9);
+            for _ in 0..1000 {
+                let o = around(&mut rng, scale, offset);
+                let d =
+                    (DVec3::new(rng.next_f64(), rng.next_f64(), rng.next_f64()) - 0.5).normalize();
+                let r = Ray::new(o, d);
+                let walk = |tree: &WideBvh| {
+                    let mut seen = Vec::new();
+                    let t = tree.closest(&r, f64::INFINITY, |i, tm| {
+                        seen.push(i);
+                        slots[i as usize].intersect(&r, tm).map(|h| h.t)
+                    });
+                    (t, seen)
+                };
+                assert_eq!(walk(&bvh), walk(&portable));
+                let blockers = |tree: &WideBvh| {
+                    let mut seen = Vec::new();
+                    tree.any(&r, f64::INFINITY, |i| {
+                        seen.push(i);
+                        Visit::Continue
+                    });
+                    seen
+                };
+                assert_eq!(blockers(&bvh), blockers(&portable));
+            }
+        }
+    }
+
+    #[test]
     fn any_hit_visits_every_candidate_until_stopped() {
         let s = spheres(200, 1.0, 0.0);
         let (bvh, slots) = build(&s);
