@@ -503,57 +503,20 @@ pub(crate) mod simd {
         )
     }
 
-    /// `closest_below` from the root, compiled for AVX2 (the same operations: Rust never fuses
-    /// a product and a sum, so the same bits), for trees whose `avx2` flag `has_avx2()` set.
+    /// `f` run in code compiled for AVX2, for a tree whose `avx2` flag `has_avx2()` set: so
+    /// is everything `f` inlines, as it inlines the walks (the same operations: Rust never
+    /// fuses a product and a sum, so the same bits). `f` has this one caller, where the compiler
+    /// inlines it (the instruction counts of `bench/callgrind.sh` show it).
     #[cfg(target_arch = "x86_64")]
     #[inline(always)]
-    pub(super) fn closest_below_avx2<const AHEAD: bool>(
-        bvh: &super::WideBvh,
-        r: &super::WideRay,
-        t_max: f64,
-        hit: &mut impl FnMut(u32, f64) -> Option<f64>,
-        touch: &impl Fn(u32),
-    ) -> f64 {
+    pub(super) fn in_avx2<R>(bvh: &super::WideBvh, f: impl FnOnce() -> R) -> R {
         #[target_feature(enable = "avx2")]
-        fn walk<const AHEAD: bool>(
-            bvh: &super::WideBvh,
-            r: &super::WideRay,
-            t_max: f64,
-            hit: &mut impl FnMut(u32, f64) -> Option<f64>,
-            touch: &impl Fn(u32),
-        ) -> f64 {
-            bvh.closest_below::<AHEAD>(r, (0, 0), t_max, hit, touch)
+        fn run<R>(f: impl FnOnce() -> R) -> R {
+            f()
         }
-        debug_assert!(bvh.avx2);
+        assert!(bvh.avx2, "AVX2 code on a tree built without it");
         // SAFETY: `WideBvh::avx2` is set from `has_avx2()`, the processor's own answer.
-        unsafe { walk::<AHEAD>(bvh, r, t_max, hit, touch) }
-    }
-
-    /// `any_from`, compiled for AVX2, as `closest_below_avx2`.
-    #[cfg(target_arch = "x86_64")]
-    #[inline(always)]
-    pub(super) fn any_from_avx2<const AHEAD: bool>(
-        bvh: &super::WideBvh,
-        r: &super::WideRay,
-        t_far: f32,
-        stack: &mut super::Stack<(u32, u32)>,
-        visit: &mut impl FnMut(u32) -> super::Visit,
-        touch: &impl Fn(u32),
-    ) -> bool {
-        #[target_feature(enable = "avx2")]
-        fn walk<const AHEAD: bool>(
-            bvh: &super::WideBvh,
-            r: &super::WideRay,
-            t_far: f32,
-            stack: &mut super::Stack<(u32, u32)>,
-            visit: &mut impl FnMut(u32) -> super::Visit,
-            touch: &impl Fn(u32),
-        ) -> bool {
-            bvh.any_from::<AHEAD>(r, t_far, stack, visit, touch)
-        }
-        debug_assert!(bvh.avx2);
-        // SAFETY: `WideBvh::avx2` is set from `has_avx2()`, the processor's own answer.
-        unsafe { walk::<AHEAD>(bvh, r, t_far, stack, visit, touch) }
+        unsafe { run(f) }
     }
 
     #[inline(always)]
@@ -1022,14 +985,19 @@ impl WideBvh {
         }
         // The root is interior (a one-leaf tree is handled above). Four compilations: for
         // AVX2 or not, asking ahead or not.
-        let mut r = WideRay::new(ray);
+        let r = WideRay::new(ray);
         #[cfg(target_arch = "x86_64")]
         if self.avx2 {
-            r.avx2 = true;
+            let r = WideRay { avx2: true, ..r };
+            let (hit, touch) = (&mut hit, &touch);
             return if self.prefetch {
-                simd::closest_below_avx2::<true>(self, &r, t_max, &mut hit, &touch)
+                simd::in_avx2(self, move || {
+                    self.closest_below::<true>(&r, (0, 0), t_max, hit, touch)
+                })
             } else {
-                simd::closest_below_avx2::<false>(self, &r, t_max, &mut hit, &touch)
+                simd::in_avx2(self, move || {
+                    self.closest_below::<false>(&r, (0, 0), t_max, hit, touch)
+                })
             };
         }
         if self.prefetch {
@@ -1301,16 +1269,21 @@ impl WideBvh {
         if self.nodes.is_empty() {
             return false;
         }
-        let mut r = WideRay::new(ray);
+        let r = WideRay::new(ray);
         let t_far = round_f32(t_max, true);
         let mut stack = Stack::new();
         #[cfg(target_arch = "x86_64")]
         if self.avx2 {
-            r.avx2 = true;
+            let r = WideRay { avx2: true, ..r };
+            let (stack, visit, touch) = (&mut stack, &mut visit, &touch);
             return if self.prefetch {
-                simd::any_from_avx2::<true>(self, &r, t_far, &mut stack, &mut visit, &touch)
+                simd::in_avx2(self, move || {
+                    self.any_from::<true>(&r, t_far, stack, visit, touch)
+                })
             } else {
-                simd::any_from_avx2::<false>(self, &r, t_far, &mut stack, &mut visit, &touch)
+                simd::in_avx2(self, move || {
+                    self.any_from::<false>(&r, t_far, stack, visit, touch)
+                })
             };
         }
         if self.prefetch {
