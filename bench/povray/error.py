@@ -274,6 +274,7 @@ def main():
         rt_start, pov_start = start["raytree"], start["povray"]
         print(f"  start-up: raytree {rt_start:.3f} s, povray {pov_start:.3f} s", file=sys.stderr)
 
+    os.makedirs(a.out, exist_ok=True)
     with open(os.path.join(a.out, "error.csv"), "w") as f:
         f.write("scene,program,family,setting,time_s,srgb_rmse,frontier\n")
         for (scene, prog), rows in sorted(results.items()):
