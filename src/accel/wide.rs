@@ -46,8 +46,8 @@ const EMPTY: u32 = u32::MAX;
 /// Rays in a packet of `closest_packet`: one bit each in a u64 mask.
 pub const PACKET: usize = 64;
 /// Children a node: lanes of the boxes' test, one AVX2 register of f32. Eight against four
-/// (measured, alternating `bench-rays --mesh heightfield`, four rounds): random rays 15–23%
-/// faster (closest) and 8–38% (any hit), with fewer levels to wait on memory for; packets
+/// (measured, alternating `bench-rays --mesh heightfield`, four rounds): random rays 13–29%
+/// faster (closest) and 19–35% (any hit), with fewer levels to wait on memory for; packets
 /// and camera rays one by one as fast, where the single-ray walks run in AVX2.
 const W: usize = 8;
 /// Trees of more node bytes than this have their single-ray walks ask ahead for the next
@@ -1375,10 +1375,7 @@ mod tests {
             let slots: Vec<Sphere> = order.iter().map(|&i| s[i as usize]).collect();
             let mut rng = Rng::for_pixel(9, 9, 9);
             for _ in 0..2000 {
-                let o = around(&mut rng, scale, offset);
-                let d =
-                    (DVec3::new(rng.next_f64(), rng.next_f64(), rng.next_f64()) - 0.5).normalize();
-                let r = Ray::new(o, d);
+                let r = random_ray(&mut rng, scale, offset);
                 let brute = s
                     .iter()
                     .filter_map(|s| s.intersect(&r, f64::INFINITY))
@@ -1417,9 +1414,7 @@ mod tests {
         };
         let mut rng = Rng::for_pixel(4, 5, 6);
         for _ in 0..2000 {
-            let o = around(&mut rng, 1.0, 0.0);
-            let d = (DVec3::new(rng.next_f64(), rng.next_f64(), rng.next_f64()) - 0.5).normalize();
-            let r = Ray::new(o, d);
+            let r = random_ray(&mut rng, 1.0, 0.0);
             let test = |i: u32, tm: f64| slots[i as usize].intersect(&r, tm).map(|h| h.t);
             // Leaves are known by their first slot; a slot is visited inside one.
             let touched = std::cell::RefCell::new(Vec::new());
@@ -1466,10 +1461,7 @@ mod tests {
             };
             let mut rng = Rng::for_pixel(7, 8, 9);
             for _ in 0..1000 {
-                let o = around(&mut rng, scale, offset);
-                let d =
-                    (DVec3::new(rng.next_f64(), rng.next_f64(), rng.next_f64()) - 0.5).normalize();
-                let r = Ray::new(o, d);
+                let r = random_ray(&mut rng, scale, offset);
                 let walk = |tree: &WideBvh| {
                     let mut seen = Vec::new();
                     let t = tree.closest(&r, f64::INFINITY, |i, tm| {
@@ -1589,6 +1581,13 @@ mod tests {
 
     /// A random point of the cube of side 30 around the spheres (theirs is 20), scaled and
     /// offset as they are.
+    /// A ray from `around` in a uniformly random direction.
+    fn random_ray(rng: &mut Rng, scale: f64, offset: f64) -> Ray {
+        let o = around(rng, scale, offset);
+        let d = (DVec3::new(rng.next_f64(), rng.next_f64(), rng.next_f64()) - 0.5).normalize();
+        Ray::new(o, d)
+    }
+
     fn around(rng: &mut Rng, scale: f64, offset: f64) -> DVec3 {
         (DVec3::new(rng.next_f64(), rng.next_f64(), rng.next_f64()) * 30.0 - 15.0) * scale
             + DVec3::splat(offset)
@@ -1786,10 +1785,7 @@ mod tests {
             let (bvh, _) = build(&s);
             let mut rng = Rng::for_pixel(2, 2, 2);
             for _ in 0..200 {
-                let o = around(&mut rng, 1.0, 0.0);
-                let d =
-                    (DVec3::new(rng.next_f64(), rng.next_f64(), rng.next_f64()) - 0.5).normalize();
-                let portable = WideRay::new(&Ray::new(o, d));
+                let portable = WideRay::new(&random_ray(&mut rng, 1.0, 0.0));
                 let wide = WideRay {
                     avx2: true,
                     ..portable
