@@ -274,7 +274,7 @@ impl Tracer<'_> {
             // max(0, c)^S without calling pow where it is known: 0^S is 0 (S > 0) or 1 (S = 0,
             // as powf has it), and half the lights a surface faces mirror away from the eye.
             let h = if c > 0.0 {
-                c.powf(mat.shininess)
+                mat.highlight(c)
             } else if mat.shininess == 0.0 {
                 1.0
             } else {

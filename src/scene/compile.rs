@@ -463,12 +463,14 @@ fn material(path: &dyn Display, m: &MaterialDesc) -> R<Material> {
             })
         }
     };
+    let shininess = within(&p("shininess"), m.shininess, 0.0, MAX_SHININESS)?;
     Ok(Material {
         color: reflectance(&p("color"), m.color)?,
         ambient: within(&p("ambient"), m.ambient, 0.0, MAX_RADIANCE)?,
         diffuse: within(&p("diffuse"), m.diffuse, 0.0, MAX_RADIANCE)?,
         specular: within(&p("specular"), m.specular, 0.0, MAX_RECURSIVE)?,
-        shininess: within(&p("shininess"), m.shininess, 0.0, MAX_SHININESS)?,
+        shininess,
+        whole_shininess: Material::whole(shininess),
         transmission: within(&p("transmission"), m.transmission, 0.0, MAX_RECURSIVE)?,
         ior,
         fresnel: m.fresnel,
