@@ -70,6 +70,70 @@ pub fn apart(cos_between: f64, a: HalfAngle, b: HalfAngle, off: f64) -> bool {
     cos_of_sum(a, b).is_some_and(|c| cos_between < c - trig_slack() - off)
 }
 
+/// The cone from a point light around a ball that holds a possible blocker of its shadow
+/// feelers: a feeler whose direction lies outside it cannot meet the blocker, which
+/// `clears` tells from the feeler's direction and length, as the tracer cast it.
+///
+/// Why the test is sound. Take the feeler o + t·d (d the unit direction the tracer computed,
+/// 0 < t < t_max), the ball's centre c at distance D from the light L, its radius R.
+/// - A hit reported by the blocker's test puts some point of the feeler within R + ς of c,
+///   ς the tracer's rounding: `tracer_slack` of the magnitudes it meets, |c| + R and the
+///   origin's |o| ≤ |L| + t_max·(1 + γ₈).
+/// - The line through L along d is within u·t_max of the feeler's: d is the rounded L − o
+///   over its length, off that vector's direction by its rounding alone. The feeler's points
+///   are on the light's near side of it, L − s·d with s > 0.
+/// - Those points are at least D·sin θ from c, θ the angle between −d and the axis from L
+///   to c (at least D where θ ≥ 90°).
+///
+/// So a hit needs D·sin θ ≤ R + ς + u·t_max ≤ D·σ, with σ = (A + B·t_max) / D,
+/// A = R + 64u·(2|L| + |c| + R) and B = 128u (twice what the terms in t_max need): the feeler
+/// is clear where max(cos θ, 0)² + σ² < 1. The cosine as computed is within 13u of cos θ
+/// (the axis and d each within γ₅ of unit vectors, the dot product γ₃), the sum within 33u
+/// all told, so the comparison is made against 1 − 64u.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct BlockerCone {
+    /// Unit, from the light towards the ball's centre.
+    axis: DVec3,
+    /// σ = a + b·t_max.
+    a: f64,
+    b: f64,
+}
+
+impl BlockerCone {
+    /// The cone from a point light at `light` around the ball (`center`, `radius`), or None
+    /// where the light is within the ball and its slack (every direction may meet it) or
+    /// the lengths are not measurable.
+    pub fn new(light: DVec3, center: DVec3, radius: f64) -> Option<Self> {
+        let v = center - light;
+        if !measurable(v) || !radius.is_finite() {
+            return None;
+        }
+        let d = v.length();
+        let m = 2.0 * light.length() + center.length() + radius;
+        let a = radius + tracer_slack(m);
+        if !(a < d) {
+            return None;
+        }
+        // The divisions' and D's own roundings (γ₄), taken up front.
+        let up = 1.0 + super::gamma(4);
+        Some(BlockerCone {
+            axis: v / d,
+            a: a / d * up,
+            b: 2.0 * tracer_slack(1.0) / d * up,
+        })
+    }
+
+    /// Whether a feeler from `origin` along unit `dir` towards the light, stopping at
+    /// `t_max`, certainly misses the ball (see the type). Only `dir` and `t_max` are read: the
+    /// origin's part is bounded through `t_max`.
+    #[inline]
+    pub fn clears(&self, dir: DVec3, t_max: f64) -> bool {
+        let c = (-dir).dot(self.axis).max(0.0);
+        let s = self.a + self.b * t_max;
+        c * c + s * s < 1.0 - 64.0 * UNIT_ROUNDOFF
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -144,6 +144,10 @@ impl Tracer<'_> {
                 }
                 let (ray, tm) =
                     Self::feeler(world, light, site.surf.p, site.surf.p_err, site.ng, &aim);
+                // Outside every cone a blocker could be in: unblocked, as its bit says.
+                if !site.inside && world.features.clear_by_cones(site.object, li, ray.dir, tm) {
+                    continue;
+                }
                 (rays[m], t_max[m], owner[m]) = (ray, tm, k as u8);
                 m += 1;
             }
@@ -225,7 +229,15 @@ impl Tracer<'_> {
                 (Rgb::WHITE, None)
             } else {
                 self.stats.rays.shadow += 1;
-                self.transmittance::<R>(li, &feeler, t_max)
+                // Tested against the cones of what could block it (`BlockerCone`): outside
+                // them all it meets nothing, the answer its walk would give.
+                if outside_of
+                    .is_some_and(|o| world.features.clear_by_cones(o, li, feeler.dir, t_max))
+                {
+                    (Rgb::WHITE, None)
+                } else {
+                    self.transmittance::<R>(li, &feeler, t_max)
+                }
             };
             if R::RECORDS {
                 rec.shadow(ShadowRecord {

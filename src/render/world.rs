@@ -8,7 +8,7 @@ use crate::geometry::{
     intersect_triangle, surface_to_world, triangle_surface,
 };
 use crate::material::Material;
-use crate::math::cone::{self, HalfAngle, tracer_slack};
+use crate::math::cone::{self, BlockerCone, HalfAngle, tracer_slack};
 use crate::math::{Aabb, DVec3, Placement, Ray, Rgb, SamplePattern};
 
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -70,7 +70,7 @@ pub struct ObjectInfo {
 }
 
 /// What the scene uses, so the tracer can skip what it does not need.
-#[derive(Clone, Debug, Default, PartialEq, Eq)]
+#[derive(Clone, Debug, Default, PartialEq)]
 pub struct Features {
     /// Some object lets light through: otherwise a shadow feeler's first hit decides.
     /// (Reflection, refraction, dispersion and textures are skipped per material, where the
@@ -83,6 +83,13 @@ pub struct Features {
     /// Per object, a bit per light (lights 0..64) that nothing in the scene can shadow
     /// from that object's surface: those shadow feelers are known unoccluded without casting.
     pub unshadowed: Vec<u64>,
+    /// Per object and point light (`object × lights + light`, lights 0..64), where every
+    /// object that may shadow that object's surface from that light is bounded: the range of
+    /// `cones` around them. A feeler outside them all meets nothing (`clear_by_cones`).
+    pub cone_lists: Vec<Option<(u32, u32)>>,
+    pub cones: Vec<BlockerCone>,
+    /// The scene's light count, the stride of `cone_lists`.
+    pub lights: usize,
 }
 
 impl Features {
@@ -93,7 +100,27 @@ impl Features {
             visible_lights: true,
             spectral: true,
             unshadowed: vec![0; objects],
+            cone_lists: Vec::new(),
+            cones: Vec::new(),
+            lights: 0,
         }
+    }
+
+    /// Whether the shadow feeler along `dir` (stopping at `t_max`) from the outside of
+    /// `object`'s surface to point light `light` is known to meet nothing: it lies outside the
+    /// cone of every object that could block it (see `BlockerCone`).
+    #[inline]
+    pub fn clear_by_cones(&self, object: u32, light: usize, dir: DVec3, t_max: f64) -> bool {
+        if light >= self.lights {
+            return false;
+        }
+        let Some(&Some((first, n))) = self.cone_lists.get(object as usize * self.lights + light)
+        else {
+            return false;
+        };
+        self.cones[first as usize..(first + n) as usize]
+            .iter()
+            .all(|c| c.clears(dir, t_max))
     }
 
     #[inline]

@@ -1,12 +1,16 @@
 //! What a compiled scene uses, so the tracer can skip what it does not need.
 
-use crate::math::cone::{self, HalfAngle, tracer_slack, trig_slack};
-use crate::math::{Aabb, DVec3};
+use crate::math::cone::{self, BlockerCone, HalfAngle, tracer_slack, trig_slack};
+use crate::math::{Aabb, DVec3, gamma};
 use crate::render::world::{Features, LightKind, PrimKind, World};
 
 /// Scenes with more objects than this are not analysed pairwise for shadowing (quadratic);
 /// every shadow feeler is then cast.
 const PAIRWISE_MAX_OBJECTS: usize = 64;
+
+/// The most blockers a feeler is tested against by their cones: past that, its own walk is
+/// the cheaper test.
+const MAX_CONES: usize = 8;
 
 pub fn features(w: &World) -> Features {
     let used: Vec<&crate::material::Material> = w
@@ -14,13 +18,20 @@ pub fn features(w: &World) -> Features {
         .iter()
         .map(|o| &w.materials[o.material as usize])
         .collect();
+    let pairwise = w.objects.len() <= PAIRWISE_MAX_OBJECTS && !w.lights.is_empty();
+    let shapes = if pairwise { shapes(w) } else { Vec::new() };
+    let unshadowed = unshadowed(w, &shapes);
+    let (cone_lists, cones) = blocker_cones(w, &shapes, &unshadowed);
     Features {
         transmissive: used.iter().any(|m| m.transmission > 0.0),
         visible_lights: w.lights.iter().any(
             |l| matches!(l.kind, LightKind::Directional { cos_radius, .. } if cos_radius <= 1.0),
         ),
         spectral: w.materials.iter().any(|m| m.ior.is_spectral()),
-        unshadowed: unshadowed(w),
+        unshadowed,
+        cone_lists,
+        cones,
+        lights: w.lights.len(),
     }
 }
 
@@ -44,6 +55,20 @@ impl Shape {
         match *self {
             Shape::Plane(..) => None,
             Shape::Bounded { bounds, .. } | Shape::Sphere { bounds, .. } => Some(bounds),
+        }
+    }
+
+    /// A ball holding it: a sphere's own, else the one around its box (the half diagonal,
+    /// rounded up, plus the rounding of the box's centre).
+    fn ball(&self) -> Option<(DVec3, f64)> {
+        match *self {
+            Shape::Plane(..) => None,
+            Shape::Sphere { center, radius, .. } => Some((center, radius)),
+            Shape::Bounded { bounds, .. } => {
+                let c = bounds.centroid();
+                let r = bounds.extent().length() * 0.5 * (1.0 + gamma(4)) + c.length() * gamma(2);
+                Some((c, r))
+            }
         }
     }
 }
@@ -101,17 +126,16 @@ fn shapes(w: &World) -> Vec<Option<Shape>> {
 }
 
 /// Per object, the lights that no object (itself included) can shadow on its surface.
-fn unshadowed(w: &World) -> Vec<u64> {
+fn unshadowed(w: &World, shapes: &[Option<Shape>]) -> Vec<u64> {
     let n = w.objects.len();
-    if n > PAIRWISE_MAX_OBJECTS || w.lights.is_empty() {
+    if shapes.is_empty() {
         return vec![0; n];
     }
-    let shapes = shapes(w);
     (0..n)
         .map(|a| {
             let mut mask = 0u64;
             for (li, light) in w.lights.iter().enumerate().take(64) {
-                let free = (0..n).all(|b| !may_shadow(&shapes, a, b, &light.kind));
+                let free = (0..n).all(|b| !may_shadow(shapes, a, b, &light.kind));
                 if free {
                     mask |= 1 << li;
                 }
@@ -119,6 +143,49 @@ fn unshadowed(w: &World) -> Vec<u64> {
             mask
         })
         .collect()
+}
+
+/// Per object and point light not already known unshadowed (`object × lights + light`), the
+/// cones from the light around every object that may shadow the object's surface, where each
+/// of them is bounded and there are at most `MAX_CONES`; and the cones themselves.
+type ConeLists = (Vec<Option<(u32, u32)>>, Vec<BlockerCone>);
+
+fn blocker_cones(w: &World, shapes: &[Option<Shape>], unshadowed: &[u64]) -> ConeLists {
+    let (mut lists, mut cones) = (Vec::new(), Vec::new());
+    if shapes.is_empty() {
+        return (lists, cones);
+    }
+    let n = w.objects.len();
+    for (a, free) in unshadowed.iter().enumerate() {
+        for (li, light) in w.lights.iter().enumerate() {
+            let list = match light.kind {
+                LightKind::Point { position } if li < 64 && free >> li & 1 == 0 => {
+                    let blockers: Vec<usize> = (0..n)
+                        .filter(|&b| may_shadow(shapes, a, b, &light.kind))
+                        .collect();
+                    let around: Option<Vec<BlockerCone>> = (blockers.len() <= MAX_CONES)
+                        .then(|| {
+                            blockers
+                                .iter()
+                                .map(|&b| {
+                                    let (c, r) = shapes[b]?.ball()?;
+                                    BlockerCone::new(position, c, r)
+                                })
+                                .collect()
+                        })
+                        .flatten();
+                    around.map(|v| {
+                        let first = cones.len() as u32;
+                        cones.extend_from_slice(&v);
+                        (first, v.len() as u32)
+                    })
+                }
+                _ => None,
+            };
+            lists.push(list);
+        }
+    }
+    (lists, cones)
 }
 
 /// Which side of the plane (p·n + c) the light is on: +1, −1, or 0 when on it or parallel.
@@ -404,6 +471,86 @@ mod tests {
         );
         // Where the analysis cannot rule a blocker out, the feelers often do meet it.
         assert!(blocked.iter().all(|&n| n > 1000), "{blocked:?}");
+    }
+
+    /// For random lights, receiving spheres and blockers (a sphere and a box, each by its
+    /// ball) at scales from 1e-100 to 1e100, receivers up to 1e12 times further from the light
+    /// than the blocker, and blockers placed to graze one feeler's path (their distance from
+    /// it their radius times 1 ± 10⁻ᵏ, k up to 16): no feeler a blocker's cone clears meets the blocker,
+    /// and both verdicts come often.
+    #[test]
+    fn a_feeler_outside_a_blockers_cone_never_meets_it() {
+        let mut rng = Rng::for_pixel(23, 7, 11);
+        let (mut cleared, mut kept, mut met) = ([0u32; 2], [0u32; 2], [0u32; 2]);
+        for scale in [1e-100, 1e-3, 1.0, 7.0, 1e5, 1e100] {
+            for far in [1.0, 1e3, 1e6, 1e12] {
+                for _ in 0..60 {
+                    let mut v = || DVec3::new(rng.next_f64(), rng.next_f64(), rng.next_f64());
+                    let light = (v() * 10.0 + DVec3::new(-5.0, 2.0, -5.0)) * scale;
+                    let (c, r) = (
+                        light + (v() - 0.5) * 8.0 * scale * far,
+                        (0.2 + v().x) * scale,
+                    );
+                    if (light - c).length() <= r * 1.01 {
+                        continue;
+                    }
+                    let receiver = Sphere {
+                        center: c,
+                        radius: r,
+                    };
+                    let paths = feelers(&receiver, light, &mut rng, 24);
+                    let (ray0, t0) = paths[0];
+                    // Within a few radii of the light, along the first feeler's path.
+                    let rb = (0.05 + 0.3 * rng.next_f64()) * scale;
+                    let along = light - ray0.dir * (rb * (1.5 + 4.0 * rng.next_f64())).min(t0);
+                    let w = DVec3::new(rng.next_f64(), rng.next_f64(), rng.next_f64()) - 0.5;
+                    let perp = (w - ray0.dir * w.dot(ray0.dir)).normalize();
+                    let rel = 10f64.powi(-(rng.below(17) as i32));
+                    let off = rb * (1.0 + (rng.next_f64() - 0.5) * 2.0 * rel);
+                    let center = along + perp * off;
+                    let ball = Sphere { center, radius: rb };
+                    let h = DVec3::splat(rb / 3f64.sqrt());
+                    let bounds = Aabb::new(center - h, center + h);
+                    let cube = crate::geometry::AxisBox { bounds };
+                    let shapes = [
+                        Shape::Sphere {
+                            bounds: ball.bounds(),
+                            center,
+                            radius: rb,
+                        },
+                        Shape::Bounded {
+                            bounds,
+                            convex: true,
+                        },
+                    ];
+                    for (k, shape) in shapes.iter().enumerate() {
+                        let (bc, br) = shape.ball().unwrap();
+                        let Some(cone) = BlockerCone::new(light, bc, br) else {
+                            continue;
+                        };
+                        for &(ray, t_max) in &paths {
+                            let hit = match k {
+                                0 => ball.intersect(&ray, t_max).is_some(),
+                                _ => cube.intersect(&ray, t_max).is_some(),
+                            };
+                            let clear = cone.clears(ray.dir, t_max);
+                            assert!(
+                                !(hit && clear),
+                                "shape {k}, scale {scale}, far {far}: {center} {rb} {light} {ray:?}"
+                            );
+                            cleared[k] += clear as u32;
+                            kept[k] += !clear as u32;
+                            met[k] += hit as u32;
+                        }
+                    }
+                }
+            }
+        }
+        assert!(
+            cleared.iter().chain(&kept).all(|&n| n > 2000),
+            "{cleared:?} {kept:?}"
+        );
+        assert!(met.iter().all(|&n| n > 300), "{met:?}");
     }
 
     #[test]
