@@ -103,6 +103,16 @@ fn balls_on_a_floor_lit_from_above_cast_no_feelers_where_nothing_can_reach_their
     assert!(!f.unshadowed(0, 0), "the balls can shadow the floor");
     assert!(f.unshadowed(1, 0), "nothing can shadow the mirror ball");
     assert!(f.unshadowed(2, 0), "nothing can shadow the glass ball");
+    // The floor's feelers are tested against the balls' cones from the light: one from far
+    // off to the side clears them, one from under the glass ball's shadow does not.
+    let light = raytree::math::DVec3::new(-4.0, 8.0, -6.0);
+    let feeler = |p: raytree::math::DVec3| ((light - p).normalize(), (light - p).length() * 0.99);
+    let (dir, t) = feeler(raytree::math::DVec3::new(5.0, 0.0, 5.0));
+    assert!(f.clear_by_cones(0, 0, dir, t));
+    let (dir, t) = feeler(raytree::math::DVec3::new(-0.114, 0.0, -0.057));
+    assert!(!f.clear_by_cones(0, 0, dir, t));
+    // Nor are the balls' own feelers tested by cones: they need none.
+    assert!(!f.clear_by_cones(1, 0, dir, t) && !f.clear_by_cones(2, 0, dir, t));
     let fast = render(&s.world, Default::default()).unwrap();
     let slow = render(&general(&s), Default::default()).unwrap();
     assert!(fast.pixels == slow.pixels);
