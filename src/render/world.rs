@@ -111,7 +111,8 @@ impl Features {
     /// cone of every object that could block it (see `BlockerCone`).
     #[inline]
     pub fn clear_by_cones(&self, object: u32, light: usize, dir: DVec3, t_max: f64) -> bool {
-        if light >= self.lights {
+        // One test for scenes without cones (most large ones), before the lookup.
+        if self.cones.is_empty() || light >= self.lights {
             return false;
         }
         let Some(&Some((first, n))) = self.cone_lists.get(object as usize * self.lights + light)
