@@ -123,9 +123,9 @@ impl BlockerCone {
         })
     }
 
-    /// Whether a feeler from `origin` along unit `dir` towards the light, stopping at
-    /// `t_max`, certainly misses the ball (see the type). Only `dir` and `t_max` are read: the
-    /// origin's part is bounded through `t_max`.
+    /// Whether a feeler along unit `dir` towards the light, stopping at `t_max`, certainly
+    /// misses the ball (see the type). Its origin enters only through `t_max`, which bounds
+    /// how far from the light it starts.
     #[inline]
     pub fn clears(&self, dir: DVec3, t_max: f64) -> bool {
         let c = (-dir).dot(self.axis).max(0.0);

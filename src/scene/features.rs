@@ -476,8 +476,8 @@ mod tests {
     /// For random lights, receiving spheres and blockers (a sphere and a box, each by its
     /// ball) at scales from 1e-100 to 1e100, receivers up to 1e12 times further from the light
     /// than the blocker, and blockers placed to graze one feeler's path (their distance from
-    /// it their radius times 1 ± 10⁻ᵏ, k up to 16): no feeler a blocker's cone clears meets the blocker,
-    /// and both verdicts come often.
+    /// it their radius times 1 ± 10⁻ᵏ, k up to 16): no feeler a blocker's cone clears meets
+    /// the blocker, and both verdicts come often.
     #[test]
     fn a_feeler_outside_a_blockers_cone_never_meets_it() {
         let mut rng = Rng::for_pixel(23, 7, 11);
