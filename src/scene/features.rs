@@ -20,8 +20,9 @@ pub fn features(w: &World) -> Features {
         .collect();
     let pairwise = w.objects.len() <= PAIRWISE_MAX_OBJECTS && !w.lights.is_empty();
     let shapes = if pairwise { shapes(w) } else { Vec::new() };
-    let unshadowed = unshadowed(w, &shapes);
-    let (cone_lists, cones) = blocker_cones(w, &shapes, &unshadowed);
+    let blockers = blockers(w, &shapes);
+    let unshadowed = unshadowed(w, &blockers);
+    let (cone_lists, cones) = blocker_cones(w, &shapes, &blockers);
     Features {
         transmissive: used.iter().any(|m| m.transmission > 0.0),
         visible_lights: w.lights.iter().any(
@@ -125,55 +126,68 @@ fn shapes(w: &World) -> Vec<Option<Shape>> {
     out
 }
 
-/// Per object, the lights that no object (itself included) can shadow on its surface.
-fn unshadowed(w: &World, shapes: &[Option<Shape>]) -> Vec<u64> {
-    let n = w.objects.len();
+/// Per object and light (the first 64), the objects that may shadow the object's surface
+/// from that light (itself included where it can); empty where the scene is not analysed.
+fn blockers(w: &World, shapes: &[Option<Shape>]) -> Vec<Vec<Vec<usize>>> {
     if shapes.is_empty() {
-        return vec![0; n];
+        return Vec::new();
     }
+    let n = w.objects.len();
     (0..n)
         .map(|a| {
-            let mut mask = 0u64;
-            for (li, light) in w.lights.iter().enumerate().take(64) {
-                let free = (0..n).all(|b| !may_shadow(shapes, a, b, &light.kind));
-                if free {
-                    mask |= 1 << li;
-                }
-            }
-            mask
+            w.lights
+                .iter()
+                .take(64)
+                .map(|light| {
+                    (0..n)
+                        .filter(|&b| may_shadow(shapes, a, b, &light.kind))
+                        .collect()
+                })
+                .collect()
         })
         .collect()
 }
 
-/// Per object and point light not already known unshadowed (`object × lights + light`), the
-/// cones from the light around every object that may shadow the object's surface, where each
-/// of them is bounded and there are at most `MAX_CONES`; and the cones themselves.
+/// Per object, the lights that no object (itself included) can shadow on its surface.
+fn unshadowed(w: &World, blockers: &[Vec<Vec<usize>>]) -> Vec<u64> {
+    if blockers.is_empty() {
+        return vec![0; w.objects.len()];
+    }
+    blockers
+        .iter()
+        .map(|per_light| {
+            per_light
+                .iter()
+                .enumerate()
+                .filter(|(_, b)| b.is_empty())
+                .fold(0u64, |mask, (li, _)| mask | 1 << li)
+        })
+        .collect()
+}
+
+/// Per object and point light that something may shadow it from (`object × lights +
+/// light`), the cones from the light around every such object, where each of them is
+/// bounded and there are at most `MAX_CONES`; and the cones themselves.
 type ConeLists = (Vec<Option<(u32, u32)>>, Vec<BlockerCone>);
 
-fn blocker_cones(w: &World, shapes: &[Option<Shape>], unshadowed: &[u64]) -> ConeLists {
+fn blocker_cones(w: &World, shapes: &[Option<Shape>], blockers: &[Vec<Vec<usize>>]) -> ConeLists {
     let (mut lists, mut cones) = (Vec::new(), Vec::new());
-    if shapes.is_empty() {
+    if blockers.is_empty() {
         return (lists, cones);
     }
-    let n = w.objects.len();
-    for (a, free) in unshadowed.iter().enumerate() {
+    for per_light in blockers {
         for (li, light) in w.lights.iter().enumerate() {
-            let list = match light.kind {
-                LightKind::Point { position } if li < 64 && free >> li & 1 == 0 => {
-                    let blockers: Vec<usize> = (0..n)
-                        .filter(|&b| may_shadow(shapes, a, b, &light.kind))
-                        .collect();
-                    let around: Option<Vec<BlockerCone>> = (blockers.len() <= MAX_CONES)
-                        .then(|| {
-                            blockers
-                                .iter()
-                                .map(|&b| {
-                                    let (c, r) = shapes[b]?.ball()?;
-                                    BlockerCone::new(position, c, r)
-                                })
-                                .collect()
+            let list = match (light.kind, per_light.get(li)) {
+                (LightKind::Point { position }, Some(b))
+                    if !b.is_empty() && b.len() <= MAX_CONES =>
+                {
+                    let around: Option<Vec<BlockerCone>> = b
+                        .iter()
+                        .map(|&k| {
+                            let (c, r) = shapes[k]?.ball()?;
+                            BlockerCone::new(position, c, r)
                         })
-                        .flatten();
+                        .collect();
                     around.map(|v| {
                         let first = cones.len() as u32;
                         cones.extend_from_slice(&v);
