@@ -33,10 +33,14 @@ impl Tracer<'_> {
     /// orientation of its normal whose largest component is positive, whichever way it is
     /// wound and from whichever side it is seen.
     #[inline]
-    fn base(site: &Site, mat: &Material) -> Rgb {
+    fn base(&self, ray: &Ray, site: &Site, mat: &Material) -> Rgb {
         match &mat.texture {
             Some(tex) => {
-                let n = site.surf.n;
+                // In the object's own space: the pattern moves with the object.
+                let at = self
+                    .world
+                    .texture_point(ray, &site.hit, &site.surf, site.object);
+                let n = at.n;
                 let outward = if site.sheet {
                     let a = n.abs();
                     let k = if a.x >= a.y && a.x >= a.z {
@@ -50,7 +54,7 @@ impl Tracer<'_> {
                 } else {
                     n
                 };
-                mat.color * tex.at(site.surf.p, site.surf.p_err, outward)
+                mat.color * tex.at(at.p, at.p_err, outward)
             }
             None => mat.color,
         }
@@ -177,7 +181,7 @@ impl Tracer<'_> {
         rec: &mut R,
     ) -> Rgb {
         let world = self.world;
-        let base = Self::base(site, mat);
+        let base = self.base(ray, site, mat);
         let (p, p_err, ng, ns) = (site.surf.p, site.surf.p_err, site.ng, site.ns);
         // The object hit from outside (not from inside: a solid can shadow its own inner
         // surface, so the per-object shortcut below does not apply there).
@@ -341,29 +345,35 @@ impl Tracer<'_> {
         let seen = &mut self.seen_transparent;
         seen.clear();
         let mut nearest_opaque: Option<(f64, u32)> = None;
-        world.geometry.each_hit(ray, t_max, |prim, t| {
-            let object = world.geometry.object(prim);
-            let mat = world.material_of(object);
-            if !mat.is_transparent() {
-                if !R::RECORDS {
-                    nearest_opaque = Some((t, object));
-                    blocker = Some(prim);
-                    return Visit::Stop;
+        world
+            .geometry
+            .each_object_hit(ray, t_max, |prim, object, t| {
+                let mat = world.material_of(object);
+                if !mat.is_transparent() {
+                    if !R::RECORDS {
+                        nearest_opaque = Some((t, object));
+                        // Tried first by the next feeler: only where any hit of it is opaque.
+                        if world.geometry.one_object(prim) {
+                            blocker = Some(prim);
+                        }
+                        return Visit::Stop;
+                    }
+                    if nearest_opaque.is_none_or(|(t0, _)| t < t0) {
+                        nearest_opaque = Some((t, object));
+                    }
+                    return Visit::Continue;
                 }
-                if nearest_opaque.is_none_or(|(t0, _)| t < t0) {
-                    nearest_opaque = Some((t, object));
+                // Each (object, material) once, however its parts are stored.
+                let tally = world.objects[object as usize].tally;
+                if seen.contains(&tally) {
+                    return Visit::Continue;
                 }
-                return Visit::Continue;
-            }
-            if seen.contains(&object) {
-                return Visit::Continue;
-            }
-            seen.push(object);
-            vis = Rgb((vis * mat.shadow_filter())
-                .0
-                .map(|c| c.min(MAX_TRANSMITTANCE)));
-            Visit::Continue
-        });
+                seen.push(tally);
+                vis = Rgb((vis * mat.shadow_filter())
+                    .0
+                    .map(|c| c.min(MAX_TRANSMITTANCE)));
+                Visit::Continue
+            });
         if blocker.is_some() {
             self.shadow_cache[light] = blocker;
         }

@@ -48,6 +48,7 @@ pub struct HitRecord<'a> {
     pub normal: DVec3,
     pub inside: bool,
     pub material: &'a str,
+    pub texture_point: Option<DVec3>,
 }
 
 #[derive(Clone, Copy, Debug)]
@@ -114,6 +115,10 @@ pub struct HitJson {
     pub normal: [f64; 3],
     pub inside: bool,
     pub material: String,
+    /// On a textured object: where, in the object's own space (before its `transform` and
+    /// its instance's), the texture was read.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub texture_point: Option<[f64; 3]>,
 }
 
 #[derive(Clone, Debug, Serialize, PartialEq, schemars::JsonSchema)]
@@ -214,6 +219,7 @@ impl Recorder for RayTree {
                 normal: h.normal.to_array(),
                 inside: h.inside,
                 material: h.material.to_owned(),
+                texture_point: h.texture_point.map(|p| p.to_array()),
             });
         }
     }

@@ -97,6 +97,8 @@ pub(super) struct Site {
     pub sheet: bool,
     pub object: u32,
     pub material: u32,
+    /// The hit itself, for what is read of it only at times (a texture's point).
+    pub hit: Hit,
 }
 
 pub struct Tracer<'w> {
@@ -337,7 +339,7 @@ impl<'w> Tracer<'w> {
         let world = self.world;
         let hit = found.unwrap_or_else(|| world.geometry.closest(ray, f64::INFINITY))?;
         let surf = world.geometry.surface(ray, &hit);
-        let object = world.geometry.object(hit.prim);
+        let object = world.geometry.hit_object(&hit);
         let info = &world.objects[object as usize];
         let sheet = !info.encloses;
         let behind = ray.dir.dot(surf.n) > 0.0;
@@ -357,8 +359,10 @@ impl<'w> Tracer<'w> {
             sheet,
             object,
             material: info.material,
+            hit,
         };
         if R::RECORDS {
+            let textured = world.materials[info.material as usize].texture.is_some();
             rec.hit(HitRecord {
                 object: info.index,
                 instance: info.instance,
@@ -373,6 +377,7 @@ impl<'w> Tracer<'w> {
                 normal: ns,
                 inside: site.inside,
                 material: &world.material_names[info.material as usize],
+                texture_point: textured.then(|| world.texture_point(ray, &hit, &surf, object).p),
             });
         }
         Some(site)

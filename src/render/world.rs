@@ -67,6 +67,16 @@ pub struct ObjectInfo {
     /// It bounds a volume (see `scene::compile`): a ray refracted into it is inside its
     /// medium until it leaves. A thin surface only bends the ray: its medium is not entered.
     pub encloses: bool,
+    /// Where its geometry was moved into scene space when it was built (a placed mesh,
+    /// polygon, triangle or plane): its placement in `World::placements`, to carry a hit
+    /// back into the object's own space for its texture. None where the geometry is stored
+    /// in scene space as written, or in its own space (instances, placed solids: their hits
+    /// carry their own-space point).
+    pub placement: Option<u32>,
+    /// The object a shadow feeler's transmittance counts it as: the first internal object
+    /// with the same scene object, instance and material (the contract counts each
+    /// (object, material) pair a feeler crosses once, however a mesh's runs are stored).
+    pub tally: u32,
 }
 
 /// What the scene uses, so the tracer can skip what it does not need.
@@ -351,9 +361,31 @@ fn permute<T>(v: &mut Vec<T>, from: &[usize]) {
 pub struct Instance {
     pub placement: Placement,
     pub proto: u32,
-    /// The object (in `World::objects`) its hits belong to.
+    /// The object (in `World::objects`) its hits belong to: the prototype's object 0 (its
+    /// triangles no group covers, or the whole of it).
     pub object: u32,
+    /// The objects of the prototype's objects 1..=`part_count` (a mesh's runs of materials,
+    /// `groups`): `parts`, `parts + 1`, ...
+    pub parts: u32,
+    pub part_count: u32,
     pub bounds: Aabb,
+}
+
+impl Instance {
+    /// The scene object of the prototype's object `local`.
+    #[inline]
+    pub fn object_of(&self, local: u32) -> u32 {
+        if local == 0 {
+            self.object
+        } else {
+            self.parts + local - 1
+        }
+    }
+
+    /// Every scene object its hits can belong to.
+    pub fn objects(&self) -> impl Iterator<Item = u32> + '_ {
+        std::iter::once(self.object).chain(self.parts..self.parts + self.part_count)
+    }
 }
 
 /// No BVH slot (no tree primitive is the best hit yet).
@@ -802,17 +834,26 @@ impl Geometry {
         t_max: f64,
         mut visit: impl FnMut(PrimRef, f64) -> Visit,
     ) -> bool {
-        for (i, (pl, _)) in self.planes.iter().enumerate() {
-            if let Some(h) = pl.intersect(ray, t_max)
-                && let Visit::Stop = visit(PrimRef::new(PrimKind::Plane, i), h.t)
-            {
+        self.each_candidate(ray, t_max, |p| match self.intersect(p, ray, t_max) {
+            Some(h) => visit(p, h.t),
+            None => Visit::Continue,
+        })
+    }
+
+    /// Every plane, and every bounded primitive whose box the segment (0, t_max) may meet,
+    /// handed to `test` until it says stop. Returns true if stopped.
+    #[inline(always)]
+    fn each_candidate(
+        &self,
+        ray: &Ray,
+        t_max: f64,
+        mut test: impl FnMut(PrimRef) -> Visit,
+    ) -> bool {
+        for i in 0..self.planes.len() {
+            if let Visit::Stop = test(PrimRef::new(PrimKind::Plane, i)) {
                 return true;
             }
         }
-        let mut test = |p: PrimRef| match self.intersect(p, ray, t_max) {
-            Some(h) => visit(p, h.t),
-            None => Visit::Continue,
-        };
         if self.use_bvh {
             self.bvh.any_touching(
                 ray,
@@ -870,14 +911,34 @@ impl Geometry {
         match hit.prim.kind() {
             PrimKind::Instance => {
                 let inst = &self.instances[i];
+                let proto = &self.protos[inst.proto as usize];
                 let (r, k) = inst.placement.object_ray(ray);
                 let t = Placement::object_t(h.t, k);
-                let inner = Hit {
-                    prim: PrimRef(h.inner),
-                    local: LocalHit { t, ..*h },
-                };
-                let s = self.protos[inst.proto as usize].surface(&r, &inner);
-                surface_to_world(&inst.placement, s, &r, t)
+                let inner = PrimRef(h.inner);
+                let smooth = (inner.kind() == PrimKind::Triangle)
+                    .then(|| proto.vertex_normals(inner.index()))
+                    .flatten();
+                match smooth {
+                    // A smooth mesh placed: each vertex normal carried out by the inverse
+                    // transpose and made unit, then interpolated, as the same mesh placed by
+                    // moving its vertices is shaded (the contract's "Placed objects"); the
+                    // interpolated object-space normal carried out would differ under a
+                    // placement that is not a similarity.
+                    Some(nv) => {
+                        let s = proto.flat_triangle_surface(inner.index(), h.uv);
+                        let w = surface_to_world(&inst.placement, s, &r, t);
+                        let nv = nv.map(|n| inst.placement.normal_to_world(n));
+                        let (n, ns) = smooth_normals(w.n, nv, h.uv);
+                        Surface { n, ns, ..w }
+                    }
+                    None => {
+                        let inner = Hit {
+                            prim: inner,
+                            local: LocalHit { t, ..*h },
+                        };
+                        surface_to_world(&inst.placement, proto.surface(&r, &inner), &r, t)
+                    }
+                }
             }
             PrimKind::Sphere => self.spheres[i].0.surface(ray, h.t),
             PrimKind::Quadric => self.quadrics[i].0.surface(ray, h.t),
@@ -887,19 +948,105 @@ impl Geometry {
             PrimKind::Plane => self.planes[i].0.surface(ray, h.t),
             PrimKind::Cone => self.cones[i].0.surface(ray, h.t),
             PrimKind::Triangle => {
-                let (t, idx) = (&self.tri_info[i], self.tris[i]);
                 let v = self.tri_vertices(i);
-                let normals = self
-                    .smooth
-                    .get(t.object as usize)
-                    .copied()
-                    .flatten()
-                    .map(|m| {
-                        idx.map(|k| self.normals[(k - m.vertex_base + m.normal_base) as usize])
-                    });
-                triangle_surface(v, h.uv, normals, t.flipped())
+                triangle_surface(v, h.uv, self.vertex_normals(i), self.tri_info[i].flipped())
             }
         }
+    }
+
+    /// Triangle `i`'s vertex normals, where its mesh has them.
+    #[inline]
+    fn vertex_normals(&self, i: usize) -> Option<[DVec3; 3]> {
+        let (t, idx) = (&self.tri_info[i], self.tris[i]);
+        let m = self.smooth.get(t.object as usize).copied().flatten()?;
+        Some(idx.map(|k| self.normals[(k - m.vertex_base + m.normal_base) as usize]))
+    }
+
+    /// Triangle `i`'s surface at barycentrics `uv` with its geometric normal alone.
+    #[inline]
+    fn flat_triangle_surface(&self, i: usize, uv: [f64; 2]) -> Surface {
+        triangle_surface(self.tri_vertices(i), uv, None, self.tri_info[i].flipped())
+    }
+
+    /// The scene object a hit belongs to: for a hit inside an instance, the object of the
+    /// prototype's part it hit (a mesh's runs of materials are objects of their own).
+    #[inline]
+    pub fn hit_object(&self, hit: &Hit) -> u32 {
+        match hit.prim.kind() {
+            PrimKind::Instance => {
+                let inst = &self.instances[hit.prim.index()];
+                if inst.part_count == 0 {
+                    return inst.object;
+                }
+                let proto = &self.protos[inst.proto as usize];
+                inst.object_of(proto.object(PrimRef(hit.local.inner)))
+            }
+            _ => self.object(hit.prim),
+        }
+    }
+
+    /// Whether any hit of primitive `p` belongs to one object: what a feeler met there is
+    /// then known from the primitive alone (an instance of a mesh with runs of materials is
+    /// several objects).
+    #[inline]
+    pub fn one_object(&self, p: PrimRef) -> bool {
+        p.kind() != PrimKind::Instance || self.instances[p.index()].part_count == 0
+    }
+
+    /// `each_hit` by object: every (primitive, object) the segment (0, t_max) meets, with a
+    /// distance where it meets it, until `visit` says stop; within an instance of several
+    /// objects, each of its objects met is visited (possibly more than once). Returns true
+    /// if stopped.
+    #[inline]
+    pub fn each_object_hit(
+        &self,
+        ray: &Ray,
+        t_max: f64,
+        mut visit: impl FnMut(PrimRef, u32, f64) -> Visit,
+    ) -> bool {
+        self.each_candidate(ray, t_max, |p| {
+            if !self.one_object(p) {
+                let inst = &self.instances[p.index()];
+                let (r, k) = inst.placement.object_ray(ray);
+                let proto = &self.protos[inst.proto as usize];
+                // A prototype holds no instances: its primitives answer for themselves.
+                let stopped = proto.each_candidate(&r, t_max * k, |q| {
+                    let Some(h) = proto.intersect(q, &r, t_max * k) else {
+                        return Visit::Continue;
+                    };
+                    match Placement::t_to_world(h.t, k, t_max) {
+                        Some(t) => visit(p, inst.object_of(proto.object(q)), t),
+                        None => Visit::Continue,
+                    }
+                });
+                return if stopped {
+                    Visit::Stop
+                } else {
+                    Visit::Continue
+                };
+            }
+            match self.intersect(p, ray, t_max) {
+                Some(h) => visit(p, self.object(p), h.t),
+                None => Visit::Continue,
+            }
+        })
+    }
+}
+
+/// A smooth triangle's outward geometric normal `n` and shading normal from its unit vertex
+/// normals `nv` at barycentrics `uv` (`triangle_surface`'s rule): the interpolated normal
+/// made unit, the geometric one turned to its side; where the interpolation vanishes, the
+/// geometric normal for both.
+#[inline]
+fn smooth_normals(n: DVec3, nv: [DVec3; 3], uv: [f64; 2]) -> (DVec3, DVec3) {
+    let b0 = 1.0 - uv[0] - uv[1];
+    let ns = (nv[0] * b0 + nv[1] * uv[0] + nv[2] * uv[1]).normalize_or_zero();
+    if ns == DVec3::ZERO {
+        (n, n)
+    } else if ns.dot(n) < 0.0 {
+        (-n, ns)
+    } else {
+        (n, ns)
     }
 }
 
@@ -914,8 +1061,20 @@ pub struct World {
     pub materials: Vec<Material>,
     pub material_names: Vec<String>,
     pub objects: Vec<ObjectInfo>,
+    /// The placements baked into objects' geometry (`ObjectInfo::placement`).
+    pub placements: Vec<Placement>,
     pub geometry: Geometry,
     pub features: Features,
+}
+
+/// Where a texture is read: a point in the object's own space (before its `transform` and
+/// its instance's), the bound on its error there, and the object's outward normal there
+/// (unit), against which the point is nudged inside the surface.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct TexturePoint {
+    pub p: DVec3,
+    pub p_err: DVec3,
+    pub n: DVec3,
 }
 
 impl World {
@@ -926,6 +1085,42 @@ impl World {
 
     pub fn triangle_count(&self) -> usize {
         self.geometry.tris.len()
+    }
+
+    /// Where the texture of `object` is read at `hit` (surface `surf` in scene space,
+    /// along `ray`): in the object's own space (the contract's "Placed objects"), so its
+    /// pattern moves with it. An object stored as written reads it at the scene point.
+    pub fn texture_point(&self, ray: &Ray, hit: &Hit, surf: &Surface, object: u32) -> TexturePoint {
+        let g = &self.geometry;
+        let (pl, p, p_err) = if hit.prim.kind() == PrimKind::Instance {
+            // The hit's own-space point, as the prototype's intersector found it, with the
+            // error of carrying its t there (as `surface_to_world` adds it).
+            let inst = &g.instances[hit.prim.index()];
+            let (r, k) = inst.placement.object_ray(ray);
+            let t = Placement::object_t(hit.local.t, k);
+            let inner = Hit {
+                prim: PrimRef(hit.local.inner),
+                local: LocalHit { t, ..hit.local },
+            };
+            let s = g.protos[inst.proto as usize].surface(&r, &inner);
+            let err = s.p_err + r.dir.abs() * (t * crate::math::gamma(2));
+            (&inst.placement, s.p, err)
+        } else if let Some(k) = self.objects[object as usize].placement {
+            // Geometry moved into scene space: the scene point carried back.
+            let pl = &self.placements[k as usize];
+            let p = pl.to_object.transform_point3(surf.p);
+            (pl, p, pl.error_to_object(surf.p, surf.p_err))
+        } else {
+            return TexturePoint {
+                p: surf.p,
+                p_err: surf.p_err,
+                n: surf.n,
+            };
+        };
+        // A normal goes back by the transpose of the forward map (the inverse of the inverse
+        // transpose that carried it out), keeping the side the scene-space one says is out.
+        let n = pl.to_world.matrix3.transpose().mul_vec3(surf.n).normalize();
+        TexturePoint { p, p_err, n }
     }
 }
 

@@ -103,12 +103,15 @@ pub fn compile(desc: &SceneDesc, limits: &Limits) -> R<World> {
     geo.spheres.reserve(spheres.count());
     let mut objects = Vec::with_capacity(n + desc.instances.len());
     // Internal objects past the scene's objects and instances: the runs of a mesh's triangles
-    // with a material of their own (`groups`).
+    // with a material of their own (`groups`), the object's and each instance's.
     let mut parts: Vec<ObjectInfo> = Vec::new();
-    // Per object: its own placement, and the prototype holding its geometry when shared.
+    // Placements baked into geometry, for textures read in the object's own space.
+    let mut placements: Vec<Placement> = Vec::new();
+    // Per object: its own placement, and the prototype its instances share.
     let mut own: Vec<DAffine3> = Vec::with_capacity(n);
     let mut proto_of: Vec<Option<u32>> = vec![None; n];
-    let mut proto_box: Vec<Aabb> = Vec::new();
+    let mut protos = Protos::default();
+    let mut closed_of: Vec<bool> = Vec::with_capacity(n);
     for (i, o) in desc.objects.iter().enumerate() {
         let path = Index(&"objects", i);
         let Some(&mat) = by_name.get(o.material()) else {
@@ -127,25 +130,18 @@ pub fn compile(desc: &SceneDesc, limits: &Limits) -> R<World> {
             ));
         };
         let id = i as u32;
-        let is_mesh = matches!(o, ObjectDesc::Mesh(_));
         let closed = encloses(o);
-        // The object's record, in a material (its own, or one of its mesh's runs').
-        let info_in = |material| ObjectInfo {
-            index: id,
-            instance: None,
-            name: o.name().map(str::to_owned),
-            material,
-            is_mesh,
-            encloses: closed,
-        };
+        closed_of.push(closed);
         let m = match o.transform() {
             Some(t) => transform(&Field(&path, "transform"), t)?,
             None => DAffine3::IDENTITY,
         };
         own.push(m);
         // Meshes, polygons and planes are placed by mapping their vertices (or equation):
-        // exact geometry in world space, nothing per ray. The solids, and whatever instances
-        // share, keep their own space and are reached through a placement.
+        // exact geometry in world space, nothing per ray. The solids keep their own space and
+        // are reached through a placement, and so is whatever instances share: a prototype
+        // of its own, so that an instance never changes how the object it copies is stored,
+        // nor so its pixels (the contract's "Placed objects").
         let bakes = matches!(
             o,
             ObjectDesc::Plane(_)
@@ -154,18 +150,14 @@ pub fn compile(desc: &SceneDesc, limits: &Limits) -> R<World> {
                 | ObjectDesc::Mesh(_)
         );
         let plane = matches!(o, ObjectDesc::Plane(_));
-        if !plane && (instanced[i] || (o.transform().is_some() && !bakes)) {
-            let mut sub = Geometry::default();
-            let mut no_parts = Parts::none(&by_name);
-            object(&path, o, id, closed, &mut sub, None, &mut no_parts)?;
-            sub.finish();
-            let proto = geo.protos.len() as u32;
-            let local = proto_bounds(&sub);
+        let placement = if o.transform().is_some() && !bakes {
+            let proto = protos.add(&path, o, closed, &by_name, &mut geo)?;
             geo.instances
-                .push(instance(&local, Placement::new(m), proto, id));
-            proto_box.push(local);
-            geo.protos.push(sub);
-            proto_of[i] = Some(proto);
+                .push(protos.instance(proto, Placement::new(m), id, 0));
+            if instanced[i] {
+                proto_of[i] = Some(proto);
+            }
+            None
         } else {
             let place = o.transform().map(|_| Placement::new(m));
             let mut ps = Parts {
@@ -175,9 +167,21 @@ pub fn compile(desc: &SceneDesc, limits: &Limits) -> R<World> {
                 keep: true,
             };
             object(&path, o, id, closed, &mut geo, place.as_ref(), &mut ps)?;
-            parts.extend(ps.made.into_iter().map(info_in));
-        }
-        objects.push(info_in(mat));
+            if instanced[i] && !plane {
+                proto_of[i] = Some(protos.add(&path, o, closed, &by_name, &mut geo)?);
+            }
+            let placement = place.map(|p| {
+                placements.push(p);
+                placements.len() as u32 - 1
+            });
+            parts.extend(
+                ps.made
+                    .into_iter()
+                    .map(|material| info(o, id, closed, material, placement)),
+            );
+            placement
+        };
+        objects.push(info(o, id, closed, mat, placement));
     }
     for (k, inst) in desc.instances.iter().enumerate() {
         let path = Index(&"instances", k);
@@ -188,9 +192,9 @@ pub fn compile(desc: &SceneDesc, limits: &Limits) -> R<World> {
             Some(t) => transform(&Field(&path, "transform"), t)?,
             None => DAffine3::IDENTITY,
         };
-        let base = &objects[i];
+        let base = &desc.objects[i];
         let material = match &inst.material {
-            None => base.material,
+            None => objects[i].material,
             Some(name) => *by_name.get(name.as_str()).ok_or_else(|| {
                 bad(
                     &Field(&path, "material"),
@@ -202,39 +206,45 @@ pub fn compile(desc: &SceneDesc, limits: &Limits) -> R<World> {
             })?,
         };
         let id = (n + k) as u32;
-        let info = ObjectInfo {
-            index: i as u32,
-            instance: Some(k as u32),
-            name: inst.name.clone().or_else(|| base.name.clone()),
-            material,
-            is_mesh: base.is_mesh,
-            encloses: base.encloses,
+        let named = |mut o: ObjectInfo| {
+            o.instance = Some(k as u32);
+            o.name = inst.name.clone().or(o.name);
+            o
         };
         let placed = m * own[i];
-        match proto_of[i] {
+        let placement = match proto_of[i] {
             Some(proto) => {
-                let local = &proto_box[proto as usize];
-                let inst = instance(local, Placement::new(placed), proto, id);
+                // The prototype's parts keep their runs' materials; the instance's own
+                // `material` replaces only the mesh's (the triangles no group covers).
+                let first = (n + desc.instances.len() + parts.len()) as u32;
+                parts.extend(
+                    protos.part_materials[proto as usize]
+                        .iter()
+                        .map(|&pm| named(info(base, i as u32, closed_of[i], pm, None))),
+                );
+                let inst = protos.instance(proto, Placement::new(placed), id, first);
                 geo.instances.push(inst);
+                None
             }
             // A plane is never shared: each copy is its own equation.
             None => {
                 let mut no_parts = Parts::none(&by_name);
                 let place = Placement::new(placed);
-                object(
-                    &path,
-                    &desc.objects[i],
-                    id,
-                    true,
-                    &mut geo,
-                    Some(&place),
-                    &mut no_parts,
-                )?;
+                object(&path, base, id, true, &mut geo, Some(&place), &mut no_parts)?;
+                placements.push(place);
+                Some(placements.len() as u32 - 1)
             }
-        }
-        objects.push(info);
+        };
+        objects.push(named(info(
+            base,
+            i as u32,
+            closed_of[i],
+            material,
+            placement,
+        )));
     }
     objects.extend(parts);
+    tally(&mut objects);
     geo.finish();
 
     let mut world = World {
@@ -246,6 +256,7 @@ pub fn compile(desc: &SceneDesc, limits: &Limits) -> R<World> {
         materials,
         material_names,
         objects,
+        placements,
         geometry: geo,
         features: Default::default(),
     };
@@ -609,19 +620,85 @@ fn instanced_objects<'a>(desc: &'a SceneDesc, limits: &Limits) -> R<Instanced<'a
     Ok(Instanced { flags, by_name })
 }
 
-/// The bounds of a prototype's geometry in its own space.
-fn proto_bounds(sub: &Geometry) -> Aabb {
-    sub.prims
-        .iter()
-        .fold(Aabb::EMPTY, |b, &p| b.union(sub.bounds(p)))
+/// The prototypes instances share: each an object's geometry in its own space (object 0 the
+/// object itself, 1.. the runs of a mesh's `groups` in materials of their own), its bounds
+/// there, and its parts' materials.
+#[derive(Default)]
+struct Protos {
+    bounds: Vec<Aabb>,
+    part_materials: Vec<Vec<u32>>,
 }
 
-/// The instance placing prototype `proto` (whose own bounds are `local`) by `placement`.
-fn instance(local: &Aabb, placement: Placement, proto: u32, object: u32) -> Instance {
-    Instance {
-        bounds: placement.bounds_to_world(local),
+impl Protos {
+    /// Object `o`'s geometry as a new prototype of `geo`: its number.
+    fn add(
+        &mut self,
+        path: &dyn Display,
+        o: &ObjectDesc,
+        closed: bool,
+        by_name: &HashMap<&str, u32>,
+        geo: &mut Geometry,
+    ) -> R<u32> {
+        let mut sub = Geometry::default();
+        let mut ps = Parts {
+            next: 1,
+            made: Vec::new(),
+            by_name,
+            keep: true,
+        };
+        object(path, o, 0, closed, &mut sub, None, &mut ps)?;
+        sub.finish();
+        let bounds = sub
+            .prims
+            .iter()
+            .fold(Aabb::EMPTY, |b, &p| b.union(sub.bounds(p)));
+        self.bounds.push(bounds);
+        self.part_materials.push(ps.made);
+        geo.protos.push(sub);
+        Ok(geo.protos.len() as u32 - 1)
+    }
+
+    /// The instance placing prototype `proto` by `placement`, as scene object `object`, its
+    /// parts numbered from `parts`.
+    fn instance(&self, proto: u32, placement: Placement, object: u32, parts: u32) -> Instance {
+        Instance {
+            bounds: placement.bounds_to_world(&self.bounds[proto as usize]),
+            placement,
+            proto,
+            object,
+            parts,
+            part_count: self.part_materials[proto as usize].len() as u32,
+        }
+    }
+}
+
+/// The record of scene object `o` (number `index`, bounding a volume if `closed`) in
+/// `material`.
+fn info(
+    o: &ObjectDesc,
+    index: u32,
+    closed: bool,
+    material: u32,
+    placement: Option<u32>,
+) -> ObjectInfo {
+    ObjectInfo {
+        index,
+        instance: None,
+        name: o.name().map(str::to_owned),
+        material,
+        is_mesh: matches!(o, ObjectDesc::Mesh(_)),
+        encloses: closed,
         placement,
-        proto,
-        object,
+        tally: 0,
+    }
+}
+
+/// Each object's `tally`: the first object of the same scene object, instance and material.
+fn tally(objects: &mut [ObjectInfo]) {
+    let mut first: HashMap<(u32, Option<u32>, u32), u32> = HashMap::new();
+    for (i, o) in objects.iter_mut().enumerate() {
+        o.tally = *first
+            .entry((o.index, o.instance, o.material))
+            .or_insert(i as u32);
     }
 }

@@ -103,12 +103,28 @@ fn shapes(w: &World) -> Vec<Option<Shape>> {
                     )
             }
         };
-        add(g.object(p), g.bounds(p), convex);
+        // An instance's parts (a mesh's runs of materials) are objects of their own, each
+        // anywhere in its bounds.
+        if p.kind() == PrimKind::Instance {
+            let inst = &g.instances[p.index()];
+            let convex = convex && inst.part_count == 0;
+            for o in inst.objects() {
+                add(o, inst.bounds, convex);
+            }
+        } else {
+            add(g.object(p), g.bounds(p), convex);
+        }
     }
     // An object of one sphere is that sphere (its box as above, for the other tests).
     let mut prims_of = vec![0u32; w.objects.len()];
     for &p in &g.prims {
-        prims_of[g.object(p) as usize] += 1;
+        if p.kind() == PrimKind::Instance {
+            for o in g.instances[p.index()].objects() {
+                prims_of[o as usize] += 1;
+            }
+        } else {
+            prims_of[g.object(p) as usize] += 1;
+        }
     }
     for (sphere, object) in &g.spheres {
         let o = *object as usize;
