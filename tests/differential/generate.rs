@@ -1,7 +1,9 @@
 //! Seeded random scenes: every object type, every kind of material, checker textures on
 //! cell boundaries and off them, one to three lights of both kinds, depths 1 to 6, ior
-//! triples and spectral (Cauchy, Sellmeier) materials at 1, 3 or 8 wavelengths. Small images
-//! (the test compares every pixel).
+//! triples and spectral (Cauchy, Sellmeier) materials at 1, 3 or 8 wavelengths; objects placed
+//! by transforms of every form (non-uniform scales, shears, mirrors, lists), instances of
+//! them (planes and placed objects too, in their own material or another), meshes whose
+//! groups give them several materials. Small images (the test compares every pixel).
 
 use serde_json::{Value, json};
 
@@ -174,7 +176,7 @@ fn icosahedron() -> Vec<[f64; 3]> {
 }
 
 fn object(r: &mut Rng, material: &str) -> Value {
-    match r.int(0, 9) {
+    match r.int(0, 10) {
         0 | 1 => {
             json!({"type": "sphere", "center": r.point(), "radius": r.f(0.3, 1.2), "material": material})
         }
@@ -280,6 +282,14 @@ fn object(r: &mut Rng, material: &str) -> Value {
             }
             m
         }
+        9 => {
+            // An open cone or cylinder.
+            let base = r.point();
+            let apex = add(base, r.unit(), r.f(0.6, 1.6));
+            let r0 = r.f(0.0, 0.8);
+            let r1 = if r.chance(0.3) { r0 } else { r.f(0.05, 0.8) };
+            json!({"type": "cone", "base": base, "base_radius": r0, "apex": apex, "apex_radius": r1, "material": material})
+        }
         _ => {
             // A closed icosahedron, wound outward, flat or with (perturbed) radial normals.
             let (c, rad) = (r.point(), r.f(0.4, 1.0));
@@ -293,6 +303,56 @@ fn object(r: &mut Rng, material: &str) -> Value {
             m
         }
     }
+}
+
+/// A placement of one of the scene format's forms, keeping an object near where it was: a
+/// similarity, a non-uniform scale (now and then a mirror), a shear by matrix, or a list.
+fn transform(r: &mut Rng) -> Value {
+    let one = |r: &mut Rng| match r.int(0, 4) {
+        0 => json!({"translate": [r.f(-0.8, 0.8), r.f(-0.3, 0.5), r.f(-0.8, 0.8)]}),
+        1 => {
+            json!({"scale": r.f(0.6, 1.4), "rotate": {"axis": r.unit(), "degrees": r.f(-180.0, 180.0)}})
+        }
+        2 => {
+            let mut s = [r.f(0.5, 1.5), r.f(0.5, 1.5), r.f(0.5, 1.5)];
+            if r.chance(0.15) {
+                s[r.int(0, 3)] *= -1.0;
+            }
+            json!({"scale": s, "rotate": {"axis": r.unit(), "degrees": r.f(-90.0, 90.0)},
+                   "translate": [r.f(-0.5, 0.5), r.f(-0.2, 0.4), r.f(-0.5, 0.5)]})
+        }
+        _ => {
+            // Diagonally dominant (off-diagonal sums below the diagonal): well conditioned.
+            let mut rows = vec![];
+            for i in 0..3 {
+                let mut row: Vec<f64> = (0..3).map(|_| r.f(-0.25, 0.25)).collect();
+                row[i] = r.f(0.7, 1.3);
+                row.push(r.f(-0.5, 0.5));
+                rows.push(row);
+            }
+            rows.push(vec![0.0, 0.0, 0.0, 1.0]);
+            json!({"matrix": rows})
+        }
+    };
+    if r.chance(0.2) {
+        json!([one(r), one(r)])
+    } else {
+        one(r)
+    }
+}
+
+/// Runs of materials over a mesh's `n` triangles: one to three groups from increasing firsts.
+fn groups(r: &mut Rng, n: usize, n_materials: usize) -> Value {
+    let mut first = r.int(0, n / 2 + 1);
+    let mut out = Vec::new();
+    for _ in 0..r.int(1, 4) {
+        if first >= n {
+            break;
+        }
+        out.push(json!({"first": first, "material": format!("m{}", r.int(0, n_materials))}));
+        first += r.int(1, n / 2 + 1);
+    }
+    json!(out)
 }
 
 /// The scene of `seed`.
@@ -321,7 +381,42 @@ pub fn scene(seed: u64) -> Value {
     }
     for _ in 0..r.int(3, 9) {
         let m = format!("m{}", r.int(0, n_materials));
-        objects.push(object(r, &m));
+        let mut o = object(r, &m);
+        if o["type"] == "mesh" && r.chance(0.35) {
+            let n = o["triangles"].as_array().unwrap().len();
+            o["groups"] = groups(r, n, n_materials);
+        }
+        if r.chance(0.35) {
+            o["transform"] = transform(r);
+        }
+        objects.push(o);
+    }
+    // Transforms on the planes too, now and then (a plane slid along itself moves its checker).
+    for o in objects.iter_mut().filter(|o| o["type"] == "plane") {
+        if r.chance(0.2) {
+            o["transform"] = if r.chance(0.5) {
+                json!({"translate": [r.f(-1.0, 1.0), 0.0, r.f(-1.0, 1.0)]})
+            } else {
+                json!({"rotate": {"axis": r.unit(), "degrees": r.f(-15.0, 15.0)}})
+            };
+        }
+    }
+    for (i, o) in objects.iter_mut().enumerate() {
+        o["name"] = json!(format!("o{i}"));
+    }
+    let mut instances = Vec::new();
+    if r.chance(0.4) {
+        for _ in 0..r.int(1, 4) {
+            let of = r.int(0, objects.len());
+            let mut inst = json!({"of": format!("o{of}"), "transform": transform(r)});
+            if r.chance(0.5) {
+                inst["material"] = json!(format!("m{}", r.int(0, n_materials)));
+            }
+            if r.chance(0.3) {
+                inst["name"] = json!(format!("copy of o{of}"));
+            }
+            instances.push(inst);
+        }
     }
     let lights: Vec<Value> = (0..r.int(1, 4))
         .map(|_| {
@@ -346,6 +441,7 @@ pub fn scene(seed: u64) -> Value {
         "ambient": r.color(0.0, 0.3),
         "lights": lights,
         "materials": materials,
-        "objects": objects
+        "objects": objects,
+        "instances": instances
     })
 }

@@ -7,17 +7,24 @@
 //! with the renderer under test beyond glam's vector type and two inputs: the CIE 1931 table
 //! (standard data) and each sample's wavelength jitter (a random number, like a position).
 //!
+//! Placed objects (a `transform`, an instance) follow the contract's "Placed objects" the
+//! textbook way: meshes, polygons and triangles have their vertices moved into the scene (vertex
+//! normals by the inverse transpose, made unit), every other shape is met by the ray carried
+//! into its own space; a texture is read at the hit's own-space point. An instance is one more
+//! object built from the JSON of the one it copies.
+//!
 //! Where the contract leaves a choice to the implementation, the choice it follows is the
 //! one the project documents in docs/scenes.md: a closed mesh with vertex normals takes its
 //! outside from them; a thin sheet's checker cells are read behind the orientation of its
 //! normal whose largest component is positive.
 
-use glam::DVec3;
+use glam::{DAffine3, DMat3, DVec3};
 use serde_json::Value;
 
 /// How far a spawned ray starts off its surface, relative to the hit point's magnitude (the
-/// scenes are of unit scale).
-const EPS: f64 = 1e-9;
+/// scenes are of unit scale). `Reference::with_offset` takes another, to tell a pixel whose
+/// colour depends on this choice (see `main.rs`).
+pub const EPS: f64 = 1e-9;
 
 type Rgb = [f64; 3];
 
@@ -184,12 +191,232 @@ enum Shape {
     /// Vertices, unit normal of their winding.
     Polygon(Vec<DVec3>, DVec3),
     Triangles(Vec<[DVec3; 3]>, Option<Vec<[DVec3; 3]>>),
+    /// An open cone: base, unit axis, height, base radius, slope of the radius along the axis.
+    Cone(DVec3, DVec3, f64, f64, f64),
 }
 
 struct Object {
     shape: Shape,
+    /// The material of each triangle of a mesh with `groups`, else None (all `material`).
+    materials: Option<Vec<usize>>,
     material: usize,
     volume: bool,
+    /// World from object space and back, for a placed object; `moved` when its geometry was
+    /// moved into the scene (else rays are carried into its space).
+    place: Option<(DAffine3, DAffine3)>,
+    moved: bool,
+}
+
+impl Object {
+    fn material_of(&self, k: usize) -> usize {
+        self.materials.as_ref().map_or(self.material, |m| m[k])
+    }
+}
+
+/// A hit on one object: t, outward geometric and shading normals in the scene, the triangle
+/// (0 for other shapes), and the hit point and outward normal in the object's own space.
+struct ObjectHit {
+    t: f64,
+    ng: DVec3,
+    ns: DVec3,
+    k: usize,
+    p_own: DVec3,
+    n_own: DVec3,
+}
+
+/// The nearest hit of the ray (o, unit d) on `obj`.
+fn intersect_object(obj: &Object, o: DVec3, d: DVec3) -> Option<ObjectHit> {
+    match obj.place {
+        Some((_, to_object)) if !obj.moved => {
+            let (oo, dd) = (
+                to_object.transform_point3(o),
+                to_object.transform_vector3(d),
+            );
+            let len = dd.length();
+            let (t, ng, ns, k) = intersect(&obj.shape, oo, dd / len)?;
+            let out = |n: DVec3| to_object.matrix3.transpose().mul_vec3(n).normalize();
+            Some(ObjectHit {
+                t: t / len,
+                ng: out(ng),
+                ns: out(ns),
+                k,
+                p_own: oo + dd / len * t,
+                n_own: ng,
+            })
+        }
+        place => {
+            let (t, ng, ns, k) = intersect(&obj.shape, o, d)?;
+            let p = o + t * d;
+            let (p_own, n_own) = match place {
+                Some((to_world, to_object)) => (
+                    to_object.transform_point3(p),
+                    to_world.matrix3.transpose().mul_vec3(ng).normalize(),
+                ),
+                None => (p, ng),
+            };
+            Some(ObjectHit {
+                t,
+                ng,
+                ns,
+                k,
+                p_own,
+                n_own,
+            })
+        }
+    }
+}
+
+/// Every t in (0, t_max) where the ray meets `obj`, with the triangle met there: the nearest
+/// hit alone for shapes of one material, every triangle for a mesh of several.
+fn crossings(obj: &Object, o: DVec3, d: DVec3, t_max: f64) -> Vec<(f64, usize)> {
+    if obj.materials.is_none() {
+        return intersect_object(obj, o, d)
+            .filter(|h| h.t < t_max)
+            .map(|h| (h.t, h.k))
+            .into_iter()
+            .collect();
+    }
+    let Shape::Triangles(tris, _) = &obj.shape else {
+        unreachable!("groups are a mesh's")
+    };
+    let (o, d, scale) = match obj.place {
+        Some((_, to_object)) if !obj.moved => {
+            let dd = to_object.transform_vector3(d);
+            (to_object.transform_point3(o), dd / dd.length(), dd.length())
+        }
+        _ => (o, d, 1.0),
+    };
+    (0..tris.len())
+        .filter_map(|k| {
+            let one = Shape::Triangles(vec![tris[k]], None);
+            intersect(&one, o, d).map(|h| (h.0 / scale, k))
+        })
+        .filter(|&(t, _)| t < t_max)
+        .collect()
+}
+
+/// A `transform` of the scene format, as a map from object to world space.
+fn transform(v: &Value) -> DAffine3 {
+    if let Some(list) = v.as_array() {
+        // The first is innermost.
+        return list
+            .iter()
+            .fold(DAffine3::IDENTITY, |m, t| transform(t) * m);
+    }
+    if let Some(rows) = v.get("matrix") {
+        let r = |i: usize, j: usize| rows[i][j].as_f64().unwrap();
+        return DAffine3 {
+            matrix3: DMat3::from_cols(
+                DVec3::new(r(0, 0), r(1, 0), r(2, 0)),
+                DVec3::new(r(0, 1), r(1, 1), r(2, 1)),
+                DVec3::new(r(0, 2), r(1, 2), r(2, 2)),
+            ),
+            translation: DVec3::new(r(0, 3), r(1, 3), r(2, 3)),
+        };
+    }
+    let scale = match v.get("scale") {
+        None => DVec3::ONE,
+        Some(Value::Array(_)) => v3(&v["scale"]),
+        Some(s) => DVec3::splat(s.as_f64().unwrap()),
+    };
+    let rotate = v.get("rotate").map_or(DMat3::IDENTITY, |r| {
+        DMat3::from_axis_angle(
+            v3(&r["axis"]).normalize(),
+            num(r, "degrees", 0.0).to_radians(),
+        )
+    });
+    let translate = v.get("translate").map_or(DVec3::ZERO, v3);
+    DAffine3 {
+        matrix3: rotate * DMat3::from_diagonal(scale),
+        translation: translate,
+    }
+}
+
+/// The object described by `o`, placed by `m`, in `material` where no group says otherwise.
+fn object(o: &Value, m: Option<DAffine3>, material: usize, names: &[String]) -> Object {
+    let (shape, volume) = shape(o);
+    let index = |name: &Value| {
+        names
+            .iter()
+            .position(|n| n == name.as_str().unwrap())
+            .unwrap()
+    };
+    let materials = o.get("groups").filter(|g| !g.is_null()).map(|groups| {
+        let Shape::Triangles(tris, _) = &shape else {
+            unreachable!()
+        };
+        let groups = groups.as_array().unwrap();
+        (0..tris.len())
+            .map(|k| {
+                groups
+                    .iter()
+                    .rev()
+                    .find(|g| g["first"].as_u64().unwrap() as usize <= k)
+                    .map_or(material, |g| index(&g["material"]))
+            })
+            .collect()
+    });
+    let Some(m) = m else {
+        return Object {
+            shape,
+            materials,
+            material,
+            volume,
+            place: None,
+            moved: false,
+        };
+    };
+    let inv = m.inverse();
+    let normal = |n: DVec3| inv.matrix3.transpose().mul_vec3(n).normalize();
+    let (shape, moved) = match shape {
+        Shape::Triangles(tris, normals) => {
+            // A mirror turns the winding: a closed mesh keeps its outside by turning it back.
+            let flip = volume && m.matrix3.determinant() < 0.0;
+            let tris = tris
+                .iter()
+                .map(|t| {
+                    let w = t.map(|v| m.transform_point3(v));
+                    if flip { [w[0], w[2], w[1]] } else { w }
+                })
+                .collect();
+            let normals = normals.map(|ns| {
+                ns.iter()
+                    .map(|n| {
+                        let w = n.map(normal);
+                        if flip { [w[0], w[2], w[1]] } else { w }
+                    })
+                    .collect()
+            });
+            (Shape::Triangles(tris, normals), true)
+        }
+        Shape::Polygon(v, _) => {
+            let w: Vec<DVec3> = v.iter().map(|p| m.transform_point3(*p)).collect();
+            let n = newell(&w);
+            (Shape::Polygon(w, n), true)
+        }
+        other => (other, false),
+    };
+    Object {
+        shape,
+        materials,
+        material,
+        volume,
+        place: Some((m, inv)),
+        moved,
+    }
+}
+
+fn newell(v: &[DVec3]) -> DVec3 {
+    let mut n = DVec3::ZERO;
+    for i in 0..v.len() {
+        let (a, b) = (v[i], v[(i + 1) % v.len()]);
+        n += DVec3::new(
+            (a.y - b.y) * (a.z + b.z),
+            (a.z - b.z) * (a.x + b.x),
+            (a.x - b.x) * (a.y + b.y),
+        );
+    }
+    n.normalize()
 }
 
 pub struct Reference {
@@ -209,14 +436,14 @@ pub struct Reference {
     lights: Vec<Light>,
     materials: Vec<Material>,
     objects: Vec<Object>,
+    /// The spawn offset, relative (`EPS`).
+    eps: f64,
 }
 
-/// A hit: t, object, geometric and shading normals (outward).
+/// A hit: the object met and where.
 struct Hit {
-    t: f64,
     object: usize,
-    ng: DVec3,
-    ns: DVec3,
+    at: ObjectHit,
 }
 
 impl Reference {
@@ -279,23 +506,38 @@ impl Reference {
                 }
             })
             .collect();
-        let objects = s["objects"]
-            .as_array()
-            .unwrap()
+        let material_index = |name: &Value| {
+            names
+                .iter()
+                .position(|n| n == name.as_str().unwrap())
+                .unwrap()
+        };
+        let descs = s["objects"].as_array().unwrap();
+        let own = |o: &Value| o.get("transform").filter(|t| !t.is_null()).map(transform);
+        let mut objects: Vec<Object> = descs
             .iter()
-            .map(|o| {
-                let material = names
-                    .iter()
-                    .position(|n| n == o["material"].as_str().unwrap())
-                    .unwrap();
-                let (shape, volume) = shape(o);
-                Object {
-                    shape,
-                    material,
-                    volume,
-                }
-            })
+            .map(|o| object(o, own(o), material_index(&o["material"]), &names))
             .collect();
+        // Each instance: the object it copies, placed by its own transform after the object's,
+        // in its material where the mesh's own would be.
+        for inst in s
+            .get("instances")
+            .and_then(Value::as_array)
+            .into_iter()
+            .flatten()
+        {
+            let o = descs
+                .iter()
+                .find(|o| o.get("name") == Some(&inst["of"]))
+                .unwrap();
+            let m = inst
+                .get("transform")
+                .filter(|t| !t.is_null())
+                .map_or(DAffine3::IDENTITY, transform);
+            let placed = own(o).map_or(m, |own| m * own);
+            let material = material_index(inst.get("material").unwrap_or(&o["material"]));
+            objects.push(object(o, Some(placed), material, &names));
+        }
         Reference {
             eye,
             f,
@@ -316,7 +558,14 @@ impl Reference {
             lights,
             materials,
             objects,
+            eps: EPS,
         }
+    }
+
+    /// The same scene, with spawned rays offset by `eps` (relative) instead of `EPS`.
+    pub fn with_offset(mut self, eps: f64) -> Reference {
+        self.eps = eps;
+        self
     }
 
     /// The colour of the ray through film position (px, py).
@@ -342,15 +591,10 @@ impl Reference {
     fn closest(&self, o: DVec3, d: DVec3) -> Option<Hit> {
         let mut best: Option<Hit> = None;
         for (i, obj) in self.objects.iter().enumerate() {
-            if let Some((t, ng, ns)) = intersect(&obj.shape, o, d)
-                && best.as_ref().is_none_or(|b| t < b.t)
+            if let Some(at) = intersect_object(obj, o, d)
+                && best.as_ref().is_none_or(|b| at.t < b.at.t)
             {
-                best = Some(Hit {
-                    t,
-                    object: i,
-                    ng,
-                    ns,
-                });
+                best = Some(Hit { object: i, at });
             }
         }
         best
@@ -385,36 +629,41 @@ impl Reference {
             return self.background;
         };
         let obj = &self.objects[hit.object];
-        let m = &self.materials[obj.material];
-        let p = o + hit.t * d;
+        let material = obj.material_of(hit.at.k);
+        let m = &self.materials[material];
+        let p = o + hit.at.t * d;
         if std::env::var_os("REF_DEBUG").is_some() {
             eprintln!(
                 "{:w$}depth {depth} ch {channel:?} hit {} t {} p {p:?} dir {d:?} w {weight:?}",
                 "",
                 hit.object,
-                hit.t,
+                hit.at.t,
                 w = 2 * depth as usize
             );
         }
-        let eps = EPS * (1.0 + p.abs().max_element());
+        let eps = self.eps * (1.0 + p.abs().max_element());
         let sheet = !obj.volume;
-        let behind = d.dot(hit.ng) > 0.0;
+        let behind = d.dot(hit.at.ng) > 0.0;
         let (ng, mut ns) = if behind {
-            (-hit.ng, -hit.ns)
+            (-hit.at.ng, -hit.at.ns)
         } else {
-            (hit.ng, hit.ns)
+            (hit.at.ng, hit.at.ns)
         };
         if d.dot(ns) >= 0.0 {
             ns = ng;
         }
         let inside = behind && !sheet;
 
-        // Base colour: the checker read just inside the surface (a sheet: behind its normal
-        // oriented with its largest component positive).
+        // Base colour: the checker read in the object's own space just inside the surface (a
+        // sheet: behind its normal oriented with its largest component positive).
         let base = match m.checker {
             None => m.color,
             Some((size, colors)) => {
-                let mut out = hit.ng;
+                let (p, eps) = (
+                    hit.at.p_own,
+                    self.eps * (1.0 + hit.at.p_own.abs().max_element()),
+                );
+                let mut out = hit.at.n_own;
                 if sheet {
                     let a = out.abs();
                     let k = if a.x >= a.y && a.x >= a.z {
@@ -461,6 +710,13 @@ impl Reference {
                 color[i] += vis[i] * lc[i] * (m.kd * base[i] * ndl + highlight);
             }
         }
+        if std::env::var_os("REF_DEBUG").is_some() {
+            eprintln!(
+                "{:w$}depth {depth} base {base:?} local {color:?}",
+                "",
+                w = 2 * depth as usize
+            );
+        }
         if m.ks == 0.0 && m.kt == 0.0 {
             return color;
         }
@@ -472,13 +728,13 @@ impl Reference {
             media.to_vec()
         } else if inside {
             let mut v = media.to_vec();
-            if let Some(i) = v.iter().rposition(|&k| k == obj.material) {
+            if let Some(i) = v.iter().rposition(|&k| k == material) {
                 v.remove(i);
             }
             v
         } else {
             let mut v = media.to_vec();
-            v.push(obj.material);
+            v.push(material);
             v
         };
         let iors = |b: Band| {
@@ -638,10 +894,15 @@ impl Reference {
     fn transmittance(&self, o: DVec3, to: DVec3, dist: f64) -> Rgb {
         let mut vis = [1.0; 3];
         for obj in &self.objects {
-            if let Some((t, _, _)) = intersect(&obj.shape, o, to)
-                && t < dist
-            {
-                let m = &self.materials[obj.material];
+            // Each material of the object the feeler crosses, once.
+            let mut met: Vec<usize> = crossings(obj, o, to, dist)
+                .iter()
+                .map(|&(_, k)| obj.material_of(k))
+                .collect();
+            met.sort_unstable();
+            met.dedup();
+            for material in met {
+                let m = &self.materials[material];
                 if m.kt == 0.0 {
                     return [0.0; 3];
                 }
@@ -701,17 +962,14 @@ fn shape(o: &Value) -> (Shape, bool) {
         }
         "polygon" => {
             let v: Vec<DVec3> = o["vertices"].as_array().unwrap().iter().map(v3).collect();
-            // Newell's normal.
-            let mut n = DVec3::ZERO;
-            for i in 0..v.len() {
-                let (a, b) = (v[i], v[(i + 1) % v.len()]);
-                n += DVec3::new(
-                    (a.y - b.y) * (a.z + b.z),
-                    (a.z - b.z) * (a.x + b.x),
-                    (a.x - b.x) * (a.y + b.y),
-                );
-            }
-            (Shape::Polygon(v, n.normalize()), false)
+            let n = newell(&v);
+            (Shape::Polygon(v, n), false)
+        }
+        "cone" => {
+            let (b, a) = (v3(&o["base"]), v3(&o["apex"]));
+            let h = (a - b).length();
+            let (r0, r1) = (num(o, "base_radius", 1.0), num(o, "apex_radius", 1.0));
+            (Shape::Cone(b, (a - b) / h, h, r0, (r1 - r0) / h), false)
         }
         "triangle" => {
             let v: Vec<DVec3> = o["vertices"].as_array().unwrap().iter().map(v3).collect();
@@ -750,9 +1008,24 @@ fn shape(o: &Value) -> (Shape, bool) {
     }
 }
 
+/// The roots of a t² + b t + c = 0, ascending (one, twice, when a = 0), by the form that
+/// loses no digits to cancellation: q = −(b + sign(b)·√disc)/2, roots q/a and c/q.
+fn roots(a: f64, b: f64, c: f64) -> Option<[f64; 2]> {
+    if a == 0.0 {
+        return Some([-c / b; 2]);
+    }
+    let disc = b * b - 4.0 * a * c;
+    if disc < 0.0 {
+        return None;
+    }
+    let q = -0.5 * (b + disc.sqrt().copysign(b));
+    let (t0, t1) = (q / a, c / q);
+    Some(if t0 <= t1 { [t0, t1] } else { [t1, t0] })
+}
+
 /// The nearest t > 0 where the ray meets the shape, with the outward geometric and shading
 /// normals there.
-fn intersect(s: &Shape, o: DVec3, d: DVec3) -> Option<(f64, DVec3, DVec3)> {
+fn intersect(s: &Shape, o: DVec3, d: DVec3) -> Option<(f64, DVec3, DVec3, usize)> {
     match s {
         Shape::Sphere(c, r) => {
             let oc = o - *c;
@@ -764,11 +1037,11 @@ fn intersect(s: &Shape, o: DVec3, d: DVec3) -> Option<(f64, DVec3, DVec3)> {
             let sq = disc.sqrt();
             let t = [-b - sq, -b + sq].into_iter().find(|&t| t > 0.0)?;
             let n = (o + t * d - *c).normalize();
-            Some((t, n, n))
+            Some((t, n, n, 0))
         }
         Shape::Plane(n, k) => {
             let t = -(o.dot(*n) + k) / d.dot(*n);
-            (t > 0.0 && t.is_finite()).then_some((t, *n, *n))
+            (t > 0.0 && t.is_finite()).then_some((t, *n, *n, 0))
         }
         Shape::Quadric(k, lo, hi) => {
             let q = |p: DVec3| {
@@ -789,19 +1062,7 @@ fn intersect(s: &Shape, o: DVec3, d: DVec3) -> Option<(f64, DVec3, DVec3)> {
             let qm = q(o - d);
             let a = (q1 + qm) / 2.0 - c;
             let b = (q1 - qm) / 2.0;
-            let roots: Vec<f64> = if a == 0.0 {
-                vec![-c / b]
-            } else {
-                let disc = b * b - 4.0 * a * c;
-                if disc < 0.0 {
-                    return None;
-                }
-                let sq = disc.sqrt();
-                let mut v = vec![(-b - sq) / (2.0 * a), (-b + sq) / (2.0 * a)];
-                v.sort_by(f64::total_cmp);
-                v
-            };
-            let t = roots.into_iter().find(|&t| {
+            let t = roots(a, b, c)?.into_iter().find(|&t| {
                 let p = o + t * d;
                 t > 0.0 && (0..3).all(|i| p[i] >= lo[i] && p[i] <= hi[i])
             })?;
@@ -812,7 +1073,7 @@ fn intersect(s: &Shape, o: DVec3, d: DVec3) -> Option<(f64, DVec3, DVec3)> {
                 2.0 * k[2] * p.z + k[4] * p.x + k[5] * p.y + k[8],
             )
             .normalize();
-            Some((t, g, g))
+            Some((t, g, g, 0))
         }
         Shape::Convex(planes) => {
             let (mut t0, mut t1) = (f64::NEG_INFINITY, f64::INFINITY);
@@ -839,9 +1100,9 @@ fn intersect(s: &Shape, o: DVec3, d: DVec3) -> Option<(f64, DVec3, DVec3)> {
                 return None;
             }
             if t0 > 0.0 {
-                Some((t0, n0, n0))
+                Some((t0, n0, n0, 0))
             } else if t1 > 0.0 {
-                Some((t1, n1, n1))
+                Some((t1, n1, n1, 0))
             } else {
                 None
             }
@@ -871,10 +1132,10 @@ fn intersect(s: &Shape, o: DVec3, d: DVec3) -> Option<(f64, DVec3, DVec3)> {
                     }
                 }
             }
-            inside.then_some((t, *n, *n))
+            inside.then_some((t, *n, *n, 0))
         }
         Shape::Triangles(tris, normals) => {
-            let mut best: Option<(f64, DVec3, DVec3)> = None;
+            let mut best: Option<(f64, DVec3, DVec3, usize)> = None;
             for (k, [a, b, c]) in tris.iter().enumerate() {
                 // Möller–Trumbore.
                 let (e1, e2) = (*b - *a, *c - *a);
@@ -907,9 +1168,26 @@ fn intersect(s: &Shape, o: DVec3, d: DVec3) -> Option<(f64, DVec3, DVec3)> {
                     }
                     None => ng,
                 };
-                best = Some((t, ng, ns));
+                best = Some((t, ng, ns, k));
             }
             best
+        }
+        Shape::Cone(b, a, h, r0, k) => {
+            // |q|² − (q·a)² = (r0 + k·q·a)² for q = o + t d − b, with 0 <= q·a <= h.
+            let q0 = o - *b;
+            let (da, qa) = (d.dot(*a), q0.dot(*a));
+            let r = r0 + k * qa;
+            let aa = 1.0 - da * da - k * k * da * da;
+            let bb = 2.0 * (q0.dot(d) - da * qa - k * da * r);
+            let cc = q0.dot(q0) - qa * qa - r * r;
+            let t = roots(aa, bb, cc)?.into_iter().find(|&t| {
+                let z = (o + t * d - *b).dot(*a);
+                t > 0.0 && (0.0..=*h).contains(&z)
+            })?;
+            let q = o + t * d - *b;
+            let z = q.dot(*a);
+            let n = (q - z * *a - k * (r0 + k * z) * *a).normalize();
+            Some((t, n, n, 0))
         }
     }
 }
