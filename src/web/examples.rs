@@ -52,6 +52,11 @@ pub const EXAMPLES: &[Example] = &[
         title: "A PLY torus knot and two instances of it",
         text: include_str!("../../scenes/ply.json"),
     },
+    Example {
+        name: "placed",
+        title: "Placed objects: a checkered knot under a non-uniform scale and two instances of it",
+        text: include_str!("../../scenes/placed.json"),
+    },
 ];
 
 /// The model files the examples read, which every scene sent to a server may name too.

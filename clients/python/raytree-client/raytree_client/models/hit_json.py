@@ -35,6 +35,9 @@ class HitJson:
                 object it copies).
             name (None | str | Unset):
             primitive (int | None | Unset):
+            texture_point (list[float] | None | Unset): On a textured object: where, in the object's own space (before its
+                `transform` and
+                its instance's), the texture was read.
      """
 
     inside: bool
@@ -46,6 +49,7 @@ class HitJson:
     instance: int | None | Unset = UNSET
     name: None | str | Unset = UNSET
     primitive: int | None | Unset = UNSET
+    texture_point: list[float] | None | Unset = UNSET
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
 
@@ -87,6 +91,16 @@ class HitJson:
         else:
             primitive = self.primitive
 
+        texture_point: list[float] | None | Unset
+        if isinstance(self.texture_point, Unset):
+            texture_point = UNSET
+        elif isinstance(self.texture_point, list):
+            texture_point = self.texture_point
+
+
+        else:
+            texture_point = self.texture_point
+
 
         field_dict: dict[str, Any] = {}
         field_dict.update(self.additional_properties)
@@ -104,6 +118,8 @@ class HitJson:
             field_dict["name"] = name
         if primitive is not UNSET:
             field_dict["primitive"] = primitive
+        if texture_point is not UNSET:
+            field_dict["texture_point"] = texture_point
 
         return field_dict
 
@@ -156,6 +172,24 @@ class HitJson:
         primitive = _parse_primitive(d.pop("primitive", UNSET))
 
 
+        def _parse_texture_point(data: object) -> list[float] | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, list):
+                    raise TypeError()
+                texture_point_type_0 = cast(list[float], data)
+
+                return texture_point_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(list[float] | None | Unset, data)
+
+        texture_point = _parse_texture_point(d.pop("texture_point", UNSET))
+
+
         hit_json = cls(
             inside=inside,
             material=material,
@@ -166,6 +200,7 @@ class HitJson:
             instance=instance,
             name=name,
             primitive=primitive,
+            texture_point=texture_point,
         )
 
 
