@@ -90,7 +90,7 @@ fn permuted<const KX: usize, const KY: usize, const KZ: usize>(
 /// γ₇·Σ|bᵢ·vᵢ| (pbrt-v4). `n` follows the winding (the right-hand normal of `v`, reversed
 /// when `flipped`), turned to agree with the interpolated shading normal when vertex normals
 /// are given.
-#[inline]
+#[inline(always)]
 pub fn triangle_surface(
     v: [DVec3; 3],
     uv: [f64; 2],

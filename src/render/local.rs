@@ -5,7 +5,7 @@ use super::record::{Recorder, ShadowRecord};
 use super::tracer::{Site, Tracer};
 use super::world::{Light, LightKind, PrimRef, World};
 use crate::accel::{PACKET, Visit};
-use crate::material::{Material, reflect};
+use crate::material::{Checker, Material, reflect};
 use crate::math::{DVec3, Ray, Rgb, gamma, offset_origin};
 
 /// The most a feeler's transmittance may grow to. Each transparent object it passes
@@ -33,31 +33,43 @@ impl Tracer<'_> {
     /// orientation of its normal whose largest component is positive, whichever way it is
     /// wound and from whichever side it is seen.
     #[inline]
-    fn base(&self, ray: &Ray, site: &Site, mat: &Material) -> Rgb {
+    fn base(&self, site: &Site, mat: &Material) -> Rgb {
         match &mat.texture {
+            // Read in the object's own space: the pattern moves with the object (the scene
+            // point, where nothing is placed).
+            Some(tex) if self.world.features.placed => self.placed_base(site, mat, tex),
             Some(tex) => {
-                // In the object's own space: the pattern moves with the object.
-                let at = self
-                    .world
-                    .texture_point(ray, &site.hit, &site.surf, site.object);
-                let n = at.n;
-                let outward = if site.sheet {
-                    let a = n.abs();
-                    let k = if a.x >= a.y && a.x >= a.z {
-                        0
-                    } else if a.y >= a.z {
-                        1
-                    } else {
-                        2
-                    };
-                    if n[k] < 0.0 { -n } else { n }
-                } else {
-                    n
-                };
-                mat.color * tex.at(at.p, at.p_err, outward)
+                mat.color * Self::checker(tex, site.surf.p, site.surf.p_err, site.surf.n, site)
             }
             None => mat.color,
         }
+    }
+
+    /// `base` in a scene with placed objects, out of line: the common case stays small.
+    #[inline(never)]
+    fn placed_base(&self, site: &Site, mat: &Material, tex: &Checker) -> Rgb {
+        let at = self.world.texture_point(site.prim, &site.surf, site.object);
+        mat.color * Self::checker(tex, at.p, at.p_err, at.n, site)
+    }
+
+    /// The checker at point `p` (error box `p_err`) with outward normal `n`, in whatever space
+    /// the three are given in.
+    #[inline(always)]
+    fn checker(tex: &Checker, p: DVec3, p_err: DVec3, n: DVec3, site: &Site) -> Rgb {
+        let outward = if site.sheet {
+            let a = n.abs();
+            let k = if a.x >= a.y && a.x >= a.z {
+                0
+            } else if a.y >= a.z {
+                1
+            } else {
+                2
+            };
+            if n[k] < 0.0 { -n } else { n }
+        } else {
+            n
+        };
+        tex.at(p, p_err, outward)
     }
 
     /// The way from surface point `p` with shading normal `ns` to `light`, or None where the
@@ -181,7 +193,7 @@ impl Tracer<'_> {
         rec: &mut R,
     ) -> Rgb {
         let world = self.world;
-        let base = self.base(ray, site, mat);
+        let base = self.base(site, mat);
         let (p, p_err, ng, ns) = (site.surf.p, site.surf.p_err, site.ng, site.ns);
         // The object hit from outside (not from inside: a solid can shadow its own inner
         // surface, so the per-object shortcut below does not apply there).
@@ -345,35 +357,43 @@ impl Tracer<'_> {
         let seen = &mut self.seen_transparent;
         seen.clear();
         let mut nearest_opaque: Option<(f64, u32)> = None;
-        world
-            .geometry
-            .each_object_hit(ray, t_max, |prim, object, t| {
-                let mat = world.material_of(object);
-                if !mat.is_transparent() {
-                    if !R::RECORDS {
-                        nearest_opaque = Some((t, object));
-                        // Tried first by the next feeler: only where any hit of it is opaque.
-                        if world.geometry.one_object(prim) {
-                            blocker = Some(prim);
-                        }
-                        return Visit::Stop;
+        let mut met = |prim: PrimRef, object: u32, t: f64| {
+            let mat = world.material_of(object);
+            if !mat.is_transparent() {
+                if !R::RECORDS {
+                    nearest_opaque = Some((t, object));
+                    // Tried first by the next feeler: only where any hit of it is opaque.
+                    if world.geometry.one_object(prim) {
+                        blocker = Some(prim);
                     }
-                    if nearest_opaque.is_none_or(|(t0, _)| t < t0) {
-                        nearest_opaque = Some((t, object));
-                    }
-                    return Visit::Continue;
+                    return Visit::Stop;
                 }
-                // Each (object, material) once, however its parts are stored.
-                let tally = world.objects[object as usize].tally;
-                if seen.contains(&tally) {
-                    return Visit::Continue;
+                if nearest_opaque.is_none_or(|(t0, _)| t < t0) {
+                    nearest_opaque = Some((t, object));
                 }
-                seen.push(tally);
-                vis = Rgb((vis * mat.shadow_filter())
-                    .0
-                    .map(|c| c.min(MAX_TRANSMITTANCE)));
-                Visit::Continue
-            });
+                return Visit::Continue;
+            }
+            // Each (object, material) once, however its parts are stored.
+            let tally = world.objects[object as usize].tally;
+            if seen.contains(&tally) {
+                return Visit::Continue;
+            }
+            seen.push(tally);
+            vis = Rgb((vis * mat.shadow_filter())
+                .0
+                .map(|c| c.min(MAX_TRANSMITTANCE)));
+            Visit::Continue
+        };
+        world.geometry.each_hit(ray, t_max, |prim, t| {
+            if world.geometry.one_object(prim) {
+                met(prim, world.geometry.object(prim), t)
+            } else {
+                // An instance of several objects (a mesh's runs): each part it crosses.
+                world
+                    .geometry
+                    .each_part_hit(prim, ray, t_max, |object, t| met(prim, object, t))
+            }
+        });
         if blocker.is_some() {
             self.shadow_cache[light] = blocker;
         }

@@ -97,8 +97,8 @@ pub(super) struct Site {
     pub sheet: bool,
     pub object: u32,
     pub material: u32,
-    /// The hit itself, for what is read of it only at times (a texture's point).
-    pub hit: Hit,
+    /// The primitive hit (an instance's placement carries a texture's point back).
+    pub prim: PrimRef,
 }
 
 pub struct Tracer<'w> {
@@ -359,7 +359,7 @@ impl<'w> Tracer<'w> {
             sheet,
             object,
             material: info.material,
-            hit,
+            prim: hit.prim,
         };
         if R::RECORDS {
             let textured = world.materials[info.material as usize].texture.is_some();
@@ -377,7 +377,7 @@ impl<'w> Tracer<'w> {
                 normal: ns,
                 inside: site.inside,
                 material: &world.material_names[info.material as usize],
-                texture_point: textured.then(|| world.texture_point(ray, &hit, &surf, object).p),
+                texture_point: textured.then(|| world.texture_point(hit.prim, &surf, object).p),
             });
         }
         Some(site)

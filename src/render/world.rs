@@ -100,6 +100,9 @@ pub struct Features {
     pub cones: Vec<BlockerCone>,
     /// The scene's light count, the stride of `cone_lists`.
     pub lights: usize,
+    /// Some object is placed (a transform or an instance): textures may be read elsewhere
+    /// than at the scene point.
+    pub placed: bool,
 }
 
 impl Features {
@@ -113,6 +116,7 @@ impl Features {
             cone_lists: Vec::new(),
             cones: Vec::new(),
             lights: 0,
+            placed: true,
         }
     }
 
@@ -834,26 +838,17 @@ impl Geometry {
         t_max: f64,
         mut visit: impl FnMut(PrimRef, f64) -> Visit,
     ) -> bool {
-        self.each_candidate(ray, t_max, |p| match self.intersect(p, ray, t_max) {
-            Some(h) => visit(p, h.t),
-            None => Visit::Continue,
-        })
-    }
-
-    /// Every plane, and every bounded primitive whose box the segment (0, t_max) may meet,
-    /// handed to `test` until it says stop. Returns true if stopped.
-    #[inline(always)]
-    fn each_candidate(
-        &self,
-        ray: &Ray,
-        t_max: f64,
-        mut test: impl FnMut(PrimRef) -> Visit,
-    ) -> bool {
-        for i in 0..self.planes.len() {
-            if let Visit::Stop = test(PrimRef::new(PrimKind::Plane, i)) {
+        for (i, (pl, _)) in self.planes.iter().enumerate() {
+            if let Some(h) = pl.intersect(ray, t_max)
+                && let Visit::Stop = visit(PrimRef::new(PrimKind::Plane, i), h.t)
+            {
                 return true;
             }
         }
+        let mut test = |p: PrimRef| match self.intersect(p, ray, t_max) {
+            Some(h) => visit(p, h.t),
+            None => Visit::Continue,
+        };
         if self.use_bvh {
             self.bvh.any_touching(
                 ray,
@@ -909,37 +904,7 @@ impl Geometry {
         let i = hit.prim.index();
         let h = &hit.local;
         match hit.prim.kind() {
-            PrimKind::Instance => {
-                let inst = &self.instances[i];
-                let proto = &self.protos[inst.proto as usize];
-                let (r, k) = inst.placement.object_ray(ray);
-                let t = Placement::object_t(h.t, k);
-                let inner = PrimRef(h.inner);
-                let smooth = (inner.kind() == PrimKind::Triangle)
-                    .then(|| proto.vertex_normals(inner.index()))
-                    .flatten();
-                match smooth {
-                    // A smooth mesh placed: each vertex normal carried out by the inverse
-                    // transpose and made unit, then interpolated, as the same mesh placed by
-                    // moving its vertices is shaded (the contract's "Placed objects"); the
-                    // interpolated object-space normal carried out would differ under a
-                    // placement that is not a similarity.
-                    Some(nv) => {
-                        let s = proto.flat_triangle_surface(inner.index(), h.uv);
-                        let w = surface_to_world(&inst.placement, s, &r, t);
-                        let nv = nv.map(|n| inst.placement.normal_to_world(n));
-                        let (n, ns) = smooth_normals(w.n, nv, h.uv);
-                        Surface { n, ns, ..w }
-                    }
-                    None => {
-                        let inner = Hit {
-                            prim: inner,
-                            local: LocalHit { t, ..*h },
-                        };
-                        surface_to_world(&inst.placement, proto.surface(&r, &inner), &r, t)
-                    }
-                }
-            }
+            PrimKind::Instance => self.instance_surface(i, ray, h),
             PrimKind::Sphere => self.spheres[i].0.surface(ray, h.t),
             PrimKind::Quadric => self.quadrics[i].0.surface(ray, h.t),
             PrimKind::Polyhedron => self.polyhedra[i].0.surface(ray, h),
@@ -954,8 +919,43 @@ impl Geometry {
         }
     }
 
+    /// `surface` of a hit inside instance `i`: the prototype's surface carried out (out of
+    /// line: the other kinds' arms stay small enough to inline).
+    #[inline(never)]
+    fn instance_surface(&self, i: usize, ray: &Ray, h: &LocalHit) -> Surface {
+        let inst = &self.instances[i];
+        let proto = &self.protos[inst.proto as usize];
+        let (r, k) = inst.placement.object_ray(ray);
+        let t = Placement::object_t(h.t, k);
+        let inner = PrimRef(h.inner);
+        let smooth = (inner.kind() == PrimKind::Triangle)
+            .then(|| proto.vertex_normals(inner.index()))
+            .flatten();
+        match smooth {
+            // A smooth mesh placed: each vertex normal carried out by the inverse
+            // transpose and made unit, then interpolated, as the same mesh placed by
+            // moving its vertices is shaded (the contract's "Placed objects"); the
+            // interpolated object-space normal carried out would differ under a
+            // placement that is not a similarity.
+            Some(nv) => {
+                let s = proto.flat_triangle_surface(inner.index(), h.uv);
+                let w = surface_to_world(&inst.placement, s, &r, t);
+                let nv = nv.map(|n| inst.placement.normal_to_world(n));
+                let (n, ns) = smooth_normals(w.n, nv, h.uv);
+                Surface { n, ns, ..w }
+            }
+            None => {
+                let inner = Hit {
+                    prim: inner,
+                    local: LocalHit { t, ..*h },
+                };
+                surface_to_world(&inst.placement, proto.surface(&r, &inner), &r, t)
+            }
+        }
+    }
+
     /// Triangle `i`'s vertex normals, where its mesh has them.
-    #[inline]
+    #[inline(always)]
     fn vertex_normals(&self, i: usize) -> Option<[DVec3; 3]> {
         let (t, idx) = (&self.tri_info[i], self.tris[i]);
         let m = self.smooth.get(t.object as usize).copied().flatten()?;
@@ -970,19 +970,23 @@ impl Geometry {
 
     /// The scene object a hit belongs to: for a hit inside an instance, the object of the
     /// prototype's part it hit (a mesh's runs of materials are objects of their own).
-    #[inline]
+    #[inline(always)]
     pub fn hit_object(&self, hit: &Hit) -> u32 {
-        match hit.prim.kind() {
-            PrimKind::Instance => {
-                let inst = &self.instances[hit.prim.index()];
-                if inst.part_count == 0 {
-                    return inst.object;
-                }
-                let proto = &self.protos[inst.proto as usize];
-                inst.object_of(proto.object(PrimRef(hit.local.inner)))
-            }
-            _ => self.object(hit.prim),
+        if hit.prim.kind() == PrimKind::Instance {
+            self.instance_object(hit)
+        } else {
+            self.object(hit.prim)
         }
+    }
+
+    #[inline(never)]
+    fn instance_object(&self, hit: &Hit) -> u32 {
+        let inst = &self.instances[hit.prim.index()];
+        if inst.part_count == 0 {
+            return inst.object;
+        }
+        let proto = &self.protos[inst.proto as usize];
+        inst.object_of(proto.object(PrimRef(hit.local.inner)))
     }
 
     /// Whether any hit of primitive `p` belongs to one object: what a feeler met there is
@@ -993,43 +997,32 @@ impl Geometry {
         p.kind() != PrimKind::Instance || self.instances[p.index()].part_count == 0
     }
 
-    /// `each_hit` by object: every (primitive, object) the segment (0, t_max) meets, with a
-    /// distance where it meets it, until `visit` says stop; within an instance of several
-    /// objects, each of its objects met is visited (possibly more than once). Returns true
-    /// if stopped.
-    #[inline]
-    pub fn each_object_hit(
+    /// For instance `p` of several objects (a mesh's runs of materials), each hit inside it
+    /// on the segment (0, t_max), with the scene object it belongs to, until `visit` says stop
+    /// (then `Visit::Stop`).
+    #[inline(never)]
+    pub fn each_part_hit(
         &self,
+        p: PrimRef,
         ray: &Ray,
         t_max: f64,
-        mut visit: impl FnMut(PrimRef, u32, f64) -> Visit,
-    ) -> bool {
-        self.each_candidate(ray, t_max, |p| {
-            if !self.one_object(p) {
-                let inst = &self.instances[p.index()];
-                let (r, k) = inst.placement.object_ray(ray);
-                let proto = &self.protos[inst.proto as usize];
-                // A prototype holds no instances: its primitives answer for themselves.
-                let stopped = proto.each_candidate(&r, t_max * k, |q| {
-                    let Some(h) = proto.intersect(q, &r, t_max * k) else {
-                        return Visit::Continue;
-                    };
-                    match Placement::t_to_world(h.t, k, t_max) {
-                        Some(t) => visit(p, inst.object_of(proto.object(q)), t),
-                        None => Visit::Continue,
-                    }
-                });
-                return if stopped {
-                    Visit::Stop
-                } else {
-                    Visit::Continue
-                };
-            }
-            match self.intersect(p, ray, t_max) {
-                Some(h) => visit(p, self.object(p), h.t),
+        mut visit: impl FnMut(u32, f64) -> Visit,
+    ) -> Visit {
+        let inst = &self.instances[p.index()];
+        let proto = &self.protos[inst.proto as usize];
+        let (r, k) = inst.placement.object_ray(ray);
+        // A prototype holds no instances: its primitives answer for themselves.
+        let stopped = proto.each_hit(&r, t_max * k, |q, t| {
+            match Placement::t_to_world(t, k, t_max) {
+                Some(t) => visit(inst.object_of(proto.object(q)), t),
                 None => Visit::Continue,
             }
-        })
+        });
+        if stopped {
+            Visit::Stop
+        } else {
+            Visit::Continue
+        }
     }
 }
 
@@ -1067,6 +1060,19 @@ pub struct World {
     pub features: Features,
 }
 
+/// The scene-space surface `surf` of an object placed by `pl`, carried back into the object's
+/// own space: the point and its error box (`Placement::error_to_object`), and the normal by
+/// the transpose of the forward map (the inverse of the inverse transpose that carried it
+/// out), keeping the side the scene-space one says is out.
+#[inline(never)]
+fn own_space(pl: &Placement, surf: &Surface) -> TexturePoint {
+    TexturePoint {
+        p: pl.to_object.transform_point3(surf.p),
+        p_err: pl.error_to_object(surf.p, surf.p_err),
+        n: pl.to_world.matrix3.transpose().mul_vec3(surf.n).normalize(),
+    }
+}
+
 /// Where a texture is read: a point in the object's own space (before its `transform` and
 /// its instance's), the bound on its error there, and the object's outward normal there
 /// (unit), against which the point is nudged inside the surface.
@@ -1087,40 +1093,22 @@ impl World {
         self.geometry.tris.len()
     }
 
-    /// Where the texture of `object` is read at `hit` (surface `surf` in scene space,
-    /// along `ray`): in the object's own space (the contract's "Placed objects"), so its
+    /// Where the texture of `object` is read at a hit on primitive `prim` (surface `surf` in
+    /// scene space): in the object's own space (the contract's "Placed objects"), so its
     /// pattern moves with it. An object stored as written reads it at the scene point.
-    pub fn texture_point(&self, ray: &Ray, hit: &Hit, surf: &Surface, object: u32) -> TexturePoint {
-        let g = &self.geometry;
-        let (pl, p, p_err) = if hit.prim.kind() == PrimKind::Instance {
-            // The hit's own-space point, as the prototype's intersector found it, with the
-            // error of carrying its t there (as `surface_to_world` adds it).
-            let inst = &g.instances[hit.prim.index()];
-            let (r, k) = inst.placement.object_ray(ray);
-            let t = Placement::object_t(hit.local.t, k);
-            let inner = Hit {
-                prim: PrimRef(hit.local.inner),
-                local: LocalHit { t, ..hit.local },
-            };
-            let s = g.protos[inst.proto as usize].surface(&r, &inner);
-            let err = s.p_err + r.dir.abs() * (t * crate::math::gamma(2));
-            (&inst.placement, s.p, err)
-        } else if let Some(k) = self.objects[object as usize].placement {
-            // Geometry moved into scene space: the scene point carried back.
-            let pl = &self.placements[k as usize];
-            let p = pl.to_object.transform_point3(surf.p);
-            (pl, p, pl.error_to_object(surf.p, surf.p_err))
-        } else {
-            return TexturePoint {
+    #[inline]
+    pub fn texture_point(&self, prim: PrimRef, surf: &Surface, object: u32) -> TexturePoint {
+        if prim.kind() == PrimKind::Instance {
+            return own_space(&self.geometry.instances[prim.index()].placement, surf);
+        }
+        match self.objects[object as usize].placement {
+            Some(k) => own_space(&self.placements[k as usize], surf),
+            None => TexturePoint {
                 p: surf.p,
                 p_err: surf.p_err,
                 n: surf.n,
-            };
-        };
-        // A normal goes back by the transpose of the forward map (the inverse of the inverse
-        // transpose that carried it out), keeping the side the scene-space one says is out.
-        let n = pl.to_world.matrix3.transpose().mul_vec3(surf.n).normalize();
-        TexturePoint { p, p_err, n }
+            },
+        }
     }
 }
 

@@ -33,6 +33,7 @@ pub fn features(w: &World) -> Features {
         cone_lists,
         cones,
         lights: w.lights.len(),
+        placed: !w.placements.is_empty() || !w.geometry.instances.is_empty(),
     }
 }
 
