@@ -413,7 +413,7 @@ fn the_generator_covers_every_object_and_material_kind() {
     ]
     .map(String::from)
     .to_vec();
-    for t in [
+    const TYPES: [&str; 9] = [
         "sphere",
         "plane",
         "quadric",
@@ -423,7 +423,8 @@ fn the_generator_covers_every_object_and_material_kind() {
         "triangle",
         "mesh",
         "cone",
-    ] {
+    ];
+    for t in TYPES {
         wanted.push(format!("placed {t}"));
         wanted.push(format!("instance of {t}"));
     }
@@ -433,18 +434,8 @@ fn the_generator_covers_every_object_and_material_kind() {
             "no {w} in the generated scenes: {placed:?}"
         );
     }
-    for t in [
-        "sphere",
-        "plane",
-        "quadric",
-        "polyhedron",
-        "box",
-        "polygon",
-        "triangle",
-        "mesh flat",
-        "mesh smooth",
-        "cone",
-    ] {
+    let shaded = ["mesh flat", "mesh smooth"];
+    for &t in TYPES.iter().filter(|&&t| t != "mesh").chain(&shaded) {
         assert!(
             types.contains(t),
             "no {t} in the generated scenes: {types:?}"
