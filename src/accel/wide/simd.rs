@@ -91,8 +91,7 @@ pub(super) fn nearest_first(mask: u32, t0: [f32; W]) -> ([usize; W], usize) {
             lanes,
         );
         let bit = _mm256_setr_epi32(1, 2, 4, 8, 16, 32, 64, 128);
-        let hit =
-            _mm256_cmpeq_epi32(_mm256_and_si256(_mm256_set1_epi32(mask as i32), bit), bit);
+        let hit = _mm256_cmpeq_epi32(_mm256_and_si256(_mm256_set1_epi32(mask as i32), bit), bit);
         let mut key = _mm256_blendv_epi8(_mm256_set1_epi32(-1), key, hit);
         for layer in NETWORK {
             let mut partner = [0i32, 1, 2, 3, 4, 5, 6, 7];

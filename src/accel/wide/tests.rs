@@ -271,8 +271,7 @@ fn packets_find_what_single_rays_find_at_every_scale() {
             .collect();
         rays.extend((0..64).map(|_| {
             let o = around(&mut rng, scale, offset);
-            let d =
-                (DVec3::new(rng.next_f64(), rng.next_f64(), rng.next_f64()) - 0.5).normalize();
+            let d = (DVec3::new(rng.next_f64(), rng.next_f64(), rng.next_f64()) - 0.5).normalize();
             Ray::new(o, d)
         }));
         for packet in rays.chunks(PACKET) {
@@ -392,8 +391,7 @@ fn the_avx2_and_the_portable_packet_setups_agree() {
                 let d = if rng.below(3) == 0 {
                     dirs[rng.below(4) as usize]
                 } else {
-                    (DVec3::new(rng.next_f64(), rng.next_f64(), rng.next_f64()) - 0.5)
-                        .normalize()
+                    (DVec3::new(rng.next_f64(), rng.next_f64(), rng.next_f64()) - 0.5).normalize()
                 };
                 rays.push(Ray::new(o, d));
                 let t = pick(&mut rng).abs();
