@@ -168,8 +168,19 @@ impl WideBvh {
             }
             return;
         }
-        let mut p = Packet::new(&rays[..n], t_max, self.avx2);
-        let rays = &rays[..n];
+        self.in_isa(move || self.closest_packet_walk(&rays[..n], t_max, &mut hit));
+    }
+
+    /// `closest_packet`'s walk of an interior root.
+    #[inline(always)]
+    fn closest_packet_walk(
+        &self,
+        rays: &[Ray],
+        t_max: &mut [f64],
+        hit: &mut impl FnMut(usize, u32, f64) -> Option<f64>,
+    ) {
+        let n = rays.len();
+        let mut p = Packet::new(rays, t_max, self.avx2);
         let all = if n == PACKET {
             u64::MAX
         } else {
@@ -265,8 +276,20 @@ impl WideBvh {
         if all & !done == 0 {
             return done;
         }
-        let rays = &rays[..n];
-        let mut p = Packet::new(rays, &t_max[..n], self.avx2);
+        self.in_isa(move || self.any_packet_walk(&rays[..n], &t_max[..n], done, all, &mut hit))
+    }
+
+    /// `any_packet`'s walk of an interior root, for the rays of `all` not `done`.
+    #[inline(always)]
+    fn any_packet_walk(
+        &self,
+        rays: &[Ray],
+        t_max: &[f64],
+        mut done: u64,
+        all: u64,
+        hit: &mut impl FnMut(usize, u32) -> bool,
+    ) -> u64 {
+        let mut p = Packet::new(rays, t_max, self.avx2);
         let mut m = done;
         while m != 0 {
             let k = m.trailing_zeros() as usize;

@@ -40,7 +40,73 @@ pub(super) fn descend<T: Copy>(
     Some((n.child[order[0]], n.count[order[0]]))
 }
 
+/// A single-ray walk, compiled four ways by `WideBvh::dispatch`: for AVX2 or not, asking
+/// ahead for memory (`AHEAD`) or not.
+pub(super) trait Walk {
+    type Out;
+    fn walk<const AHEAD: bool>(self, bvh: &WideBvh, r: &WideRay) -> Self::Out;
+}
+
+/// `closest_below` from the root.
+struct Closest<'a, H, T> {
+    t_max: f64,
+    hit: &'a mut H,
+    touch: &'a T,
+}
+
+impl<H: FnMut(u32, f64) -> Option<f64>, T: Fn(u32)> Walk for Closest<'_, H, T> {
+    type Out = f64;
+    #[inline(always)]
+    fn walk<const AHEAD: bool>(self, bvh: &WideBvh, r: &WideRay) -> f64 {
+        bvh.closest_below::<AHEAD>(r, (0, 0), self.t_max, self.hit, self.touch)
+    }
+}
+
+/// `any_from` from the root.
+struct Any<'a, V, T> {
+    t_far: f32,
+    visit: &'a mut V,
+    touch: &'a T,
+}
+
+impl<V: FnMut(u32) -> Visit, T: Fn(u32)> Walk for Any<'_, V, T> {
+    type Out = bool;
+    #[inline(always)]
+    fn walk<const AHEAD: bool>(self, bvh: &WideBvh, r: &WideRay) -> bool {
+        bvh.any_from::<AHEAD>(r, self.t_far, self.visit, self.touch)
+    }
+}
+
 impl WideBvh {
+    /// Runs walk `w` of `ray` as this tree's walks run: compiled for AVX2 where the processor
+    /// has it (decided when the tree was built), asking ahead for memory in a tree too big
+    /// for the caches (`PREFETCH_ABOVE`). The one place a single-ray walk's compilation is
+    /// chosen.
+    #[inline(always)]
+    fn dispatch<W: Walk>(&self, ray: &Ray, w: W) -> W::Out {
+        let r = WideRay {
+            avx2: self.avx2,
+            ..WideRay::new(ray)
+        };
+        if self.prefetch {
+            self.in_isa(move || w.walk::<true>(self, &r))
+        } else {
+            self.in_isa(move || w.walk::<false>(self, &r))
+        }
+    }
+
+    /// `f` compiled for this tree's instruction set: AVX2 where the processor has it
+    /// (decided when the tree was built), else the portable build. Every walk, single rays
+    /// and packets, is entered through here.
+    #[inline(always)]
+    pub(super) fn in_isa<R>(&self, f: impl FnOnce() -> R) -> R {
+        #[cfg(target_arch = "x86_64")]
+        if self.avx2 {
+            return simd::in_avx2(self, f);
+        }
+        f()
+    }
+
     /// Closest hit: `hit(slot, t_max)` tests one primitive and returns its t when it is hit
     /// nearer than `t_max`. Returns the nearest t found (or `t_max` if none). Each node's
     /// boxes are tested at once; the hit children are visited nearest first, and a deferred
@@ -74,28 +140,15 @@ impl WideBvh {
         if self.nodes.is_empty() {
             return t_max;
         }
-        // The root is interior (a one-leaf tree is handled above). Four compilations: for
-        // AVX2 or not, asking ahead or not.
-        let r = WideRay::new(ray);
-        #[cfg(target_arch = "x86_64")]
-        if self.avx2 {
-            let r = WideRay { avx2: true, ..r };
-            let (hit, touch) = (&mut hit, &touch);
-            return if self.prefetch {
-                simd::in_avx2(self, move || {
-                    self.closest_below::<true>(&r, (0, 0), t_max, hit, touch)
-                })
-            } else {
-                simd::in_avx2(self, move || {
-                    self.closest_below::<false>(&r, (0, 0), t_max, hit, touch)
-                })
-            };
-        }
-        if self.prefetch {
-            self.closest_below::<true>(&r, (0, 0), t_max, &mut hit, &touch)
-        } else {
-            self.closest_below::<false>(&r, (0, 0), t_max, &mut hit, &touch)
-        }
+        // The root is interior (a one-leaf tree is handled above).
+        self.dispatch(
+            ray,
+            Closest {
+                t_max,
+                hit: &mut hit,
+                touch: &touch,
+            },
+        )
     }
 
     /// `closest` in the subtree of child reference `start` (an interior node or a leaf).
@@ -181,28 +234,14 @@ impl WideBvh {
         if self.nodes.is_empty() {
             return false;
         }
-        let r = WideRay::new(ray);
-        let t_far = round_f32(t_max, true);
-        let mut stack = Stack::new();
-        #[cfg(target_arch = "x86_64")]
-        if self.avx2 {
-            let r = WideRay { avx2: true, ..r };
-            let (stack, visit, touch) = (&mut stack, &mut visit, &touch);
-            return if self.prefetch {
-                simd::in_avx2(self, move || {
-                    self.any_from::<true>(&r, t_far, stack, visit, touch)
-                })
-            } else {
-                simd::in_avx2(self, move || {
-                    self.any_from::<false>(&r, t_far, stack, visit, touch)
-                })
-            };
-        }
-        if self.prefetch {
-            self.any_from::<true>(&r, t_far, &mut stack, &mut visit, &touch)
-        } else {
-            self.any_from::<false>(&r, t_far, &mut stack, &mut visit, &touch)
-        }
+        self.dispatch(
+            ray,
+            Any {
+                t_far: round_f32(t_max, true),
+                visit: &mut visit,
+                touch: &touch,
+            },
+        )
     }
 
     #[inline(always)]
@@ -210,10 +249,10 @@ impl WideBvh {
         &self,
         r: &WideRay,
         t_far: f32,
-        stack: &mut Stack<(u32, u32)>,
         visit: &mut impl FnMut(u32) -> Visit,
         touch: &impl Fn(u32),
     ) -> bool {
+        let stack = &mut Stack::new();
         // The root is interior (a one-leaf tree is handled by `any`).
         let mut next = (0u32, 0u32);
         let ahead = AHEAD.then_some(&self.nodes[..]);
