@@ -1,11 +1,10 @@
 //! Where jobs and results live, as one trait: the HTTP layer is written once against it. Two
-//! implementations: the embedded queue of this process (`JobManager`, optionally persistent
-//! with `--data-dir`), and Redis (`redis::RedisJobs`: job records, scenes and tiles in Redis,
+//! implementations: the embedded queue of this process (`embedded::JobManager`, optionally
+//! persistent with `--data-dir`), and Redis (`redis::RedisJobs`: job records, scenes and tiles in Redis,
 //! rendered by `raytree worker` processes anywhere).
 
-use super::JobError;
-use super::manager::{JobManager, Metrics, Owner};
 use super::state::{JobSnapshot, JobState};
+use super::types::{JobError, Metrics, Owner};
 use crate::scene::{ContentKey, Scene};
 use std::future::Future;
 use std::pin::Pin;
@@ -27,6 +26,11 @@ pub struct Watch(Option<watch::Receiver<JobState>>);
 impl Watch {
     pub fn polling() -> Self {
         Watch(None)
+    }
+
+    /// Waits on the backend's notifications of the job's state.
+    pub fn notified(rx: watch::Receiver<JobState>) -> Self {
+        Watch(Some(rx))
     }
 
     /// Returns when the job may have changed, or after `within` at the latest.
@@ -117,90 +121,5 @@ pub async fn wait_terminal(
             return Ok(snap);
         }
         watch.changed(until - now).await;
-    }
-}
-
-impl JobBackend for JobManager {
-    fn wants_text(&self) -> bool {
-        self.is_persistent()
-    }
-
-    fn submit_cached(
-        &self,
-        key: ContentKey,
-        text: Option<Arc<str>>,
-        owner: Owner,
-    ) -> BoxFuture<'_, Result<Option<JobSnapshot>, JobError>> {
-        Box::pin(JobManager::submit_cached(self, key, text, owner))
-    }
-
-    fn submit(
-        &self,
-        scene: Scene,
-        text: Option<Arc<str>>,
-        key: ContentKey,
-        owner: Owner,
-    ) -> BoxFuture<'_, Result<JobSnapshot, JobError>> {
-        Box::pin(JobManager::submit(self, scene, text, Some(key), owner))
-    }
-
-    fn check_owner<'a>(
-        &'a self,
-        id: Uuid,
-        owner: &'a Owner,
-    ) -> BoxFuture<'a, Result<(), JobError>> {
-        Box::pin(async move { JobManager::check_owner(self, id, owner) })
-    }
-
-    fn status(&self, id: Uuid) -> BoxFuture<'_, Result<JobSnapshot, JobError>> {
-        Box::pin(async move { JobManager::status(self, id) })
-    }
-
-    fn follow(&self, id: Uuid) -> BoxFuture<'_, Result<JobSnapshot, JobError>> {
-        Box::pin(async move { JobManager::follow(self, id) })
-    }
-
-    fn watch(&self, id: Uuid) -> BoxFuture<'_, Result<Watch, JobError>> {
-        Box::pin(async move { self.subscribe(id).map(|rx| Watch(Some(rx))) })
-    }
-
-    fn image(&self, id: Uuid) -> BoxFuture<'_, Result<Arc<Vec<u8>>, JobError>> {
-        Box::pin(async move { JobManager::image(self, id) })
-    }
-
-    fn pixel_classes(&self, id: Uuid) -> BoxFuture<'_, Result<Arc<Vec<u8>>, JobError>> {
-        Box::pin(async move { JobManager::pixel_classes(self, id) })
-    }
-
-    fn scene(&self, id: Uuid) -> BoxFuture<'_, Result<Arc<Scene>, JobError>> {
-        Box::pin(async move { JobManager::scene(self, id) })
-    }
-
-    fn delete(&self, id: Uuid) -> BoxFuture<'_, Result<Option<(JobSnapshot, Watch)>, JobError>> {
-        Box::pin(async move {
-            let deleted = JobManager::delete(self, id)?;
-            self.flush().await?;
-            Ok(deleted.map(|(snap, rx)| (snap, Watch(Some(rx)))))
-        })
-    }
-
-    fn metrics(&self) -> BoxFuture<'_, Result<Metrics, JobError>> {
-        Box::pin(async move { Ok(JobManager::metrics(self)) })
-    }
-
-    fn readiness(&self) -> BoxFuture<'_, Result<(), JobError>> {
-        Box::pin(async move {
-            if self.is_shutting_down() {
-                return Err(JobError::ShuttingDown);
-            }
-            if self.is_recovering() {
-                return Err(JobError::Recovering);
-            }
-            Ok(())
-        })
-    }
-
-    fn shutdown(&self, deadline: Duration) -> BoxFuture<'_, ()> {
-        Box::pin(JobManager::shutdown(self, deadline))
     }
 }

@@ -6,15 +6,14 @@
 //! loop that renders their tiles anywhere.
 
 pub mod backend;
-mod manager;
+mod embedded;
 pub mod redis;
 mod state;
-mod store;
+mod types;
 
 pub use backend::{JobBackend, Watch, wait_terminal};
-pub use manager::Owner;
-pub use manager::{
-    JobConfig, JobError, JobManager, Metrics, Renderer, SHUTDOWN_CANCELLED, WALL_TIME_EXCEEDED,
-};
+pub use embedded::{JobManager, Renderer};
 pub use state::{ErrorCode, JobSnapshot, JobState, Timings};
-pub use store::unix_ms;
+pub use types::{
+    JobConfig, JobError, Metrics, Owner, SHUTDOWN_CANCELLED, WALL_TIME_EXCEEDED, unix_ms,
+};

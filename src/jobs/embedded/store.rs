@@ -5,14 +5,13 @@
 //! (durable) transaction; a submit waits for its record to be on disk before the client is
 //! told 202.
 
-use super::state::{ErrorCode, JobState};
+use crate::jobs::state::{ErrorCode, JobState};
 use crate::render::Stats;
 use redb::{Database, ReadableTable, TableDefinition};
 use serde::{Deserialize, Serialize};
 use std::path::Path;
 use std::sync::Arc;
 use std::sync::mpsc;
-use std::time::{Duration, SystemTime, UNIX_EPOCH};
 use uuid::Uuid;
 
 const JOBS: TableDefinition<&[u8], &[u8]> = TableDefinition::new("jobs");
@@ -40,12 +39,6 @@ pub struct Stored {
     pub record: JobRecord,
     pub scene: String,
     pub png: Option<Vec<u8>>,
-}
-
-pub fn unix_ms(t: SystemTime) -> u64 {
-    t.duration_since(UNIX_EPOCH)
-        .unwrap_or(Duration::ZERO)
-        .as_millis() as u64
 }
 
 enum Op {
@@ -211,6 +204,7 @@ fn writer(db: Database, rx: mpsc::Receiver<Op>) {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use std::time::Duration;
 
     #[test]
     fn jobs_written_are_read_back_after_reopening() {

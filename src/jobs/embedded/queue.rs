@@ -1,0 +1,306 @@
+//! Jobs in and out of the queue: submitted, finished, forgotten; what a client sees of one.
+
+use super::*;
+
+impl JobManager {
+    /// Queue a job. With a store, `text` (the scene as submitted) is kept with it, and this
+    /// returns once the job is on disk: a 202 is never lost to a restart.
+    /// With a `key`, the job's result joins the cache when it is done.
+    pub async fn submit(
+        &self,
+        scene: Scene,
+        text: Option<Arc<str>>,
+        key: Option<ContentKey>,
+        owner: Owner,
+    ) -> Result<JobSnapshot, JobError> {
+        let (snap, ack) = self.enqueue(scene, text, key, owner)?;
+        self.kept(snap, ack).await
+    }
+
+    pub(super) fn enqueue(
+        &self,
+        scene: Scene,
+        text: Option<Arc<str>>,
+        key: Option<ContentKey>,
+        owner: Owner,
+    ) -> Result<(JobSnapshot, Option<Written>), JobError> {
+        let mut g = self.lock();
+        if g.shutting_down {
+            return Err(JobError::ShuttingDown);
+        }
+        if g.recovering {
+            return Err(JobError::Recovering);
+        }
+        if owner.is_some()
+            && g.active.get(&owner).copied().unwrap_or(0) >= self.config.tenant_max_jobs
+        {
+            return Err(JobError::TenantBusy {
+                limit: self.config.tenant_max_jobs,
+            });
+        }
+        if g.queue[0].len() + g.queue[1].len() >= self.config.queue_capacity {
+            return Err(JobError::QueueFull {
+                capacity: self.config.queue_capacity,
+            });
+        }
+        // A scene that alone overflows the store could not be kept once done.
+        let bytes = scene.approx_bytes();
+        if bytes > self.config.result_memory {
+            return Err(JobError::TooLarge {
+                need: bytes,
+                limit: self.config.result_memory,
+            });
+        }
+        if g.pending_bytes + bytes > self.config.result_memory {
+            return Err(JobError::QueueMemoryFull {
+                limit: self.config.result_memory,
+            });
+        }
+        g.pending_bytes += bytes;
+        let id = Uuid::new_v4();
+        let (notify, _) = watch::channel(JobState::Queued);
+        let max_rays = crate::render::cost::max_rays(&scene.world);
+        let lane = if max_rays <= self.config.short_job_rays {
+            Lane::Short
+        } else {
+            Lane::Long
+        };
+        *g.active.entry(owner.clone()).or_default() += 1;
+        let (width, height) = (scene.world.camera.width, scene.world.camera.height);
+        g.jobs.insert(
+            id,
+            Job {
+                scene: Some(Arc::new(scene)),
+                width,
+                height,
+                owner,
+                max_rays,
+                lane,
+                state: JobState::Queued,
+                submitted: Instant::now(),
+                submitted_ms: unix_ms(SystemTime::now()),
+                started: None,
+                finished: None,
+                control: Arc::new(Control {
+                    cancel: AtomicBool::new(false),
+                    progress: AtomicU64::new(0f64.to_bits()),
+                    live: Mutex::new(Stats::default()),
+                }),
+                png: None,
+                classes: None,
+                stats: Stats::default(),
+                error: None,
+                error_code: None,
+                bytes,
+                notify,
+                deleted: false,
+                key,
+                cached: false,
+            },
+        );
+        g.queue[lane as usize].push_back(id);
+        g.totals.submitted += 1;
+        let snap = snapshot(&g, id).ok_or(JobError::NotFound(id))?;
+        // Sent under the lock, so the store sees a job's writes in the order they happen.
+        let ack = match (&g.store, g.jobs.get(&id)) {
+            (Some(store), Some(j)) => {
+                let text = text.unwrap_or_else(|| Arc::from(""));
+                Some(store.submit(record_of(id, j), text))
+            }
+            _ => None,
+        };
+        drop(g);
+        self.wake.notify_one();
+        Ok((snap, ack))
+    }
+}
+
+/// Job `id` unless it is unknown, evicted or deleted.
+pub(super) fn visible(g: &Inner, id: Uuid) -> Result<&Job, JobError> {
+    match g.jobs.get(&id) {
+        Some(j) if !j.deleted => Ok(j),
+        Some(_) => Err(JobError::NotFound(id)),
+        None => Err(missing(g, id)),
+    }
+}
+
+pub(super) fn missing(g: &Inner, id: Uuid) -> JobError {
+    if g.recovering {
+        // It may be among the stored jobs not yet read back.
+        JobError::Recovering
+    } else if g.gone.contains(&id) {
+        JobError::Gone(id)
+    } else {
+        JobError::NotFound(id)
+    }
+}
+
+/// How a job ended.
+pub(super) enum Outcome {
+    Done(Vec<u8>, Option<Vec<u8>>, Stats),
+    Failed(ErrorCode, String),
+    Cancelled(Option<String>),
+}
+
+pub(super) fn finish(g: &mut Inner, id: Uuid, outcome: Outcome) {
+    let mut classes = None;
+    let (state, error, code, png, stats) = match outcome {
+        Outcome::Done(png, kinds, stats) => {
+            classes = kinds;
+            (JobState::Done, None, None, Some(png), stats)
+        }
+        Outcome::Failed(code, msg) => (
+            JobState::Failed,
+            Some(msg),
+            Some(code),
+            None,
+            Stats::default(),
+        ),
+        Outcome::Cancelled(why) => {
+            let code = why.as_ref().map(|_| ErrorCode::ShuttingDown);
+            (JobState::Cancelled, why, code, None, Stats::default())
+        }
+    };
+    // A job the shutdown stops stays queued (or running) in the store: the next start
+    // resumes it.
+    let resumable = error.as_deref() == Some(SHUTDOWN_CANCELLED);
+    let Some(j) = g.jobs.get_mut(&id) else { return };
+    let scene_bytes = j.bytes;
+    j.state = state;
+    j.finished = Some(Instant::now());
+    j.error = error;
+    j.error_code = code;
+    j.stats = stats;
+    if let Some(png) = png {
+        j.bytes += png.len();
+        j.png = Some(Arc::new(png));
+    }
+    if let Some(classes) = classes {
+        j.bytes += classes.len();
+        j.classes = Some(Arc::new(classes));
+    }
+    let render_s = j.started.map(|s| s.elapsed().as_secs_f64()).unwrap_or(0.0);
+    let bytes = j.bytes;
+    let owner = j.owner.clone();
+    let cache_key = j.key.filter(|_| state == JobState::Done && !j.deleted);
+    j.notify.send_replace(state);
+    if let Some(store) = &g.store
+        && !resumable
+        && !j.deleted
+    {
+        let mut r = record_of(id, j);
+        r.finished_ms = Some(unix_ms(SystemTime::now()));
+        store.finish(r, j.png.clone());
+    }
+    g.pending_bytes = g.pending_bytes.saturating_sub(scene_bytes);
+    g.stored_bytes += bytes;
+    if let Some(n) = g.active.get_mut(&owner) {
+        *n = n.saturating_sub(1);
+    }
+    *g.stored_by.entry(owner).or_default() += bytes;
+    g.finished.push_back(id);
+    if let Some(key) = cache_key {
+        g.by_key.insert(key, id);
+    }
+    match state {
+        JobState::Done => {
+            g.totals.completed += 1;
+            g.totals.render_seconds += render_s;
+            g.totals.stats += stats;
+            if render_s > 0.0 {
+                g.totals.last_rays_per_second = stats.rays.total() as f64 / render_s;
+            }
+        }
+        JobState::Failed => g.totals.failed += 1,
+        JobState::Cancelled => g.totals.cancelled += 1,
+        _ => {}
+    }
+}
+
+/// Drop a finished job and its memory. Evicted ones (TTL, memory bound) answer 410 from now
+/// on; a deleted one is simply unknown (404), as the client asked.
+pub(super) fn forget(g: &mut Inner, id: Uuid, evicted: bool) {
+    if let Some(store) = &g.store {
+        store.remove(id);
+    }
+    if let Some(j) = g.jobs.remove(&id) {
+        if let Some(key) = j.key
+            && g.by_key.get(&key) == Some(&id)
+        {
+            g.by_key.remove(&key);
+        }
+        g.stored_bytes = g.stored_bytes.saturating_sub(j.bytes);
+        if let Some(b) = g.stored_by.get_mut(&j.owner) {
+            *b = b.saturating_sub(j.bytes);
+        }
+    }
+    g.finished.retain(|f| *f != id);
+    if !evicted {
+        return;
+    }
+    g.totals.evicted += 1;
+    g.gone.insert(id);
+    g.gone_order.push_back(id);
+    while g.gone_order.len() > GONE_MEMORY {
+        if let Some(old) = g.gone_order.pop_front() {
+            g.gone.remove(&old);
+        }
+    }
+}
+
+/// What the store keeps of job `id` (its finish time is set by `finish`).
+pub(super) fn record_of(id: Uuid, j: &Job) -> JobRecord {
+    JobRecord {
+        id,
+        owner: j.owner.as_deref().map(str::to_owned),
+        state: j.state,
+        submitted_ms: j.submitted_ms,
+        finished_ms: None,
+        width: j.width,
+        height: j.height,
+        error: j.error.clone(),
+        error_code: j.error_code,
+        stats: j.stats,
+    }
+}
+
+pub(super) fn snapshot(g: &Inner, id: Uuid) -> Option<JobSnapshot> {
+    let j = g.jobs.get(&id)?;
+    let now = Instant::now();
+    let queued_until = j.started.or(j.finished).unwrap_or(now);
+    let render_ms = j
+        .started
+        .map(|s| j.finished.unwrap_or(now).duration_since(s).as_millis() as u64);
+    let progress = match j.state {
+        JobState::Done => 1.0,
+        _ => f64::from_bits(j.control.progress.load(Ordering::Relaxed)),
+    };
+    Some(JobSnapshot {
+        id,
+        status: j.state,
+        progress,
+        queue_position: (j.state == JobState::Queued)
+            .then(|| {
+                g.queue[j.lane as usize]
+                    .iter()
+                    .position(|q| *q == id)
+                    .map(|p| p + 1)
+            })
+            .flatten(),
+        estimated_max_rays: j.max_rays,
+        timings: Timings {
+            queued_ms: queued_until.duration_since(j.submitted).as_millis() as u64,
+            render_ms,
+        },
+        // While it renders, the rays counted so far.
+        stats: match j.state {
+            JobState::Running => j.control.live.lock().map(|l| *l).unwrap_or(j.stats),
+            _ => j.stats,
+        },
+        error: j.error.clone(),
+        error_code: j.error_code,
+        width: j.width,
+        height: j.height,
+        cached: j.cached,
+    })
+}
