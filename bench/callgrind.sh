@@ -39,7 +39,7 @@ for mesh in heightfield sphere; do
   count() { $BIN bench-rays --mesh $mesh --repeat 1 --every 20 | awk -v k="$1" '$1 == k {gsub("[);]","",$6); print $6}'; }
   under() { # instructions inside one function
     RAYON_NUM_THREADS=1 valgrind --tool=callgrind --callgrind-out-file=/dev/null \
-      --toggle-collect="raytree::render::world::Geometry::$1" $BIN bench-rays --mesh $mesh --repeat 1 --every 20 2>&1 >/dev/null \
+      --toggle-collect="*Geometry*::$1" $BIN bench-rays --mesh $mesh --repeat 1 --every 20 2>&1 >/dev/null \
       | sed -n 's/.*Collected : \([0-9]*\).*/\1/p'
   }
   single=$(( $(count camera_single_closest_mrays) + $(count random_closest_mrays) ))

@@ -1,4 +1,4 @@
-//! The tracer skips what a scene does not need (scene::features); every such shortcut must
+//! The tracer skips what a scene does not need (render::world::features); every such shortcut must
 //! leave the image bit for bit as the general path draws it.
 
 use raytree::render::world::Features;

@@ -204,7 +204,7 @@ impl Tracer<'_> {
             let Some(aim) = Self::aim(light, p, ns) else {
                 continue;
             };
-            // Nothing can stand between this surface and this light (see scene::features):
+            // Nothing can stand between this surface and this light (see render::world::features):
             // the feeler's answer is known without casting it.
             let unshadowed = outside_of.is_some_and(|o| world.features.unshadowed(o, li));
             if unshadowed && !R::RECORDS {

@@ -4,7 +4,6 @@
 
 use super::desc::*;
 use super::error::SceneError;
-use super::features::features;
 use super::limits::Limits;
 use super::objects::{Parts, encloses, object};
 use super::rules::*;
@@ -13,7 +12,7 @@ use crate::camera::Camera;
 use crate::material::{Checker, Dispersion, Ior, Material};
 use crate::math::{Aabb, Placement, SamplePattern};
 use crate::render::world::{
-    Adaptive, Geometry, Instance, Light, LightKind, ObjectInfo, Settings, World,
+    Adaptive, Geometry, Instance, Light, LightKind, ObjectInfo, Settings, World, features,
 };
 use glam::DAffine3;
 use std::collections::{HashMap, HashSet};

@@ -4,7 +4,6 @@
 mod compile;
 pub mod desc;
 mod error;
-mod features;
 mod key;
 mod limits;
 mod objects;

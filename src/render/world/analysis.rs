@@ -1,8 +1,9 @@
-//! What a compiled scene uses, so the tracer can skip what it does not need.
+//! What a compiled scene uses, so the tracer can skip what it does not need: found once, when
+//! the scene is compiled (`features`).
 
+use super::{Features, LightKind, PrimKind, World};
 use crate::math::cone::{self, BlockerCone, HalfAngle, tracer_slack, trig_slack};
 use crate::math::{Aabb, DVec3, gamma};
-use crate::render::world::{Features, LightKind, PrimKind, World};
 
 /// Scenes with more objects than this are not analysed pairwise for shadowing (quadratic);
 /// every shadow feeler is then cast.

@@ -1,0 +1,156 @@
+//! Every primitive of the scene, by kind, and the tree over them.
+
+use super::*;
+
+/// Reorder `v` so that element i is the old `v[from[i]]` (`from` is a permutation).
+pub(super) fn permute<T>(v: &mut Vec<T>, from: &[usize]) {
+    debug_assert_eq!(v.len(), from.len());
+    let mut old: Vec<Option<T>> = std::mem::take(v).into_iter().map(Some).collect();
+    // Sized once: collected from the filter, the list would start empty and grow by doubling,
+    // each time into fresh memory.
+    let mut out = Vec::with_capacity(from.len());
+    out.extend(from.iter().filter_map(|&i| old[i].take()));
+    *v = out;
+}
+
+/// Every primitive of the scene, by kind, with the object each belongs to; a BVH over the
+/// bounded ones and a list of the unbounded planes.
+#[derive(Clone, Debug, Default)]
+pub struct Geometry {
+    pub spheres: Vec<(Sphere, u32)>,
+    pub quadrics: Vec<(Quadric, u32)>,
+    pub polyhedra: Vec<(Polyhedron, u32)>,
+    pub boxes: Vec<(AxisBox, u32)>,
+    pub polygons: Vec<(Polygon, u32)>,
+    pub planes: Vec<(Plane, u32)>,
+    pub cones: Vec<(Cone, u32)>,
+    /// Triangles' vertex indices, and the rest of them, index for index.
+    pub tris: Vec<[u32; 3]>,
+    pub tri_info: Vec<TriInfo>,
+    pub positions: Vec<DVec3>,
+    /// Per-vertex normals of the meshes that have them, each mesh's run contiguous.
+    pub normals: Vec<DVec3>,
+    /// Per object: where its normals start, for smooth-shaded meshes.
+    pub smooth: Vec<Option<SmoothMesh>>,
+    /// Bounded primitives in the BVH's slot order.
+    pub prims: Vec<PrimRef>,
+    /// Set when every bounded primitive is of this one kind: slot i is then that kind's
+    /// primitive i (each kind is stored in slot order), found without reading `prims`, whose
+    /// load would otherwise sit between a leaf's node and its primitive's data.
+    pub(super) uniform: Option<PrimKind>,
+    pub bvh: WideBvh,
+    /// Geometry shared by instances, and the instances placing it.
+    pub protos: Vec<Geometry>,
+    pub instances: Vec<Instance>,
+    /// Per object, the object whose vertices its triangles use, where that is another (the
+    /// runs of a mesh with `groups` share the mesh's); an object absent here owns its own.
+    pub vertex_owner: Vec<u32>,
+    /// When false, the BVH is ignored and every primitive is tested (the reference path).
+    pub use_bvh: bool,
+}
+
+impl Geometry {
+    /// A ray from `origin` along the unit `dir` for this geometry: with the triangle test's
+    /// frame only where the geometry has triangles of its own (`Ray::without_shear`).
+    #[inline(always)]
+    pub fn ray(&self, origin: DVec3, dir: DVec3) -> Ray {
+        if self.tris.is_empty() {
+            Ray::without_shear(origin, dir)
+        } else {
+            Ray::new(origin, dir)
+        }
+    }
+
+    /// Collect the bounded primitives and build the BVH over them.
+    pub fn finish(&mut self) {
+        let mut prims = Vec::new();
+        let kinds: [(PrimKind, usize); 8] = [
+            (PrimKind::Sphere, self.spheres.len()),
+            (PrimKind::Quadric, self.quadrics.len()),
+            (PrimKind::Polyhedron, self.polyhedra.len()),
+            (PrimKind::Box, self.boxes.len()),
+            (PrimKind::Polygon, self.polygons.len()),
+            (PrimKind::Triangle, self.tris.len()),
+            (PrimKind::Instance, self.instances.len()),
+            (PrimKind::Cone, self.cones.len()),
+        ];
+        for (k, n) in kinds {
+            prims.extend((0..n).map(|i| PrimRef::new(k, i)));
+        }
+        let bounds: Vec<Aabb> = prims.iter().map(|&p| self.bounds(p)).collect();
+        let (bvh, order) = WideBvh::build_weighted(&bounds, |i| prims[i].kind().leaf_weight());
+        self.bvh = bvh;
+        // Each kind's primitives stored in slot order: a leaf's primitives, and the next
+        // leaf's, are then neighbours in memory (a mesh's vertices too, see `renumber`).
+        let mut moved: [Vec<usize>; 9] = Default::default();
+        self.prims = order
+            .iter()
+            .map(|&i| {
+                let p = prims[i as usize];
+                let list = &mut moved[p.kind() as usize];
+                list.push(p.index());
+                PrimRef::new(p.kind(), list.len() - 1)
+            })
+            .collect();
+        permute(&mut self.spheres, &moved[PrimKind::Sphere as usize]);
+        permute(&mut self.quadrics, &moved[PrimKind::Quadric as usize]);
+        permute(&mut self.polyhedra, &moved[PrimKind::Polyhedron as usize]);
+        permute(&mut self.boxes, &moved[PrimKind::Box as usize]);
+        permute(&mut self.polygons, &moved[PrimKind::Polygon as usize]);
+        permute(&mut self.tris, &moved[PrimKind::Triangle as usize]);
+        permute(&mut self.tri_info, &moved[PrimKind::Triangle as usize]);
+        permute(&mut self.instances, &moved[PrimKind::Instance as usize]);
+        permute(&mut self.cones, &moved[PrimKind::Cone as usize]);
+        self.renumber_vertices();
+        self.uniform = match self.prims.first() {
+            Some(p) if self.prims.iter().all(|q| q.kind() == p.kind()) => Some(p.kind()),
+            _ => None,
+        };
+        self.use_bvh = true;
+    }
+
+    /// The primitive in slot `slot`.
+    #[inline(always)]
+    pub(super) fn slot_prim(&self, slot: u32) -> PrimRef {
+        match self.uniform {
+            Some(k) => PrimRef::new(k, slot as usize),
+            None => self.prims[slot as usize],
+        }
+    }
+
+    /// Asks ahead for the data of the leaf whose first slot is `first`, in a tree of
+    /// triangles alone: its triangles' vertex indices.
+    #[inline(always)]
+    pub(super) fn touch(&self, first: u32) {
+        if self.uniform == Some(PrimKind::Triangle)
+            && let Some(t) = self.tris.get(first as usize)
+        {
+            crate::accel::prefetch(t);
+        }
+    }
+}
+
+impl Geometry {
+    /// Rough heap size of the primitives, their BVH and the prototypes instances share.
+    pub fn approx_bytes(&self) -> usize {
+        use std::mem::size_of;
+        let g = self;
+        g.tris.len() * (size_of::<[u32; 3]>() + size_of::<TriInfo>())
+            + (g.positions.len() + g.normals.len()) * size_of::<DVec3>()
+            + g.spheres.len() * size_of::<(Sphere, u32)>()
+            + g.cones.len() * size_of::<(Cone, u32)>()
+            + g.quadrics.len() * size_of::<(Quadric, u32)>()
+            + g.polyhedra
+                .iter()
+                .map(|p| p.0.planes.len() * size_of::<Plane>() + 64)
+                .sum::<usize>()
+            + g.polygons
+                .iter()
+                .map(|p| p.0.vertices_2d().len() * 16 + 96)
+                .sum::<usize>()
+            + g.prims.len() * 4
+            + g.bvh.memory_bytes()
+            + g.instances.len() * size_of::<Instance>()
+            + g.protos.iter().map(Geometry::approx_bytes).sum::<usize>()
+    }
+}

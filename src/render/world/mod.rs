@@ -1,0 +1,140 @@
+//! The compiled scene the tracer runs on: plain data, already validated, with unit normals,
+//! material indices and precomputed constants. Built only by `scene::compile`.
+
+use crate::accel::{PACKET, Visit, WideBvh};
+use crate::camera::Camera;
+use crate::geometry::{
+    AxisBox, Cone, LocalHit, Plane, Polygon, Polyhedron, Quadric, Sphere, Surface,
+    intersect_triangle, surface_to_world, triangle_surface,
+};
+use crate::material::Material;
+use crate::math::cone::{self, BlockerCone, HalfAngle, tracer_slack};
+use crate::math::{Aabb, DVec3, Placement, Ray, Rgb, SamplePattern};
+
+mod analysis;
+mod features;
+mod geometry;
+mod mesh;
+mod prims;
+mod query;
+mod settings;
+#[cfg(test)]
+mod tests;
+
+pub use analysis::features;
+pub use features::Features;
+pub use geometry::Geometry;
+pub use mesh::{SmoothMesh, Tri, TriInfo};
+pub use prims::{Hit, Instance, MAX_PRIMS_PER_KIND, PrimKind, PrimRef};
+pub use settings::{Adaptive, Light, LightKind, Settings};
+
+// The parts see one another through this module, as the one file they were.
+use mesh::*;
+
+#[derive(Clone, Debug)]
+pub struct ObjectInfo {
+    /// What the ray tree calls it: the index in the scene's `objects` (for an instance, of
+    /// the object it copies) and, for an instance, its index in `instances`.
+    pub index: u32,
+    pub instance: Option<u32>,
+    pub name: Option<String>,
+    pub material: u32,
+    /// Meshes report the triangle index of a hit.
+    pub is_mesh: bool,
+    /// It bounds a volume (see `scene::compile`): a ray refracted into it is inside its
+    /// medium until it leaves. A thin surface only bends the ray: its medium is not entered.
+    pub encloses: bool,
+    /// Where its geometry was moved into scene space when it was built (a placed mesh,
+    /// polygon, triangle or plane): its placement in `World::placements`, to carry a hit
+    /// back into the object's own space for its texture. None where the geometry is stored
+    /// in scene space as written, or in its own space (instances, placed solids: their hits
+    /// carry their own-space point).
+    pub placement: Option<u32>,
+    /// The object a shadow feeler's transmittance counts it as: the first internal object
+    /// with the same scene object, instance and material (the contract counts each
+    /// (object, material) pair a feeler crosses once, however a mesh's runs are stored).
+    pub tally: u32,
+}
+
+/// The compiled scene.
+#[derive(Clone, Debug)]
+pub struct World {
+    pub camera: Camera,
+    pub settings: Settings,
+    pub background: Rgb,
+    pub ambient: Rgb,
+    pub lights: Vec<Light>,
+    pub materials: Vec<Material>,
+    pub material_names: Vec<String>,
+    pub objects: Vec<ObjectInfo>,
+    /// The placements baked into objects' geometry (`ObjectInfo::placement`).
+    pub placements: Vec<Placement>,
+    pub geometry: Geometry,
+    pub features: Features,
+}
+
+/// The scene-space surface `surf` of an object placed by `pl`, carried back into the object's
+/// own space: the point and its error box (`Placement::error_to_object`), and the normal by
+/// the transpose of the forward map (the inverse of the inverse transpose that carried it
+/// out), keeping the side the scene-space one says is out.
+#[inline(never)]
+fn own_space(pl: &Placement, surf: &Surface) -> TexturePoint {
+    TexturePoint {
+        p: pl.to_object.transform_point3(surf.p),
+        p_err: pl.error_to_object(surf.p, surf.p_err),
+        n: pl.to_world.matrix3.transpose().mul_vec3(surf.n).normalize(),
+    }
+}
+
+/// Where a texture is read: a point in the object's own space (before its `transform` and
+/// its instance's), the bound on its error there, and the object's outward normal there
+/// (unit), against which the point is nudged inside the surface.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct TexturePoint {
+    pub p: DVec3,
+    pub p_err: DVec3,
+    pub n: DVec3,
+}
+
+impl World {
+    #[inline]
+    pub fn material_of(&self, object: u32) -> &Material {
+        &self.materials[self.objects[object as usize].material as usize]
+    }
+
+    pub fn triangle_count(&self) -> usize {
+        self.geometry.tris.len()
+    }
+
+    /// Where the texture of `object` is read at a hit on primitive `prim` (surface `surf` in
+    /// scene space): in the object's own space (the contract's "Placed objects"), so its
+    /// pattern moves with it. An object stored as written reads it at the scene point.
+    #[inline]
+    pub fn texture_point(&self, prim: PrimRef, surf: &Surface, object: u32) -> TexturePoint {
+        if prim.kind() == PrimKind::Instance {
+            return own_space(&self.geometry.instances[prim.index()].placement, surf);
+        }
+        match self.objects[object as usize].placement {
+            Some(k) => own_space(&self.placements[k as usize], surf),
+            None => TexturePoint {
+                p: surf.p,
+                p_err: surf.p_err,
+                n: surf.n,
+            },
+        }
+    }
+}
+
+impl World {
+    /// Rough heap size of the compiled scene, for the result store's memory bound.
+    pub fn approx_bytes(&self) -> usize {
+        use std::mem::size_of;
+        self.geometry.approx_bytes()
+            + self
+                .objects
+                .iter()
+                .map(|o| size_of::<ObjectInfo>() + o.name.as_ref().map_or(0, String::len))
+                .sum::<usize>()
+            + 4096
+    }
+}
