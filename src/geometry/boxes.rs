@@ -65,6 +65,8 @@ impl AxisBox {
     }
 }
 
+shape!(AxisBox, convex: true, bounds: field, surface of hit);
+
 #[cfg(test)]
 mod tests {
     use super::*;

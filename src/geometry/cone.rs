@@ -70,6 +70,8 @@ impl Cone {
     }
 }
 
+shape!(Cone, convex: false, bounds: field, surface of t);
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -5,6 +5,56 @@
 //! surface they leave by starting outside its error bound (`math::offset_origin`), never by a
 //! distance epsilon.
 
+/// A primitive that is a shape of its own: its bounds, its nearest hit along a ray, and the
+/// surface at a hit. Each kind of `render::world`'s kind table is one (triangles, whose
+/// vertices a mesh shares, and planes, which are unbounded, are met by hand).
+pub trait Shape {
+    /// Whether a point lit from outside cannot be shadowed by the shape itself (a convex
+    /// solid, or flat): the scene analysis then pairs it with nothing but other objects.
+    const CONVEX: bool;
+    fn bounds(&self) -> Aabb;
+    fn intersect(&self, ray: &Ray, t_max: f64) -> Option<LocalHit>;
+    fn surface(&self, ray: &Ray, hit: &LocalHit) -> Surface;
+    /// Bytes it holds on the heap, beyond its own size (for the result store's bound).
+    fn heap_bytes(&self) -> usize {
+        0
+    }
+}
+
+/// `Shape` for a type whose inherent methods already are its answers: `bounds` a field or a
+/// method, `surface` of a hit's `t` or of the whole hit.
+macro_rules! shape {
+    ($ty:ty, convex: $convex:expr, bounds: $b:ident, surface of $arg:ident) => {
+        impl $crate::geometry::Shape for $ty {
+            const CONVEX: bool = $convex;
+            #[inline(always)]
+            fn bounds(&self) -> $crate::math::Aabb {
+                shape!(@bounds self $b)
+            }
+            #[inline(always)]
+            fn intersect(
+                &self,
+                ray: &$crate::math::Ray,
+                t_max: f64,
+            ) -> Option<$crate::geometry::LocalHit> {
+                <$ty>::intersect(self, ray, t_max)
+            }
+            #[inline(always)]
+            fn surface(
+                &self,
+                ray: &$crate::math::Ray,
+                hit: &$crate::geometry::LocalHit,
+            ) -> $crate::geometry::Surface {
+                <$ty>::surface(self, ray, shape!(@hit hit $arg))
+            }
+        }
+    };
+    (@bounds $s:ident field) => { $s.bounds };
+    (@bounds $s:ident method) => { <Self>::bounds(&$s) };
+    (@hit $h:ident t) => { $h.t };
+    (@hit $h:ident hit) => { $h };
+}
+
 mod boxes;
 mod cone;
 mod plane;
@@ -23,7 +73,7 @@ pub use quadric::Quadric;
 pub use sphere::Sphere;
 pub use triangle::{intersect_triangle, triangle_surface};
 
-use crate::math::DVec3;
+use crate::math::{Aabb, DVec3, Ray};
 
 /// What an intersector reports: the ray parameter and enough to build the surface later
 /// (the face of a box or polyhedron, the barycentrics of a triangle).

@@ -134,6 +134,25 @@ pub fn centroid(vertices: &[DVec3]) -> DVec3 {
     vertices.iter().copied().sum::<DVec3>() / vertices.len() as f64
 }
 
+impl super::Shape for Polygon {
+    const CONVEX: bool = true;
+    #[inline(always)]
+    fn bounds(&self) -> Aabb {
+        self.bounds
+    }
+    #[inline(always)]
+    fn intersect(&self, ray: &Ray, t_max: f64) -> Option<LocalHit> {
+        Polygon::intersect(self, ray, t_max)
+    }
+    #[inline(always)]
+    fn surface(&self, ray: &Ray, hit: &LocalHit) -> Surface {
+        Polygon::surface(self, ray, hit.t)
+    }
+    fn heap_bytes(&self) -> usize {
+        self.pts.len() * std::mem::size_of::<[f64; 2]>()
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -49,6 +49,25 @@ impl Polyhedron {
     }
 }
 
+impl super::Shape for Polyhedron {
+    const CONVEX: bool = true;
+    #[inline(always)]
+    fn bounds(&self) -> Aabb {
+        self.bounds
+    }
+    #[inline(always)]
+    fn intersect(&self, ray: &Ray, t_max: f64) -> Option<LocalHit> {
+        Polyhedron::intersect(self, ray, t_max)
+    }
+    #[inline(always)]
+    fn surface(&self, ray: &Ray, hit: &LocalHit) -> Surface {
+        Polyhedron::surface(self, ray, hit)
+    }
+    fn heap_bytes(&self) -> usize {
+        self.planes.len() * std::mem::size_of::<Plane>()
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

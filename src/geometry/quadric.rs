@@ -108,6 +108,8 @@ fn eval(k: &[f64; 10], p: DVec3) -> f64 {
         + j
 }
 
+shape!(Quadric, convex: false, bounds: field, surface of t);
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -88,6 +88,8 @@ impl Sphere {
     }
 }
 
+shape!(Sphere, convex: true, bounds: method, surface of t);
+
 #[cfg(test)]
 mod tests {
     use super::*;

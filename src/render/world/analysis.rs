@@ -91,19 +91,13 @@ fn shapes(w: &World) -> Vec<Option<Shape>> {
     };
     for &p in &g.prims {
         let convex = match p.kind() {
-            PrimKind::Sphere | PrimKind::Box | PrimKind::Polyhedron | PrimKind::Polygon => true,
-            // A lone triangle is flat; a mesh's triangles merge above into a non-convex whole.
-            PrimKind::Triangle => true,
-            PrimKind::Quadric | PrimKind::Plane | PrimKind::Cone => false,
             // A placed convex solid stays convex (an affine map keeps segments segments).
             PrimKind::Instance => {
                 let sub = &g.protos[g.instances[p.index()].proto as usize];
-                sub.prims.len() == 1
-                    && matches!(
-                        sub.prims[0].kind(),
-                        PrimKind::Sphere | PrimKind::Box | PrimKind::Polyhedron | PrimKind::Polygon
-                    )
+                sub.prims.len() == 1 && sub.prims[0].kind().convex()
             }
+            // A mesh's triangles merge below into a non-convex whole.
+            k => k.convex(),
         };
         // An instance's parts (a mesh's runs of materials) are objects of their own, each
         // anywhere in its bounds.

@@ -13,41 +13,68 @@ pub(super) fn permute<T>(v: &mut Vec<T>, from: &[usize]) {
     *v = out;
 }
 
-/// Every primitive of the scene, by kind, with the object each belongs to; a BVH over the
-/// bounded ones and a list of the unbounded planes.
-#[derive(Clone, Debug, Default)]
-pub struct Geometry {
-    pub spheres: Vec<(Sphere, u32)>,
-    pub quadrics: Vec<(Quadric, u32)>,
-    pub polyhedra: Vec<(Polyhedron, u32)>,
-    pub boxes: Vec<(AxisBox, u32)>,
-    pub polygons: Vec<(Polygon, u32)>,
-    pub planes: Vec<(Plane, u32)>,
-    pub cones: Vec<(Cone, u32)>,
-    /// Triangles' vertex indices, and the rest of them, index for index.
-    pub tris: Vec<[u32; 3]>,
-    pub tri_info: Vec<TriInfo>,
-    pub positions: Vec<DVec3>,
-    /// Per-vertex normals of the meshes that have them, each mesh's run contiguous.
-    pub normals: Vec<DVec3>,
-    /// Per object: where its normals start, for smooth-shaded meshes.
-    pub smooth: Vec<Option<SmoothMesh>>,
-    /// Bounded primitives in the BVH's slot order.
-    pub prims: Vec<PrimRef>,
-    /// Set when every bounded primitive is of this one kind: slot i is then that kind's
-    /// primitive i (each kind is stored in slot order), found without reading `prims`, whose
-    /// load would otherwise sit between a leaf's node and its primitive's data.
-    pub(super) uniform: Option<PrimKind>,
-    pub bvh: WideBvh,
-    /// Geometry shared by instances, and the instances placing it.
-    pub protos: Vec<Geometry>,
-    pub instances: Vec<Instance>,
-    /// Per object, the object whose vertices its triangles use, where that is another (the
-    /// runs of a mesh with `groups` share the mesh's); an object absent here owns its own.
-    pub vertex_owner: Vec<u32>,
-    /// When false, the BVH is ignored and every primitive is tested (the reference path).
-    pub use_bvh: bool,
+macro_rules! geometry {
+    ({} $($kind:ident = $n:literal, $field:ident : $ty:ty;)*) => {
+        /// Every primitive of the scene, by kind, with the object each belongs to; a BVH over
+        /// the bounded ones and a list of the unbounded planes.
+        #[derive(Clone, Debug, Default)]
+        pub struct Geometry {
+            $(pub $field: Vec<($ty, u32)>,)*
+            pub planes: Vec<(Plane, u32)>,
+            /// Triangles' vertex indices, and the rest of them, index for index.
+            pub tris: Vec<[u32; 3]>,
+            pub tri_info: Vec<TriInfo>,
+            pub positions: Vec<DVec3>,
+            /// Per-vertex normals of the meshes that have them, each mesh's run contiguous.
+            pub normals: Vec<DVec3>,
+            /// Per object: where its normals start, for smooth-shaded meshes.
+            pub smooth: Vec<Option<SmoothMesh>>,
+            /// Bounded primitives in the BVH's slot order.
+            pub prims: Vec<PrimRef>,
+            /// Set when every bounded primitive is of this one kind: slot i is then that kind's
+            /// primitive i (each kind is stored in slot order), found without reading `prims`, whose
+            /// load would otherwise sit between a leaf's node and its primitive's data.
+            pub(super) uniform: Option<PrimKind>,
+            pub bvh: WideBvh,
+            /// Geometry shared by instances, and the instances placing it.
+            pub protos: Vec<Geometry>,
+            pub instances: Vec<Instance>,
+            /// Per object, the object whose vertices its triangles use, where that is another (the
+            /// runs of a mesh with `groups` share the mesh's); an object absent here owns its own.
+            pub vertex_owner: Vec<u32>,
+            /// When false, the BVH is ignored and every primitive is tested (the reference path).
+            pub use_bvh: bool,
+        }
+
+        impl Geometry {
+            /// How many primitives of kind `k` the tree holds (planes are outside it).
+            fn count(&self, k: PrimKind) -> usize {
+                match k {
+                    $(PrimKind::$kind => self.$field.len(),)*
+                    PrimKind::Triangle => self.tris.len(),
+                    PrimKind::Instance => self.instances.len(),
+                    PrimKind::Plane => 0,
+                }
+            }
+
+            /// Each kind's primitives reordered: primitive i of kind k is the old
+            /// `moved[k][i]`.
+            fn permute_all(&mut self, moved: &[Vec<usize>; KINDS]) {
+                $(permute(&mut self.$field, &moved[PrimKind::$kind as usize]);)*
+                permute(&mut self.tris, &moved[PrimKind::Triangle as usize]);
+                permute(&mut self.tri_info, &moved[PrimKind::Triangle as usize]);
+                permute(&mut self.instances, &moved[PrimKind::Instance as usize]);
+            }
+
+            /// Bytes the shapes hold, with their heap data.
+            fn shape_bytes(&self) -> usize {
+                0 $(+ self.$field.len() * std::mem::size_of::<($ty, u32)>()
+                    + self.$field.iter().map(|(s, _)| Shape::heap_bytes(s)).sum::<usize>())*
+            }
+        }
+    };
 }
+shape_kinds!(geometry! {});
 
 impl Geometry {
     /// A ray from `origin` along the unit `dir` for this geometry: with the triangle test's
@@ -64,25 +91,19 @@ impl Geometry {
     /// Collect the bounded primitives and build the BVH over them.
     pub fn finish(&mut self) {
         let mut prims = Vec::new();
-        let kinds: [(PrimKind, usize); 8] = [
-            (PrimKind::Sphere, self.spheres.len()),
-            (PrimKind::Quadric, self.quadrics.len()),
-            (PrimKind::Polyhedron, self.polyhedra.len()),
-            (PrimKind::Box, self.boxes.len()),
-            (PrimKind::Polygon, self.polygons.len()),
-            (PrimKind::Triangle, self.tris.len()),
-            (PrimKind::Instance, self.instances.len()),
-            (PrimKind::Cone, self.cones.len()),
-        ];
-        for (k, n) in kinds {
-            prims.extend((0..n).map(|i| PrimRef::new(k, i)));
+        // In kind-number order: the tree's input order, the same whatever the table's.
+        for n in 0..KINDS as u32 {
+            let k = PrimKind::numbered(n);
+            if k as u32 == n {
+                prims.extend((0..self.count(k)).map(|i| PrimRef::new(k, i)));
+            }
         }
         let bounds: Vec<Aabb> = prims.iter().map(|&p| self.bounds(p)).collect();
         let (bvh, order) = WideBvh::build_weighted(&bounds, |i| prims[i].kind().leaf_weight());
         self.bvh = bvh;
         // Each kind's primitives stored in slot order: a leaf's primitives, and the next
         // leaf's, are then neighbours in memory (a mesh's vertices too, see `renumber`).
-        let mut moved: [Vec<usize>; 9] = Default::default();
+        let mut moved: [Vec<usize>; KINDS] = Default::default();
         self.prims = order
             .iter()
             .map(|&i| {
@@ -92,15 +113,7 @@ impl Geometry {
                 PrimRef::new(p.kind(), list.len() - 1)
             })
             .collect();
-        permute(&mut self.spheres, &moved[PrimKind::Sphere as usize]);
-        permute(&mut self.quadrics, &moved[PrimKind::Quadric as usize]);
-        permute(&mut self.polyhedra, &moved[PrimKind::Polyhedron as usize]);
-        permute(&mut self.boxes, &moved[PrimKind::Box as usize]);
-        permute(&mut self.polygons, &moved[PrimKind::Polygon as usize]);
-        permute(&mut self.tris, &moved[PrimKind::Triangle as usize]);
-        permute(&mut self.tri_info, &moved[PrimKind::Triangle as usize]);
-        permute(&mut self.instances, &moved[PrimKind::Instance as usize]);
-        permute(&mut self.cones, &moved[PrimKind::Cone as usize]);
+        self.permute_all(&moved);
         self.renumber_vertices();
         self.uniform = match self.prims.first() {
             Some(p) if self.prims.iter().all(|q| q.kind() == p.kind()) => Some(p.kind()),
@@ -137,17 +150,8 @@ impl Geometry {
         let g = self;
         g.tris.len() * (size_of::<[u32; 3]>() + size_of::<TriInfo>())
             + (g.positions.len() + g.normals.len()) * size_of::<DVec3>()
-            + g.spheres.len() * size_of::<(Sphere, u32)>()
-            + g.cones.len() * size_of::<(Cone, u32)>()
-            + g.quadrics.len() * size_of::<(Quadric, u32)>()
-            + g.polyhedra
-                .iter()
-                .map(|p| p.0.planes.len() * size_of::<Plane>() + 64)
-                .sum::<usize>()
-            + g.polygons
-                .iter()
-                .map(|p| p.0.vertices_2d().len() * 16 + 96)
-                .sum::<usize>()
+            + g.shape_bytes()
+            + g.planes.len() * size_of::<(Plane, u32)>()
             + g.prims.len() * 4
             + g.bvh.memory_bytes()
             + g.instances.len() * size_of::<Instance>()

@@ -4,7 +4,7 @@
 use crate::accel::{PACKET, Visit, WideBvh};
 use crate::camera::Camera;
 use crate::geometry::{
-    AxisBox, Cone, LocalHit, Plane, Polygon, Polyhedron, Quadric, Sphere, Surface,
+    AxisBox, Cone, LocalHit, Plane, Polygon, Polyhedron, Quadric, Shape, Sphere, Surface,
     intersect_triangle, surface_to_world, triangle_surface,
 };
 use crate::material::Material;
@@ -30,6 +30,7 @@ pub use settings::{Adaptive, Light, LightKind, Settings};
 
 // The parts see one another through this module, as the one file they were.
 use mesh::*;
+use prims::{KINDS, shape_kinds};
 
 #[derive(Clone, Debug)]
 pub struct ObjectInfo {

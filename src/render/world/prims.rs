@@ -3,21 +3,84 @@
 
 use super::*;
 
-/// Kinds of bounded primitive, packed into the top bits of a `PrimRef`.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-#[repr(u8)]
-pub enum PrimKind {
-    Sphere = 0,
-    Quadric = 1,
-    Polyhedron = 2,
-    Box = 3,
-    Polygon = 4,
-    Triangle = 5,
-    Plane = 6,
-    /// A placed copy of a prototype's geometry (see `Instance`).
-    Instance = 7,
-    Cone = 8,
+/// The kind table: each kind of primitive that is a `Shape` of its own, its number in a
+/// `PrimRef`, and the `Geometry` field holding them (each with the object it belongs to). A
+/// new primitive is one line here; the enum, the storage, the tree's build, the dispatches
+/// below and the memory count follow from it. The three kinds that are not shapes of their
+/// own are written out where the table's users name them: triangles (5: their vertices are a
+/// mesh's, shared), planes (6: unbounded, kept out of the tree) and instances (7: a
+/// prototype's geometry, placed).
+macro_rules! shape_kinds {
+    ($then:ident! $args:tt) => {
+        $then! { $args
+            Sphere = 0, spheres: Sphere;
+            Quadric = 1, quadrics: Quadric;
+            Polyhedron = 2, polyhedra: Polyhedron;
+            Box = 3, boxes: AxisBox;
+            Polygon = 4, polygons: Polygon;
+            Cone = 8, cones: Cone;
+        }
+    };
 }
+pub(super) use shape_kinds;
+
+/// A `match` on a primitive's kind, the table's arms generated: for a shape, the pair
+/// `(shape, object)` of its field bound to the two names, then the expression; the arms of
+/// the other kinds follow as written.
+macro_rules! match_kind {
+    ({ $g:expr, $p:expr, |$s:ident, $o:ident| $e:expr, $($other:tt)* }
+     $($kind:ident = $n:literal, $field:ident : $ty:ty;)*) => {
+        match $p.kind() {
+            $(PrimKind::$kind => {
+                let ($s, $o) = &$g.$field[$p.index()];
+                $e
+            })*
+            $($other)*
+        }
+    };
+}
+
+macro_rules! prim_kind {
+    ({} $($kind:ident = $n:literal, $field:ident : $ty:ty;)*) => {
+        /// Kinds of primitive, packed into the top bits of a `PrimRef`.
+        #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+        #[repr(u8)]
+        pub enum PrimKind {
+            $($kind = $n,)*
+            Triangle = 5,
+            Plane = 6,
+            /// A placed copy of a prototype's geometry (see `Instance`).
+            Instance = 7,
+        }
+
+        impl PrimKind {
+            /// The kind numbered `n` (the top bits of a `PrimRef`).
+            #[inline(always)]
+            pub(super) fn numbered(n: u32) -> PrimKind {
+                match n {
+                    $($n => PrimKind::$kind,)*
+                    5 => PrimKind::Triangle,
+                    6 => PrimKind::Plane,
+                    _ => PrimKind::Instance,
+                }
+            }
+
+            /// Whether a point lit from outside cannot be shadowed by the primitive itself (a
+            /// convex solid, or flat), as the scene analysis asks.
+            pub fn convex(self) -> bool {
+                match self {
+                    $(PrimKind::$kind => <$ty as Shape>::CONVEX,)*
+                    PrimKind::Triangle => true,
+                    PrimKind::Plane | PrimKind::Instance => false,
+                }
+            }
+        }
+    };
+}
+shape_kinds!(prim_kind! {});
+
+/// Kind numbers run below this (the bits of a `PrimRef` above `KIND_SHIFT`).
+pub(super) const KINDS: usize = 1 << (32 - KIND_SHIFT);
 
 impl PrimKind {
     /// Its weight for the tree's builder (`bvh::build_tree`): what its test costs the SAH
@@ -51,17 +114,7 @@ impl PrimRef {
 
     #[inline]
     pub fn kind(self) -> PrimKind {
-        match self.0 >> KIND_SHIFT {
-            0 => PrimKind::Sphere,
-            1 => PrimKind::Quadric,
-            2 => PrimKind::Polyhedron,
-            3 => PrimKind::Box,
-            4 => PrimKind::Polygon,
-            5 => PrimKind::Triangle,
-            6 => PrimKind::Plane,
-            7 => PrimKind::Instance,
-            _ => PrimKind::Cone,
-        }
+        PrimKind::numbered(self.0 >> KIND_SHIFT)
     }
 
     #[inline]
@@ -119,40 +172,25 @@ pub struct Hit {
 
 impl Geometry {
     pub fn bounds(&self, p: PrimRef) -> Aabb {
-        let i = p.index();
-        match p.kind() {
-            PrimKind::Sphere => self.spheres[i].0.bounds(),
-            PrimKind::Quadric => self.quadrics[i].0.bounds,
-            PrimKind::Polyhedron => self.polyhedra[i].0.bounds,
-            PrimKind::Box => self.boxes[i].0.bounds,
-            PrimKind::Polygon => self.polygons[i].0.bounds,
+        shape_kinds!(match_kind! { self, p, |s, _o| Shape::bounds(s),
             PrimKind::Plane => Aabb::new(DVec3::NEG_INFINITY, DVec3::INFINITY),
-            PrimKind::Instance => self.instances[i].bounds,
-            PrimKind::Cone => self.cones[i].0.bounds,
-            PrimKind::Triangle => {
-                let v = self.tri_vertices(i);
-                Aabb::from_points(v)
-            }
-        }
+            PrimKind::Instance => self.instances[p.index()].bounds,
+            PrimKind::Triangle => Aabb::from_points(self.tri_vertices(p.index())),
+        })
     }
 
     #[inline]
     pub fn intersect(&self, p: PrimRef, ray: &Ray, t_max: f64) -> Option<LocalHit> {
-        let i = p.index();
-        match p.kind() {
-            PrimKind::Sphere => self.spheres[i].0.intersect(ray, t_max),
-            PrimKind::Quadric => self.quadrics[i].0.intersect(ray, t_max),
-            PrimKind::Polyhedron => self.polyhedra[i].0.intersect(ray, t_max),
-            PrimKind::Box => self.boxes[i].0.intersect(ray, t_max),
-            PrimKind::Polygon => self.polygons[i].0.intersect(ray, t_max),
-            PrimKind::Triangle => {
-                let [a, b, c] = self.tri_vertices(i);
-                intersect_triangle(ray, a, b, c, t_max)
+        shape_kinds!(
+            match_kind! { self, p, |s, _o| Shape::intersect(s, ray, t_max),
+                PrimKind::Triangle => {
+                    let [a, b, c] = self.tri_vertices(p.index());
+                    intersect_triangle(ray, a, b, c, t_max)
+                }
+                PrimKind::Plane => self.planes[p.index()].0.intersect(ray, t_max),
+                PrimKind::Instance => self.intersect_instance(p.index(), ray, t_max),
             }
-            PrimKind::Plane => self.planes[i].0.intersect(ray, t_max),
-            PrimKind::Instance => self.intersect_instance(i, ray, t_max),
-            PrimKind::Cone => self.cones[i].0.intersect(ray, t_max),
-        }
+        )
     }
 
     /// The nearest hit inside instance `i`: the ray carried into its object space (with a
@@ -172,37 +210,24 @@ impl Geometry {
     /// The object a primitive belongs to.
     #[inline]
     pub fn object(&self, p: PrimRef) -> u32 {
-        let i = p.index();
-        match p.kind() {
-            PrimKind::Sphere => self.spheres[i].1,
-            PrimKind::Quadric => self.quadrics[i].1,
-            PrimKind::Polyhedron => self.polyhedra[i].1,
-            PrimKind::Box => self.boxes[i].1,
-            PrimKind::Polygon => self.polygons[i].1,
-            PrimKind::Triangle => self.tri_info[i].object,
-            PrimKind::Plane => self.planes[i].1,
-            PrimKind::Instance => self.instances[i].object,
-            PrimKind::Cone => self.cones[i].1,
-        }
+        shape_kinds!(match_kind! { self, p, |_s, o| *o,
+            PrimKind::Triangle => self.tri_info[p.index()].object,
+            PrimKind::Plane => self.planes[p.index()].1,
+            PrimKind::Instance => self.instances[p.index()].object,
+        })
     }
 
     pub fn surface(&self, ray: &Ray, hit: &Hit) -> Surface {
-        let i = hit.prim.index();
-        let h = &hit.local;
-        match hit.prim.kind() {
-            PrimKind::Instance => self.instance_surface(i, ray, h),
-            PrimKind::Sphere => self.spheres[i].0.surface(ray, h.t),
-            PrimKind::Quadric => self.quadrics[i].0.surface(ray, h.t),
-            PrimKind::Polyhedron => self.polyhedra[i].0.surface(ray, h),
-            PrimKind::Box => self.boxes[i].0.surface(ray, h),
-            PrimKind::Polygon => self.polygons[i].0.surface(ray, h.t),
-            PrimKind::Plane => self.planes[i].0.surface(ray, h.t),
-            PrimKind::Cone => self.cones[i].0.surface(ray, h.t),
+        let (p, h) = (hit.prim, &hit.local);
+        shape_kinds!(match_kind! { self, p, |s, _o| Shape::surface(s, ray, h),
+            PrimKind::Instance => self.instance_surface(p.index(), ray, h),
+            PrimKind::Plane => self.planes[p.index()].0.surface(ray, h.t),
             PrimKind::Triangle => {
+                let i = p.index();
                 let v = self.tri_vertices(i);
                 triangle_surface(v, h.uv, self.vertex_normals(i), self.tri_info[i].flipped())
             }
-        }
+        })
     }
 
     /// `surface` of a hit inside instance `i`: the prototype's surface carried out (out of
