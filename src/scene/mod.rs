@@ -6,18 +6,17 @@ pub mod desc;
 mod error;
 mod key;
 mod limits;
-mod objects;
 mod parse;
 pub mod rules;
 pub mod schema;
 mod strict;
 mod transform;
 
+pub use compile::MAX_POLYHEDRON_PLANES;
 pub use desc::SceneDesc;
 pub use error::{SceneError, SceneErrorKind};
 pub use key::{ContentKey, RENDERER_VERSION};
 pub use limits::Limits;
-pub use objects::MAX_POLYHEDRON_PLANES;
 
 use crate::render::World;
 

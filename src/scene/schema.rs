@@ -6,7 +6,7 @@
 //! with a 422 naming the path.
 
 use super::Limits;
-use super::objects::MAX_POLYHEDRON_PLANES;
+use super::compile::MAX_POLYHEDRON_PLANES;
 use super::rules::{IOR_RANGE, MAX_MAGNITUDE, MAX_RADIANCE, MAX_RECURSIVE, MAX_SHININESS};
 use serde_json::{Value, json};
 
