@@ -2,18 +2,22 @@
 
 mod adaptive;
 pub mod cost;
-mod image;
+mod explain;
+mod frame;
 mod local;
 pub mod media;
+mod pixel;
 pub mod record;
 pub mod stats;
 mod tracer;
 pub mod world;
 
-pub use image::{
-    PixelClass, PixelTree, Rect, RenderControl, Rendered, SampleTree, Stopped, TreeTooLarge,
-    pixel_color, render, render_region, render_region_within, render_with, trace_pixel,
-    trace_pixel_limited,
+pub use explain::{
+    PixelTree, SampleTree, TreeTooLarge, pixel_color, trace_pixel, trace_pixel_limited,
+};
+pub use frame::{
+    PixelClass, Rect, RenderControl, Rendered, Stopped, render, render_region,
+    render_region_within, render_with,
 };
 pub use record::{NoRecord, Node, RayTree, Recorder};
 pub use stats::Stats;

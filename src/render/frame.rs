@@ -1,27 +1,27 @@
 //! The parallel render loop: tiles over rayon, a progress callback, a cancellation flag
-//! (checked per tile, per pixel or band of pixels, and by the tracer per sample), the
-//! per-pixel sample loop shared with the ray-tree endpoint, and the band loops that trace
-//! camera rays in packets (uniform sampling's, and adaptive sampling's across pixels).
+//! (checked per tile, per pixel or band of pixels, and by the tracer per sample), the ray
+//! budget; whole images and rectangles of them (a Redis worker's tiles).
 
-use super::adaptive::{self, Base, BaseGrid, Pending, Step, Treatment};
-use super::record::{NoRecord, Node, RayTree, Recorder};
+use super::adaptive::{BaseGrid, Treatment};
+use super::pixel::*;
+use super::record::{NoRecord, Recorder};
 use super::stats::{PixelCounts, Stats};
 use super::tracer::Tracer;
-use super::world::{Adaptive, World};
-use crate::accel::PACKET;
-use crate::math::{Rgb, pixel_samples};
+use super::world::World;
+use crate::math::Rgb;
 use rayon::prelude::*;
-use serde::Serialize;
 use std::mem::MaybeUninit;
 use std::sync::atomic::{AtomicBool, AtomicU64, AtomicUsize, Ordering};
 
 /// Tile side. Adaptive tiles are larger: each traces a one-pixel ring of corners around
 /// itself for its edge pixels' decisions ((w + 3)² for w² pixels: 64, 10% more; 16, 41%).
-const TILE: u32 = 16;
-const ADAPTIVE_TILE: u32 = 64;
+pub(super) const TILE: u32 = 16;
+
+pub(super) const ADAPTIVE_TILE: u32 = 64;
+
 /// Rows of a tile traced together with uniform sampling: a band of 4 × 16 pixels is one
 /// packet of camera rays per sample.
-const BAND: u32 = 4;
+pub(super) const BAND: u32 = 4;
 
 /// A finished render: linear colours, top row first.
 #[derive(Clone, Debug)]
@@ -46,7 +46,7 @@ pub enum PixelClass {
 
 impl PixelClass {
     /// The class of a pixel adaptive sampling treated so.
-    fn of(t: Treatment) -> u8 {
+    pub(super) fn of(t: Treatment) -> u8 {
         (match t {
             Treatment::Smooth => PixelClass::Smooth,
             Treatment::Checked => PixelClass::Checked,
@@ -80,7 +80,7 @@ pub enum Stopped {
 
 /// Rays cast so far against the render's budget (`Settings::max_rays`), charged per pixel
 /// (per band of a tile, 4 rows, when camera rays go in packets).
-struct Budget {
+pub(super) struct Budget {
     limit: u64,
     used: AtomicU64,
     over: AtomicBool,
@@ -201,7 +201,7 @@ pub fn render_with<R: Recorder + Default>(
 
 /// A frame of `n` pixels yet to be written, in memory the allocator hands over untouched
 /// (zeroing it would touch every page on this thread, before the render).
-fn unwritten_frame(n: usize) -> Box<[MaybeUninit<Rgb>]> {
+pub(super) fn unwritten_frame(n: usize) -> Box<[MaybeUninit<Rgb>]> {
     Box::new_uninit_slice(n)
 }
 
@@ -210,7 +210,7 @@ fn unwritten_frame(n: usize) -> Box<[MaybeUninit<Rgb>]> {
 /// each is walked once, by one iterator, each step writing one pixel: no pixel is written
 /// twice, so as many writes as pixels mean every pixel was written.
 #[allow(unsafe_code)]
-fn written(frame: Box<[MaybeUninit<Rgb>]>, writes: usize) -> Vec<Rgb> {
+pub(super) fn written(frame: Box<[MaybeUninit<Rgb>]>, writes: usize) -> Vec<Rgb> {
     assert_eq!(writes, frame.len(), "a render left pixels unwritten");
     // SAFETY: every element was written (above).
     unsafe { frame.assume_init() }.into_vec()
@@ -218,7 +218,7 @@ fn written(frame: Box<[MaybeUninit<Rgb>]>, writes: usize) -> Vec<Rgb> {
 
 /// The rows of a `w`-wide frame cut at the edges of `tile`-square tiles: per tile, in the
 /// tiles' row-major order, its rows (clipped to the frame).
-fn tile_rows<T>(frame: &mut [T], w: usize, tile: usize) -> Vec<Vec<&mut [T]>> {
+pub(super) fn tile_rows<T>(frame: &mut [T], w: usize, tile: usize) -> Vec<Vec<&mut [T]>> {
     let tiles_x = w.div_ceil(tile);
     let mut tiles: Vec<Vec<&mut [T]>> = Vec::new();
     for (y, row) in frame.chunks_mut(w).enumerate() {
@@ -235,7 +235,7 @@ fn tile_rows<T>(frame: &mut [T], w: usize, tile: usize) -> Vec<Vec<&mut [T]>> {
 
 /// Where a rectangle's pixels go: its rows in the frame, and its rows of pixel classes
 /// (adaptive sampling; empty otherwise).
-struct RectOut<'a> {
+pub(super) struct RectOut<'a> {
     pixels: Vec<&'a mut [MaybeUninit<Rgb>]>,
     classes: Vec<&'a mut [u8]>,
 }
@@ -250,7 +250,7 @@ pub struct Rect {
 }
 
 /// Rows done against rows to do, for the progress callback.
-struct Rows<'a> {
+pub(super) struct Rows<'a> {
     done: &'a AtomicUsize,
     total: usize,
 }
@@ -329,7 +329,7 @@ pub fn render_region_within(
 
 /// The pixels of one rectangle (a tile of `render`, or `render_region`'s), rows in parallel,
 /// written into `out`; its stats and the pixels written (all of them when it returns `Ok`).
-fn render_rect<R: Recorder + Default>(
+pub(super) fn render_rect<R: Recorder + Default>(
     world: &World,
     control: RenderControl<'_>,
     budget: &Budget,
@@ -462,338 +462,4 @@ fn render_rect<R: Recorder + Default>(
         writes += n;
     }
     Ok((tracer.stats, writes))
-}
-
-/// The colour of pixel (x, y). `after_sample(position, colour)` runs after each sample so a
-/// recorder can collect it; the render path passes a no-op. Uniform sampling: the mean of
-/// the samples (`permutation` is the n-rooks pattern's buffer, reused between pixels).
-/// Adaptive: `base` holds the pixel's corners when the caller already has them (shared with
-/// the neighbours in the render loop); otherwise they are traced here.
-#[inline]
-fn shade_pixel<R: Recorder>(
-    tracer: &mut Tracer<'_>,
-    x: u32,
-    y: u32,
-    permutation: &mut Vec<u32>,
-    rec: &mut R,
-    base: Option<Base>,
-    mut after_sample: impl FnMut(&mut R, [f64; 2], Rgb),
-) -> Rgb {
-    let world = tracer.world;
-    let s = world.settings;
-    if let Some(a) = s.adaptive {
-        let base = base.unwrap_or_else(|| {
-            // The neighbourhood only steers the decision: traced apart, so that this pixel's
-            // tree and stats hold its own samples alone, which are traced again to record them.
-            let grid = BaseGrid::trace(&mut Tracer::new(world), a.threshold, x, y, x + 1, y + 1);
-            for [px, py] in Base::positions(s.seed, x, y) {
-                sample(tracer, rec, &mut after_sample, px, py);
-            }
-            grid.pixel(x, y)
-        });
-        let (colour, treatment) = adaptive::shade(&a, s.seed, x, y, &base, |pos, out| {
-            if R::RECORDS {
-                // One by one: the recorder sees each sample's tree, then `after_sample`.
-                for (&[px, py], o) in pos.iter().zip(out) {
-                    *o = sample(tracer, rec, &mut after_sample, px, py);
-                }
-            } else {
-                tracer.primaries(pos, out, rec);
-                for (&p, &c) in pos.iter().zip(out.iter()) {
-                    after_sample(rec, p, c);
-                }
-            }
-        });
-        treatment.count(&mut tracer.stats.pixels);
-        return colour;
-    }
-    let pattern = s.samples;
-    let mut sum = Rgb::BLACK;
-    pixel_samples(pattern, s.seed, x, y, permutation, |px, py| {
-        sum += sample(tracer, rec, &mut after_sample, px, py);
-    });
-    sum * (1.0 / pattern.count() as f64)
-}
-
-/// Buffers of `shade_adaptive_band`, kept for a band's pixels.
-#[derive(Default)]
-struct AdaptiveScratch {
-    /// Pixels still sampling: where they are, and what they took.
-    pending: Vec<(u32, u32, Pending)>,
-    /// The samples of the current stage: their pixel's place in `pending`, and where.
-    queue: Vec<(u32, [f64; 2])>,
-}
-
-/// Columns of the strips a band's pixels are taken in: a packet of probes (four a pixel)
-/// then comes from a patch of 8 × 2 pixels, not from a stretch of one row.
-const STRIP: u32 = 8;
-
-/// Adaptive sampling of the pixels of `rect` (a band of an adaptive tile) into its rows `out`
-/// and `classes`; returns the pixels written. The pixels' stages (`Pending`) run side by
-/// side: the first stage of every pixel that needs one, its samples in packets of `PACKET`
-/// across pixels (`adaptive::shade` alone gives a pixel's four probes, too few for a packet),
-/// then the refinement of those whose probes disagreed. A pixel takes its samples in its own
-/// order, so its colour and treatment are those `shade` gives.
-fn shade_adaptive_band<R: Recorder>(
-    tracer: &mut Tracer<'_>,
-    rec: &mut R,
-    (grid, a): (&BaseGrid, &Adaptive),
-    Rect { x0, y0, x1, y1 }: Rect,
-    scratch: &mut AdaptiveScratch,
-    out: &mut [&mut [MaybeUninit<Rgb>]],
-    mut classes: Option<&mut [&mut [u8]]>,
-) -> usize {
-    let seed = tracer.world.settings.seed;
-    let AdaptiveScratch { pending, queue } = scratch;
-    let mut writes = 0;
-    let mut finish = |tracer: &mut Tracer<'_>, x: u32, y: u32, colour: Rgb, t: Treatment| {
-        let (i, j) = ((x - x0) as usize, (y - y0) as usize);
-        out[j][i].write(colour);
-        if let Some(c) = classes.as_mut() {
-            c[j][i] = PixelClass::of(t);
-        }
-        t.count(&mut tracer.stats.pixels);
-        writes += 1;
-    };
-    pending.clear();
-    for sx in (x0..x1).step_by(STRIP as usize) {
-        for y in y0..y1 {
-            for x in sx..(sx + STRIP).min(x1) {
-                match Pending::start(a, seed, x, y, &grid.pixel(x, y)) {
-                    Step::Done(c, t) => finish(tracer, x, y, c, t),
-                    Step::Shoot(p) => pending.push((x, y, p)),
-                }
-            }
-        }
-    }
-    let (mut pos, mut colour) = ([[0.0; 2]; PACKET], [Rgb::BLACK; PACKET]);
-    while !pending.is_empty() {
-        queue.clear();
-        for (j, (_, _, p)) in pending.iter().enumerate() {
-            queue.extend(p.stage().map(|i| (j as u32, p.position(i))));
-        }
-        for chunk in queue.chunks(PACKET) {
-            let n = chunk.len();
-            for (q, &(_, at)) in pos.iter_mut().zip(chunk) {
-                *q = at;
-            }
-            tracer.primaries(&pos[..n], &mut colour[..n], rec);
-            for (&(j, _), &c) in chunk.iter().zip(&colour[..n]) {
-                pending[j as usize].2.take(c);
-            }
-        }
-        let mut kept = 0;
-        for j in 0..pending.len() {
-            let (x, y, p) = pending[j];
-            match p.next(a.threshold) {
-                Step::Done(c, t) => finish(tracer, x, y, c, t),
-                Step::Shoot(p) => {
-                    pending[kept] = (x, y, p);
-                    kept += 1;
-                }
-            }
-        }
-        pending.truncate(kept);
-    }
-    writes
-}
-
-/// Buffers of `shade_band`, kept for a band's pixels.
-#[derive(Default)]
-struct BandScratch {
-    permutation: Vec<u32>,
-    /// Every pixel's sample positions, pixel after pixel.
-    positions: Vec<[f64; 2]>,
-    sums: Vec<Rgb>,
-}
-
-/// Uniform sampling of the pixels of `rect` (a band of a tile) into its rows `out`; returns
-/// the pixels written. Sample i of every pixel traced together, the camera rays in packets of
-/// `PACKET` (4 rows of 16 pixels: one packet per sample). Each pixel's colour is its samples
-/// summed in their order and scaled, exactly as `shade_pixel` computes it.
-fn shade_band<R: Recorder>(
-    tracer: &mut Tracer<'_>,
-    rec: &mut R,
-    Rect { x0, y0, x1, y1 }: Rect,
-    scratch: &mut BandScratch,
-    out: &mut [&mut [MaybeUninit<Rgb>]],
-) -> usize {
-    let s = tracer.world.settings;
-    let BandScratch {
-        permutation,
-        positions,
-        sums,
-    } = scratch;
-    positions.clear();
-    for y in y0..y1 {
-        for x in x0..x1 {
-            pixel_samples(s.samples, s.seed, x, y, permutation, |px, py| {
-                positions.push([px, py])
-            });
-        }
-    }
-    let pixels = ((x1 - x0) * (y1 - y0)) as usize;
-    let n = s.samples.count() as usize;
-    debug_assert_eq!(positions.len(), pixels * n);
-    sums.clear();
-    sums.resize(pixels, Rgb::BLACK);
-    let mut pos = [[0.0; 2]; PACKET];
-    let mut colour = [Rgb::BLACK; PACKET];
-    for i in 0..n {
-        for start in (0..pixels).step_by(PACKET) {
-            let m = (pixels - start).min(PACKET);
-            for k in 0..m {
-                pos[k] = positions[(start + k) * n + i];
-            }
-            tracer.primaries(&pos[..m], &mut colour[..m], rec);
-            for k in 0..m {
-                sums[start + k] += colour[k];
-            }
-        }
-    }
-    let scale = 1.0 / n as f64;
-    let mut writes = 0;
-    for (row, sums) in out.iter_mut().zip(sums.chunks_exact((x1 - x0) as usize)) {
-        for (px, &sum) in row.iter_mut().zip(sums) {
-            px.write(sum * scale);
-            writes += 1;
-        }
-    }
-    writes
-}
-
-/// One primary ray through film position (px, py): a pure function of the position.
-#[inline]
-fn sample<R: Recorder>(
-    tracer: &mut Tracer<'_>,
-    rec: &mut R,
-    after_sample: &mut impl FnMut(&mut R, [f64; 2], Rgb),
-    px: f64,
-    py: f64,
-) -> Rgb {
-    let c = tracer.primary(px, py, rec);
-    after_sample(rec, [px, py], c);
-    c
-}
-
-#[derive(Clone, Debug, Serialize, schemars::JsonSchema)]
-pub struct SampleTree {
-    pub position: [f64; 2],
-    pub color: Rgb,
-    pub ray: Node,
-}
-
-/// The ray tree of one pixel: the response of the trace endpoint.
-#[derive(Clone, Debug, Serialize, schemars::JsonSchema)]
-pub struct PixelTree {
-    pub pixel: [u32; 2],
-    pub color: Rgb,
-    /// The samples whose mean is `color`.
-    pub samples: Vec<SampleTree>,
-    /// Adaptive sampling, refined pixels only: the samples near the pixel's four corners (top
-    /// left, top right, bottom left, bottom right; each within a quarter pixel of its corner
-    /// and shared with the pixels that meet there), which decided to supersample it and are
-    /// not part of its colour. Other pixels list their corners first among `samples`.
-    pub probes: Vec<SampleTree>,
-    /// Rays cast for this pixel, probes included.
-    pub stats: Stats,
-}
-
-/// Trace one pixel with the recording recorder. `x < width`, `y < height` (checked by the caller).
-pub fn trace_pixel(world: &World, x: u32, y: u32) -> PixelTree {
-    trace_with(world, x, y, RayTree::default())
-}
-
-/// Why a pixel's ray tree was refused.
-#[derive(Debug, thiserror::Error, PartialEq, Eq)]
-pub enum TreeTooLarge {
-    #[error(
-        "the ray tree of this pixel has more than {max_nodes} nodes; lower render.max_depth or raise render.min_weight"
-    )]
-    Nodes { max_nodes: usize },
-    /// The render's ray budget, which the pixel's rays alone exceed.
-    #[error(
-        "the ray tree of this pixel casts more than the budget of {limit} rays (render.max_rays, or the server's --max-rays-per-job)"
-    )]
-    Budget { limit: u64 },
-}
-
-/// `trace_pixel`, refusing trees of more than `max_nodes` nodes (all samples together), or
-/// whose rays alone exceed the render's ray budget (`Settings::max_rays`).
-pub fn trace_pixel_limited(
-    world: &World,
-    x: u32,
-    y: u32,
-    max_nodes: usize,
-) -> Result<PixelTree, TreeTooLarge> {
-    let t = trace_with(world, x, y, RayTree::with_budget(max_nodes + 1));
-    let nodes = count_nodes_of(&t);
-    if nodes > max_nodes {
-        return Err(TreeTooLarge::Nodes { max_nodes });
-    }
-    let limit = world.settings.max_rays;
-    if t.stats.rays.total() > limit {
-        return Err(TreeTooLarge::Budget { limit });
-    }
-    Ok(t)
-}
-
-fn count_nodes_of(t: &PixelTree) -> usize {
-    fn count(n: &Node) -> usize {
-        1 + n.children.iter().map(count).sum::<usize>()
-    }
-    t.samples
-        .iter()
-        .chain(&t.probes)
-        .map(|s| count(&s.ray))
-        .sum()
-}
-
-fn trace_with(world: &World, x: u32, y: u32, mut tree: RayTree) -> PixelTree {
-    let mut tracer = Tracer::new(world);
-    let mut samples = Vec::new();
-    let color = shade_pixel(
-        &mut tracer,
-        x,
-        y,
-        &mut Vec::new(),
-        &mut tree,
-        None,
-        |t, position, color| {
-            if let Some(ray) = t.take_root() {
-                samples.push(SampleTree {
-                    position,
-                    color,
-                    ray,
-                });
-            }
-        },
-    );
-    // Adaptive sampling records the pixel's corners first (`Base::positions`). A refined pixel
-    // is the mean of its pattern alone: there they only steered the decision.
-    let probes = match tracer.stats.pixels.refined > 0 {
-        true => samples.drain(..Base::CORNERS.min(samples.len())).collect(),
-        false => Vec::new(),
-    };
-    PixelTree {
-        pixel: [x, y],
-        color,
-        samples,
-        probes,
-        stats: tracer.stats,
-    }
-}
-
-/// The colour of one pixel on the render path (for tests comparing it with `trace_pixel`).
-pub fn pixel_color(world: &World, x: u32, y: u32) -> Rgb {
-    let mut tracer = Tracer::new(world);
-    shade_pixel(
-        &mut tracer,
-        x,
-        y,
-        &mut Vec::new(),
-        &mut NoRecord,
-        None,
-        |_, _, _| {},
-    )
 }

@@ -1,0 +1,133 @@
+//! The ray tree of one pixel (the trace endpoint's answer): every sample's tree, within a
+//! budget of nodes, and the pixel's colour as the render computes it.
+
+use super::adaptive::Base;
+use super::pixel::*;
+use super::record::{NoRecord, Node, RayTree};
+use super::stats::Stats;
+use super::tracer::Tracer;
+use super::world::World;
+use crate::math::Rgb;
+use serde::Serialize;
+
+#[derive(Clone, Debug, Serialize, schemars::JsonSchema)]
+pub struct SampleTree {
+    pub position: [f64; 2],
+    pub color: Rgb,
+    pub ray: Node,
+}
+
+/// The ray tree of one pixel: the response of the trace endpoint.
+#[derive(Clone, Debug, Serialize, schemars::JsonSchema)]
+pub struct PixelTree {
+    pub pixel: [u32; 2],
+    pub color: Rgb,
+    /// The samples whose mean is `color`.
+    pub samples: Vec<SampleTree>,
+    /// Adaptive sampling, refined pixels only: the samples near the pixel's four corners (top
+    /// left, top right, bottom left, bottom right; each within a quarter pixel of its corner
+    /// and shared with the pixels that meet there), which decided to supersample it and are
+    /// not part of its colour. Other pixels list their corners first among `samples`.
+    pub probes: Vec<SampleTree>,
+    /// Rays cast for this pixel, probes included.
+    pub stats: Stats,
+}
+
+/// Trace one pixel with the recording recorder. `x < width`, `y < height` (checked by the caller).
+pub fn trace_pixel(world: &World, x: u32, y: u32) -> PixelTree {
+    trace_with(world, x, y, RayTree::default())
+}
+
+/// Why a pixel's ray tree was refused.
+#[derive(Debug, thiserror::Error, PartialEq, Eq)]
+pub enum TreeTooLarge {
+    #[error(
+        "the ray tree of this pixel has more than {max_nodes} nodes; lower render.max_depth or raise render.min_weight"
+    )]
+    Nodes { max_nodes: usize },
+    /// The render's ray budget, which the pixel's rays alone exceed.
+    #[error(
+        "the ray tree of this pixel casts more than the budget of {limit} rays (render.max_rays, or the server's --max-rays-per-job)"
+    )]
+    Budget { limit: u64 },
+}
+
+/// `trace_pixel`, refusing trees of more than `max_nodes` nodes (all samples together), or
+/// whose rays alone exceed the render's ray budget (`Settings::max_rays`).
+pub fn trace_pixel_limited(
+    world: &World,
+    x: u32,
+    y: u32,
+    max_nodes: usize,
+) -> Result<PixelTree, TreeTooLarge> {
+    let t = trace_with(world, x, y, RayTree::with_budget(max_nodes + 1));
+    let nodes = count_nodes_of(&t);
+    if nodes > max_nodes {
+        return Err(TreeTooLarge::Nodes { max_nodes });
+    }
+    let limit = world.settings.max_rays;
+    if t.stats.rays.total() > limit {
+        return Err(TreeTooLarge::Budget { limit });
+    }
+    Ok(t)
+}
+
+pub(super) fn count_nodes_of(t: &PixelTree) -> usize {
+    fn count(n: &Node) -> usize {
+        1 + n.children.iter().map(count).sum::<usize>()
+    }
+    t.samples
+        .iter()
+        .chain(&t.probes)
+        .map(|s| count(&s.ray))
+        .sum()
+}
+
+pub(super) fn trace_with(world: &World, x: u32, y: u32, mut tree: RayTree) -> PixelTree {
+    let mut tracer = Tracer::new(world);
+    let mut samples = Vec::new();
+    let color = shade_pixel(
+        &mut tracer,
+        x,
+        y,
+        &mut Vec::new(),
+        &mut tree,
+        None,
+        |t, position, color| {
+            if let Some(ray) = t.take_root() {
+                samples.push(SampleTree {
+                    position,
+                    color,
+                    ray,
+                });
+            }
+        },
+    );
+    // Adaptive sampling records the pixel's corners first (`Base::positions`). A refined pixel
+    // is the mean of its pattern alone: there they only steered the decision.
+    let probes = match tracer.stats.pixels.refined > 0 {
+        true => samples.drain(..Base::CORNERS.min(samples.len())).collect(),
+        false => Vec::new(),
+    };
+    PixelTree {
+        pixel: [x, y],
+        color,
+        samples,
+        probes,
+        stats: tracer.stats,
+    }
+}
+
+/// The colour of one pixel on the render path (for tests comparing it with `trace_pixel`).
+pub fn pixel_color(world: &World, x: u32, y: u32) -> Rgb {
+    let mut tracer = Tracer::new(world);
+    shade_pixel(
+        &mut tracer,
+        x,
+        y,
+        &mut Vec::new(),
+        &mut NoRecord,
+        None,
+        |_, _, _| {},
+    )
+}
