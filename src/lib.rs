@@ -10,6 +10,7 @@
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
 pub mod accel;
+#[cfg(feature = "tools")]
 pub mod bench;
 pub mod camera;
 pub mod cli;
@@ -24,6 +25,7 @@ pub mod math;
 pub mod render;
 pub mod scene;
 pub mod server;
+#[cfg(feature = "tools")]
 pub mod stress;
 pub mod web;
 

@@ -2,7 +2,8 @@
 //! every example scene, the SPD scenes, several sample counts, and a mesh whose shared edges
 //! the camera rays run through (hits at exactly equal distances on two triangles).
 
-use raytree::cli::{Overrides, load_scene_with};
+use raytree::cli::load_scene_with;
+use raytree::formats::load::Overrides;
 use raytree::math::{DVec3, Ray, Rng};
 use raytree::render::world::Geometry;
 use raytree::{RenderControl, Rendered, Scene, World, render};

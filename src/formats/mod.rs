@@ -2,6 +2,7 @@
 //! validates and compiles like any other: they never build runtime objects themselves.
 
 pub mod assets;
+pub mod load;
 pub mod mesh;
 pub mod nff;
 pub mod obj;

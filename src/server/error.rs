@@ -64,6 +64,17 @@ impl From<SceneError> for ApiError {
     }
 }
 
+impl From<crate::formats::load::LoadError> for ApiError {
+    fn from(e: crate::formats::load::LoadError) -> Self {
+        use crate::formats::load::LoadError;
+        match e {
+            LoadError::Scene(e) => ApiError::Scene(e, ""),
+            LoadError::Nff(e) => ApiError::Nff(e),
+            LoadError::Io { path, source } => ApiError::Internal(format!("{path}: {source}")),
+        }
+    }
+}
+
 impl ApiError {
     fn parts(&self) -> (StatusCode, &'static str, Option<String>) {
         match self {

@@ -2,6 +2,10 @@
 
 use super::AppState;
 use super::error::ApiError;
+use super::offload::blocking;
+use crate::formats::assets::Assets;
+use crate::formats::load::{Loaded, Overrides, Source, load};
+use crate::scene::Limits;
 use axum::extract::{FromRequest, Request};
 use axum::http::header;
 use futures_util::StreamExt;
@@ -31,10 +35,29 @@ impl FromRequest<AppState> for JsonText {
 pub struct SceneBody {
     /// The JSON text, for a JSON body (empty for NFF).
     pub text: String,
-    /// An NFF body, already read into its description.
-    pub desc: Option<crate::scene::SceneDesc>,
-    pub nff_lines: Option<Vec<usize>>,
+    /// An NFF body, already read into its description (and its objects' lines).
+    pub nff: Option<crate::formats::nff::NffScene>,
     pub uploads: HashMap<String, Vec<u8>>,
+}
+
+impl SceneBody {
+    /// The body's scene description (`formats::load`), its mesh sources read from the
+    /// uploads first, then the server's `--assets`; and the JSON text, for keeping.
+    pub fn load(self, assets: &Assets, limits: &Limits) -> Result<(Loaded, String), ApiError> {
+        let source = match self.nff {
+            Some(nff) => Source::Nff(Box::new(nff)),
+            None => Source::Json(&self.text),
+        };
+        let with_uploads;
+        let assets = if self.uploads.is_empty() {
+            assets
+        } else {
+            with_uploads = assets.clone().with_uploads(self.uploads);
+            &with_uploads
+        };
+        let loaded = load(source, assets, limits, &Overrides::default())?;
+        Ok((loaded, self.text))
+    }
 }
 
 /// The most parts a multipart scene body may have.
@@ -130,19 +153,17 @@ impl FromRequest<AppState> for SceneBody {
         if !nff {
             return Ok(SceneBody {
                 text,
-                desc: None,
-                nff_lines: None,
+                nff: None,
                 uploads,
             });
         }
         // A large file is a moment's work: off the async workers.
-        let nff = super::routes::blocking(move || crate::formats::nff::read_scene(&text))
+        let nff = blocking(move || crate::formats::nff::read_scene(&text))
             .await?
             .map_err(ApiError::Nff)?;
         Ok(SceneBody {
             text: String::new(),
-            desc: Some(nff.desc),
-            nff_lines: Some(nff.lines),
+            nff: Some(nff),
             uploads,
         })
     }

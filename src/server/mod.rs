@@ -6,6 +6,7 @@ mod config;
 mod conn;
 mod error;
 mod extract;
+mod offload;
 mod openapi;
 mod routes;
 

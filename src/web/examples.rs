@@ -88,10 +88,12 @@ mod tests {
         listed.sort();
         assert_eq!(files, listed);
         let assets = crate::formats::assets::Assets::none().with_builtin(MODELS);
+        let limits = crate::scene::Limits::default();
         for e in EXAMPLES {
-            let mut desc = crate::Scene::parse(e.text).unwrap();
-            crate::formats::assets::resolve(&mut desc, &assets, usize::MAX)
-                .and_then(|_| crate::Scene::from_desc(desc, &Default::default()))
+            use crate::formats::load::{Source, load};
+            load(Source::Json(e.text), &assets, &limits, &Default::default())
+                .map_err(|err| err.to_string())
+                .and_then(|l| l.compile(&limits).map_err(|err| err.to_string()))
                 .unwrap_or_else(|err| panic!("{}: {err}", e.name));
         }
     }

@@ -1,9 +1,9 @@
-use super::compiling;
 use crate::jobs::{ErrorCode, JobError, JobSnapshot, JobState, SHUTDOWN_CANCELLED, wait_terminal};
 use crate::render::{TreeTooLarge, trace_pixel_limited};
 use crate::scene::Scene;
 use crate::server::error::ApiError;
 use crate::server::extract::SceneBody;
+use crate::server::offload::compiling;
 use crate::server::{AppState, Tenant};
 use axum::extract::{Extension, Path, Query, State};
 use axum::http::{HeaderValue, StatusCode, header};
@@ -50,42 +50,30 @@ pub async fn renders_create(
     State(state): State<AppState>,
     Extension(tenant): Extension<Tenant>,
     Query(q): Query<HashMap<String, String>>,
-    SceneBody {
-        text: body,
-        desc: nff_desc,
-        nff_lines,
-        uploads,
-    }: SceneBody,
+    body: SceneBody,
 ) -> Result<Response, ApiError> {
     let wait = flag(&q, "wait")?;
-    let lines = Arc::new(nff_lines.unwrap_or_default());
-    let told = {
-        let lines = lines.clone();
-        move |e: crate::scene::SceneError| ApiError::from(crate::formats::nff::explain(e, &lines))
-    };
-    let told_again = told.clone();
     // On by default: the same scene (by its content key) is answered from a stored result.
     let use_cache = !q.contains_key("cache") || flag(&q, "cache")?;
     let limits = state.limits.clone();
     let keep = state.jobs.wants_text();
     let assets = state.assets.clone();
     let read_limits = limits.clone();
-    let (desc, key, text) = compiling(&state, move || {
+    let (loaded, key, text) = compiling(&state, move || {
         // The text goes before the compile (unless kept for the store): a large mesh body
         // then never sits beside its compiled world.
-        let (desc, read) =
-            super::read_scene(&body, nff_desc, &assets, uploads, &read_limits).map_err(told)?;
-        let key = desc.content_key();
+        let (loaded, body) = body.load(&assets, &read_limits)?;
+        let key = loaded.desc.content_key();
         // A scene whose meshes came from files is kept with them read in: the store, and
         // workers elsewhere, need nothing but the text.
-        let text = keep.then(|| match read {
+        let text = keep.then(|| match loaded.read_in {
             false => Ok(Arc::from(body)),
-            true => serde_json::to_string(&desc).map(Arc::from),
+            true => serde_json::to_string(&loaded.desc).map(Arc::from),
         });
         let text = text
             .transpose()
             .map_err(|e| ApiError::Internal(e.to_string()))?;
-        Ok::<_, ApiError>((desc, key, text))
+        Ok::<_, ApiError>((loaded, key, text))
     })
     .await??;
     let cached = if use_cache {
@@ -102,10 +90,7 @@ pub async fn renders_create(
             snap
         }
         None => {
-            let scene = compiling(&state, move || {
-                Scene::from_desc(desc, &limits).map_err(told_again)
-            })
-            .await??;
+            let scene = compiling(&state, move || loaded.compile(&limits)).await??;
             let snap = state.jobs.submit(scene, text, key, tenant.0).await?;
             tracing::info!(job = %snap.id, width = snap.width, height = snap.height, "job queued");
             snap

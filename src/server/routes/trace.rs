@@ -1,9 +1,10 @@
-use super::compiling;
 use super::renders::trace_response;
+use crate::formats::load::{LoadError, Overrides, Source, load};
 use crate::scene::Scene;
 use crate::server::AppState;
 use crate::server::error::ApiError;
 use crate::server::extract::JsonText;
+use crate::server::offload::compiling;
 use axum::extract::State;
 use axum::response::Response;
 use serde_json::Value;
@@ -42,12 +43,17 @@ pub async fn trace_create(
             path: Some("scene".into()),
         })?;
         let (x, y) = pixel_of(&pixel)?;
-        let scene = Scene::parse_value(scene)
-            .and_then(|mut desc| {
-                crate::formats::assets::resolve(&mut desc, &assets, limits.max_triangles)?;
-                Scene::from_desc(desc, &limits)
-            })
-            .map_err(|e| ApiError::Scene(e, "scene"))?;
+        let scene = load(
+            Source::Value(scene),
+            &assets,
+            &limits,
+            &Overrides::default(),
+        )
+        .map_err(|e| match e {
+            LoadError::Scene(e) => ApiError::Scene(e, "scene"),
+            e => ApiError::from(e),
+        })
+        .and_then(|l| l.compile(&limits).map_err(|e| ApiError::Scene(e, "scene")))?;
         let cam = &scene.world.camera;
         for (i, (v, size)) in [(x, cam.width), (y, cam.height)].into_iter().enumerate() {
             if v >= size {

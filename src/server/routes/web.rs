@@ -1,10 +1,9 @@
 //! The explorer page (`web`), its example scenes, and what the page needs beside the render
 //! API: scene validation without a job, and a done job's adaptive pixel classes.
 
-use super::compiling;
-use crate::scene::Scene;
 use crate::server::error::ApiError;
 use crate::server::extract::SceneBody;
+use crate::server::offload::compiling;
 use crate::server::{AppState, Tenant};
 use crate::web::{self, Asset};
 use axum::extract::{Extension, Path, State};
@@ -62,20 +61,13 @@ pub async fn example_get(Path(name): Path<String>) -> Result<Response, ApiError>
 /// the scene is, or the error a submit would get (at its JSON path).
 pub async fn validate_create(
     State(state): State<AppState>,
-    SceneBody {
-        text,
-        desc,
-        nff_lines,
-        uploads,
-    }: SceneBody,
+    body: SceneBody,
 ) -> Result<Response, ApiError> {
     let limits = state.limits.clone();
     let assets = state.assets.clone();
     let summary = compiling(&state, move || {
-        let lines = nff_lines.unwrap_or_default();
-        let scene = super::read_scene(&text, desc, &assets, uploads, &limits)
-            .and_then(|(desc, _)| Scene::from_desc(desc, &limits))
-            .map_err(|e| crate::formats::nff::explain(e, &lines))?;
+        let (loaded, _) = body.load(&assets, &limits)?;
+        let scene = loaded.compile(&limits)?;
         let world = &scene.world;
         Ok::<_, ApiError>(json!({
             "valid": true,
