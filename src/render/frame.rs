@@ -2,10 +2,10 @@
 //! (checked per tile, per pixel or band of pixels, and by the tracer per sample), the ray
 //! budget; whole images and rectangles of them (a Redis worker's tiles).
 
-use super::adaptive::{BaseGrid, Treatment};
+use super::adaptive::BaseGrid;
 use super::pixel::*;
 use super::record::{NoRecord, Recorder};
-use super::stats::{PixelCounts, Stats};
+use super::stats::Stats;
 use super::tracer::Tracer;
 use super::world::World;
 use crate::math::Rgb;
@@ -33,37 +33,6 @@ pub struct Rendered {
     /// What adaptive sampling did with each pixel (`PixelClass` as u8, top row first);
     /// empty for uniform sampling.
     pub classes: Vec<u8>,
-}
-
-/// What adaptive sampling did with a pixel (`stats::PixelCounts` counts them).
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-#[repr(u8)]
-pub enum PixelClass {
-    Smooth = 1,
-    Checked = 2,
-    Refined = 3,
-}
-
-impl PixelClass {
-    /// The class of a pixel adaptive sampling treated so.
-    pub(super) fn of(t: Treatment) -> u8 {
-        (match t {
-            Treatment::Smooth => PixelClass::Smooth,
-            Treatment::Checked => PixelClass::Checked,
-            Treatment::Refined => PixelClass::Refined,
-        }) as u8
-    }
-
-    /// The class of the pixel shaded between two readings of the counters.
-    fn between(before: PixelCounts, after: PixelCounts) -> u8 {
-        if after.refined > before.refined {
-            PixelClass::Refined as u8
-        } else if after.checked > before.checked {
-            PixelClass::Checked as u8
-        } else {
-            PixelClass::Smooth as u8
-        }
-    }
 }
 
 /// Why a render stopped before the end.
@@ -238,15 +207,6 @@ pub(super) fn tile_rows<T>(frame: &mut [T], w: usize, tile: usize) -> Vec<Vec<&m
 pub(super) struct RectOut<'a> {
     pixels: Vec<&'a mut [MaybeUninit<Rgb>]>,
     classes: Vec<&'a mut [u8]>,
-}
-
-/// A rectangle of pixels, `x0..x1` × `y0..y1`.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub struct Rect {
-    pub x0: u32,
-    pub y0: u32,
-    pub x1: u32,
-    pub y1: u32,
 }
 
 /// Rows done against rows to do, for the progress callback.

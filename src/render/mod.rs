@@ -16,9 +16,9 @@ pub use explain::{
     PixelTree, SampleTree, TreeTooLarge, pixel_color, trace_pixel, trace_pixel_limited,
 };
 pub use frame::{
-    PixelClass, Rect, RenderControl, Rendered, Stopped, render, render_region,
-    render_region_within, render_with,
+    RenderControl, Rendered, Stopped, render, render_region, render_region_within, render_with,
 };
+pub use pixel::{PixelClass, Rect};
 pub use record::{NoRecord, Node, RayTree, Recorder};
 pub use stats::Stats;
 pub use tracer::{RayState, Tracer, wavelength_jitter};

@@ -2,8 +2,8 @@
 //! (uniform sampling's, and adaptive sampling's across pixels).
 
 use super::adaptive::{self, Base, BaseGrid, Pending, Step, Treatment};
-use super::frame::*;
 use super::record::Recorder;
+use super::stats::PixelCounts;
 use super::tracer::Tracer;
 use super::world::Adaptive;
 use crate::accel::PACKET;
@@ -220,4 +220,44 @@ pub(super) fn sample<R: Recorder>(
     let c = tracer.primary(px, py, rec);
     after_sample(rec, [px, py], c);
     c
+}
+
+/// What adaptive sampling did with a pixel (`stats::PixelCounts` counts them).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[repr(u8)]
+pub enum PixelClass {
+    Smooth = 1,
+    Checked = 2,
+    Refined = 3,
+}
+
+impl PixelClass {
+    /// The class of a pixel adaptive sampling treated so.
+    pub(super) fn of(t: Treatment) -> u8 {
+        (match t {
+            Treatment::Smooth => PixelClass::Smooth,
+            Treatment::Checked => PixelClass::Checked,
+            Treatment::Refined => PixelClass::Refined,
+        }) as u8
+    }
+
+    /// The class of the pixel shaded between two readings of the counters.
+    pub(super) fn between(before: PixelCounts, after: PixelCounts) -> u8 {
+        if after.refined > before.refined {
+            PixelClass::Refined as u8
+        } else if after.checked > before.checked {
+            PixelClass::Checked as u8
+        } else {
+            PixelClass::Smooth as u8
+        }
+    }
+}
+
+/// A rectangle of pixels, `x0..x1` × `y0..y1`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Rect {
+    pub x0: u32,
+    pub y0: u32,
+    pub x1: u32,
+    pub y1: u32,
 }

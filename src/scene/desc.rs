@@ -5,6 +5,14 @@ use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 
+/// The other fields of a tagged object (a light, an object: all but its `type`), as the
+/// reader holds them, to be read as the tag's type. The wire types know no reader: the
+/// strict JSON reader (`strict::Json`) is one.
+pub(crate) trait Fields {
+    type Error;
+    fn typed<T: serde::de::DeserializeOwned>(&self) -> Result<T, Self::Error>;
+}
+
 pub type Vec3 = [f64; 3];
 pub type Color = [f64; 3];
 
@@ -159,13 +167,10 @@ pub enum LightDesc {
 impl LightDesc {
     pub const TYPES: &'static [&'static str] = &["point", "directional"];
 
-    pub(crate) fn from_tagged(
-        tag: &str,
-        rest: super::strict::Json,
-    ) -> Option<Result<Self, serde_path_to_error::Error<serde_json::Error>>> {
+    pub(crate) fn from_tagged<F: Fields>(tag: &str, rest: F) -> Option<Result<Self, F::Error>> {
         Some(match tag {
-            "point" => super::strict::typed(&rest).map(LightDesc::Point),
-            "directional" => super::strict::typed(&rest).map(LightDesc::Directional),
+            "point" => rest.typed().map(LightDesc::Point),
+            "directional" => rest.typed().map(LightDesc::Directional),
             _ => return None,
         })
     }
@@ -436,9 +441,9 @@ macro_rules! object_structs {
             }
             /// Type one object given its tag and its other fields as JSON, keeping the path of
             /// any error inside it.
-            pub(crate) fn from_tagged(tag: &str, rest: super::strict::Json) -> Option<Result<Self, serde_path_to_error::Error<serde_json::Error>>> {
+            pub(crate) fn from_tagged<F: Fields>(tag: &str, rest: F) -> Option<Result<Self, F::Error>> {
                 Some(match tag {
-                    $( $tag => super::strict::typed(&rest).map(ObjectDesc::$variant), )*
+                    $( $tag => rest.typed().map(ObjectDesc::$variant), )*
                     _ => return None,
                 })
             }

@@ -7,6 +7,7 @@ mod error;
 mod key;
 mod limits;
 mod parse;
+mod read_errors;
 pub mod rules;
 pub mod schema;
 mod strict;

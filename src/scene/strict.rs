@@ -7,7 +7,7 @@
 //! are reported at their path.
 
 use super::error::SceneError;
-use super::parse::{path_error, syntax};
+use super::read_errors::{DUPLICATE_KEY, path_error, syntax};
 use serde::de::value::StrDeserializer;
 use serde::de::{
     self, DeserializeOwned, DeserializeSeed, Deserializer, IntoDeserializer, MapAccess, SeqAccess,
@@ -17,9 +17,6 @@ use serde_json::{Number, Value};
 use std::borrow::Cow;
 use std::collections::HashSet;
 use std::fmt;
-
-/// The message of a repeated key; `parse::path_error` turns it into the key's path.
-pub(crate) const DUPLICATE_KEY: &str = "duplicate key `";
 
 /// A JSON document as the scene reader holds it: `serde_json::Value`, except that an array
 /// of number triples (a mesh's positions, normals and triangles; a polygon's vertices) is
@@ -207,6 +204,13 @@ pub(crate) fn read_value(json: &str) -> Result<Value, SceneError> {
 }
 
 /// `Json` → `T`, refusing an array (or anything else) where `T` has a struct.
+impl super::desc::Fields for Json {
+    type Error = serde_path_to_error::Error<serde_json::Error>;
+    fn typed<T: DeserializeOwned>(&self) -> Result<T, Self::Error> {
+        typed(self)
+    }
+}
+
 pub(crate) fn typed<T: DeserializeOwned>(
     v: &Json,
 ) -> Result<T, serde_path_to_error::Error<serde_json::Error>> {

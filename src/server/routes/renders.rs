@@ -1,6 +1,5 @@
+use super::trace::trace_response;
 use crate::jobs::{ErrorCode, JobError, JobSnapshot, JobState, SHUTDOWN_CANCELLED, wait_terminal};
-use crate::render::{TreeTooLarge, trace_pixel_limited};
-use crate::scene::Scene;
 use crate::server::error::ApiError;
 use crate::server::extract::SceneBody;
 use crate::server::offload::compiling;
@@ -200,32 +199,6 @@ fn coord(q: &HashMap<String, String>, name: &str, size: u32) -> Result<u32, ApiE
         });
     }
     Ok(v)
-}
-
-pub(crate) async fn trace_response(
-    state: &AppState,
-    scene: std::sync::Arc<Scene>,
-    x: u32,
-    y: u32,
-) -> Result<Response, ApiError> {
-    let max = state.config.max_tree_nodes;
-    // In the compile slots: a tree near the node limit and its JSON take a few hundred MB,
-    // so trace requests, like scene compiles, are bounded in how many build at once.
-    let body = compiling(state, move || {
-        let tree = trace_pixel_limited(&scene.world, x, y, max).map_err(|e| match e {
-            TreeTooLarge::Budget { .. } => ApiError::JobFailed {
-                code: ErrorCode::BudgetExceeded,
-                message: e.to_string(),
-            },
-            TreeTooLarge::Nodes { .. } => ApiError::Unprocessable {
-                message: e.to_string(),
-                path: None,
-            },
-        })?;
-        serde_json::to_vec(&tree).map_err(|e| ApiError::Internal(e.to_string()))
-    })
-    .await??;
-    Ok(([(header::CONTENT_TYPE, "application/json")], body).into_response())
 }
 
 pub async fn renders_trace(

@@ -1,12 +1,14 @@
-use super::renders::trace_response;
 use crate::formats::load::{LoadError, Overrides, Source, load};
+use crate::jobs::ErrorCode;
+use crate::render::{TreeTooLarge, trace_pixel_limited};
 use crate::scene::Scene;
 use crate::server::AppState;
 use crate::server::error::ApiError;
 use crate::server::extract::JsonText;
 use crate::server::offload::compiling;
 use axum::extract::State;
-use axum::response::Response;
+use axum::http::header;
+use axum::response::{IntoResponse, Response};
 use serde_json::Value;
 use std::sync::Arc;
 
@@ -88,4 +90,30 @@ fn pixel_of(v: &Value) -> Result<(u32, u32), ApiError> {
             .ok_or_else(|| bad(format!("pixel[{i}]")))
     };
     Ok((get(0)?, get(1)?))
+}
+
+pub(crate) async fn trace_response(
+    state: &AppState,
+    scene: std::sync::Arc<Scene>,
+    x: u32,
+    y: u32,
+) -> Result<Response, ApiError> {
+    let max = state.config.max_tree_nodes;
+    // In the compile slots: a tree near the node limit and its JSON take a few hundred MB,
+    // so trace requests, like scene compiles, are bounded in how many build at once.
+    let body = compiling(state, move || {
+        let tree = trace_pixel_limited(&scene.world, x, y, max).map_err(|e| match e {
+            TreeTooLarge::Budget { .. } => ApiError::JobFailed {
+                code: ErrorCode::BudgetExceeded,
+                message: e.to_string(),
+            },
+            TreeTooLarge::Nodes { .. } => ApiError::Unprocessable {
+                message: e.to_string(),
+                path: None,
+            },
+        })?;
+        serde_json::to_vec(&tree).map_err(|e| ApiError::Internal(e.to_string()))
+    })
+    .await??;
+    Ok(([(header::CONTENT_TYPE, "application/json")], body).into_response())
 }
