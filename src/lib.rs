@@ -22,6 +22,7 @@ pub mod geometry;
 pub mod jobs;
 pub mod material;
 pub mod math;
+pub mod prometheus;
 pub mod render;
 pub mod scene;
 pub mod server;

@@ -79,14 +79,7 @@ pub fn worker_command(
             if let Some(l) = listener
                 && let Ok(l) = tokio::net::TcpListener::from_std(l)
             {
-                let app = axum::Router::new().route(
-                    "/metrics",
-                    axum::routing::get(move || {
-                        let text = shown.prometheus();
-                        async move { text }
-                    }),
-                );
-                tokio::spawn(async move { axum::serve(l, app).await });
+                tokio::spawn(crate::server::serve_metrics(l, move || shown.prometheus()));
             }
             #[cfg(unix)]
             {

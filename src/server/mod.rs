@@ -199,3 +199,27 @@ async fn shutdown_signal() {
     }
     tracing::info!("shutdown signal received");
 }
+
+/// A server of `/metrics` alone (a Redis worker's): `text()` at each request, in Prometheus
+/// text format.
+pub async fn serve_metrics(
+    listener: tokio::net::TcpListener,
+    text: impl Fn() -> String + Clone + Send + Sync + 'static,
+) -> std::io::Result<()> {
+    let app = axum::Router::new().route(
+        "/metrics",
+        axum::routing::get(move || {
+            let body = text();
+            async move {
+                (
+                    [(
+                        axum::http::header::CONTENT_TYPE,
+                        crate::prometheus::CONTENT_TYPE,
+                    )],
+                    body,
+                )
+            }
+        }),
+    );
+    axum::serve(listener, app).await
+}

@@ -43,8 +43,9 @@ pub struct WorkerStats {
 impl WorkerStats {
     /// The counters in Prometheus' text format, for a worker's `/metrics`.
     pub fn prometheus(&self) -> String {
+        use crate::prometheus::{Exposition, Kind::Counter};
         let get = |c: &AtomicU64| c.load(Ordering::Relaxed);
-        let mut out = String::new();
+        let mut e = Exposition::new();
         for (name, help, value) in [
             (
                 "raytree_worker_tiles_done_total",
@@ -67,15 +68,15 @@ impl WorkerStats {
                 get(&self.tiles_reclaimed),
             ),
         ] {
-            out += &format!("# HELP {name} {help}\n# TYPE {name} counter\n{name} {value}\n");
+            e.one(name, Counter, help, value);
         }
-        let secs = get(&self.tile_micros) as f64 / 1e6;
-        out += &format!(
-            "# HELP raytree_worker_tile_seconds_total Wall time spent preparing, rendering and \
-             storing tiles.\n# TYPE raytree_worker_tile_seconds_total counter\n\
-             raytree_worker_tile_seconds_total {secs:.6}\n"
+        e.one(
+            "raytree_worker_tile_seconds_total",
+            Counter,
+            "Wall time spent preparing, rendering and storing tiles.",
+            format!("{:.6}", get(&self.tile_micros) as f64 / 1e6),
         );
-        out
+        e.finish()
     }
 }
 

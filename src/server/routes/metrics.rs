@@ -1,157 +1,132 @@
+use crate::prometheus::{CONTENT_TYPE, Exposition, Kind};
 use crate::server::AppState;
 use axum::extract::State;
 use axum::http::header;
 use axum::response::IntoResponse;
-use std::fmt::Write;
+use std::sync::atomic::{AtomicU64, Ordering};
 
-/// Prometheus text exposition format.
+/// `/metrics`: the jobs' totals and the connections', in Prometheus text format.
 pub async fn metrics_get(
     State(state): State<AppState>,
 ) -> Result<impl IntoResponse, crate::server::ApiError> {
     let m = state.jobs.metrics().await?;
-    let mut s = String::new();
-    let mut metric = |name: &str, kind: &str, help: &str, lines: &[(String, String)]| {
-        let _ = writeln!(s, "# HELP {name} {help}\n# TYPE {name} {kind}");
-        for (labels, value) in lines {
-            let _ = writeln!(s, "{name}{labels} {value}");
-        }
-    };
-    metric(
+    let mut e = Exposition::new();
+    use Kind::{Counter, Gauge};
+    e.one(
         "raytree_queue_depth",
-        "gauge",
+        Gauge,
         "Jobs waiting to start.",
-        &[(String::new(), m.queue_depth.to_string())],
-    );
-    let by_state: Vec<(String, String)> = m
-        .jobs_by_state
-        .iter()
-        .map(|(st, n)| (format!("{{state=\"{}\"}}", st.as_str()), n.to_string()))
-        .collect();
-    metric(
+        m.queue_depth,
+    )
+    .by(
         "raytree_jobs",
-        "gauge",
+        Gauge,
         "Jobs known to the server, by state.",
-        &by_state,
-    );
-    metric(
+        "state",
+        m.jobs_by_state.iter().map(|(st, n)| (st.as_str(), n)),
+    )
+    .one(
         "raytree_jobs_submitted_total",
-        "counter",
+        Counter,
         "Jobs accepted.",
-        &[(String::new(), m.submitted.to_string())],
-    );
-    let ended = [
-        ("done", m.completed),
-        ("failed", m.failed),
-        ("cancelled", m.cancelled),
-    ];
-    let ended: Vec<(String, String)> = ended
-        .iter()
-        .map(|(k, v)| (format!("{{state=\"{k}\"}}"), v.to_string()))
-        .collect();
-    metric(
+        m.submitted,
+    )
+    .by(
         "raytree_jobs_finished_total",
-        "counter",
+        Counter,
         "Jobs that ended, by final state.",
-        &ended,
-    );
-    metric(
+        "state",
+        [
+            ("done", m.completed),
+            ("failed", m.failed),
+            ("cancelled", m.cancelled),
+        ],
+    )
+    .one(
         "raytree_jobs_evicted_total",
-        "counter",
+        Counter,
         "Finished jobs dropped by TTL or the memory bound.",
-        &[(String::new(), m.evicted.to_string())],
-    );
-    metric(
+        m.evicted,
+    )
+    .one(
         "raytree_cache_hits_total",
-        "counter",
+        Counter,
         "Submits answered from the result cache (the same scene, by content key).",
-        &[(String::new(), m.cache_hits.to_string())],
-    );
-    metric(
+        m.cache_hits,
+    )
+    .one(
         "raytree_cache_misses_total",
-        "counter",
+        Counter,
         "Submits that looked in the result cache, found nothing and rendered.",
-        &[(String::new(), m.cache_misses.to_string())],
-    );
-    metric(
+        m.cache_misses,
+    )
+    .one(
         "raytree_render_seconds_total",
-        "counter",
+        Counter,
         "Wall time spent rendering finished jobs.",
-        &[(String::new(), format!("{:.6}", m.render_seconds))],
+        format!("{:.6}", m.render_seconds),
     );
-    let r = m.stats.rays;
-    let rays = [
-        ("primary", r.primary),
-        ("shadow", r.shadow),
-        ("reflection", r.reflection),
-        ("refraction", r.refraction),
-    ];
-    let rays: Vec<(String, String)> = rays
-        .iter()
-        .map(|(k, v)| (format!("{{kind=\"{k}\"}}"), v.to_string()))
-        .collect();
-    metric(
+    let (r, t, p) = (m.stats.rays, m.stats.terminated, m.stats.pixels);
+    e.by(
         "raytree_rays_total",
-        "counter",
+        Counter,
         "Rays cast by finished jobs, by kind.",
-        &rays,
-    );
-    let t = m.stats.terminated;
-    let term = [
-        ("miss", t.miss),
-        ("max_depth", t.max_depth),
-        ("min_weight", t.min_weight),
-        ("total_internal_reflection", t.total_internal_reflection),
-    ];
-    let term: Vec<(String, String)> = term
-        .iter()
-        .map(|(k, v)| (format!("{{reason=\"{k}\"}}"), v.to_string()))
-        .collect();
-    metric(
+        "kind",
+        [
+            ("primary", r.primary),
+            ("shadow", r.shadow),
+            ("reflection", r.reflection),
+            ("refraction", r.refraction),
+        ],
+    )
+    .by(
         "raytree_branches_terminated_total",
-        "counter",
+        Counter,
         "Ray-tree branches ended, by reason.",
-        &term,
-    );
-    let p = m.stats.pixels;
-    let pixels: Vec<(String, String)> = [
-        ("smooth", p.smooth),
-        ("checked", p.checked),
-        ("refined", p.refined),
-    ]
-    .iter()
-    .map(|(k, v)| (format!("{{treatment=\"{k}\"}}"), v.to_string()))
-    .collect();
-    metric(
+        "reason",
+        [
+            ("miss", t.miss),
+            ("max_depth", t.max_depth),
+            ("min_weight", t.min_weight),
+            ("total_internal_reflection", t.total_internal_reflection),
+        ],
+    )
+    .by(
         "raytree_adaptive_pixels_total",
-        "counter",
+        Counter,
         "Pixels of finished adaptive renders, by what adaptive sampling did with them.",
-        &pixels,
-    );
-    metric(
+        "treatment",
+        [
+            ("smooth", p.smooth),
+            ("checked", p.checked),
+            ("refined", p.refined),
+        ],
+    )
+    .one(
         "raytree_rays_per_second",
-        "gauge",
+        Gauge,
         "Rays per second of the last finished render.",
-        &[(String::new(), format!("{:.1}", m.last_rays_per_second))],
-    );
-    metric(
+        format!("{:.1}", m.last_rays_per_second),
+    )
+    .one(
         "raytree_stored_bytes",
-        "gauge",
+        Gauge,
         "Bytes held by finished jobs.",
-        &[(String::new(), m.stored_bytes.to_string())],
-    );
-    metric(
+        m.stored_bytes,
+    )
+    .one(
         "raytree_pending_bytes",
-        "gauge",
+        Gauge,
         "Bytes held by the scenes of queued and running jobs.",
-        &[(String::new(), m.pending_bytes.to_string())],
+        m.pending_bytes,
     );
     let c = &state.connections;
-    let load = |a: &std::sync::atomic::AtomicU64| a.load(std::sync::atomic::Ordering::Relaxed);
-    metric(
+    let load = |a: &AtomicU64| a.load(Ordering::Relaxed);
+    e.one(
         "raytree_connections_open",
-        "gauge",
+        Gauge,
         "Client connections open.",
-        &[(String::new(), load(&c.open).to_string())],
+        load(&c.open),
     );
     for (name, help, v) in [
         (
@@ -175,12 +150,7 @@ pub async fn metrics_get(
             &c.bad_heads,
         ),
     ] {
-        metric(
-            name,
-            "counter",
-            help,
-            &[(String::new(), load(v).to_string())],
-        );
+        e.one(name, Counter, help, load(v));
     }
-    Ok(([(header::CONTENT_TYPE, "text/plain; version=0.0.4")], s))
+    Ok(([(header::CONTENT_TYPE, CONTENT_TYPE)], e.finish()))
 }
