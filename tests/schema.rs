@@ -60,7 +60,7 @@ fn the_scene_schema_refuses_what_the_parser_refuses() {
 #[test]
 fn the_openapi_spec_parses_and_names_every_endpoint() {
     let spec: serde_json::Value =
-        serde_yaml::from_str(&std::fs::read_to_string("api/openapi.yaml").unwrap()).unwrap();
+        serde_yaml_ng::from_str(&std::fs::read_to_string("api/openapi.yaml").unwrap()).unwrap();
     assert_eq!(spec["openapi"], "3.1.0");
     for p in [
         "/v1/renders",

@@ -7,7 +7,7 @@ use serde_json::{Value, json};
 
 /// The document as JSON text.
 pub fn document(limits: &Limits) -> String {
-    let mut spec: Value = match serde_yaml::from_str(include_str!("../../api/openapi.yaml")) {
+    let mut spec: Value = match serde_yaml_ng::from_str(include_str!("../../api/openapi.yaml")) {
         Ok(v) => v,
         Err(e) => {
             return json!({"error": format!("api/openapi.yaml does not parse: {e}")}).to_string();

@@ -196,7 +196,7 @@ pub fn slow_scene() -> Value {
 /// The OpenAPI document with `$ref` set to one of its component schemas, as a validator.
 pub fn spec_validator(component: &str) -> jsonschema::Validator {
     let mut spec: Value =
-        serde_yaml::from_str(&std::fs::read_to_string("api/openapi.yaml").unwrap()).unwrap();
+        serde_yaml_ng::from_str(&std::fs::read_to_string("api/openapi.yaml").unwrap()).unwrap();
     spec["$ref"] = json!(format!("#/components/schemas/{component}"));
     jsonschema::validator_for(&spec).unwrap()
 }

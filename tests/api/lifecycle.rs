@@ -329,7 +329,7 @@ async fn health_and_openapi_are_served() {
     let (status, spec) = app.get_json("/openapi.json").await;
     assert_eq!(status, 200);
     let yaml: Value =
-        serde_yaml::from_str(&std::fs::read_to_string("api/openapi.yaml").unwrap()).unwrap();
+        serde_yaml_ng::from_str(&std::fs::read_to_string("api/openapi.yaml").unwrap()).unwrap();
     // The file, with the scene schema inlined and bounded by this server's limits.
     assert_eq!(
         spec["paths"].as_object().map(|p| p.len()),
