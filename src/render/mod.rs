@@ -8,6 +8,7 @@ mod local;
 pub mod media;
 mod pixel;
 pub mod record;
+mod recursion;
 pub mod stats;
 mod tracer;
 pub mod world;
