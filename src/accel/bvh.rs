@@ -439,6 +439,8 @@ fn build_rec(
 
 /// Best binned-SAH split of `items` (reordered in place), their boxes' union `bounds` and
 /// centroids' bounds `cb`. None when a leaf is cheaper or all centroids coincide.
+///
+/// The binned SAH sweep: binning, the two sweeps and the choice share their bins.
 fn sah_split(items: &mut [Item], bounds: &Aabb, cb: &Aabb, w: u64) -> Option<Split> {
     let ext = cb.extent();
     let axis = if ext.x >= ext.y && ext.x >= ext.z {

@@ -417,6 +417,8 @@ pub fn adaptive_verdict(runs: &[ErrorRun]) -> String {
 }
 
 /// Log-log plot of sRGB RMSE against time, one panel per scene, frontier drawn as a line.
+///
+/// A plot: its axes, series and labels.
 pub fn plot(runs: &[ErrorRun], path: &std::path::Path) -> Result<(), String> {
     use plotters::prelude::*;
     let mut names: Vec<&str> = runs.iter().map(|r| r.scene.as_str()).collect();

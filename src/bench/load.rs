@@ -13,6 +13,7 @@ fn ms(s: f64) -> String {
     format!("{:.0} ms", s * 1e3)
 }
 
+/// A benchmark: its phases, timed one after the other, and their table.
 pub fn run(repeat: u32, quick: bool) -> Result<String, String> {
     let mut out = String::new();
     let dir = std::env::temp_dir().join(format!("raytree-bench-load-{}", std::process::id()));

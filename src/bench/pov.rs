@@ -17,6 +17,9 @@ fn num(v: &Value, key: &str, default: f64) -> f64 {
 }
 
 /// The POV-Ray file for `scene` (scene v1 JSON), or what it cannot express.
+///
+/// Long as the list of what POV-Ray is told: one arm a scene field, in the order of the file
+/// it writes.
 pub fn to_pov(scene: &Value) -> Result<String, String> {
     let mut s = String::new();
     let cam = &scene["camera"];

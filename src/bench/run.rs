@@ -222,6 +222,7 @@ fn specialised_section(opts: &BenchOptions, out: &mut String) {
     let _ = writeln!(out);
 }
 
+/// A benchmark section: the table it prints, row by row.
 fn mesh_section(opts: &BenchOptions, out: &mut String) {
     let n = if opts.quick { 100 } else { 707 };
     let (pos, tris) = bumpy_sphere_mesh(n, n);

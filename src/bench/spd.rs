@@ -137,6 +137,8 @@ fn hash(x: u64, y: u64, salt: u64) -> f64 {
 
 /// A fractal mountain (midpoint displacement of a square grid of side 2^size, 2·4^size
 /// triangles) seen through four glass and mirror spheres.
+///
+/// The SPD's mountain, as its generator builds it.
 pub fn mount(size: u32, width: u32, height: u32) -> Value {
     let n = 1usize << size;
     let side = n + 1;

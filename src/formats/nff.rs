@@ -171,6 +171,8 @@ pub fn read(text: &str) -> Result<Converted, NffError> {
     Ok(Converted { scene, lines })
 }
 
+/// One loop over the NFF entities, an arm each (as the format lists them): the reader's state
+/// (the current material, the counts) is shared by all.
 pub fn read_scene(text: &str) -> Result<NffScene, NffError> {
     let mut r = Reader {
         toks: tokens(text),
@@ -343,6 +345,8 @@ pub fn read_scene(text: &str) -> Result<NffScene, NffError> {
 /// workloads and other renderers' readers). NFF has no infinite plane: a plane becomes a
 /// square polygon `2 × reach` on a side around the point of the plane nearest the origin; and
 /// no ambient term, which is dropped.
+///
+/// One arm a kind of object, in the order of the NFF format's entities.
 pub fn write(scene: &Value, reach: f64) -> Result<String, String> {
     use std::fmt::Write;
     let v3 = |v: &Value| -> [f64; 3] {

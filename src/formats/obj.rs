@@ -75,6 +75,7 @@ fn numbers<'a>(
     Ok(v)
 }
 
+/// One loop over the OBJ lines, an arm a keyword.
 pub fn read(text: &str, max_triangles: usize) -> Result<MeshData, MeshError> {
     let mut positions: Vec<[f64; 3]> = Vec::new();
     let mut file_normals: Vec<[f64; 3]> = Vec::new();

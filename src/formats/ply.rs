@@ -81,6 +81,7 @@ struct Header {
     lines: usize,
 }
 
+/// One loop over the header's lines, an arm a keyword of the PLY format.
 fn header(bytes: &[u8]) -> Result<Header, MeshError> {
     let mut format = None;
     let mut elements: Vec<Element> = Vec::new();
@@ -362,6 +363,7 @@ pub fn read(bytes: &[u8], max_triangles: usize) -> Result<MeshData, MeshError> {
     }
 }
 
+/// One loop over the elements, ASCII and both binary orders read alike.
 fn elements(
     elements: &[Element],
     layout: &VertexLayout,

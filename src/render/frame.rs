@@ -289,6 +289,9 @@ pub fn render_region_within(
 
 /// The pixels of one rectangle (a tile of `render`, or `render_region`'s), rows in parallel,
 /// written into `out`; its stats and the pixels written (all of them when it returns `Ok`).
+///
+/// Kept whole: the band loop, the adaptive grid and the budget share one set of per-rectangle
+/// counters that a split would pass around by the handful.
 pub(super) fn render_rect<R: Recorder + Default>(
     world: &World,
     control: RenderControl<'_>,

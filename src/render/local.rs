@@ -183,6 +183,10 @@ impl Tracer<'_> {
 
     /// The Phong local term with shadow feelers. With `cast` = Some(k) the feelers were cast
     /// already, as site k of `cast_feelers`.
+    ///
+    /// The contract's local term, light by light, its shortcuts (known unshadowed, packets,
+    /// cones) each a few lines in place: split up, the hot loop would carry its state across
+    /// calls.
     #[inline]
     pub(super) fn local<R: Recorder>(
         &mut self,
@@ -318,6 +322,9 @@ impl Tracer<'_> {
     /// Shadow-ray transmittance over (0, t_max): zero at an opaque occluder, else the product
     /// of transmission × colour of each transparent object passed (each object once). With
     /// a recording recorder the nearest opaque occluder is found, for the ray tree.
+    ///
+    /// The shadow feeler's three paths (a cached blocker, an opaque scene, the transparent
+    /// walk) side by side, for the hot path.
     #[inline]
     fn transmittance<R: Recorder>(
         &mut self,

@@ -93,6 +93,7 @@ fn variant<'a>(s: &'a mut Value, def_name: &str, tag: &str) -> Option<&'a mut Va
 /// A path of property names (`*`: an array's items).
 type Path<'a> = &'a [&'a str];
 
+/// The schema's bounds, written where each field is: long as the list of fields.
 fn bound_numbers(s: &mut Value) {
     set(s, &["background", "*"], RADIANCE);
     set(s, &["ambient", "*"], RADIANCE);

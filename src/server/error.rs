@@ -76,6 +76,7 @@ impl From<crate::formats::load::LoadError> for ApiError {
 }
 
 impl ApiError {
+    /// The one table of HTTP status and code per error, as a match.
     fn parts(&self) -> (StatusCode, &'static str, Option<String>) {
         match self {
             ApiError::Scene(e, prefix) => {

@@ -227,6 +227,8 @@ pub fn icosphere(level: u32) -> (Vec<[f64; 3]>, Vec<[u32; 3]>) {
 
 /// `shared`: the mesh placed far off by a rotation and a scale, its geometry shared with an
 /// instance (so rays reach it through the placement), the rays mapped alike.
+///
+/// A stress case: its rays and its counts.
 pub(super) fn icosphere_case(n_rays: u64, shared: bool) -> StressRow {
     let mut row = StressRow::new(if shared {
         "placed shared icosphere, at 1e5"

@@ -18,6 +18,8 @@ impl JobManager {
         self.kept(snap, ack).await.map(Some)
     }
 
+    /// Kept whole: the lookup, the checks on the found job and the new job's record happen
+    /// under one lock.
     pub(super) fn take_from_cache(
         &self,
         key: ContentKey,

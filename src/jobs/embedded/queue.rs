@@ -17,6 +17,7 @@ impl JobManager {
         self.kept(snap, ack).await
     }
 
+    /// Kept whole: the limits, the lane and the new job's record are decided under one lock.
     pub(super) fn enqueue(
         &self,
         scene: Scene,

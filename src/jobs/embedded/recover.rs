@@ -8,6 +8,9 @@ impl JobManager {
     /// interrupted are queued again in the order they were submitted. A scene that no longer
     /// compiles (the limits have changed) fails its job with the reason. Blocking: run it off
     /// the async workers.
+    ///
+    /// Kept whole: every stored job is sorted into its state under one lock, the branches
+    /// sharing that state.
     pub fn recover(&self, compile: impl Fn(&str) -> Result<(Scene, ContentKey), String>) {
         let stored = std::mem::take(&mut self.lock().to_recover);
         let (mut requeued, mut kept, mut failed) = (0usize, 0usize, 0usize);

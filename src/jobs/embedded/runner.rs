@@ -33,6 +33,8 @@ impl JobManager {
         }
     }
 
+    /// Kept whole: a job's start, render and end under the queue's lock, each step reading
+    /// what the one before left.
     pub(super) async fn run(&self, id: Uuid, lane: Lane) {
         let (scene, control) = {
             let mut g = self.lock();

@@ -88,6 +88,9 @@ struct Entry {
 }
 
 /// Runs until `stop` is set (checked between tiles and every blocking read, 1 s).
+///
+/// The worker loop: claim, render, store, acknowledge, each step on the Redis connection and
+/// the scene cache of the one before.
 pub fn run(config: &WorkerConfig, stats: &WorkerStats, stop: &AtomicBool) -> Result<(), DistError> {
     let client = redis::Client::open(config.redis_url.as_str())?;
     let mut con = client.get_connection()?;

@@ -6,6 +6,8 @@ use axum::response::IntoResponse;
 use std::sync::atomic::{AtomicU64, Ordering};
 
 /// `/metrics`: the jobs' totals and the connections', in Prometheus text format.
+///
+/// Long as the list of metrics it writes, one call each.
 pub async fn metrics_get(
     State(state): State<AppState>,
 ) -> Result<impl IntoResponse, crate::server::ApiError> {

@@ -3,6 +3,8 @@
 
 use super::*;
 
+/// A mesh's rules in the order they are checked (positions, indices, areas, normals, groups),
+/// each naming its path.
 pub(super) fn add(path: &dyn Display, m: &MeshDesc, cx: &mut Cx) -> R<()> {
     let Cx {
         id,
