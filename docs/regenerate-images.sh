@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
-# Renders every scene of scenes/ into docs/images/NAME.png (the pictures the README shows),
+# Renders every scene of scenes/ into docs/images/NAME.png (the pictures of the README and docs/scenes.md),
 # and the SPD scenes of scenes/spd/ into docs/images/spd-NAME.png;
-# tests/docs.rs fails when a committed picture is no longer what the renderer draws.
-# (docs/images/explorer.png is a screenshot: tests/browser.rs writes it to
+# tests/scene/docs.rs fails when a committed picture is no longer what the renderer draws.
+# (docs/images/explorer.png is a screenshot: tests/tools/browser.rs writes it to
 # target/browser-screenshots/explorer-tree.png.)
 set -euo pipefail
 cd "$(dirname "$0")/.."
