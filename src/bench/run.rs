@@ -163,7 +163,7 @@ fn precision_section(opts: &BenchOptions, out: &mut String) {
 }
 
 /// The tracer's per-scene shortcuts against the general path (identical images, see
-/// tests/specialised.rs): shadow feelers not cast, and time.
+/// tests/render/specialised.rs): shadow feelers not cast, and time.
 fn specialised_section(opts: &BenchOptions, out: &mut String) {
     let _ = writeln!(
         out,

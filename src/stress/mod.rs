@@ -1,5 +1,5 @@
 //! The numerical stress suite: the same measurements at every scale, as a table. Run by
-//! `raytree stress` and asserted all-zero by `tests/stress.rs`.
+//! `raytree stress` and asserted all-zero by `tests/render/stress.rs`.
 
 mod reference;
 

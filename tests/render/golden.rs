@@ -3,7 +3,7 @@
 //! Tolerance: renders are deterministic, so on the machine that made the goldens they match
 //! bit for bit; across machines libm's `pow`/`tan` may differ in the last ulp, which can move
 //! a channel across a rounding boundary. So: at most 0.5% of the channels may differ, none by
-//! more than 2 levels of 255. `UPDATE_GOLDEN=1 cargo test --release --test golden` refreshes.
+//! more than 2 levels of 255. `UPDATE_GOLDEN=1 cargo test --release --test render golden` refreshes.
 
 use raytree::film::{BitDepth, encode_png};
 use raytree::{Scene, render};

@@ -196,3 +196,195 @@ fn the_readmes_first_scene_is_scenes_first_json() {
         "the README's scene and scenes/first.json differ"
     );
 }
+
+/// The help text of `raytree ARGS... --help`, as the binary prints it.
+fn help_of(args: &[&str]) -> String {
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_raytree"))
+        .args(args)
+        .arg("--help")
+        .output()
+        .unwrap_or_else(|e| panic!("raytree {args:?} --help did not run: {e}"));
+    assert!(
+        out.status.success(),
+        "raytree {args:?} --help failed: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    String::from_utf8_lossy(&out.stdout).into_owned()
+}
+
+/// `--name` from a token such as `--name`, `--name=VALUE` or `--name,`; None for anything else.
+fn flag_name(token: &str) -> Option<String> {
+    let rest = token.strip_prefix("--")?;
+    let name: String = rest
+        .chars()
+        .take_while(|c| c.is_ascii_alphanumeric() || *c == '-')
+        .collect();
+    if name.is_empty() {
+        None
+    } else {
+        Some(format!("--{name}"))
+    }
+}
+
+/// The long flags of a clap help text: an option's line is indented by at most six spaces and
+/// starts `-x, --name` or `--name` (descriptions and their wrapped lines are indented further),
+/// and its visible aliases are listed as `[alias: --name]` or `[aliases: --a, --b]`.
+fn long_flags(help: &str) -> Vec<String> {
+    let mut flags = Vec::new();
+    for line in help.lines() {
+        let trimmed = line.trim_start();
+        let indent = line.len() - trimmed.len();
+        if indent == 0 || indent > 6 || !trimmed.starts_with('-') {
+            continue;
+        }
+        let mut tokens = trimmed.split_whitespace();
+        let mut token = tokens.next().unwrap_or("");
+        if !token.starts_with("--") && token.ends_with(',') {
+            // `-o, --output <OUTPUT>`: the long form follows the short one.
+            token = tokens.next().unwrap_or("");
+        }
+        flags.extend(flag_name(token));
+    }
+    for marker in ["[alias: ", "[aliases: "] {
+        for (at, _) in help.match_indices(marker) {
+            let list = help[at + marker.len()..].split(']').next().unwrap_or("");
+            flags.extend(list.split([',', ' ']).filter_map(flag_name));
+        }
+    }
+    flags.sort();
+    flags.dedup();
+    flags
+}
+
+/// The subcommands `raytree --help` lists: the lines under `Commands:` indented by exactly two
+/// spaces, up to the next unindented line. `help` is clap's own and takes no `--help`.
+fn subcommands(help: &str) -> Vec<String> {
+    let mut names = Vec::new();
+    let mut listing = false;
+    for line in help.lines() {
+        if line.trim_end() == "Commands:" {
+            listing = true;
+            continue;
+        }
+        if !listing {
+            continue;
+        }
+        if !line.starts_with(' ') {
+            break;
+        }
+        if line
+            .strip_prefix("  ")
+            .is_some_and(|rest| !rest.starts_with(' '))
+        {
+            let name = line.split_whitespace().next().unwrap_or("");
+            if !name.is_empty() && name != "help" {
+                names.push(name.to_string());
+            }
+        }
+    }
+    names
+}
+
+/// The flags each command's section of a Markdown page documents. A command's section starts
+/// at a heading that is exactly `` `raytree NAME` `` and runs to the next heading of the same
+/// level or above. In it, every code span that begins with `-` documents the flags it names
+/// (`--name`, `--name VALUE`); a span that begins with a word (`raytree render --redis`,
+/// `cargo run --release`) is a command line, not a flag of this command. Code blocks are
+/// examples and are not read.
+fn documented_flags(doc: &str) -> std::collections::BTreeMap<String, Vec<String>> {
+    let mut sections: std::collections::BTreeMap<String, Vec<String>> = Default::default();
+    let mut current: Option<(usize, String)> = None;
+    let mut in_block = false;
+    for line in doc.lines() {
+        if line.trim_start().starts_with("```") {
+            in_block = !in_block;
+            continue;
+        }
+        if in_block {
+            continue;
+        }
+        let level = line.chars().take_while(|&c| c == '#').count();
+        if level > 0 && line[level..].starts_with(' ') {
+            if current.as_ref().is_some_and(|(at, _)| level <= *at) {
+                current = None;
+            }
+            let title = line[level..].trim();
+            if let Some(name) = title
+                .strip_prefix("`raytree ")
+                .and_then(|t| t.strip_suffix('`'))
+                .filter(|n| !n.is_empty() && !n.contains([' ', '`']))
+            {
+                sections.entry(name.to_string()).or_default();
+                current = Some((level, name.to_string()));
+            }
+            continue;
+        }
+        let Some((_, name)) = &current else {
+            continue;
+        };
+        let flags = sections.entry(name.clone()).or_default();
+        // The pieces between backticks at odd positions are the code spans.
+        for span in line.split('`').skip(1).step_by(2) {
+            if span.trim_start().starts_with('-') {
+                flags.extend(span.split([',', ' ']).filter_map(flag_name));
+            }
+        }
+    }
+    for flags in sections.values_mut() {
+        flags.sort();
+        flags.dedup();
+    }
+    sections
+}
+
+#[test]
+fn every_flag_of_every_command_is_in_docs_operations() {
+    let doc = std::fs::read_to_string("docs/operations.md").expect("docs/operations.md");
+    let documented = documented_flags(&doc);
+    let top = help_of(&[]);
+    let commands = subcommands(&top);
+    assert!(
+        commands.iter().any(|c| c == "serve") && commands.iter().any(|c| c == "render"),
+        "could not read the commands from `raytree --help` (got {commands:?}):\n{top}"
+    );
+    let mut missing = Vec::new();
+    let mut stale = Vec::new();
+    let mut no_section = Vec::new();
+    // The program's own flags (`--help`, `--version`), and `--help`, which every command
+    // takes, are documented once anywhere on the page.
+    for flag in long_flags(&top) {
+        if !doc.contains(&format!("`{flag}`")) {
+            missing.push(format!("raytree {flag}"));
+        }
+    }
+    for command in &commands {
+        let help = help_of(&[command.as_str()]);
+        let flags = long_flags(&help);
+        let Some(in_docs) = documented.get(command) else {
+            no_section.push(command.clone());
+            continue;
+        };
+        for flag in &flags {
+            if flag.as_str() != "--help" && !in_docs.contains(flag) {
+                missing.push(format!("raytree {command} {flag}"));
+            }
+        }
+        for flag in in_docs {
+            if !flags.contains(flag) {
+                stale.push(format!("raytree {command} {flag}"));
+            }
+        }
+    }
+    for name in documented.keys() {
+        if !commands.contains(name) {
+            stale.push(format!("the section `raytree {name}`: no such command"));
+        }
+    }
+    assert!(
+        missing.is_empty() && stale.is_empty() && no_section.is_empty(),
+        "docs/operations.md disagrees with the binary's --help:\n\
+         - flags not documented (as `--flag` in backticks, under the command's heading): {missing:?}\n\
+         - flags documented under a command that does not take them: {stale:?}\n\
+         - commands without a section (a heading `raytree NAME`, in backticks): {no_section:?}"
+    );
+}

@@ -1,6 +1,6 @@
 //! The committed JSON Schemas in api/ are generated from the serde types and must not go
 //! stale; every example scene validates against the scene schema; the OpenAPI spec parses.
-//! `UPDATE_SCHEMA=1 cargo test --release --test schema` rewrites the files.
+//! `UPDATE_SCHEMA=1 cargo test --release --test scene schema` rewrites the files.
 
 use std::path::Path;
 
@@ -16,7 +16,7 @@ fn committed_schemas_match_the_serde_types() {
         let committed = std::fs::read_to_string(&path).unwrap_or_default();
         assert!(
             committed == fresh,
-            "api/{name} is stale: run UPDATE_SCHEMA=1 cargo test --release --test schema"
+            "api/{name} is stale: run UPDATE_SCHEMA=1 cargo test --release --test scene schema"
         );
     }
 }

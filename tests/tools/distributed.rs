@@ -355,5 +355,5 @@ fn with_aof_a_redis_killed_mid_job_loses_nothing_and_the_worker_carries_on() {
     let _ = std::fs::remove_dir_all(&dir);
 }
 
-#[path = "distributed/api_nodes.rs"]
+#[path = "api_nodes.rs"]
 mod api_nodes;

@@ -1,0 +1,8 @@
+//! The tests that drive another program, in one test binary: POV-Ray side by side, Redis
+//! workers, Schemathesis against the OpenAPI document, the explorer in Chromium. Each needs
+//! its program (`.ci/run` installs them all).
+
+mod browser;
+mod distributed;
+mod povray;
+mod schemathesis;
