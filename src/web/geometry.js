@@ -34,10 +34,48 @@ export function clipNear(a, b, near) {
   return [a, b];
 }
 
-/// The colour a segment is drawn in, over the image and in 3D alike (the legend's).
-const COLORS = { primary: "#ffffff", reflection: "#56d4ff", refraction: "#ffa657", shadow: "#f2cc60", occluded: "#ff5d5d" };
-export const segmentColour = (seg) =>
-  seg.kind === "shadow" ? (seg.occluded ? COLORS.occluded : COLORS.shadow) : COLORS[seg.kind];
+/// The colour a segment is drawn in, over the image and in 3D alike (the legend's): by
+/// kind; a spectral ray by its wavelength; a probe's rays dimmed; a branch that was never
+/// traced (cut by min_weight or max_depth) grey.
+export const COLORS = {
+  primary: "#ffffff", reflection: "#56d4ff", refraction: "#ffa657", shadow: "#f2cc60",
+  occluded: "#ff5d5d", cut: "#8b93a5", probe: "#c387ff",
+};
+export const segmentColour = (seg) => {
+  if (seg.cut) return COLORS.cut;
+  if (seg.kind === "shadow") return seg.occluded ? COLORS.occluded : COLORS.shadow;
+  if (seg.probe) return COLORS.probe;
+  if (seg.wavelength !== undefined) return wavelengthColour(seg.wavelength);
+  return COLORS[seg.kind];
+};
+
+/// A display colour for light of wavelength `nm` (380–780): the hue of the spectrum,
+/// piecewise linear between violet, blue, cyan, green, yellow, red, fading at both ends.
+export function wavelengthColour(nm) {
+  const stops = [[380, [0.45, 0, 0.7]], [440, [0.2, 0.2, 1]], [490, [0, 0.85, 1]], [510, [0, 1, 0.2]],
+    [580, [1, 1, 0]], [645, [1, 0.1, 0]], [780, [0.6, 0, 0]]];
+  let c = stops[stops.length - 1][1];
+  if (nm <= stops[0][0]) c = stops[0][1];
+  for (let i = 0; i + 1 < stops.length; i++) {
+    const [a, ca] = stops[i], [b, cb] = stops[i + 1];
+    if (nm >= a && nm <= b) { const s = (nm - a) / (b - a); c = ca.map((v, j) => v + (cb[j] - v) * s); break; }
+  }
+  const hex = (v) => Math.round(255 * Math.min(1, Math.max(0, v))).toString(16).padStart(2, "0");
+  return `#${hex(c[0])}${hex(c[1])}${hex(c[2])}`;
+}
+
+/// The part of the 2D segment a–b inside the rectangle [x0, x1] × [y0, y1], or null
+/// (Liang–Barsky), so that a far-off end never reaches the canvas as a huge coordinate.
+export function clipRect(a, b, x0, y0, x1, y1) {
+  let t0 = 0, t1 = 1;
+  const dx = b[0] - a[0], dy = b[1] - a[1];
+  for (const [p, q] of [[-dx, a[0] - x0], [dx, x1 - a[0]], [-dy, a[1] - y0], [dy, y1 - a[1]]]) {
+    if (p === 0) { if (q < 0) return null; continue; }
+    const r = q / p;
+    if (p < 0) { if (r > t1) return null; if (r > t0) t0 = r; } else { if (r < t0) return null; if (r < t1) t1 = r; }
+  }
+  return [[a[0] + t0 * dx, a[1] + t0 * dy], [a[0] + t1 * dx, a[1] + t1 * dy]];
+}
 
 /// How far to draw a ray that hit nothing: well past everything in the scene.
 export function sceneReach(scene) {
@@ -47,29 +85,45 @@ export function sceneReach(scene) {
     if (o.min) pts.push(o.min, o.max);
     if (o.bounds) pts.push(o.bounds.min, o.bounds.max);
     if (o.vertices) pts.push(...o.vertices.slice(0, 64));
+    if (o.base) pts.push(o.base, o.apex);
   }
   let r = 1;
   for (const p of pts) for (const q of pts) r = Math.max(r, len(sub(p, q)));
   return 4 * r;
 }
 
+/// A branch that was never traced: cut by min_weight or max_depth (its colour is the
+/// background's), or a refraction lost to total internal reflection.
+export const notTraced = (node) =>
+  node.terminated === "min_weight" || node.terminated === "max_depth" || node.terminated === "total_internal_reflection";
+
 /// The segments of a pixel's ray tree: each node's ray from its origin to its hit (or
-/// `reach` along it), and its shadow feelers from the hit towards each light.
+/// `reach` along it), and its shadow feelers from the hit towards each light. A branch cut
+/// by min_weight or max_depth is a short stub marked `cut` (it was not traced); one lost to
+/// total internal reflection has none. Adaptive sampling's probes (paths "p0", "p1", ...)
+/// are marked `probe`; spectral rays carry their `wavelength`.
 export function treeSegments(tree, reach) {
   const out = [];
-  const visit = (node, path) => {
+  const visit = (node, path, probe) => {
+    const extra = { probe, ...(node.wavelength !== undefined && node.wavelength !== null ? { wavelength: node.wavelength } : {}) };
+    if (node.terminated === "total_internal_reflection") return;
+    if (notTraced(node)) {
+      out.push({ path, kind: node.kind, cut: true, from: node.origin, to: add(node.origin, mul(node.direction, reach * 0.04)), node, ...extra });
+      return;
+    }
     const to = node.hit ? node.hit.point : add(node.origin, mul(node.direction, reach));
-    out.push({ path, kind: node.kind, from: node.origin, to, node });
+    out.push({ path, kind: node.kind, from: node.origin, to, node, ...extra });
     for (const [i, s] of (node.shadow_rays || []).entries()) {
       const d = Math.min(s.distance ?? reach, reach);
       out.push({
-        path, kind: "shadow", shadow: i, occluded: s.occluded_by !== null && s.occluded_by !== undefined,
+        path, kind: "shadow", shadow: i, light: s.light, probe, occluded: s.occluded_by !== null && s.occluded_by !== undefined,
         from: node.hit.point, to: add(node.hit.point, mul(s.direction, d)), node,
       });
     }
-    (node.children || []).forEach((c, i) => visit(c, `${path}.${i}`));
+    (node.children || []).forEach((c, i) => visit(c, `${path}.${i}`, probe));
   };
-  tree.samples.forEach((s, i) => visit(s.ray, `${i}`));
+  tree.samples.forEach((s, i) => visit(s.ray, `${i}`, false));
+  (tree.probes || []).forEach((s, i) => visit(s.ray, `p${i}`, true));
   return out;
 }
 

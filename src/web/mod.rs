@@ -1,6 +1,8 @@
 //! The ray-tree explorer: a page, its script and its style, compiled into the binary so
 //! that `raytree serve` alone serves it (`server/routes/web.rs`), with the example scenes it
-//! offers. Plain modules for the browser, no build step: what is here is what is served.
+//! offers. Plain modules for the browser, no build step: what is here is what is served. The
+//! one library, the editor (`vendor/codemirror.min.js`, CodeMirror 6, MIT), is a bundle
+//! committed with its licence and the recipe that rebuilds it (`vendor/editor/`).
 
 pub mod examples;
 
@@ -45,6 +47,37 @@ pub const ASSETS: &[Asset] = &[
         path: "geometry.js",
         content_type: "text/javascript; charset=utf-8",
         body: include_str!("geometry.js"),
+    },
+    Asset {
+        path: "editor.js",
+        content_type: "text/javascript; charset=utf-8",
+        body: include_str!("editor.js"),
+    },
+    Asset {
+        path: "formats.js",
+        content_type: "text/javascript; charset=utf-8",
+        body: include_str!("formats.js"),
+    },
+    Asset {
+        path: "codemirror.min.js",
+        content_type: "text/javascript; charset=utf-8",
+        body: include_str!("vendor/codemirror.min.js"),
+    },
+    Asset {
+        path: "codemirror.LICENSE",
+        content_type: "text/plain; charset=utf-8",
+        body: include_str!("vendor/codemirror.LICENSE"),
+    },
+    Asset {
+        path: "favicon.svg",
+        content_type: "image/svg+xml",
+        body: include_str!("favicon.svg"),
+    },
+    // An SPD scene (NFF) among the examples the page offers.
+    Asset {
+        path: "balls.nff",
+        content_type: "application/x-nff",
+        body: include_str!("../../scenes/spd/balls.nff"),
     },
     Asset {
         path: "docs.js",

@@ -1,7 +1,9 @@
-// A small orbitable 3D view: the scene's objects as wireframes, its lights and camera, and
-// the pixel's ray tree, drawn with a perspective of its own on a 2D canvas.
+// A small orbitable 3D view: the scene's objects as wireframes with their labels, its
+// lights and camera (the eye), and the pixel's ray tree, drawn with a perspective of its own
+// on a 2D canvas. A click on a drawn ray selects its node.
 
-import { add, sub, mul, dot, cross, unit, len, clipNear, boxEdges, polyhedronEdges, segmentColour, placement, coneEdges } from "./geometry.js";
+import { add, sub, mul, dot, cross, unit, len, clipNear, clipRect, boxEdges, polyhedronEdges, segmentColour, placement, coneEdges } from "./geometry.js";
+import { readObj } from "./formats.js";
 
 
 function sphereRings(c, r) {
@@ -48,11 +50,12 @@ function objectEdges(scene, centre, size) {
       case "polygon": case "triangle":
         edges = o.vertices.map((v, k) => [v, o.vertices[(k + 1) % o.vertices.length]]); break;
       case "mesh": {
-        const tris = o.triangles || [];
+        let positions = o.positions || [], tris = o.triangles || [];
+        if (o.obj) ({ positions, triangles: tris } = readObj(o.obj));
         // Every edge of a small mesh; a sample of a large one.
         const step = Math.max(1, Math.ceil(tris.length / 4000));
         for (let t = 0; t < tris.length; t += step) {
-          const [a, b, c] = tris[t].map((k) => o.positions[k]);
+          const [a, b, c] = tris[t].map((k) => positions[k]);
           if (a && b && c) edges.push([a, b], [b, c], [c, a]);
         }
         break;
@@ -62,7 +65,7 @@ function objectEdges(scene, centre, size) {
     // A placed object's edges, in scene space.
     const place = placement(o.transform);
     edges = edges.map(([p, q]) => [place(p), place(q)]);
-    out.push({ index: i, dashed: o.type === "quadric", edges });
+    out.push({ index: i, dashed: o.type === "quadric", edges, label: labelOf(o, i) });
   }
   // Instances: the edges of the object they copy, in its space, placed by the instance.
   const byName = new Map();
@@ -72,25 +75,43 @@ function objectEdges(scene, centre, size) {
     if (i === undefined) continue;
     // out[i] holds the object placed by its own transform: the instance's applies after it.
     const place = placement(inst.transform);
-    out.push({ index: i, dashed: out[i].dashed, edges: out[i].edges.map(([p, q]) => [place(p), place(q)]) });
+    out.push({ index: i, dashed: out[i].dashed, edges: out[i].edges.map(([p, q]) => [place(p), place(q)]), label: `${out[i].label} (instance)` });
   }
   return out;
 }
 
+function labelOf(o, i) {
+  const what = o.name ? `#${i} ${o.name}` : `#${i} ${o.type}`;
+  return o.type === "mesh" && o.file && !o.positions ? `${what} (${o.file}: not drawn, the file is the server's)` : what;
+}
+
+/// Where a label goes: the middle of an object's edges.
+function centreOf(edges) {
+  if (!edges.length) return null;
+  let c = [0, 0, 0];
+  for (const [p] of edges) c = add(c, p);
+  return mul(c, 1 / edges.length);
+}
+
 export class View3D {
-  constructor(canvas) {
-    this.canvas = canvas;
+  constructor(canvas, { onPick } = {}) {
+    this.canvas = canvas; this.onPick = onPick || (() => {});
+    this.labels = true; this.drawn = [];
     this.ctx = canvas.getContext("2d");
     this.scene = null; this.segments = []; this.selected = null; this.hovered = null;
     this.yaw = 0; this.pitch = 0.3; this.distance = 10; this.target = [0, 0, 0];
     let drag = null;
-    canvas.addEventListener("pointerdown", (e) => { drag = [e.clientX, e.clientY]; canvas.setPointerCapture(e.pointerId); });
+    canvas.addEventListener("pointerdown", (e) => { drag = [e.clientX, e.clientY, 0]; canvas.setPointerCapture(e.pointerId); });
     canvas.addEventListener("pointermove", (e) => {
       if (!drag) return;
-      this.orbit((e.clientX - drag[0]) * 0.01, (e.clientY - drag[1]) * 0.01);
-      drag = [e.clientX, e.clientY];
+      drag[2] += Math.abs(e.clientX - drag[0]) + Math.abs(e.clientY - drag[1]);
+      if (drag[2] > 3) this.orbit((e.clientX - drag[0]) * 0.01, (e.clientY - drag[1]) * 0.01);
+      drag[0] = e.clientX; drag[1] = e.clientY;
     });
-    canvas.addEventListener("pointerup", () => { drag = null; });
+    canvas.addEventListener("pointerup", (e) => {
+      const still = drag && drag[2] <= 3; drag = null;
+      if (still) { const r = canvas.getBoundingClientRect(); const p = this.pick(e.clientX - r.left, e.clientY - r.top); if (p) this.onPick(p); }
+    });
     canvas.addEventListener("wheel", (e) => { e.preventDefault(); this.zoom(Math.exp(e.deltaY * 0.001)); }, { passive: false });
     canvas.addEventListener("keydown", (e) => {
       const k = { ArrowLeft: [-0.1, 0], ArrowRight: [0.1, 0], ArrowUp: [0, -0.1], ArrowDown: [0, 0.1] }[e.key];
@@ -140,9 +161,32 @@ export class View3D {
 
   line(v, a, b) {
     const seg = clipNear(v.toView(a), v.toView(b), v.near);
-    if (!seg) return;
-    const [p, q] = seg.map(v.project);
+    if (!seg) return null;
+    const w = this.canvas.clientWidth, h = this.canvas.clientHeight;
+    const flat = clipRect(...seg.map(v.project), -w, -h, 2 * w, 2 * h);
+    if (!flat) return null;
+    const [p, q] = flat;
     this.ctx.moveTo(p[0], p[1]); this.ctx.lineTo(q[0], q[1]);
+    return flat;
+  }
+
+  /// The path of the ray drawn nearest to (x, y) within 6 px (shadow feelers and stubs
+  /// select the node they belong to), or null.
+  pick(x, y) {
+    let best = null, bestD = 6;
+    for (const { seg, a, b } of this.drawn) {
+      const dx = b[0] - a[0], dy = b[1] - a[1], l2 = dx * dx + dy * dy;
+      const s = l2 ? Math.max(0, Math.min(1, ((x - a[0]) * dx + (y - a[1]) * dy) / l2)) : 0;
+      const d = Math.hypot(x - a[0] - s * dx, y - a[1] - s * dy);
+      if (d < bestD || (d === bestD && seg.kind !== "shadow")) { best = seg.path; bestD = d; }
+    }
+    return best;
+  }
+
+  /// Screen position of a scene point in this view, or null behind the viewer.
+  screenOf(p) {
+    const v = this.view(), q = v.toView(p);
+    return q[2] > v.near ? v.project(q) : null;
   }
 
   draw() {
@@ -183,6 +227,7 @@ export class View3D {
         }
       }
     }
+    this.drawn = [];
     for (const seg of this.segments) {
       const on = this.selected && (seg.path === this.selected || seg.path.startsWith(this.selected + "."));
       const hover = this.hovered && seg.path === this.hovered;
@@ -190,10 +235,45 @@ export class View3D {
       ctx.strokeStyle = segmentColour(seg);
       ctx.globalAlpha = this.selected && !on && !hover ? 0.35 : 1;
       ctx.lineWidth = hover ? 3 : on ? 2 : 1.2;
-      ctx.setLineDash(seg.kind === "shadow" ? [3, 3] : []);
-      this.line(v, seg.from, seg.to);
+      ctx.setLineDash(seg.kind === "shadow" || seg.probe ? [3, 3] : seg.cut ? [1, 3] : []);
+      const flat = this.line(v, seg.from, seg.to);
       ctx.stroke();
+      if (flat) this.drawn.push({ seg, a: flat[0], b: flat[1] });
     }
     ctx.globalAlpha = 1; ctx.setLineDash([]);
+    if (this.labels) this.drawLabels(v);
+  }
+
+  drawLabels(v) {
+    const ctx = this.ctx, w = this.canvas.clientWidth, h = this.canvas.clientHeight;
+    ctx.font = "11px system-ui, sans-serif";
+    ctx.textBaseline = "middle";
+    this.labelsDrawn = [];
+    const put = (p, text, colour) => {
+      const q = v.toView(p);
+      if (q[2] <= v.near) return;
+      let [x, y] = v.project(q);
+      // Off the view: at its edge, in the direction it lies.
+      const out = x < 0 || y < 0 || x > w || y > h;
+      x = Math.min(Math.max(4, x), w - 4); y = Math.min(Math.max(9, y), h - 9);
+      if (out) text = `${text} ↗`;
+      const tw = ctx.measureText(text).width;
+      const lx = Math.min(Math.max(2, x + 6), w - tw - 4);
+      ctx.fillStyle = "#101217cc"; ctx.fillRect(lx - 2, y - 7, tw + 4, 14);
+      ctx.fillStyle = colour; ctx.fillText(text, lx, y);
+      this.labelsDrawn.push(text.replace(/ ↗$/, ""));
+    };
+    const seen = new Set();
+    for (const o of this.objects) {
+      const c = centreOf(o.edges) || this.scene.objects[o.index]?.center;
+      if (!c || seen.has(o.label)) continue;
+      seen.add(o.label);
+      put(c, o.label, "#b8c2d6");
+    }
+    (this.scene.lights || []).forEach((l, i) => {
+      if (l.type === "point") put(l.position, `light #${i}`, "#f2cc60");
+      else put(add(this.target, mul(unit(l.direction), -this.size * 0.6)), `light #${i} (directional)`, "#f2cc60");
+    });
+    put(this.scene.camera.eye, "eye", "#e6e8ee");
   }
 }
