@@ -2,9 +2,10 @@
 //! playwright-core) against the real server on a free loopback port. Needs node,
 //! playwright-core (found through NODE_PATH) and chromium (CHROMIUM, or /usr/bin/chromium):
 //! skipped, and said so, without them, unless RAYTREE_REQUIRE_BROWSER=1 (`.ci/run` installs
-//! them). Screenshots go to target/browser-screenshots/.
+//! them). Screenshots go to target/browser-screenshots/. A second server, which asks for an
+//! API key, checks how the page handles keys.
 
-use raytree::server::{AppState, ServerConfig, serve_on};
+use raytree::server::{AppState, ServerConfig, hash_hex, serve_on};
 use std::process::Command;
 
 fn browser_found() -> bool {
@@ -40,6 +41,22 @@ async fn the_explorer_renders_traces_validates_and_cancels_in_a_real_browser() {
     let server = tokio::spawn(serve_on(listener, state, async {
         let _ = rx.await;
     }));
+    // The keyed server: one key, known to the test.
+    let key = "rt_browser_test_key";
+    let keys = std::env::temp_dir().join(format!("raytree-browser-keys-{}", std::process::id()));
+    std::fs::write(&keys, format!("tester {}\n", hash_hex(key))).unwrap();
+    let keyed = AppState::new(ServerConfig {
+        threads: 1,
+        api_keys: Some(keys.clone()),
+        ..ServerConfig::default()
+    })
+    .expect("keyed state");
+    let keyed_listener = tokio::net::TcpListener::bind("127.0.0.1:0").await.unwrap();
+    let keyed_base = format!("http://{}", keyed_listener.local_addr().unwrap());
+    let (keyed_tx, keyed_rx) = tokio::sync::oneshot::channel::<()>();
+    let keyed_server = tokio::spawn(serve_on(keyed_listener, keyed, async {
+        let _ = keyed_rx.await;
+    }));
     let shots = concat!(env!("CARGO_MANIFEST_DIR"), "/target/browser-screenshots");
     let url = base.clone();
     let out = tokio::task::spawn_blocking(move || {
@@ -50,6 +67,8 @@ async fn the_explorer_renders_traces_validates_and_cancels_in_a_real_browser() {
             ))
             .arg(&url)
             .arg(shots)
+            .arg(&keyed_base)
+            .arg(key)
             .output()
     })
     .await
@@ -57,6 +76,9 @@ async fn the_explorer_renders_traces_validates_and_cancels_in_a_real_browser() {
     .expect("node runs");
     let _ = tx.send(());
     let _ = server.await;
+    let _ = keyed_tx.send(());
+    let _ = keyed_server.await;
+    let _ = std::fs::remove_file(&keys);
     let stdout = String::from_utf8_lossy(&out.stdout);
     let stderr = String::from_utf8_lossy(&out.stderr);
     println!("{stdout}");
