@@ -103,7 +103,7 @@ async function loadExample(name) {
   const resp = nffEx ? await fetch(nffEx.href) : await api(`/v1/examples/${encodeURIComponent(name)}`);
   const text = await resp.text();
   let shown = text;
-  if (!nffEx && text.length < 2_000_000) { try { shown = formatScene(JSON.parse(text)); } catch { /* keep */ } }
+  if (!nffEx && text.length < 2_000_000) { try { shown = formatScene(JSON.parse(text), "", editor.columns()); } catch { /* keep */ } }
   setScene(shown, { example: name });
 }
 
@@ -122,13 +122,15 @@ function edited(text, fresh = false) {
   $("scene-format").textContent = nff ? "NFF" : "JSON";
   // Once the text is no longer the example's, the selector no longer names it.
   if (!fresh && state.example && text !== state.exampleText) { state.example = null; $("examples").value = ""; }
+  // Until the server has answered for this text, no earlier answer stands.
+  $("validation").dataset.state = "checking";
   validateSoon(fresh ? 0 : 350);
   writeUrl();
 }
 
 async function openFile(file) {
   const text = await file.text();
-  if (!isNff(text) && text.length < 2_000_000) { try { setScene(formatScene(JSON.parse(text))); return; } catch { /* show it as it is */ } }
+  if (!isNff(text) && text.length < 2_000_000) { try { setScene(formatScene(JSON.parse(text), "", editor.columns())); return; } catch { /* show it as it is */ } }
   setScene(text);
 }
 
@@ -174,12 +176,12 @@ async function validate() {
   try {
     const r = await api("/v1/validate", { method: "POST", headers: { "Content-Type": nff ? "application/x-nff" : "application/json" }, body: text });
     const v = await r.json();
-    if (seq !== validateSeq) return;
+    if (seq !== validateSeq || editor.text !== text) return;
     out.className = "ok"; out.dataset.state = "valid";
     out.textContent = `valid${nff ? " NFF" : ""}: ${v.width} × ${v.height}, at most ${v.estimated_max_rays.toExponential(2)} rays${v.warnings?.length ? ` · ${v.warnings.length} warning(s): ${v.warnings.map((w) => w.message).join("; ")}` : ""}`;
     editor.mark([]);
   } catch (e) {
-    if (seq !== validateSeq) return;
+    if (seq !== validateSeq || editor.text !== text) return;
     let from, to, where;
     const span = e.path ? locatePath(text, e.path) : null;
     const lc = /line (\d+)(?:,? column (\d+))?/.exec(e.message);
@@ -803,7 +805,7 @@ function wire() {
   $("format").addEventListener("click", () => {
     const text = editor.text;
     if (isNff(text)) return;
-    try { editor.replace(formatScene(JSON.parse(text))); } catch { validate(); }
+    try { editor.replace(formatScene(JSON.parse(text), "", editor.columns())); } catch { validate(); }
   });
   $("open-file").addEventListener("change", (e) => { const f = e.target.files?.[0]; if (f) openFile(f); e.target.value = ""; });
   $("render").addEventListener("click", render);

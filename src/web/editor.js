@@ -10,7 +10,7 @@ import {
   HighlightStyle, searchKeymap, highlightSelectionMatches, lintGutter, setDiagnostics, lintKeymap, json, tags,
 } from "./codemirror.min.js";
 
-const WIDTH = 64;
+let WIDTH = 64;
 
 function inline(v) {
   if (Array.isArray(v)) return `[${v.map(inline).join(", ")}]`;
@@ -25,7 +25,8 @@ const scalarish = (v) => v === null || typeof v !== "object" || (Array.isArray(v
 
 /// Scene JSON laid out to be read: what fits in a line stays on one; a long array of numbers
 /// or of short number arrays (a mesh's positions) is packed several to a line.
-export function formatScene(v, indent = "") {
+export function formatScene(v, indent = "", width = null) {
+  if (width) WIDTH = width;
   const one = inline(v);
   if (indent.length + one.length <= WIDTH) return one;
   const inner = indent + "  ";
@@ -159,4 +160,11 @@ export class SceneEditor {
   }
 
   focus() { this.view.focus(); }
+
+  /// How many characters a line of the editor holds without wrapping (at least 24).
+  columns() {
+    const gutters = this.view.dom.querySelector(".cm-gutters")?.offsetWidth ?? 40;
+    const w = this.view.scrollDOM.clientWidth - gutters - 12;
+    return Math.max(24, Math.floor(w / (this.view.defaultCharacterWidth || 7.2)));
+  }
 }

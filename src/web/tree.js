@@ -509,15 +509,23 @@ export function renderHistory(root, tree, scene, onSelect) {
 
 // ---- two trees of the same pixel ---------------------------------------------------------
 
-const sameNode = (a, b) => a && b && a.kind === b.kind && a.terminated === b.terminated && (a.hit?.object ?? null) === (b.hit?.object ?? null) &&
-  (a.hit?.material ?? null) === (b.hit?.material ?? null) && (a.children?.length ?? 0) === (b.children?.length ?? 0) && close(a.color, b.color) && close(a.local, b.local);
+const near3 = (a, b) => (!a && !b) || (a && b && close(a, b));
 
-/// The first node, depth first, where two trees of a pixel differ (kind, what it hit, how it
-/// ended, its colour), or null when they agree everywhere.
+/// Whether two nodes are the same ray with the same outcome at their own level: kind,
+/// direction, what they hit and where, how they ended, their local term and their number of
+/// children (a colour that differs only because a descendant does is not a difference here).
+const sameNode = (a, b) => a && b && a.kind === b.kind && a.terminated === b.terminated &&
+  (a.hit?.object ?? null) === (b.hit?.object ?? null) && (a.hit?.material ?? null) === (b.hit?.material ?? null) &&
+  near3(a.hit?.point, b.hit?.point) && near3(a.direction, b.direction) && close(a.local, b.local) &&
+  (a.children?.length ?? 0) === (b.children?.length ?? 0) && (a.wavelength ?? null) === (b.wavelength ?? null);
+
+/// The first node, depth first, where two trees of a pixel differ in themselves, or null
+/// when they agree everywhere (colours included).
 export function firstDifference(a, b) {
   const pa = allPaths(a), pb = new Set(allPaths(b));
   for (const p of pa) if (!pb.has(p) || !sameNode(nodeAt(a, p), nodeAt(b, p))) return p;
   for (const p of pb) if (!pa.includes(p)) return p;
+  for (const p of pa) if (!close(nodeAt(a, p).color, nodeAt(b, p).color)) return p;
   return null;
 }
 

@@ -148,9 +148,11 @@ try {
   await page.waitForSelector('#validation[data-state="valid"]');
   assert.equal(await page.inputValue("#examples"), "whitted");
   assert.ok(await page.locator("#editor .cm-lineNumbers").count(), "the editor has line numbers");
-  const lines = await page.evaluate(() => window.raytree.editor.text.split("\n").length);
+  const laid = await page.evaluate(() => window.raytree.editor.text.split("\n"));
   const loose = JSON.stringify(JSON.parse(readFileSync(join(here, "../../scenes/whitted.json"), "utf8")), null, 2).split("\n").length;
-  assert.ok(lines < loose / 2, `the scene is laid out compactly (${lines} lines, not ${loose}: one number a line)`);
+  const lone = laid.filter((l) => /^\s*-?[0-9.eE+-]+,?$/.test(l));
+  assert.deepEqual(lone, [], "no line holds a lone number");
+  assert.ok(laid.length < 0.6 * loose, `the scene is laid out compactly (${laid.length} lines, not ${loose}: one number a line)`);
   await page.waitForTimeout(300);
   assert.deepEqual(missing, [], "nothing the page asks for is missing (its icon included)");
   const icon = await fetch(`${base}/explorer/favicon.svg`);
