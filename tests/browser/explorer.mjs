@@ -286,7 +286,7 @@ try {
   step("the time from a click to the tree drawn (Whitted, 640×480)");
   {
     const times = [];
-    const glassPixels = [[pixel[0], pixel[1]], [pixel[0] + 6, pixel[1]], [pixel[0], pixel[1] + 6], [pixel[0] + 6, pixel[1] + 6], [pixel[0] - 6, pixel[1]], [300, 100], [500, 400]];
+    const glassPixels = [[pixel[0] + 3, pixel[1] + 3], [pixel[0] + 6, pixel[1]], [pixel[0], pixel[1] + 6], [pixel[0] + 6, pixel[1] + 6], [pixel[0] - 6, pixel[1]], [300, 100], [500, 400]];
     for (const [x, y] of glassPixels) {
       const [sx, sy] = await screenOf(x, y);
       const ms = page.evaluate(([x, y]) => new Promise((res) => {

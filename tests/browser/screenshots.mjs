@@ -62,7 +62,9 @@ async function shoot(name, width, height) {
   await page.mouse.move(1, 1);
   await shot("compare");
 
-  // An error in the editor, shown.
+  // An error in the editor, shown (the image back to B, the tree tab).
+  await page.selectOption("#compare-mode", "b");
+  await page.click("#tab-tree");
   const broken = structuredClone(whitted);
   broken.objects[2].radius = -1;
   await page.evaluate((t) => window.raytree.setScene(t), JSON.stringify(broken));
