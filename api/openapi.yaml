@@ -363,6 +363,16 @@ paths:
             text/javascript: {schema: {type: string}}
             text/css: {schema: {type: string}}
         "404": {$ref: "#/components/responses/NotFound"}
+  /favicon.ico:
+    get:
+      summary: The explorer's icon
+      operationId: favicon_get
+      security: []
+      responses:
+        "200":
+          description: The icon, an SVG image.
+          content:
+            image/svg+xml: {schema: {type: string}}
   /healthz:
     get:
       summary: Liveness

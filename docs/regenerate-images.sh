@@ -2,8 +2,8 @@
 # Renders every scene of scenes/ into docs/images/NAME.png (the pictures of the README and docs/scenes.md),
 # and the SPD scenes of scenes/spd/ into docs/images/spd-NAME.png;
 # tests/scene/docs.rs fails when a committed picture is no longer what the renderer draws.
-# (docs/images/explorer.png is a screenshot: tests/tools/browser.rs writes it to
-# target/browser-screenshots/explorer-tree.png.)
+# (docs/images/explorer/ holds the explorer's screenshots: tests/browser/screenshots.sh
+# makes them.)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 cargo build --release --quiet

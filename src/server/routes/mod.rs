@@ -38,6 +38,7 @@ pub fn router(state: AppState) -> Router {
         .route("/", get(web::index_get))
         .route("/docs", get(web::docs_get))
         .route("/explorer/{file}", get(web::asset_get))
+        .route("/favicon.ico", get(web::favicon_get))
         .route("/v1/examples", get(web::examples_get))
         .route("/v1/examples/{name}", get(web::example_get))
         .route("/healthz", get(health::health_get))

@@ -42,6 +42,13 @@ pub async fn asset_get(Path(file): Path<String>) -> Result<Response, ApiError> {
     web::asset(&file).map(serve).ok_or(ApiError::RouteNotFound)
 }
 
+/// `GET /favicon.ico`: the explorer's icon (an SVG), for the browsers that ask for it there.
+pub async fn favicon_get() -> Result<Response, ApiError> {
+    web::asset("favicon.svg")
+        .map(serve)
+        .ok_or(ApiError::RouteNotFound)
+}
+
 /// `GET /v1/examples`: the example scenes, by name, with a line on each.
 pub async fn examples_get() -> impl IntoResponse {
     let list: Vec<_> = web::examples::EXAMPLES
