@@ -98,6 +98,13 @@ pub trait JobBackend: Send + Sync + 'static {
 
     fn metrics(&self) -> BoxFuture<'_, Result<Metrics, JobError>>;
 
+    /// Jobs of `owner` queued or running (what its quota, `JobConfig::tenant_max_jobs`,
+    /// counts); a backend that keeps no such count answers 0.
+    fn active_jobs<'a>(&'a self, owner: &'a Owner) -> BoxFuture<'a, usize> {
+        let _ = owner;
+        Box::pin(async { 0 })
+    }
+
     /// Whether new jobs are taken now (ShuttingDown, Recovering, Unavailable otherwise).
     fn readiness(&self) -> BoxFuture<'_, Result<(), JobError>>;
 

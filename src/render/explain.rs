@@ -42,7 +42,7 @@ pub fn trace_pixel(world: &World, x: u32, y: u32) -> PixelTree {
 #[derive(Debug, thiserror::Error, PartialEq, Eq)]
 pub enum TreeTooLarge {
     #[error(
-        "the ray tree of this pixel has more than {max_nodes} nodes; lower render.max_depth or raise render.min_weight"
+        "the ray tree of this pixel has more than {max_nodes} nodes and shadow feelers; lower render.max_depth, raise render.min_weight or use fewer lights"
     )]
     Nodes { max_nodes: usize },
     /// The render's ray budget, which the pixel's rays alone exceed.
@@ -60,21 +60,21 @@ pub fn trace_pixel_limited(
     y: u32,
     max_nodes: usize,
 ) -> Result<PixelTree, TreeTooLarge> {
-    let t = trace_with(world, x, y, RayTree::with_budget(max_nodes + 1));
-    let nodes = count_nodes_of(&t);
-    if nodes > max_nodes {
+    let (t, over_budget) = trace_with_tracer(world, x, y, RayTree::with_budget(max_nodes + 1));
+    if count_nodes_of(&t) > max_nodes {
         return Err(TreeTooLarge::Nodes { max_nodes });
     }
     let limit = world.settings.max_rays;
-    if t.stats.rays.total() > limit {
+    if over_budget || t.stats.rays.total() > limit {
         return Err(TreeTooLarge::Budget { limit });
     }
     Ok(t)
 }
 
+/// The elements of a pixel's trees: nodes and their shadow feelers.
 pub(super) fn count_nodes_of(t: &PixelTree) -> usize {
     fn count(n: &Node) -> usize {
-        1 + n.children.iter().map(count).sum::<usize>()
+        1 + n.shadow_rays.len() + n.children.iter().map(count).sum::<usize>()
     }
     t.samples
         .iter()
@@ -83,7 +83,12 @@ pub(super) fn count_nodes_of(t: &PixelTree) -> usize {
         .sum()
 }
 
-pub(super) fn trace_with(world: &World, x: u32, y: u32, mut tree: RayTree) -> PixelTree {
+pub(super) fn trace_with(world: &World, x: u32, y: u32, tree: RayTree) -> PixelTree {
+    trace_with_tracer(world, x, y, tree).0
+}
+
+/// `trace_with`, and whether a ray went uncast for the ray budget.
+fn trace_with_tracer(world: &World, x: u32, y: u32, mut tree: RayTree) -> (PixelTree, bool) {
     let mut tracer = Tracer::new(world);
     let mut samples = Vec::new();
     let color = shade_pixel(
@@ -109,13 +114,14 @@ pub(super) fn trace_with(world: &World, x: u32, y: u32, mut tree: RayTree) -> Pi
         true => samples.drain(..Base::CORNERS.min(samples.len())).collect(),
         false => Vec::new(),
     };
-    PixelTree {
+    let tree = PixelTree {
         pixel: [x, y],
         color,
         samples,
         probes,
         stats: tracer.stats,
-    }
+    };
+    (tree, tracer.over_budget)
 }
 
 /// The colour of one pixel on the render path (for tests comparing it with `trace_pixel`).

@@ -166,7 +166,8 @@ pub struct RayTree {
 }
 
 impl RayTree {
-    /// A tree that stops growing after `max_nodes` nodes (a ray tree is exponential in depth).
+    /// A tree that stops growing after `max_nodes` elements, nodes and shadow feelers together
+    /// (a ray tree is exponential in depth, and each node holds a feeler per light).
     pub fn with_budget(max_nodes: usize) -> Self {
         RayTree {
             max_nodes: Some(max_nodes),
@@ -224,6 +225,9 @@ impl Recorder for RayTree {
         }
     }
     fn shadow(&mut self, s: ShadowRecord) {
+        // A feeler is an element of the tree as a node is: counted against the budget, so a
+        // scene of many lights cannot grow a tree (and its JSON) past it.
+        self.nodes += 1;
         if let Some(n) = self.open.last_mut() {
             n.shadow_rays.push(ShadowJson {
                 light: s.light,

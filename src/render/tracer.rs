@@ -116,6 +116,9 @@ pub struct Tracer<'w> {
     /// `primaries` traces each ray on its own (the reference the packet path is tested
     /// against: `RenderControl::single_rays`).
     pub(super) single_rays: bool,
+    /// While recording: a ray was not cast because the render's ray budget was spent
+    /// (`Settings::max_rays`); the tree is then refused, not returned cut short.
+    pub(super) over_budget: bool,
     /// A render's cancel flag: once set, `primary` returns black at once (the caller then
     /// throws the image away), so a cancel waits for one sample, not for a row of them.
     cancel: Option<&'w AtomicBool>,
@@ -132,6 +135,7 @@ impl<'w> Tracer<'w> {
             seen_transparent: Vec::new(),
             feelers_blocked: vec![0; world.lights.len()],
             single_rays: false,
+            over_budget: false,
             cancel: None,
             wavelength_jitter: 0.5,
         }
@@ -268,6 +272,12 @@ impl<'w> Tracer<'w> {
     ) -> Rgb {
         let world = self.world;
         if rec.exhausted() {
+            return world.background;
+        }
+        // A recorded tree stops where the ray budget is spent, not after it (a trace has no
+        // render loop to check the budget between its rays).
+        if R::RECORDS && self.stats.rays.total() >= world.settings.max_rays {
+            self.over_budget = true;
             return world.background;
         }
         rec.begin(st.start(ray));

@@ -95,6 +95,58 @@ fn parse_hex(s: &str) -> Option<[u8; 32]> {
     Some(out)
 }
 
+/// Ray trees being built, per tenant: a trace is a job of its own while it runs, under the
+/// tenant's quota of jobs (`--key-max-jobs`) with its queued and running renders.
+#[derive(Debug, Default)]
+pub struct Traces {
+    running: Mutex<HashMap<crate::jobs::Owner, usize>>,
+}
+
+/// One trace counted for its tenant until dropped.
+pub struct TraceSlot<'a> {
+    traces: &'a Traces,
+    owner: crate::jobs::Owner,
+}
+
+impl Traces {
+    /// A slot for a trace of `owner`, unless its jobs (`active`, from the backend) and traces
+    /// already fill its quota of `limit`. The anonymous tenant of a server without keys has
+    /// no quota.
+    pub fn start(
+        &self,
+        owner: &crate::jobs::Owner,
+        active: usize,
+        limit: usize,
+    ) -> Option<TraceSlot<'_>> {
+        let mut g = self.running.lock().unwrap_or_else(|e| e.into_inner());
+        let n = g.entry(owner.clone()).or_default();
+        if owner.is_some() && active + *n >= limit {
+            return None;
+        }
+        *n += 1;
+        Some(TraceSlot {
+            traces: self,
+            owner: owner.clone(),
+        })
+    }
+}
+
+impl Drop for TraceSlot<'_> {
+    fn drop(&mut self) {
+        let mut g = self
+            .traces
+            .running
+            .lock()
+            .unwrap_or_else(|e| e.into_inner());
+        if let Some(n) = g.get_mut(&self.owner) {
+            *n = n.saturating_sub(1);
+            if *n == 0 {
+                g.remove(&self.owner);
+            }
+        }
+    }
+}
+
 /// Per-tenant token buckets for the request rate.
 #[derive(Debug, Default)]
 pub struct RateLimits {

@@ -42,6 +42,8 @@ pub struct AppState {
     /// The accepted API keys (`--api-keys`); None: every client is the anonymous tenant.
     pub api_keys: Option<Arc<auth::ApiKeys>>,
     pub rates: Arc<auth::RateLimits>,
+    /// Ray trees being built, per tenant (under its quota of jobs).
+    pub traces: Arc<auth::Traces>,
     /// `/openapi.json`, with this server's limits.
     pub openapi: Arc<str>,
     /// Where scenes' mesh files may be read from (`--assets`).
@@ -104,6 +106,7 @@ impl AppState {
             connections: Default::default(),
             api_keys,
             rates: Default::default(),
+            traces: Default::default(),
         })
     }
 

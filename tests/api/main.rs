@@ -12,6 +12,7 @@ mod lifecycle;
 mod limits;
 mod meshes;
 mod persistence;
+mod reliability;
 mod robustness;
 mod traces;
 mod work;

@@ -4,6 +4,10 @@ use super::*;
 use crate::jobs::backend::{BoxFuture, JobBackend, Watch};
 
 impl JobBackend for JobManager {
+    fn active_jobs<'a>(&'a self, owner: &'a Owner) -> BoxFuture<'a, usize> {
+        Box::pin(async move { JobManager::active_jobs(self, owner) })
+    }
+
     fn wants_text(&self) -> bool {
         self.is_persistent()
     }

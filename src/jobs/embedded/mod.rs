@@ -288,6 +288,11 @@ impl JobManager {
     }
 
     /// Whether `shutdown` has begun (new jobs are refused).
+    /// Jobs of `owner` queued or running.
+    pub fn active_jobs(&self, owner: &Owner) -> usize {
+        self.lock().active.get(owner).copied().unwrap_or(0)
+    }
+
     pub fn is_shutting_down(&self) -> bool {
         self.lock().shutting_down
     }

@@ -211,7 +211,7 @@ pub async fn renders_trace(
     let cam = &scene.world.camera;
     let x = coord(&q, "x", cam.width)?;
     let y = coord(&q, "y", cam.height)?;
-    trace_response(&state, scene, x, y).await
+    trace_response(&state, &tenant.0, scene, x, y).await
 }
 
 /// Server-sent events: `progress` while the job runs (at most every 100 ms, when it

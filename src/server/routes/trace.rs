@@ -1,12 +1,12 @@
 use crate::formats::load::{LoadError, Overrides, Source, load};
-use crate::jobs::ErrorCode;
+use crate::jobs::{ErrorCode, JobError, Owner};
 use crate::render::{TreeTooLarge, trace_pixel_limited};
 use crate::scene::Scene;
-use crate::server::AppState;
 use crate::server::error::ApiError;
 use crate::server::extract::JsonText;
 use crate::server::offload::compiling;
-use axum::extract::State;
+use crate::server::{AppState, Tenant};
+use axum::extract::{Extension, State};
 use axum::http::header;
 use axum::response::{IntoResponse, Response};
 use serde_json::Value;
@@ -15,9 +15,11 @@ use std::sync::Arc;
 /// `POST /v1/trace` with `{"scene": SCENE, "pixel": [x, y]}`: the ray tree of that pixel.
 pub async fn trace_create(
     State(state): State<AppState>,
+    Extension(tenant): Extension<Tenant>,
     JsonText(body): JsonText,
 ) -> Result<Response, ApiError> {
-    // (Behind the key check and rate of every /v1/ route; a trace creates no job to own.)
+    // (Behind the key check and rate of every /v1/ route; while it is built, a trace counts
+    // as one of its key's jobs: see `trace_response`.)
     let limits = state.limits.clone();
     let assets = state.assets.clone();
     let (scene, x, y) = compiling(&state, move || -> Result<(Scene, u32, u32), ApiError> {
@@ -71,7 +73,7 @@ pub async fn trace_create(
         Ok((scene, x, y))
     })
     .await??;
-    trace_response(&state, Arc::new(scene), x, y).await
+    trace_response(&state, &tenant.0, Arc::new(scene), x, y).await
 }
 
 fn pixel_of(v: &Value) -> Result<(u32, u32), ApiError> {
@@ -94,11 +96,20 @@ fn pixel_of(v: &Value) -> Result<(u32, u32), ApiError> {
 
 pub(crate) async fn trace_response(
     state: &AppState,
+    owner: &Owner,
     scene: std::sync::Arc<Scene>,
     x: u32,
     y: u32,
 ) -> Result<Response, ApiError> {
     let max = state.config.max_tree_nodes;
+    // A key at its quota of jobs (`--key-max-jobs`) gets no tree built either: a trace is a
+    // job of its own while it runs.
+    let limit = state.config.key_max_jobs;
+    let active = state.jobs.active_jobs(owner).await;
+    let _slot = state
+        .traces
+        .start(owner, active, limit)
+        .ok_or(ApiError::Job(JobError::TenantBusy { limit }))?;
     // In the compile slots: a tree near the node limit and its JSON take a few hundred MB,
     // so trace requests, like scene compiles, are bounded in how many build at once.
     let body = compiling(state, move || {

@@ -1,0 +1,129 @@
+//! Bounds that hold before the work (the ray tree's elements, the ray budget, a key's quota),
+//! the store against its disk, and the drain at shutdown.
+
+use crate::helpers::{config, error_of, scene, slow_scene, spawn_with};
+use raytree::server::{ServerConfig, hash_hex};
+use serde_json::{Value, json};
+
+/// A scene of `lights` lights over a mirror floor and a mirror ball: every node of its tree
+/// holds a feeler per light.
+fn many_lights(lights: usize, depth: u32) -> Value {
+    let mut s = scene(8, 8);
+    s["render"]["max_depth"] = json!(depth);
+    s["materials"]["floor"]["specular"] = json!(0.8);
+    s["lights"] = json!(
+        (0..lights)
+            .map(|i| json!({"type": "point", "position": [i as f64 * 0.1 - 2.0, 6, -4]}))
+            .collect::<Vec<_>>()
+    );
+    s
+}
+
+fn count(n: &Value) -> usize {
+    1 + n["shadow_rays"].as_array().map_or(0, Vec::len)
+        + n["children"]
+            .as_array()
+            .map_or(0, |c| c.iter().map(count).sum())
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_ray_trees_shadow_feelers_count_against_its_limit() {
+    let app = spawn_with(ServerConfig {
+        max_tree_nodes: 400,
+        ..config()
+    })
+    .await;
+    // Few nodes (11, through the glass ball), many feelers: 150 lights a node.
+    let r = app
+        .post_json(
+            "/v1/trace",
+            &json!({"scene": many_lights(150, 3), "pixel": [2, 5]}),
+        )
+        .await;
+    let (status, err) = error_of(r).await;
+    assert_eq!(status, 422, "{err}");
+    assert!(
+        err["message"].as_str().unwrap().contains("shadow feelers"),
+        "{err}"
+    );
+    // Under the limit, the tree holds its feelers and is within it.
+    let r = app
+        .post_json(
+            "/v1/trace",
+            &json!({"scene": many_lights(3, 2), "pixel": [4, 4]}),
+        )
+        .await;
+    assert_eq!(r.status(), 200);
+    let tree: Value = r.json().await.unwrap();
+    let n: usize = tree["samples"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|s| count(&s["ray"]))
+        .sum();
+    assert!(n > 3 && n <= 400, "{n} elements");
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_ray_tree_past_the_ray_budget_is_refused_as_budget_exceeded() {
+    let app = spawn_with(ServerConfig {
+        max_rays_per_job: 20,
+        ..config()
+    })
+    .await;
+    let r = app
+        .post_json(
+            "/v1/trace",
+            &json!({"scene": many_lights(40, 4), "pixel": [4, 4]}),
+        )
+        .await;
+    let (status, err) = error_of(r).await;
+    assert_eq!(
+        (status, err["code"].as_str()),
+        (422, Some("budget_exceeded")),
+        "{err}"
+    );
+    // The library stops the tree where the budget is spent.
+    let mut s = many_lights(40, 4);
+    s["render"]["max_rays"] = json!(20);
+    let s = raytree::Scene::from_json(&s.to_string()).unwrap();
+    let e = raytree::render::trace_pixel_limited(&s.world, 4, 4, 1_000_000).unwrap_err();
+    assert_eq!(e, raytree::render::TreeTooLarge::Budget { limit: 20 });
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_key_at_its_quota_of_jobs_gets_no_ray_tree_built() {
+    let (alice, bob) = (raytree::server::new_key(), raytree::server::new_key());
+    let file = std::env::temp_dir().join(format!("raytree-keys-traces-{}", std::process::id()));
+    std::fs::write(
+        &file,
+        format!("alice {}\nbob {}\n", hash_hex(&alice), hash_hex(&bob)),
+    )
+    .unwrap();
+    let app = spawn_with(ServerConfig {
+        api_keys: Some(file.clone()),
+        key_max_jobs: 1,
+        ..config()
+    })
+    .await;
+    let r = app
+        .client
+        .post(app.url("/v1/renders"))
+        .bearer_auth(&alice)
+        .json(&slow_scene())
+        .send()
+        .await
+        .unwrap();
+    assert_eq!(r.status(), 202);
+    let trace = |key: &str| {
+        app.client
+            .post(app.url("/v1/trace"))
+            .bearer_auth(key)
+            .json(&json!({"scene": scene(16, 12), "pixel": [8, 6]}))
+            .send()
+    };
+    let (status, err) = error_of(trace(&alice).await.unwrap()).await;
+    assert_eq!((status, err["code"].as_str()), (429, Some("too_many_jobs")));
+    assert_eq!(trace(&bob).await.unwrap().status(), 200, "another key");
+    let _ = std::fs::remove_file(&file);
+}
