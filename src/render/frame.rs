@@ -64,9 +64,14 @@ impl Budget {
         }
     }
 
+    /// Whether there is a budget to keep (no render is asked for u64::MAX rays).
+    pub(super) fn limited(&self) -> bool {
+        self.limit != u64::MAX
+    }
+
     /// Add `n` rays; false once the budget is spent (and from then on for every row).
     #[inline]
-    fn charge(&self, n: u64) -> bool {
+    pub(super) fn charge(&self, n: u64) -> bool {
         if self.limit == u64::MAX {
             return true;
         }
@@ -75,6 +80,14 @@ impl Budget {
             self.over.store(true, Ordering::Relaxed);
         }
         !self.over.load(Ordering::Relaxed)
+    }
+}
+
+/// The rays a band cast before the budget stopped it, reported (a failed job says what it
+/// spent).
+fn report_spent(control: RenderControl<'_>, tracer: &Tracer<'_>) {
+    if let Some(report) = control.stats {
+        report(&tracer.stats);
     }
 }
 
@@ -306,7 +319,7 @@ pub(super) fn render_rect<R: Recorder + Default>(
     if control.cancel.is_some_and(|c| c.load(Ordering::Relaxed)) {
         return Err(Stopped::Cancelled);
     }
-    let mut tracer = Tracer::cancellable(world, control.cancel);
+    let mut tracer = Tracer::cancellable(world, control.cancel).with_budget(budget);
     tracer.single_rays = control.single_rays;
     let grid = world
         .settings
@@ -315,11 +328,12 @@ pub(super) fn render_rect<R: Recorder + Default>(
     if tracer.cancelled() {
         return Err(Stopped::Cancelled);
     }
-    if !budget.charge(tracer.stats.rays.total()) {
-        return Err(over());
-    }
+    let within = tracer.settle_budget();
     if let Some(report) = control.stats {
         report(&tracer.stats);
+    }
+    if !within {
+        return Err(over());
     }
     // The rows of a tile in parallel too: an adaptive tile's cost follows the picture,
     // and without this the last heavy tile of a render runs on one thread alone.
@@ -341,7 +355,7 @@ pub(super) fn render_rect<R: Recorder + Default>(
         .into_par_iter()
         .map(|(y, rows, classes)| {
             let y_end = (y + band).min(y1);
-            let mut tracer = Tracer::cancellable(world, control.cancel);
+            let mut tracer = Tracer::cancellable(world, control.cancel).with_budget(budget);
             tracer.single_rays = control.single_rays;
             let mut rec = R::default();
             let mut writes = 0;
@@ -373,12 +387,12 @@ pub(super) fn render_rect<R: Recorder + Default>(
                 if tracer.cancelled() {
                     return Err(Stopped::Cancelled);
                 }
-                if !budget.charge(tracer.stats.rays.total()) {
+                if !tracer.settle_budget() {
+                    report_spent(control, &tracer);
                     return Err(over());
                 }
             } else {
                 let mut permutation = Vec::new();
-                let mut charged = 0;
                 let mut classes = classes.and_then(|c| c.first_mut()).map(|c| c.iter_mut());
                 for (x, px) in (x0..x1).zip(rows[0].iter_mut()) {
                     let before = tracer.stats.pixels;
@@ -399,11 +413,10 @@ pub(super) fn render_rect<R: Recorder + Default>(
                     if tracer.cancelled() {
                         return Err(Stopped::Cancelled);
                     }
-                    let cast = tracer.stats.rays.total();
-                    if !budget.charge(cast - charged) {
+                    if !tracer.settle_budget() {
+                        report_spent(control, &tracer);
                         return Err(over());
                     }
-                    charged = cast;
                 }
             }
             if let Some(report) = control.stats {

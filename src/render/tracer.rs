@@ -3,6 +3,7 @@
 //! recursive rays (the Fresnel split, refraction, reflection: `recursion.rs`), each a method
 //! of its own.
 
+use super::frame::Budget;
 use super::media::Media;
 use super::record::{HitRecord, NodeStart, RayKind, Recorder, Termination};
 use super::stats::Stats;
@@ -57,6 +58,11 @@ impl RayState {
 pub fn wavelength_jitter(seed: u64, px: f64, py: f64) -> f64 {
     Rng::for_sample(seed, px, py).next_f64()
 }
+
+/// Rays a tracer casts between two charges to its render's budget: an atomic add every few
+/// thousand rays, nothing on the others (the render path's cost stays a subtraction and a
+/// compare a sample).
+const CHARGE_EVERY: u64 = 4096;
 
 /// The fewest rays `primaries` traces as a packet: below it a packet's walk costs more than
 /// the rays' own (measured: an adaptive sphereflake 4 with up to 4 samples a pixel, whose
@@ -119,6 +125,13 @@ pub struct Tracer<'w> {
     /// While recording: a ray was not cast because the render's ray budget was spent
     /// (`Settings::max_rays`); the tree is then refused, not returned cut short.
     pub(super) over_budget: bool,
+    /// The render's shared ray budget, where it has one, charged every `CHARGE_EVERY` rays
+    /// from `primary` (so a render stops within a few thousand rays of its budget, not a band
+    /// of pixels later); `charged`: the rays charged so far; `budget_spent`: it is spent, and
+    /// `primary` returns black at once (the caller then fails the render).
+    budget: Option<&'w Budget>,
+    charged: u64,
+    pub(super) budget_spent: bool,
     /// A render's cancel flag: once set, `primary` returns black at once (the caller then
     /// throws the image away), so a cancel waits for one sample, not for a row of them.
     cancel: Option<&'w AtomicBool>,
@@ -136,6 +149,9 @@ impl<'w> Tracer<'w> {
             feelers_blocked: vec![0; world.lights.len()],
             single_rays: false,
             over_budget: false,
+            budget: None,
+            charged: 0,
+            budget_spent: false,
             cancel: None,
             wavelength_jitter: 0.5,
         }
@@ -154,8 +170,45 @@ impl<'w> Tracer<'w> {
     pub fn sibling(&self) -> Self {
         Tracer {
             single_rays: self.single_rays,
+            budget: self.budget,
             ..Tracer::cancellable(self.world, self.cancel)
         }
+    }
+
+    /// This tracer charging the rays it casts to `budget` (a render's, shared by its tracers).
+    pub(super) fn with_budget(mut self, budget: &'w Budget) -> Self {
+        self.budget = budget.limited().then_some(budget);
+        self
+    }
+
+    /// Charges the rays cast since the last charge, once they are `CHARGE_EVERY` or more.
+    #[inline(always)]
+    fn charge_budget(&mut self) {
+        if self.budget.is_some() {
+            self.charge_budget_now();
+        }
+    }
+
+    #[inline(never)]
+    fn charge_budget_now(&mut self) {
+        if let Some(b) = self.budget {
+            let cast = self.stats.rays.total();
+            if cast - self.charged >= CHARGE_EVERY {
+                self.budget_spent |= !b.charge(cast - self.charged);
+                self.charged = cast;
+            }
+        }
+    }
+
+    /// Charges every ray cast and not charged yet: false once the budget is spent (by this
+    /// tracer or another of the render's).
+    pub(super) fn settle_budget(&mut self) -> bool {
+        if let Some(b) = self.budget {
+            let cast = self.stats.rays.total();
+            self.budget_spent |= !b.charge(cast - self.charged);
+            self.charged = cast;
+        }
+        !self.budget_spent
     }
 
     /// Whether the render this tracer works for was cancelled.
@@ -168,7 +221,8 @@ impl<'w> Tracer<'w> {
     /// cancelled this is black without tracing (checked here, per sample, not per ray).
     #[inline]
     pub fn primary<R: Recorder>(&mut self, px: f64, py: f64, rec: &mut R) -> Rgb {
-        if self.cancelled() {
+        self.charge_budget();
+        if self.cancelled() || self.budget_spent {
             return Rgb::BLACK;
         }
         if self.world.features.spectral {
@@ -198,7 +252,8 @@ impl<'w> Tracer<'w> {
         if n == 0 {
             return;
         }
-        if self.cancelled() {
+        self.charge_budget();
+        if self.cancelled() || self.budget_spent {
             out[..n].fill(Rgb::BLACK);
             return;
         }

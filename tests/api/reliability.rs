@@ -127,3 +127,54 @@ async fn a_key_at_its_quota_of_jobs_gets_no_ray_tree_built() {
     assert_eq!(trace(&bob).await.unwrap().status(), 200, "another key");
     let _ = std::fs::remove_file(&file);
 }
+
+/// A scene whose pixels cast thousands of rays each: glass spheres with an index per channel
+/// (each refraction splits in three) in a box of mirrors, deep.
+fn deep_scene(width: u32, height: u32) -> Value {
+    let mut s = scene(width, height);
+    s["render"]["max_depth"] = json!(12);
+    s["render"]["min_weight"] = json!(0.0);
+    s["render"]["samples"] = json!(4);
+    s["materials"]["glass"]["ior"] = json!([1.4, 1.5, 1.6]);
+    s["materials"]["floor"]["specular"] = json!(0.9);
+    s["materials"]["mirror"]["specular"] = json!(0.9);
+    // Inside a box of mirrors: no ray leaves before the depth limit.
+    s["objects"].as_array_mut().unwrap().push(
+        json!({"type": "box", "min": [-10, -1, -10], "max": [10, 10, 10], "material": "mirror"}),
+    );
+    s
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_render_stops_at_its_ray_budget_and_reports_the_rays_it_cast() {
+    // The scene casts about 390,000 rays.
+    let budget = 100_000u64;
+    let app = spawn_with(ServerConfig {
+        max_rays_per_job: budget,
+        ..config()
+    })
+    .await;
+    for adaptive in [false, true] {
+        let mut s = deep_scene(32, 24);
+        if adaptive {
+            s["render"]["adaptive"] = json!({"threshold": 0.01, "max_samples": 16});
+        }
+        let id = app.submit(&s).await;
+        let job = app
+            .wait_for_job(&id, std::time::Duration::from_secs(120))
+            .await;
+        assert_eq!(job["status"], "failed", "{job}");
+        assert_eq!(job["error_code"], "budget_exceeded", "{job}");
+        let r = &job["stats"]["rays"];
+        let cast: u64 = ["primary", "shadow", "reflection", "refraction"]
+            .iter()
+            .map(|k| r[k].as_u64().unwrap())
+            .sum();
+        // Past the budget by at most what each render thread casts between two charges and
+        // one sample's worth: far from the band of pixels it once ran on.
+        assert!(
+            cast > budget / 2 && cast < 2 * budget,
+            "adaptive {adaptive}: {cast} rays reported for a budget of {budget}"
+        );
+    }
+}

@@ -171,7 +171,11 @@ pub(super) fn finish(g: &mut Inner, id: Uuid, outcome: Outcome) {
     j.finished = Some(Instant::now());
     j.error = error;
     j.error_code = code;
-    j.stats = stats;
+    // A job that did not finish reports the rays it cast until it stopped.
+    j.stats = match state {
+        JobState::Done => stats,
+        _ => j.control.live.lock().map(|l| *l).unwrap_or(stats),
+    };
     if let Some(png) = png {
         j.bytes += png.len();
         j.png = Some(Arc::new(png));
