@@ -17,6 +17,18 @@ impl ContentKey {
     pub fn hex(&self) -> String {
         self.0.iter().map(|b| format!("{b:02x}")).collect()
     }
+
+    /// The key of this scene in the result cache of `owner` (an API key's name): a cache of
+    /// its own, so no key learns what another rendered. A server without keys (None) has one
+    /// cache, the key itself.
+    pub fn for_owner(self, owner: Option<&str>) -> ContentKey {
+        let Some(owner) = owner else { return self };
+        let mut h = Sha256::new();
+        h.update(self.0);
+        h.update(b"\0owner\0");
+        h.update(owner.as_bytes());
+        ContentKey(h.finalize().into())
+    }
 }
 
 struct HashWriter(Sha256);

@@ -173,6 +173,16 @@ impl RateLimits {
     }
 }
 
+/// The token of an `Authorization: Bearer TOKEN` header; the scheme's name is
+/// case-insensitive (RFC 9110, 11.1).
+fn bearer_token(value: &str) -> Option<&str> {
+    let (scheme, token) = value.trim_start().split_once(' ')?;
+    scheme
+        .eq_ignore_ascii_case("bearer")
+        .then(|| token.trim())
+        .filter(|t| !t.is_empty())
+}
+
 /// The middleware of `/v1/...`: who the request is for (401 without a valid key when keys are
 /// set), and that tenant's request rate (429 with Retry-After past it).
 pub async fn authenticate(
@@ -187,8 +197,7 @@ pub async fn authenticate(
                 .headers()
                 .get(header::AUTHORIZATION)
                 .and_then(|v| v.to_str().ok())
-                .and_then(|v| v.strip_prefix("Bearer "))
-                .map(str::trim);
+                .and_then(bearer_token);
             match key.and_then(|k| keys.tenant_of(k)) {
                 Some(name) => Tenant(Some(name)),
                 None => return Err(ApiError::Unauthorized),

@@ -178,3 +178,127 @@ async fn a_render_stops_at_its_ray_budget_and_reports_the_rays_it_cast() {
         );
     }
 }
+
+/// A keys file with alice and bob, and their keys.
+fn two_keys(tag: &str) -> (String, String, std::path::PathBuf) {
+    let (alice, bob) = (raytree::server::new_key(), raytree::server::new_key());
+    let file = std::env::temp_dir().join(format!("raytree-keys-{tag}-{}", std::process::id()));
+    std::fs::write(
+        &file,
+        format!("alice {}\nbob {}\n", hash_hex(&alice), hash_hex(&bob)),
+    )
+    .unwrap();
+    (alice, bob, file)
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn each_key_has_a_result_cache_of_its_own() {
+    let (alice, bob, file) = two_keys("cache");
+    let app = spawn_with(ServerConfig {
+        api_keys: Some(file.clone()),
+        ..config()
+    })
+    .await;
+    let submit = |key: &str| {
+        app.client
+            .post(app.url("/v1/renders?wait=true"))
+            .bearer_auth(key)
+            .json(&scene(24, 18))
+            .send()
+    };
+    let status = |key: &str| {
+        let key = key.to_owned();
+        let app = &app;
+        async move {
+            let r = app
+                .client
+                .post(app.url("/v1/renders"))
+                .bearer_auth(&key)
+                .json(&scene(24, 18))
+                .send()
+                .await
+                .unwrap();
+            r.json::<Value>().await.unwrap()
+        }
+    };
+    assert_eq!(submit(&alice).await.unwrap().status(), 200);
+    // Bob sending the scene Alice rendered learns nothing of it: his is rendered anew.
+    assert_eq!(status(&bob).await["cached"], false);
+    assert_eq!(status(&alice).await["cached"], true);
+    let _ = std::fs::remove_file(&file);
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn the_bearer_scheme_is_case_insensitive() {
+    let (alice, _, file) = two_keys("scheme");
+    let app = spawn_with(ServerConfig {
+        api_keys: Some(file.clone()),
+        ..config()
+    })
+    .await;
+    for scheme in ["Bearer", "bearer", "BEARER", "bEaReR"] {
+        let r = app
+            .client
+            .get(app.url("/v1/renders/00000000-0000-0000-0000-000000000000"))
+            .header("authorization", format!("{scheme} {alice}"))
+            .send()
+            .await
+            .unwrap();
+        assert_eq!(r.status(), 404, "{scheme}: known key, unknown job");
+    }
+    let r = app
+        .client
+        .get(app.url("/v1/renders/00000000-0000-0000-0000-000000000000"))
+        .header("authorization", format!("Basic {alice}"))
+        .send()
+        .await
+        .unwrap();
+    assert_eq!(r.status(), 401);
+    let _ = std::fs::remove_file(&file);
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_key_sent_in_the_query_string_is_not_logged() {
+    let port = {
+        let l = std::net::TcpListener::bind("127.0.0.1:0").unwrap();
+        l.local_addr().unwrap().port()
+    };
+    let log = std::env::temp_dir().join(format!("raytree-log-{}", std::process::id()));
+    let mut child = std::process::Command::new(env!("CARGO_BIN_EXE_raytree"))
+        .args([
+            "serve",
+            "--addr",
+            &format!("127.0.0.1:{port}"),
+            "--threads",
+            "1",
+        ])
+        .env("RAYTREE_LOG", "info")
+        .stdout(std::process::Stdio::null())
+        .stderr(std::fs::File::create(&log).unwrap())
+        .spawn()
+        .unwrap();
+    let base = format!("http://127.0.0.1:{port}");
+    let client = reqwest::Client::new();
+    let secret = raytree::server::new_key();
+    let mut answered = false;
+    for _ in 0..200 {
+        if let Ok(r) = client
+            .get(format!(
+                "{base}/v1/renders/00000000-0000-0000-0000-000000000000?api_key={secret}&x=1"
+            ))
+            .send()
+            .await
+        {
+            answered = r.status() == 404;
+            break;
+        }
+        tokio::time::sleep(std::time::Duration::from_millis(50)).await;
+    }
+    let _ = child.kill();
+    let _ = child.wait();
+    let text = std::fs::read_to_string(&log).unwrap();
+    let _ = std::fs::remove_file(&log);
+    assert!(answered, "{text}");
+    assert!(!text.contains(&secret), "the key is in the log:\n{text}");
+    assert!(text.contains("api_key=[redacted]&x=1"), "{text}");
+}

@@ -27,7 +27,11 @@ impl JobManager {
             let owner: Owner = record.owner.as_deref().map(Arc::from);
             let resume =
                 !record.state.is_terminal() || (record.state == JobState::Done && png.is_none());
-            let key = compiled.as_ref().ok().map(|(_, k)| *k);
+            // The cache is each owner's own (`ContentKey::for_owner`), as at submit.
+            let key = compiled
+                .as_ref()
+                .ok()
+                .map(|(_, k)| k.for_owner(owner.as_deref()));
             let (scene, state, error, error_code, png) = match compiled {
                 Ok((sc, _)) if resume => (Some(sc), JobState::Queued, None, None, None),
                 Ok((sc, _)) => (Some(sc), record.state, record.error, record.error_code, png),

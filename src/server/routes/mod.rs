@@ -9,7 +9,7 @@ use super::error::ApiError;
 use axum::Router;
 use axum::extract::DefaultBodyLimit;
 use axum::routing::{get, post};
-use tower_http::trace::{DefaultMakeSpan, DefaultOnResponse, TraceLayer};
+use tower_http::trace::{DefaultOnResponse, TraceLayer};
 use tracing::Level;
 
 pub fn router(state: AppState) -> Router {
@@ -57,7 +57,7 @@ pub fn router(state: AppState) -> Router {
         // One line per request at the default level (tower-http's default is debug).
         .layer(
             TraceLayer::new_for_http()
-                .make_span_with(DefaultMakeSpan::new().level(Level::INFO))
+                .make_span_with(request_span)
                 .on_response(DefaultOnResponse::new().level(Level::INFO)),
         )
         .layer(cors)
@@ -109,4 +109,35 @@ async fn error_bodies(
         StatusCode::METHOD_NOT_ALLOWED => ApiError::MethodNotAllowed.into_response(),
         _ => resp,
     }
+}
+
+/// The span of a request's log lines: its method, path and query, with the value of any
+/// parameter that could be a secret (an API key sent where it does not belong: a name with
+/// `key`, `token` or `auth` in it, or a value like one of this server's keys) left out.
+fn request_span<B>(req: &axum::http::Request<B>) -> tracing::Span {
+    let query = req.uri().query().map(redacted_query).unwrap_or_default();
+    tracing::info_span!(
+        "request",
+        method = %req.method(),
+        path = %req.uri().path(),
+        query = %query,
+        version = ?req.version(),
+    )
+}
+
+fn redacted_query(q: &str) -> String {
+    q.split('&')
+        .map(|pair| {
+            let (name, value) = pair.split_once('=').unwrap_or((pair, ""));
+            let lower = name.to_ascii_lowercase();
+            let secret = ["key", "token", "auth"].iter().any(|w| lower.contains(w))
+                || value.starts_with("rt_");
+            if secret && !value.is_empty() {
+                format!("{name}=[redacted]")
+            } else {
+                pair.to_owned()
+            }
+        })
+        .collect::<Vec<_>>()
+        .join("&")
 }

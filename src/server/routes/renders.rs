@@ -58,11 +58,13 @@ pub async fn renders_create(
     let keep = state.jobs.wants_text();
     let assets = state.assets.clone();
     let read_limits = limits.clone();
+    let owner = tenant.0.clone();
     let (loaded, key, text) = compiling(&state, move || {
         // The text goes before the compile (unless kept for the store): a large mesh body
         // then never sits beside its compiled world.
         let (loaded, body) = body.load(&assets, &read_limits)?;
-        let key = loaded.desc.content_key();
+        // Each key's results are its own: no key learns from `cached` what another rendered.
+        let key = loaded.desc.content_key().for_owner(owner.as_deref());
         // A scene whose meshes came from files is kept with them read in: the store, and
         // workers elsewhere, need nothing but the text.
         let text = keep.then(|| match loaded.read_in {
