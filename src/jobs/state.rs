@@ -57,6 +57,9 @@ pub enum ErrorCode {
     RenderFailed,
     /// The server shut down before it finished.
     ShuttingDown,
+    /// Its scene is past the server's limits: a stored job read back by a server restarted
+    /// with lower limits.
+    LimitExceeded,
 }
 
 impl ErrorCode {
@@ -66,6 +69,7 @@ impl ErrorCode {
             ErrorCode::WallTimeExceeded => "wall_time_exceeded",
             ErrorCode::RenderFailed => "render_failed",
             ErrorCode::ShuttingDown => "shutting_down",
+            ErrorCode::LimitExceeded => "limit_exceeded",
         }
     }
 }

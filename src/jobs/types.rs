@@ -31,6 +31,9 @@ pub struct JobConfig {
     pub tenant_result_memory: usize,
     /// Where jobs are kept across restarts (`--data-dir`); None: in memory only.
     pub data_dir: Option<PathBuf>,
+    /// A store file that cannot be read is moved aside and an empty store begun
+    /// (`--move-damaged-store`); otherwise the server refuses to start, naming it.
+    pub move_damaged_store: bool,
 }
 
 impl Default for JobConfig {
@@ -46,6 +49,7 @@ impl Default for JobConfig {
             tenant_max_jobs: 16,
             tenant_result_memory: 256 << 20,
             data_dir: None,
+            move_damaged_store: false,
         }
     }
 }

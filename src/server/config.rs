@@ -42,6 +42,11 @@ pub struct ServerConfig {
     /// restarted server resumes the queued and interrupted ones and serves the finished ones.
     #[arg(long, env = "RAYTREE_DATA_DIR")]
     pub data_dir: Option<std::path::PathBuf>,
+    /// With --data-dir: if DIR/jobs.redb cannot be read (damaged, or an empty file), rename
+    /// it to jobs.redb.damaged-<time> and start with an empty store, instead of refusing to
+    /// start. Its jobs are lost (the moved file is kept for inspection).
+    #[arg(long, env = "RAYTREE_MOVE_DAMAGED_STORE", requires = "data_dir")]
+    pub move_damaged_store: bool,
     /// Mesh files (`"file"` in a scene) are read from this folder and nowhere else: paths
     /// relative to it, no `..`, no symlink out of it. Without it the server reads no file
     /// (a mesh file can still be sent as a multipart part beside the scene).
@@ -211,6 +216,7 @@ impl ServerConfig {
             tenant_max_jobs: self.key_max_jobs,
             tenant_result_memory: self.key_result_memory_mb.saturating_mul(1 << 20),
             data_dir: self.data_dir.clone(),
+            move_damaged_store: self.move_damaged_store,
         }
     }
 }

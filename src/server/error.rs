@@ -144,7 +144,9 @@ impl ApiError {
             ApiError::JobFailed { code, .. } => {
                 use crate::jobs::ErrorCode as C;
                 let status = match code {
-                    C::BudgetExceeded | C::WallTimeExceeded => StatusCode::UNPROCESSABLE_ENTITY,
+                    C::BudgetExceeded | C::WallTimeExceeded | C::LimitExceeded => {
+                        StatusCode::UNPROCESSABLE_ENTITY
+                    }
                     C::ShuttingDown => StatusCode::SERVICE_UNAVAILABLE,
                     C::RenderFailed => StatusCode::INTERNAL_SERVER_ERROR,
                 };

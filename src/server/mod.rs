@@ -72,9 +72,16 @@ impl AppState {
             let (jobs, limits) = (jobs.clone(), config.limits());
             tokio::task::spawn_blocking(move || {
                 jobs.recover(|text| {
-                    let desc = Scene::parse(text).map_err(|e| e.to_string())?;
+                    let code = |e: &crate::scene::SceneError| match e.kind {
+                        crate::scene::SceneErrorKind::Limit => {
+                            crate::jobs::ErrorCode::LimitExceeded
+                        }
+                        _ => crate::jobs::ErrorCode::RenderFailed,
+                    };
+                    let desc = Scene::parse(text).map_err(|e| (code(&e), e.to_string()))?;
                     let key = desc.content_key();
-                    let scene = Scene::from_desc(desc, &limits).map_err(|e| e.to_string())?;
+                    let scene =
+                        Scene::from_desc(desc, &limits).map_err(|e| (code(&e), e.to_string()))?;
                     Ok((scene, key))
                 })
             });
@@ -167,7 +174,6 @@ pub async fn serve(config: ServerConfig) -> std::io::Result<()> {
         std::io::Error::new(e.kind(), format!("cannot listen on {}: {e}", config.addr))
     })?;
     let addr = listener.local_addr()?;
-    tracing::info!(%addr, "raytree listening");
     if config.api_keys.is_none() && !addr.ip().is_loopback() {
         tracing::warn!(
             %addr,
@@ -175,7 +181,10 @@ pub async fn serve(config: ServerConfig) -> std::io::Result<()> {
              and delete every job (see --api-keys)"
         );
     }
+    // Opened (the store read) before "listening" is logged: a server that cannot start
+    // says why and never looked ready.
     let state = AppState::new(config)?;
+    tracing::info!(%addr, "raytree listening");
     serve_on(listener, state, shutdown_signal()).await?;
     tracing::info!("raytree stopped");
     Ok(())

@@ -14,5 +14,6 @@ mod meshes;
 mod persistence;
 mod reliability;
 mod robustness;
+mod store;
 mod traces;
 mod work;

@@ -7,9 +7,9 @@ use std::path::{Path, PathBuf};
 use std::process::{Child, Command, Stdio};
 use std::time::{Duration, Instant};
 
-struct Server {
-    child: Child,
-    app: TestApp,
+pub struct Server {
+    pub child: Child,
+    pub app: TestApp,
 }
 
 fn free_port() -> u16 {
@@ -17,7 +17,7 @@ fn free_port() -> u16 {
     l.local_addr().expect("addr").port()
 }
 
-fn data_dir(name: &str) -> PathBuf {
+pub fn data_dir(name: &str) -> PathBuf {
     let d = std::env::temp_dir().join(format!("raytree-{name}-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&d);
     d
@@ -25,7 +25,16 @@ fn data_dir(name: &str) -> PathBuf {
 
 /// Start `raytree serve` on a free port with `dir` as its store; returns once it is ready.
 async fn start(dir: &Path) -> Server {
+    start_with(dir, &[]).await
+}
+
+/// `start` with more arguments (`--shutdown-secs` among them replaces the default 0).
+pub async fn start_with(dir: &Path, extra: &[&str]) -> Server {
     let port = free_port();
+    let drain = match extra.contains(&"--shutdown-secs") {
+        true => &[][..],
+        false => &["--shutdown-secs", "0"][..],
+    };
     let child = Command::new(env!("CARGO_BIN_EXE_raytree"))
         .args([
             "serve",
@@ -33,15 +42,13 @@ async fn start(dir: &Path) -> Server {
             &format!("127.0.0.1:{port}"),
             "--threads",
             "1",
-        ])
-        .args([
             "--short-job-rays",
             "0",
-            "--shutdown-secs",
-            "0",
-            "--data-dir",
         ])
+        .args(drain)
+        .arg("--data-dir")
         .arg(dir)
+        .args(extra)
         .stdout(Stdio::null())
         .stderr(Stdio::null())
         .spawn()
@@ -70,7 +77,7 @@ fn medium_scene() -> Value {
     s
 }
 
-async fn image(app: &TestApp, id: &str) -> Vec<u8> {
+pub async fn image(app: &TestApp, id: &str) -> Vec<u8> {
     let r = app
         .client
         .get(app.url(&format!("/v1/renders/{id}/image")))
@@ -79,6 +86,18 @@ async fn image(app: &TestApp, id: &str) -> Vec<u8> {
         .expect("request");
     assert_eq!(r.status(), 200);
     r.bytes().await.expect("body").to_vec()
+}
+
+/// SIGTERM, then wait (bounded) for the process to exit.
+pub async fn terminate(s: &mut Server) {
+    let pid = s.child.id().to_string();
+    let term = Command::new("kill").args(["-TERM", &pid]).status();
+    assert!(term.is_ok_and(|t| t.success()));
+    let start_wait = Instant::now();
+    while s.child.try_wait().ok().flatten().is_none() {
+        assert!(start_wait.elapsed() < Duration::from_secs(30), "no stop");
+        tokio::time::sleep(Duration::from_millis(20)).await;
+    }
 }
 
 #[tokio::test]
@@ -143,14 +162,7 @@ async fn a_graceful_stop_keeps_the_queue_for_the_next_start() {
     s.app
         .wait_for_status(&running, "running", Duration::from_secs(30))
         .await;
-    let pid = s.child.id().to_string();
-    let term = Command::new("kill").args(["-TERM", &pid]).status();
-    assert!(term.is_ok_and(|t| t.success()));
-    let start_wait = Instant::now();
-    while s.child.try_wait().ok().flatten().is_none() {
-        assert!(start_wait.elapsed() < Duration::from_secs(30), "no stop");
-        tokio::time::sleep(Duration::from_millis(50)).await;
-    }
+    terminate(&mut s).await;
 
     let mut s = start(&dir).await;
     for id in [&running, &queued] {

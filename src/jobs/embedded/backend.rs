@@ -65,8 +65,7 @@ impl JobBackend for JobManager {
 
     fn delete(&self, id: Uuid) -> BoxFuture<'_, Result<Option<(JobSnapshot, Watch)>, JobError>> {
         Box::pin(async move {
-            let deleted = JobManager::delete(self, id)?;
-            self.flush().await?;
+            let deleted = JobManager::delete(self, id).await?;
             Ok(deleted.map(|(snap, rx)| (snap, Watch::notified(rx))))
         })
     }
@@ -82,6 +81,11 @@ impl JobBackend for JobManager {
             }
             if self.is_recovering() {
                 return Err(JobError::Recovering);
+            }
+            if let Some(why) = self.store_failing() {
+                return Err(JobError::Unavailable(format!(
+                    "writing jobs to disk fails: {why}"
+                )));
             }
             Ok(())
         })

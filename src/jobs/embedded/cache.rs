@@ -132,7 +132,7 @@ impl JobManager {
         };
         if let Err(e) = written {
             // Not kept, so not taken: withdraw it (it may have started already).
-            let _ = self.delete(snap.id);
+            self.withdraw(snap.id);
             return Err(JobError::Storage(e));
         }
         Ok(snap)

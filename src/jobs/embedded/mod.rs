@@ -11,7 +11,7 @@ use std::panic::{AssertUnwindSafe, catch_unwind};
 use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
 use std::sync::{Arc, Mutex, MutexGuard};
 use std::time::{Duration, Instant, SystemTime};
-use store::{JobRecord, Store, Stored, Written};
+use store::{Damaged, JobRecord, Store, Stored, Written};
 use tokio::sync::{Notify, oneshot, watch};
 use uuid::Uuid;
 
@@ -144,7 +144,11 @@ impl JobManager {
         };
         let mut inner = Inner::default();
         if let Some(dir) = &config.data_dir {
-            let (store, stored) = Store::open(dir).map_err(std::io::Error::other)?;
+            let damaged = match config.move_damaged_store {
+                true => Damaged::MoveAside,
+                false => Damaged::Refuse,
+            };
+            let (store, stored) = Store::open(dir, damaged).map_err(std::io::Error::other)?;
             inner.recovering = !stored.is_empty();
             inner.to_recover = stored;
             inner.store = Some(store);
@@ -236,42 +240,104 @@ impl JobManager {
         })
     }
 
-    /// Delete a job: from now on it is unknown (404). A queued one is cancelled, a running
-    /// one told to stop (its render stops within a sample's time); for these it returns the
-    /// job as it is now and a receiver to wait for it to stop (`follow` then sees it). A
-    /// finished one is simply forgotten (None).
-    pub fn delete(
+    /// Delete a job: from now on it is unknown (404), once its removal is on disk (a DELETE
+    /// answered is never undone by a restart). A queued one is cancelled, a running one told
+    /// to stop (its render stops within a sample's time); for these it returns the job as it
+    /// is now and a receiver to wait for it to stop (`follow` then sees it). A finished one
+    /// is forgotten (None). Should the store fail to write the removal, the job stays (it is
+    /// cancelled if it was queued or running) and the error says so.
+    pub async fn delete(
         &self,
         id: Uuid,
     ) -> Result<Option<(JobSnapshot, watch::Receiver<JobState>)>, JobError> {
+        let (written, finished, job) = {
+            let mut g = self.lock();
+            let state = visible(&g, id)?.state;
+            if let Some(j) = g.jobs.get_mut(&id) {
+                // Before the cancel below: a deleted job's ending is not written back.
+                j.deleted = true;
+            }
+            match state {
+                JobState::Queued => {
+                    for q in &mut g.queue {
+                        q.retain(|q| *q != id);
+                    }
+                    finish(&mut g, id, Outcome::Cancelled(None));
+                }
+                JobState::Running => {
+                    if let Some(j) = g.jobs.get(&id) {
+                        j.control.cancel.store(true, Ordering::Relaxed);
+                    }
+                }
+                _ => {}
+            }
+            let written = g.store.as_ref().map(|s| s.remove_acked(id));
+            let job = match g.jobs.get(&id) {
+                Some(j) if !state.is_terminal() => {
+                    let rx = j.notify.subscribe();
+                    snapshot(&g, id).map(|s| (s, rx))
+                }
+                _ => None,
+            };
+            (written, state.is_terminal(), job)
+        };
+        if let Some(written) = written {
+            let failed = match written.await {
+                Ok(Ok(())) => None,
+                Ok(Err(e)) => Some(e),
+                Err(_) => Some("the store's writer stopped".into()),
+            };
+            if let Some(why) = failed {
+                self.undelete(id);
+                return Err(JobError::Storage(format!(
+                    "its deletion could not be written ({why}); the job is kept{}, retry the \
+                     DELETE",
+                    if finished { "" } else { " (cancelled)" }
+                )));
+            }
+        }
+        if finished {
+            let mut g = self.lock();
+            drop_job(&mut g, id, false);
+        }
+        Ok(job)
+    }
+
+    /// Take back a job whose submit could not be written (the client is told 500): gone
+    /// from memory at once, whatever the store does with the removal sent after it.
+    pub(super) fn withdraw(&self, id: Uuid) {
         let mut g = self.lock();
-        let state = visible(&g, id)?.state;
-        match state {
+        let Some(j) = g.jobs.get_mut(&id) else { return };
+        j.deleted = true;
+        match j.state {
             JobState::Queued => {
                 for q in &mut g.queue {
                     q.retain(|q| *q != id);
                 }
                 finish(&mut g, id, Outcome::Cancelled(None));
             }
-            JobState::Running => {
-                if let Some(j) = g.jobs.get(&id) {
-                    j.control.cancel.store(true, Ordering::Relaxed);
-                }
-            }
-            _ => {
-                forget(&mut g, id, false);
-                return Ok(None);
-            }
+            JobState::Running => j.control.cancel.store(true, Ordering::Relaxed),
+            _ => forget(&mut g, id, false),
         }
         if let Some(store) = &g.store {
             store.remove(id);
         }
-        let Some(j) = g.jobs.get_mut(&id) else {
-            return Ok(None);
-        };
-        j.deleted = true;
-        let rx = j.notify.subscribe();
-        Ok(snapshot(&g, id).map(|s| (s, rx)))
+    }
+
+    /// A deletion that could not be written: the job is visible again, as it is on disk (a
+    /// cancel that happened meanwhile is written now).
+    fn undelete(&self, id: Uuid) {
+        let mut g = self.lock();
+        let Some(j) = g.jobs.get_mut(&id) else { return };
+        j.deleted = false;
+        if j.state.is_terminal()
+            && let Some(store) = &g.store
+            && let Some(j) = g.jobs.get(&id)
+        {
+            let mut r = record_of(id, j);
+            r.finished_ms = Some(unix_ms(SystemTime::now()));
+            store.finish(r, j.png.clone());
+        }
     }
 
     /// Once every change made so far is on disk (at once without a store): a client told
@@ -291,6 +357,11 @@ impl JobManager {
     /// Jobs of `owner` queued or running.
     pub fn active_jobs(&self, owner: &Owner) -> usize {
         self.lock().active.get(owner).copied().unwrap_or(0)
+    }
+
+    /// Why the store on disk cannot be written, while it cannot.
+    pub fn store_failing(&self) -> Option<String> {
+        self.lock().store.as_ref().and_then(Store::failing)
     }
 
     pub fn is_shutting_down(&self) -> bool {
@@ -357,6 +428,11 @@ impl JobManager {
                     tokio::time::timeout(Duration::from_secs(5), rx.wait_for(|s| s.is_terminal()))
                         .await;
             }
+        }
+        // Every ending is on disk before its job was seen to end; this waits for the rest
+        // (updates, removals) before the process exits.
+        if let Err(e) = self.flush().await {
+            tracing::error!(error = %e, "the job store could not be flushed at shutdown");
         }
     }
 }

@@ -138,47 +138,92 @@ pub(super) fn missing(g: &Inner, id: Uuid) -> JobError {
 
 /// How a job ended.
 pub(super) enum Outcome {
-    Done(Vec<u8>, Option<Vec<u8>>, Stats),
+    Done(Arc<Vec<u8>>, Option<Vec<u8>>, Stats),
     Failed(ErrorCode, String),
     Cancelled(Option<String>),
 }
 
-pub(super) fn finish(g: &mut Inner, id: Uuid, outcome: Outcome) {
-    let mut classes = None;
-    let (state, error, code, png, stats) = match outcome {
-        Outcome::Done(png, kinds, stats) => {
-            classes = kinds;
-            (JobState::Done, None, None, Some(png), stats)
+impl Outcome {
+    /// The state, error and error code it leaves the job in.
+    fn ending(&self) -> (JobState, Option<String>, Option<ErrorCode>) {
+        match self {
+            Outcome::Done(..) => (JobState::Done, None, None),
+            Outcome::Failed(code, msg) => (JobState::Failed, Some(msg.clone()), Some(*code)),
+            Outcome::Cancelled(why) => {
+                let code = why.as_ref().map(|_| ErrorCode::ShuttingDown);
+                (JobState::Cancelled, why.clone(), code)
+            }
         }
-        Outcome::Failed(code, msg) => (
-            JobState::Failed,
-            Some(msg),
-            Some(code),
-            None,
-            Stats::default(),
-        ),
-        Outcome::Cancelled(why) => {
-            let code = why.as_ref().map(|_| ErrorCode::ShuttingDown);
-            (JobState::Cancelled, why, code, None, Stats::default())
+    }
+
+    /// The rays it reports: a job that did not finish reports those it cast until it stopped.
+    fn stats(&self, j: &Job) -> Stats {
+        match self {
+            Outcome::Done(_, _, stats) => *stats,
+            _ => j.control.live.lock().map(|l| *l).unwrap_or_default(),
         }
+    }
+
+    /// A job the shutdown stops stays queued (or running) in the store: the next start
+    /// resumes it.
+    fn resumable(&self) -> bool {
+        matches!(self, Outcome::Cancelled(Some(why)) if why == SHUTDOWN_CANCELLED)
+    }
+}
+
+/// Write how job `id` ended to the store before anyone is told (`finish_written` then):
+/// a job seen done is never rendered again after a restart. None without a store, for a
+/// deleted job, and for one the shutdown stops (it stays resumable).
+pub(super) fn write_ending(g: &Inner, id: Uuid, outcome: &Outcome) -> Option<Written> {
+    let store = g.store.as_ref()?;
+    let j = g.jobs.get(&id).filter(|j| !j.deleted)?;
+    if outcome.resumable() {
+        return None;
+    }
+    let (state, error, error_code) = outcome.ending();
+    let record = JobRecord {
+        state,
+        error,
+        error_code,
+        stats: outcome.stats(j),
+        finished_ms: Some(unix_ms(SystemTime::now())),
+        ..record_of(id, j)
     };
-    // A job the shutdown stops stays queued (or running) in the store: the next start
-    // resumes it.
-    let resumable = error.as_deref() == Some(SHUTDOWN_CANCELLED);
+    let png = match outcome {
+        Outcome::Done(png, ..) => Some(png.clone()),
+        _ => None,
+    };
+    Some(store.finish_acked(record, png))
+}
+
+/// End job `id` and tell its listeners; the store is written as well.
+pub(super) fn finish(g: &mut Inner, id: Uuid, outcome: Outcome) {
+    if let Some(written) = write_ending(g, id, &outcome) {
+        // Not awaited: the callers hold the lock (a queued job cancelled, the run that found
+        // no scene); the writer keeps the order.
+        drop(written);
+    }
+    finish_written(g, id, outcome);
+}
+
+/// End job `id` and tell its listeners; its ending is on disk already (`write_ending`).
+pub(super) fn finish_written(g: &mut Inner, id: Uuid, outcome: Outcome) {
+    let (state, error, code) = outcome.ending();
     let Some(j) = g.jobs.get_mut(&id) else { return };
+    let stats = outcome.stats(j);
+    let (png, classes) = match outcome {
+        Outcome::Done(png, classes, _) => (Some(png), classes),
+        _ => (None, None),
+    };
     let scene_bytes = j.bytes;
     j.state = state;
     j.finished = Some(Instant::now());
     j.error = error;
     j.error_code = code;
-    // A job that did not finish reports the rays it cast until it stopped.
-    j.stats = match state {
-        JobState::Done => stats,
-        _ => j.control.live.lock().map(|l| *l).unwrap_or(stats),
-    };
+    j.stats = stats;
     if let Some(png) = png {
         j.bytes += png.len();
-        j.png = Some(Arc::new(png));
+        j.png = Some(png);
     }
     if let Some(classes) = classes {
         j.bytes += classes.len();
@@ -189,14 +234,6 @@ pub(super) fn finish(g: &mut Inner, id: Uuid, outcome: Outcome) {
     let owner = j.owner.clone();
     let cache_key = j.key.filter(|_| state == JobState::Done && !j.deleted);
     j.notify.send_replace(state);
-    if let Some(store) = &g.store
-        && !resumable
-        && !j.deleted
-    {
-        let mut r = record_of(id, j);
-        r.finished_ms = Some(unix_ms(SystemTime::now()));
-        store.finish(r, j.png.clone());
-    }
     g.pending_bytes = g.pending_bytes.saturating_sub(scene_bytes);
     g.stored_bytes += bytes;
     if let Some(n) = g.active.get_mut(&owner) {
@@ -228,6 +265,11 @@ pub(super) fn forget(g: &mut Inner, id: Uuid, evicted: bool) {
     if let Some(store) = &g.store {
         store.remove(id);
     }
+    drop_job(g, id, evicted);
+}
+
+/// `forget` once the store no longer holds the job.
+pub(super) fn drop_job(g: &mut Inner, id: Uuid, evicted: bool) {
     if let Some(j) = g.jobs.remove(&id) {
         if let Some(key) = j.key
             && g.by_key.get(&key) == Some(&id)
@@ -260,6 +302,10 @@ pub(super) fn record_of(id: Uuid, j: &Job) -> JobRecord {
         owner: j.owner.as_deref().map(str::to_owned),
         state: j.state,
         submitted_ms: j.submitted_ms,
+        // Wall-clock time of the instant it started, for its timings after a restart.
+        started_ms: j
+            .started
+            .map(|s| unix_ms(SystemTime::now()).saturating_sub(s.elapsed().as_millis() as u64)),
         finished_ms: None,
         width: j.width,
         height: j.height,

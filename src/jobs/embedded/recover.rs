@@ -11,7 +11,10 @@ impl JobManager {
     ///
     /// Kept whole: every stored job is sorted into its state under one lock, the branches
     /// sharing that state.
-    pub fn recover(&self, compile: impl Fn(&str) -> Result<(Scene, ContentKey), String>) {
+    pub fn recover(
+        &self,
+        compile: impl Fn(&str) -> Result<(Scene, ContentKey), (ErrorCode, String)>,
+    ) {
         let stored = std::mem::take(&mut self.lock().to_recover);
         let (mut requeued, mut kept, mut failed) = (0usize, 0usize, 0usize);
         let now = SystemTime::now();
@@ -35,17 +38,11 @@ impl JobManager {
             let (scene, state, error, error_code, png) = match compiled {
                 Ok((sc, _)) if resume => (Some(sc), JobState::Queued, None, None, None),
                 Ok((sc, _)) => (Some(sc), record.state, record.error, record.error_code, png),
-                Err(e) => {
+                Err((code, e)) => {
                     // Kept as a failed job that says why (the limits have changed).
                     failed += 1;
                     let msg = format!("the stored scene no longer compiles: {e}");
-                    (
-                        None,
-                        JobState::Failed,
-                        Some(msg),
-                        Some(ErrorCode::RenderFailed),
-                        None,
-                    )
+                    (None, JobState::Failed, Some(msg), Some(code), None)
                 }
             };
             let max_rays = scene
@@ -75,7 +72,11 @@ impl JobManager {
                     state,
                     submitted: instant(record.submitted_ms),
                     submitted_ms: record.submitted_ms,
-                    started: None,
+                    // A finished job keeps its timings; a requeued one starts anew.
+                    started: record
+                        .started_ms
+                        .filter(|_| state.is_terminal())
+                        .map(instant),
                     finished,
                     control: Arc::new(Control {
                         cancel: AtomicBool::new(false),

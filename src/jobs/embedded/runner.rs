@@ -116,8 +116,6 @@ impl JobManager {
                 rx.await
             }
         };
-        let mut g = self.lock();
-        g.running[lane as usize] -= 1;
         match &result {
             Ok(Ok(((png, _), stats))) => {
                 tracing::info!(job = %id, bytes = png.len(), render_ms = started.elapsed().as_millis() as u64, rays = stats.rays.total(), "job done")
@@ -128,34 +126,31 @@ impl JobManager {
             }
             Err(_) => tracing::warn!(job = %id, "job worker vanished"),
         }
-        match result {
-            Ok(Ok(((png, classes), stats))) => {
-                finish(&mut g, id, Outcome::Done(png, classes, stats))
-            }
-            Ok(Err(RunError::Cancelled)) if timed_out => finish(
-                &mut g,
-                id,
-                Outcome::Failed(
-                    ErrorCode::WallTimeExceeded,
-                    format!("{WALL_TIME_EXCEEDED} of {} s", limit.as_secs_f64()),
-                ),
+        let shutting_down = self.lock().shutting_down;
+        let outcome = match result {
+            Ok(Ok(((png, classes), stats))) => Outcome::Done(Arc::new(png), classes, stats),
+            Ok(Err(RunError::Cancelled)) if timed_out => Outcome::Failed(
+                ErrorCode::WallTimeExceeded,
+                format!("{WALL_TIME_EXCEEDED} of {} s", limit.as_secs_f64()),
             ),
-            Ok(Err(RunError::Budget(msg))) => {
-                finish(&mut g, id, Outcome::Failed(ErrorCode::BudgetExceeded, msg))
-            }
+            Ok(Err(RunError::Budget(msg))) => Outcome::Failed(ErrorCode::BudgetExceeded, msg),
             Ok(Err(RunError::Cancelled)) => {
-                let why = g.shutting_down.then(|| SHUTDOWN_CANCELLED.to_owned());
-                finish(&mut g, id, Outcome::Cancelled(why))
+                Outcome::Cancelled(shutting_down.then(|| SHUTDOWN_CANCELLED.to_owned()))
             }
-            Ok(Err(RunError::Failed(msg))) => {
-                finish(&mut g, id, Outcome::Failed(ErrorCode::RenderFailed, msg))
-            }
-            Err(_) => finish(
-                &mut g,
-                id,
-                Outcome::Failed(ErrorCode::RenderFailed, "the render worker stopped".into()),
-            ),
+            Ok(Err(RunError::Failed(msg))) => Outcome::Failed(ErrorCode::RenderFailed, msg),
+            Err(_) => Outcome::Failed(ErrorCode::RenderFailed, "the render worker stopped".into()),
+        };
+        // On disk before anyone sees it: a client told "done" (and a shutdown waiting for
+        // the job to end) is never contradicted by a restart that renders it again. Should
+        // the write fail, the job still ends here; on disk it stays as it was, and a restart
+        // renders it again.
+        let written = write_ending(&self.lock(), id, &outcome);
+        if let Some(written) = written {
+            let _ = written.await;
         }
+        let mut g = self.lock();
+        g.running[lane as usize] -= 1;
+        finish_written(&mut g, id, outcome);
         self.enforce_memory(&mut g, id);
         drop(g);
         self.wake.notify_one();

@@ -4,12 +4,13 @@ const SCENE: &str = r#"{"camera": {"eye": [0, 0, -3], "look_at": [0, 0, 0], "wid
     "materials": {"m": {}},
     "objects": [{"type": "sphere", "center": [0, 0, 0], "radius": 1, "material": "m"}]}"#;
 
-fn compile(text: &str) -> Result<(Scene, ContentKey), String> {
-    let desc = Scene::parse(text).map_err(|e| e.to_string())?;
+fn compile(text: &str) -> Result<(Scene, ContentKey), (ErrorCode, String)> {
+    let failed = |e: crate::scene::SceneError| (ErrorCode::RenderFailed, e.to_string());
+    let desc = Scene::parse(text).map_err(failed)?;
     let key = desc.content_key();
     Scene::from_desc(desc, &Default::default())
         .map(|s| (s, key))
-        .map_err(|e| e.to_string())
+        .map_err(failed)
 }
 
 #[tokio::test]
@@ -22,13 +23,14 @@ async fn until_stored_jobs_are_read_back_submits_and_lookups_answer_recovering()
         ..JobConfig::default()
     };
     let id = {
-        let (store, _) = Store::open(&dir).unwrap();
+        let (store, _) = Store::open(&dir, Damaged::Refuse).unwrap();
         let id = Uuid::new_v4();
         let record = JobRecord {
             id,
             owner: None,
             state: JobState::Running,
             submitted_ms: 1,
+            started_ms: None,
             finished_ms: None,
             width: 4,
             height: 3,

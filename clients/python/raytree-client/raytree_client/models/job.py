@@ -44,9 +44,9 @@ class Job:
             timings (Timings):
             width (int):
             error (None | str | Unset):
-            error_code (Literal['budget_exceeded'] | Literal['render_failed'] | Literal['shutting_down'] |
-                Literal['wall_time_exceeded'] | None | Unset): Why it failed (or the server stopped it): budget_exceeded,
-                wall_time_exceeded,
+            error_code (Literal['budget_exceeded'] | Literal['limit_exceeded'] | Literal['render_failed'] |
+                Literal['shutting_down'] | Literal['wall_time_exceeded'] | None | Unset): Why it failed (or the server stopped
+                it): budget_exceeded, wall_time_exceeded,
                 render_failed, shutting_down; null otherwise.
             queue_position (int | None | Unset): 1 = the next job to start in its lane; null unless queued, and always null
                 with
@@ -64,7 +64,7 @@ class Job:
     timings: Timings
     width: int
     error: None | str | Unset = UNSET
-    error_code: Literal['budget_exceeded'] | Literal['render_failed'] | Literal['shutting_down'] | Literal['wall_time_exceeded'] | None | Unset = UNSET
+    error_code: Literal['budget_exceeded'] | Literal['limit_exceeded'] | Literal['render_failed'] | Literal['shutting_down'] | Literal['wall_time_exceeded'] | None | Unset = UNSET
     queue_position: int | None | Unset = UNSET
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
@@ -102,7 +102,7 @@ class Job:
         else:
             error = self.error
 
-        error_code: Literal['budget_exceeded'] | Literal['render_failed'] | Literal['shutting_down'] | Literal['wall_time_exceeded'] | None | Unset
+        error_code: Literal['budget_exceeded'] | Literal['limit_exceeded'] | Literal['render_failed'] | Literal['shutting_down'] | Literal['wall_time_exceeded'] | None | Unset
         if isinstance(self.error_code, Unset):
             error_code = UNSET
         else:
@@ -191,7 +191,7 @@ class Job:
         error = _parse_error(d.pop("error", UNSET))
 
 
-        def _parse_error_code(data: object) -> Literal['budget_exceeded'] | Literal['render_failed'] | Literal['shutting_down'] | Literal['wall_time_exceeded'] | None | Unset:
+        def _parse_error_code(data: object) -> Literal['budget_exceeded'] | Literal['limit_exceeded'] | Literal['render_failed'] | Literal['shutting_down'] | Literal['wall_time_exceeded'] | None | Unset:
             if data is None:
                 return data
             if isinstance(data, Unset):
@@ -212,7 +212,11 @@ class Job:
             if componentsschemas_error_code_type_3 != 'shutting_down':
                 raise ValueError(f"/components/schemas/ErrorCode_type_3 must match const 'shutting_down', got '{componentsschemas_error_code_type_3}'")
             return componentsschemas_error_code_type_3
-            return cast(Literal['budget_exceeded'] | Literal['render_failed'] | Literal['shutting_down'] | Literal['wall_time_exceeded'] | None | Unset, data)
+            componentsschemas_error_code_type_4 = cast(Literal['limit_exceeded'] , data)
+            if componentsschemas_error_code_type_4 != 'limit_exceeded':
+                raise ValueError(f"/components/schemas/ErrorCode_type_4 must match const 'limit_exceeded', got '{componentsschemas_error_code_type_4}'")
+            return componentsschemas_error_code_type_4
+            return cast(Literal['budget_exceeded'] | Literal['limit_exceeded'] | Literal['render_failed'] | Literal['shutting_down'] | Literal['wall_time_exceeded'] | None | Unset, data)
 
         error_code = _parse_error_code(d.pop("error_code", UNSET))
 
