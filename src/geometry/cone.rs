@@ -63,6 +63,12 @@ impl Cone {
         Placement::t_to_world(h.t, k, t_max).map(LocalHit::at)
     }
 
+    /// The same cone seen from inside only (the side toward its axis; NFF's negative radii).
+    pub fn inside_only(mut self) -> Cone {
+        self.local.inside_only = true;
+        self
+    }
+
     pub fn surface(&self, ray: &Ray, t: f64) -> Surface {
         let (r, k) = self.frame.object_ray(ray);
         let tl = Placement::object_t(t, k);
@@ -133,5 +139,23 @@ mod tests {
             }
         }
         assert_eq!(misses, 0);
+    }
+
+    #[test]
+    fn a_cone_seen_from_inside_is_met_only_going_outward() {
+        let c = Cone::new(DVec3::ZERO, 1.0, DVec3::new(0.0, 2.0, 0.0), 1.0).inside_only();
+        // Across the cylinder from outside: the far wall, at x = 1.
+        let r = Ray::new(DVec3::new(-5.0, 1.0, 0.0), DVec3::X);
+        let h = c.intersect(&r, f64::INFINITY).unwrap();
+        assert!((h.t - 6.0).abs() < 1e-12, "{}", h.t);
+        assert!(c.surface(&r, h.t).n.dot(r.dir) > 0.0, "met from inside");
+        // From the axis outward: the wall.
+        let r = Ray::new(DVec3::new(0.0, 1.0, 0.0), DVec3::Z);
+        assert!((c.intersect(&r, f64::INFINITY).unwrap().t - 1.0).abs() < 1e-12);
+        // Narrowing to its apex: through the side from outside, the far side.
+        let c = Cone::new(DVec3::ZERO, 2.0, DVec3::new(0.0, 0.0, 4.0), 0.0).inside_only();
+        let r = Ray::new(DVec3::new(-5.0, 0.0, 2.0), DVec3::X);
+        let p = r.at(c.intersect(&r, f64::INFINITY).unwrap().t);
+        assert!((p.x - 1.0).abs() < 1e-12, "{p}");
     }
 }

@@ -9,6 +9,9 @@ pub struct Quadric {
     pub k: [f64; 10],
     pub bounds: Aabb,
     pub center: DVec3,
+    /// Seen from inside only (NFF's negative radii, on a sphere or a cone): a ray meets the
+    /// surface only where it leaves the inside (where the polynomial is negative).
+    pub inside_only: bool,
 }
 
 impl Quadric {
@@ -24,14 +27,71 @@ impl Quadric {
             k: t,
             bounds,
             center: m,
+            inside_only: false,
         }
     }
 
-    /// Roots of the quadric along the ray, solved from the ray's entry into the bounds (small
-    /// coordinates, no cancellation against a far origin); the nearest root with t in (0, t_max)
-    /// that lies inside the bounds wins: a ray may enter the box, cross the surface twice, leave.
+    /// A sphere of `radius` seen from inside only, as a quadric: its coefficients taken
+    /// about its own centre (no cancellation for a sphere far from the origin), clipped to a
+    /// box twice its size (the root search alone is clipped: its surface lies well inside).
+    pub fn inside_sphere(center: DVec3, radius: f64) -> Self {
+        let side = DVec3::splat(2.0 * radius);
+        Quadric {
+            k: [
+                1.0,
+                1.0,
+                1.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                -radius * radius,
+            ],
+            bounds: Aabb::new(center - side, center + side),
+            center,
+            inside_only: true,
+        }
+    }
+
+    /// The nearest root with t in (0, t_max) that lies inside the bounds: a ray may enter the
+    /// box, cross the surface twice, leave.
     #[inline]
     pub fn intersect(&self, ray: &Ray, t_max: f64) -> Option<LocalHit> {
+        if self.inside_only {
+            return self.intersect_leaving(ray, t_max);
+        }
+        let r = self.roots(ray, t_max)?;
+        for s in [r.s0, r.s1] {
+            let t = r.t_in + s;
+            if t > 0.0 && t < t_max && t >= r.t_in && t <= r.t_out {
+                return Some(LocalHit::at(t));
+            }
+        }
+        None
+    }
+
+    /// The nearest hit where the ray leaves the quadric's inside (where the polynomial is
+    /// negative) for its outside: the only side of a surface seen from inside alone. The
+    /// polynomial along the ray, a s² + b s + c, rises through a root it leaves by: 2 a s + b
+    /// > 0 there. Out of line: `intersect`'s common path stays as small as it was.
+    #[inline(never)]
+    fn intersect_leaving(&self, ray: &Ray, t_max: f64) -> Option<LocalHit> {
+        let r = self.roots(ray, t_max)?;
+        for s in [r.s0, r.s1] {
+            let t = r.t_in + s;
+            if t > 0.0 && t < t_max && t >= r.t_in && t <= r.t_out && 2.0 * r.a * s + r.b > 0.0 {
+                return Some(LocalHit::at(t));
+            }
+        }
+        None
+    }
+
+    /// The ray's span in the bounds and the roots of the quadric along it, solved from the
+    /// ray's entry into the bounds (small coordinates, no cancellation against a far origin).
+    #[inline(always)]
+    fn roots(&self, ray: &Ray, t_max: f64) -> Option<Roots> {
         let (t_in, t_out) = self.bounds.intersect(ray, 0.0, t_max)?;
         let o = ray.origin + ray.dir * t_in - self.center;
         let d = ray.dir;
@@ -51,13 +111,14 @@ impl Quadric {
             + ki * d.z;
         let c = eval(&self.k, o);
         let (s0, s1) = solve_quadratic(a, b, c)?;
-        for s in [s0, s1] {
-            let t = t_in + s;
-            if t > 0.0 && t < t_max && t >= t_in && t <= t_out {
-                return Some(LocalHit::at(t));
-            }
-        }
-        None
+        Some(Roots {
+            t_in,
+            t_out,
+            s0,
+            s1,
+            a,
+            b,
+        })
     }
 
     /// One Newton step puts the point on the surface to rounding; the remaining distance is
@@ -97,6 +158,17 @@ impl Quadric {
             2.0 * c * q.z + e * q.x + f * q.y + i,
         )
     }
+}
+
+/// A ray's span [t_in, t_out] in a quadric's bounds, the roots s0 <= s1 of a s² + b s + c
+/// along it counted from t_in.
+struct Roots {
+    t_in: f64,
+    t_out: f64,
+    s0: f64,
+    s1: f64,
+    a: f64,
+    b: f64,
 }
 
 #[inline]
@@ -182,5 +254,20 @@ mod tests {
         let r = Ray::new(m - DVec3::new(0.0, 0.0, 5.0), DVec3::Z);
         let h = q.intersect(&r, f64::INFINITY).unwrap();
         assert!((h.t - 4.0).abs() < 1e-6);
+    }
+
+    #[test]
+    fn a_sphere_seen_from_inside_is_met_only_at_its_far_wall() {
+        let s = Quadric::inside_sphere(DVec3::new(1e6, 0.0, 0.0), 1.0);
+        // From outside: through the near wall, met at the far one.
+        let r = Ray::new(DVec3::new(1e6, 0.0, -5.0), DVec3::Z);
+        assert!((s.intersect(&r, f64::INFINITY).unwrap().t - 6.0).abs() < 1e-9);
+        assert!(s.intersect(&r, 5.5).is_none(), "the near wall is not there");
+        // From inside: the wall ahead.
+        let r = Ray::new(DVec3::new(1e6, 0.0, 0.5), DVec3::Z);
+        assert!((s.intersect(&r, f64::INFINITY).unwrap().t - 0.5).abs() < 1e-9);
+        // Moving away from outside: nothing.
+        let r = Ray::new(DVec3::new(1e6, 0.0, 2.0), DVec3::Z);
+        assert!(s.intersect(&r, f64::INFINITY).is_none());
     }
 }

@@ -395,6 +395,10 @@ pub struct RotateDesc {
     pub degrees: f64,
 }
 
+fn is_false(b: &bool) -> bool {
+    !*b
+}
+
 fn minus_one() -> f64 {
     -1.0
 }
@@ -452,7 +456,13 @@ macro_rules! object_structs {
 }
 
 object_structs! {
-    Sphere(SphereDesc, "sphere") { center: Vec3, radius: f64 }
+    /// `inside_only`: only the inside is seen (NFF's negative radius), a one-sided thin sheet.
+    Sphere(SphereDesc, "sphere") {
+        center: Vec3,
+        radius: f64,
+        #[serde(default, skip_serializing_if = "is_false")]
+        inside_only: bool
+    }
     /// The points p with p·normal + offset = 0.
     Plane(PlaneDesc, "plane") { normal: Vec3, #[serde(default)] offset: f64 }
     /// A x² + B y² + C z² + D xy + E xz + F yz + G x + H y + I z + J = 0, clipped to `bounds`.
@@ -465,7 +475,15 @@ object_structs! {
     Triangle(TriangleDesc, "triangle") { vertices: [Vec3; 3] }
     /// An open cone (no caps): radius `base_radius` at `base`, `apex_radius` at `apex`,
     /// linear in between; equal radii make a cylinder.
-    Cone(ConeDesc, "cone") { base: Vec3, base_radius: f64, apex: Vec3, apex_radius: f64 }
+    /// `inside_only`: only the side toward the axis is seen (NFF's negative radii).
+    Cone(ConeDesc, "cone") {
+        base: Vec3,
+        base_radius: f64,
+        apex: Vec3,
+        apex_radius: f64,
+        #[serde(default, skip_serializing_if = "is_false")]
+        inside_only: bool
+    }
     /// Triangles given as arrays, or read from OBJ text (`obj`) or a file (`file`, `.obj` or
     /// `.ply`, resolved next to the scene file by the CLI and under `--assets` by a server).
     Mesh(MeshDesc, "mesh") {

@@ -491,3 +491,49 @@ fn recursive_rays_of_a_smooth_mesh_never_go_through_the_wrong_side_of_its_surfac
         "the scene exercises the rule ({switched} hits)"
     );
 }
+
+// ------------------------------------------------------------------ seen from inside only
+
+#[test]
+fn an_inside_only_sphere_or_cone_is_met_at_its_far_wall_and_seen_from_within() {
+    let base = |object: Value, eye: [f64; 3]| {
+        scene(json!({
+            "camera": {"eye": eye, "look_at": [0, 0, 0], "fov_y": 20, "width": 1, "height": 1},
+            "render": {"max_depth": 2},
+            "lights": [{"type": "point", "position": [0, 0, -8]}],
+            "materials": {"m": {"specular": 0.5}, "glass": {"diffuse": 0, "transmission": 1, "ior": 1.5}},
+            "objects": [object]
+        }))
+    };
+    for object in [
+        json!({"type": "sphere", "center": [0, 0, 0], "radius": 1, "inside_only": true, "material": "m"}),
+        json!({"type": "cone", "base": [0, -2, 0], "base_radius": 1, "apex": [0, 2, 0], "apex_radius": 1,
+               "inside_only": true, "material": "m"}),
+    ] {
+        // From outside: the near wall is not there, the far one is met (at x = 0, z = +1).
+        let s = base(object.clone(), [0.0, 0.0, -5.0]);
+        let t = trace_pixel(&s.world, 0, 0);
+        let hit = t.samples[0].ray.hit.as_ref().expect("the far wall");
+        assert!((hit.t - 6.0).abs() < 1e-9, "{object}: t = {}", hit.t);
+        // The normal faces the ray (it sees the inside), and the mirror ray goes back inside
+        // and meets the wall behind the eye's side, from within.
+        assert!(hit.normal[2] < 0.0, "{object}: {:?}", hit.normal);
+        let back = child(&t.samples[0].ray, RayKind::Reflection).expect("a mirror ray");
+        let h2 = back.hit.as_ref().expect("the near wall, from inside");
+        assert!((h2.point[2] + 1.0).abs() < 1e-9, "{object}: {:?}", h2.point);
+        // From inside: the wall ahead.
+        let s = base(object.clone(), [0.0, 0.0, -0.5]);
+        let t = trace_pixel(&s.world, 0, 0);
+        let hit = t.samples[0].ray.hit.as_ref().expect("the wall ahead");
+        assert!((hit.t - 1.5).abs() < 1e-9, "{object}: t = {}", hit.t);
+    }
+    // A glass ball seen from inside only is a sheet: its transmitted ray goes on undeviated.
+    let s = base(
+        json!({"type": "sphere", "center": [0, 0, 0], "radius": 1, "inside_only": true, "material": "glass"}),
+        [0.3, 0.2, -5.0],
+    );
+    let t = trace_pixel(&s.world, 0, 0);
+    let through = child(&t.samples[0].ray, RayKind::Refraction).expect("a transmitted ray");
+    let d = t.samples[0].ray.direction;
+    assert!((0..3).all(|k| (through.direction[k] - d[k]).abs() < 1e-12));
+}

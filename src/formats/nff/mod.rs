@@ -264,6 +264,7 @@ pub fn read_scene(text: &str) -> Result<NffScene, NffError> {
                 objects.push(ObjectDesc::Sphere(SphereDesc {
                     center,
                     radius,
+                    inside_only: false,
                     material: m,
                     name: None,
                     transform: None,
@@ -310,6 +311,7 @@ pub fn read_scene(text: &str) -> Result<NffScene, NffError> {
                     base_radius,
                     apex,
                     apex_radius,
+                    inside_only: false,
                     material: m,
                     name: None,
                     transform: None,

@@ -1,4 +1,4 @@
-//! An open cone or cylinder.
+//! An open cone or cylinder, seen from both sides or from inside only.
 
 use super::*;
 
@@ -7,7 +7,6 @@ pub(super) fn add(path: &dyn Display, c: &ConeDesc, cx: &mut Cx) -> R<()> {
         id, ref mut geo, ..
     } = *cx;
     let p = |f| Field(path, f);
-    check_count(path, geo.cones.len())?;
     let base = vec3(&p("base"), c.base)?;
     let apex = vec3(&p("apex"), c.apex)?;
     let r0 = non_negative(&p("base_radius"), c.base_radius)?;
@@ -22,6 +21,13 @@ pub(super) fn add(path: &dyn Display, c: &ConeDesc, cx: &mut Cx) -> R<()> {
             "must differ from base (the cone has no height)",
         ));
     }
-    geo.cones.push((Cone::new(base, r0, apex, r1), id));
+    check_count(path, geo.cones.len())?;
+    let cone = Cone::new(base, r0, apex, r1);
+    let cone = if c.inside_only {
+        cone.inside_only()
+    } else {
+        cone
+    };
+    geo.cones.push((cone, id));
     Ok(())
 }

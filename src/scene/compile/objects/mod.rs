@@ -47,6 +47,8 @@ pub(super) fn check_count(path: &dyn Display, n: usize) -> R<()> {
 pub(super) fn encloses(o: &ObjectDesc) -> bool {
     match o {
         ObjectDesc::Polygon(_) | ObjectDesc::Triangle(_) | ObjectDesc::Cone(_) => false,
+        // Seen from one side only: a sheet, bounding no medium.
+        ObjectDesc::Sphere(s) if s.inside_only => false,
         ObjectDesc::Mesh(m) => {
             // Every undirected edge, sorted: closed when each appears exactly twice (a sort
             // of 3n packed keys is several times faster than counting them in a hash map).

@@ -26,12 +26,14 @@ T = TypeVar("T", bound="ObjectDescType0")
 
 @_attrs_define
 class ObjectDescType0:
-    """ 
+    """ `inside_only`: only the inside is seen (NFF's negative radius), a one-sided thin sheet.
+
         Attributes:
             center (list[float]):
             material (str): Name of a material in `materials`.
             radius (float):
             type_ (Literal['sphere']):
+            inside_only (bool | Unset):
             name (None | str | Unset):
             transform (list[MatrixDesc | SrtDesc] | MatrixDesc | None | SrtDesc | Unset): Placed by this transform (its own
                 coordinates are then object space).
@@ -41,6 +43,7 @@ class ObjectDescType0:
     material: str
     radius: float
     type_: Literal['sphere']
+    inside_only: bool | Unset = UNSET
     name: None | str | Unset = UNSET
     transform: list[MatrixDesc | SrtDesc] | MatrixDesc | None | SrtDesc | Unset = UNSET
 
@@ -60,6 +63,8 @@ class ObjectDescType0:
         radius = self.radius
 
         type_ = self.type_
+
+        inside_only = self.inside_only
 
         name: None | str | Unset
         if isinstance(self.name, Unset):
@@ -98,6 +103,8 @@ class ObjectDescType0:
             "radius": radius,
             "type": type_,
         })
+        if inside_only is not UNSET:
+            field_dict["inside_only"] = inside_only
         if name is not UNSET:
             field_dict["name"] = name
         if transform is not UNSET:
@@ -122,6 +129,8 @@ class ObjectDescType0:
         type_ = cast(Literal['sphere'] , d.pop("type"))
         if type_ != 'sphere':
             raise ValueError(f"type must match const 'sphere', got '{type_}'")
+
+        inside_only = d.pop("inside_only", UNSET)
 
         def _parse_name(data: object) -> None | str | Unset:
             if data is None:
@@ -200,6 +209,7 @@ class ObjectDescType0:
             material=material,
             radius=radius,
             type_=type_,
+            inside_only=inside_only,
             name=name,
             transform=transform,
         )

@@ -28,6 +28,7 @@ T = TypeVar("T", bound="ObjectDescType7")
 class ObjectDescType7:
     """ An open cone (no caps): radius `base_radius` at `base`, `apex_radius` at `apex`,
     linear in between; equal radii make a cylinder.
+    `inside_only`: only the side toward the axis is seen (NFF's negative radii).
 
         Attributes:
             apex (list[float]):
@@ -36,6 +37,7 @@ class ObjectDescType7:
             base_radius (float):
             material (str): Name of a material in `materials`.
             type_ (Literal['cone']):
+            inside_only (bool | Unset):
             name (None | str | Unset):
             transform (list[MatrixDesc | SrtDesc] | MatrixDesc | None | SrtDesc | Unset): Placed by this transform (its own
                 coordinates are then object space).
@@ -47,6 +49,7 @@ class ObjectDescType7:
     base_radius: float
     material: str
     type_: Literal['cone']
+    inside_only: bool | Unset = UNSET
     name: None | str | Unset = UNSET
     transform: list[MatrixDesc | SrtDesc] | MatrixDesc | None | SrtDesc | Unset = UNSET
 
@@ -72,6 +75,8 @@ class ObjectDescType7:
         material = self.material
 
         type_ = self.type_
+
+        inside_only = self.inside_only
 
         name: None | str | Unset
         if isinstance(self.name, Unset):
@@ -112,6 +117,8 @@ class ObjectDescType7:
             "material": material,
             "type": type_,
         })
+        if inside_only is not UNSET:
+            field_dict["inside_only"] = inside_only
         if name is not UNSET:
             field_dict["name"] = name
         if transform is not UNSET:
@@ -141,6 +148,8 @@ class ObjectDescType7:
         type_ = cast(Literal['cone'] , d.pop("type"))
         if type_ != 'cone':
             raise ValueError(f"type must match const 'cone', got '{type_}'")
+
+        inside_only = d.pop("inside_only", UNSET)
 
         def _parse_name(data: object) -> None | str | Unset:
             if data is None:
@@ -221,6 +230,7 @@ class ObjectDescType7:
             base_radius=base_radius,
             material=material,
             type_=type_,
+            inside_only=inside_only,
             name=name,
             transform=transform,
         )
