@@ -1,8 +1,10 @@
 //! `raytree convert` and `raytree validate`: scene files read as the server reads them.
 
 use super::CliError;
-use super::output::{load_scene, write_output};
-use crate::scene::Scene;
+use super::output::{load_scene, print_warnings, write_output};
+use crate::formats::assets::Assets;
+use crate::formats::load::{Overrides, Source, load};
+use crate::scene::Limits;
 use std::path::{Path, PathBuf};
 
 #[derive(clap::Args)]
@@ -31,29 +33,29 @@ impl ValidateArgs {
     }
 }
 
-/// `raytree convert IN.nff -o OUT.json`: the NFF scene written as scene v1.
+/// `raytree convert IN.nff -o OUT.json`: the NFF scene written as scene v1 (a JSON scene
+/// is written with its mesh files read in); what its reader skipped printed to stderr.
 pub fn convert_command(input: &Path, out: &Path) -> Result<(), CliError> {
-    let file = input.display().to_string();
-    let text = std::fs::read_to_string(input).map_err(|source| CliError::Io {
-        path: file.clone(),
-        source,
-    })?;
-    let converted =
-        crate::formats::nff::read(&text).map_err(|e| CliError::Nff { file, source: e })?;
+    let limits = Limits::default();
+    let loaded = load(
+        Source::File(input),
+        &Assets::beside(input),
+        &limits,
+        &Overrides::default(),
+    )
+    .map_err(|e| CliError::load(input, e))?;
+    print_warnings(input, &loaded.warnings);
+    let json =
+        serde_json::to_string_pretty(&loaded.desc).map_err(|e| CliError::Other(e.to_string()))?;
+    let (objects, materials) = (loaded.desc.objects.len(), loaded.desc.materials.len());
     // Checked as a render would check it, so a file that converts also renders.
-    let json = serde_json::to_string_pretty(&converted.scene)
-        .map_err(|e| CliError::Other(e.to_string()))?;
-    Scene::from_json(&json).map_err(|source| CliError::Scene {
+    loaded.compile(&limits).map_err(|source| CliError::Scene {
         file: input.display().to_string(),
-        source: crate::formats::nff::explain(source, &converted.lines),
+        source,
     })?;
     write_output(out, json.as_bytes())?;
     eprintln!(
-        "{} objects, {} materials -> {}",
-        converted.lines.len(),
-        converted.scene["materials"]
-            .as_object()
-            .map_or(0, |m| m.len()),
+        "{objects} objects, {materials} materials -> {}",
         out.display()
     );
     Ok(())
@@ -66,6 +68,7 @@ pub fn validate_command(scenes: &[std::path::PathBuf]) -> Result<(), CliError> {
     for path in scenes {
         match load_scene(path) {
             Ok(s) => {
+                print_warnings(path, &s.warnings);
                 let w = &s.world;
                 println!(
                     "{}: valid, {}x{}, at most {:.3e} rays",

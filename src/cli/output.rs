@@ -2,7 +2,7 @@
 
 use super::CliError;
 use crate::formats::load::{Overrides, load_file};
-use crate::scene::Scene;
+use crate::scene::{Scene, Warning};
 use std::io::Write;
 use std::path::Path;
 
@@ -13,6 +13,14 @@ pub fn load_scene_with(path: &Path, o: &Overrides) -> Result<Scene, CliError> {
 
 pub fn load_scene(path: &Path) -> Result<Scene, CliError> {
     load_scene_with(path, &Overrides::default())
+}
+
+/// What the readers of scene file `file` skipped or did not use, one line each on stderr:
+/// `scene.nff: warning: line 12: the polygon ... skipped`.
+pub fn print_warnings(file: &Path, warnings: &[Warning]) {
+    for w in warnings {
+        eprintln!("{}: warning: {w}", file.display());
+    }
 }
 
 /// Where `render` writes: a file, or standard output for `-o -`.

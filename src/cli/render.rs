@@ -1,7 +1,7 @@
 //! `raytree render`: a scene to a PNG, here or on Redis workers.
 
 use super::CliError;
-use super::output::{load_scene_with, read_scene_text, write_output};
+use super::output::{load_scene_with, print_warnings, read_scene_text, write_output};
 use crate::film::{BitDepth, encode_png};
 use crate::formats::load::Overrides;
 use crate::render::{RenderControl, render};
@@ -121,7 +121,9 @@ pub fn render_command(
     depth: BitDepth,
     overrides: &Overrides,
 ) -> Result<(), CliError> {
-    let scene = load_scene_with(scene, overrides)?;
+    let file = scene;
+    let scene = load_scene_with(file, overrides)?;
+    print_warnings(file, &scene.warnings);
     let w = &scene.world;
     let start = Instant::now();
     let bar = progress_bar();

@@ -6,8 +6,8 @@
 //! and the explorer's examples all come through here.
 
 use super::assets::{Assets, resolve};
-use super::nff::{self, NffError, NffScene};
-use crate::scene::{Limits, Scene, SceneDesc, SceneError};
+use super::nff::{self, NffError, NffLines, NffScene};
+use crate::scene::{Limits, Scene, SceneDesc, SceneError, Warning};
 use std::path::Path;
 
 /// How a scene arrives.
@@ -35,8 +35,11 @@ pub struct Overrides {
 #[derive(Debug)]
 pub struct Loaded {
     pub desc: SceneDesc,
-    /// For an NFF scene, the line of each object (`objects[i]`): errors name it.
-    pub nff_lines: Option<Vec<usize>>,
+    /// For an NFF scene, the line of each object, light, fill colour and the viewpoint:
+    /// errors name it.
+    pub nff_lines: Option<NffLines>,
+    /// What its readers skipped or did not use (the NFF reader, the mesh files').
+    pub warnings: Vec<Warning>,
     /// A mesh source was read, or the scene was not JSON text: the text no longer says it all
     /// (a kept copy of the scene must be the description written out).
     pub read_in: bool,
@@ -69,11 +72,17 @@ pub fn load(
     limits: &Limits,
     overrides: &Overrides,
 ) -> Result<Loaded, LoadError> {
+    let mut warnings = Vec::new();
     let (mut desc, nff_lines, given) = match source {
         Source::Json(text) => (Scene::parse(text)?, None, false),
         Source::Value(v) => (Scene::parse_value(v)?, None, true),
         Source::Nff(nff) => {
-            let NffScene { desc, lines } = *nff;
+            let NffScene {
+                desc,
+                lines,
+                warnings: w,
+            } = *nff;
+            warnings = w;
             (desc, Some(lines), true)
         }
         Source::File(path) => {
@@ -84,7 +93,12 @@ pub fn load(
             if is_nff_file(path) {
                 // Straight into its description (no JSON text in between: a large SPD scene
                 // loads in a fraction of the time).
-                let NffScene { desc, lines } = nff::read_scene(&text).map_err(LoadError::Nff)?;
+                let NffScene {
+                    desc,
+                    lines,
+                    warnings: w,
+                } = nff::read_scene(&text).map_err(LoadError::Nff)?;
+                warnings = w;
                 (desc, Some(lines), true)
             } else {
                 (Scene::parse(&text)?, None, false)
@@ -108,6 +122,7 @@ pub fn load(
     Ok(Loaded {
         desc,
         nff_lines,
+        warnings,
         read_in: read || given,
     })
 }
@@ -121,13 +136,15 @@ impl Loaded {
         }
     }
 
-    /// The compiled scene, its errors explained.
+    /// The compiled scene, its errors explained, its warnings kept with it.
     pub fn compile(self, limits: &Limits) -> Result<Scene, SceneError> {
         let lines = self.nff_lines;
-        Scene::from_desc(self.desc, limits).map_err(|e| match &lines {
+        let mut scene = Scene::from_desc(self.desc, limits).map_err(|e| match &lines {
             Some(lines) => nff::explain(e, lines),
             None => e,
-        })
+        })?;
+        scene.warnings = self.warnings;
+        Ok(scene)
     }
 }
 

@@ -13,9 +13,9 @@ pub mod schema;
 mod strict;
 mod transform;
 
-pub use compile::MAX_POLYHEDRON_PLANES;
+pub use compile::{MAX_POLYHEDRON_PLANES, zero_area_polygon, zero_area_triangle};
 pub use desc::SceneDesc;
-pub use error::{SceneError, SceneErrorKind};
+pub use error::{SceneError, SceneErrorKind, Warning};
 pub use key::{ContentKey, RENDERER_VERSION};
 pub use limits::Limits;
 
@@ -26,6 +26,9 @@ use crate::render::World;
 #[derive(Clone, Debug)]
 pub struct Scene {
     pub world: World,
+    /// What its readers skipped or did not use (`formats::load`); none for a description
+    /// compiled as it is.
+    pub warnings: Vec<Warning>,
 }
 
 impl Scene {
@@ -69,6 +72,9 @@ impl Scene {
     pub fn from_desc(desc: SceneDesc, limits: &Limits) -> Result<Scene, SceneError> {
         let world = compile::compile(&desc, limits)?;
         drop(desc);
-        Ok(Scene { world })
+        Ok(Scene {
+            world,
+            warnings: Vec::new(),
+        })
     }
 }

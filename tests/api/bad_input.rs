@@ -397,7 +397,7 @@ async fn nff_bodies_render_and_their_errors_name_lines_with_the_json_scene_rules
     let r = post_nff(
         &app,
         "application/x-nff",
-        &NFF.replace("s 0 1 0 1", "s 0 1 0 -1"),
+        &NFF.replace("s 0 1 0 1", "s 0 1 0 0"),
         "/v1/validate",
     )
     .await;

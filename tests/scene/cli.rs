@@ -140,7 +140,7 @@ fn an_nff_scene_renders_converts_and_names_its_lines_in_errors() {
     let said = String::from_utf8_lossy(&out.stderr);
     assert!(said.contains("line 11, column 5"), "{said}");
     // A rule of the scene broken by an object: its JSON path and its NFF line.
-    std::fs::write(&file, NFF.replace("s 0 1 0 1", "s 0 1 0 -1")).unwrap();
+    std::fs::write(&file, NFF.replace("s 0 1 0 1", "s 0 1 0 0")).unwrap();
     let out = raytree(&["render", f, "-o", "-"]);
     assert_eq!(out.status.code(), Some(2));
     let said = String::from_utf8_lossy(&out.stderr);
@@ -148,6 +148,39 @@ fn an_nff_scene_renders_converts_and_names_its_lines_in_errors() {
         said.contains("objects[0].radius") && said.contains("NFF line 11"),
         "{said}"
     );
+    std::fs::remove_dir_all(dir).unwrap();
+}
+
+#[test]
+fn what_an_nff_reader_skips_is_printed_by_render_validate_and_convert() {
+    let dir = std::env::temp_dir().join(format!("raytree-nff-warn-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let file = dir.join("flat.nff");
+    // Line 13: a polygon whose vertices lie on a line.
+    std::fs::write(
+        &file,
+        NFF.replace("s 0 1 0 1\n", "s 0 1 0 1\np 3\n0 0 0\n1 0 0\n2 0 0\n"),
+    )
+    .unwrap();
+    let f = file.to_str().unwrap();
+    for args in [
+        vec!["render", f, "-o", "-"],
+        vec!["validate", f],
+        vec!["convert", f, "-o", "-"],
+    ] {
+        let out = raytree(&args);
+        assert!(
+            out.status.success(),
+            "{args:?}: {}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        let said = String::from_utf8_lossy(&out.stderr);
+        assert!(
+            said.contains(&format!("{f}: warning: line 12: the polygon"))
+                && said.contains("skipped"),
+            "{args:?}: {said}"
+        );
+    }
     std::fs::remove_dir_all(dir).unwrap();
 }
 

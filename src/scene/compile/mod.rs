@@ -33,7 +33,7 @@ use objects::{Parts, encloses, object};
 use placing::*;
 use settings::*;
 
-pub use objects::MAX_POLYHEDRON_PLANES;
+pub use objects::{MAX_POLYHEDRON_PLANES, zero_area_polygon, zero_area_triangle};
 
 pub fn compile(desc: &SceneDesc, limits: &Limits) -> R<World> {
     let camera = camera(&desc.camera, limits)?;

@@ -99,6 +99,15 @@ pub(super) fn placed(path: &dyn Display, place: Option<&Placement>, v: DVec3) ->
     Ok(w)
 }
 
+pub use polygon::zero_area_polygon;
+
+/// Whether a mesh's triangle of these vertices has no area (collinear or coincident
+/// vertices): kept but never hit in a mesh; what a reader may leave out with a warning.
+pub fn zero_area_triangle(v: [Vec3; 3]) -> bool {
+    let [a, b, c] = v.map(DVec3::from_array);
+    degenerate(a, b, c)
+}
+
 pub(super) fn degenerate(a: DVec3, b: DVec3, c: DVec3) -> bool {
     let area2 = (b - a).cross(c - a).length();
     let scale = (b - a).length().max((c - a).length()).max((c - b).length());

@@ -40,28 +40,23 @@ pub(super) fn polygon(path: &dyn Display, pg: &PolygonDesc) -> R<Polygon> {
         .enumerate()
         .map(|(i, x)| vec3(&format!("{vp}[{i}]"), *x))
         .collect::<R<Vec<_>>>()?;
-    let nrm = crate::geometry::newell_normal(&v);
-    let b = Aabb::from_points(v.iter().copied());
-    let size = b.extent().max_element();
-    if !(nrm.length() > SHAPE_TOLERANCE * size * size) {
-        // Zero net area: collinear, or a figure-eight whose lobes cancel. Tell them apart with
-        // the plane of any non-collinear corner.
-        let corner = (0..v.len())
-            .map(|i| (v[(i + 1) % v.len()] - v[i]).cross(v[(i + 2) % v.len()] - v[i]))
-            .max_by(|a, b| a.length().total_cmp(&b.length()));
-        if let Some(n) = corner.filter(|n| n.length() > SHAPE_TOLERANCE * size * size)
-            && let Some((i, j)) = self_intersection(Polygon::new(&v, n.normalize()).vertices_2d())
-        {
+    let nrm = match area(&v) {
+        Area::Some(nrm) => nrm,
+        Area::Crossed(i, j) => {
             return Err(bad(
                 &vp,
                 format!("must form a simple polygon: edges {i} and {j} cross"),
             ));
         }
-        return Err(bad(
-            &vp,
-            "must enclose a non-zero area (the vertices are collinear or coincide)",
-        ));
-    }
+        Area::None => {
+            return Err(bad(
+                &vp,
+                "must enclose a non-zero area (the vertices are collinear or coincide)",
+            ));
+        }
+    };
+    let b = Aabb::from_points(v.iter().copied());
+    let size = b.extent().max_element();
     let n = nrm.normalize();
     let c = crate::geometry::centroid(&v);
     for (i, x) in v.iter().enumerate() {
@@ -81,6 +76,46 @@ pub(super) fn polygon(path: &dyn Display, pg: &PolygonDesc) -> R<Polygon> {
         ));
     }
     Ok(Polygon::canonical(&v))
+}
+
+/// A polygon's area as the rules judge it.
+enum Area {
+    /// Its Newell normal (twice the vector area), of a length above the tolerance.
+    Some(DVec3),
+    /// None: the vertices are collinear or coincide.
+    None,
+    /// Zero net area from edges `i` and `j` crossing (a figure-eight whose lobes cancel).
+    Crossed(usize, usize),
+}
+
+fn area(v: &[DVec3]) -> Area {
+    let nrm = crate::geometry::newell_normal(v);
+    let size = Aabb::from_points(v.iter().copied()).extent().max_element();
+    if nrm.length() > SHAPE_TOLERANCE * size * size {
+        return Area::Some(nrm);
+    }
+    // Zero net area: collinear, or a figure-eight whose lobes cancel. Tell them apart with
+    // the plane of any non-collinear corner.
+    let corner = (0..v.len())
+        .map(|i| (v[(i + 1) % v.len()] - v[i]).cross(v[(i + 2) % v.len()] - v[i]))
+        .max_by(|a, b| a.length().total_cmp(&b.length()));
+    if let Some(n) = corner.filter(|n| n.length() > SHAPE_TOLERANCE * size * size)
+        && let Some((i, j)) = self_intersection(Polygon::new(v, n.normalize()).vertices_2d())
+    {
+        return Area::Crossed(i, j);
+    }
+    Area::None
+}
+
+/// Whether a polygon of these vertices (at least 3) would be refused for enclosing no area
+/// (collinear or coincident vertices): what a reader of a format that writes such polygons
+/// (NFF) skips with a warning. Vertices beyond the scene's bound on coordinates are left to
+/// the rule that refuses them.
+pub fn zero_area_polygon(vertices: &[Vec3]) -> bool {
+    let v: Vec<DVec3> = vertices.iter().map(|&x| DVec3::from_array(x)).collect();
+    v.len() >= 3
+        && v.iter().all(|x| x.abs().max_element() <= MAX_MAGNITUDE)
+        && matches!(area(&v), Area::None)
 }
 
 /// Two non-adjacent edges of the closed 2-D polyline that touch or cross, if any.
