@@ -256,9 +256,9 @@ paths:
     post:
       summary: Validate a scene without rendering it
       description: >-
-        The checks a submit makes (NFF bodies too, as for a submit), and nothing queued: 200 with the image's size and the ray
-        bound, or the error a submit would get, at its JSON path. The explorer's editor calls
-        it as you type.
+        The checks a submit makes (NFF bodies too, as for a submit), and nothing queued: 200 with the image's size, the ray
+        bound and the warnings (what the scene's readers skipped or did not use), or the error
+        a submit would get, at its JSON path. The explorer's editor calls it as you type.
       operationId: validate_create
       requestBody:
         required: true
@@ -272,12 +272,15 @@ paths:
             application/json:
               schema:
                 type: object
-                required: [valid, width, height, estimated_max_rays]
+                required: [valid, width, height, estimated_max_rays, warnings]
                 properties:
                   valid: {type: boolean, const: true}
                   width: {type: integer, minimum: 1}
                   height: {type: integer, minimum: 1}
                   estimated_max_rays: {type: number, minimum: 0}
+                  warnings:
+                    type: array
+                    items: {$ref: "#/components/schemas/Warning"}
         "400": {$ref: "#/components/responses/BadRequest"}
         "401": {$ref: "#/components/responses/Unauthorized"}
         "408": {$ref: "#/components/responses/BodyTimeout"}
@@ -554,6 +557,17 @@ components:
             max_depth: {type: integer, minimum: 0}
             min_weight: {type: integer, minimum: 0}
             total_internal_reflection: {type: integer, minimum: 0}
+    Warning:
+      description: >-
+        Something a scene's reader skipped or did not use, the scene rendering without it (a
+        degenerate NFF polygon, an OBJ's texture coordinates, an .mtl's texture map): returned
+        by POST /v1/validate and in the job's `warnings` (docs/scenes.md, "Warnings").
+      type: object
+      required: [path, line, message]
+      properties:
+        path: {type: string, description: "The JSON path of what it concerns (objects[3].file); empty for what is not in the scene (a skipped NFF polygon)."}
+        line: {type: [integer, "null"], minimum: 1, description: "The line (1-based) of the file it concerns: the NFF scene, an OBJ or .mtl file, a PLY header."}
+        message: {type: string}
     Job:
       description: >-
         A job as the server reports it. The served /openapi.json (and api/openapi.json, which

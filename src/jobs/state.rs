@@ -101,4 +101,8 @@ pub struct JobSnapshot {
     pub height: u32,
     /// Answered from the result cache (the same scene, rendered before by this renderer).
     pub cached: bool,
+    /// What the scene's readers skipped or did not use (a degenerate NFF polygon, an OBJ's
+    /// texture coordinates): the scene renders without it.
+    #[serde(default)]
+    pub warnings: Vec<crate::scene::Warning>,
 }

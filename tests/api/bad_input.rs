@@ -412,3 +412,38 @@ async fn nff_bodies_render_and_their_errors_name_lines_with_the_json_scene_rules
         "{e}"
     );
 }
+
+#[tokio::test]
+async fn what_a_reader_skips_is_a_warning_on_the_validation_and_the_job() {
+    let app = crate::helpers::spawn_app().await;
+    // Line 11: a polygon whose vertices lie on a line, skipped.
+    let nff = NFF.replace("s 0 1 0 1\n", "s 0 1 0 1\np 3\n0 0 0\n1 0 0\n2 0 0\n");
+    let r = post_nff(&app, "application/x-nff", &nff, "/v1/validate").await;
+    assert_eq!(r.status(), 200);
+    let v: serde_json::Value = r.json().await.unwrap();
+    let w = &v["warnings"];
+    assert_eq!(w.as_array().map(Vec::len), Some(1), "{v}");
+    assert_eq!(w[0]["line"], 11);
+    assert_eq!(w[0]["path"], "");
+    assert!(w[0]["message"].as_str().unwrap().contains("skipped"), "{v}");
+    let r = post_nff(&app, "application/x-nff", &nff, "/v1/renders").await;
+    assert_eq!(r.status(), 202);
+    let job: serde_json::Value = r.json().await.unwrap();
+    assert_eq!(&job["warnings"], w, "{job}");
+    let id = job["id"].as_str().unwrap();
+    let status: serde_json::Value = app
+        .client
+        .get(app.url(&format!("/v1/renders/{id}")))
+        .send()
+        .await
+        .unwrap()
+        .json()
+        .await
+        .unwrap();
+    assert_eq!(&status["warnings"], w, "{status}");
+    // A scene without any: an empty list.
+    let r = post_nff(&app, "application/x-nff", NFF, "/v1/validate").await;
+    let v: serde_json::Value = r.json().await.unwrap();
+    assert_eq!(v["warnings"], serde_json::json!([]));
+    app.stop().await;
+}

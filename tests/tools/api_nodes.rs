@@ -393,3 +393,24 @@ fn with_aof_every_job_a_node_accepted_survives_a_redis_crash() {
     drop(redis);
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+#[test]
+fn a_jobs_warnings_are_kept_in_redis_and_seen_from_every_node() {
+    let Some(redis) = start_redis() else { return };
+    let (a, b) = (node(&redis.url, &[]), node(&redis.url, &[]));
+    // Line 10: a polygon of three points on a line, skipped with a warning.
+    let nff = "v\nfrom 0 1 -6\nat 0 1 0\nup 0 1 0\nangle 40\nhither 1\nresolution 16 12\n\
+               l -4 8 -6\nf 0.8 0.3 0.2 0.7 0.3 30 0 0\np 3\n0 0 0\n1 0 0\n2 0 0\ns 0 1 0 1\n";
+    let r = Client::new()
+        .post(a.url("/v1/renders"))
+        .header("content-type", "application/x-nff")
+        .body(nff)
+        .send()
+        .unwrap();
+    assert_eq!(r.status().as_u16(), 202);
+    let job: Value = r.json().unwrap();
+    let (status, seen) = b.job(&id_of(&job));
+    assert_eq!(status, 200);
+    assert_eq!(seen["warnings"], job["warnings"], "{seen}");
+    assert_eq!(seen["warnings"][0]["line"], 10, "{seen}");
+}

@@ -303,5 +303,9 @@ pub(super) fn snapshot(g: &Inner, id: Uuid) -> Option<JobSnapshot> {
         width: j.width,
         height: j.height,
         cached: j.cached,
+        warnings: j
+            .scene
+            .as_ref()
+            .map_or_else(Vec::new, |s| s.warnings.clone()),
     })
 }

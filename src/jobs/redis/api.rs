@@ -224,6 +224,10 @@ fn snapshot(id: Uuid, map: &Fields, done: u32, now: u64) -> Result<JobSnapshot, 
         width: num("width").ok_or_else(|| bad("width"))? as u32,
         height: num("height").ok_or_else(|| bad("height"))? as u32,
         cached: map.get("cached").map(String::as_str) == Some("1"),
+        warnings: map
+            .get("warnings")
+            .and_then(|w| serde_json::from_str(w).ok())
+            .unwrap_or_default(),
     })
 }
 

@@ -196,7 +196,7 @@ pub fn enqueue(con: &mut redis::Connection, job: &NewJob, q: &Queueing) -> Resul
         .arg(&["CREATE", STREAM, GROUP, "0", "MKSTREAM"])
         .query(con);
     let max_rays = crate::render::cost::max_rays(&scene.world);
-    let fields: [(&str, String); 14] = [
+    let fields: [(&str, String); 15] = [
         ("status", "queued".to_owned()),
         ("key", key.to_owned()),
         ("width", w.to_string()),
@@ -210,6 +210,10 @@ pub fn enqueue(con: &mut redis::Connection, job: &NewJob, q: &Queueing) -> Resul
         ("ttl_ms", expiry_ms(q.ttl).to_string()),
         ("result_memory", q.result_memory.to_string()),
         ("cached", "0".to_owned()),
+        (
+            "warnings",
+            serde_json::to_string(&scene.warnings).unwrap_or_default(),
+        ),
         (
             "max_render_ms",
             q.max_render.map_or(0, expiry_ms).to_string(),

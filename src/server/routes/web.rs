@@ -81,6 +81,7 @@ pub async fn validate_create(
             "width": world.camera.width,
             "height": world.camera.height,
             "estimated_max_rays": crate::render::cost::max_rays(world),
+            "warnings": scene.warnings,
         }))
     })
     .await??;

@@ -57,6 +57,7 @@ from .texture_kind import TextureKind
 from .timings import Timings
 from .trace_create_body import TraceCreateBody
 from .validate_create_response_200 import ValidateCreateResponse200
+from .warning import Warning_
 
 __all__ = (
     "AdaptiveDesc",
@@ -116,4 +117,5 @@ __all__ = (
     "Timings",
     "TraceCreateBody",
     "ValidateCreateResponse200",
+    "Warning_",
 )

@@ -18,6 +18,7 @@ if TYPE_CHECKING:
   from ..models.job_links import JobLinks
   from ..models.stats import Stats
   from ..models.timings import Timings
+  from ..models.warning import Warning_
 
 
 
@@ -51,6 +52,9 @@ class Job:
             queue_position (int | None | Unset): 1 = the next job to start in its lane; null unless queued, and always null
                 with
                 --redis (one queue for every node's jobs).
+            warnings (list[Warning_] | Unset): What the scene's readers skipped or did not use (a degenerate NFF polygon, an
+                OBJ's
+                texture coordinates): the scene renders without it.
      """
 
     cached: bool
@@ -66,6 +70,7 @@ class Job:
     error: None | str | Unset = UNSET
     error_code: Literal['budget_exceeded'] | Literal['render_failed'] | Literal['shutting_down'] | Literal['wall_time_exceeded'] | None | Unset = UNSET
     queue_position: int | None | Unset = UNSET
+    warnings: list[Warning_] | Unset = UNSET
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
 
@@ -76,6 +81,7 @@ class Job:
         from ..models.job_links import JobLinks # noqa: PLC0415
         from ..models.stats import Stats # noqa: PLC0415
         from ..models.timings import Timings # noqa: PLC0415
+        from ..models.warning import Warning_ # noqa: PLC0415
         cached = self.cached
 
         estimated_max_rays = self.estimated_max_rays
@@ -114,6 +120,15 @@ class Job:
         else:
             queue_position = self.queue_position
 
+        warnings: list[dict[str, Any]] | Unset = UNSET
+        if not isinstance(self.warnings, Unset):
+            warnings = []
+            for warnings_item_data in self.warnings:
+                warnings_item = warnings_item_data.to_dict()
+                warnings.append(warnings_item)
+
+
+
 
         field_dict: dict[str, Any] = {}
         field_dict.update(self.additional_properties)
@@ -135,6 +150,8 @@ class Job:
             field_dict["error_code"] = error_code
         if queue_position is not UNSET:
             field_dict["queue_position"] = queue_position
+        if warnings is not UNSET:
+            field_dict["warnings"] = warnings
 
         return field_dict
 
@@ -145,6 +162,7 @@ class Job:
         from ..models.job_links import JobLinks # noqa: PLC0415
         from ..models.stats import Stats # noqa: PLC0415
         from ..models.timings import Timings # noqa: PLC0415
+        from ..models.warning import Warning_ # noqa: PLC0415
         d = dict(src_dict)
         cached = d.pop("cached")
 
@@ -227,6 +245,18 @@ class Job:
         queue_position = _parse_queue_position(d.pop("queue_position", UNSET))
 
 
+        _warnings = d.pop("warnings", UNSET)
+        warnings: list[Warning_] | Unset = UNSET
+        if _warnings is not UNSET:
+            warnings = []
+            for warnings_item_data in _warnings:
+                warnings_item = Warning_.from_dict(warnings_item_data)
+
+
+
+                warnings.append(warnings_item)
+
+
         job = cls(
             cached=cached,
             estimated_max_rays=estimated_max_rays,
@@ -241,6 +271,7 @@ class Job:
             error=error,
             error_code=error_code,
             queue_position=queue_position,
+            warnings=warnings,
         )
 
 

@@ -8,7 +8,10 @@ from attrs import field as _attrs_field
 
 from ..types import UNSET, Unset
 
+from typing import cast
 
+if TYPE_CHECKING:
+  from ..models.warning import Warning_
 
 
 
@@ -25,12 +28,14 @@ class ValidateCreateResponse200:
             estimated_max_rays (float):
             height (int):
             valid (bool):
+            warnings (list[Warning_]):
             width (int):
      """
 
     estimated_max_rays: float
     height: int
     valid: bool
+    warnings: list[Warning_]
     width: int
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
@@ -39,11 +44,19 @@ class ValidateCreateResponse200:
 
 
     def to_dict(self) -> dict[str, Any]:
+        from ..models.warning import Warning_ # noqa: PLC0415
         estimated_max_rays = self.estimated_max_rays
 
         height = self.height
 
         valid = self.valid
+
+        warnings = []
+        for warnings_item_data in self.warnings:
+            warnings_item = warnings_item_data.to_dict()
+            warnings.append(warnings_item)
+
+
 
         width = self.width
 
@@ -54,6 +67,7 @@ class ValidateCreateResponse200:
             "estimated_max_rays": estimated_max_rays,
             "height": height,
             "valid": valid,
+            "warnings": warnings,
             "width": width,
         })
 
@@ -63,6 +77,7 @@ class ValidateCreateResponse200:
 
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
+        from ..models.warning import Warning_ # noqa: PLC0415
         d = dict(src_dict)
         estimated_max_rays = d.pop("estimated_max_rays")
 
@@ -70,12 +85,23 @@ class ValidateCreateResponse200:
 
         valid = d.pop("valid")
 
+        warnings = []
+        _warnings = d.pop("warnings")
+        for warnings_item_data in (_warnings):
+            warnings_item = Warning_.from_dict(warnings_item_data)
+
+
+
+            warnings.append(warnings_item)
+
+
         width = d.pop("width")
 
         validate_create_response_200 = cls(
             estimated_max_rays=estimated_max_rays,
             height=height,
             valid=valid,
+            warnings=warnings,
             width=width,
         )
 

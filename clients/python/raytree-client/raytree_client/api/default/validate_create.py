@@ -122,8 +122,8 @@ def sync_detailed(
     """ Validate a scene without rendering it
 
      The checks a submit makes (NFF bodies too, as for a submit), and nothing queued: 200 with the
-    image's size and the ray bound, or the error a submit would get, at its JSON path. The explorer's
-    editor calls it as you type.
+    image's size, the ray bound and the warnings (what the scene's readers skipped or did not use), or
+    the error a submit would get, at its JSON path. The explorer's editor calls it as you type.
 
     Args:
         body (RaytreeSceneV1): A scene, generic over the form of its tagged lists so that parsing
@@ -159,8 +159,8 @@ def sync(
     """ Validate a scene without rendering it
 
      The checks a submit makes (NFF bodies too, as for a submit), and nothing queued: 200 with the
-    image's size and the ray bound, or the error a submit would get, at its JSON path. The explorer's
-    editor calls it as you type.
+    image's size, the ray bound and the warnings (what the scene's readers skipped or did not use), or
+    the error a submit would get, at its JSON path. The explorer's editor calls it as you type.
 
     Args:
         body (RaytreeSceneV1): A scene, generic over the form of its tagged lists so that parsing
@@ -191,8 +191,8 @@ async def asyncio_detailed(
     """ Validate a scene without rendering it
 
      The checks a submit makes (NFF bodies too, as for a submit), and nothing queued: 200 with the
-    image's size and the ray bound, or the error a submit would get, at its JSON path. The explorer's
-    editor calls it as you type.
+    image's size, the ray bound and the warnings (what the scene's readers skipped or did not use), or
+    the error a submit would get, at its JSON path. The explorer's editor calls it as you type.
 
     Args:
         body (RaytreeSceneV1): A scene, generic over the form of its tagged lists so that parsing
@@ -228,8 +228,8 @@ async def asyncio(
     """ Validate a scene without rendering it
 
      The checks a submit makes (NFF bodies too, as for a submit), and nothing queued: 200 with the
-    image's size and the ray bound, or the error a submit would get, at its JSON path. The explorer's
-    editor calls it as you type.
+    image's size, the ray bound and the warnings (what the scene's readers skipped or did not use), or
+    the error a submit would get, at its JSON path. The explorer's editor calls it as you type.
 
     Args:
         body (RaytreeSceneV1): A scene, generic over the form of its tagged lists so that parsing
