@@ -13,7 +13,7 @@
 //!   `shininess` Shine, `transmission` T, `ior` where T > 0 (where T = 0 it is not read: the
 //!   generators write 0). NFF has no ambient term; the SPD suggests one of the lights'
 //!   intensity, in every surface's fill colour: the scene's `ambient` is that intensity and
-//!   each material's `ambient` 1.
+//!   each material's `ambient` (Ka) its Kd (ambient light reflected as diffuse light is).
 //! - `s x y z r` → a sphere, `inside_only` for a negative radius; `p n` + n vertices → a
 //!   polygon; `pp n` + n vertices with normals → a mesh of the polygon's triangle fan with
 //!   those normals (smooth shading). A polygon or patch of no area is skipped with a warning.
@@ -337,9 +337,12 @@ pub fn read_scene(text: &str) -> Result<NffScene, NffError> {
                     name.clone(),
                     MaterialDesc {
                         color,
-                        // The ambient term lights the surface in its fill colour, at the
-                        // scene's `ambient` (the SPD's intensity, set below).
-                        ambient: 1.0,
+                        // The ambient light (the SPD's intensity, the scene's `ambient`,
+                        // set below) lights the surface in its fill colour, reflected as
+                        // diffuse light is: Ka = Kd. (Ka = 1 would light a clear surface,
+                        // Kd 0.1, as much as a matte one at every surface a ray crosses
+                        // inside a glass: mount's spheres turn white.)
+                        ambient: kd,
                         diffuse: kd,
                         specular: ks,
                         shininess: shine,
@@ -548,7 +551,7 @@ mod tests {
         assert_eq!(s["lights"][0]["color"], json!([level, level, level]));
         assert_eq!(s["lights"][1]["color"], json!([0.5, 0.5, 0.5]));
         assert_eq!(s["ambient"], json!([level, level, level]));
-        assert_eq!(s["materials"]["f0"]["ambient"], json!(1.0));
+        assert_eq!(s["materials"]["f0"]["ambient"], json!(0.7), "Kd");
         assert_eq!(s["materials"]["f1"]["transmission"], json!(0.5));
         assert_eq!(s["objects"][2]["type"], "mesh");
         assert_eq!(s["objects"][2]["triangles"], json!([[0, 1, 2], [0, 2, 3]]));
