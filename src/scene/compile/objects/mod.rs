@@ -47,6 +47,8 @@ pub(super) fn check_count(path: &dyn Display, n: usize) -> R<()> {
 pub(super) fn encloses(o: &ObjectDesc) -> bool {
     match o {
         ObjectDesc::Polygon(_) | ObjectDesc::Triangle(_) | ObjectDesc::Cone(_) => false,
+        // Seen from one side only: a sheet, bounding no medium.
+        ObjectDesc::Sphere(s) if s.inside_only => false,
         ObjectDesc::Mesh(m) => {
             // Every undirected edge, sorted: closed when each appears exactly twice (a sort
             // of 3n packed keys is several times faster than counting them in a hash map).
@@ -95,6 +97,15 @@ pub(super) fn placed(path: &dyn Display, place: Option<&Placement>, v: DVec3) ->
         ));
     }
     Ok(w)
+}
+
+pub use polygon::zero_area_polygon;
+
+/// Whether a mesh's triangle of these vertices has no area (collinear or coincident
+/// vertices): kept but never hit in a mesh; what a reader may leave out with a warning.
+pub fn zero_area_triangle(v: [Vec3; 3]) -> bool {
+    let [a, b, c] = v.map(DVec3::from_array);
+    degenerate(a, b, c)
 }
 
 pub(super) fn degenerate(a: DVec3, b: DVec3, c: DVec3) -> bool {
