@@ -105,8 +105,9 @@ fn id_of(v: &Value) -> String {
 }
 
 #[test]
+#[ignore = "needs redis-server: run with --include-ignored"]
 fn one_node_and_three_workers_one_killed_mid_frame_give_the_embedded_bytes() {
-    let Some(redis) = start_redis() else { return };
+    let redis = start_redis();
     let api = node(&redis.url, &[]);
     let text = scene_text(320, 240);
     let (status, job) = api.submit(&text, "");
@@ -146,8 +147,9 @@ fn one_node_and_three_workers_one_killed_mid_frame_give_the_embedded_bytes() {
 }
 
 #[test]
+#[ignore = "needs redis-server: run with --include-ignored"]
 fn two_nodes_share_jobs_polls_events_traces_and_deletes() {
-    let Some(redis) = start_redis() else { return };
+    let redis = start_redis();
     let (a, b) = (node(&redis.url, &[]), node(&redis.url, &[]));
     let text = scene_text(96, 72);
     let (status, job) = a.submit(&text, "");
@@ -207,8 +209,9 @@ fn two_nodes_share_jobs_polls_events_traces_and_deletes() {
 }
 
 #[test]
+#[ignore = "needs redis-server: run with --include-ignored"]
 fn an_api_node_killed_mid_job_loses_nothing_and_the_restarted_one_serves_it() {
-    let Some(redis) = start_redis() else { return };
+    let redis = start_redis();
     let mut api = node(&redis.url, &[]);
     let text = scene_text(320, 240);
     let (_, job) = api.submit(&text, "");
@@ -227,8 +230,9 @@ fn an_api_node_killed_mid_job_loses_nothing_and_the_restarted_one_serves_it() {
 }
 
 #[test]
+#[ignore = "needs redis-server: run with --include-ignored"]
 fn a_cancel_on_one_node_stops_the_workers_and_the_other_node_sees_it() {
-    let Some(redis) = start_redis() else { return };
+    let redis = start_redis();
     let (a, b) = (node(&redis.url, &[]), node(&redis.url, &[]));
     let text = scene_text(320, 240);
     let (_, job) = a.submit(&text, "");
@@ -255,10 +259,8 @@ fn a_cancel_on_one_node_stops_the_workers_and_the_other_node_sees_it() {
 }
 
 #[test]
+#[ignore = "needs redis-server: run with --include-ignored"]
 fn redis_unreachable_is_a_503_naming_it_and_the_node_recovers_when_it_returns() {
-    if !redis_found() {
-        return;
-    }
     let port = free_port();
     let url = format!("redis://127.0.0.1:{port}/");
     let api = node(&url, &[]);
@@ -272,7 +274,7 @@ fn redis_unreachable_is_a_503_naming_it_and_the_node_recovers_when_it_returns() 
     assert_eq!(ready.status().as_u16(), 503);
     assert!(ready.headers().contains_key("retry-after"));
     // Redis comes up on that port: the same node takes and finishes jobs.
-    let redis = start_redis_with(port, &[]).unwrap();
+    let redis = start_redis_with(port, &[]);
     assert_eq!(
         Client::new()
             .get(api.url("/readyz"))
@@ -297,8 +299,9 @@ fn redis_unreachable_is_a_503_naming_it_and_the_node_recovers_when_it_returns() 
 }
 
 #[test]
+#[ignore = "needs redis-server: run with --include-ignored"]
 fn the_queue_bound_holds_across_nodes_and_old_results_are_evicted_past_the_memory_bound() {
-    let Some(redis) = start_redis() else { return };
+    let redis = start_redis();
     let bound = ["--queue-capacity", "2", "--result-memory-mb", "1"];
     let (a, b) = (node(&redis.url, &bound), node(&redis.url, &bound));
     // Three different scenes (no cache), no worker yet: the third is refused wherever it
@@ -336,8 +339,9 @@ fn the_queue_bound_holds_across_nodes_and_old_results_are_evicted_past_the_memor
 }
 
 #[test]
+#[ignore = "needs redis-server: run with --include-ignored"]
 fn a_job_over_its_ray_budget_or_wall_time_fails_on_the_workers_with_its_code() {
-    let Some(redis) = start_redis() else { return };
+    let redis = start_redis();
     let api = node(&redis.url, &["--max-render-secs", "0.3"]);
     let _w = worker(&redis.url, "w");
     // The budget is the job's, shared by its tiles: it ends within a few tiles of it.
@@ -362,15 +366,13 @@ fn a_job_over_its_ray_budget_or_wall_time_fails_on_the_workers_with_its_code() {
 }
 
 #[test]
+#[ignore = "needs redis-server: run with --include-ignored"]
 fn with_aof_every_job_a_node_accepted_survives_a_redis_crash() {
-    if !redis_found() {
-        return;
-    }
     let dir = aof_dir("aof-node");
     let port = free_port();
     let aof = aof_args(&dir);
     let aof: Vec<&str> = aof.iter().map(String::as_str).collect();
-    let mut redis = start_redis_with(port, &aof).unwrap();
+    let mut redis = start_redis_with(port, &aof);
     let api = node(&redis.url, &[]);
     // Accepted (202) while no worker runs, then Redis dies at once, SIGKILL.
     let texts = [scene_text(64, 48), scene_text(72, 54)];
@@ -384,7 +386,7 @@ fn with_aof_every_job_a_node_accepted_survives_a_redis_crash() {
         .collect();
     redis.child.kill().unwrap();
     let _ = redis.child.wait();
-    let redis = start_redis_with(port, &aof).unwrap();
+    let redis = start_redis_with(port, &aof);
     let _w = worker(&redis.url, "w");
     for (id, text) in ids.iter().zip(&texts) {
         api.wait(id, Duration::from_secs(60), |j| j["status"] == "done");
@@ -395,8 +397,9 @@ fn with_aof_every_job_a_node_accepted_survives_a_redis_crash() {
 }
 
 #[test]
+#[ignore = "needs redis-server: run with --include-ignored"]
 fn a_jobs_warnings_are_kept_in_redis_and_seen_from_every_node() {
-    let Some(redis) = start_redis() else { return };
+    let redis = start_redis();
     let (a, b) = (node(&redis.url, &[]), node(&redis.url, &[]));
     // Line 10: a polygon of three points on a line, skipped with a warning.
     let nff = "v\nfrom 0 1 -6\nat 0 1 0\nup 0 1 0\nangle 40\nhither 1\nresolution 16 12\n\

@@ -1,35 +1,38 @@
 //! The explorer page in headless Chromium (`tests/browser/explorer.mjs`, driven by
 //! playwright-core) against the real server on a free loopback port. Needs node,
 //! playwright-core (found through NODE_PATH) and chromium (CHROMIUM, or /usr/bin/chromium):
-//! skipped, and said so, without them, unless RAYTREE_REQUIRE_BROWSER=1 (`.ci/run` installs
+//! ignored by a plain `cargo test`, and failing without them when included (`.ci/run` installs
 //! them). Screenshots go to target/browser-screenshots/. A second server, which asks for an
 //! API key, checks how the page handles keys.
 
 use raytree::server::{AppState, ServerConfig, hash_hex, serve_on};
 use std::process::Command;
 
-fn browser_found() -> bool {
+fn require_browser() {
     let chromium = std::env::var("CHROMIUM").unwrap_or_else(|_| "/usr/bin/chromium".into());
+    // Quietly: a missing module is reported below, not as node's stack trace.
     let node = Command::new("node")
         .args(["-e", "require.resolve('playwright-core')"])
+        .stdout(std::process::Stdio::null())
+        .stderr(std::process::Stdio::null())
         .status()
         .is_ok_and(|s| s.success());
-    let found = node && std::path::Path::new(&chromium).exists();
-    if !found {
-        assert!(
-            std::env::var("RAYTREE_REQUIRE_BROWSER").is_err(),
-            "RAYTREE_REQUIRE_BROWSER is set but node with playwright-core, or {chromium}, is missing"
-        );
-        eprintln!("node with playwright-core, or {chromium}, not found: browser tests skipped");
-    }
-    found
+    crate::needs::program(
+        node,
+        "node with playwright-core on NODE_PATH",
+        "apt-get install nodejs npm; npm install playwright-core@1; export NODE_PATH=$PWD/node_modules",
+    );
+    crate::needs::program(
+        std::path::Path::new(&chromium).exists(),
+        &format!("Chromium at {chromium}"),
+        "apt-get install chromium, or set CHROMIUM to its path",
+    );
 }
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+#[ignore = "needs node, playwright-core and Chromium: run with --include-ignored"]
 async fn the_explorer_renders_traces_validates_and_cancels_in_a_real_browser() {
-    if !browser_found() {
-        return;
-    }
+    require_browser();
     let config = ServerConfig {
         threads: 2,
         ..ServerConfig::default()

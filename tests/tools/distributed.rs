@@ -1,6 +1,7 @@
 //! Render jobs over Redis Streams with real processes: a Redis of the test's own on a free
 //! loopback port, `raytree worker`s, and the library's submit and assembly. Needs
-//! `redis-server`: skipped (and said so) without it, unless RAYTREE_REQUIRE_REDIS=1.
+//! `redis-server`: those tests are ignored by a plain `cargo test`, and fail without it when
+//! included.
 
 use raytree::film::{BitDepth, encode_png};
 use raytree::jobs::redis::{self as distributed, STREAM};
@@ -39,30 +40,21 @@ impl Drop for Redis {
     }
 }
 
-fn start_redis() -> Option<Redis> {
+fn start_redis() -> Redis {
     start_redis_with(free_port(), &[])
 }
 
-fn redis_found() -> bool {
+fn require_redis() {
     let found = Command::new("redis-server")
         .arg("--version")
         .stdout(Stdio::null())
         .status()
         .is_ok_and(|s| s.success());
-    if !found {
-        assert!(
-            std::env::var("RAYTREE_REQUIRE_REDIS").is_err(),
-            "RAYTREE_REQUIRE_REDIS is set but redis-server is not installed"
-        );
-        eprintln!("redis-server not installed: distributed tests skipped");
-    }
-    found
+    crate::needs::program(found, "redis-server", "apt-get install redis-server");
 }
 
-fn start_redis_with(port: u16, extra: &[&str]) -> Option<Redis> {
-    if !redis_found() {
-        return None;
-    }
+fn start_redis_with(port: u16, extra: &[&str]) -> Redis {
+    require_redis();
     let child = Command::new("redis-server")
         .args(["--port", &port.to_string(), "--bind", "127.0.0.1"])
         .args(["--save", ""])
@@ -88,7 +80,7 @@ fn start_redis_with(port: u16, extra: &[&str]) -> Option<Redis> {
         );
         std::thread::sleep(Duration::from_millis(20));
     }
-    Some(Redis { child, url })
+    Redis { child, url }
 }
 
 /// A fresh folder for a Redis's append-only file.
@@ -215,8 +207,9 @@ fn pending(con: &mut redis::Connection) -> i64 {
 }
 
 #[test]
+#[ignore = "needs redis-server: run with --include-ignored"]
 fn a_worker_killed_mid_frame_leaves_its_tiles_to_the_others_and_the_bytes_match() {
-    let Some(redis) = start_redis() else { return };
+    let redis = start_redis();
     let mut con = redis.connect();
     let text = scene_text(320, 240);
     let id = distributed::submit(&mut con, &text, &Limits::default(), 32, TTL).unwrap();
@@ -254,8 +247,9 @@ fn a_worker_killed_mid_frame_leaves_its_tiles_to_the_others_and_the_bytes_match(
 }
 
 #[test]
+#[ignore = "needs redis-server: run with --include-ignored"]
 fn a_cancelled_job_is_dropped_by_the_workers_within_a_tile() {
-    let Some(redis) = start_redis() else { return };
+    let redis = start_redis();
     let mut con = redis.connect();
     let text = scene_text(320, 240);
     let id = distributed::submit(&mut con, &text, &Limits::default(), 16, TTL).unwrap();
@@ -276,8 +270,9 @@ fn a_cancelled_job_is_dropped_by_the_workers_within_a_tile() {
 }
 
 #[test]
+#[ignore = "needs redis-server: run with --include-ignored"]
 fn a_scene_that_fails_to_validate_is_refused_at_submit_with_its_path() {
-    let Some(redis) = start_redis() else { return };
+    let redis = start_redis();
     let mut con = redis.connect();
     let bad = scene_text(32, 24).replace("\"fov_y\":42", "\"fov_y\":-42");
     match distributed::submit(&mut con, &bad, &Limits::default(), 16, TTL) {
@@ -303,15 +298,13 @@ fn an_unreachable_redis_is_a_clear_error_not_a_hang() {
 }
 
 #[test]
+#[ignore = "needs redis-server: run with --include-ignored"]
 fn with_aof_a_redis_killed_mid_job_loses_nothing_and_the_worker_carries_on() {
-    if !redis_found() {
-        return;
-    }
     let dir = aof_dir("aof");
     let port = free_port();
     let aof = aof_args(&dir);
     let aof: Vec<&str> = aof.iter().map(String::as_str).collect();
-    let mut redis = start_redis_with(port, &aof).unwrap();
+    let mut redis = start_redis_with(port, &aof);
     let mut con = redis.connect();
     let text = scene_text(320, 240);
     let id = distributed::submit(&mut con, &text, &Limits::default(), 32, TTL).unwrap();
@@ -323,7 +316,7 @@ fn with_aof_a_redis_killed_mid_job_loses_nothing_and_the_worker_carries_on() {
     redis.child.kill().unwrap();
     let _ = redis.child.wait();
     std::thread::sleep(Duration::from_millis(300));
-    let redis = start_redis_with(port, &aof).unwrap();
+    let redis = start_redis_with(port, &aof);
     let mut con = redis.connect();
     let job = wait_until(&mut con, &id, Duration::from_secs(120), |j| {
         j.status == "done"

@@ -1,8 +1,10 @@
 //! The tests that drive another program, in one test binary: POV-Ray side by side, Redis
 //! workers, Schemathesis against the OpenAPI document, the explorer in Chromium. Each needs
-//! its program (`.ci/run` installs them all).
+//! its program: ignored by a plain `cargo test`, run by `cargo test -- --include-ignored`
+//! (`.ci/run` installs the programs, then runs them).
 
 mod browser;
 mod distributed;
+mod needs;
 mod povray;
 mod schemathesis;

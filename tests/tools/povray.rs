@@ -11,8 +11,8 @@
 //! the two programs; on the machine this was written on they agree exactly); at most 0.5% of
 //! them (silhouettes, where the two could sample a hair apart) may differ more.
 //!
-//! Needs `povray` on the PATH: without it the test says so and passes, unless
-//! RAYTREE_REQUIRE_POVRAY is set (`.ci/run` installs POV-Ray and sets it).
+//! Needs `povray` on the PATH: ignored by a plain `cargo test`, failing without it when
+//! included (`.ci/run` installs POV-Ray).
 
 use raytree::render::record::{Node, Termination};
 use raytree::{Scene, render, trace_pixel};
@@ -116,15 +116,13 @@ fn read_png(path: &Path) -> Vec<[i32; 3]> {
 }
 
 #[test]
+#[ignore = "needs povray: run with --include-ignored"]
 fn where_the_rules_agree_raytree_draws_what_povray_draws() {
-    if Command::new("povray").arg("--version").output().is_err() {
-        assert!(
-            std::env::var_os("RAYTREE_REQUIRE_POVRAY").is_none(),
-            "povray is not installed (apt-get install povray)"
-        );
-        eprintln!("skipped: povray is not installed");
-        return;
-    }
+    crate::needs::program(
+        Command::new("povray").arg("--version").output().is_ok(),
+        "povray (POV-Ray 3.7)",
+        "apt-get install povray",
+    );
     let dir = std::env::temp_dir().join(format!("raytree-povray-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     let (mut compared, mut off, mut left_out, mut sum) = (0usize, 0usize, 0usize, 0i64);

@@ -6,8 +6,8 @@
 //! relaxed expectation, with its reason: `tests/schemathesis/schemathesis.toml`.
 //!
 //! Needs `schemathesis` (RAYTREE_SCHEMATHESIS names the executable; else it is looked for on
-//! the PATH): without it the test says so and passes, unless RAYTREE_REQUIRE_SCHEMATHESIS
-//! is set (`.ci/run` installs it in a virtualenv and sets both). RAYTREE_SCHEMATHESIS_SECS
+//! the PATH): ignored by a plain `cargo test`, failing without it when included (`.ci/run`
+//! installs it in a virtualenv and names it). RAYTREE_SCHEMATHESIS_SECS
 //! sets the time budget (default 90).
 
 use std::io::Read;
@@ -46,15 +46,15 @@ fn healthy(addr: &str) -> bool {
 }
 
 #[test]
+#[ignore = "needs schemathesis: run with --include-ignored"]
 fn schemathesis_finds_nothing_with_every_check_on() {
-    let Some(st) = schemathesis() else {
-        assert!(
-            std::env::var_os("RAYTREE_REQUIRE_SCHEMATHESIS").is_none(),
-            "RAYTREE_REQUIRE_SCHEMATHESIS is set but schemathesis cannot be run"
-        );
-        eprintln!("schemathesis not found: skipped (RAYTREE_SCHEMATHESIS names it)");
-        return;
-    };
+    let found = schemathesis();
+    crate::needs::program(
+        found.is_some(),
+        "schemathesis (on the PATH, or named by RAYTREE_SCHEMATHESIS)",
+        "pip install 'schemathesis>=4,<5' in a virtualenv",
+    );
+    let Some(st) = found else { return };
     let bin = env!("CARGO_BIN_EXE_raytree");
     let dir = std::env::temp_dir().join(format!("raytree-schemathesis-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
