@@ -16,11 +16,12 @@ fn num(v: &Value, key: &str, default: f64) -> f64 {
     v.get(key).and_then(Value::as_f64).unwrap_or(default)
 }
 
-/// The POV-Ray file for `scene` (scene v1 JSON), or what it cannot express.
+/// The POV-Ray file for `scene` (scene v1 JSON), or what it cannot express; its first line
+/// names `command`, what wrote it.
 ///
 /// Long as the list of what POV-Ray is told: one arm a scene field, in the order of the file
 /// it writes.
-pub fn to_pov(scene: &Value) -> Result<String, String> {
+pub fn to_pov(scene: &Value, command: &str) -> Result<String, String> {
     let mut s = String::new();
     let cam = &scene["camera"];
     let (w, h) = (num(cam, "width", 640.0), num(cam, "height", 480.0));
@@ -38,7 +39,7 @@ pub fn to_pov(scene: &Value) -> Result<String, String> {
     let background = scene.get("background").map(v3).unwrap_or([0.0; 3]);
     let _ = writeln!(
         s,
-        "// Generated from a raytree scene (raytree generate --pov).\n#version 3.7;"
+        "// Generated from a raytree scene ({command}).\n#version 3.7;"
     );
     let _ = writeln!(
         s,

@@ -1,7 +1,7 @@
 //! `raytree convert` and `raytree validate`: scene files read as the server reads them.
 
 use super::CliError;
-use super::output::{load_scene, print_warnings, write_output};
+use super::output::{load_scene, print, print_warnings, write_output};
 use crate::formats::assets::Assets;
 use crate::formats::load::{Overrides, Source, load};
 use crate::scene::Limits;
@@ -9,6 +9,7 @@ use std::path::{Path, PathBuf};
 
 #[derive(clap::Args)]
 pub struct ConvertArgs {
+    /// The NFF file to read.
     pub input: PathBuf,
     /// The JSON file to write; `-` for standard output.
     #[arg(short, long)]
@@ -23,6 +24,7 @@ impl ConvertArgs {
 
 #[derive(clap::Args)]
 pub struct ValidateArgs {
+    /// The scene files to check (scene v1 JSON, or NFF for .nff files).
     #[arg(required = true)]
     pub scenes: Vec<PathBuf>,
 }
@@ -70,21 +72,21 @@ pub fn validate_command(scenes: &[std::path::PathBuf]) -> Result<(), CliError> {
             Ok(s) => {
                 print_warnings(path, &s.warnings);
                 let w = &s.world;
-                println!(
-                    "{}: valid, {}x{}, at most {:.3e} rays",
+                print(format_args!(
+                    "{}: valid, {}x{}, at most {:.3e} rays\n",
                     path.display(),
                     w.camera.width,
                     w.camera.height,
                     crate::render::cost::max_rays(w)
-                );
+                ))?;
             }
             Err(e) => {
                 bad += 1;
                 match &e {
-                    CliError::Scene { file, source } if !source.path.is_empty() => {
-                        println!("{file}: invalid at {}: {}", source.path, source.message)
-                    }
-                    other => println!("{other}"),
+                    CliError::Scene { file, source } if !source.path.is_empty() => print(
+                        format_args!("{file}: invalid at {}: {}\n", source.path, source.message),
+                    )?,
+                    other => print(format_args!("{other}\n"))?,
                 }
             }
         }

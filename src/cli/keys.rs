@@ -22,10 +22,8 @@ pub fn api_key_command(name: &str) -> Result<(), CliError> {
         ));
     }
     let key = crate::server::new_key();
-    println!("key: {key}");
-    println!(
-        "line for the --api-keys file: {name} {}",
+    super::output::print(format_args!(
+        "key: {key}\nline for the --api-keys file: {name} {}\n",
         crate::server::hash_hex(&key)
-    );
-    Ok(())
+    ))
 }

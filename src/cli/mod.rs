@@ -47,7 +47,10 @@ enum Command {
     /// /openapi.json (code generators read it; clients/python is made from it).
     Openapi,
     /// Print a shell completion script, e.g. `raytree completions bash > /etc/bash_completion.d/raytree`.
-    Completions { shell: clap_complete::Shell },
+    Completions {
+        /// The shell to write the script for.
+        shell: clap_complete::Shell,
+    },
     /// Run the numerical stress suite and print its table (every count should be 0).
     #[cfg(feature = "tools")]
     Stress(tools::StressArgs),
@@ -92,13 +95,10 @@ impl Cli {
             Command::Worker(a) => a.run(),
             Command::Convert(a) => a.run(),
             Command::Validate(a) => a.run(),
-            Command::Openapi => {
-                println!(
-                    "{}",
-                    crate::server::openapi_document(&ServerConfig::default())
-                );
-                Ok(())
-            }
+            Command::Openapi => output::print(format_args!(
+                "{}\n",
+                crate::server::openapi_document(&ServerConfig::default())
+            )),
             Command::Completions { shell } => {
                 use clap::CommandFactory;
                 let mut cli = Cli::command();
@@ -138,6 +138,8 @@ pub fn main() -> i32 {
     };
     match cli.run() {
         Ok(()) => 0,
+        // The reader of standard output went away (`| head`): what it wanted it has.
+        Err(CliError::Io { source, .. }) if source.kind() == std::io::ErrorKind::BrokenPipe => 0,
         Err(e) => {
             eprintln!("error: {e}");
             e.exit_code()
@@ -172,4 +174,35 @@ fn serve(config: ServerConfig) -> Result<(), CliError> {
         .map_err(|e| CliError::Other(e.to_string()))?;
     rt.block_on(crate::server::serve(config))
         .map_err(|e| CliError::Other(format!("server: {e}")))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::Cli;
+    use clap::CommandFactory;
+
+    /// Every argument of every command says what it is in `--help`.
+    #[test]
+    fn every_argument_has_help_text() {
+        fn walk(cmd: &clap::Command, path: &str, missing: &mut Vec<String>) {
+            for arg in cmd.get_arguments() {
+                let id = arg.get_id().as_str();
+                if matches!(id, "help" | "version") {
+                    continue;
+                }
+                if arg.get_help().is_none() && arg.get_long_help().is_none() {
+                    missing.push(format!("{path} {id}"));
+                }
+            }
+            for sub in cmd.get_subcommands() {
+                if sub.get_about().is_none() {
+                    missing.push(format!("{path} {} (the command)", sub.get_name()));
+                }
+                walk(sub, &format!("{path} {}", sub.get_name()), missing);
+            }
+        }
+        let mut missing = Vec::new();
+        walk(&Cli::command(), "raytree", &mut missing);
+        assert!(missing.is_empty(), "no help text: {missing:?}");
+    }
 }

@@ -23,6 +23,23 @@ pub fn print_warnings(file: &Path, warnings: &[Warning]) {
     }
 }
 
+/// `text` on standard output. A reader that went away (`raytree trace ... | head`) is a
+/// `BrokenPipe` error, which `main` ends on quietly.
+pub fn print(text: impl std::fmt::Display) -> Result<(), CliError> {
+    let mut stdout = std::io::stdout().lock();
+    write!(stdout, "{text}")
+        .and_then(|()| stdout.flush())
+        .map_err(stdout_error)
+}
+
+/// A failed write to standard output.
+pub fn stdout_error(source: std::io::Error) -> CliError {
+    CliError::Io {
+        path: "standard output".into(),
+        source,
+    }
+}
+
 /// Where `render` writes: a file, or standard output for `-o -`.
 pub fn write_output(out: &Path, bytes: &[u8]) -> Result<(), CliError> {
     if out == Path::new("-") {
@@ -30,10 +47,7 @@ pub fn write_output(out: &Path, bytes: &[u8]) -> Result<(), CliError> {
         return stdout
             .write_all(bytes)
             .and_then(|()| stdout.flush())
-            .map_err(|source| CliError::Io {
-                path: "standard output".into(),
-                source,
-            });
+            .map_err(stdout_error);
     }
     std::fs::write(out, bytes).map_err(|source| CliError::Io {
         path: out.display().to_string(),

@@ -11,6 +11,7 @@ use std::time::Instant;
 
 #[derive(clap::Args)]
 pub struct RenderArgs {
+    /// The scene file: scene v1 JSON, or NFF for a .nff file (its mesh files read beside it).
     pub scene: PathBuf,
     /// The PNG to write; `-` writes it to standard output.
     #[arg(short, long, default_value = "out.png")]

@@ -2,7 +2,7 @@
 //! language (the `tools` feature).
 
 use super::CliError;
-use super::output::load_scene;
+use super::output::{load_scene, print};
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
@@ -24,6 +24,7 @@ pub struct BenchArgs {
     /// Small sizes and one repetition: a smoke run.
     #[arg(long)]
     pub quick: bool,
+    /// Runs of each measurement; the tables give the best.
     #[arg(long, default_value_t = 3)]
     pub repeat: u32,
 }
@@ -36,8 +37,10 @@ impl BenchArgs {
 
 #[derive(clap::Args)]
 pub struct BenchRaysArgs {
+    /// Which million-triangle mesh the rays are cast at.
     #[arg(long, value_enum, default_value = "sphere")]
     pub mesh: crate::bench::rays::BenchMesh,
+    /// Runs of each ray set; the table gives the best.
     #[arg(long, default_value_t = 3)]
     pub repeat: u32,
     /// Trace every n-th ray of each set only (of the camera rays, every n-th packet of 64),
@@ -57,8 +60,10 @@ impl BenchRaysArgs {
 
 #[derive(clap::Args)]
 pub struct BenchLoadArgs {
+    /// Small inputs (a 20,000-triangle PLY, balls level 3, 10,000 instances): a smoke run.
     #[arg(long)]
     pub quick: bool,
+    /// Loads of each input; the table gives the best.
     #[arg(long, default_value_t = 3)]
     pub repeat: u32,
 }
@@ -66,8 +71,8 @@ pub struct BenchLoadArgs {
 impl BenchLoadArgs {
     pub fn run(self) -> Result<(), CliError> {
         crate::bench::load::run(self.repeat, self.quick)
-            .map(|s| print!("{s}"))
             .map_err(CliError::Other)
+            .and_then(print)
     }
 }
 
@@ -76,10 +81,13 @@ pub struct BenchErrorArgs {
     /// 64×48 images against a 16-sample reference: a smoke test of the pipeline.
     #[arg(long)]
     pub quick: bool,
+    /// Where error.csv, error.svg and the rendered images go.
     #[arg(long, default_value = "bench/out/error")]
     pub out_dir: PathBuf,
+    /// Width in pixels of every image, the references included.
     #[arg(long, default_value_t = 640)]
     pub width: u32,
+    /// Height in pixels of every image, the references included.
     #[arg(long, default_value_t = 480)]
     pub height: u32,
     /// Uniform samples per pixel of the reference images.
@@ -123,8 +131,10 @@ pub struct GenerateArgs {
     /// The size parameter (balls: the sphereflake's level); each scene's default if absent.
     #[arg(long, visible_alias = "size")]
     pub level: Option<u32>,
+    /// The camera's width in pixels.
     #[arg(long, default_value_t = 640)]
     pub width: u32,
+    /// The camera's height in pixels.
     #[arg(long, default_value_t = 480)]
     pub height: u32,
     /// Scene v1 JSON output.
@@ -154,7 +164,9 @@ impl GenerateArgs {
 
 #[derive(clap::Args)]
 pub struct PovArgs {
+    /// The scene v1 JSON file to write in POV-Ray's language.
     pub scene: PathBuf,
+    /// The .pov file to write (render it with `povray +I<file>`).
     #[arg(short, long)]
     pub output: PathBuf,
 }
@@ -169,7 +181,7 @@ impl PovArgs {
 pub fn stress_command(mesh_rays: u64) -> Result<(), CliError> {
     let start = Instant::now();
     let rows = crate::stress::run_all(mesh_rays);
-    print!("{}", crate::stress::table(&rows));
+    print(crate::stress::table(&rows))?;
     let failures: u64 = rows.iter().map(|r| r.failures()).sum();
     eprintln!(
         "stress suite: {} cases in {:.1} s, {failures} failures",
@@ -188,8 +200,7 @@ pub fn bench_command(quick: bool, repeat: u32) -> Result<(), CliError> {
         quick,
         repeat: if quick { 1 } else { repeat },
     };
-    print!("{}", crate::bench::run(&opts));
-    Ok(())
+    print(crate::bench::run(&opts))
 }
 
 /// `raytree bench-rays`: ray throughput on a million-triangle mesh, or (`export`) the mesh and
@@ -205,10 +216,7 @@ pub fn bench_rays_command(
             path: dir.display().to_string(),
             source,
         }),
-        None => {
-            print!("{}", crate::bench::rays::run(mesh, repeat, every));
-            Ok(())
-        }
+        None => print(crate::bench::rays::run(mesh, repeat, every)),
     }
 }
 
@@ -250,7 +258,10 @@ pub fn generate_command(
         serde_json::to_string(&scene).map_err(|e| CliError::Other(e.to_string()))? + "\n",
     )?;
     if let Some(p) = pov {
-        write(p, crate::bench::to_pov(&scene).map_err(CliError::Other)?)?;
+        write(
+            p,
+            crate::bench::to_pov(&scene, "raytree generate --pov").map_err(CliError::Other)?,
+        )?;
     }
     if let Some(p) = nff {
         // The SPD's scenes stand on a square floor of side 24 (their objects within ~10).
@@ -271,11 +282,55 @@ pub fn pov_command(scene: &Path, out: &Path) -> Result<(), CliError> {
     })?;
     let v: serde_json::Value =
         serde_json::from_str(&text).map_err(|e| CliError::Other(e.to_string()))?;
-    let pov = crate::bench::to_pov(&v).map_err(CliError::Other)?;
+    let pov = crate::bench::to_pov(&v, "raytree pov").map_err(CliError::Other)?;
     std::fs::write(out, pov).map_err(|source| CliError::Io {
         path: out.display().to_string(),
         source,
     })
+}
+
+/// What `bench-error` is about to take, said before it starts. Scaled from the measured
+/// default run on a 2-core machine (BENCHMARKS.md): 13 minutes at 640×480 for every scene and
+/// family, and 15 more for the 256-sample references when they are not cached yet; both
+/// grow with the pixel count, the references with their samples too.
+fn bench_error_eta(opts: &crate::bench::error::ErrorOptions) -> String {
+    let pixels = f64::from(opts.width) * f64::from(opts.height) / (640.0 * 480.0);
+    let cached = opts
+        .cache
+        .as_deref()
+        .and_then(|d| std::fs::read_dir(d).ok())
+        .is_some_and(|mut d| d.next().is_some());
+    let runs = 13.0 * pixels;
+    let references = if cached {
+        0.0
+    } else {
+        15.0 * pixels * f64::from(opts.reference_samples) / 256.0
+    };
+    let part = if opts.scenes.is_empty() && opts.families.is_empty() {
+        ""
+    } else {
+        " (less: only some scenes or families are run)"
+    };
+    let minutes = runs + references;
+    let refs = if cached {
+        "references cached".to_string()
+    } else {
+        format!("{references:.0} of it computing the references, kept for the next run")
+    };
+    if minutes < 1.0 {
+        format!(
+            "bench-error: {}x{}, about {:.0} s on a 2-core machine{part} ({refs})",
+            opts.width,
+            opts.height,
+            minutes * 60.0
+        )
+    } else {
+        format!(
+            "bench-error: {}x{}, about {minutes:.0} minutes on a 2-core machine{part} ({refs}; \
+             --quick takes seconds)",
+            opts.width, opts.height
+        )
+    }
 }
 
 /// `raytree bench-error`: the error-against-time tables, CSV and plot.
@@ -288,6 +343,7 @@ pub fn bench_error_command(
     if quick {
         (opts.width, opts.height, opts.reference_samples) = (64, 48, 16);
     }
+    eprintln!("{}", bench_error_eta(&opts));
     let start = Instant::now();
     let runs = error::run(&opts);
     let io = |p: std::path::PathBuf| {
@@ -301,16 +357,16 @@ pub fn bench_error_command(
     std::fs::write(&csv, error::csv(&runs)).map_err(io(csv.clone()))?;
     let svg = out_dir.join("error.svg");
     error::plot(&runs, &svg).map_err(CliError::Other)?;
-    println!(
+    print(format_args!(
         "Reference: uniform {} samples per pixel (stratified), min_weight 0, max_depth >= 10; images {}x{}.\n\
-         The spectral scene: the same 4 samples per pixel as each run, {} wavelengths.\n",
+         The spectral scene: the same 4 samples per pixel as each run, {} wavelengths.\n\n",
         opts.reference_samples,
         opts.width,
         opts.height,
         error::REFERENCE_WAVELENGTHS
-    );
-    println!("{}", error::adaptive_verdict(&runs));
-    println!("{}", error::table(&runs));
+    ))?;
+    print(format_args!("{}\n", error::adaptive_verdict(&runs)))?;
+    print(format_args!("{}\n", error::table(&runs)))?;
     eprintln!(
         "{} runs in {:.1} s -> {} and {}",
         runs.len(),

@@ -8,6 +8,7 @@ use std::path::{Path, PathBuf};
 
 #[derive(clap::Args)]
 pub struct TraceArgs {
+    /// The scene file: scene v1 JSON, or NFF for a .nff file (its mesh files read beside it).
     pub scene: PathBuf,
     /// The pixel as X,Y (x to the right, y down from the top row).
     #[arg(long)]
@@ -39,12 +40,11 @@ pub fn trace_command(scene: &Path, pixel: &str, max_nodes: usize) -> Result<(), 
     let tree = trace_pixel_limited(&scene.world, x, y, max_nodes)
         .map_err(|e| CliError::Usage(format!("{e} (or pass a larger --max-nodes)")))?;
     let mut out = std::io::stdout().lock();
-    serde_json::to_writer_pretty(&mut out, &tree).map_err(|e| CliError::Other(e.to_string()))?;
-    writeln!(out).map_err(|source| CliError::Io {
-        path: "stdout".into(),
-        source,
-    })?;
-    Ok(())
+    serde_json::to_writer_pretty(&mut out, &tree)
+        .map_err(std::io::Error::from)
+        .and_then(|()| writeln!(out))
+        .and_then(|()| out.flush())
+        .map_err(super::output::stdout_error)
 }
 
 pub fn parse_pixel(s: &str) -> Result<(u32, u32), CliError> {

@@ -295,3 +295,34 @@ fn mesh_files_are_read_next_to_the_scene_and_their_errors_name_line_and_column()
     assert!(String::from_utf8_lossy(&out.stderr).contains("cannot be read"));
     std::fs::remove_dir_all(dir).unwrap();
 }
+
+/// `raytree trace ... | head` (and any reader that stops early) ends the command quietly.
+#[test]
+fn a_reader_that_goes_away_ends_trace_render_and_validate_quietly() {
+    let scene = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("scenes/whitted.json");
+    let scene = scene.to_str().expect("path");
+    for args in [
+        vec!["trace", scene, "--pixel", "320,240"],
+        vec![
+            "render", scene, "--width", "64", "--height", "48", "-o", "-",
+        ],
+        vec!["validate", scene],
+        vec!["openapi"],
+    ] {
+        let mut child = std::process::Command::new(env!("CARGO_BIN_EXE_raytree"))
+            .args(&args)
+            .stdout(std::process::Stdio::piped())
+            .stderr(std::process::Stdio::piped())
+            .spawn()
+            .expect("start raytree");
+        // The reader closes its end before anything is written, as `head -c 0` would.
+        drop(child.stdout.take());
+        let out = child.wait_with_output().expect("wait");
+        assert_eq!(out.status.code(), Some(0), "{args:?}");
+        assert_eq!(
+            String::from_utf8_lossy(&out.stderr),
+            "",
+            "nothing on stderr: {args:?}"
+        );
+    }
+}
