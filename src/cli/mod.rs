@@ -43,8 +43,9 @@ enum Command {
     /// Check scene files as the server would: each one's size and ray bound, or its error at
     /// its JSON path. Exit code 2 when any is invalid.
     Validate(files::ValidateArgs),
-    /// Print the OpenAPI document (JSON) a server with the default settings serves at
-    /// /openapi.json (code generators read it; clients/python is made from it).
+    /// Print the OpenAPI document (JSON) a server with the default limits and API keys serves
+    /// at /openapi.json (code generators read it; clients/python is made from it). Without
+    /// --api-keys a server serves it without the bearer scheme.
     Openapi,
     /// Print a shell completion script, e.g. `raytree completions bash > /etc/bash_completion.d/raytree`.
     Completions {
@@ -97,7 +98,7 @@ impl Cli {
             Command::Validate(a) => a.run(),
             Command::Openapi => output::print(format_args!(
                 "{}\n",
-                crate::server::openapi_document(&ServerConfig::default())
+                crate::server::reference_openapi_document()
             )),
             Command::Completions { shell } => {
                 use clap::CommandFactory;

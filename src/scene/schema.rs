@@ -207,25 +207,100 @@ fn bound_numbers(s: &mut Value) {
 
 fn bound_limits(s: &mut Value, l: &Limits) {
     if let Some(c) = def(s, "CameraDesc") {
-        set_key(c, &["width"], "maximum", json!(l.max_dimension));
-        set_key(c, &["height"], "maximum", json!(l.max_dimension));
+        limit(c, "width", l.max_dimension);
+        limit(c, "height", l.max_dimension);
     }
     if let Some(r) = def(s, "RenderDesc") {
-        set_key(r, &["max_depth"], "maximum", json!(l.max_depth));
-        set_key(r, &["samples"], "maximum", json!(l.max_samples));
-        set_key(r, &["wavelengths"], "maximum", json!(l.max_wavelengths));
-        set_key(r, &["max_rays"], "maximum", json!(l.max_rays));
+        limit(r, "max_depth", l.max_depth);
+        limit(r, "samples", l.max_samples);
+        limit(r, "wavelengths", l.max_wavelengths);
+        limit(r, "max_rays", l.max_rays);
     }
     if let Some(a) = def(s, "AdaptiveDesc") {
-        set_key(a, &["max_samples"], "maximum", json!(l.max_samples));
+        limit(a, "max_samples", l.max_samples);
     }
     set_key(s, &["lights"], "maxItems", json!(l.max_lights));
     set_key(s, &["objects"], "maxItems", json!(l.max_objects));
 }
 
+/// Object schema `o`'s number property `key` bounded by a server limit. Where the contract's
+/// default is past it (a 640-pixel width on a server of 256), a scene that leaves the field
+/// out is refused there: the served schema says so, with no default and the field required.
+fn limit(o: &mut Value, key: &str, max: impl Into<u64>) {
+    let max: u64 = max.into();
+    set_key(o, &[key], "maximum", json!(max));
+    let past = o
+        .pointer(&format!("/properties/{key}/default"))
+        .and_then(Value::as_f64)
+        .is_some_and(|d| d > max as f64);
+    if !past {
+        return;
+    }
+    if let Some(p) = o
+        .pointer_mut(&format!("/properties/{key}"))
+        .and_then(Value::as_object_mut)
+    {
+        let default = p.remove("default").unwrap_or_default();
+        let said = p
+            .get("description")
+            .and_then(Value::as_str)
+            .unwrap_or("")
+            .to_owned();
+        let note =
+            format!("Required here: the default, {default}, is past this server's limit of {max}.");
+        let text = if said.is_empty() {
+            note
+        } else {
+            format!("{said} {note}")
+        };
+        p.insert("description".into(), json!(text));
+    }
+    if let Some(o) = o.as_object_mut() {
+        let required = o.entry("required").or_insert_with(|| json!([]));
+        if let Some(r) = required.as_array_mut()
+            && !r.iter().any(|k| k == key)
+        {
+            r.push(json!(key));
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_default_past_a_lower_limit_is_dropped_and_the_field_required() {
+        let limits = Limits {
+            max_dimension: 256,
+            max_samples: 4,
+            ..Limits::default()
+        };
+        let s = scene_schema(Some(&limits));
+        let cam = &s["$defs"]["CameraDesc"];
+        assert_eq!(cam["properties"]["width"]["maximum"], json!(256));
+        assert!(cam["properties"]["width"].get("default").is_none(), "{cam}");
+        assert!(
+            cam["required"]
+                .as_array()
+                .is_some_and(|r| r.contains(&json!("width")))
+        );
+        let adaptive = &s["$defs"]["AdaptiveDesc"];
+        assert!(
+            adaptive["properties"]["max_samples"]
+                .get("default")
+                .is_none()
+        );
+        // Defaults within the limits stay, and nothing more is required.
+        let render = &s["$defs"]["RenderDesc"];
+        assert_eq!(render["properties"]["samples"]["default"], json!(1));
+        assert!(render.get("required").is_none(), "{render}");
+        let full = scene_schema(Some(&Limits::default()));
+        assert_eq!(
+            full["$defs"]["CameraDesc"]["properties"]["width"]["default"],
+            json!(640)
+        );
+    }
 
     #[test]
     fn bounds_reach_the_nested_numbers() {

@@ -14,9 +14,16 @@ pub use auth::{Tenant, hash_hex, new_key};
 pub use config::ServerConfig;
 pub use error::ApiError;
 
-/// The OpenAPI document a server with `config` serves at `/openapi.json`.
+/// The OpenAPI document a server with `config` serves at `/openapi.json`: its limits, and
+/// the bearer scheme only where it asks for API keys.
 pub fn openapi_document(config: &ServerConfig) -> String {
-    openapi::document(&config.limits())
+    openapi::document(&config.limits(), config.api_keys.is_some())
+}
+
+/// The whole OpenAPI document, `api/openapi.json`: the default limits and the API keys'
+/// bearer scheme (what clients are generated from; `raytree openapi` prints it).
+pub fn reference_openapi_document() -> String {
+    openapi::document(&ServerConfig::default().limits(), true)
 }
 
 use crate::jobs::{JobBackend, JobManager};
@@ -106,7 +113,7 @@ impl AppState {
         Ok(AppState {
             assets: Arc::new(assets),
             jobs,
-            openapi: Arc::from(openapi::document(&limits)),
+            openapi: Arc::from(openapi_document(&config)),
             limits: Arc::new(limits),
             config: Arc::new(config),
             compile_slots: Arc::new(tokio::sync::Semaphore::new(COMPILE_SLOTS)),

@@ -1,12 +1,12 @@
 //! `/openapi.json`: `api/openapi.yaml` with the scene and ray-tree schemas inlined, the
-//! scene's bounded by this server's limits, so a client (or a fuzzer) reads the limits it
-//! will meet.
+//! scene's bounded by this server's limits, and the bearer scheme only on a server that asks
+//! for API keys: a client (or a fuzzer) reads the server it will meet.
 
 use crate::scene::Limits;
 use serde_json::{Value, json};
 
-/// The document as JSON text.
-pub fn document(limits: &Limits) -> String {
+/// The document as JSON text; `keys`: the server asks for API keys.
+pub fn document(limits: &Limits, keys: bool) -> String {
     let mut spec: Value = match serde_yaml_ng::from_str(include_str!("../../api/openapi.yaml")) {
         Ok(v) => v,
         Err(e) => {
@@ -45,7 +45,36 @@ pub fn document(limits: &Limits) -> String {
     ) {
         px["maximum"] = json!(limits.max_dimension.saturating_sub(1));
     }
+    if !keys {
+        without_keys(&mut spec);
+    }
     spec.to_string()
+}
+
+/// A server without `--api-keys` asks for no credentials and never answers 401.
+fn without_keys(spec: &mut Value) {
+    if let Some(o) = spec.as_object_mut() {
+        o.remove("security");
+    }
+    if let Some(c) = spec
+        .pointer_mut("/components")
+        .and_then(Value::as_object_mut)
+    {
+        c.remove("securitySchemes");
+        if let Some(r) = c.get_mut("responses").and_then(Value::as_object_mut) {
+            r.remove("Unauthorized");
+        }
+    }
+    if let Some(paths) = spec.pointer_mut("/paths").and_then(Value::as_object_mut) {
+        for op in paths.values_mut().filter_map(Value::as_object_mut) {
+            for o in op.values_mut().filter_map(Value::as_object_mut) {
+                o.remove("security");
+                if let Some(r) = o.get_mut("responses").and_then(Value::as_object_mut) {
+                    r.remove("401");
+                }
+            }
+        }
+    }
 }
 
 /// The job as the routes answer it: the `JobSnapshot` type, and the links beside it.
@@ -112,7 +141,7 @@ mod tests {
             max_dimension: 1000,
             ..Limits::default()
         };
-        let doc: Value = serde_json::from_str(&document(&limits)).unwrap();
+        let doc: Value = serde_json::from_str(&document(&limits, true)).unwrap();
         assert_eq!(
             doc.pointer("/components/schemas/CameraDesc/properties/width/maximum"),
             Some(&json!(1000))

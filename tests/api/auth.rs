@@ -97,6 +97,17 @@ async fn with_keys_each_key_sees_and_deletes_only_its_own_jobs() {
             "{path}"
         );
     }
+    // Its document says a key is needed, and where a request without one gets 401.
+    let (_, spec) = app.get_json("/openapi.json").await;
+    assert_eq!(spec["security"], serde_json::json!([{"bearer": []}]));
+    assert_eq!(
+        spec["components"]["securitySchemes"]["bearer"]["scheme"],
+        "bearer"
+    );
+    assert_eq!(
+        spec["paths"]["/v1/renders"]["post"]["responses"]["401"]["$ref"],
+        "#/components/responses/Unauthorized"
+    );
     let _ = std::fs::remove_file(&k.file);
 }
 

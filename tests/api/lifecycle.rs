@@ -1,5 +1,5 @@
 use crate::helpers::*;
-use serde_json::Value;
+use serde_json::{Value, json};
 use std::time::{Duration, Instant};
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
@@ -335,16 +335,24 @@ async fn health_and_openapi_are_served() {
         spec["paths"].as_object().map(|p| p.len()),
         yaml["paths"].as_object().map(|p| p.len())
     );
-    assert_eq!(
-        spec["components"]["responses"],
-        yaml["components"]["responses"]
-    );
-    // With the default limits, what is served is api/openapi.json.
+    let mut responses = yaml["components"]["responses"].clone();
+    responses.as_object_mut().unwrap().remove("Unauthorized");
+    assert_eq!(spec["components"]["responses"], responses);
+    // A server without --api-keys asks for none: no bearer scheme, no 401 anywhere.
+    assert!(spec.get("security").is_none(), "{}", spec["security"]);
+    assert!(spec["components"].get("securitySchemes").is_none());
+    let text = spec.to_string();
+    assert!(!text.contains("\"401\"") && !text.contains("Unauthorized"));
+    // Otherwise, with the default limits, what is served is api/openapi.json.
     let file: Value =
         serde_json::from_str(&std::fs::read_to_string("api/openapi.json").unwrap()).unwrap();
+    assert_eq!(
+        spec["paths"].as_object().map(|p| p.len()),
+        file["paths"].as_object().map(|p| p.len())
+    );
     assert!(
-        spec == file,
-        "the served document differs from api/openapi.json"
+        spec["components"]["schemas"] == file["components"]["schemas"],
+        "the served schemas differ from api/openapi.json's"
     );
     let camera = &spec["components"]["schemas"]["CameraDesc"]["properties"];
     assert_eq!(camera["width"]["maximum"], config().max_dimension);
@@ -397,4 +405,50 @@ async fn a_running_job_shows_the_rays_counted_so_far_in_its_status_and_events() 
         "{text}"
     );
     app.delete(&id).await;
+}
+
+/// Under lower limits the served document's defaults stay within its maxima: a default past
+/// a limit is dropped and its field required, which is what the server does with a scene
+/// that leaves it out.
+#[tokio::test]
+async fn the_served_document_describes_a_server_with_lower_limits() {
+    let app = spawn_with(raytree::server::ServerConfig {
+        max_dimension: 256,
+        max_samples: 4,
+        ..config()
+    })
+    .await;
+    let (_, spec) = app.get_json("/openapi.json").await;
+    let schemas = &spec["components"]["schemas"];
+    fn check(v: &Value, at: &str) {
+        if let Some(o) = v.as_object() {
+            if let (Some(d), Some(m)) = (
+                o.get("default").and_then(Value::as_f64),
+                o.get("maximum").and_then(Value::as_f64),
+            ) {
+                assert!(d <= m, "{at}: default {d} past its maximum {m}");
+            }
+            for (k, x) in o {
+                check(x, &format!("{at}/{k}"));
+            }
+        }
+    }
+    check(schemas, "components/schemas");
+    let camera = &schemas["CameraDesc"];
+    assert!(
+        camera["required"]
+            .as_array()
+            .unwrap()
+            .contains(&json!("width")),
+        "{camera}"
+    );
+    let mut scene = tiny_scene();
+    scene["camera"].as_object_mut().unwrap().remove("width");
+    let (status, e) = error_of(app.post_scene(&scene).await).await;
+    assert_eq!(
+        (status, e["path"].as_str()),
+        (422, Some("camera.width")),
+        "{e}"
+    );
+    app.stop().await;
 }

@@ -84,11 +84,9 @@ fn the_openapi_spec_parses_and_names_every_endpoint() {
 }
 
 #[test]
-fn api_openapi_json_is_the_document_a_default_server_serves() {
-    let served: serde_json::Value = serde_json::from_str(&raytree::server::openapi_document(
-        &raytree::server::ServerConfig::default(),
-    ))
-    .unwrap();
+fn api_openapi_json_is_the_document_a_server_with_keys_and_the_default_limits_serves() {
+    let served: serde_json::Value =
+        serde_json::from_str(&raytree::server::reference_openapi_document()).unwrap();
     let file: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string("api/openapi.json").unwrap()).unwrap();
     assert!(

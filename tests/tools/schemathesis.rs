@@ -1,14 +1,15 @@
 //! Schemathesis against the real server: every operation of the served `/openapi.json`
 //! (which states this server's limits) fuzzed for a bounded time with every check on —
 //! no 5xx, responses conforming to the schema, schema-breaking input refused, deleted jobs
-//! gone, auth not ignored. The server runs with an API key (so `ignored_auth` is tested)
-//! and small limits (so generated renders finish in moments). Configuration and the one
+//! gone, auth not ignored. Two servers, side by side: one with an API key (so `ignored_auth`
+//! is tested), one without (whose document then has no bearer scheme), both with small
+//! limits (so generated renders finish in moments, and the document's defaults meet them). Configuration and the one
 //! relaxed expectation, with its reason: `tests/schemathesis/schemathesis.toml`.
 //!
 //! Needs `schemathesis` (RAYTREE_SCHEMATHESIS names the executable; else it is looked for on
 //! the PATH): ignored by a plain `cargo test`, failing without it when included (`.ci/run`
 //! installs it in a virtualenv and names it). RAYTREE_SCHEMATHESIS_SECS
-//! sets the time budget (default 90).
+//! sets each run's time budget (default 60).
 
 use std::io::Read;
 use std::process::{Command, Stdio};
@@ -47,7 +48,18 @@ fn healthy(addr: &str) -> bool {
 
 #[test]
 #[ignore = "needs schemathesis: run with --include-ignored"]
-fn schemathesis_finds_nothing_with_every_check_on() {
+fn schemathesis_finds_nothing_with_every_check_on_a_server_with_keys() {
+    fuzz(true);
+}
+
+#[test]
+#[ignore = "needs schemathesis: run with --include-ignored"]
+fn schemathesis_finds_nothing_with_every_check_on_a_server_without_keys() {
+    fuzz(false);
+}
+
+/// One server, with an API key or without, fuzzed for the time budget.
+fn fuzz(with_key: bool) {
     let found = schemathesis();
     crate::needs::program(
         found.is_some(),
@@ -56,7 +68,10 @@ fn schemathesis_finds_nothing_with_every_check_on() {
     );
     let Some(st) = found else { return };
     let bin = env!("CARGO_BIN_EXE_raytree");
-    let dir = std::env::temp_dir().join(format!("raytree-schemathesis-{}", std::process::id()));
+    let dir = std::env::temp_dir().join(format!(
+        "raytree-schemathesis-{}-{with_key}",
+        std::process::id()
+    ));
     std::fs::create_dir_all(&dir).unwrap();
     let made = Command::new(bin)
         .args(["api-key", "fuzz"])
@@ -82,8 +97,12 @@ fn schemathesis_finds_nothing_with_every_check_on() {
     let addr = format!("127.0.0.1:{}", free_port());
     let log = std::fs::File::create(dir.join("server.log")).unwrap();
     let mut server = Command::new(bin)
-        .args(["serve", "--addr", &addr, "--api-keys"])
-        .arg(&keys)
+        .args(["serve", "--addr", &addr])
+        .args(if with_key {
+            vec!["--api-keys".into(), keys.display().to_string()]
+        } else {
+            vec![]
+        })
         .args([
             "--threads",
             "1",
@@ -113,14 +132,18 @@ fn schemathesis_finds_nothing_with_every_check_on() {
         );
         std::thread::sleep(Duration::from_millis(50));
     }
-    let secs = std::env::var("RAYTREE_SCHEMATHESIS_SECS").unwrap_or_else(|_| "90".into());
+    let secs = std::env::var("RAYTREE_SCHEMATHESIS_SECS").unwrap_or_else(|_| "60".into());
     let base = format!("http://{addr}");
     let run = || {
         Command::new(&st)
             .arg("--config-file")
             .arg("tests/schemathesis/schemathesis.toml")
             .args(["run", &format!("{base}/openapi.json"), "--url", &base])
-            .args(["-H", &format!("Authorization: Bearer {key}")])
+            .args(if with_key {
+                vec!["-H".to_string(), format!("Authorization: Bearer {key}")]
+            } else {
+                vec![]
+            })
             .args(["--checks", "all", "--max-time", &secs, "--workers", "2"])
             .args(["--request-timeout", "30"])
             .env("NO_COLOR", "1")
