@@ -93,3 +93,46 @@ async fn a_changed_scene_a_bypass_or_a_deleted_result_renders_anew() {
     assert_eq!(status, 400, "{err}");
     app.stop().await;
 }
+
+/// A result shared by cached jobs is charged to `--result-memory-mb` once: re-submitting the
+/// same scene any number of times evicts nobody else's result.
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn cached_resubmits_share_one_charge_and_evict_no_other_result() {
+    let app = crate::helpers::spawn_with(raytree::server::ServerConfig {
+        result_memory_mb: 1,
+        ..crate::helpers::config()
+    })
+    .await;
+    let other = app.submit(&scene(24, 18)).await;
+    app.wait_for_job(&other, Duration::from_secs(20)).await;
+    let s = scene(160, 120);
+    let first = app.submit(&s).await;
+    app.wait_for_job(&first, Duration::from_secs(20)).await;
+    let charged = app.metric("raytree_stored_bytes").await;
+    let png = app
+        .client
+        .get(app.url(&format!("/v1/renders/{first}/image")))
+        .send()
+        .await
+        .unwrap()
+        .bytes()
+        .await
+        .unwrap()
+        .len() as f64;
+    // Enough copies that charging each would pass the 1 MiB bound several times over.
+    let copies = (3.0 * f64::from(1 << 20) / png).ceil() as usize;
+    for _ in 0..copies {
+        let job: Value = app.post_scene(&s).await.json().await.unwrap();
+        assert_eq!(job["cached"], true, "{job}");
+    }
+    assert_eq!(
+        app.metric("raytree_stored_bytes").await,
+        charged,
+        "{copies} cached copies of a {png}-byte image charged nothing more"
+    );
+    let (status, v) = app.get_json(&format!("/v1/renders/{other}")).await;
+    assert_eq!((status, v["status"].as_str()), (200, Some("done")), "{v}");
+    let (status, _) = app.get_json(&format!("/v1/renders/{first}")).await;
+    assert_eq!(status, 200, "the source of the copies is kept too");
+    app.stop().await;
+}

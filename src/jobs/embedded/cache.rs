@@ -81,13 +81,13 @@ impl JobManager {
                     progress: AtomicU64::new(1f64.to_bits()),
                     live: Mutex::new(Stats::default()),
                 }),
-                png: Some(png),
+                png: Some(png.clone()),
                 classes,
                 stats,
                 error: None,
                 error_code: None,
-                // Counted as if it were its own copy: the memory bound stays an upper bound
-                // whichever of the sharing jobs goes first.
+                // Its source's image and scene: charged once for both (`charge`), for as long
+                // as either holds them.
                 bytes,
                 notify,
                 deleted: false,
@@ -95,8 +95,7 @@ impl JobManager {
                 cached: true,
             },
         );
-        g.stored_bytes += bytes;
-        *g.stored_by.entry(owner).or_default() += bytes;
+        charge(&mut g, &owner, bytes, Some(&png));
         g.finished.push_back(id);
         g.by_key.insert(key, id);
         g.totals.submitted += 1;

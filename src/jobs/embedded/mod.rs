@@ -97,6 +97,10 @@ struct Inner {
     /// Per owner: jobs queued or running, and bytes held by finished ones.
     active: HashMap<Owner, usize>,
     stored_by: HashMap<Owner, usize>,
+    /// Finished jobs holding each image (by its address): the jobs a cached submit makes
+    /// share their source's image and scene, which are charged to the memory bounds once,
+    /// while any of them holds them.
+    holders: HashMap<usize, usize>,
     shutting_down: bool,
     /// Stored jobs not yet read back (`JobManager::recover`); lookups and submits wait.
     recovering: bool,

@@ -234,12 +234,12 @@ pub(super) fn finish_written(g: &mut Inner, id: Uuid, outcome: Outcome) {
     let owner = j.owner.clone();
     let cache_key = j.key.filter(|_| state == JobState::Done && !j.deleted);
     j.notify.send_replace(state);
+    let png = j.png.clone();
     g.pending_bytes = g.pending_bytes.saturating_sub(scene_bytes);
-    g.stored_bytes += bytes;
     if let Some(n) = g.active.get_mut(&owner) {
         *n = n.saturating_sub(1);
     }
-    *g.stored_by.entry(owner).or_default() += bytes;
+    charge(g, &owner, bytes, png.as_ref());
     g.finished.push_back(id);
     if let Some(key) = cache_key {
         g.by_key.insert(key, id);
@@ -256,6 +256,41 @@ pub(super) fn finish_written(g: &mut Inner, id: Uuid, outcome: Outcome) {
         JobState::Failed => g.totals.failed += 1,
         JobState::Cancelled => g.totals.cancelled += 1,
         _ => {}
+    }
+}
+
+/// A finished job's `bytes` counted against the memory bounds, unless another finished job
+/// holds the same image (and with it the same scene: a cached result) and so already has.
+pub(super) fn charge(g: &mut Inner, owner: &Owner, bytes: usize, png: Option<&Arc<Vec<u8>>>) {
+    if let Some(png) = png {
+        let n = g.holders.entry(Arc::as_ptr(png) as usize).or_default();
+        *n += 1;
+        if *n > 1 {
+            return;
+        }
+    }
+    g.stored_bytes += bytes;
+    *g.stored_by.entry(owner.clone()).or_default() += bytes;
+}
+
+/// The inverse of `charge`: the bytes come off once the last job holding them goes.
+fn release(g: &mut Inner, owner: &Owner, bytes: usize, png: Option<&Arc<Vec<u8>>>) {
+    if let Some(png) = png {
+        let at = Arc::as_ptr(png) as usize;
+        match g.holders.get_mut(&at) {
+            Some(n) if *n > 1 => {
+                *n -= 1;
+                return;
+            }
+            Some(_) => {
+                g.holders.remove(&at);
+            }
+            None => {}
+        }
+    }
+    g.stored_bytes = g.stored_bytes.saturating_sub(bytes);
+    if let Some(b) = g.stored_by.get_mut(owner) {
+        *b = b.saturating_sub(bytes);
     }
 }
 
@@ -276,10 +311,7 @@ pub(super) fn drop_job(g: &mut Inner, id: Uuid, evicted: bool) {
         {
             g.by_key.remove(&key);
         }
-        g.stored_bytes = g.stored_bytes.saturating_sub(j.bytes);
-        if let Some(b) = g.stored_by.get_mut(&j.owner) {
-            *b = b.saturating_sub(j.bytes);
-        }
+        release(g, &j.owner, j.bytes, j.png.as_ref());
     }
     g.finished.retain(|f| *f != id);
     if !evicted {

@@ -111,8 +111,8 @@ impl JobManager {
             }
             if state.is_terminal() {
                 kept += 1;
-                g.stored_bytes += scene_bytes + png_bytes;
-                *g.stored_by.entry(owner).or_default() += scene_bytes + png_bytes;
+                let png = g.jobs.get(&id).and_then(|j| j.png.clone());
+                charge(&mut g, &owner, scene_bytes + png_bytes, png.as_ref());
                 g.finished.push_back(id);
             } else {
                 requeued += 1;
