@@ -83,8 +83,9 @@ pub struct JobSnapshot {
     /// Fraction of the image rendered, 0..1.
     #[schemars(range(min = 0.0, max = 1.0))]
     pub progress: f64,
-    /// 1 = the next job to start in its lane; null unless queued, and always null with
-    /// --redis (one queue for every node's jobs).
+    /// 1 = the next job to start in its lane (the order it would start them now: time waited
+    /// over ray bound, highest first); null unless queued, and always null with --redis (one
+    /// queue for every node's jobs).
     #[schemars(range(min = 1))]
     pub queue_position: Option<usize>,
     /// An upper bound on the rays the render casts (pixels × samples × the largest ray tree

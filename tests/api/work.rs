@@ -104,3 +104,47 @@ async fn a_small_job_submitted_after_a_heavy_one_finishes_within_seconds() {
     assert!(took < Duration::from_secs(5), "the small job took {took:?}");
     app.delete(&heavy).await;
 }
+
+/// Within a lane the job that waited longest for its size goes first: a small job queued
+/// behind three heavy ones of the same lane starts as soon as the first heavy one is done,
+/// not after all three.
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_small_job_overtakes_heavy_ones_queued_before_it_in_its_lane() {
+    let app = spawn_with(ServerConfig {
+        max_concurrent: 1,
+        // Every job in the short lane, heavy ones included.
+        short_job_rays: 1e15,
+        ..config()
+    })
+    .await;
+    let heavy = |seed: u64| {
+        let mut s = scene(480, 360);
+        s["render"]["samples"] = json!(16);
+        s["render"]["seed"] = json!(seed);
+        s
+    };
+    let mut ids = Vec::new();
+    for seed in 1..=3 {
+        ids.push(app.submit(&heavy(seed)).await);
+    }
+    let small = app.submit(&tiny_scene()).await;
+    let (_, v) = app.get_json(&format!("/v1/renders/{small}")).await;
+    assert_eq!(
+        v["queue_position"], 1,
+        "next to start once the lane is free: {v}"
+    );
+    app.wait_for_job(&small, Duration::from_secs(120)).await;
+    let (_, last) = app.get_json(&format!("/v1/renders/{}", ids[2])).await;
+    assert_eq!(
+        last["status"], "queued",
+        "the small job did not wait for all three heavy ones: {last}"
+    );
+    for id in &ids {
+        app.client
+            .delete(app.url(&format!("/v1/renders/{id}")))
+            .send()
+            .await
+            .unwrap();
+    }
+    app.stop().await;
+}

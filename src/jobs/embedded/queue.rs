@@ -294,6 +294,44 @@ fn release(g: &mut Inner, owner: &Owner, bytes: usize, png: Option<&Arc<Vec<u8>>
     }
 }
 
+/// How urgent a waiting job is: its response ratio (Brinch Hansen's highest-response-ratio-
+/// next), time waited over estimated cost, the estimate being its ray bound. Among jobs that
+/// waited alike the smallest goes first, and a small job overtakes large ones queued before
+/// it (its ratio grows the faster the smaller it is); yet none waits forever, as its ratio
+/// grows with its wait while a newcomer's starts near 0. The millisecond added to the wait
+/// orders jobs queued in the same instant by cost rather than leaving them all at 0.
+fn urgency(j: &Job, now: Instant) -> f64 {
+    let waited = now.saturating_duration_since(j.submitted).as_secs_f64() + 1e-3;
+    waited / j.max_rays.max(1.0)
+}
+
+/// The index in lane `lane`'s queue of the job to start next (`urgency`; the earliest queued
+/// of equals).
+pub(super) fn next_in_lane(g: &Inner, lane: usize, now: Instant) -> Option<usize> {
+    let mut best: Option<(usize, f64)> = None;
+    for (i, id) in g.queue[lane].iter().enumerate() {
+        let u = g.jobs.get(id).map_or(f64::INFINITY, |j| urgency(j, now));
+        if best.is_none_or(|(_, b)| u > b) {
+            best = Some((i, u));
+        }
+    }
+    best.map(|(i, _)| i)
+}
+
+/// Lane `lane`'s queued jobs in the order they would start now.
+fn lane_order(g: &Inner, lane: usize, now: Instant) -> Vec<Uuid> {
+    let mut ids: Vec<(usize, Uuid, f64)> = g.queue[lane]
+        .iter()
+        .enumerate()
+        .map(|(i, id)| {
+            let u = g.jobs.get(id).map_or(f64::INFINITY, |j| urgency(j, now));
+            (i, *id, u)
+        })
+        .collect();
+    ids.sort_by(|a, b| b.2.total_cmp(&a.2).then(a.0.cmp(&b.0)));
+    ids.into_iter().map(|(_, id, _)| id).collect()
+}
+
 /// Drop a finished job and its memory. Evicted ones (TTL, memory bound) answer 410 from now
 /// on; a deleted one is simply unknown (404), as the client asked.
 pub(super) fn forget(g: &mut Inner, id: Uuid, evicted: bool) {
@@ -364,7 +402,7 @@ pub(super) fn snapshot(g: &Inner, id: Uuid) -> Option<JobSnapshot> {
         progress,
         queue_position: (j.state == JobState::Queued)
             .then(|| {
-                g.queue[j.lane as usize]
+                lane_order(g, j.lane as usize, now)
                     .iter()
                     .position(|q| *q == id)
                     .map(|p| p + 1)

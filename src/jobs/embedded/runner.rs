@@ -14,7 +14,10 @@ impl JobManager {
                     if g.running[l] < self.config.max_concurrent.max(1) {
                         // Counted here, under the lock that pops it: counted in the spawned
                         // task, the loop would pop the whole queue before the first count.
-                        if let Some(id) = g.queue[l].pop_front() {
+                        let now = Instant::now();
+                        if let Some(id) =
+                            next_in_lane(&g, l, now).and_then(|i| g.queue[l].remove(i))
+                        {
                             g.running[l] += 1;
                             next = Some((id, lane));
                             break;

@@ -49,9 +49,10 @@ class Job:
                 Literal['shutting_down'] | Literal['wall_time_exceeded'] | None | Unset): Why it failed (or the server stopped
                 it): budget_exceeded, wall_time_exceeded,
                 render_failed, shutting_down; null otherwise.
-            queue_position (int | None | Unset): 1 = the next job to start in its lane; null unless queued, and always null
-                with
-                --redis (one queue for every node's jobs).
+            queue_position (int | None | Unset): 1 = the next job to start in its lane (the order it would start them now:
+                time waited
+                over ray bound, highest first); null unless queued, and always null with --redis (one
+                queue for every node's jobs).
             warnings (list[Warning_] | Unset): What the scene's readers skipped or did not use (a degenerate NFF polygon, an
                 OBJ's
                 texture coordinates): the scene renders without it.
