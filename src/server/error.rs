@@ -183,6 +183,26 @@ fn join_path(prefix: &str, path: &str) -> String {
     }
 }
 
+/// The most characters of a message or path an error answer echoes: a 10 MB material name
+/// (or key, or part name) sent by a client is not sent back whole.
+const MAX_ECHO: usize = 2048;
+
+/// `text` cut to `max` characters, saying how long it was.
+fn clipped(text: String, max: usize) -> String {
+    match text.char_indices().nth(max) {
+        None => text,
+        Some((at, _)) => format!("{}… ({} bytes in all)", &text[..at], text.len()),
+    }
+}
+
+/// A name from a request, quoted for a message: cut to 64 characters.
+pub(crate) fn quoted(name: &str) -> String {
+    match name.char_indices().nth(64) {
+        None => format!("{name:?}"),
+        Some((at, _)) => format!("{:?}… ({} bytes)", &name[..at], name.len()),
+    }
+}
+
 impl IntoResponse for ApiError {
     fn into_response(self) -> Response {
         let (status, code, path) = self.parts();
@@ -191,6 +211,8 @@ impl IntoResponse for ApiError {
             (ApiError::Scene(e, _), _) => e.message.clone(),
             (other, _) => other.to_string(),
         };
+        let message = clipped(message, MAX_ECHO);
+        let path = path.map(|p| clipped(p, MAX_ECHO));
         // A fault of the server; 503 (shutting down) is not one.
         if status.is_server_error() && status != StatusCode::SERVICE_UNAVAILABLE {
             tracing::error!(%status, code, %message, "request failed");

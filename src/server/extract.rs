@@ -60,6 +60,35 @@ impl SceneBody {
     }
 }
 
+/// The query string's parameters, each at most once: `?x=1&y=1&x=2` is refused, not read as
+/// one of its two `x`.
+pub struct QueryParams(pub HashMap<String, String>);
+
+impl<S: Send + Sync> axum::extract::FromRequestParts<S> for QueryParams {
+    type Rejection = ApiError;
+
+    async fn from_request_parts(
+        parts: &mut axum::http::request::Parts,
+        _: &S,
+    ) -> Result<Self, ApiError> {
+        let mut q = HashMap::new();
+        let query = parts.uri.query().unwrap_or("");
+        for (name, value) in form_urlencoded::parse(query.as_bytes()) {
+            if q.contains_key(name.as_ref()) {
+                return Err(ApiError::BadRequest {
+                    message: format!(
+                        "the query parameter {} is given more than once",
+                        crate::server::error::quoted(&name)
+                    ),
+                    path: None,
+                });
+            }
+            q.insert(name.into_owned(), value.into_owned());
+        }
+        Ok(QueryParams(q))
+    }
+}
+
 /// The most parts a multipart scene body may have.
 const MAX_PARTS: usize = 64;
 
@@ -105,6 +134,11 @@ async fn multipart(
             .await
             .map_err(|e| bad_multipart(format!("a multipart part does not read: {e}")))?;
         if name.as_deref() == Some("scene") {
+            if scene.is_some() {
+                return Err(bad_multipart(
+                    "the multipart body has two parts named \"scene\": send one scene",
+                ));
+            }
             let text = String::from_utf8(data.to_vec())
                 .map_err(|_| bad_multipart("the scene part is not UTF-8"))?;
             scene = Some((text, nff));
@@ -116,7 +150,10 @@ async fn multipart(
             ));
         };
         if uploads.insert(key.clone(), data.to_vec()).is_some() {
-            return Err(bad_multipart(format!("two parts are named {key:?}")));
+            return Err(bad_multipart(format!(
+                "two parts are named {}",
+                crate::server::error::quoted(&key)
+            )));
         }
     }
     let Some((text, nff)) = scene else {

@@ -183,14 +183,19 @@ async fn a_key_over_its_result_memory_loses_its_own_oldest_results_not_another_k
         ..with_keys(&k)
     })
     .await;
+    // Each render a scene of its own (its seed): the same scene again would share one result.
+    let seed = std::sync::atomic::AtomicU64::new(1);
     let run = |key: String| {
         let app = &app;
+        let mut s = scene(1024, 768);
+        s["render"]["seed"] =
+            serde_json::json!(seed.fetch_add(1, std::sync::atomic::Ordering::Relaxed));
         async move {
             let r = app
                 .client
                 .post(app.url("/v1/renders"))
                 .bearer_auth(&key)
-                .json(&scene(1024, 768))
+                .json(&s)
                 .send()
                 .await
                 .unwrap();

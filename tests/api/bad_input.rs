@@ -447,3 +447,90 @@ async fn what_a_reader_skips_is_a_warning_on_the_validation_and_the_job() {
     assert_eq!(v["warnings"], serde_json::json!([]));
     app.stop().await;
 }
+
+/// Faults of the request itself, each in the error JSON naming what is wrong.
+#[tokio::test]
+async fn undecodable_paths_repeated_parameters_and_two_scene_parts_are_refused_in_json() {
+    let app = spawn_app().await;
+    let r = app
+        .client
+        .get(app.url("/v1/renders/%ff%fe"))
+        .send()
+        .await
+        .unwrap();
+    let (status, e) = error_of(r).await;
+    assert_eq!(status, 400, "{e}");
+    assert!(e["message"].as_str().unwrap().contains("UTF-8"), "{e}");
+
+    let r = app
+        .client
+        .post(app.url("/v1/renders?wait=false&wait=true"))
+        .json(&tiny_scene())
+        .send()
+        .await
+        .unwrap();
+    let (status, e) = error_of(r).await;
+    assert_eq!(status, 400, "{e}");
+    assert!(e["message"].as_str().unwrap().contains("\"wait\""), "{e}");
+    let id = app.submit(&tiny_scene()).await;
+    app.wait_for_job(&id, Duration::from_secs(20)).await;
+    let r = app
+        .client
+        .get(app.url(&format!("/v1/renders/{id}/trace?x=1&y=1&x=2")))
+        .send()
+        .await
+        .unwrap();
+    let (status, e) = error_of(r).await;
+    assert_eq!(status, 400, "{e}");
+    assert!(e["message"].as_str().unwrap().contains("\"x\""), "{e}");
+
+    let form = reqwest::multipart::Form::new()
+        .part(
+            "scene",
+            reqwest::multipart::Part::text(tiny_scene().to_string()),
+        )
+        .part(
+            "scene",
+            reqwest::multipart::Part::text(scene(4, 3).to_string()),
+        );
+    let r = app
+        .client
+        .post(app.url("/v1/renders"))
+        .multipart(form)
+        .send()
+        .await
+        .unwrap();
+    let (status, e) = error_of(r).await;
+    assert_eq!(status, 400, "{e}");
+    assert!(
+        e["message"]
+            .as_str()
+            .unwrap()
+            .contains("two parts named \"scene\""),
+        "{e}"
+    );
+    app.stop().await;
+}
+
+/// A huge name sent by the client is not echoed whole in the error.
+#[tokio::test]
+async fn an_unknown_material_of_a_megabyte_is_named_in_a_bounded_message() {
+    let app = spawn_app().await;
+    let mut s = tiny_scene();
+    s["objects"][0]["material"] = serde_json::json!("m".repeat(1 << 20));
+    let (status, e) = error_of(app.post_scene(&s).await).await;
+    assert_eq!(
+        (status, e["path"].as_str()),
+        (422, Some("objects[0].material")),
+        "{}",
+        &e.to_string()[..200]
+    );
+    let message = e["message"].as_str().unwrap();
+    assert!(message.len() < 4096, "{} bytes", message.len());
+    assert!(
+        message.contains("no material named") && message.contains("bytes in all"),
+        "{}",
+        &message[..200]
+    );
+    app.stop().await;
+}

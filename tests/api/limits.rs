@@ -99,10 +99,13 @@ async fn finished_results_are_evicted_oldest_first_under_the_memory_bound() {
         ..config()
     })
     .await;
-    // Each job keeps its PNG and scene; 1 MiB holds only a handful of 800×600 results.
+    // Each job keeps its PNG and scene; 1 MiB holds only a handful of 800×600 results (each
+    // of a scene of its own: the same scene again would share one result).
     let mut ids = Vec::new();
     loop {
-        let id = app.submit(&scene(800, 600)).await;
+        let mut s = scene(800, 600);
+        s["render"]["seed"] = json!(ids.len() + 1);
+        let id = app.submit(&s).await;
         app.wait_for_job(&id, Duration::from_secs(30)).await;
         ids.push(id);
         let (first, _) = app.get_json(&format!("/v1/renders/{}", ids[0])).await;

@@ -92,14 +92,35 @@ fn cors(origins: &[String]) -> tower_http::cors::CorsLayer {
 }
 
 /// Give the answers axum makes itself the service's error shape: 413 with the configured
-/// limit (the extractor does not know it), and 405.
+/// limit (the extractor does not know it), 405, and a 400 in plain text (a path segment
+/// that does not decode: `/v1/renders/%ff%fe`) with its text.
 async fn error_bodies(
     axum::extract::State(limit): axum::extract::State<usize>,
     resp: axum::response::Response,
 ) -> axum::response::Response {
     use axum::http::StatusCode;
     use axum::response::IntoResponse;
+    let plain = resp
+        .headers()
+        .get("content-type")
+        .and_then(|v| v.to_str().ok())
+        .is_some_and(|t| t.starts_with("text/plain"));
     match resp.status() {
+        StatusCode::BAD_REQUEST if plain => {
+            let text = axum::body::to_bytes(resp.into_body(), 4096)
+                .await
+                .map(|b| String::from_utf8_lossy(&b).into_owned())
+                .unwrap_or_default();
+            ApiError::BadRequest {
+                message: if text.is_empty() {
+                    "the request does not read".into()
+                } else {
+                    text
+                },
+                path: None,
+            }
+            .into_response()
+        }
         StatusCode::PAYLOAD_TOO_LARGE => ApiError::BodyTooLarge { limit }.into_response(),
         // The decompression layer's answer to an encoding it does not know.
         StatusCode::UNSUPPORTED_MEDIA_TYPE if resp.headers().get("content-type").is_none() => {

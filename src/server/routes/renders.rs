@@ -1,10 +1,10 @@
 use super::trace::trace_response;
 use crate::jobs::{ErrorCode, JobError, JobSnapshot, JobState, SHUTDOWN_CANCELLED, wait_terminal};
 use crate::server::error::ApiError;
-use crate::server::extract::SceneBody;
+use crate::server::extract::{QueryParams, SceneBody};
 use crate::server::offload::compiling;
 use crate::server::{AppState, Tenant};
-use axum::extract::{Extension, Path, Query, State};
+use axum::extract::{Extension, Path, State};
 use axum::http::{HeaderValue, StatusCode, header};
 use axum::response::sse::{Event, KeepAlive, Sse};
 use axum::response::{IntoResponse, Response};
@@ -48,7 +48,7 @@ fn flag(q: &HashMap<String, String>, name: &str) -> Result<bool, ApiError> {
 pub async fn renders_create(
     State(state): State<AppState>,
     Extension(tenant): Extension<Tenant>,
-    Query(q): Query<HashMap<String, String>>,
+    QueryParams(q): QueryParams,
     body: SceneBody,
 ) -> Result<Response, ApiError> {
     let wait = flag(&q, "wait")?;
@@ -207,7 +207,7 @@ pub async fn renders_trace(
     State(state): State<AppState>,
     Extension(tenant): Extension<Tenant>,
     Path(id): Path<String>,
-    Query(q): Query<HashMap<String, String>>,
+    QueryParams(q): QueryParams,
 ) -> Result<Response, ApiError> {
     let scene = state.jobs.scene(owned(&state, &tenant, &id).await?).await?;
     let cam = &scene.world.camera;
