@@ -17,10 +17,12 @@ from raytree_client.api.default import (
     examples_get,
     renders_create,
     renders_get,
+    renders_image,
     renders_trace,
     validate_create,
 )
-from raytree_client.models import Error, Job, RaytreeSceneV1
+from raytree_client.models import Error, Job, RaytreeSceneV1, Sphere
+from raytree_client.types import File
 
 base, out = sys.argv[1], pathlib.Path(sys.argv[2])
 out.mkdir(parents=True, exist_ok=True)
@@ -46,8 +48,10 @@ while job.status.value not in ("done", "failed", "cancelled"):
 assert job.status.value == "done", job
 print(f"job {job.id}: {job.stats.rays.primary} primary rays, {job.stats.rays.shadow} shadow rays")
 
-# PNG answers are bytes the generator leaves untyped: fetched with the client's own httpx.
-png = client.get_httpx_client().get(f"/v1/renders/{job.id}/image").content
+# The image: a File whose payload is the PNG's bytes.
+image = renders_image.sync(job.id, client=client)
+assert isinstance(image, File), image
+png = image.payload.read()
 assert png.startswith(b"\x89PNG\r\n\x1a\n"), png[:16]
 (out / "python-client.png").write_bytes(png)
 
@@ -63,4 +67,6 @@ scene["camera"]["fov_y"] = 200
 bad = renders_create.sync_detailed(client=client, body=RaytreeSceneV1.from_dict(scene))
 assert bad.status_code == 422 and isinstance(bad.parsed, Error), bad
 assert bad.parsed.error.path == "camera.fov_y", bad.parsed
+# The scene's objects read back as classes named for what they are.
+assert any(isinstance(o, Sphere) for o in body.objects), [type(o).__name__ for o in body.objects]
 print("python client: render, image, trace and a refusal all as expected")

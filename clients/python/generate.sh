@@ -15,8 +15,10 @@ fi
 spec=api/openapi.json
 rm -rf "$out"
 # Without ruff on the PATH the generator leaves its output unformatted, the same everywhere.
-# (It warns that it leaves the PNG answers untyped: they are read as bytes, `.content`.)
+# clients/python/config.yaml types the PNG answers as bytes and names classes by title.
 log=$(mktemp)
 env PATH="/usr/bin:/bin" "$venv/bin/openapi-python-client" generate --path "$spec" \
-  --output-path "$out" --meta setup >"$log" 2>&1 || { cat "$log"; exit 1; }
+  --output-path "$out" --meta setup --config clients/python/config.yaml >"$log" 2>&1 || { cat "$log"; exit 1; }
 rm -f "$log"
+# The package's README is ours, not the generator's boilerplate.
+cp clients/python/README.md "$out/README.md"

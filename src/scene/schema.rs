@@ -18,7 +18,42 @@ pub fn scene_schema(limits: Option<&Limits>) -> Value {
     if let Some(l) = limits {
         bound_limits(&mut s, l);
     }
+    name_variants(&mut s);
     s
+}
+
+/// Each member of a tagged union titled by what it is (`Sphere`, `PointLight`, `Cauchy`):
+/// code generators name their classes by titles, not `ObjectDescType0`.
+fn name_variants(s: &mut Value) {
+    fn pascal(word: &str) -> String {
+        word.split('_')
+            .map(|w| {
+                let mut c = w.chars();
+                c.next()
+                    .map(|f| f.to_ascii_uppercase().to_string() + c.as_str())
+                    .unwrap_or_default()
+            })
+            .collect()
+    }
+    for (def_name, suffix) in [("ObjectDesc", ""), ("LightDesc", "Light"), ("SpectralIorDesc", "")] {
+        let Some(variants) = def(s, def_name)
+            .and_then(|d| d.get_mut("oneOf"))
+            .and_then(Value::as_array_mut)
+        else {
+            continue;
+        };
+        for v in variants.iter_mut() {
+            // Tagged by `type`, or (the spectral models) by their one required key.
+            let tag = v
+                .pointer("/properties/type/const")
+                .and_then(Value::as_str)
+                .or_else(|| v.pointer("/required/0").and_then(Value::as_str))
+                .map(|t| pascal(t) + suffix);
+            if let (Some(title), Some(o)) = (tag, v.as_object_mut()) {
+                o.insert("title".into(), json!(title));
+            }
+        }
+    }
 }
 
 /// A range on a number: inclusive, or exclusive below.

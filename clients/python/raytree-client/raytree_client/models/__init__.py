@@ -2,7 +2,11 @@
 
 from .adaptive_desc import AdaptiveDesc
 from .bounds_desc import BoundsDesc
+from .box import Box
 from .camera_desc import CameraDesc
+from .cauchy import Cauchy
+from .cone import Cone
+from .directional_light import DirectionalLight
 from .error import Error
 from .error_error import ErrorError
 from .example_get_response_200 import ExampleGetResponse200
@@ -16,24 +20,19 @@ from .ior_pair import IorPair
 from .job import Job
 from .job_links import JobLinks
 from .job_state import JobState
-from .light_desc_type_0 import LightDescType0
-from .light_desc_type_1 import LightDescType1
 from .material_desc import MaterialDesc
 from .matrix_desc import MatrixDesc
+from .mesh import Mesh
 from .mesh_group_desc import MeshGroupDesc
 from .node import Node
-from .object_desc_type_0 import ObjectDescType0
-from .object_desc_type_1 import ObjectDescType1
-from .object_desc_type_2 import ObjectDescType2
-from .object_desc_type_3 import ObjectDescType3
-from .object_desc_type_4 import ObjectDescType4
-from .object_desc_type_5 import ObjectDescType5
-from .object_desc_type_6 import ObjectDescType6
-from .object_desc_type_7 import ObjectDescType7
-from .object_desc_type_8 import ObjectDescType8
 from .openapi_get_response_200 import OpenapiGetResponse200
 from .pixel_counts import PixelCounts
 from .pixel_tree import PixelTree
+from .plane import Plane
+from .point_light import PointLight
+from .polygon import Polygon
+from .polyhedron import Polyhedron
+from .quadric import Quadric
 from .ray_counts import RayCounts
 from .ray_kind import RayKind
 from .raytree_scene_v1 import RaytreeSceneV1
@@ -44,10 +43,10 @@ from .renders_events_response_200 import RendersEventsResponse200
 from .renders_events_response_200_event import RendersEventsResponse200Event
 from .rotate_desc import RotateDesc
 from .sample_tree import SampleTree
+from .sellmeier import Sellmeier
 from .sellmeier_desc import SellmeierDesc
 from .shadow_json import ShadowJson
-from .spectral_ior_desc_type_0 import SpectralIorDescType0
-from .spectral_ior_desc_type_1 import SpectralIorDescType1
+from .sphere import Sphere
 from .srt_desc import SrtDesc
 from .stats import Stats
 from .termination import Termination
@@ -56,13 +55,18 @@ from .texture_desc import TextureDesc
 from .texture_kind import TextureKind
 from .timings import Timings
 from .trace_create_body import TraceCreateBody
+from .triangle import Triangle
 from .validate_create_response_200 import ValidateCreateResponse200
 from .warning import Warning_
 
 __all__ = (
     "AdaptiveDesc",
     "BoundsDesc",
+    "Box",
     "CameraDesc",
+    "Cauchy",
+    "Cone",
+    "DirectionalLight",
     "Error",
     "ErrorError",
     "ExampleGetResponse200",
@@ -76,24 +80,19 @@ __all__ = (
     "Job",
     "JobLinks",
     "JobState",
-    "LightDescType0",
-    "LightDescType1",
     "MaterialDesc",
     "MatrixDesc",
+    "Mesh",
     "MeshGroupDesc",
     "Node",
-    "ObjectDescType0",
-    "ObjectDescType1",
-    "ObjectDescType2",
-    "ObjectDescType3",
-    "ObjectDescType4",
-    "ObjectDescType5",
-    "ObjectDescType6",
-    "ObjectDescType7",
-    "ObjectDescType8",
     "OpenapiGetResponse200",
     "PixelCounts",
     "PixelTree",
+    "Plane",
+    "PointLight",
+    "Polygon",
+    "Polyhedron",
+    "Quadric",
     "RayCounts",
     "RayKind",
     "RaytreeSceneV1",
@@ -104,10 +103,10 @@ __all__ = (
     "RendersEventsResponse200Event",
     "RotateDesc",
     "SampleTree",
+    "Sellmeier",
     "SellmeierDesc",
     "ShadowJson",
-    "SpectralIorDescType0",
-    "SpectralIorDescType1",
+    "Sphere",
     "SrtDesc",
     "Stats",
     "Termination",
@@ -116,6 +115,7 @@ __all__ = (
     "TextureKind",
     "Timings",
     "TraceCreateBody",
+    "Triangle",
     "ValidateCreateResponse200",
     "Warning_",
 )

@@ -12,8 +12,8 @@ from ..types import UNSET, Unset
 from typing import cast
 
 if TYPE_CHECKING:
-  from ..models.spectral_ior_desc_type_0 import SpectralIorDescType0
-  from ..models.spectral_ior_desc_type_1 import SpectralIorDescType1
+  from ..models.cauchy import Cauchy
+  from ..models.sellmeier import Sellmeier
   from ..models.texture_desc import TextureDesc
 
 
@@ -33,8 +33,8 @@ class MaterialDesc:
             diffuse (float | Unset): Kd. Default: 0.7.
             fresnel (bool | Unset): Exact dielectric Fresnel splits Ks + Kt between reflection and transmission by angle.
                 Default: False.
-            ior (float | list[float] | SpectralIorDescType0 | SpectralIorDescType1 | Unset): A number, an `[r, g, b]`
-                triple, or a dispersion formula.
+            ior (Cauchy | float | list[float] | Sellmeier | Unset): A number, an `[r, g, b]` triple, or a dispersion
+                formula.
             shininess (float | Unset): S: Phong exponent of the highlight. Default: 50.0.
             specular (float | Unset): Ks: weight of the mirror-reflected ray and of the Phong highlight. Default: 0.0.
             texture (None | TextureDesc | Unset):
@@ -45,7 +45,7 @@ class MaterialDesc:
     color: list[float] | Unset = UNSET
     diffuse: float | Unset = 0.7
     fresnel: bool | Unset = False
-    ior: float | list[float] | SpectralIorDescType0 | SpectralIorDescType1 | Unset = UNSET
+    ior: Cauchy | float | list[float] | Sellmeier | Unset = UNSET
     shininess: float | Unset = 50.0
     specular: float | Unset = 0.0
     texture: None | TextureDesc | Unset = UNSET
@@ -56,8 +56,8 @@ class MaterialDesc:
 
 
     def to_dict(self) -> dict[str, Any]:
-        from ..models.spectral_ior_desc_type_0 import SpectralIorDescType0 # noqa: PLC0415
-        from ..models.spectral_ior_desc_type_1 import SpectralIorDescType1 # noqa: PLC0415
+        from ..models.cauchy import Cauchy # noqa: PLC0415
+        from ..models.sellmeier import Sellmeier # noqa: PLC0415
         from ..models.texture_desc import TextureDesc # noqa: PLC0415
         ambient = self.ambient
 
@@ -78,9 +78,9 @@ class MaterialDesc:
             ior = self.ior
 
 
-        elif isinstance(self.ior, SpectralIorDescType0):
+        elif isinstance(self.ior, Cauchy):
             ior = self.ior.to_dict()
-        elif isinstance(self.ior, SpectralIorDescType1):
+        elif isinstance(self.ior, Sellmeier):
             ior = self.ior.to_dict()
         else:
             ior = self.ior
@@ -129,8 +129,8 @@ class MaterialDesc:
 
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
-        from ..models.spectral_ior_desc_type_0 import SpectralIorDescType0 # noqa: PLC0415
-        from ..models.spectral_ior_desc_type_1 import SpectralIorDescType1 # noqa: PLC0415
+        from ..models.cauchy import Cauchy # noqa: PLC0415
+        from ..models.sellmeier import Sellmeier # noqa: PLC0415
         from ..models.texture_desc import TextureDesc # noqa: PLC0415
         d = dict(src_dict)
         ambient = d.pop("ambient", UNSET)
@@ -142,7 +142,7 @@ class MaterialDesc:
 
         fresnel = d.pop("fresnel", UNSET)
 
-        def _parse_ior(data: object) -> float | list[float] | SpectralIorDescType0 | SpectralIorDescType1 | Unset:
+        def _parse_ior(data: object) -> Cauchy | float | list[float] | Sellmeier | Unset:
             if isinstance(data, Unset):
                 return data
             try:
@@ -156,24 +156,24 @@ class MaterialDesc:
             try:
                 if not isinstance(data, dict):
                     raise TypeError()
-                componentsschemas_spectral_ior_desc_type_0 = SpectralIorDescType0.from_dict(data)
+                componentsschemas_spectral_ior_desc_cauchy = Cauchy.from_dict(data)
 
 
 
-                return componentsschemas_spectral_ior_desc_type_0
+                return componentsschemas_spectral_ior_desc_cauchy
             except (TypeError, ValueError, AttributeError, KeyError):
                 pass
             try:
                 if not isinstance(data, dict):
                     raise TypeError()
-                componentsschemas_spectral_ior_desc_type_1 = SpectralIorDescType1.from_dict(data)
+                componentsschemas_spectral_ior_desc_sellmeier = Sellmeier.from_dict(data)
 
 
 
-                return componentsschemas_spectral_ior_desc_type_1
+                return componentsschemas_spectral_ior_desc_sellmeier
             except (TypeError, ValueError, AttributeError, KeyError):
                 pass
-            return cast(float | list[float] | SpectralIorDescType0 | SpectralIorDescType1 | Unset, data)
+            return cast(Cauchy | float | list[float] | Sellmeier | Unset, data)
 
         ior = _parse_ior(d.pop("ior", UNSET))
 

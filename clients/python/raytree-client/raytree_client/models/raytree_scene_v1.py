@@ -12,21 +12,21 @@ from ..types import UNSET, Unset
 from typing import cast
 
 if TYPE_CHECKING:
+  from ..models.box import Box
   from ..models.camera_desc import CameraDesc
+  from ..models.cone import Cone
+  from ..models.directional_light import DirectionalLight
   from ..models.instance_desc import InstanceDesc
-  from ..models.light_desc_type_0 import LightDescType0
-  from ..models.light_desc_type_1 import LightDescType1
-  from ..models.object_desc_type_0 import ObjectDescType0
-  from ..models.object_desc_type_1 import ObjectDescType1
-  from ..models.object_desc_type_2 import ObjectDescType2
-  from ..models.object_desc_type_3 import ObjectDescType3
-  from ..models.object_desc_type_4 import ObjectDescType4
-  from ..models.object_desc_type_5 import ObjectDescType5
-  from ..models.object_desc_type_6 import ObjectDescType6
-  from ..models.object_desc_type_7 import ObjectDescType7
-  from ..models.object_desc_type_8 import ObjectDescType8
+  from ..models.mesh import Mesh
+  from ..models.plane import Plane
+  from ..models.point_light import PointLight
+  from ..models.polygon import Polygon
+  from ..models.polyhedron import Polyhedron
+  from ..models.quadric import Quadric
   from ..models.raytree_scene_v1_materials import RaytreeSceneV1Materials
   from ..models.render_desc import RenderDesc
+  from ..models.sphere import Sphere
+  from ..models.triangle import Triangle
 
 
 
@@ -43,23 +43,22 @@ class RaytreeSceneV1:
 
         Attributes:
             camera (CameraDesc):
-            objects (list[ObjectDescType0 | ObjectDescType1 | ObjectDescType2 | ObjectDescType3 | ObjectDescType4 |
-                ObjectDescType5 | ObjectDescType6 | ObjectDescType7 | ObjectDescType8]):
+            objects (list[Box | Cone | Mesh | Plane | Polygon | Polyhedron | Quadric | Sphere | Triangle]):
             ambient (list[float] | Unset):
             background (list[float] | Unset):
             instances (list[InstanceDesc] | Unset): Copies of named objects placed by a transform of their own, sharing
                 their geometry.
-            lights (list[LightDescType0 | LightDescType1] | Unset):
+            lights (list[DirectionalLight | PointLight] | Unset):
             materials (RaytreeSceneV1Materials | Unset):
             render (RenderDesc | Unset):
      """
 
     camera: CameraDesc
-    objects: list[ObjectDescType0 | ObjectDescType1 | ObjectDescType2 | ObjectDescType3 | ObjectDescType4 | ObjectDescType5 | ObjectDescType6 | ObjectDescType7 | ObjectDescType8]
+    objects: list[Box | Cone | Mesh | Plane | Polygon | Polyhedron | Quadric | Sphere | Triangle]
     ambient: list[float] | Unset = UNSET
     background: list[float] | Unset = UNSET
     instances: list[InstanceDesc] | Unset = UNSET
-    lights: list[LightDescType0 | LightDescType1] | Unset = UNSET
+    lights: list[DirectionalLight | PointLight] | Unset = UNSET
     materials: RaytreeSceneV1Materials | Unset = UNSET
     render: RenderDesc | Unset = UNSET
 
@@ -68,41 +67,41 @@ class RaytreeSceneV1:
 
 
     def to_dict(self) -> dict[str, Any]:
+        from ..models.box import Box # noqa: PLC0415
         from ..models.camera_desc import CameraDesc # noqa: PLC0415
+        from ..models.cone import Cone # noqa: PLC0415
+        from ..models.directional_light import DirectionalLight # noqa: PLC0415
         from ..models.instance_desc import InstanceDesc # noqa: PLC0415
-        from ..models.light_desc_type_0 import LightDescType0 # noqa: PLC0415
-        from ..models.light_desc_type_1 import LightDescType1 # noqa: PLC0415
-        from ..models.object_desc_type_0 import ObjectDescType0 # noqa: PLC0415
-        from ..models.object_desc_type_1 import ObjectDescType1 # noqa: PLC0415
-        from ..models.object_desc_type_2 import ObjectDescType2 # noqa: PLC0415
-        from ..models.object_desc_type_3 import ObjectDescType3 # noqa: PLC0415
-        from ..models.object_desc_type_4 import ObjectDescType4 # noqa: PLC0415
-        from ..models.object_desc_type_5 import ObjectDescType5 # noqa: PLC0415
-        from ..models.object_desc_type_6 import ObjectDescType6 # noqa: PLC0415
-        from ..models.object_desc_type_7 import ObjectDescType7 # noqa: PLC0415
-        from ..models.object_desc_type_8 import ObjectDescType8 # noqa: PLC0415
+        from ..models.mesh import Mesh # noqa: PLC0415
+        from ..models.plane import Plane # noqa: PLC0415
+        from ..models.point_light import PointLight # noqa: PLC0415
+        from ..models.polygon import Polygon # noqa: PLC0415
+        from ..models.polyhedron import Polyhedron # noqa: PLC0415
+        from ..models.quadric import Quadric # noqa: PLC0415
         from ..models.raytree_scene_v1_materials import RaytreeSceneV1Materials # noqa: PLC0415
         from ..models.render_desc import RenderDesc # noqa: PLC0415
+        from ..models.sphere import Sphere # noqa: PLC0415
+        from ..models.triangle import Triangle # noqa: PLC0415
         camera = self.camera.to_dict()
 
         objects = []
         for objects_item_data in self.objects:
             objects_item: dict[str, Any]
-            if isinstance(objects_item_data, ObjectDescType0):
+            if isinstance(objects_item_data, Sphere):
                 objects_item = objects_item_data.to_dict()
-            elif isinstance(objects_item_data, ObjectDescType1):
+            elif isinstance(objects_item_data, Plane):
                 objects_item = objects_item_data.to_dict()
-            elif isinstance(objects_item_data, ObjectDescType2):
+            elif isinstance(objects_item_data, Quadric):
                 objects_item = objects_item_data.to_dict()
-            elif isinstance(objects_item_data, ObjectDescType3):
+            elif isinstance(objects_item_data, Polyhedron):
                 objects_item = objects_item_data.to_dict()
-            elif isinstance(objects_item_data, ObjectDescType4):
+            elif isinstance(objects_item_data, Box):
                 objects_item = objects_item_data.to_dict()
-            elif isinstance(objects_item_data, ObjectDescType5):
+            elif isinstance(objects_item_data, Polygon):
                 objects_item = objects_item_data.to_dict()
-            elif isinstance(objects_item_data, ObjectDescType6):
+            elif isinstance(objects_item_data, Triangle):
                 objects_item = objects_item_data.to_dict()
-            elif isinstance(objects_item_data, ObjectDescType7):
+            elif isinstance(objects_item_data, Cone):
                 objects_item = objects_item_data.to_dict()
             else:
                 objects_item = objects_item_data.to_dict()
@@ -137,7 +136,7 @@ class RaytreeSceneV1:
             lights = []
             for lights_item_data in self.lights:
                 lights_item: dict[str, Any]
-                if isinstance(lights_item_data, LightDescType0):
+                if isinstance(lights_item_data, PointLight):
                     lights_item = lights_item_data.to_dict()
                 else:
                     lights_item = lights_item_data.to_dict()
@@ -180,21 +179,21 @@ class RaytreeSceneV1:
 
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
+        from ..models.box import Box # noqa: PLC0415
         from ..models.camera_desc import CameraDesc # noqa: PLC0415
+        from ..models.cone import Cone # noqa: PLC0415
+        from ..models.directional_light import DirectionalLight # noqa: PLC0415
         from ..models.instance_desc import InstanceDesc # noqa: PLC0415
-        from ..models.light_desc_type_0 import LightDescType0 # noqa: PLC0415
-        from ..models.light_desc_type_1 import LightDescType1 # noqa: PLC0415
-        from ..models.object_desc_type_0 import ObjectDescType0 # noqa: PLC0415
-        from ..models.object_desc_type_1 import ObjectDescType1 # noqa: PLC0415
-        from ..models.object_desc_type_2 import ObjectDescType2 # noqa: PLC0415
-        from ..models.object_desc_type_3 import ObjectDescType3 # noqa: PLC0415
-        from ..models.object_desc_type_4 import ObjectDescType4 # noqa: PLC0415
-        from ..models.object_desc_type_5 import ObjectDescType5 # noqa: PLC0415
-        from ..models.object_desc_type_6 import ObjectDescType6 # noqa: PLC0415
-        from ..models.object_desc_type_7 import ObjectDescType7 # noqa: PLC0415
-        from ..models.object_desc_type_8 import ObjectDescType8 # noqa: PLC0415
+        from ..models.mesh import Mesh # noqa: PLC0415
+        from ..models.plane import Plane # noqa: PLC0415
+        from ..models.point_light import PointLight # noqa: PLC0415
+        from ..models.polygon import Polygon # noqa: PLC0415
+        from ..models.polyhedron import Polyhedron # noqa: PLC0415
+        from ..models.quadric import Quadric # noqa: PLC0415
         from ..models.raytree_scene_v1_materials import RaytreeSceneV1Materials # noqa: PLC0415
         from ..models.render_desc import RenderDesc # noqa: PLC0415
+        from ..models.sphere import Sphere # noqa: PLC0415
+        from ..models.triangle import Triangle # noqa: PLC0415
         d = dict(src_dict)
         camera = CameraDesc.from_dict(d.pop("camera"))
 
@@ -204,94 +203,94 @@ class RaytreeSceneV1:
         objects = []
         _objects = d.pop("objects")
         for objects_item_data in (_objects):
-            def _parse_objects_item(data: object) -> ObjectDescType0 | ObjectDescType1 | ObjectDescType2 | ObjectDescType3 | ObjectDescType4 | ObjectDescType5 | ObjectDescType6 | ObjectDescType7 | ObjectDescType8:
+            def _parse_objects_item(data: object) -> Box | Cone | Mesh | Plane | Polygon | Polyhedron | Quadric | Sphere | Triangle:
                 try:
                     if not isinstance(data, dict):
                         raise TypeError()
-                    componentsschemas_object_desc_type_0 = ObjectDescType0.from_dict(data)
+                    componentsschemas_object_desc_sphere = Sphere.from_dict(data)
 
 
 
-                    return componentsschemas_object_desc_type_0
+                    return componentsschemas_object_desc_sphere
                 except (TypeError, ValueError, AttributeError, KeyError):
                     pass
                 try:
                     if not isinstance(data, dict):
                         raise TypeError()
-                    componentsschemas_object_desc_type_1 = ObjectDescType1.from_dict(data)
+                    componentsschemas_object_desc_plane = Plane.from_dict(data)
 
 
 
-                    return componentsschemas_object_desc_type_1
+                    return componentsschemas_object_desc_plane
                 except (TypeError, ValueError, AttributeError, KeyError):
                     pass
                 try:
                     if not isinstance(data, dict):
                         raise TypeError()
-                    componentsschemas_object_desc_type_2 = ObjectDescType2.from_dict(data)
+                    componentsschemas_object_desc_quadric = Quadric.from_dict(data)
 
 
 
-                    return componentsschemas_object_desc_type_2
+                    return componentsschemas_object_desc_quadric
                 except (TypeError, ValueError, AttributeError, KeyError):
                     pass
                 try:
                     if not isinstance(data, dict):
                         raise TypeError()
-                    componentsschemas_object_desc_type_3 = ObjectDescType3.from_dict(data)
+                    componentsschemas_object_desc_polyhedron = Polyhedron.from_dict(data)
 
 
 
-                    return componentsschemas_object_desc_type_3
+                    return componentsschemas_object_desc_polyhedron
                 except (TypeError, ValueError, AttributeError, KeyError):
                     pass
                 try:
                     if not isinstance(data, dict):
                         raise TypeError()
-                    componentsschemas_object_desc_type_4 = ObjectDescType4.from_dict(data)
+                    componentsschemas_object_desc_box = Box.from_dict(data)
 
 
 
-                    return componentsschemas_object_desc_type_4
+                    return componentsschemas_object_desc_box
                 except (TypeError, ValueError, AttributeError, KeyError):
                     pass
                 try:
                     if not isinstance(data, dict):
                         raise TypeError()
-                    componentsschemas_object_desc_type_5 = ObjectDescType5.from_dict(data)
+                    componentsschemas_object_desc_polygon = Polygon.from_dict(data)
 
 
 
-                    return componentsschemas_object_desc_type_5
+                    return componentsschemas_object_desc_polygon
                 except (TypeError, ValueError, AttributeError, KeyError):
                     pass
                 try:
                     if not isinstance(data, dict):
                         raise TypeError()
-                    componentsschemas_object_desc_type_6 = ObjectDescType6.from_dict(data)
+                    componentsschemas_object_desc_triangle = Triangle.from_dict(data)
 
 
 
-                    return componentsschemas_object_desc_type_6
+                    return componentsschemas_object_desc_triangle
                 except (TypeError, ValueError, AttributeError, KeyError):
                     pass
                 try:
                     if not isinstance(data, dict):
                         raise TypeError()
-                    componentsschemas_object_desc_type_7 = ObjectDescType7.from_dict(data)
+                    componentsschemas_object_desc_cone = Cone.from_dict(data)
 
 
 
-                    return componentsschemas_object_desc_type_7
+                    return componentsschemas_object_desc_cone
                 except (TypeError, ValueError, AttributeError, KeyError):
                     pass
                 if not isinstance(data, dict):
                     raise TypeError()
-                componentsschemas_object_desc_type_8 = ObjectDescType8.from_dict(data)
+                componentsschemas_object_desc_mesh = Mesh.from_dict(data)
 
 
 
-                return componentsschemas_object_desc_type_8
+                return componentsschemas_object_desc_mesh
 
             objects_item = _parse_objects_item(objects_item_data)
 
@@ -317,28 +316,28 @@ class RaytreeSceneV1:
 
 
         _lights = d.pop("lights", UNSET)
-        lights: list[LightDescType0 | LightDescType1] | Unset = UNSET
+        lights: list[DirectionalLight | PointLight] | Unset = UNSET
         if _lights is not UNSET:
             lights = []
             for lights_item_data in _lights:
-                def _parse_lights_item(data: object) -> LightDescType0 | LightDescType1:
+                def _parse_lights_item(data: object) -> DirectionalLight | PointLight:
                     try:
                         if not isinstance(data, dict):
                             raise TypeError()
-                        componentsschemas_light_desc_type_0 = LightDescType0.from_dict(data)
+                        componentsschemas_light_desc_point_light = PointLight.from_dict(data)
 
 
 
-                        return componentsschemas_light_desc_type_0
+                        return componentsschemas_light_desc_point_light
                     except (TypeError, ValueError, AttributeError, KeyError):
                         pass
                     if not isinstance(data, dict):
                         raise TypeError()
-                    componentsschemas_light_desc_type_1 = LightDescType1.from_dict(data)
+                    componentsschemas_light_desc_directional_light = DirectionalLight.from_dict(data)
 
 
 
-                    return componentsschemas_light_desc_type_1
+                    return componentsschemas_light_desc_directional_light
 
                 lights_item = _parse_lights_item(lights_item_data)
 

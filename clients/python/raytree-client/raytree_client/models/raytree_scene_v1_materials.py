@@ -51,8 +51,8 @@ class RaytreeSceneV1Materials:
         )
 
 
-        from ..models.spectral_ior_desc_type_0 import SpectralIorDescType0 # noqa: PLC0415
-        from ..models.spectral_ior_desc_type_1 import SpectralIorDescType1 # noqa: PLC0415
+        from ..models.cauchy import Cauchy # noqa: PLC0415
+        from ..models.sellmeier import Sellmeier # noqa: PLC0415
         from ..models.texture_desc import TextureDesc # noqa: PLC0415
         additional_properties = {}
         for prop_name, prop_dict in d.items():

@@ -11,7 +11,9 @@ from ... import errors
 from ...models.error import Error
 from ...models.job import Job
 from ...models.raytree_scene_v1 import RaytreeSceneV1
+from ...types import File, FileTypes
 from ...types import UNSET, Unset
+from io import BytesIO
 from typing import cast
 
 
@@ -53,7 +55,16 @@ def _get_kwargs(
 
 
 
-def _parse_response(*, client: AuthenticatedClient | Client, response: httpx.Response) -> Error | Job | None:
+def _parse_response(*, client: AuthenticatedClient | Client, response: httpx.Response) -> Error | File | Job | None:
+    if response.status_code == 200:
+        response_200 = File(
+             payload = BytesIO(response.content)
+        )
+
+
+
+        return response_200
+
     if response.status_code == 202:
         response_202 = Job.from_dict(response.json())
 
@@ -137,7 +148,7 @@ def _parse_response(*, client: AuthenticatedClient | Client, response: httpx.Res
         return None
 
 
-def _build_response(*, client: AuthenticatedClient | Client, response: httpx.Response) -> Response[Error | Job]:
+def _build_response(*, client: AuthenticatedClient | Client, response: httpx.Response) -> Response[Error | File | Job]:
     return Response(
         status_code=HTTPStatus(response.status_code),
         content=response.content,
@@ -153,7 +164,7 @@ def sync_detailed(
     wait: bool | Unset = False,
     cache: bool | Unset = True,
 
-) -> Response[Error | Job]:
+) -> Response[Error | File | Job]:
     """ Queue a render of a scene
 
      The body is a scene v1 (JSON), or an NFF scene (the Standard Procedural Databases' format) sent as
@@ -176,7 +187,7 @@ def sync_detailed(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Response[Error | Job]
+        Response[Error | File | Job]
      """
 
 
@@ -200,7 +211,7 @@ def sync(
     wait: bool | Unset = False,
     cache: bool | Unset = True,
 
-) -> Error | Job | None:
+) -> Error | File | Job | None:
     """ Queue a render of a scene
 
      The body is a scene v1 (JSON), or an NFF scene (the Standard Procedural Databases' format) sent as
@@ -223,7 +234,7 @@ def sync(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Error | Job
+        Error | File | Job
      """
 
 
@@ -242,7 +253,7 @@ async def asyncio_detailed(
     wait: bool | Unset = False,
     cache: bool | Unset = True,
 
-) -> Response[Error | Job]:
+) -> Response[Error | File | Job]:
     """ Queue a render of a scene
 
      The body is a scene v1 (JSON), or an NFF scene (the Standard Procedural Databases' format) sent as
@@ -265,7 +276,7 @@ async def asyncio_detailed(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Response[Error | Job]
+        Response[Error | File | Job]
      """
 
 
@@ -289,7 +300,7 @@ async def asyncio(
     wait: bool | Unset = False,
     cache: bool | Unset = True,
 
-) -> Error | Job | None:
+) -> Error | File | Job | None:
     """ Queue a render of a scene
 
      The body is a scene v1 (JSON), or an NFF scene (the Standard Procedural Databases' format) sent as
@@ -312,7 +323,7 @@ async def asyncio(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Error | Job
+        Error | File | Job
      """
 
 

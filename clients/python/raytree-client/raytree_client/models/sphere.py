@@ -13,7 +13,6 @@ from typing import cast
 from typing import Literal, cast
 
 if TYPE_CHECKING:
-  from ..models.bounds_desc import BoundsDesc
   from ..models.matrix_desc import MatrixDesc
   from ..models.srt_desc import SrtDesc
 
@@ -21,28 +20,30 @@ if TYPE_CHECKING:
 
 
 
-T = TypeVar("T", bound="ObjectDescType2")
+T = TypeVar("T", bound="Sphere")
 
 
 
 @_attrs_define
-class ObjectDescType2:
-    """ A x² + B y² + C z² + D xy + E xz + F yz + G x + H y + I z + J = 0, clipped to `bounds`.
+class Sphere:
+    """ `inside_only`: only the inside is seen (NFF's negative radius), a one-sided thin sheet.
 
         Attributes:
-            bounds (BoundsDesc):
-            coefficients (list[float]):
+            center (list[float]):
             material (str): Name of a material in `materials`.
-            type_ (Literal['quadric']):
+            radius (float):
+            type_ (Literal['sphere']):
+            inside_only (bool | Unset):
             name (None | str | Unset):
             transform (list[MatrixDesc | SrtDesc] | MatrixDesc | None | SrtDesc | Unset): Placed by this transform (its own
                 coordinates are then object space).
      """
 
-    bounds: BoundsDesc
-    coefficients: list[float]
+    center: list[float]
     material: str
-    type_: Literal['quadric']
+    radius: float
+    type_: Literal['sphere']
+    inside_only: bool | Unset = UNSET
     name: None | str | Unset = UNSET
     transform: list[MatrixDesc | SrtDesc] | MatrixDesc | None | SrtDesc | Unset = UNSET
 
@@ -51,18 +52,19 @@ class ObjectDescType2:
 
 
     def to_dict(self) -> dict[str, Any]:
-        from ..models.bounds_desc import BoundsDesc # noqa: PLC0415
         from ..models.matrix_desc import MatrixDesc # noqa: PLC0415
         from ..models.srt_desc import SrtDesc # noqa: PLC0415
-        bounds = self.bounds.to_dict()
-
-        coefficients = self.coefficients
+        center = self.center
 
 
 
         material = self.material
 
+        radius = self.radius
+
         type_ = self.type_
+
+        inside_only = self.inside_only
 
         name: None | str | Unset
         if isinstance(self.name, Unset):
@@ -96,11 +98,13 @@ class ObjectDescType2:
         field_dict: dict[str, Any] = {}
 
         field_dict.update({
-            "bounds": bounds,
-            "coefficients": coefficients,
+            "center": center,
             "material": material,
+            "radius": radius,
             "type": type_,
         })
+        if inside_only is not UNSET:
+            field_dict["inside_only"] = inside_only
         if name is not UNSET:
             field_dict["name"] = name
         if transform is not UNSET:
@@ -112,23 +116,21 @@ class ObjectDescType2:
 
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
-        from ..models.bounds_desc import BoundsDesc # noqa: PLC0415
         from ..models.matrix_desc import MatrixDesc # noqa: PLC0415
         from ..models.srt_desc import SrtDesc # noqa: PLC0415
         d = dict(src_dict)
-        bounds = BoundsDesc.from_dict(d.pop("bounds"))
-
-
-
-
-        coefficients = cast(list[float], d.pop("coefficients"))
+        center = cast(list[float], d.pop("center"))
 
 
         material = d.pop("material")
 
-        type_ = cast(Literal['quadric'] , d.pop("type"))
-        if type_ != 'quadric':
-            raise ValueError(f"type must match const 'quadric', got '{type_}'")
+        radius = d.pop("radius")
+
+        type_ = cast(Literal['sphere'] , d.pop("type"))
+        if type_ != 'sphere':
+            raise ValueError(f"type must match const 'sphere', got '{type_}'")
+
+        inside_only = d.pop("inside_only", UNSET)
 
         def _parse_name(data: object) -> None | str | Unset:
             if data is None:
@@ -202,14 +204,15 @@ class ObjectDescType2:
         transform = _parse_transform(d.pop("transform", UNSET))
 
 
-        object_desc_type_2 = cls(
-            bounds=bounds,
-            coefficients=coefficients,
+        sphere = cls(
+            center=center,
             material=material,
+            radius=radius,
             type_=type_,
+            inside_only=inside_only,
             name=name,
             transform=transform,
         )
 
-        return object_desc_type_2
+        return sphere
 

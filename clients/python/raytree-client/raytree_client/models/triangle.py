@@ -20,29 +20,26 @@ if TYPE_CHECKING:
 
 
 
-T = TypeVar("T", bound="ObjectDescType1")
+T = TypeVar("T", bound="Triangle")
 
 
 
 @_attrs_define
-class ObjectDescType1:
-    """ The points p with p·normal + offset = 0.
-
+class Triangle:
+    """ 
         Attributes:
             material (str): Name of a material in `materials`.
-            normal (list[float]):
-            type_ (Literal['plane']):
+            type_ (Literal['triangle']):
+            vertices (list[list[float]]):
             name (None | str | Unset):
-            offset (float | Unset):  Default: 0.0.
             transform (list[MatrixDesc | SrtDesc] | MatrixDesc | None | SrtDesc | Unset): Placed by this transform (its own
                 coordinates are then object space).
      """
 
     material: str
-    normal: list[float]
-    type_: Literal['plane']
+    type_: Literal['triangle']
+    vertices: list[list[float]]
     name: None | str | Unset = UNSET
-    offset: float | Unset = 0.0
     transform: list[MatrixDesc | SrtDesc] | MatrixDesc | None | SrtDesc | Unset = UNSET
 
 
@@ -54,19 +51,22 @@ class ObjectDescType1:
         from ..models.srt_desc import SrtDesc # noqa: PLC0415
         material = self.material
 
-        normal = self.normal
-
-
-
         type_ = self.type_
+
+        vertices = []
+        for vertices_item_data in self.vertices:
+            vertices_item = vertices_item_data
+
+
+            vertices.append(vertices_item)
+
+
 
         name: None | str | Unset
         if isinstance(self.name, Unset):
             name = UNSET
         else:
             name = self.name
-
-        offset = self.offset
 
         transform: dict[str, Any] | list[dict[str, Any]] | None | Unset
         if isinstance(self.transform, Unset):
@@ -95,13 +95,11 @@ class ObjectDescType1:
 
         field_dict.update({
             "material": material,
-            "normal": normal,
             "type": type_,
+            "vertices": vertices,
         })
         if name is not UNSET:
             field_dict["name"] = name
-        if offset is not UNSET:
-            field_dict["offset"] = offset
         if transform is not UNSET:
             field_dict["transform"] = transform
 
@@ -116,12 +114,17 @@ class ObjectDescType1:
         d = dict(src_dict)
         material = d.pop("material")
 
-        normal = cast(list[float], d.pop("normal"))
+        type_ = cast(Literal['triangle'] , d.pop("type"))
+        if type_ != 'triangle':
+            raise ValueError(f"type must match const 'triangle', got '{type_}'")
 
+        vertices = []
+        _vertices = d.pop("vertices")
+        for vertices_item_data in (_vertices):
+            vertices_item = cast(list[float], vertices_item_data)
 
-        type_ = cast(Literal['plane'] , d.pop("type"))
-        if type_ != 'plane':
-            raise ValueError(f"type must match const 'plane', got '{type_}'")
+            vertices.append(vertices_item)
+
 
         def _parse_name(data: object) -> None | str | Unset:
             if data is None:
@@ -132,8 +135,6 @@ class ObjectDescType1:
 
         name = _parse_name(d.pop("name", UNSET))
 
-
-        offset = d.pop("offset", UNSET)
 
         def _parse_transform(data: object) -> list[MatrixDesc | SrtDesc] | MatrixDesc | None | SrtDesc | Unset:
             if data is None:
@@ -197,14 +198,13 @@ class ObjectDescType1:
         transform = _parse_transform(d.pop("transform", UNSET))
 
 
-        object_desc_type_1 = cls(
+        triangle = cls(
             material=material,
-            normal=normal,
             type_=type_,
+            vertices=vertices,
             name=name,
-            offset=offset,
             transform=transform,
         )
 
-        return object_desc_type_1
+        return triangle
 

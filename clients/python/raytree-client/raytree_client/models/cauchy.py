@@ -15,12 +15,12 @@ from typing import cast
 
 
 
-T = TypeVar("T", bound="SpectralIorDescType0")
+T = TypeVar("T", bound="Cauchy")
 
 
 
 @_attrs_define
-class SpectralIorDescType0:
+class Cauchy:
     """ `[A, B]`: n(λ) = A + B / λ², λ in µm.
 
         Attributes:
@@ -55,9 +55,9 @@ class SpectralIorDescType0:
         cauchy = cast(list[float], d.pop("cauchy"))
 
 
-        spectral_ior_desc_type_0 = cls(
+        cauchy = cls(
             cauchy=cauchy,
         )
 
-        return spectral_ior_desc_type_0
+        return cauchy
 

@@ -13,6 +13,7 @@ from typing import cast
 from typing import Literal, cast
 
 if TYPE_CHECKING:
+  from ..models.half_space_desc import HalfSpaceDesc
   from ..models.matrix_desc import MatrixDesc
   from ..models.srt_desc import SrtDesc
 
@@ -20,26 +21,26 @@ if TYPE_CHECKING:
 
 
 
-T = TypeVar("T", bound="ObjectDescType5")
+T = TypeVar("T", bound="Polyhedron")
 
 
 
 @_attrs_define
-class ObjectDescType5:
-    """ Planar and simple (convex or concave), at least 3 vertices.
+class Polyhedron:
+    """ Convex: the intersection of the half-spaces p·normal + offset <= 0; must be bounded.
 
         Attributes:
             material (str): Name of a material in `materials`.
-            type_ (Literal['polygon']):
-            vertices (list[list[float]]):
+            planes (list[HalfSpaceDesc]):
+            type_ (Literal['polyhedron']):
             name (None | str | Unset):
             transform (list[MatrixDesc | SrtDesc] | MatrixDesc | None | SrtDesc | Unset): Placed by this transform (its own
                 coordinates are then object space).
      """
 
     material: str
-    type_: Literal['polygon']
-    vertices: list[list[float]]
+    planes: list[HalfSpaceDesc]
+    type_: Literal['polyhedron']
     name: None | str | Unset = UNSET
     transform: list[MatrixDesc | SrtDesc] | MatrixDesc | None | SrtDesc | Unset = UNSET
 
@@ -48,20 +49,19 @@ class ObjectDescType5:
 
 
     def to_dict(self) -> dict[str, Any]:
+        from ..models.half_space_desc import HalfSpaceDesc # noqa: PLC0415
         from ..models.matrix_desc import MatrixDesc # noqa: PLC0415
         from ..models.srt_desc import SrtDesc # noqa: PLC0415
         material = self.material
 
+        planes = []
+        for planes_item_data in self.planes:
+            planes_item = planes_item_data.to_dict()
+            planes.append(planes_item)
+
+
+
         type_ = self.type_
-
-        vertices = []
-        for vertices_item_data in self.vertices:
-            vertices_item = vertices_item_data
-
-
-            vertices.append(vertices_item)
-
-
 
         name: None | str | Unset
         if isinstance(self.name, Unset):
@@ -96,8 +96,8 @@ class ObjectDescType5:
 
         field_dict.update({
             "material": material,
+            "planes": planes,
             "type": type_,
-            "vertices": vertices,
         })
         if name is not UNSET:
             field_dict["name"] = name
@@ -110,22 +110,25 @@ class ObjectDescType5:
 
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
+        from ..models.half_space_desc import HalfSpaceDesc # noqa: PLC0415
         from ..models.matrix_desc import MatrixDesc # noqa: PLC0415
         from ..models.srt_desc import SrtDesc # noqa: PLC0415
         d = dict(src_dict)
         material = d.pop("material")
 
-        type_ = cast(Literal['polygon'] , d.pop("type"))
-        if type_ != 'polygon':
-            raise ValueError(f"type must match const 'polygon', got '{type_}'")
+        planes = []
+        _planes = d.pop("planes")
+        for planes_item_data in (_planes):
+            planes_item = HalfSpaceDesc.from_dict(planes_item_data)
 
-        vertices = []
-        _vertices = d.pop("vertices")
-        for vertices_item_data in (_vertices):
-            vertices_item = cast(list[float], vertices_item_data)
 
-            vertices.append(vertices_item)
 
+            planes.append(planes_item)
+
+
+        type_ = cast(Literal['polyhedron'] , d.pop("type"))
+        if type_ != 'polyhedron':
+            raise ValueError(f"type must match const 'polyhedron', got '{type_}'")
 
         def _parse_name(data: object) -> None | str | Unset:
             if data is None:
@@ -199,13 +202,13 @@ class ObjectDescType5:
         transform = _parse_transform(d.pop("transform", UNSET))
 
 
-        object_desc_type_5 = cls(
+        polyhedron = cls(
             material=material,
+            planes=planes,
             type_=type_,
-            vertices=vertices,
             name=name,
             transform=transform,
         )
 
-        return object_desc_type_5
+        return polyhedron
 

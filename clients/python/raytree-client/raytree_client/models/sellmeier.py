@@ -17,12 +17,12 @@ if TYPE_CHECKING:
 
 
 
-T = TypeVar("T", bound="SpectralIorDescType1")
+T = TypeVar("T", bound="Sellmeier")
 
 
 
 @_attrs_define
-class SpectralIorDescType1:
+class Sellmeier:
     """ n(λ)² = 1 + Σ bᵢ λ² / (λ² − cᵢ), λ in µm, cᵢ in µm² (a glass catalogue's B1..B3, C1..C3).
 
         Attributes:
@@ -59,9 +59,9 @@ class SpectralIorDescType1:
 
 
 
-        spectral_ior_desc_type_1 = cls(
+        sellmeier = cls(
             sellmeier=sellmeier,
         )
 
-        return spectral_ior_desc_type_1
+        return sellmeier
 

@@ -13,61 +13,114 @@ from typing import cast
 from typing import Literal, cast
 
 if TYPE_CHECKING:
-  from ..models.half_space_desc import HalfSpaceDesc
   from ..models.matrix_desc import MatrixDesc
+  from ..models.mesh_group_desc import MeshGroupDesc
   from ..models.srt_desc import SrtDesc
 
 
 
 
 
-T = TypeVar("T", bound="ObjectDescType3")
+T = TypeVar("T", bound="Mesh")
 
 
 
 @_attrs_define
-class ObjectDescType3:
-    """ Convex: the intersection of the half-spaces p·normal + offset <= 0; must be bounded.
+class Mesh:
+    """ Triangles given as arrays, or read from OBJ text (`obj`) or a file (`file`, `.obj` or
+    `.ply`, resolved next to the scene file by the CLI and under `--assets` by a server).
 
         Attributes:
             material (str): Name of a material in `materials`.
-            planes (list[HalfSpaceDesc]):
-            type_ (Literal['polyhedron']):
+            type_ (Literal['mesh']):
+            file (None | str | Unset):
+            groups (list[MeshGroupDesc] | Unset): Runs of triangles with a material of their own (an OBJ file's `usemtl`):
+                triangle
+                i takes the material of the last run starting at or before it.
             name (None | str | Unset):
+            normals (list[list[float]] | None | Unset): Per-vertex normals for smooth shading.
+            obj (None | str | Unset):
+            positions (list[list[float]] | Unset):
             transform (list[MatrixDesc | SrtDesc] | MatrixDesc | None | SrtDesc | Unset): Placed by this transform (its own
                 coordinates are then object space).
+            triangles (list[list[int]] | Unset):
      """
 
     material: str
-    planes: list[HalfSpaceDesc]
-    type_: Literal['polyhedron']
+    type_: Literal['mesh']
+    file: None | str | Unset = UNSET
+    groups: list[MeshGroupDesc] | Unset = UNSET
     name: None | str | Unset = UNSET
+    normals: list[list[float]] | None | Unset = UNSET
+    obj: None | str | Unset = UNSET
+    positions: list[list[float]] | Unset = UNSET
     transform: list[MatrixDesc | SrtDesc] | MatrixDesc | None | SrtDesc | Unset = UNSET
+    triangles: list[list[int]] | Unset = UNSET
 
 
 
 
 
     def to_dict(self) -> dict[str, Any]:
-        from ..models.half_space_desc import HalfSpaceDesc # noqa: PLC0415
         from ..models.matrix_desc import MatrixDesc # noqa: PLC0415
+        from ..models.mesh_group_desc import MeshGroupDesc # noqa: PLC0415
         from ..models.srt_desc import SrtDesc # noqa: PLC0415
         material = self.material
 
-        planes = []
-        for planes_item_data in self.planes:
-            planes_item = planes_item_data.to_dict()
-            planes.append(planes_item)
-
-
-
         type_ = self.type_
+
+        file: None | str | Unset
+        if isinstance(self.file, Unset):
+            file = UNSET
+        else:
+            file = self.file
+
+        groups: list[dict[str, Any]] | Unset = UNSET
+        if not isinstance(self.groups, Unset):
+            groups = []
+            for groups_item_data in self.groups:
+                groups_item = groups_item_data.to_dict()
+                groups.append(groups_item)
+
+
 
         name: None | str | Unset
         if isinstance(self.name, Unset):
             name = UNSET
         else:
             name = self.name
+
+        normals: list[list[float]] | None | Unset
+        if isinstance(self.normals, Unset):
+            normals = UNSET
+        elif isinstance(self.normals, list):
+            normals = []
+            for normals_type_0_item_data in self.normals:
+                normals_type_0_item = normals_type_0_item_data
+
+
+                normals.append(normals_type_0_item)
+
+
+        else:
+            normals = self.normals
+
+        obj: None | str | Unset
+        if isinstance(self.obj, Unset):
+            obj = UNSET
+        else:
+            obj = self.obj
+
+        positions: list[list[float]] | Unset = UNSET
+        if not isinstance(self.positions, Unset):
+            positions = []
+            for positions_item_data in self.positions:
+                positions_item = positions_item_data
+
+
+                positions.append(positions_item)
+
+
 
         transform: dict[str, Any] | list[dict[str, Any]] | None | Unset
         if isinstance(self.transform, Unset):
@@ -91,18 +144,40 @@ class ObjectDescType3:
         else:
             transform = self.transform
 
+        triangles: list[list[int]] | Unset = UNSET
+        if not isinstance(self.triangles, Unset):
+            triangles = []
+            for triangles_item_data in self.triangles:
+                triangles_item = triangles_item_data
+
+
+                triangles.append(triangles_item)
+
+
+
 
         field_dict: dict[str, Any] = {}
 
         field_dict.update({
             "material": material,
-            "planes": planes,
             "type": type_,
         })
+        if file is not UNSET:
+            field_dict["file"] = file
+        if groups is not UNSET:
+            field_dict["groups"] = groups
         if name is not UNSET:
             field_dict["name"] = name
+        if normals is not UNSET:
+            field_dict["normals"] = normals
+        if obj is not UNSET:
+            field_dict["obj"] = obj
+        if positions is not UNSET:
+            field_dict["positions"] = positions
         if transform is not UNSET:
             field_dict["transform"] = transform
+        if triangles is not UNSET:
+            field_dict["triangles"] = triangles
 
         return field_dict
 
@@ -110,25 +185,37 @@ class ObjectDescType3:
 
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
-        from ..models.half_space_desc import HalfSpaceDesc # noqa: PLC0415
         from ..models.matrix_desc import MatrixDesc # noqa: PLC0415
+        from ..models.mesh_group_desc import MeshGroupDesc # noqa: PLC0415
         from ..models.srt_desc import SrtDesc # noqa: PLC0415
         d = dict(src_dict)
         material = d.pop("material")
 
-        planes = []
-        _planes = d.pop("planes")
-        for planes_item_data in (_planes):
-            planes_item = HalfSpaceDesc.from_dict(planes_item_data)
+        type_ = cast(Literal['mesh'] , d.pop("type"))
+        if type_ != 'mesh':
+            raise ValueError(f"type must match const 'mesh', got '{type_}'")
+
+        def _parse_file(data: object) -> None | str | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            return cast(None | str | Unset, data)
+
+        file = _parse_file(d.pop("file", UNSET))
+
+
+        _groups = d.pop("groups", UNSET)
+        groups: list[MeshGroupDesc] | Unset = UNSET
+        if _groups is not UNSET:
+            groups = []
+            for groups_item_data in _groups:
+                groups_item = MeshGroupDesc.from_dict(groups_item_data)
 
 
 
-            planes.append(planes_item)
+                groups.append(groups_item)
 
-
-        type_ = cast(Literal['polyhedron'] , d.pop("type"))
-        if type_ != 'polyhedron':
-            raise ValueError(f"type must match const 'polyhedron', got '{type_}'")
 
         def _parse_name(data: object) -> None | str | Unset:
             if data is None:
@@ -138,6 +225,49 @@ class ObjectDescType3:
             return cast(None | str | Unset, data)
 
         name = _parse_name(d.pop("name", UNSET))
+
+
+        def _parse_normals(data: object) -> list[list[float]] | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, list):
+                    raise TypeError()
+                normals_type_0 = []
+                _normals_type_0 = data
+                for normals_type_0_item_data in (_normals_type_0):
+                    normals_type_0_item = cast(list[float], normals_type_0_item_data)
+
+                    normals_type_0.append(normals_type_0_item)
+
+                return normals_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(list[list[float]] | None | Unset, data)
+
+        normals = _parse_normals(d.pop("normals", UNSET))
+
+
+        def _parse_obj(data: object) -> None | str | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            return cast(None | str | Unset, data)
+
+        obj = _parse_obj(d.pop("obj", UNSET))
+
+
+        _positions = d.pop("positions", UNSET)
+        positions: list[list[float]] | Unset = UNSET
+        if _positions is not UNSET:
+            positions = []
+            for positions_item_data in _positions:
+                positions_item = cast(list[float], positions_item_data)
+
+                positions.append(positions_item)
 
 
         def _parse_transform(data: object) -> list[MatrixDesc | SrtDesc] | MatrixDesc | None | SrtDesc | Unset:
@@ -202,13 +332,28 @@ class ObjectDescType3:
         transform = _parse_transform(d.pop("transform", UNSET))
 
 
-        object_desc_type_3 = cls(
+        _triangles = d.pop("triangles", UNSET)
+        triangles: list[list[int]] | Unset = UNSET
+        if _triangles is not UNSET:
+            triangles = []
+            for triangles_item_data in _triangles:
+                triangles_item = cast(list[int], triangles_item_data)
+
+                triangles.append(triangles_item)
+
+
+        mesh = cls(
             material=material,
-            planes=planes,
             type_=type_,
+            file=file,
+            groups=groups,
             name=name,
+            normals=normals,
+            obj=obj,
+            positions=positions,
             transform=transform,
+            triangles=triangles,
         )
 
-        return object_desc_type_3
+        return mesh
 

@@ -20,25 +20,36 @@ if TYPE_CHECKING:
 
 
 
-T = TypeVar("T", bound="ObjectDescType6")
+T = TypeVar("T", bound="Cone")
 
 
 
 @_attrs_define
-class ObjectDescType6:
-    """ 
+class Cone:
+    """ An open cone (no caps): radius `base_radius` at `base`, `apex_radius` at `apex`,
+    linear in between; equal radii make a cylinder.
+    `inside_only`: only the side toward the axis is seen (NFF's negative radii).
+
         Attributes:
+            apex (list[float]):
+            apex_radius (float):
+            base (list[float]):
+            base_radius (float):
             material (str): Name of a material in `materials`.
-            type_ (Literal['triangle']):
-            vertices (list[list[float]]):
+            type_ (Literal['cone']):
+            inside_only (bool | Unset):
             name (None | str | Unset):
             transform (list[MatrixDesc | SrtDesc] | MatrixDesc | None | SrtDesc | Unset): Placed by this transform (its own
                 coordinates are then object space).
      """
 
+    apex: list[float]
+    apex_radius: float
+    base: list[float]
+    base_radius: float
     material: str
-    type_: Literal['triangle']
-    vertices: list[list[float]]
+    type_: Literal['cone']
+    inside_only: bool | Unset = UNSET
     name: None | str | Unset = UNSET
     transform: list[MatrixDesc | SrtDesc] | MatrixDesc | None | SrtDesc | Unset = UNSET
 
@@ -49,18 +60,23 @@ class ObjectDescType6:
     def to_dict(self) -> dict[str, Any]:
         from ..models.matrix_desc import MatrixDesc # noqa: PLC0415
         from ..models.srt_desc import SrtDesc # noqa: PLC0415
+        apex = self.apex
+
+
+
+        apex_radius = self.apex_radius
+
+        base = self.base
+
+
+
+        base_radius = self.base_radius
+
         material = self.material
 
         type_ = self.type_
 
-        vertices = []
-        for vertices_item_data in self.vertices:
-            vertices_item = vertices_item_data
-
-
-            vertices.append(vertices_item)
-
-
+        inside_only = self.inside_only
 
         name: None | str | Unset
         if isinstance(self.name, Unset):
@@ -94,10 +110,15 @@ class ObjectDescType6:
         field_dict: dict[str, Any] = {}
 
         field_dict.update({
+            "apex": apex,
+            "apex_radius": apex_radius,
+            "base": base,
+            "base_radius": base_radius,
             "material": material,
             "type": type_,
-            "vertices": vertices,
         })
+        if inside_only is not UNSET:
+            field_dict["inside_only"] = inside_only
         if name is not UNSET:
             field_dict["name"] = name
         if transform is not UNSET:
@@ -112,19 +133,23 @@ class ObjectDescType6:
         from ..models.matrix_desc import MatrixDesc # noqa: PLC0415
         from ..models.srt_desc import SrtDesc # noqa: PLC0415
         d = dict(src_dict)
+        apex = cast(list[float], d.pop("apex"))
+
+
+        apex_radius = d.pop("apex_radius")
+
+        base = cast(list[float], d.pop("base"))
+
+
+        base_radius = d.pop("base_radius")
+
         material = d.pop("material")
 
-        type_ = cast(Literal['triangle'] , d.pop("type"))
-        if type_ != 'triangle':
-            raise ValueError(f"type must match const 'triangle', got '{type_}'")
+        type_ = cast(Literal['cone'] , d.pop("type"))
+        if type_ != 'cone':
+            raise ValueError(f"type must match const 'cone', got '{type_}'")
 
-        vertices = []
-        _vertices = d.pop("vertices")
-        for vertices_item_data in (_vertices):
-            vertices_item = cast(list[float], vertices_item_data)
-
-            vertices.append(vertices_item)
-
+        inside_only = d.pop("inside_only", UNSET)
 
         def _parse_name(data: object) -> None | str | Unset:
             if data is None:
@@ -198,13 +223,17 @@ class ObjectDescType6:
         transform = _parse_transform(d.pop("transform", UNSET))
 
 
-        object_desc_type_6 = cls(
+        cone = cls(
+            apex=apex,
+            apex_radius=apex_radius,
+            base=base,
+            base_radius=base_radius,
             material=material,
             type_=type_,
-            vertices=vertices,
+            inside_only=inside_only,
             name=name,
             transform=transform,
         )
 
-        return object_desc_type_6
+        return cone
 

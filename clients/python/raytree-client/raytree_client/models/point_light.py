@@ -17,12 +17,12 @@ from typing import Literal, cast
 
 
 
-T = TypeVar("T", bound="LightDescType0")
+T = TypeVar("T", bound="PointLight")
 
 
 
 @_attrs_define
-class LightDescType0:
+class PointLight:
     """ 
         Attributes:
             position (list[float]):
@@ -78,11 +78,11 @@ class LightDescType0:
         color = cast(list[float], d.pop("color", UNSET))
 
 
-        light_desc_type_0 = cls(
+        point_light = cls(
             position=position,
             type_=type_,
             color=color,
         )
 
-        return light_desc_type_0
+        return point_light
 

@@ -17,12 +17,12 @@ from typing import Literal, cast
 
 
 
-T = TypeVar("T", bound="LightDescType1")
+T = TypeVar("T", bound="DirectionalLight")
 
 
 
 @_attrs_define
-class LightDescType1:
+class DirectionalLight:
     """ 
         Attributes:
             direction (list[float]): Where the light travels.
@@ -87,12 +87,12 @@ class LightDescType1:
         color = cast(list[float], d.pop("color", UNSET))
 
 
-        light_desc_type_1 = cls(
+        directional_light = cls(
             direction=direction,
             type_=type_,
             angular_radius=angular_radius,
             color=color,
         )
 
-        return light_desc_type_1
+        return directional_light
 

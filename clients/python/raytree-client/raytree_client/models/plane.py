@@ -14,48 +14,36 @@ from typing import Literal, cast
 
 if TYPE_CHECKING:
   from ..models.matrix_desc import MatrixDesc
-  from ..models.mesh_group_desc import MeshGroupDesc
   from ..models.srt_desc import SrtDesc
 
 
 
 
 
-T = TypeVar("T", bound="ObjectDescType8")
+T = TypeVar("T", bound="Plane")
 
 
 
 @_attrs_define
-class ObjectDescType8:
-    """ Triangles given as arrays, or read from OBJ text (`obj`) or a file (`file`, `.obj` or
-    `.ply`, resolved next to the scene file by the CLI and under `--assets` by a server).
+class Plane:
+    """ The points p with p·normal + offset = 0.
 
         Attributes:
             material (str): Name of a material in `materials`.
-            type_ (Literal['mesh']):
-            file (None | str | Unset):
-            groups (list[MeshGroupDesc] | Unset): Runs of triangles with a material of their own (an OBJ file's `usemtl`):
-                triangle
-                i takes the material of the last run starting at or before it.
+            normal (list[float]):
+            type_ (Literal['plane']):
             name (None | str | Unset):
-            normals (list[list[float]] | None | Unset): Per-vertex normals for smooth shading.
-            obj (None | str | Unset):
-            positions (list[list[float]] | Unset):
+            offset (float | Unset):  Default: 0.0.
             transform (list[MatrixDesc | SrtDesc] | MatrixDesc | None | SrtDesc | Unset): Placed by this transform (its own
                 coordinates are then object space).
-            triangles (list[list[int]] | Unset):
      """
 
     material: str
-    type_: Literal['mesh']
-    file: None | str | Unset = UNSET
-    groups: list[MeshGroupDesc] | Unset = UNSET
+    normal: list[float]
+    type_: Literal['plane']
     name: None | str | Unset = UNSET
-    normals: list[list[float]] | None | Unset = UNSET
-    obj: None | str | Unset = UNSET
-    positions: list[list[float]] | Unset = UNSET
+    offset: float | Unset = 0.0
     transform: list[MatrixDesc | SrtDesc] | MatrixDesc | None | SrtDesc | Unset = UNSET
-    triangles: list[list[int]] | Unset = UNSET
 
 
 
@@ -63,26 +51,14 @@ class ObjectDescType8:
 
     def to_dict(self) -> dict[str, Any]:
         from ..models.matrix_desc import MatrixDesc # noqa: PLC0415
-        from ..models.mesh_group_desc import MeshGroupDesc # noqa: PLC0415
         from ..models.srt_desc import SrtDesc # noqa: PLC0415
         material = self.material
 
+        normal = self.normal
+
+
+
         type_ = self.type_
-
-        file: None | str | Unset
-        if isinstance(self.file, Unset):
-            file = UNSET
-        else:
-            file = self.file
-
-        groups: list[dict[str, Any]] | Unset = UNSET
-        if not isinstance(self.groups, Unset):
-            groups = []
-            for groups_item_data in self.groups:
-                groups_item = groups_item_data.to_dict()
-                groups.append(groups_item)
-
-
 
         name: None | str | Unset
         if isinstance(self.name, Unset):
@@ -90,37 +66,7 @@ class ObjectDescType8:
         else:
             name = self.name
 
-        normals: list[list[float]] | None | Unset
-        if isinstance(self.normals, Unset):
-            normals = UNSET
-        elif isinstance(self.normals, list):
-            normals = []
-            for normals_type_0_item_data in self.normals:
-                normals_type_0_item = normals_type_0_item_data
-
-
-                normals.append(normals_type_0_item)
-
-
-        else:
-            normals = self.normals
-
-        obj: None | str | Unset
-        if isinstance(self.obj, Unset):
-            obj = UNSET
-        else:
-            obj = self.obj
-
-        positions: list[list[float]] | Unset = UNSET
-        if not isinstance(self.positions, Unset):
-            positions = []
-            for positions_item_data in self.positions:
-                positions_item = positions_item_data
-
-
-                positions.append(positions_item)
-
-
+        offset = self.offset
 
         transform: dict[str, Any] | list[dict[str, Any]] | None | Unset
         if isinstance(self.transform, Unset):
@@ -144,40 +90,20 @@ class ObjectDescType8:
         else:
             transform = self.transform
 
-        triangles: list[list[int]] | Unset = UNSET
-        if not isinstance(self.triangles, Unset):
-            triangles = []
-            for triangles_item_data in self.triangles:
-                triangles_item = triangles_item_data
-
-
-                triangles.append(triangles_item)
-
-
-
 
         field_dict: dict[str, Any] = {}
 
         field_dict.update({
             "material": material,
+            "normal": normal,
             "type": type_,
         })
-        if file is not UNSET:
-            field_dict["file"] = file
-        if groups is not UNSET:
-            field_dict["groups"] = groups
         if name is not UNSET:
             field_dict["name"] = name
-        if normals is not UNSET:
-            field_dict["normals"] = normals
-        if obj is not UNSET:
-            field_dict["obj"] = obj
-        if positions is not UNSET:
-            field_dict["positions"] = positions
+        if offset is not UNSET:
+            field_dict["offset"] = offset
         if transform is not UNSET:
             field_dict["transform"] = transform
-        if triangles is not UNSET:
-            field_dict["triangles"] = triangles
 
         return field_dict
 
@@ -186,36 +112,16 @@ class ObjectDescType8:
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
         from ..models.matrix_desc import MatrixDesc # noqa: PLC0415
-        from ..models.mesh_group_desc import MeshGroupDesc # noqa: PLC0415
         from ..models.srt_desc import SrtDesc # noqa: PLC0415
         d = dict(src_dict)
         material = d.pop("material")
 
-        type_ = cast(Literal['mesh'] , d.pop("type"))
-        if type_ != 'mesh':
-            raise ValueError(f"type must match const 'mesh', got '{type_}'")
-
-        def _parse_file(data: object) -> None | str | Unset:
-            if data is None:
-                return data
-            if isinstance(data, Unset):
-                return data
-            return cast(None | str | Unset, data)
-
-        file = _parse_file(d.pop("file", UNSET))
+        normal = cast(list[float], d.pop("normal"))
 
 
-        _groups = d.pop("groups", UNSET)
-        groups: list[MeshGroupDesc] | Unset = UNSET
-        if _groups is not UNSET:
-            groups = []
-            for groups_item_data in _groups:
-                groups_item = MeshGroupDesc.from_dict(groups_item_data)
-
-
-
-                groups.append(groups_item)
-
+        type_ = cast(Literal['plane'] , d.pop("type"))
+        if type_ != 'plane':
+            raise ValueError(f"type must match const 'plane', got '{type_}'")
 
         def _parse_name(data: object) -> None | str | Unset:
             if data is None:
@@ -227,48 +133,7 @@ class ObjectDescType8:
         name = _parse_name(d.pop("name", UNSET))
 
 
-        def _parse_normals(data: object) -> list[list[float]] | None | Unset:
-            if data is None:
-                return data
-            if isinstance(data, Unset):
-                return data
-            try:
-                if not isinstance(data, list):
-                    raise TypeError()
-                normals_type_0 = []
-                _normals_type_0 = data
-                for normals_type_0_item_data in (_normals_type_0):
-                    normals_type_0_item = cast(list[float], normals_type_0_item_data)
-
-                    normals_type_0.append(normals_type_0_item)
-
-                return normals_type_0
-            except (TypeError, ValueError, AttributeError, KeyError):
-                pass
-            return cast(list[list[float]] | None | Unset, data)
-
-        normals = _parse_normals(d.pop("normals", UNSET))
-
-
-        def _parse_obj(data: object) -> None | str | Unset:
-            if data is None:
-                return data
-            if isinstance(data, Unset):
-                return data
-            return cast(None | str | Unset, data)
-
-        obj = _parse_obj(d.pop("obj", UNSET))
-
-
-        _positions = d.pop("positions", UNSET)
-        positions: list[list[float]] | Unset = UNSET
-        if _positions is not UNSET:
-            positions = []
-            for positions_item_data in _positions:
-                positions_item = cast(list[float], positions_item_data)
-
-                positions.append(positions_item)
-
+        offset = d.pop("offset", UNSET)
 
         def _parse_transform(data: object) -> list[MatrixDesc | SrtDesc] | MatrixDesc | None | SrtDesc | Unset:
             if data is None:
@@ -332,28 +197,14 @@ class ObjectDescType8:
         transform = _parse_transform(d.pop("transform", UNSET))
 
 
-        _triangles = d.pop("triangles", UNSET)
-        triangles: list[list[int]] | Unset = UNSET
-        if _triangles is not UNSET:
-            triangles = []
-            for triangles_item_data in _triangles:
-                triangles_item = cast(list[int], triangles_item_data)
-
-                triangles.append(triangles_item)
-
-
-        object_desc_type_8 = cls(
+        plane = cls(
             material=material,
+            normal=normal,
             type_=type_,
-            file=file,
-            groups=groups,
             name=name,
-            normals=normals,
-            obj=obj,
-            positions=positions,
+            offset=offset,
             transform=transform,
-            triangles=triangles,
         )
 
-        return object_desc_type_8
+        return plane
 

@@ -20,27 +20,26 @@ if TYPE_CHECKING:
 
 
 
-T = TypeVar("T", bound="ObjectDescType4")
+T = TypeVar("T", bound="Polygon")
 
 
 
 @_attrs_define
-class ObjectDescType4:
-    """ 
+class Polygon:
+    """ Planar and simple (convex or concave), at least 3 vertices.
+
         Attributes:
             material (str): Name of a material in `materials`.
-            max_ (list[float]):
-            min_ (list[float]):
-            type_ (Literal['box']):
+            type_ (Literal['polygon']):
+            vertices (list[list[float]]):
             name (None | str | Unset):
             transform (list[MatrixDesc | SrtDesc] | MatrixDesc | None | SrtDesc | Unset): Placed by this transform (its own
                 coordinates are then object space).
      """
 
     material: str
-    max_: list[float]
-    min_: list[float]
-    type_: Literal['box']
+    type_: Literal['polygon']
+    vertices: list[list[float]]
     name: None | str | Unset = UNSET
     transform: list[MatrixDesc | SrtDesc] | MatrixDesc | None | SrtDesc | Unset = UNSET
 
@@ -53,15 +52,16 @@ class ObjectDescType4:
         from ..models.srt_desc import SrtDesc # noqa: PLC0415
         material = self.material
 
-        max_ = self.max_
-
-
-
-        min_ = self.min_
-
-
-
         type_ = self.type_
+
+        vertices = []
+        for vertices_item_data in self.vertices:
+            vertices_item = vertices_item_data
+
+
+            vertices.append(vertices_item)
+
+
 
         name: None | str | Unset
         if isinstance(self.name, Unset):
@@ -96,9 +96,8 @@ class ObjectDescType4:
 
         field_dict.update({
             "material": material,
-            "max": max_,
-            "min": min_,
             "type": type_,
+            "vertices": vertices,
         })
         if name is not UNSET:
             field_dict["name"] = name
@@ -116,15 +115,17 @@ class ObjectDescType4:
         d = dict(src_dict)
         material = d.pop("material")
 
-        max_ = cast(list[float], d.pop("max"))
+        type_ = cast(Literal['polygon'] , d.pop("type"))
+        if type_ != 'polygon':
+            raise ValueError(f"type must match const 'polygon', got '{type_}'")
 
+        vertices = []
+        _vertices = d.pop("vertices")
+        for vertices_item_data in (_vertices):
+            vertices_item = cast(list[float], vertices_item_data)
 
-        min_ = cast(list[float], d.pop("min"))
+            vertices.append(vertices_item)
 
-
-        type_ = cast(Literal['box'] , d.pop("type"))
-        if type_ != 'box':
-            raise ValueError(f"type must match const 'box', got '{type_}'")
 
         def _parse_name(data: object) -> None | str | Unset:
             if data is None:
@@ -198,14 +199,13 @@ class ObjectDescType4:
         transform = _parse_transform(d.pop("transform", UNSET))
 
 
-        object_desc_type_4 = cls(
+        polygon = cls(
             material=material,
-            max_=max_,
-            min_=min_,
             type_=type_,
+            vertices=vertices,
             name=name,
             transform=transform,
         )
 
-        return object_desc_type_4
+        return polygon
 

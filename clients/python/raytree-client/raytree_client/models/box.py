@@ -20,30 +20,27 @@ if TYPE_CHECKING:
 
 
 
-T = TypeVar("T", bound="ObjectDescType0")
+T = TypeVar("T", bound="Box")
 
 
 
 @_attrs_define
-class ObjectDescType0:
-    """ `inside_only`: only the inside is seen (NFF's negative radius), a one-sided thin sheet.
-
+class Box:
+    """ 
         Attributes:
-            center (list[float]):
             material (str): Name of a material in `materials`.
-            radius (float):
-            type_ (Literal['sphere']):
-            inside_only (bool | Unset):
+            max_ (list[float]):
+            min_ (list[float]):
+            type_ (Literal['box']):
             name (None | str | Unset):
             transform (list[MatrixDesc | SrtDesc] | MatrixDesc | None | SrtDesc | Unset): Placed by this transform (its own
                 coordinates are then object space).
      """
 
-    center: list[float]
     material: str
-    radius: float
-    type_: Literal['sphere']
-    inside_only: bool | Unset = UNSET
+    max_: list[float]
+    min_: list[float]
+    type_: Literal['box']
     name: None | str | Unset = UNSET
     transform: list[MatrixDesc | SrtDesc] | MatrixDesc | None | SrtDesc | Unset = UNSET
 
@@ -54,17 +51,17 @@ class ObjectDescType0:
     def to_dict(self) -> dict[str, Any]:
         from ..models.matrix_desc import MatrixDesc # noqa: PLC0415
         from ..models.srt_desc import SrtDesc # noqa: PLC0415
-        center = self.center
-
-
-
         material = self.material
 
-        radius = self.radius
+        max_ = self.max_
+
+
+
+        min_ = self.min_
+
+
 
         type_ = self.type_
-
-        inside_only = self.inside_only
 
         name: None | str | Unset
         if isinstance(self.name, Unset):
@@ -98,13 +95,11 @@ class ObjectDescType0:
         field_dict: dict[str, Any] = {}
 
         field_dict.update({
-            "center": center,
             "material": material,
-            "radius": radius,
+            "max": max_,
+            "min": min_,
             "type": type_,
         })
-        if inside_only is not UNSET:
-            field_dict["inside_only"] = inside_only
         if name is not UNSET:
             field_dict["name"] = name
         if transform is not UNSET:
@@ -119,18 +114,17 @@ class ObjectDescType0:
         from ..models.matrix_desc import MatrixDesc # noqa: PLC0415
         from ..models.srt_desc import SrtDesc # noqa: PLC0415
         d = dict(src_dict)
-        center = cast(list[float], d.pop("center"))
-
-
         material = d.pop("material")
 
-        radius = d.pop("radius")
+        max_ = cast(list[float], d.pop("max"))
 
-        type_ = cast(Literal['sphere'] , d.pop("type"))
-        if type_ != 'sphere':
-            raise ValueError(f"type must match const 'sphere', got '{type_}'")
 
-        inside_only = d.pop("inside_only", UNSET)
+        min_ = cast(list[float], d.pop("min"))
+
+
+        type_ = cast(Literal['box'] , d.pop("type"))
+        if type_ != 'box':
+            raise ValueError(f"type must match const 'box', got '{type_}'")
 
         def _parse_name(data: object) -> None | str | Unset:
             if data is None:
@@ -204,15 +198,14 @@ class ObjectDescType0:
         transform = _parse_transform(d.pop("transform", UNSET))
 
 
-        object_desc_type_0 = cls(
-            center=center,
+        box = cls(
             material=material,
-            radius=radius,
+            max_=max_,
+            min_=min_,
             type_=type_,
-            inside_only=inside_only,
             name=name,
             transform=transform,
         )
 
-        return object_desc_type_0
+        return box
 

@@ -13,6 +13,7 @@ from typing import cast
 from typing import Literal, cast
 
 if TYPE_CHECKING:
+  from ..models.bounds_desc import BoundsDesc
   from ..models.matrix_desc import MatrixDesc
   from ..models.srt_desc import SrtDesc
 
@@ -20,36 +21,28 @@ if TYPE_CHECKING:
 
 
 
-T = TypeVar("T", bound="ObjectDescType7")
+T = TypeVar("T", bound="Quadric")
 
 
 
 @_attrs_define
-class ObjectDescType7:
-    """ An open cone (no caps): radius `base_radius` at `base`, `apex_radius` at `apex`,
-    linear in between; equal radii make a cylinder.
-    `inside_only`: only the side toward the axis is seen (NFF's negative radii).
+class Quadric:
+    """ A x² + B y² + C z² + D xy + E xz + F yz + G x + H y + I z + J = 0, clipped to `bounds`.
 
         Attributes:
-            apex (list[float]):
-            apex_radius (float):
-            base (list[float]):
-            base_radius (float):
+            bounds (BoundsDesc):
+            coefficients (list[float]):
             material (str): Name of a material in `materials`.
-            type_ (Literal['cone']):
-            inside_only (bool | Unset):
+            type_ (Literal['quadric']):
             name (None | str | Unset):
             transform (list[MatrixDesc | SrtDesc] | MatrixDesc | None | SrtDesc | Unset): Placed by this transform (its own
                 coordinates are then object space).
      """
 
-    apex: list[float]
-    apex_radius: float
-    base: list[float]
-    base_radius: float
+    bounds: BoundsDesc
+    coefficients: list[float]
     material: str
-    type_: Literal['cone']
-    inside_only: bool | Unset = UNSET
+    type_: Literal['quadric']
     name: None | str | Unset = UNSET
     transform: list[MatrixDesc | SrtDesc] | MatrixDesc | None | SrtDesc | Unset = UNSET
 
@@ -58,25 +51,18 @@ class ObjectDescType7:
 
 
     def to_dict(self) -> dict[str, Any]:
+        from ..models.bounds_desc import BoundsDesc # noqa: PLC0415
         from ..models.matrix_desc import MatrixDesc # noqa: PLC0415
         from ..models.srt_desc import SrtDesc # noqa: PLC0415
-        apex = self.apex
+        bounds = self.bounds.to_dict()
+
+        coefficients = self.coefficients
 
 
-
-        apex_radius = self.apex_radius
-
-        base = self.base
-
-
-
-        base_radius = self.base_radius
 
         material = self.material
 
         type_ = self.type_
-
-        inside_only = self.inside_only
 
         name: None | str | Unset
         if isinstance(self.name, Unset):
@@ -110,15 +96,11 @@ class ObjectDescType7:
         field_dict: dict[str, Any] = {}
 
         field_dict.update({
-            "apex": apex,
-            "apex_radius": apex_radius,
-            "base": base,
-            "base_radius": base_radius,
+            "bounds": bounds,
+            "coefficients": coefficients,
             "material": material,
             "type": type_,
         })
-        if inside_only is not UNSET:
-            field_dict["inside_only"] = inside_only
         if name is not UNSET:
             field_dict["name"] = name
         if transform is not UNSET:
@@ -130,26 +112,23 @@ class ObjectDescType7:
 
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
+        from ..models.bounds_desc import BoundsDesc # noqa: PLC0415
         from ..models.matrix_desc import MatrixDesc # noqa: PLC0415
         from ..models.srt_desc import SrtDesc # noqa: PLC0415
         d = dict(src_dict)
-        apex = cast(list[float], d.pop("apex"))
+        bounds = BoundsDesc.from_dict(d.pop("bounds"))
 
 
-        apex_radius = d.pop("apex_radius")
-
-        base = cast(list[float], d.pop("base"))
 
 
-        base_radius = d.pop("base_radius")
+        coefficients = cast(list[float], d.pop("coefficients"))
+
 
         material = d.pop("material")
 
-        type_ = cast(Literal['cone'] , d.pop("type"))
-        if type_ != 'cone':
-            raise ValueError(f"type must match const 'cone', got '{type_}'")
-
-        inside_only = d.pop("inside_only", UNSET)
+        type_ = cast(Literal['quadric'] , d.pop("type"))
+        if type_ != 'quadric':
+            raise ValueError(f"type must match const 'quadric', got '{type_}'")
 
         def _parse_name(data: object) -> None | str | Unset:
             if data is None:
@@ -223,17 +202,14 @@ class ObjectDescType7:
         transform = _parse_transform(d.pop("transform", UNSET))
 
 
-        object_desc_type_7 = cls(
-            apex=apex,
-            apex_radius=apex_radius,
-            base=base,
-            base_radius=base_radius,
+        quadric = cls(
+            bounds=bounds,
+            coefficients=coefficients,
             material=material,
             type_=type_,
-            inside_only=inside_only,
             name=name,
             transform=transform,
         )
 
-        return object_desc_type_7
+        return quadric
 
