@@ -523,6 +523,20 @@ components:
               description: >-
                 The JSON path of the offending value ("" for the body itself), for errors about
                 a value of the body; null otherwise, malformed JSON included.
+            errors:
+              type: array
+              maxItems: 20
+              description: >-
+                For a scene refused (invalid_scene, limit_exceeded): every fault found, the
+                first being the one of `message` and `path`, in the scene's order, at most 20.
+                A scene with three faults is told all three at once.
+              items:
+                type: object
+                additionalProperties: false
+                required: [path, message]
+                properties:
+                  path: {type: string}
+                  message: {type: string}
     RayCounts:
       type: object
       required: [primary, shadow, reflection, refraction]

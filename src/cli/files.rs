@@ -83,9 +83,15 @@ pub fn validate_command(scenes: &[std::path::PathBuf]) -> Result<(), CliError> {
             Err(e) => {
                 bad += 1;
                 match &e {
-                    CliError::Scene { file, source } if !source.path.is_empty() => print(
-                        format_args!("{file}: invalid at {}: {}\n", source.path, source.message),
-                    )?,
+                    CliError::Scene { file, source } if !source.path.is_empty() => {
+                        // Every fault found, one line each.
+                        for f in source.all() {
+                            print(format_args!(
+                                "{file}: invalid at {}: {}\n",
+                                f.path, f.message
+                            ))?;
+                        }
+                    }
                     other => print(format_args!("{other}\n"))?,
                 }
             }

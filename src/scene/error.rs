@@ -19,7 +19,13 @@ pub struct SceneError {
     pub kind: SceneErrorKind,
     pub path: String,
     pub message: String,
+    /// The other faults found with this one (in the scene's order, at most `MAX_ERRORS` in
+    /// all): a scene with several is told all of them at once.
+    pub also: Vec<SceneError>,
 }
+
+/// The most faults one error reports.
+pub const MAX_ERRORS: usize = 20;
 
 impl SceneError {
     pub fn invalid(path: impl Into<String>, message: impl Into<String>) -> Self {
@@ -27,6 +33,7 @@ impl SceneError {
             kind: SceneErrorKind::Invalid,
             path: path.into(),
             message: message.into(),
+            also: Vec::new(),
         }
     }
     pub fn limit(path: impl Into<String>, message: impl Into<String>) -> Self {
@@ -34,7 +41,25 @@ impl SceneError {
             kind: SceneErrorKind::Limit,
             path: path.into(),
             message: message.into(),
+            also: Vec::new(),
         }
+    }
+
+    /// One error of several found (None when there are none): the first, with the rest (up
+    /// to `MAX_ERRORS` in all) in `also`.
+    pub fn gathered(errors: impl IntoIterator<Item = SceneError>) -> Option<SceneError> {
+        let mut flat = errors.into_iter().flat_map(|mut e| {
+            let also = std::mem::take(&mut e.also);
+            std::iter::once(e).chain(also)
+        });
+        let mut first = flat.next()?;
+        first.also = flat.take(MAX_ERRORS - 1).collect();
+        Some(first)
+    }
+
+    /// This fault and the others found with it.
+    pub fn all(&self) -> impl Iterator<Item = &SceneError> {
+        std::iter::once(self).chain(self.also.iter())
     }
 }
 

@@ -12,6 +12,7 @@ pub mod rules;
 pub mod schema;
 mod strict;
 mod transform;
+mod transform_errors;
 
 pub use compile::{MAX_POLYHEDRON_PLANES, zero_area_polygon, zero_area_triangle};
 pub use desc::SceneDesc;

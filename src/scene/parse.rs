@@ -4,8 +4,9 @@
 //! (`strict`): no repeated keys, no arrays standing for objects.
 
 use super::desc::{LightDesc, ObjectDesc, SceneDesc, SceneOf};
-use super::error::SceneError;
+use super::error::{MAX_ERRORS, SceneError};
 use super::read_errors::path_error;
+use super::read_errors::{near, quoted};
 use super::strict::{self, Json, json_kind};
 use serde_json::Value;
 
@@ -32,31 +33,128 @@ fn from_json(mut v: Json) -> Result<SceneDesc, SceneError> {
         _ => None,
     };
     let (lights, objects) = (take("lights"), take("objects"));
-    let mut raw: RawScene = strict::typed(&v).map_err(|e| path_error("", e))?;
+    let raw: Result<RawScene, _> = strict::typed(&v);
+    let lights = lights.map(|l| typed_list(l, "lights", LightDesc::TYPES, LightDesc::from_tagged));
+    let objects =
+        objects.map(|o| typed_list(o, "objects", ObjectDesc::TYPES, ObjectDesc::from_tagged));
+    let mut raw = match raw {
+        Ok(raw) => raw,
+        Err(e) => {
+            // Every section's faults, each read on its own, in the order of the text.
+            let first = explained(&v, path_error("", e));
+            let mut errors = Vec::new();
+            if let Json::Object(fields) = &v {
+                for (key, value) in fields {
+                    match key.as_str() {
+                        "lights" => errors.extend(list_errors(&lights)),
+                        "objects" => errors.extend(list_errors(&objects)),
+                        _ => errors.extend(section_errors(key, value)),
+                    }
+                }
+            }
+            if errors.is_empty() {
+                errors.push(first);
+            }
+            return Err(SceneError::gathered(errors).unwrap_or_else(unreachable_first));
+        }
+    };
     drop(v);
-    if let Some(lights) = lights {
-        raw.lights = lights;
+    // A list not taken above (absent, or read as another kind of array) is typed as read.
+    let lights = lights.unwrap_or_else(|| {
+        let items = std::mem::take(&mut raw.lights);
+        typed_list(items, "lights", LightDesc::TYPES, LightDesc::from_tagged)
+    });
+    let objects = objects.unwrap_or_else(|| {
+        let items = std::mem::take(&mut raw.objects);
+        typed_list(items, "objects", ObjectDesc::TYPES, ObjectDesc::from_tagged)
+    });
+    match (lights, objects) {
+        (Ok(lights), Ok(objects)) => Ok(from_raw(raw, lights, objects)),
+        (l, o) => {
+            let errors = l.err().into_iter().chain(o.err()).flatten();
+            Err(SceneError::gathered(errors).unwrap_or_else(unreachable_first))
+        }
     }
-    if let Some(objects) = objects {
-        raw.objects = objects;
-    }
-    from_raw(raw)
 }
 
-fn from_raw(raw: RawScene) -> Result<SceneDesc, SceneError> {
-    let lights = typed_list(
-        raw.lights,
-        "lights",
-        LightDesc::TYPES,
-        LightDesc::from_tagged,
-    )?;
-    let objects = typed_list(
-        raw.objects,
-        "objects",
-        ObjectDesc::TYPES,
-        ObjectDesc::from_tagged,
-    )?;
-    Ok(SceneOf {
+/// Never reached (`gathered` of a list with one error at least); an error all the same.
+fn unreachable_first() -> SceneError {
+    SceneError::invalid("", "the scene does not read")
+}
+
+fn list_errors<T>(
+    list: &Option<Result<Vec<T>, Vec<SceneError>>>,
+) -> impl Iterator<Item = SceneError> + '_ {
+    list.iter()
+        .filter_map(|r| r.as_ref().err())
+        .flatten()
+        .cloned()
+}
+
+/// The faults of one top-level section (`camera`, `render`, `materials`, ...), read in a
+/// scene of its own; materials and instances entry by entry, so each bad one is named.
+fn section_errors(key: &str, value: &Json) -> Vec<SceneError> {
+    let probe = |key: &str, value: Json| {
+        let mut fields = vec![(key.to_owned(), value)];
+        for (k, empty) in [
+            ("camera", Json::Object(Vec::new())),
+            ("objects", Json::Array(Vec::new())),
+        ] {
+            if k != key {
+                fields.push((k.to_owned(), empty));
+            }
+        }
+        let probe = Json::Object(fields);
+        strict::typed::<RawScene>(&probe)
+            .err()
+            .map(|e| explained(&probe, path_error("", e)))
+    };
+    match (key, value) {
+        ("materials", Json::Object(entries)) => entries
+            .iter()
+            .filter_map(|(name, m)| probe(key, Json::Object(vec![(name.clone(), m.clone())])))
+            .collect(),
+        ("instances", Json::Array(items)) => items
+            .iter()
+            .enumerate()
+            .filter_map(|(i, item)| {
+                let mut e = probe(key, Json::Array(vec![item.clone()]))?;
+                // Read alone it was entry 0.
+                if let Some(rest) = e.path.strip_prefix("instances[0]") {
+                    e.path = format!("instances[{i}]{rest}");
+                }
+                Some(e)
+            })
+            .collect(),
+        _ => probe(key, value.clone()).into_iter().collect(),
+    }
+}
+
+/// A transform's fault spelled out (serde only says that none of its shapes matched), where
+/// `e` is about the transform in `scene`.
+fn explained(scene: &Json, e: SceneError) -> SceneError {
+    match super::transform_errors::at_path(scene, &e.path) {
+        Some(t) if e.path.ends_with("transform") => {
+            let at = e.path.clone();
+            explain_transform(t, &at, e)
+        }
+        _ => e,
+    }
+}
+
+/// `e` said of the transform `t` at path `at`, spelled out: which step, which key.
+fn explain_transform(t: &Json, at: &str, e: SceneError) -> SceneError {
+    if e.path != at || !e.message.starts_with("a transform") {
+        return e;
+    }
+    match super::transform_errors::explain(t) {
+        Some((rest, message)) => SceneError::invalid(format!("{at}{rest}"), message),
+        None => e,
+    }
+}
+
+fn from_raw(raw: RawScene, lights: Vec<LightDesc>, objects: Vec<ObjectDesc>) -> SceneDesc {
+    SceneOf {
         camera: raw.camera,
         render: raw.render,
         background: raw.background,
@@ -65,21 +163,46 @@ fn from_raw(raw: RawScene) -> Result<SceneDesc, SceneError> {
         materials: raw.materials,
         objects,
         instances: raw.instances,
-    })
+    }
 }
 
 type Tagged<T> = fn(&str, Json) -> Option<Result<T, serde_path_to_error::Error<serde_json::Error>>>;
 
+/// Each entry typed by its `type`; every bad entry's fault (up to `MAX_ERRORS`).
 fn typed_list<T>(
     items: Vec<Json>,
     list: &str,
     types: &[&str],
     from_tagged: Tagged<T>,
-) -> Result<Vec<T>, SceneError> {
+) -> Result<Vec<T>, Vec<SceneError>> {
     // Collected into a vector of the known length: grown by doubling, a list of large
     // descriptions was copied and its pages touched several times over.
     let mut out = Vec::with_capacity(items.len());
+    let mut errors = Vec::new();
     for (i, v) in items.into_iter().enumerate() {
+        if errors.len() >= MAX_ERRORS {
+            break;
+        }
+        match typed_entry(v, i, list, types, from_tagged) {
+            Ok(t) => out.push(t),
+            Err(e) => errors.push(e),
+        }
+    }
+    if errors.is_empty() {
+        Ok(out)
+    } else {
+        Err(errors)
+    }
+}
+
+fn typed_entry<T>(
+    v: Json,
+    i: usize,
+    list: &str,
+    types: &[&str],
+    from_tagged: Tagged<T>,
+) -> Result<T, SceneError> {
+    {
         // The path is only spelled out for an error.
         let at = || format!("{list}[{i}]");
         let Json::Object(mut fields) = v else {
@@ -107,18 +230,33 @@ fn typed_list<T>(
                 ));
             }
         };
+        // Only the transform is kept aside (small, unlike a mesh's arrays), to explain it.
+        let transform = fields
+            .iter()
+            .find(|(k, _)| k == "transform")
+            .map(|(_, t)| t.clone());
         match from_tagged(&tag, Json::Object(fields)) {
-            Some(Ok(t)) => out.push(t),
-            Some(Err(e)) => return Err(path_error(&at(), e)),
-            None => {
-                return Err(SceneError::invalid(
-                    format!("{}.type", at()),
-                    format!("unknown type {tag:?}: must be one of {}", types.join(", ")),
-                ));
+            Some(Ok(t)) => Ok(t),
+            Some(Err(e)) => {
+                let e = path_error(&at(), e);
+                Err(match &transform {
+                    Some(t) => explain_transform(t, &format!("{}.transform", at()), e),
+                    None => e,
+                })
             }
+            None => Err(SceneError::invalid(
+                format!("{}.type", at()),
+                format!(
+                    "unknown type {}: must be one of {}{}",
+                    quoted(&tag),
+                    types.join(", "),
+                    near(&tag, types)
+                        .map(|t| format!(" (did you mean {t:?}?)"))
+                        .unwrap_or_default()
+                ),
+            )),
         }
     }
-    Ok(out)
 }
 
 #[cfg(test)]
@@ -131,6 +269,25 @@ mod tests {
     }
 
     const MIN: &str = r#""camera": {}, "objects": []"#;
+
+    #[test]
+    fn every_bad_entry_and_section_is_reported() {
+        let e = err(r#"{"camera": {"zoom": 2}, "objects": [
+            {"type": "sphere", "center": [0, 0, 0], "radius": "big", "material": "m"},
+            {"type": "sphere", "center": [0, 0, 0], "radius": 1, "material": "m"},
+            {"type": "spehre", "center": [0, 0, 0], "radius": 1, "material": "m"}]}"#);
+        let paths: Vec<&str> = e.all().map(|f| f.path.as_str()).collect();
+        assert_eq!(
+            paths,
+            ["camera.zoom", "objects[0].radius", "objects[2].type"],
+            "{e:?}"
+        );
+        assert!(
+            e.also[1].message.contains("did you mean \"sphere\""),
+            "{e:?}"
+        );
+        assert!(!e.also[0].message.contains("f64"), "{e:?}");
+    }
 
     #[test]
     fn unknown_field_names_its_path() {

@@ -16,6 +16,7 @@ pub(crate) fn syntax(e: &serde_json::Error) -> SceneError {
             e.column(),
             strip_position(&e.to_string())
         ),
+        also: Vec::new(),
     }
 }
 
@@ -67,11 +68,16 @@ pub(crate) fn path_error(
         if path != field && !path.ends_with(&format!(".{field}")) {
             push_key(&mut path, field);
         }
-        let expected = message
-            .split_once(", expected ")
-            .map(|(_, x)| format!(" (expected {x})"))
+        let expected = message.split_once(", expected ").map(|(_, x)| x);
+        let names: Vec<&str> = expected
+            .map(|x| x.split('`').skip(1).step_by(2).collect())
             .unwrap_or_default();
-        return SceneError::invalid(path, format!("unknown field{expected}"));
+        let hint = match (expected, near(field, &names)) {
+            (Some(x), Some(m)) => format!(" (expected {x}; did you mean {m:?}?)"),
+            (Some(x), None) => format!(" (expected {x})"),
+            (None, _) => String::new(),
+        };
+        return SceneError::invalid(path, format!("unknown field{hint}"));
     }
     if let Some(field) = message
         .strip_prefix("missing field `")
@@ -80,7 +86,85 @@ pub(crate) fn path_error(
         push_key(&mut path, field);
         return SceneError::invalid(path, "is required");
     }
-    SceneError::invalid(path, message)
+    SceneError::invalid(path, in_words(&message))
+}
+
+/// serde's message with Rust's type names in the user's words: `expected f64` is "expected a
+/// number", `a sequence` "an array".
+fn in_words(message: &str) -> String {
+    let mut out = message.to_owned();
+    for (rust, words) in [
+        ("expected f64", "expected a number"),
+        ("expected f32", "expected a number"),
+        ("expected u64", "expected a whole number >= 0"),
+        ("expected u32", "expected a whole number >= 0"),
+        ("expected usize", "expected a whole number >= 0"),
+        ("expected i64", "expected a whole number"),
+        ("expected a sequence", "expected an array"),
+        ("expected a map", "expected an object"),
+        ("invalid type: sequence", "invalid type: an array"),
+        ("invalid type: map", "invalid type: an object"),
+        ("invalid type: floating point", "invalid type: the number"),
+        ("invalid type: integer", "invalid type: the number"),
+    ] {
+        out = out.replace(rust, words);
+    }
+    // `expected struct CameraDesc` and the like.
+    while let Some(i) = out.find("expected struct ") {
+        let end = out[i + 16..]
+            .find(|c: char| !c.is_alphanumeric())
+            .map_or(out.len(), |e| i + 16 + e);
+        out.replace_range(i..end, "expected an object");
+    }
+    out
+}
+
+/// The one of `names` that `word` is most likely a typo of: at most two edits away (one for
+/// short words), or None.
+pub(crate) fn near<'a>(word: &str, names: &[&'a str]) -> Option<&'a str> {
+    let limit = if word.chars().count() <= 4 { 1 } else { 2 };
+    names
+        .iter()
+        .map(|n| (edits(word, n), *n))
+        .filter(|(d, _)| *d <= limit)
+        .min_by_key(|(d, _)| *d)
+        .map(|(_, n)| n)
+}
+
+/// Levenshtein distance, with a swap of two neighbours counted as one edit.
+fn edits(a: &str, b: &str) -> usize {
+    let (a, b): (Vec<char>, Vec<char>) = (a.chars().collect(), b.chars().collect());
+    if a.len().abs_diff(b.len()) > 2 || a.len() > 64 {
+        return usize::MAX;
+    }
+    let mut d = vec![vec![0usize; b.len() + 1]; a.len() + 1];
+    for (i, row) in d.iter_mut().enumerate() {
+        row[0] = i;
+    }
+    for (j, cell) in d[0].iter_mut().enumerate() {
+        *cell = j;
+    }
+    for i in 1..=a.len() {
+        for j in 1..=b.len() {
+            let cost = usize::from(a[i - 1] != b[j - 1]);
+            let mut v = (d[i - 1][j] + 1)
+                .min(d[i][j - 1] + 1)
+                .min(d[i - 1][j - 1] + cost);
+            if i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1] {
+                v = v.min(d[i - 2][j - 2] + 1);
+            }
+            d[i][j] = v;
+        }
+    }
+    d[a.len()][b.len()]
+}
+
+/// A name from the scene, quoted for a message: cut to 64 characters.
+pub(crate) fn quoted(name: &str) -> String {
+    match name.char_indices().nth(64) {
+        None => format!("{name:?}"),
+        Some((at, _)) => format!("{:?}… ({} bytes)", &name[..at], name.len()),
+    }
 }
 
 fn push_key(path: &mut String, key: &str) {
@@ -95,5 +179,28 @@ fn push_key(path: &mut String, key: &str) {
         path.push_str(key);
     } else {
         path.push_str(&format!("[{key:?}]"));
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn near_matches_are_typos_not_guesses() {
+        assert_eq!(
+            near("sclae", &["scale", "rotate", "translate"]),
+            Some("scale")
+        );
+        assert_eq!(near("colour", &["color", "diffuse"]), Some("color"));
+        assert_eq!(near("zoom", &["fov_y", "eye"]), None);
+        assert_eq!(
+            in_words("invalid type: string \"a\", expected f64"),
+            "invalid type: string \"a\", expected a number"
+        );
+        assert_eq!(
+            in_words("invalid type: map, expected struct CameraDesc"),
+            "invalid type: an object, expected an object"
+        );
     }
 }

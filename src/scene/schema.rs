@@ -35,7 +35,11 @@ fn name_variants(s: &mut Value) {
             })
             .collect()
     }
-    for (def_name, suffix) in [("ObjectDesc", ""), ("LightDesc", "Light"), ("SpectralIorDesc", "")] {
+    for (def_name, suffix) in [
+        ("ObjectDesc", ""),
+        ("LightDesc", "Light"),
+        ("SpectralIorDesc", ""),
+    ] {
         let Some(variants) = def(s, def_name)
             .and_then(|d| d.get_mut("oneOf"))
             .and_then(Value::as_array_mut)

@@ -217,7 +217,21 @@ impl IntoResponse for ApiError {
         if status.is_server_error() && status != StatusCode::SERVICE_UNAVAILABLE {
             tracing::error!(%status, code, %message, "request failed");
         }
-        let body = ApiError::shape(code, &message, path.as_deref());
+        let mut body = ApiError::shape(code, &message, path.as_deref());
+        if let ApiError::Scene(e, prefix) = &self
+            && e.kind != SceneErrorKind::Syntax
+        {
+            let all: Vec<serde_json::Value> = e
+                .all()
+                .map(|f| {
+                    json!({
+                        "path": clipped(join_path(prefix, &f.path), MAX_ECHO),
+                        "message": clipped(f.message.clone(), MAX_ECHO),
+                    })
+                })
+                .collect();
+            body["error"]["errors"] = json!(all);
+        }
         let mut resp = (status, axum::Json(body)).into_response();
         if status == StatusCode::TOO_MANY_REQUESTS || status == StatusCode::SERVICE_UNAVAILABLE {
             let after = match &self {

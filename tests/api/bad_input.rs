@@ -534,3 +534,50 @@ async fn an_unknown_material_of_a_megabyte_is_named_in_a_bounded_message() {
     );
     app.stop().await;
 }
+
+/// A scene with several faults is told all of them at once, each at its path, and a typo
+/// inside a transform is named by its step and key with the near match.
+#[tokio::test]
+async fn a_scene_with_three_faults_gets_three_errors_and_a_transform_typo_its_key() {
+    let app = spawn_app().await;
+    let mut s = scene(8, 6);
+    s["camera"]["fov_y"] = json!(200);
+    s["materials"]["mirror"]["diffuse"] = json!(-2);
+    s["objects"][2]["radius"] = json!(-1);
+    let (status, e) = error_of(app.post_scene(&s).await).await;
+    assert_eq!(status, 422, "{e}");
+    let paths: Vec<&str> = e["errors"]
+        .as_array()
+        .expect("errors")
+        .iter()
+        .map(|f| f["path"].as_str().unwrap())
+        .collect();
+    assert_eq!(
+        paths,
+        [
+            "camera.fov_y",
+            "materials.mirror.diffuse",
+            "objects[2].radius"
+        ],
+        "{e}"
+    );
+    assert_eq!(e["path"], "camera.fov_y", "the first is the error's own");
+
+    let mut s = scene(8, 6);
+    s["objects"][1]["name"] = json!("ball");
+    s["instances"] = json!([{"of": "ball", "transform": [{"translate": [1, 0, 0]}, {"sclae": 2}]}]);
+    let (status, e) = error_of(app.post_scene(&s).await).await;
+    assert_eq!(
+        (status, e["path"].as_str()),
+        (422, Some("instances[0].transform[1].sclae")),
+        "{e}"
+    );
+    assert!(
+        e["message"]
+            .as_str()
+            .unwrap()
+            .contains("did you mean \"scale\""),
+        "{e}"
+    );
+    app.stop().await;
+}

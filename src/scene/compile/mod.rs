@@ -36,7 +36,9 @@ use settings::*;
 pub use objects::{MAX_POLYHEDRON_PLANES, zero_area_polygon, zero_area_triangle};
 
 pub fn compile(desc: &SceneDesc, limits: &Limits) -> R<World> {
-    let camera = camera(&desc.camera, limits)?;
+    // Each section is checked, and a fault in one does not hide those of the others: the
+    // error reports them all (`SceneError::also`).
+    let camera = camera(&desc.camera, limits);
     // render.wavelengths only matters with a spectral material: without one, its default
     // passes whatever the limit (a server allowing fewer would otherwise refuse every scene
     // that never mentions it); any other value meets the limit as the schema states it.
@@ -44,13 +46,54 @@ pub fn compile(desc: &SceneDesc, limits: &Limits) -> R<World> {
         .materials
         .values()
         .any(|m| matches!(m.ior, IorDesc::Spectral(_)));
-    let settings = settings(&desc.render, limits, spectral)?;
-    let background = radiance(&"background", desc.background)?;
-    let ambient = radiance(&"ambient", desc.ambient)?;
-    let lights = lights(&desc.lights, limits)?;
-    let materials = Materials::of(&desc.materials)?;
-    sizes(desc, limits)?;
-    let (objects, placements, geometry) = Placer::place(desc, limits, &materials.by_name)?;
+    let settings = settings(&desc.render, limits, spectral);
+    let background = radiance(&"background", desc.background);
+    let ambient = radiance(&"ambient", desc.ambient);
+    let lights = lights(&desc.lights, limits);
+    let materials = Materials::of(&desc.materials);
+    let sizes = sizes(desc, limits);
+    // Placing is the bulk of the work: only for a scene within its size limits. With a bad
+    // material its objects are still checked, their material names resolved by name alone.
+    let names: HashMap<&str, u32>;
+    let by_name = match &materials {
+        Ok(m) => &m.by_name,
+        Err(_) => {
+            names = desc.materials.keys().map(|k| (k.as_str(), 0)).collect();
+            &names
+        }
+    };
+    let placed = sizes
+        .as_ref()
+        .ok()
+        .map(|()| Placer::place(desc, limits, by_name));
+    let errors = [
+        camera.as_ref().err(),
+        settings.as_ref().err(),
+        background.as_ref().err(),
+        ambient.as_ref().err(),
+        lights.as_ref().err(),
+        materials.as_ref().err(),
+        sizes.as_ref().err(),
+        placed.as_ref().and_then(|p| p.as_ref().err()),
+    ];
+    if let Some(e) = SceneError::gathered(errors.into_iter().flatten().cloned()) {
+        return Err(e);
+    }
+    let (camera, settings, background, ambient, lights, materials) = (
+        camera?,
+        settings?,
+        background?,
+        ambient?,
+        lights?,
+        materials?,
+    );
+    let Some(placed) = placed else {
+        return Err(SceneError::invalid(
+            "",
+            "the scene's objects were not placed",
+        ));
+    };
+    let (objects, placements, geometry) = placed?;
     let mut world = World {
         camera,
         settings,

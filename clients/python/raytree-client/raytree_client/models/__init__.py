@@ -9,6 +9,7 @@ from .cone import Cone
 from .directional_light import DirectionalLight
 from .error import Error
 from .error_error import ErrorError
+from .error_error_errors_item import ErrorErrorErrorsItem
 from .example_get_response_200 import ExampleGetResponse200
 from .examples_get_response_200 import ExamplesGetResponse200
 from .examples_get_response_200_examples_item import ExamplesGetResponse200ExamplesItem
@@ -69,6 +70,7 @@ __all__ = (
     "DirectionalLight",
     "Error",
     "ErrorError",
+    "ErrorErrorErrorsItem",
     "ExampleGetResponse200",
     "ExamplesGetResponse200",
     "ExamplesGetResponse200ExamplesItem",
