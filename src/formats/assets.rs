@@ -4,8 +4,8 @@
 //! `--assets`), from parts uploaded with the request, or nowhere.
 
 use super::mesh::{MeshData, MeshError};
-use crate::scene::SceneError;
-use crate::scene::desc::{MeshDesc, MeshGroupDesc, ObjectDesc, SceneDesc};
+use crate::scene::desc::{MaterialDesc, MeshDesc, MeshGroupDesc, ObjectDesc, SceneDesc};
+use crate::scene::{SceneError, Warning};
 use std::collections::HashMap;
 use std::path::{Component, Path, PathBuf};
 
@@ -130,17 +130,32 @@ impl Assets {
 }
 
 /// Read every mesh source of `desc` into its arrays. Returns whether anything was read (the
-/// description then differs from the text it came from).
+/// description then differs from the text it came from). What the readers read past is
+/// dropped: [`read_sources`] keeps it.
 pub fn resolve(
     desc: &mut SceneDesc,
     assets: &Assets,
     max_triangles: usize,
 ) -> Result<bool, SceneError> {
-    let materials: Vec<String> = desc.materials.keys().cloned().collect();
+    read_sources(desc, assets, max_triangles).map(|(changed, _)| changed)
+}
+
+/// [`resolve`], with the warnings of the mesh files and their material libraries: each at
+/// the mesh's JSON path, with the line of the file it concerns, its message starting with
+/// that file's name.
+pub fn read_sources(
+    desc: &mut SceneDesc,
+    assets: &Assets,
+    max_triangles: usize,
+) -> Result<(bool, Vec<Warning>), SceneError> {
+    let scene_materials: Vec<String> = desc.materials.keys().cloned().collect();
+    let mut warnings = Vec::new();
+    // Materials added from .mtl files: (library, name in it) -> the scene's name for it.
+    let mut added: Vec<((String, String), String)> = Vec::new();
     let mut changed = false;
     for (i, o) in desc.objects.iter_mut().enumerate() {
         let ObjectDesc::Mesh(m) = o else { continue };
-        let (field, data) = match (&m.obj, &m.file) {
+        let (field, data, file) = match (&m.obj, &m.file) {
             (None, None) => continue,
             (Some(_), Some(_)) => {
                 return Err(SceneError::invalid(
@@ -151,7 +166,7 @@ pub fn resolve(
             (Some(text), None) => {
                 let path = format!("objects[{i}].obj");
                 let data = super::obj::read(text, max_triangles).map_err(|e| told(&path, e))?;
-                (path, data)
+                (path, data, None)
             }
             (None, Some(name)) => {
                 let path = format!("objects[{i}].file");
@@ -179,7 +194,7 @@ pub fn resolve(
                     }
                 }
                 .map_err(|e| told(&path, e))?;
-                (path, data)
+                (path, data, Some(name.clone()))
             }
         };
         if !m.positions.is_empty() || !m.triangles.is_empty() || m.normals.is_some() {
@@ -188,10 +203,97 @@ pub fn resolve(
                 "a mesh read from a source has no positions, triangles or normals of its own",
             ));
         }
-        fill(m, data, &materials);
+        let said = |what: &str| match &file {
+            Some(f) => format!("{f}: {what}"),
+            None => what.to_owned(),
+        };
+        for (line, w) in &data.warnings {
+            warnings.push(Warning::new(&field, Some(*line), said(w)));
+        }
+        // The .mtl's materials, by the names `usemtl` gives.
+        let mut library: Vec<(String, String)> = Vec::new();
+        for (line, lib) in &data.mtllibs {
+            let name = beside(file.as_deref(), lib);
+            let bytes = match assets.read(&field, &name) {
+                Ok(b) => b,
+                Err(e) => {
+                    warnings.push(Warning::new(
+                        &field,
+                        Some(*line),
+                        said(&format!(
+                            "mtllib {lib}: {}: its materials are not used",
+                            e.message
+                        )),
+                    ));
+                    continue;
+                }
+            };
+            let text = std::str::from_utf8(&bytes).map_err(|_| {
+                SceneError::invalid(&field, format!("{name:?}: an .mtl file must be text"))
+            })?;
+            let mtl = super::mtl::read(text)
+                .map_err(|e| SceneError::invalid(&field, format!("{name}: {e}")))?;
+            for (line, w) in mtl.warnings {
+                warnings.push(Warning::new(&field, Some(line), format!("{name}: {w}")));
+            }
+            for (_, material, md) in mtl.materials {
+                let key = (name.clone(), material.clone());
+                let scene_name = match added.iter().find(|a| a.0 == key) {
+                    Some(a) => a.1.clone(),
+                    None => {
+                        let scene_name = free_name(&desc.materials, &material, &name, &md);
+                        desc.materials.insert(scene_name.clone(), md);
+                        added.push((key, scene_name.clone()));
+                        scene_name
+                    }
+                };
+                library.retain(|l| l.0 != material);
+                library.push((material, scene_name));
+            }
+        }
+        for (line, name) in &data.usemtl {
+            let known =
+                scene_materials.binary_search(name).is_ok() || library.iter().any(|l| &l.0 == name);
+            if !known {
+                warnings.push(Warning::new(
+                    &field,
+                    Some(*line),
+                    said(&format!(
+                        "usemtl {name}: no material of that name in the scene or its .mtl: \
+                         the mesh's material {:?} is used",
+                        m.material
+                    )),
+                ));
+            }
+        }
+        fill(m, data, &scene_materials, &library);
         changed = true;
     }
-    Ok(changed)
+    Ok((changed, warnings))
+}
+
+/// A library named by an OBJ file, as the assets name it: beside the OBJ file (inline OBJ
+/// text: beside the scene).
+fn beside(obj_file: Option<&str>, lib: &str) -> String {
+    match obj_file.and_then(|f| Path::new(f).parent()) {
+        Some(dir) if !dir.as_os_str().is_empty() => dir.join(lib).to_string_lossy().into_owned(),
+        _ => lib.to_owned(),
+    }
+}
+
+/// The scene's name for a .mtl's material: its own where that is free (or holds the same
+/// material), else `LIBRARY:NAME`.
+fn free_name(
+    materials: &std::collections::BTreeMap<String, MaterialDesc>,
+    name: &str,
+    library: &str,
+    md: &MaterialDesc,
+) -> String {
+    match materials.get(name) {
+        None => name.to_owned(),
+        Some(m) if m == md => name.to_owned(),
+        Some(_) => format!("{library}:{name}"),
+    }
 }
 
 fn told(path: &str, e: MeshError) -> SceneError {
@@ -202,9 +304,10 @@ fn told(path: &str, e: MeshError) -> SceneError {
     }
 }
 
-/// The mesh's arrays from `data`; the file's material names that the scene defines become
-/// `groups`, the rest take the mesh's own material.
-fn fill(m: &mut MeshDesc, data: MeshData, materials: &[String]) {
+/// The mesh's arrays from `data`; the file's material names that the scene defines, or else
+/// its .mtl (`library`: the name there and the scene's name for it), become `groups`, the
+/// rest take the mesh's own material.
+fn fill(m: &mut MeshDesc, data: MeshData, materials: &[String], library: &[(String, String)]) {
     m.positions = data.positions;
     m.triangles = data.triangles;
     m.normals = data.normals;
@@ -214,6 +317,8 @@ fn fill(m: &mut MeshDesc, data: MeshData, materials: &[String]) {
     for (first, name) in data.groups {
         let material = if materials.binary_search(&name).is_ok() {
             name
+        } else if let Some(l) = library.iter().find(|l| l.0 == name) {
+            l.1.clone()
         } else {
             m.material.clone()
         };

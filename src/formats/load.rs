@@ -5,7 +5,7 @@
 //! command line's `--width`, `--height` and `--samples` written in. The CLI, the HTTP routes
 //! and the explorer's examples all come through here.
 
-use super::assets::{Assets, resolve};
+use super::assets::{Assets, read_sources};
 use super::nff::{self, NffError, NffLines, NffScene};
 use crate::scene::{Limits, Scene, SceneDesc, SceneError, Warning};
 use std::path::Path;
@@ -109,7 +109,9 @@ pub fn load(
         Some(lines) => nff::explain(e, lines),
         None => e,
     };
-    let read = resolve(&mut desc, assets, limits.max_triangles).map_err(explain)?;
+    let (read, mesh_warnings) =
+        read_sources(&mut desc, assets, limits.max_triangles).map_err(explain)?;
+    warnings.extend(mesh_warnings);
     if let Some(w) = overrides.width {
         desc.camera.width = w;
     }

@@ -4,6 +4,7 @@
 pub mod assets;
 pub mod load;
 pub mod mesh;
+pub mod mtl;
 pub mod nff;
 pub mod obj;
 pub mod ply;

@@ -1,12 +1,15 @@
-//! Wavefront OBJ: `v`, `vn` and `f` (any number of vertices per face, `v`, `v/vt`, `v//vn`,
-//! `v/vt/vn`, negative indices counting back from the last vertex), triangulated as a fan
-//! from each face's first vertex (a face is taken to be convex, as OBJ exporters write them).
-//! `usemtl` names the material of the faces that follow, and a group (`g`) names it where no
-//! `usemtl` has. Normals are kept when every face vertex gives one; a file that mixes faces
-//! with and without normals is shaded flat. Texture coordinates, `mtllib`, smoothing groups,
-//! lines, points and other statements are read past.
-
-use super::mesh::{MeshData, MeshError, fan, too_many, usable_normal};
+//! Wavefront OBJ: `v`, `vt`, `vn` and `f` (any number of vertices per face, `v`, `v/vt`,
+//! `v//vn`, `v/vt/vn`, negative indices counting back from the last one), a line ending in
+//! `\` continuing on the next. A face of more than three vertices is cut into triangles by
+//! ear clipping in its plane, so a concave face is covered exactly (a non-planar one, cut in
+//! its mean plane, and one whose outline crosses itself are each warned of). `usemtl` names the
+//! material of the faces that follow, and a group (`g`) names it where no `usemtl` has;
+//! `mtllib` names the material libraries (read by `assets`, see `mtl`). Normals are kept when
+//! every face vertex gives one; a file that mixes faces with and without normals is shaded
+//! flat. Texture coordinates are checked, then read past with a warning (raytree has no image
+//! textures), as are smoothing groups, lines, points and other statements (silently).
+use super::mesh::{FaceShape, MeshData, MeshError, too_many, triangulate, usable_normal};
+use std::borrow::Cow;
 use std::collections::HashMap;
 
 struct Line<'a> {
@@ -75,22 +78,57 @@ fn numbers<'a>(
     Ok(v)
 }
 
+/// The file's logical lines: a line ending in `\\` goes on with the next one. Each comes with
+/// the number of its first physical line.
+fn logical_lines(text: &str) -> impl Iterator<Item = (usize, Cow<'_, str>)> {
+    let mut physical = text.lines().enumerate();
+    std::iter::from_fn(move || {
+        let (n, first) = physical.next()?;
+        if !first.trim_end().ends_with('\\') {
+            return Some((n + 1, Cow::Borrowed(first)));
+        }
+        let mut joined = String::new();
+        let mut part = first;
+        loop {
+            let t = part.trim_end();
+            match t.strip_suffix('\\') {
+                Some(head) => {
+                    joined.push_str(head);
+                    joined.push(' ');
+                    match physical.next() {
+                        Some((_, next)) => part = next,
+                        None => break,
+                    }
+                }
+                None => {
+                    joined.push_str(part);
+                    break;
+                }
+            }
+        }
+        Some((n + 1, Cow::Owned(joined)))
+    })
+}
+
 /// One loop over the OBJ lines, an arm a keyword.
 pub fn read(text: &str, max_triangles: usize) -> Result<MeshData, MeshError> {
     let mut positions: Vec<[f64; 3]> = Vec::new();
     let mut file_normals: Vec<[f64; 3]> = Vec::new();
+    let mut textures = 0usize;
     // Face corners as (position, normal or u32::MAX); resolved to vertices at the end.
     let mut corners: Vec<(u32, u32)> = Vec::new();
     let mut faces: Vec<[u32; 3]> = Vec::new();
     let mut groups: Vec<(u32, String)> = Vec::new();
-    let (mut usemtl, mut group): (Option<&str>, Option<&str>) = (None, None);
+    let (mut usemtl, mut group): (Option<String>, Option<String>) = (None, None);
+    let mut used: Vec<(usize, String)> = Vec::new();
+    let mut mtllibs: Vec<(usize, String)> = Vec::new();
+    let mut warnings: Vec<(usize, String)> = Vec::new();
+    let mut vt_warned = false;
+    let mut vt_range_warned = false;
     let mut face: Vec<u32> = Vec::new();
     const NO_NORMAL: u32 = u32::MAX;
-    for (n, raw) in text.lines().enumerate() {
-        let line = Line {
-            number: n + 1,
-            text: raw,
-        };
+    for (number, raw) in logical_lines(text) {
+        let line = Line { number, text: &raw };
         let content = raw.split('#').next().unwrap_or("");
         let mut toks = content.split_ascii_whitespace();
         let Some(keyword) = toks.next() else { continue };
@@ -103,15 +141,52 @@ pub fn read(text: &str, max_triangles: usize) -> Result<MeshData, MeshError> {
                 }
                 file_normals.push(v);
             }
+            "vt" => {
+                let mut uvw = Vec::with_capacity(3);
+                for t in toks {
+                    let x = t
+                        .parse::<f64>()
+                        .ok()
+                        .filter(|x| x.is_finite())
+                        .ok_or_else(|| line.err(t, format!("{t:?} is not a finite number")))?;
+                    uvw.push(x);
+                }
+                if uvw.is_empty() {
+                    return Err(line.err(keyword, "vt needs a number (u [v [w]]); the line ends"));
+                }
+                textures += 1;
+                if !vt_warned {
+                    vt_warned = true;
+                    warnings.push((
+                        number,
+                        "texture coordinates (vt) are ignored: raytree has no image textures"
+                            .into(),
+                    ));
+                }
+                if !vt_range_warned && uvw.iter().any(|x| !(0.0..=1.0).contains(x)) {
+                    vt_range_warned = true;
+                    warnings.push((
+                        number,
+                        format!(
+                            "texture coordinate {} lies outside 0..1 (a texture would repeat \
+                             there); ignored, as every vt",
+                            uvw.iter().map(f64::to_string).collect::<Vec<_>>().join(" ")
+                        ),
+                    ));
+                }
+            }
             "f" => {
                 face.clear();
                 let mut last = keyword;
                 for t in toks {
                     let mut parts = t.split('/');
                     let v = parts.next().unwrap_or("");
-                    let _texture = parts.next();
+                    let vt = parts.next().filter(|s| !s.is_empty());
                     let vn = parts.next().filter(|s| !s.is_empty());
                     let p = index(&line, v, "position", positions.len())?;
+                    if let Some(s) = vt {
+                        index(&line, s, "texture coordinate", textures)?;
+                    }
                     let nrm = match vn {
                         Some(s) => index(&line, s, "normal", file_normals.len())?,
                         None => NO_NORMAL,
@@ -126,19 +201,56 @@ pub fn read(text: &str, max_triangles: usize) -> Result<MeshData, MeshError> {
                         format!("a face needs at least 3 vertices (got {})", face.len()),
                     ));
                 }
-                let name = usemtl.or(group);
+                let name = usemtl.as_deref().or(group.as_deref());
                 if groups.last().map(|g| g.1.as_str()) != name
                     && let Some(name) = name
                 {
                     groups.push((faces.len() as u32, name.to_owned()));
                 }
-                fan(&face, &mut faces);
+                let point = |c: u32| positions[corners[c as usize].0 as usize];
+                match triangulate(&face, point, &mut faces) {
+                    FaceShape::Planar => {}
+                    FaceShape::NonPlanar(off) => warnings.push((
+                        number,
+                        format!(
+                            "the face of {} vertices is not planar (a vertex lies {:.2}% of \
+                             its size off its mean plane): triangulated in that plane",
+                            face.len(),
+                            100.0 * off
+                        ),
+                    )),
+                    FaceShape::NotSimple => warnings.push((
+                        number,
+                        format!(
+                            "the face of {} vertices is not simple (its outline crosses itself \
+                             or encloses no area): fanned from its first vertex",
+                            face.len()
+                        ),
+                    )),
+                }
                 if faces.len() > max_triangles {
                     return Err(too_many(max_triangles));
                 }
             }
-            "usemtl" => usemtl = toks.next(),
-            "g" => group = toks.next(),
+            "usemtl" => {
+                usemtl = toks.next().map(str::to_owned);
+                if let Some(name) = &usemtl
+                    && !used.iter().any(|u| &u.1 == name)
+                {
+                    used.push((number, name.clone()));
+                }
+            }
+            "g" => group = toks.next().map(str::to_owned),
+            "mtllib" => {
+                // File names may hold spaces only where the line has one name.
+                let rest: Vec<&str> = toks.collect();
+                if rest.is_empty() {
+                    return Err(line.err(keyword, "mtllib needs a file name; the line ends"));
+                }
+                for name in rest {
+                    mtllibs.push((number, name.to_owned()));
+                }
+            }
             _ => {}
         }
     }
@@ -160,6 +272,10 @@ pub fn read(text: &str, max_triangles: usize) -> Result<MeshData, MeshError> {
             normals: None,
             triangles,
             groups,
+            mtllibs,
+            usemtl: used,
+            warnings,
+            ..MeshData::default()
         });
     }
     // One vertex per distinct (position, normal) pair: normals are per vertex in a scene.
@@ -184,6 +300,10 @@ pub fn read(text: &str, max_triangles: usize) -> Result<MeshData, MeshError> {
         normals: Some(out_nrm),
         triangles,
         groups,
+        mtllibs,
+        usemtl: used,
+        warnings,
+        ..MeshData::default()
     })
 }
 
@@ -202,7 +322,7 @@ mod tests {
     #[test]
     fn normals_make_one_vertex_per_position_and_normal_pair() {
         let text = "v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\nvn 0 0 -1\n\
-                    f 1//1 2//1 3//1\nf 1/5/2 3//2 2//2\n";
+                    vt 0 0\nf 1//1 2//1 3//1\nf 1/1/2 3//2 2//2\n";
         let m = read(text, 10).unwrap();
         assert_eq!(m.positions.len(), 6);
         assert_eq!(m.normals.as_ref().unwrap().len(), 6);
@@ -249,6 +369,72 @@ mod tests {
                 .to_string()
                 .contains("counts from 1")
         );
+    }
+
+    #[test]
+    fn an_l_shaped_face_is_cut_by_ear_clipping_not_fanned_across_its_notch() {
+        // From (2, 1), beside the notch: the fan from there would start with (1, 2, 3), the
+        // triangle (2, 1), (1, 1), (1, 2) that fills half the notch.
+        let text = "v 2 1 0\nv 1 1 0\nv 1 2 0\nv 0 2 0\nv 0 0 0\nv 2 0 0\nf 1 2 3 4 5 6\n";
+        let m = read(text, 10).unwrap();
+        assert_eq!(m.triangles.len(), 4);
+        assert!(
+            m.triangles
+                .iter()
+                .all(|t| !(t.contains(&0) && t.contains(&1) && t.contains(&2))),
+            "{:?}",
+            m.triangles
+        );
+        assert!(m.warnings.is_empty(), "{:?}", m.warnings);
+    }
+
+    #[test]
+    fn texture_and_normal_indices_out_of_range_are_refused_like_positions() {
+        let e = read("v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nf 1/1 2/2 3/1\n", 10).unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            "line 5, column 9: texture coordinate index 2 out of range (there are 1 so far)"
+        );
+        let e = read("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1//1 2//1 3//1\n", 10).unwrap_err();
+        assert!(e.to_string().contains("normal index 1 out of range"), "{e}");
+        let e = read("v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nf 1/0 2/1 3/1\n", 10).unwrap_err();
+        assert!(e.to_string().contains("counts from 1"), "{e}");
+    }
+
+    #[test]
+    fn a_backslash_at_the_end_of_a_line_continues_it() {
+        let text = "v 0 0 0\nv 1 \\\n  0 0\nv 1 1 0\nv 0 1 0\nf 1 2 \\\n3 4\nf 1 2 9\n";
+        let m = read(text, 10).unwrap_err();
+        // The continued lines count as one; errors name the first line of the next ones.
+        assert_eq!(
+            m.to_string(),
+            "line 8, column 7: position index 9 out of range (there are 4 so far)"
+        );
+        let m = read(
+            "v 0 0 0\nv 1 \\\n  0 0\nv 1 1 0\nv 0 1 0\nf 1 2 \\\n3 4\n",
+            10,
+        )
+        .unwrap();
+        assert_eq!(m.positions[1], [1.0, 0.0, 0.0]);
+        assert_eq!(m.triangles, vec![[0, 1, 2], [0, 2, 3]]);
+    }
+
+    #[test]
+    fn ignored_texture_coordinates_and_warped_faces_are_warned_of_by_line() {
+        let text = "mtllib a.mtl b.mtl\nv 0 0 0\nv 1 0 0\nv 1 1 0.5\nv 0 1 0\nvt 0 0\nvt 2 0.5\n\
+                    usemtl skin\nf 1/1 2/2 3/1 4/1\n";
+        let m = read(text, 10).unwrap();
+        assert_eq!(m.mtllibs, vec![(1, "a.mtl".into()), (1, "b.mtl".into())]);
+        assert_eq!(m.usemtl, vec![(8, "skin".into())]);
+        let lines: Vec<usize> = m.warnings.iter().map(|w| w.0).collect();
+        assert_eq!(lines, vec![6, 7, 9], "{:?}", m.warnings);
+        assert!(
+            m.warnings[0]
+                .1
+                .contains("texture coordinates (vt) are ignored")
+        );
+        assert!(m.warnings[1].1.contains("2 0.5 lies outside 0..1"));
+        assert!(m.warnings[2].1.contains("not planar"));
     }
 
     #[test]

@@ -453,7 +453,7 @@ fn elements(
         positions,
         normals,
         triangles,
-        groups: Vec::new(),
+        ..MeshData::default()
     })
 }
 

@@ -89,6 +89,56 @@ async fn a_binary_ply_uploaded_beside_the_scene_renders() {
 }
 
 #[tokio::test]
+async fn an_obj_and_its_mtl_uploaded_as_parts_validate_with_the_mtls_material_and_warnings() {
+    let app = spawn_app().await;
+    let scene = scene_with(json!({"type": "mesh", "file": "tri.obj", "material": "m"}));
+    let obj = "mtllib tri.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl Red\nf 1 2 3\n";
+    let mtl = "newmtl Red\nKd 1 0 0\nmap_Kd red.png\n";
+    let form = reqwest::multipart::Form::new()
+        .text("scene", scene.to_string())
+        .part(
+            "mesh",
+            reqwest::multipart::Part::text(obj).file_name("tri.obj"),
+        )
+        .part(
+            "mtl",
+            reqwest::multipart::Part::text(mtl).file_name("tri.mtl"),
+        );
+    let r = post_form(&app, "/v1/validate", form).await;
+    assert_eq!(r.status(), 200);
+    let body: Value = r.json().await.unwrap();
+    assert_eq!(
+        body["warnings"],
+        json!([{"path": "objects[0].file", "line": 3,
+                "message": "tri.mtl: map_Kd is ignored (a texture map: raytree has no image textures)"}]),
+        "{body}"
+    );
+    // Without the .mtl part: a warning at the mtllib line, the mesh's own material used.
+    let form = reqwest::multipart::Form::new()
+        .text("scene", scene.to_string())
+        .part(
+            "mesh",
+            reqwest::multipart::Part::text(obj).file_name("tri.obj"),
+        );
+    let body: Value = post_form(&app, "/v1/validate", form)
+        .await
+        .json()
+        .await
+        .unwrap();
+    let w = body["warnings"].as_array().unwrap();
+    assert_eq!(w.len(), 2, "{body}");
+    assert_eq!(w[0]["line"], 1);
+    assert!(
+        w[0]["message"]
+            .as_str()
+            .unwrap()
+            .starts_with("tri.obj: mtllib tri.mtl: "),
+        "{body}"
+    );
+    assert_eq!(w[1]["line"], 5);
+}
+
+#[tokio::test]
 async fn without_assets_a_server_reads_no_file_but_its_example_models() {
     let app = spawn_app().await;
     let scene = scene_with(json!({"type": "mesh", "file": "tri.ply", "material": "m"}));

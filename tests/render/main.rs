@@ -1,8 +1,9 @@
 //! The renderer through its library API, in one test binary (one link instead of eleven):
-//! golden images, numerics, packets against single rays, shading rules, sheets, the tracer's
+//! golden images, meshes read from files, numerics, packets against single rays, shading rules, sheets, the tracer's
 //! shortcuts, spectra, the stress suite, placed objects, extreme scales.
 
 mod extremes;
+mod formats;
 mod golden;
 mod numerics;
 mod packets;
