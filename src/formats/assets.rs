@@ -197,10 +197,15 @@ pub fn read_sources(
                 (path, data, Some(name.clone()))
             }
         };
-        if !m.positions.is_empty() || !m.triangles.is_empty() || m.normals.is_some() {
+        if !m.positions.is_empty()
+            || !m.triangles.is_empty()
+            || m.normals.is_some()
+            || m.colors.is_some()
+        {
             return Err(SceneError::invalid(
                 field,
-                "a mesh read from a source has no positions, triangles or normals of its own",
+                "a mesh read from a source has no positions, triangles, normals or colors of its \
+                 own",
             ));
         }
         let said = |what: &str| match &file {
@@ -311,6 +316,7 @@ fn fill(m: &mut MeshDesc, data: MeshData, materials: &[String], library: &[(Stri
     m.positions = data.positions;
     m.triangles = data.triangles;
     m.normals = data.normals;
+    m.colors = data.colors;
     m.obj = None;
     m.file = None;
     let mut groups: Vec<MeshGroupDesc> = Vec::new();

@@ -1,10 +1,15 @@
 //! PLY (Stanford polygon files), ASCII and binary (little- or big-endian): the `vertex`
-//! element's `x y z` (and `nx ny nz` when all three are there) and the `face` element's list
-//! `vertex_indices` (or `vertex_index`), each face triangulated as a fan. Other elements and
-//! properties are read past. Errors give line and column in the header and an ASCII body,
+//! element's `x y z` (and `nx ny nz` when all three are there, `red green blue` — or
+//! `diffuse_red` ... — as `uchar`, `ushort`, `float` or `double` for the vertex colours) and
+//! the `face` element's list `vertex_indices` (or `vertex_index`), each face cut into
+//! triangles by ear clipping in its plane (a convex one: its fan). Other elements and properties are read past.
+//!
+//! Vertex colours are display values (sRGB-encoded, as scanners and modellers write them:
+//! 0..255 for `uchar`, 0..65535 for `ushort`, 0..1 for a float), decoded to linear RGB: a
+//! vertex of red 128 lit at full strength shows 128. Errors give line and column in the header and an ASCII body,
 //! the byte offset in a binary body.
 
-use super::mesh::{MeshData, MeshError, fan, too_many, usable_normal};
+use super::mesh::{MeshData, MeshError, too_many, triangulate, usable_normal};
 
 #[derive(Clone, Copy, Debug, PartialEq)]
 enum Scalar {
@@ -307,6 +312,8 @@ impl Body for Ascii<'_> {
 struct VertexLayout {
     xyz: [usize; 3],
     normal: Option<[usize; 3]>,
+    /// The colour's properties and what each channel's full value is.
+    color: Option<([usize; 3], [f64; 3])>,
 }
 
 fn find(props: &[Property], name: &str) -> Option<usize> {
@@ -333,9 +340,44 @@ pub fn read(bytes: &[u8], max_triangles: usize) -> Result<MeshData, MeshError> {
             (Some(a), Some(b), Some(c)) => Some([a, b, c]),
             _ => None,
         };
+        let color = match (f("red"), f("green"), f("blue")) {
+            (Some(a), Some(b), Some(c)) => Some([a, b, c]),
+            _ => match (f("diffuse_red"), f("diffuse_green"), f("diffuse_blue")) {
+                (Some(a), Some(b), Some(c)) => Some([a, b, c]),
+                _ => None,
+            },
+        };
+        let color = match color {
+            None => None,
+            Some(at) => {
+                let mut full = [1.0; 3];
+                for (k, &i) in at.iter().enumerate() {
+                    let Property::Scalar(s, name) = &vertex.props[i] else {
+                        continue;
+                    };
+                    full[k] = match s {
+                        Scalar::U8 => 255.0,
+                        Scalar::U16 => 65535.0,
+                        Scalar::F32 | Scalar::F64 => 1.0,
+                        other => {
+                            return Err(text_err(
+                                h.lines,
+                                1,
+                                format!(
+                                    "the vertex colour property {name} is {other:?}: it must be \
+                                     uchar, ushort, float or double"
+                                ),
+                            ));
+                        }
+                    };
+                }
+                Some((at, full))
+            }
+        };
         VertexLayout {
             xyz: [x, y, z],
             normal,
+            color,
         }
     };
     match h.format {
@@ -372,6 +414,7 @@ fn elements(
 ) -> Result<MeshData, MeshError> {
     let mut positions: Vec<[f64; 3]> = Vec::new();
     let mut normals: Vec<[f64; 3]> = Vec::new();
+    let mut colors: Vec<[f64; 3]> = Vec::new();
     let mut triangles: Vec<[u32; 3]> = Vec::new();
     let mut faces_seen = false;
     let mut row = Vec::new();
@@ -427,6 +470,22 @@ fn elements(
                 if let Some(ni) = layout.normal {
                     normals.push(ni.map(|i| row[i]));
                 }
+                if let Some((at, full)) = layout.color {
+                    let mut c = [0.0; 3];
+                    for k in 0..3 {
+                        let v = row[at[k]] / full[k];
+                        if !(0.0..=1.0).contains(&v) {
+                            return Err(body.err(format!(
+                                "vertex {}'s colour {} is outside 0..{}",
+                                positions.len() - 1,
+                                row[at[k]],
+                                full[k]
+                            )));
+                        }
+                        c[k] = crate::film::srgb_decode(v);
+                    }
+                    colors.push(c);
+                }
             } else if is_face {
                 if face.len() < 3 {
                     return Err(body.err(format!(
@@ -435,7 +494,7 @@ fn elements(
                         face.len()
                     )));
                 }
-                fan(&face, &mut triangles);
+                triangulate(&face, |i| positions[i as usize], &mut triangles);
                 if triangles.len() > max_triangles {
                     return Err(too_many(max_triangles));
                 }
@@ -449,10 +508,12 @@ fn elements(
     // a vertex without a direction cannot be smooth-shaded.
     let normals =
         (!normals.is_empty() && normals.iter().all(|&n| usable_normal(n))).then_some(normals);
+    let colors = (!colors.is_empty()).then_some(colors);
     Ok(MeshData {
         positions,
         normals,
         triangles,
+        colors,
         ..MeshData::default()
     })
 }
@@ -554,6 +615,39 @@ mod tests {
         let m = read(text.as_bytes(), 10).unwrap();
         assert_eq!(m.positions[2], [0.0, 1.0, 0.0]);
         assert_eq!(m.triangles, vec![[0, 1, 2]]);
+    }
+
+    #[test]
+    fn vertex_colours_are_read_as_uchar_or_float_and_decoded_to_linear() {
+        let text = "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n\
+                    property float z\nproperty uchar red\nproperty uchar green\nproperty uchar blue\n\
+                    element face 1\nproperty list uchar int vertex_indices\nend_header\n\
+                    0 0 0 255 0 0\n1 0 0 0 255 0\n0 1 0 128 128 128\n3 0 1 2\n";
+        let m = read(text.as_bytes(), 10).unwrap();
+        let c = m.colors.unwrap();
+        assert_eq!(c[0], [1.0, 0.0, 0.0]);
+        assert_eq!(c[1], [0.0, 1.0, 0.0]);
+        assert!((c[2][0] - crate::film::srgb_decode(128.0 / 255.0)).abs() < 1e-15);
+        let floats = text
+            .replace("uchar red", "float red")
+            .replace("uchar green", "float green")
+            .replace("uchar blue", "float blue")
+            .replace("255", "1")
+            .replace("128 128 128", "0.5 0.5 0.5");
+        let m = read(floats.as_bytes(), 10).unwrap();
+        assert_eq!(m.colors.unwrap()[0], [1.0, 0.0, 0.0]);
+        let e = read(floats.replace("0.5 0.5 0.5", "0.5 2 0.5").as_bytes(), 10).unwrap_err();
+        assert!(
+            e.to_string()
+                .contains("vertex 2's colour 2 is outside 0..1"),
+            "{e}"
+        );
+        let e = read(text.replace("uchar green", "int green").as_bytes(), 10).unwrap_err();
+        assert!(
+            e.to_string()
+                .contains("must be uchar, ushort, float or double"),
+            "{e}"
+        );
     }
 
     #[test]

@@ -28,28 +28,36 @@ struct Aim {
 }
 
 impl Tracer<'_> {
-    /// The base colour at the hit: the material's colour times its texture, read just inside
-    /// the surface (see `Checker::at`). A sheet has no inside: its cells are read behind the
+    /// The base colour at the hit: the material's colour (a mesh's interpolated vertex
+    /// colour in its stead, where the mesh has them) times its texture, read just inside the
+    /// surface (see `Checker::at`). A sheet has no inside: its cells are read behind the
     /// orientation of its normal whose largest component is positive, whichever way it is
     /// wound and from whichever side it is seen.
     #[inline]
     fn base(&self, site: &Site, mat: &Material) -> Rgb {
+        let color = if self.world.features.colored {
+            self.world
+                .vertex_color(site.prim, site.inner, site.uv)
+                .unwrap_or(mat.color)
+        } else {
+            mat.color
+        };
         match &mat.texture {
             // Read in the object's own space: the pattern moves with the object (the scene
             // point, where nothing is placed).
-            Some(tex) if self.world.features.placed => self.placed_base(site, mat, tex),
+            Some(tex) if self.world.features.placed => self.placed_base(site, color, tex),
             Some(tex) => {
-                mat.color * Self::checker(tex, site.surf.p, site.surf.p_err, site.surf.n, site)
+                color * Self::checker(tex, site.surf.p, site.surf.p_err, site.surf.n, site)
             }
-            None => mat.color,
+            None => color,
         }
     }
 
     /// `base` in a scene with placed objects, out of line: the common case stays small.
     #[inline(never)]
-    fn placed_base(&self, site: &Site, mat: &Material, tex: &Checker) -> Rgb {
+    fn placed_base(&self, site: &Site, color: Rgb, tex: &Checker) -> Rgb {
         let at = self.world.texture_point(site.prim, &site.surf, site.object);
-        mat.color * Self::checker(tex, at.p, at.p_err, at.n, site)
+        color * Self::checker(tex, at.p, at.p_err, at.n, site)
     }
 
     /// The checker at point `p` (error box `p_err`) with outward normal `n`, in whatever space

@@ -106,6 +106,10 @@ pub(super) struct Site {
     pub material: u32,
     /// The primitive hit (an instance's placement carries a texture's point back).
     pub prim: PrimRef,
+    /// Inside an instance, the primitive hit there; and the hit's barycentrics on a
+    /// triangle (its vertex colours are read there).
+    pub inner: u32,
+    pub uv: [f64; 2],
 }
 
 pub struct Tracer<'w> {
@@ -426,6 +430,8 @@ impl<'w> Tracer<'w> {
             object,
             material: info.material,
             prim: hit.prim,
+            inner: hit.local.inner,
+            uv: hit.local.uv,
         };
         if R::RECORDS {
             let textured = world.materials[info.material as usize].texture.is_some();

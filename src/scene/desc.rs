@@ -494,6 +494,10 @@ object_structs! {
         /// Per-vertex normals for smooth shading.
         #[serde(default, skip_serializing_if = "Option::is_none")]
         normals: Option<Vec<Vec3>>,
+        /// Per-vertex colours (linear RGB in 0..1, a PLY's red/green/blue), interpolated like
+        /// normals, in place of the material's `color`.
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        colors: Option<Vec<Color>>,
         /// Runs of triangles with a material of their own (an OBJ file's `usemtl`): triangle
         /// i takes the material of the last run starting at or before it.
         #[serde(default, skip_serializing_if = "Vec::is_empty")]
@@ -512,6 +516,7 @@ impl MeshDesc {
             positions,
             triangles,
             normals: None,
+            colors: None,
             groups: Vec::new(),
             obj: None,
             file: None,
@@ -535,7 +540,9 @@ impl SceneDesc {
                     ObjectDesc::Polyhedron(p) => p.planes.len() * size_of::<HalfSpaceDesc>(),
                     ObjectDesc::Polygon(p) => p.vertices.len() * size_of::<Vec3>(),
                     ObjectDesc::Mesh(m) => {
-                        (m.positions.len() + m.normals.as_ref().map_or(0, Vec::len))
+                        (m.positions.len()
+                            + m.normals.as_ref().map_or(0, Vec::len)
+                            + m.colors.as_ref().map_or(0, Vec::len))
                             * size_of::<Vec3>()
                             + m.triangles.len() * size_of::<[u32; 3]>()
                     }

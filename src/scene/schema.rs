@@ -186,6 +186,9 @@ fn bound_numbers(s: &mut Value) {
             &[],
         ),
     ];
+    if let Some(m) = variant(s, "ObjectDesc", "mesh") {
+        set(m, &["colors", "*", "*"], REFLECTANCE);
+    }
     for (tag, coords, sizes) in objects {
         if let Some(o) = variant(s, "ObjectDesc", tag) {
             for p in coords {

@@ -142,3 +142,108 @@ fn an_objs_mtl_colours_its_faces_and_what_is_read_past_is_warned_of() {
     );
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// A binary PLY of the square [0, 2]² of z = 0 as two triangles, its four corners coloured
+/// red (0, 0), green (2, 0), blue (2, 2) and white (0, 2), as uchar.
+fn coloured_square_ply() -> Vec<u8> {
+    let mut out = b"ply\nformat binary_little_endian 1.0\nelement vertex 4\n\
+        property float x\nproperty float y\nproperty float z\n\
+        property uchar red\nproperty uchar green\nproperty uchar blue\n\
+        element face 1\nproperty list uchar int vertex_indices\nend_header\n"
+        .to_vec();
+    let corners = [
+        ([0.0f32, 0.0], [255u8, 0, 0]),
+        ([2.0, 0.0], [0, 255, 0]),
+        ([2.0, 2.0], [0, 0, 255]),
+        ([0.0, 2.0], [255, 255, 255]),
+    ];
+    for (p, c) in corners {
+        for v in [p[0], p[1], 0.0] {
+            out.extend_from_slice(&v.to_le_bytes());
+        }
+        out.extend_from_slice(&c);
+    }
+    out.push(4);
+    for i in 0..4i32 {
+        out.extend_from_slice(&i.to_le_bytes());
+    }
+    out
+}
+
+#[test]
+fn a_plys_vertex_colours_are_interpolated_across_its_faces_in_place_of_the_material_colour() {
+    let dir = folder("ply");
+    std::fs::write(dir.join("square.ply"), coloured_square_ply()).unwrap();
+    let mut scene =
+        looking_at_the_square(json!({"type": "mesh", "file": "square.ply", "material": "m"}));
+    // The material's own colour would paint it grey: the vertex colours take its place.
+    scene["materials"]["m"]["color"] = json!([0.5, 0.5, 0.5]);
+    let (s, warnings) = load_beside(&dir, &scene);
+    assert!(warnings.is_empty(), "{warnings:?}");
+    let img = render(&s.world, Default::default()).unwrap();
+    let at = |x: usize, y: usize| img.pixels[y * 32 + x].0;
+    // Near each corner, nearly its colour (the pixel centres are 1/32 of the way in).
+    let near = |c: [f64; 3], want: [f64; 3]| c.iter().zip(want).all(|(a, b)| (a - b).abs() < 0.1);
+    assert!(near(at(0, 31), [1.0, 0.0, 0.0]), "{:?}", at(0, 31));
+    assert!(near(at(31, 31), [0.0, 1.0, 0.0]), "{:?}", at(31, 31));
+    assert!(near(at(31, 0), [0.0, 0.0, 1.0]), "{:?}", at(31, 0));
+    assert!(near(at(0, 0), [1.0, 1.0, 1.0]), "{:?}", at(0, 0));
+    // Halfway along the bottom edge, the mean of red and green (linear).
+    let mid = at(16, 31);
+    assert!(
+        (mid[0] - mid[1]).abs() < 0.07 && mid[0] > 0.4 && mid[2] < 0.05,
+        "{mid:?}"
+    );
+
+    // The same colours given as arrays, and an instance of that mesh (the mesh itself
+    // moved out of sight): the same picture as the file's.
+    let mesh = json!({"type": "mesh", "name": "square",
+        "positions": [[0, 0, 0], [2, 0, 0], [2, 2, 0], [0, 2, 0]],
+        "triangles": [[0, 1, 2], [0, 2, 3]],
+        "colors": [[1, 0, 0], [0, 1, 0], [0, 0, 1], [1, 1, 1]],
+        "material": "m"});
+    let mut arrays = scene.clone();
+    arrays["objects"] = json!([mesh]);
+    let direct = render(
+        &Scene::from_json(&arrays.to_string()).unwrap().world,
+        Default::default(),
+    )
+    .unwrap();
+    assert_eq!(direct.pixels, img.pixels);
+    let mut away = mesh.clone();
+    away["transform"] = json!({"translate": [1000, 0, 0]});
+    arrays["objects"] = json!([away]);
+    arrays["instances"] = json!([{"of": "square", "transform": {"translate": [-1000, 0, 0]}}]);
+    let placed = render(
+        &Scene::from_json(&arrays.to_string()).unwrap().world,
+        Default::default(),
+    )
+    .unwrap();
+    let most = placed
+        .pixels
+        .iter()
+        .zip(&img.pixels)
+        .map(|(a, b)| (0..3).map(|k| (a.0[k] - b.0[k]).abs()).fold(0.0, f64::max))
+        .fold(0.0, f64::max);
+    assert!(most < 1e-9, "an instance differs by {most}");
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn mesh_colors_are_checked_at_their_path() {
+    let mut scene = looking_at_the_square(json!({"type": "mesh",
+        "positions": [[0, 0, 0], [2, 0, 0], [0, 2, 0]], "triangles": [[0, 1, 2]],
+        "colors": [[1, 0, 0], [0, 1, 0]], "material": "m"}));
+    let e = Scene::from_json(&scene.to_string())
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("objects[0].colors: must have one colour per position (3 positions, got 2)"),
+        "{e}"
+    );
+    scene["objects"][0]["colors"] = json!([[1, 0, 0], [0, 1, 0], [0, 0, 2]]);
+    let e = Scene::from_json(&scene.to_string())
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("objects[0].colors[2][2]"), "{e}");
+}

@@ -35,6 +35,8 @@ pub fn features(w: &World) -> Features {
         cones,
         lights: w.lights.len(),
         placed: !w.placements.is_empty() || !w.geometry.instances.is_empty(),
+        colored: !w.geometry.colors.is_empty()
+            || w.geometry.protos.iter().any(|p| !p.colors.is_empty()),
     }
 }
 

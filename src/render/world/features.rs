@@ -26,6 +26,9 @@ pub struct Features {
     /// Some object is placed (a transform or an instance): textures may be read elsewhere
     /// than at the scene point.
     pub placed: bool,
+    /// Some mesh has vertex colours: a hit's base colour may be its mesh's, not its
+    /// material's.
+    pub colored: bool,
 }
 
 impl Features {
@@ -40,6 +43,7 @@ impl Features {
             cones: Vec::new(),
             lights: 0,
             placed: true,
+            colored: true,
         }
     }
 

@@ -29,6 +29,11 @@ macro_rules! geometry {
             pub normals: Vec<DVec3>,
             /// Per object: where its normals start, for smooth-shaded meshes.
             pub smooth: Vec<Option<SmoothMesh>>,
+            /// Per-vertex colours of the meshes that have them, each mesh's run contiguous.
+            pub colors: Vec<Rgb>,
+            /// Per object: where its colours start (`normal_base` is the first colour's index),
+            /// for meshes with vertex colours.
+            pub colored: Vec<Option<SmoothMesh>>,
             /// Bounded primitives in the BVH's slot order.
             pub prims: Vec<PrimRef>,
             /// Set when every bounded primitive is of this one kind: slot i is then that kind's
@@ -150,6 +155,7 @@ impl Geometry {
         let g = self;
         g.tris.len() * (size_of::<[u32; 3]>() + size_of::<TriInfo>())
             + (g.positions.len() + g.normals.len()) * size_of::<DVec3>()
+            + g.colors.len() * size_of::<Rgb>()
             + g.shape_bytes()
             + g.planes.len() * size_of::<(Plane, u32)>()
             + g.prims.len() * 4

@@ -157,26 +157,21 @@ impl Geometry {
             positions[new_of[k] as usize] = p;
         }
         self.positions = positions;
-        if !self.normals.is_empty() {
-            let mut normals = self.normals.clone();
-            for (object, m) in self.smooth.iter().enumerate() {
-                let (Some(m), Some(&(lo, hi))) = (m, range.get(object)) else {
-                    continue;
-                };
-                if lo == u32::MAX {
-                    continue;
-                }
-                for k in lo..=hi {
-                    let from = (k - m.vertex_base + m.normal_base) as usize;
-                    let to = (new_of[k as usize] - m.vertex_base + m.normal_base) as usize;
-                    normals[to] = self.normals[from];
-                }
-            }
-            self.normals = normals;
-        }
+        renumber_runs(&mut self.normals, &self.smooth, &range, &new_of);
+        renumber_runs(&mut self.colors, &self.colored, &range, &new_of);
         for v in &mut self.tris {
             *v = v.map(|k| new_of[k as usize]);
         }
+    }
+
+    /// Triangle `i`'s colour at barycentrics `uv`, where its mesh has vertex colours.
+    #[inline]
+    pub(crate) fn vertex_color(&self, i: usize, uv: [f64; 2]) -> Option<Rgb> {
+        let (t, idx) = (self.tri_info.get(i)?, self.tris[i]);
+        let m = self.colored.get(t.object as usize).copied().flatten()?;
+        let [a, b, c] = idx.map(|k| self.colors[(k - m.vertex_base + m.normal_base) as usize]);
+        let b0 = 1.0 - uv[0] - uv[1];
+        Some(a * b0 + b * uv[0] + c * uv[1])
     }
 
     #[inline]
@@ -197,6 +192,34 @@ impl Geometry {
     pub(super) fn flat_triangle_surface(&self, i: usize, uv: [f64; 2]) -> Surface {
         triangle_surface(self.tri_vertices(i), uv, None, self.tri_info[i].flipped())
     }
+}
+
+/// Per-vertex data kept in runs, one a mesh (`runs[object]`: where its run starts), moved
+/// with its vertices' new numbers `new_of` within each object's `range`.
+fn renumber_runs<T: Copy>(
+    data: &mut Vec<T>,
+    runs: &[Option<SmoothMesh>],
+    range: &[(u32, u32)],
+    new_of: &[u32],
+) {
+    if data.is_empty() {
+        return;
+    }
+    let mut out = data.clone();
+    for (object, m) in runs.iter().enumerate() {
+        let (Some(m), Some(&(lo, hi))) = (m, range.get(object)) else {
+            continue;
+        };
+        if lo == u32::MAX {
+            continue;
+        }
+        for k in lo..=hi {
+            let from = (k - m.vertex_base + m.normal_base) as usize;
+            let to = (new_of[k as usize] - m.vertex_base + m.normal_base) as usize;
+            out[to] = data[from];
+        }
+    }
+    *data = out;
 }
 
 /// A smooth triangle's outward geometric normal `n` and shading normal from its unit vertex

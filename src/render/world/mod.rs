@@ -127,6 +127,24 @@ impl World {
 }
 
 impl World {
+    /// The vertex colour at a hit on primitive `prim` (`inner`: the primitive inside an
+    /// instance) at barycentrics `uv`, where it is a triangle of a mesh with colours.
+    #[inline(never)]
+    pub fn vertex_color(&self, prim: PrimRef, inner: u32, uv: [f64; 2]) -> Option<Rgb> {
+        let g = &self.geometry;
+        match prim.kind() {
+            PrimKind::Triangle => g.vertex_color(prim.index(), uv),
+            PrimKind::Instance => {
+                let inner = PrimRef(inner);
+                let proto = &g.protos[g.instances[prim.index()].proto as usize];
+                (inner.kind() == PrimKind::Triangle)
+                    .then(|| proto.vertex_color(inner.index(), uv))
+                    .flatten()
+            }
+            _ => None,
+        }
+    }
+
     /// Rough heap size of the compiled scene, for the result store's memory bound.
     pub fn approx_bytes(&self) -> usize {
         use std::mem::size_of;

@@ -88,12 +88,33 @@ pub(super) fn add(path: &dyn Display, m: &MeshDesc, cx: &mut Cx) -> R<()> {
             )
         }
     };
+    let colors = match &m.colors {
+        None => None,
+        Some(cs) => {
+            if cs.len() != pos.len() {
+                return Err(bad(
+                    &p("colors"),
+                    format!(
+                        "must have one colour per position ({} positions, got {})",
+                        pos.len(),
+                        cs.len()
+                    ),
+                ));
+            }
+            Some(
+                cs.iter()
+                    .enumerate()
+                    .map(|(i, c)| reflectance(&Index(&p("colors"), i), *c))
+                    .collect::<R<Vec<_>>>()?,
+            )
+        }
+    };
     let owners = groups(path, m, id, parts)?;
     add_mesh(
         geo,
         id,
         &pos,
-        normals.as_deref(),
+        (normals.as_deref(), colors.as_deref()),
         &m.triangles,
         closed,
         owners.as_deref(),
@@ -151,7 +172,8 @@ pub(super) fn groups(
     Ok(parts.keep.then_some(owners))
 }
 
-/// Add a mesh's triangles (each of object `owners[i]` when given, else `id`). A closed mesh
+/// Add a mesh's triangles (each of object `owners[i]` when given, else `id`), with its
+/// vertex normals and colours where it has them. A closed mesh
 /// wound inside out (negative signed volume) is turned outward, so that its volume is the
 /// inside whichever way it was wound.
 #[allow(clippy::too_many_arguments)]
@@ -159,7 +181,7 @@ pub(super) fn add_mesh(
     geo: &mut Geometry,
     id: u32,
     pos: &[DVec3],
-    normals: Option<&[DVec3]>,
+    (normals, colors): (Option<&[DVec3]>, Option<&[Rgb]>),
     tris: &[[u32; 3]],
     closed: bool,
     owners: Option<&[u32]>,
@@ -194,6 +216,18 @@ pub(super) fn add_mesh(
             });
         }
         geo.normals.extend_from_slice(n);
+    }
+    if let Some(c) = colors {
+        for &o in &ids {
+            if geo.colored.len() <= o as usize {
+                geo.colored.resize(o as usize + 1, None);
+            }
+            geo.colored[o as usize] = Some(SmoothMesh {
+                vertex_base: base as u32,
+                normal_base: geo.colors.len() as u32,
+            });
+        }
+        geo.colors.extend_from_slice(c);
     }
     let inside_out = closed && signed_volume(pos, tris) < 0.0;
     for (i, t) in tris.iter().enumerate() {

@@ -2,7 +2,7 @@
 //! file a kind), placements baked into vertices or equations, a mesh's runs of materials.
 
 use crate::geometry::{AxisBox, Cone, Plane, Polygon, Polyhedron, Quadric, Sphere};
-use crate::math::{Aabb, DVec3, Placement, gamma};
+use crate::math::{Aabb, DVec3, Placement, Rgb, gamma};
 use crate::render::world::{Geometry, MAX_PRIMS_PER_KIND, SmoothMesh, Tri};
 use crate::scene::desc::*;
 use crate::scene::error::SceneError;

@@ -22,6 +22,6 @@ pub(super) fn add(path: &dyn Display, t: &TriangleDesc, cx: &mut Cx) -> R<()> {
             "must not be collinear (the triangle has no area)",
         ));
     }
-    add_mesh(geo, id, &v, None, &[[0, 1, 2]], false, None, path)?;
+    add_mesh(geo, id, &v, (None, None), &[[0, 1, 2]], false, None, path)?;
     Ok(())
 }

@@ -33,6 +33,9 @@ class ObjectDescType8:
         Attributes:
             material (str): Name of a material in `materials`.
             type_ (Literal['mesh']):
+            colors (list[list[float]] | None | Unset): Per-vertex colours (linear RGB in 0..1, a PLY's red/green/blue),
+                interpolated like
+                normals, in place of the material's `color`.
             file (None | str | Unset):
             groups (list[MeshGroupDesc] | Unset): Runs of triangles with a material of their own (an OBJ file's `usemtl`):
                 triangle
@@ -48,6 +51,7 @@ class ObjectDescType8:
 
     material: str
     type_: Literal['mesh']
+    colors: list[list[float]] | None | Unset = UNSET
     file: None | str | Unset = UNSET
     groups: list[MeshGroupDesc] | Unset = UNSET
     name: None | str | Unset = UNSET
@@ -68,6 +72,21 @@ class ObjectDescType8:
         material = self.material
 
         type_ = self.type_
+
+        colors: list[list[float]] | None | Unset
+        if isinstance(self.colors, Unset):
+            colors = UNSET
+        elif isinstance(self.colors, list):
+            colors = []
+            for colors_type_0_item_data in self.colors:
+                colors_type_0_item = colors_type_0_item_data
+
+
+                colors.append(colors_type_0_item)
+
+
+        else:
+            colors = self.colors
 
         file: None | str | Unset
         if isinstance(self.file, Unset):
@@ -162,6 +181,8 @@ class ObjectDescType8:
             "material": material,
             "type": type_,
         })
+        if colors is not UNSET:
+            field_dict["colors"] = colors
         if file is not UNSET:
             field_dict["file"] = file
         if groups is not UNSET:
@@ -194,6 +215,29 @@ class ObjectDescType8:
         type_ = cast(Literal['mesh'] , d.pop("type"))
         if type_ != 'mesh':
             raise ValueError(f"type must match const 'mesh', got '{type_}'")
+
+        def _parse_colors(data: object) -> list[list[float]] | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, list):
+                    raise TypeError()
+                colors_type_0 = []
+                _colors_type_0 = data
+                for colors_type_0_item_data in (_colors_type_0):
+                    colors_type_0_item = cast(list[float], colors_type_0_item_data)
+
+                    colors_type_0.append(colors_type_0_item)
+
+                return colors_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(list[list[float]] | None | Unset, data)
+
+        colors = _parse_colors(d.pop("colors", UNSET))
+
 
         def _parse_file(data: object) -> None | str | Unset:
             if data is None:
@@ -345,6 +389,7 @@ class ObjectDescType8:
         object_desc_type_8 = cls(
             material=material,
             type_=type_,
+            colors=colors,
             file=file,
             groups=groups,
             name=name,
