@@ -8,7 +8,10 @@
 //! `+UA` (the background transparent) at quality 0. Both at `N`×`N`, one sample a pixel.
 //!
 //! With RAYTREE_SPD_SHEET=1 it also writes docs/images/spd-vs-povray.png: gears, tree, rings
-//! and lattice at size 2, fully shaded, raytree on the left and POV-Ray on the right.
+//! and lattice at size 2, fully shaded, raytree on the left and POV-Ray on the right. POV-Ray's
+//! side is rendered with `assumed_gamma 1.0` (put before the scene with `+HI`): the SPD's
+//! files are legacy scenes, whose colours POV-Ray 3.7 would otherwise write out unencoded,
+//! darker than the same linear colours encoded as sRGB, which is what raytree writes.
 //!
 //! Needs `povray` (3.7) on the PATH for the comparison: without it that test fails, saying
 //! so (`.ci/run` installs POV-Ray). It never passes without having compared.
@@ -96,8 +99,15 @@ fn our_silhouette(nff: &Path, name: &str) -> Vec<bool> {
 }
 
 /// POV-Ray's render of `pov` (in `dir`, beside the height field it reads, if any) at
-/// `size`×`size`: its PNG file.
-fn povray(pov: &Path, dir: &Path, size: u32, quality: &str, alpha: bool) -> PathBuf {
+/// `size`×`size`: its PNG file. `header`: a file POV-Ray reads before the scene.
+fn povray(
+    pov: &Path,
+    dir: &Path,
+    size: u32,
+    quality: &str,
+    alpha: bool,
+    header: Option<&Path>,
+) -> PathBuf {
     let stem = pov.file_stem().unwrap().to_string_lossy().into_owned();
     let tga = pov.with_extension("tga");
     if tga.exists() {
@@ -126,7 +136,8 @@ fn povray(pov: &Path, dir: &Path, size: u32, quality: &str, alpha: bool) -> Path
             "-GA",
             "+FN",
         ])
-        .args(alpha.then_some("+UA"))
+        .args(alpha.then_some("+UA".to_owned()))
+        .args(header.map(|h| format!("+HI{}", h.display())))
         .output()
         .unwrap();
     assert!(
@@ -163,7 +174,7 @@ fn each_spd_silhouette_agrees_with_povray_rendering_the_generators_own_povray_ou
         }
         let ours = our_silhouette(&nff, &name);
         let pov = Path::new("tests/spd/pov").join(format!("{name}.pov"));
-        let png = povray(&pov, &dir, N, "+Q0", true);
+        let png = povray(&pov, &dir, N, "+Q0", true, None);
         let theirs: Vec<bool> = image::open(&png)
             .unwrap()
             .to_rgba8()
@@ -213,6 +224,12 @@ fn sheet(dir: &Path) {
     const SIDE: u32 = 256;
     const GAP: u32 = 4;
     let rows = ["gears2", "tree2", "rings2", "lattice2"];
+    let header = dir.join("linear.inc");
+    std::fs::write(
+        &header,
+        "#version 3.7;\nglobal_settings { assumed_gamma 1.0 }\n",
+    )
+    .unwrap();
     let mut out =
         image::RgbImage::from_pixel(2 * SIDE + GAP, 4 * SIDE + 3 * GAP, image::Rgb([255; 3]));
     for (r, name) in rows.iter().enumerate() {
@@ -223,7 +240,7 @@ fn sheet(dir: &Path) {
         let png = film::encode_png(&img.pixels, SIDE, SIDE, film::BitDepth::Eight).unwrap();
         let ours = image::load_from_memory(&png).unwrap().to_rgb8();
         let pov = Path::new("tests/spd/pov").join(format!("{name}.pov"));
-        let theirs = image::open(povray(&pov, dir, SIDE, "+Q9", false))
+        let theirs = image::open(povray(&pov, dir, SIDE, "+Q9", false, Some(&header)))
             .unwrap()
             .to_rgb8();
         let y = r as u32 * (SIDE + GAP);
