@@ -117,10 +117,17 @@ fn numbers<'a>(
     Ok(v)
 }
 
-fn color(v: Vec<f64>) -> [f64; 3] {
+/// A colour statement's numbers: three, or one for all three channels.
+fn color((line, text): (usize, &str), keyword: &str, v: Vec<f64>) -> Result<[f64; 3], MeshError> {
     match v[..] {
-        [r, g, b] => [r, g, b],
-        _ => [v[0]; 3],
+        [r, g, b] => Ok([r, g, b]),
+        [x] => Ok([x; 3]),
+        _ => Err(err(
+            line,
+            text,
+            keyword,
+            format!("{keyword} needs 3 numbers (r g b) or 1 (got {})", v.len()),
+        )),
     }
 }
 
@@ -160,9 +167,27 @@ pub fn read(text: &str) -> Result<MtlData, MeshError> {
         };
         let unit = (0.0, 1.0);
         match keyword {
-            "Kd" => r.kd = Some(color(numbers(at, keyword, &mut toks, 3, unit)?)),
-            "Ka" => r.ka = Some(color(numbers(at, keyword, &mut toks, 3, unit)?)),
-            "Ks" => r.ks = Some(color(numbers(at, keyword, &mut toks, 3, unit)?)),
+            "Kd" => {
+                r.kd = Some(color(
+                    at,
+                    keyword,
+                    numbers(at, keyword, &mut toks, 3, unit)?,
+                )?)
+            }
+            "Ka" => {
+                r.ka = Some(color(
+                    at,
+                    keyword,
+                    numbers(at, keyword, &mut toks, 3, unit)?,
+                )?)
+            }
+            "Ks" => {
+                r.ks = Some(color(
+                    at,
+                    keyword,
+                    numbers(at, keyword, &mut toks, 3, unit)?,
+                )?)
+            }
             "Ns" => r.ns = Some(numbers(at, keyword, &mut toks, 1, (0.0, 1e6))?[0]),
             "d" => r.d = Some(numbers(at, keyword, &mut toks, 1, unit)?[0]),
             "Tr" => r.d = Some(1.0 - numbers(at, keyword, &mut toks, 1, unit)?[0]),
@@ -261,6 +286,11 @@ mod tests {
         );
         let e = read("newmtl a\nNs x\n").unwrap_err().to_string();
         assert_eq!(e, "line 2, column 4: \"x\" is not a finite number");
+        let e = read("newmtl a\nKs 0.5 0.5\n").unwrap_err().to_string();
+        assert_eq!(
+            e,
+            "line 2, column 1: Ks needs 3 numbers (r g b) or 1 (got 2)"
+        );
         let e = read("newmtl\n").unwrap_err().to_string();
         assert!(e.contains("newmtl needs a name"), "{e}");
     }
