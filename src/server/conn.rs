@@ -167,12 +167,22 @@ async fn read_head(stream: &mut TcpStream, limits: &ConnLimits) -> Result<Vec<u8
                 ),
             )
         };
+        let head_end = find(&buf, b"\r\n\r\n");
+        if bare_lf(&buf[..head_end.map_or(buf.len(), |e| e + 4)]) {
+            // Left to hyper, such a head waits for a CRLF that never comes, to the timeout.
+            return Err(Head::Bad(
+                StatusCode::BAD_REQUEST,
+                "a line of the request head ends in a bare LF: lines end in CRLF (RFC 9112 §2.2)"
+                    .into(),
+            ));
+        }
         if let Some(line_end) = find(&buf, b"\r\n") {
             check_request_line(&buf[..line_end], limits)?;
-            if let Some(end) = find(&buf, b"\r\n\r\n") {
+            if let Some(end) = head_end {
                 if end + 4 > limits.max_head_bytes {
                     return Err(too_large());
                 }
+                check_fields(&buf[..end + 4])?;
                 return Ok(buf);
             }
         } else if buf.len() > limits.max_target_bytes + 64 {
@@ -194,6 +204,54 @@ async fn read_head(stream: &mut TcpStream, limits: &ConnLimits) -> Result<Vec<u8
         }
         buf.extend_from_slice(&chunk[..n]);
     }
+}
+
+/// An LF not preceded by CR.
+fn bare_lf(head: &[u8]) -> bool {
+    head.iter()
+        .enumerate()
+        .any(|(i, &b)| b == b'\n' && (i == 0 || head[i - 1] != b'\r'))
+}
+
+/// The header fields hyper would refuse with an empty body, refused here in the error shape:
+/// one that does not parse (a NUL in a value), more than hyper's 100, two different
+/// `Content-Length`s, or `Content-Length` beside `Transfer-Encoding` (RFC 9112 §6.3: a
+/// request smuggling vector, refused rather than served on a kept-alive connection).
+fn check_fields(head: &[u8]) -> Result<(), Head> {
+    const MAX_FIELDS: usize = 100;
+    let bad = |m: String| Head::Bad(StatusCode::BAD_REQUEST, m);
+    let mut fields = [httparse::EMPTY_HEADER; MAX_FIELDS];
+    let mut req = httparse::Request::new(&mut fields);
+    match req.parse(head) {
+        Ok(_) => {}
+        Err(httparse::Error::TooManyHeaders) => {
+            return Err(Head::Bad(
+                StatusCode::REQUEST_HEADER_FIELDS_TOO_LARGE,
+                format!("the request has more than {MAX_FIELDS} header fields"),
+            ));
+        }
+        Err(e) => return Err(bad(format!("the request head does not parse: {e}"))),
+    }
+    let mut length: Option<&[u8]> = None;
+    let mut encoded = false;
+    for f in req.headers.iter() {
+        if f.name.eq_ignore_ascii_case("content-length") {
+            if length.is_some_and(|l| l != f.value) {
+                return Err(bad("two different Content-Length values".into()));
+            }
+            length = Some(f.value);
+        } else if f.name.eq_ignore_ascii_case("transfer-encoding") {
+            encoded = true;
+        }
+    }
+    if length.is_some() && encoded {
+        return Err(bad(
+            "Content-Length together with Transfer-Encoding: send one or the other \
+             (RFC 9112 §6.3)"
+                .into(),
+        ));
+    }
+    Ok(())
 }
 
 fn find(hay: &[u8], needle: &[u8]) -> Option<usize> {

@@ -156,6 +156,40 @@ async fn malformed_and_oversized_request_heads_get_the_error_shape() {
         ),
         (long_target, 414, "uri_too_long"),
         (big_head, 431, "header_too_large"),
+        // What hyper would hang on (a bare LF) or refuse with an empty body.
+        (
+            "GET /healthz HTTP/1.1\nHost: x\n\n".to_string(),
+            400,
+            "bad_request",
+        ),
+        (
+            "GET /healthz HTTP/1.1\r\nHost: x\r\nX: a\u{0}b\r\n\r\n".to_string(),
+            400,
+            "bad_request",
+        ),
+        (
+            "GET /healthz HTTP/1.1\r\nHost: x\r\nContent-Length: 1\r\nContent-Length: 2\r\n\r\n"
+                .to_string(),
+            400,
+            "bad_request",
+        ),
+        (
+            "POST /v1/validate HTTP/1.1\r\nHost: x\r\nContent-Type: application/json\r\n\
+             Content-Length: 5\r\nTransfer-Encoding: chunked\r\n\r\n2\r\n{}\r\n0\r\n\r\n"
+                .to_string(),
+            400,
+            "bad_request",
+        ),
+        (
+            format!(
+                "GET /healthz HTTP/1.1\r\nHost: x\r\n{}\r\n",
+                (0..120)
+                    .map(|i| format!("X-{i}: v\r\n"))
+                    .collect::<String>()
+            ),
+            431,
+            "header_too_large",
+        ),
     ] {
         let mut s = connect(&app.base).await;
         s.write_all(req.as_bytes()).await.unwrap();
