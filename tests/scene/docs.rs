@@ -388,3 +388,42 @@ fn every_flag_of_every_command_is_in_docs_operations() {
          - commands without a section (a heading `raytree NAME`, in backticks): {no_section:?}"
     );
 }
+
+/// docs/ray-tree.md's annotated tree is what the renderer answers for that pixel: its
+/// counts exactly, its numbers to the four places it rounds them to.
+#[test]
+fn the_annotated_ray_tree_in_the_docs_is_the_renderers_own() {
+    let (_, block) = json_blocks("docs/ray-tree.md")
+        .into_iter()
+        .find(|(_, b)| b.contains("\"pixel\": [292, 200]"))
+        .expect("the annotated tree");
+    let doc: serde_json::Value = serde_json::from_str(&block).expect("JSON");
+    let scene = Scene::from_json(&std::fs::read_to_string("scenes/whitted.json").unwrap()).unwrap();
+    let tree = serde_json::to_value(raytree::trace_pixel(&scene.world, 292, 200)).unwrap();
+    assert_eq!(doc["stats"], tree["stats"], "the counts");
+    fn close(doc: &serde_json::Value, real: &serde_json::Value, at: &str) {
+        match (doc, real) {
+            (serde_json::Value::Number(d), serde_json::Value::Number(r)) => {
+                let (d, r) = (d.as_f64().unwrap(), r.as_f64().unwrap());
+                assert!(
+                    (d - r).abs() <= 6e-5 * r.abs().max(1.0),
+                    "{at}: {d} in the docs, {r} answered"
+                );
+            }
+            (serde_json::Value::Array(d), serde_json::Value::Array(r)) => {
+                for (i, x) in d.iter().enumerate() {
+                    close(x, &r[i], &format!("{at}[{i}]"));
+                }
+            }
+            (serde_json::Value::Object(d), serde_json::Value::Object(r)) => {
+                for (k, x) in d {
+                    // The grandchildren are left out of the docs: only what they show.
+                    close(x, &r[k], &format!("{at}.{k}"));
+                }
+            }
+            (d, r) => assert_eq!(d, r, "{at}"),
+        }
+    }
+    close(&doc["samples"], &tree["samples"], "samples");
+    close(&doc["color"], &tree["color"], "color");
+}
