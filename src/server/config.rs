@@ -72,6 +72,10 @@ pub struct ServerConfig {
     /// Connections open at once; past it a new one gets 503 and is closed.
     #[arg(long, env = "RAYTREE_MAX_CONNECTIONS", default_value_t = 1024)]
     pub max_connections: usize,
+    /// Connections open at once from one client address; past it a new one from there gets
+    /// 503 (so one host cannot hold every connection). 0: a quarter of --max-connections.
+    #[arg(long, env = "RAYTREE_MAX_CONNECTIONS_PER_PEER", default_value_t = 0)]
+    pub max_connections_per_peer: usize,
     /// Seconds a connection has to send a complete request head, counted from when it opens
     /// or its previous response was sent: also the keep-alive idle timeout.
     #[arg(long, env = "RAYTREE_HEADER_TIMEOUT_SECS", default_value_t = 15.0)]
@@ -164,6 +168,10 @@ impl ServerConfig {
             max_head_bytes: self.max_head_bytes,
             max_target_bytes: self.max_target_bytes,
             max_connections: self.max_connections,
+            max_connections_per_peer: match self.max_connections_per_peer {
+                0 => (self.max_connections / 4).max(1),
+                n => n,
+            },
         }
     }
 

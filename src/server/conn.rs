@@ -33,6 +33,52 @@ pub struct ConnLimits {
     pub max_head_bytes: usize,
     pub max_target_bytes: usize,
     pub max_connections: usize,
+    pub max_connections_per_peer: usize,
+}
+
+/// Connections past the cap that may still be read, to answer a liveness or readiness probe
+/// (`GET /healthz`, `GET /readyz`): a server full of idle connections is not dead.
+const PROBE_RESERVE: usize = 16;
+
+/// How long a connection past the cap has to send its request head.
+const PROBE_HEAD_TIMEOUT: Duration = Duration::from_secs(2);
+
+/// Open connections per client address.
+#[derive(Default)]
+struct Peers(std::sync::Mutex<std::collections::HashMap<std::net::IpAddr, usize>>);
+
+/// One open connection of a peer, counted while it lives.
+struct PeerSlot {
+    peers: Arc<Peers>,
+    ip: std::net::IpAddr,
+}
+
+impl Peers {
+    fn take(self: &Arc<Self>, ip: std::net::IpAddr, cap: usize) -> Option<PeerSlot> {
+        let mut m = self.0.lock().ok()?;
+        let n = m.entry(ip).or_default();
+        if *n >= cap {
+            return None;
+        }
+        *n += 1;
+        Some(PeerSlot {
+            peers: self.clone(),
+            ip,
+        })
+    }
+}
+
+impl Drop for PeerSlot {
+    fn drop(&mut self) {
+        if let Ok(mut m) = self.peers.0.lock()
+            && let Some(n) = m.get_mut(&self.ip)
+        {
+            *n -= 1;
+            if *n == 0 {
+                m.remove(&self.ip);
+            }
+        }
+    }
 }
 
 /// Counters for `/metrics`.
@@ -56,13 +102,15 @@ pub async fn serve(
     grace: Duration,
 ) -> io::Result<()> {
     let slots = Arc::new(Semaphore::new(limits.max_connections.max(1)));
+    let reserve = Arc::new(Semaphore::new(PROBE_RESERVE));
+    let peers = Arc::new(Peers::default());
     let graceful = GracefulShutdown::new();
     // Connections still reading their first head are told separately (hyper's graceful
     // shutdown only reaches those it serves).
     let (closing_tx, closing) = tokio::sync::watch::channel(false);
     let mut stop = std::pin::pin!(stop);
     loop {
-        let (stream, _) = tokio::select! {
+        let (stream, peer) = tokio::select! {
             accepted = listener.accept() => match accepted {
                 Ok(s) => s,
                 Err(e) => {
@@ -76,10 +124,37 @@ pub async fn serve(
             _ = &mut stop => break,
         };
         let _ = stream.set_nodelay(true);
-        let Ok(permit) = slots.clone().try_acquire_owned() else {
-            stats.refused.fetch_add(1, Ordering::Relaxed);
-            tokio::spawn(refuse(stream, limits.max_connections));
-            continue;
+        let slot = peers.take(peer.ip(), limits.max_connections_per_peer);
+        let permit = slots.clone().try_acquire_owned();
+        let (slot, permit) = match (slot, permit) {
+            (Some(slot), Ok(permit)) => (slot, permit),
+            (_, permit) => {
+                stats.refused.fetch_add(1, Ordering::Relaxed);
+                let why = match permit {
+                    Ok(_) => format!(
+                        "this address has {} connections open, its limit; retry shortly",
+                        limits.max_connections_per_peer
+                    ),
+                    Err(_) => format!(
+                        "the server has {} connections open, its limit; retry shortly",
+                        limits.max_connections
+                    ),
+                };
+                // A probe is still answered, on a few connections set aside for it.
+                match reserve.clone().try_acquire_owned() {
+                    Ok(r) => {
+                        let app = app.clone();
+                        tokio::spawn(async move {
+                            probe_or_refuse(stream, app, limits, why).await;
+                            drop(r);
+                        });
+                    }
+                    Err(_) => {
+                        tokio::spawn(refuse(stream, why));
+                    }
+                }
+                continue;
+            }
         };
         stats.accepted.fetch_add(1, Ordering::Relaxed);
         stats.open.fetch_add(1, Ordering::Relaxed);
@@ -88,7 +163,7 @@ pub async fn serve(
         tokio::spawn(async move {
             connection(stream, app, limits, &stats, watcher, closing).await;
             stats.open.fetch_sub(1, Ordering::Relaxed);
-            drop(permit);
+            drop((permit, slot));
         });
     }
     drop(listener);
@@ -329,10 +404,37 @@ async fn respond_and_close(
     linger(stream).await
 }
 
-/// Past the connection cap: 503 in the error shape, without reading the request.
-async fn refuse(stream: TcpStream, cap: usize) {
+/// Past a connection cap: a liveness or readiness probe answered (one request, then the
+/// connection closed), anything else refused with 503.
+async fn probe_or_refuse(mut stream: TcpStream, app: Router, limits: ConnLimits, why: String) {
+    let head = tokio::time::timeout(PROBE_HEAD_TIMEOUT, read_head(&mut stream, &limits)).await;
+    let Ok(Ok(head)) = head else {
+        return refuse(stream, why).await;
+    };
+    let line = head.split(|&b| b == b'\r').next().unwrap_or_default();
+    let probe = [&b"GET /healthz "[..], b"GET /readyz "]
+        .iter()
+        .any(|p| line.starts_with(p));
+    if !probe {
+        return refuse(stream, why).await;
+    }
+    let io = TokioIo::new(Prefixed {
+        prefix: head,
+        pos: 0,
+        inner: stream,
+    });
+    let conn = hyper::server::conn::http1::Builder::new()
+        .timer(TokioTimer::new())
+        .header_read_timeout(PROBE_HEAD_TIMEOUT)
+        .keep_alive(false)
+        .serve_connection(io, TowerToHyperService::new(app));
+    let _ = tokio::time::timeout(limits.header_timeout, conn).await;
+}
+
+/// Past a connection cap: 503 in the error shape, saying `why`.
+async fn refuse(stream: TcpStream, why: String) {
     let mut stream = stream;
-    let msg = format!("the server has {cap} connections open, its limit; retry shortly");
+    let msg = why;
     if stream
         .write_all(&error_response(
             StatusCode::SERVICE_UNAVAILABLE,
@@ -427,6 +529,7 @@ mod tests {
             max_head_bytes: 1024,
             max_target_bytes: 64,
             max_connections: 4,
+            max_connections_per_peer: 4,
         }
     }
 

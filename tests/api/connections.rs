@@ -101,6 +101,7 @@ async fn partial_requests_are_closed_in_time_while_healthz_keeps_answering() {
 async fn past_the_connection_cap_a_connection_gets_503_in_the_error_shape() {
     let app = spawn_with(ServerConfig {
         max_connections: 4,
+        max_connections_per_peer: 4,
         header_timeout_secs: 5.0,
         ..config()
     })
@@ -113,7 +114,7 @@ async fn past_the_connection_cap_a_connection_gets_503_in_the_error_shape() {
     tokio::time::sleep(Duration::from_millis(100)).await;
     let mut fifth = connect(&app.base).await;
     let _ = fifth
-        .write_all(b"GET /healthz HTTP/1.1\r\nHost: x\r\n\r\n")
+        .write_all(b"GET /v1/renders/x HTTP/1.1\r\nHost: x\r\n\r\n")
         .await;
     let got = read_to_close(&mut fifth, Duration::from_secs(2))
         .await
@@ -126,13 +127,57 @@ async fn past_the_connection_cap_a_connection_gets_503_in_the_error_shape() {
             .to_ascii_lowercase()
             .contains("retry-after: 1")
     );
+    // A liveness probe is still answered past the cap, its connection closed after it.
+    let mut probe = connect(&app.base).await;
+    let _ = probe
+        .write_all(b"GET /healthz HTTP/1.1\r\nHost: x\r\n\r\n")
+        .await;
+    let got = read_to_close(&mut probe, Duration::from_secs(3))
+        .await
+        .expect("answered and closed");
+    assert_eq!(parse(&got).0, 200, "{}", String::from_utf8_lossy(&got));
     drop(idle);
     // Once they are gone the server takes connections again.
     tokio::time::sleep(Duration::from_millis(100)).await;
     let r = app.client.get(app.url("/healthz")).send().await.unwrap();
     assert_eq!(r.status(), 200);
     let m = app.metrics_text().await;
-    assert!(m.contains("raytree_connections_refused_total 1"), "{m}");
+    assert!(m.contains("raytree_connections_refused_total 2"), "{m}");
+}
+
+/// One address cannot hold every connection: past its own cap it is refused while others
+/// are still taken.
+#[tokio::test]
+async fn one_address_is_held_to_its_share_of_the_connections() {
+    let app = spawn_with(ServerConfig {
+        max_connections: 8,
+        max_connections_per_peer: 2,
+        header_timeout_secs: 5.0,
+        ..config()
+    })
+    .await;
+    let idle = [connect(&app.base).await, connect(&app.base).await];
+    tokio::time::sleep(Duration::from_millis(100)).await;
+    let mut third = connect(&app.base).await;
+    let _ = third
+        .write_all(b"GET /v1/renders/x HTTP/1.1\r\nHost: x\r\n\r\n")
+        .await;
+    let got = read_to_close(&mut third, Duration::from_secs(3))
+        .await
+        .expect("answered and closed");
+    let (status, v) = parse(&got);
+    assert_eq!(status, 503, "{}", String::from_utf8_lossy(&got));
+    assert!(
+        v["error"]["message"]
+            .as_str()
+            .unwrap()
+            .contains("this address"),
+        "{v}"
+    );
+    drop(idle);
+    tokio::time::sleep(Duration::from_millis(100)).await;
+    let r = app.client.get(app.url("/healthz")).send().await.unwrap();
+    assert_eq!(r.status(), 200);
 }
 
 #[tokio::test]
