@@ -13,6 +13,47 @@ const resolve = (s) => {
 };
 const refName = (s) => s?.$ref?.split("/").pop();
 
+// The descriptions' Markdown, the little of it the document uses: paragraphs, `- ` lists,
+// `code`, **bold** and [links](url). Built as elements, never as HTML text: a description
+// cannot inject markup.
+function inline(text) {
+  const out = [];
+  const re = /`([^`]+)`|\*\*([^*]+)\*\*|\[([^\]]+)\]\(([^)\s]+)\)/g;
+  let at = 0;
+  for (const m of text.matchAll(re)) {
+    if (m.index > at) out.push(document.createTextNode(text.slice(at, m.index)));
+    if (m[1] !== undefined) out.push(el("code", { text: m[1] }));
+    else if (m[2] !== undefined) out.push(el("strong", { text: m[2] }));
+    else {
+      const safe = /^(https?:\/\/|\/|#|\.)/.test(m[4]) || !/^[a-z]+:/i.test(m[4]);
+      out.push(safe ? el("a", { href: m[4], text: m[3] }) : document.createTextNode(m[3]));
+    }
+    at = m.index + m[0].length;
+  }
+  if (at < text.length) out.push(document.createTextNode(text.slice(at)));
+  return out;
+}
+
+function markdown(text, cls) {
+  const box = el("div", { class: `md ${cls || ""}` });
+  for (const block of String(text).split(/\n\s*\n/)) {
+    const lines = block.split("\n").map((l) => l.trim()).filter(Boolean);
+    if (!lines.length) continue;
+    if (lines.every((l) => l.startsWith("- "))) {
+      box.append(el("ul", {}, ...lines.map((l) => el("li", {}, ...inline(l.slice(2))))));
+    } else {
+      box.append(el("p", {}, ...inline(lines.join(" "))));
+    }
+  }
+  return box;
+}
+
+// The operations in the order a client meets them: submit, poll, image, trace first.
+const TASK_ORDER = [
+  "renders_create", "renders_get", "renders_image", "renders_trace", "renders_events",
+  "renders_delete", "trace_create", "validate_create", "renders_classes",
+];
+
 function typeOf(s) {
   if (s.$ref) return refName(s);
   if (Array.isArray(s.type)) return s.type.join(" | ");
@@ -42,7 +83,7 @@ function schemaView(s, depth = 0, seen = new Set()) {
   const head = el("span", { class: "type", text: typeOf(s.$ref ? r : s) + (name ? ` (${name})` : "") });
   box.append(head);
   const b = bounds(r); if (b) box.append(" ", el("span", { class: "hint", text: b }));
-  if (r.description) box.append(el("div", { class: "schema-doc", text: r.description }));
+  if (r.description) box.append(markdown(r.description, "schema-doc"));
   const props = r.properties || {};
   const req = new Set(r.required || []);
   for (const [k, v] of Object.entries(props)) {
@@ -61,12 +102,12 @@ function operation(path, method, op) {
   const card = el("section", { class: "op", id, "data-operation": id });
   card.append(el("h3", {}, el("span", { class: `method m-${method}`, text: method.toUpperCase() }), path));
   if (op.summary) card.append(el("strong", { text: op.summary }));
-  if (op.description) card.append(el("p", { text: op.description }));
+  if (op.description) card.append(markdown(op.description, "op-doc"));
   const params = [...(spec.paths[path].parameters || []), ...(op.parameters || [])].map(resolve);
   if (params.length) {
     const t = el("table", {}, el("tr", {}, ...["parameter", "in", "type", "meaning"].map((h) => el("th", { text: h }))));
-    for (const p of params) t.append(el("tr", {}, el("td", { text: p.name + (p.required ? " *" : "") }), el("td", { text: p.in }), el("td", { text: typeOf(p.schema || {}) + (bounds(p.schema || {}) ? `, ${bounds(p.schema)}` : "") }), el("td", { text: p.description || "" })));
-    card.append(t);
+    for (const p of params) t.append(el("tr", {}, el("td", { text: p.name + (p.required ? " *" : "") }), el("td", { text: p.in }), el("td", { text: typeOf(p.schema || {}) + (bounds(p.schema || {}) ? `, ${bounds(p.schema)}` : "") }), el("td", {}, ...inline(p.description || ""))));
+    card.append(el("div", { class: "table-wrap" }, t));
   }
   const body = op.requestBody && resolve(op.requestBody);
   if (body?.content) {
@@ -78,9 +119,9 @@ function operation(path, method, op) {
   for (const [status, r0] of Object.entries(op.responses || {})) {
     const r = resolve(r0);
     const types = Object.keys(r.content || {}).join(", ");
-    t.append(el("tr", {}, el("td", { text: status }), el("td", {}, r.description || "", types ? el("span", { class: "hint", text: ` (${types})` }) : null)));
+    t.append(el("tr", {}, el("td", { text: status }), el("td", {}, ...inline(r.description || ""), types ? el("span", { class: "hint", text: ` (${types})` }) : null)));
   }
-  card.append(t);
+  card.append(el("div", { class: "table-wrap" }, t));
   return card;
 }
 
@@ -92,14 +133,19 @@ async function main() {
     root.replaceChildren(el("p", { class: "error", text: `could not read /openapi.json: ${e.message}` }));
     return;
   }
-  root.replaceChildren(el("h2", { text: `${spec.info.title} ${spec.info.version}` }), el("div", { class: "intro", text: spec.info.description || "" }));
+  root.replaceChildren(el("h2", { text: `${spec.info.title} ${spec.info.version}` }), markdown(spec.info.description || "", "intro"));
+  const ops = [];
   for (const [path, item] of Object.entries(spec.paths)) {
     for (const method of ["get", "post", "delete", "put", "patch"]) {
-      if (!item[method]) continue;
-      const card = operation(path, method, item[method]);
-      root.append(card);
-      toc.append(el("a", { href: `#${card.id}`, text: `${method.toUpperCase()} ${path}` }));
+      if (item[method]) ops.push({ path, method, op: item[method], at: ops.length });
     }
+  }
+  const rank = (o) => { const i = TASK_ORDER.indexOf(o.op.operationId); return i < 0 ? TASK_ORDER.length + o.at : i; };
+  ops.sort((a, b) => rank(a) - rank(b));
+  for (const { path, method, op } of ops) {
+    const card = operation(path, method, op);
+    root.append(card);
+    toc.append(el("a", { href: `#${card.id}`, text: `${method.toUpperCase()} ${path}` }));
   }
   root.append(el("h2", { id: "schemas", text: "Schemas" }));
   toc.append(el("a", { href: "#schemas", text: "Schemas" }));

@@ -673,6 +673,18 @@ try {
   const spec = await (await fetch(`${base}/openapi.json`)).json();
   const wantOps = Object.values(spec.paths).reduce((n, item) => n + ["get", "post", "delete"].filter((m) => item[m]).length, 0);
   assert.equal(ops, wantOps, "one card per operation");
+  const order = await page.locator("[data-operation]").evaluateAll((cards) => cards.slice(0, 4).map((c) => c.dataset.operation));
+  assert.deepEqual(order, ["renders_create", "renders_get", "renders_image", "renders_trace"], "ordered by task: submit, poll, image, trace");
+  const code = await page.locator("#reference .md code").count();
+  assert.ok(code > 10, `the descriptions' Markdown rendered (${code} code spans)`);
+  const raw = await page.locator("#reference .md").evaluateAll((ds) => ds.filter((d) => /\*\*|`/.test(d.textContent)).length);
+  assert.equal(raw, 0, "no Markdown left as text");
+  await page.setViewportSize({ width: 390, height: 844 });
+  await page.waitForTimeout(200);
+  const docsOverflow = await page.evaluate(() => document.documentElement.scrollWidth - window.innerWidth);
+  assert.ok(docsOverflow <= 1, `the API reference wraps on a phone (${docsOverflow} px too wide)`);
+  await page.screenshot({ path: `${shots}/docs-phone.png`, fullPage: false });
+  await page.setViewportSize({ width: 1400, height: 900 });
   await page.goto(`${base}/`);
   await page.waitForSelector('#validation[data-state="valid"]');
 
