@@ -61,6 +61,9 @@ struct Element {
     name: String,
     count: usize,
     props: Vec<Property>,
+    /// The header line of the element and of each of its properties (for warnings).
+    line: usize,
+    prop_lines: Vec<usize>,
 }
 
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -145,6 +148,8 @@ fn header(bytes: &[u8]) -> Result<Header, MeshError> {
                     name: name.to_string(),
                     count,
                     props: Vec::new(),
+                    line: number,
+                    prop_lines: Vec::new(),
                 });
             }
             Some("property") => {
@@ -186,6 +191,7 @@ fn header(bytes: &[u8]) -> Result<Header, MeshError> {
                     None => return Err(text_err(number, 1, "property needs a type and a name")),
                 };
                 e.props.push(prop);
+                e.prop_lines.push(number);
             }
             Some("end_header") => break,
             Some(other) => {
@@ -380,7 +386,8 @@ pub fn read(bytes: &[u8], max_triangles: usize) -> Result<MeshData, MeshError> {
             color,
         }
     };
-    match h.format {
+    let ignored = ignored(&h.elements, &layout);
+    let mut data = match h.format {
         Format::Ascii => {
             let text = std::str::from_utf8(&bytes[h.body..]).map_err(|e| {
                 text_err(h.lines + 1, 1, format!("the ASCII body is not text ({e})"))
@@ -392,7 +399,7 @@ pub fn read(bytes: &[u8], max_triangles: usize) -> Result<MeshData, MeshError> {
                 line_start: 0,
                 tok: 0,
             };
-            elements(&h.elements, &layout, &mut body, max_triangles)
+            elements(&h.elements, &layout, &mut body, max_triangles)?
         }
         Format::Little | Format::Big => {
             let mut body = Binary {
@@ -400,8 +407,59 @@ pub fn read(bytes: &[u8], max_triangles: usize) -> Result<MeshData, MeshError> {
                 at: h.body,
                 big: h.format == Format::Big,
             };
-            elements(&h.elements, &layout, &mut body, max_triangles)
+            elements(&h.elements, &layout, &mut body, max_triangles)?
         }
+    };
+    data.warnings.extend(ignored);
+    Ok(data)
+}
+
+/// What the header declares that the mesh does not use, at its header line: vertex
+/// properties other than the position, normal and colour (texture coordinates, confidence,
+/// ...), face properties other than the index list, and other elements (edges, materials).
+fn ignored(elements: &[Element], layout: &VertexLayout) -> Vec<(usize, String)> {
+    let mut used: Vec<usize> = layout.xyz.to_vec();
+    used.extend(layout.normal.iter().flatten());
+    used.extend(layout.color.iter().flat_map(|(at, _)| at.iter().copied()));
+    let mut out = Vec::new();
+    for e in elements {
+        match e.name.as_str() {
+            "vertex" => {
+                for (i, p) in e.props.iter().enumerate() {
+                    if !used.contains(&i) {
+                        out.push((
+                            e.prop_lines[i],
+                            format!("the vertex property {} is not used: ignored", prop_name(p)),
+                        ));
+                    }
+                }
+            }
+            "face" => {
+                for (i, p) in e.props.iter().enumerate() {
+                    let index_list = matches!(p, Property::List(_, _, n) if n == "vertex_indices" || n == "vertex_index");
+                    if !index_list {
+                        out.push((
+                            e.prop_lines[i],
+                            format!("the face property {} is not used: ignored", prop_name(p)),
+                        ));
+                    }
+                }
+            }
+            other => out.push((
+                e.line,
+                format!(
+                    "the element {other} ({} of them) is not used: read past",
+                    e.count
+                ),
+            )),
+        }
+    }
+    out
+}
+
+fn prop_name(p: &Property) -> &str {
+    match p {
+        Property::Scalar(_, n) | Property::List(_, _, n) => n,
     }
 }
 
@@ -615,6 +673,16 @@ mod tests {
         let m = read(text.as_bytes(), 10).unwrap();
         assert_eq!(m.positions[2], [0.0, 1.0, 0.0]);
         assert_eq!(m.triangles, vec![[0, 1, 2]]);
+        // Each thing read past is said, at its header line: a lone `red` is no colour.
+        let said: Vec<(usize, &str)> = m.warnings.iter().map(|(l, w)| (*l, w.as_str())).collect();
+        assert_eq!(
+            said,
+            [
+                (5, "the vertex property red is not used: ignored"),
+                (8, "the element edge (1 of them) is not used: read past"),
+                (12, "the face property flags is not used: ignored"),
+            ]
+        );
     }
 
     #[test]
