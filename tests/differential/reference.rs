@@ -1056,13 +1056,32 @@ fn intersect(s: &Shape, o: DVec3, d: DVec3) -> Option<(f64, DVec3, DVec3, usize)
                     + k[8] * p.z
                     + k[9]
             };
-            // Q(o + t d) = a t² + b t + c, from three values of the polynomial.
-            let c = q(o);
-            let q1 = q(o + d);
-            let qm = q(o - d);
+            // The ray clipped to the box first (slabs), and the polynomial taken from where it
+            // enters: from a far origin its values are huge, and the differences below lose
+            // the roots (a feeler 12,000 units long missed a crossing it makes).
+            let (mut t_in, mut t_out) = (0.0f64, f64::INFINITY);
+            for i in 0..3 {
+                if d[i] == 0.0 {
+                    if o[i] < lo[i] || o[i] > hi[i] {
+                        return None;
+                    }
+                    continue;
+                }
+                let (s0, s1) = ((lo[i] - o[i]) / d[i], (hi[i] - o[i]) / d[i]);
+                t_in = t_in.max(s0.min(s1));
+                t_out = t_out.min(s0.max(s1));
+            }
+            if t_in > t_out {
+                return None;
+            }
+            let e = o + t_in * d;
+            // Q(e + s d) = a s² + b s + c, from three values of the polynomial.
+            let c = q(e);
+            let q1 = q(e + d);
+            let qm = q(e - d);
             let a = (q1 + qm) / 2.0 - c;
             let b = (q1 - qm) / 2.0;
-            let t = roots(a, b, c)?.into_iter().find(|&t| {
+            let t = roots(a, b, c)?.into_iter().map(|s| t_in + s).find(|&t| {
                 let p = o + t * d;
                 t > 0.0 && (0..3).all(|i| p[i] >= lo[i] && p[i] <= hi[i])
             })?;
