@@ -109,8 +109,10 @@ pub fn load(
         Some(lines) => nff::explain(e, lines),
         None => e,
     };
-    let (read, mesh_warnings) =
-        read_sources(&mut desc, assets, limits.max_triangles).map_err(explain)?;
+    let (read, mesh_warnings) = match read_sources(&mut desc, assets, limits.max_triangles) {
+        Ok(r) => r,
+        Err(e) => return Err(explain(with_the_rest(e, &desc, limits)).into()),
+    };
     warnings.extend(mesh_warnings);
     if let Some(w) = overrides.width {
         desc.camera.width = w;
@@ -127,6 +129,34 @@ pub fn load(
         warnings,
         read_in: read || given,
     })
+}
+
+/// A mesh source that could not be read (no `--assets`, a missing file), with the scene's
+/// other faults beside it, so that the one does not hide the others: the scene compiled with
+/// each mesh still unread standing in as one triangle, in place (the paths stay right).
+fn with_the_rest(e: SceneError, desc: &SceneDesc, limits: &Limits) -> SceneError {
+    use crate::scene::desc::{MeshDesc, ObjectDesc};
+    let mut rest = desc.clone();
+    for o in rest.objects.iter_mut() {
+        if let ObjectDesc::Mesh(m) = o
+            && m.positions.is_empty()
+            && (m.file.is_some() || m.obj.is_some())
+        {
+            let stand_in = MeshDesc::arrays(
+                vec![[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]],
+                vec![[0, 1, 2]],
+                &m.material,
+            );
+            *m = MeshDesc {
+                name: m.name.take(),
+                transform: m.transform.take(),
+                ..stand_in
+            };
+        }
+    }
+    let others = Scene::from_desc(rest, limits).err();
+    SceneError::gathered(std::iter::once(e).chain(others))
+        .unwrap_or_else(|| SceneError::invalid("", "the scene's mesh sources could not be read"))
 }
 
 impl Loaded {

@@ -581,3 +581,26 @@ async fn a_scene_with_three_faults_gets_three_errors_and_a_transform_typo_its_ke
     );
     app.stop().await;
 }
+
+/// A mesh file a server without --assets cannot read does not hide the scene's other
+/// faults.
+#[tokio::test]
+async fn an_unreadable_mesh_file_is_reported_beside_the_scenes_other_faults() {
+    let app = spawn_app().await;
+    let mut s = scene(8, 6);
+    s["camera"]["fov_y"] = json!(200);
+    s["objects"]
+        .as_array_mut()
+        .unwrap()
+        .push(json!({"type": "mesh", "file": "bunny.ply", "material": "mirror"}));
+    let (status, e) = error_of(app.post_scene(&s).await).await;
+    assert_eq!(status, 422, "{e}");
+    let paths: Vec<&str> = e["errors"]
+        .as_array()
+        .expect("errors")
+        .iter()
+        .map(|f| f["path"].as_str().unwrap())
+        .collect();
+    assert_eq!(paths, ["objects[3].file", "camera.fov_y"], "{e}");
+    app.stop().await;
+}
