@@ -19,6 +19,7 @@ pub use desc::SceneDesc;
 pub use error::{SceneError, SceneErrorKind, Warning};
 pub use key::{ContentKey, RENDERER_VERSION};
 pub use limits::Limits;
+pub(crate) use read_errors::quoted;
 
 use crate::render::World;
 

@@ -195,14 +195,6 @@ fn clipped(text: String, max: usize) -> String {
     }
 }
 
-/// A name from a request, quoted for a message: cut to 64 characters.
-pub(crate) fn quoted(name: &str) -> String {
-    match name.char_indices().nth(64) {
-        None => format!("{name:?}"),
-        Some((at, _)) => format!("{:?}… ({} bytes)", &name[..at], name.len()),
-    }
-}
-
 impl IntoResponse for ApiError {
     fn into_response(self) -> Response {
         let (status, code, path) = self.parts();

@@ -78,7 +78,7 @@ impl<S: Send + Sync> axum::extract::FromRequestParts<S> for QueryParams {
                 return Err(ApiError::BadRequest {
                     message: format!(
                         "the query parameter {} is given more than once",
-                        crate::server::error::quoted(&name)
+                        crate::scene::quoted(&name)
                     ),
                     path: None,
                 });
@@ -152,7 +152,7 @@ async fn multipart(
         if uploads.insert(key.clone(), data.to_vec()).is_some() {
             return Err(bad_multipart(format!(
                 "two parts are named {}",
-                crate::server::error::quoted(&key)
+                crate::scene::quoted(&key)
             )));
         }
     }
