@@ -50,3 +50,11 @@ impl CliError {
         }
     }
 }
+
+impl From<crate::jobs::JobError> for CliError {
+    /// A job the command line submitted (`render --redis`) that the backend refused, lost or
+    /// could not reach.
+    fn from(e: crate::jobs::JobError) -> Self {
+        CliError::Other(e.to_string())
+    }
+}

@@ -1,7 +1,7 @@
 //! `raytree render`: a scene to a PNG, here or on Redis workers.
 
 use super::CliError;
-use super::output::{load_scene_with, print_warnings, read_scene_text, write_output};
+use super::output::{load_scene_with, print_warnings, write_output};
 use crate::film::{BitDepth, encode_png};
 use crate::formats::load::Overrides;
 use crate::render::{RenderControl, render};
@@ -189,6 +189,7 @@ pub fn render_command(
 
 /// `raytree render --redis URL`: the scene queued as tiles on Redis, rendered by whichever
 /// workers run (`raytree worker`), assembled here into the PNG the local render would write.
+/// It is submitted as the API nodes submit (`jobs::submit`), with no bound on the queue.
 pub fn render_distributed_command(
     scene: &Path,
     out: &Path,
@@ -197,54 +198,77 @@ pub fn render_distributed_command(
     timeout: std::time::Duration,
     overrides: &Overrides,
 ) -> Result<(), CliError> {
-    use crate::jobs::redis as distributed;
-    let file = scene.display().to_string();
-    let text = read_scene_text(scene, overrides)?;
-    let dist = |e: distributed::DistError| match e {
-        distributed::DistError::Scene(source) => CliError::Scene {
-            file: file.clone(),
-            source,
+    use crate::formats::assets::Assets;
+    use crate::formats::load::{Source, load};
+    use crate::jobs::redis::{Queueing, RedisConfig, RedisJobs};
+    use crate::jobs::submit::{Submission, submit};
+    use crate::jobs::{JobBackend, JobState, wait_terminal};
+    let limits = crate::Limits::default();
+    let loaded = load(
+        Source::File(scene),
+        &Assets::beside(scene),
+        &limits,
+        overrides,
+    )
+    .map_err(|e| CliError::load(scene, e))?;
+    print_warnings(scene, &loaded.warnings);
+    let config = RedisConfig {
+        url: redis_url.to_owned(),
+        queueing: Queueing {
+            tile,
+            // Kept a day: long enough to fetch the result again by its id.
+            ttl: std::time::Duration::from_secs(24 * 3600),
+            capacity: 0,
+            owner_capacity: 0,
+            result_memory: 0,
+            max_render: None,
         },
-        e => CliError::Other(e.to_string()),
+        limits: limits.clone(),
     };
-    let client = redis::Client::open(redis_url).map_err(|e| CliError::Usage(e.to_string()))?;
-    let mut con = client
-        .get_connection()
-        .map_err(|e| CliError::Other(format!("redis at {redis_url}: {e}")))?;
+    let jobs = RedisJobs::new(config).map_err(|e| CliError::Usage(e.to_string()))?;
+    let job =
+        Submission::new(loaded, None, None, true).map_err(|e| CliError::Other(e.to_string()))?;
+    let runtime = tokio::runtime::Builder::new_current_thread()
+        .enable_all()
+        .build()
+        .map_err(|e| CliError::Other(e.to_string()))?;
     let start = Instant::now();
-    // Kept a day: long enough to fetch the result again by its id.
-    let ttl = std::time::Duration::from_secs(24 * 3600);
-    let id =
-        distributed::submit(&mut con, &text, &crate::Limits::default(), tile, ttl).map_err(dist)?;
-    loop {
-        let job = distributed::job(&mut con, &id).map_err(dist)?;
-        match job.status.as_str() {
-            "done" => break,
-            "failed" | "cancelled" => {
+    let file = scene.display().to_string();
+    runtime.block_on(async {
+        let compile = async |loaded: crate::formats::load::Loaded| {
+            loaded.compile(&limits).map_err(|source| CliError::Scene {
+                file: file.clone(),
+                source,
+            })
+        };
+        let submitted = submit(&jobs, job, false, compile).await?;
+        let id = submitted.snapshot().id;
+        let job = wait_terminal(&jobs, id, timeout).await?;
+        match job.status {
+            JobState::Done => {}
+            JobState::Failed | JobState::Cancelled => {
                 return Err(CliError::Other(format!(
                     "job {id} {}: {}",
-                    job.status,
+                    job.status.as_str(),
                     job.error.unwrap_or_default()
                 )));
             }
-            _ if start.elapsed() > timeout => {
-                let _ = distributed::cancel(&mut con, &id);
+            _ => {
+                let _ = jobs.delete(id).await;
                 return Err(CliError::Other(format!(
-                    "job {id}: {} of {} tiles after {} s (are workers running?); cancelled",
-                    job.done,
-                    job.tiles,
+                    "job {id}: {:.0}% rendered after {} s (are workers running?); cancelled",
+                    job.progress * 100.0,
                     timeout.as_secs()
                 )));
             }
-            _ => std::thread::sleep(std::time::Duration::from_millis(20)),
         }
-    }
-    let png = distributed::assemble_png(&mut con, &id).map_err(dist)?;
-    write_output(out, &png)?;
-    eprintln!(
-        "rendered by workers in {:.3} s (job {id}) -> {}",
-        start.elapsed().as_secs_f64(),
-        out.display()
-    );
-    Ok(())
+        let png = jobs.image(id).await?;
+        write_output(out, &png)?;
+        eprintln!(
+            "rendered by workers in {:.3} s (job {id}) -> {}",
+            start.elapsed().as_secs_f64(),
+            out.display()
+        );
+        Ok(())
+    })
 }

@@ -40,8 +40,8 @@ pub struct Loaded {
     pub nff_lines: Option<NffLines>,
     /// What its readers skipped or did not use (the NFF reader, the mesh files').
     pub warnings: Vec<Warning>,
-    /// A mesh source was read, or the scene was not JSON text: the text no longer says it all
-    /// (a kept copy of the scene must be the description written out).
+    /// A mesh source was read, a value overridden, or the scene was not JSON text: the text
+    /// no longer says it all (a kept copy of the scene must be the description written out).
     pub read_in: bool,
 }
 
@@ -114,6 +114,8 @@ pub fn load(
         Err(e) => return Err(explain(with_the_rest(e, &desc, limits)).into()),
     };
     warnings.extend(mesh_warnings);
+    let overridden =
+        overrides.width.is_some() || overrides.height.is_some() || overrides.samples.is_some();
     if let Some(w) = overrides.width {
         desc.camera.width = w;
     }
@@ -127,7 +129,7 @@ pub fn load(
         desc,
         nff_lines,
         warnings,
-        read_in: read || given,
+        read_in: read || given || overridden,
     })
 }
 

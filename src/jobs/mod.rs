@@ -9,6 +9,7 @@ pub mod backend;
 mod embedded;
 pub mod redis;
 mod state;
+pub mod submit;
 mod types;
 
 pub use backend::{JobBackend, Watch, wait_terminal};

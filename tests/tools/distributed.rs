@@ -142,6 +142,61 @@ fn embedded_png(text: &str) -> Vec<u8> {
     encode_png(&img.pixels, img.width, img.height, BitDepth::Eight).unwrap()
 }
 
+/// The scene queued as `render --redis` and the API nodes queue it (`jobs::submit`), with no
+/// bound on the queue: its id, or why the scene was refused.
+fn submit(url: &str, text: &str, tile: u32) -> Result<String, raytree::scene::SceneError> {
+    use raytree::formats::assets::Assets;
+    use raytree::formats::load::{Loaded, Overrides, Source, load};
+    use raytree::jobs::redis::{Queueing, RedisConfig, RedisJobs};
+    use raytree::jobs::submit::{Submission, submit};
+    let limits = Limits::default();
+    let queueing = Queueing {
+        tile,
+        ttl: TTL,
+        capacity: 0,
+        owner_capacity: 0,
+        result_memory: 0,
+        max_render: None,
+    };
+    let jobs = RedisJobs::new(RedisConfig {
+        url: url.to_owned(),
+        queueing,
+        limits: limits.clone(),
+    })
+    .unwrap();
+    let loaded = load(
+        Source::Json(text),
+        &Assets::none(),
+        &limits,
+        &Overrides::default(),
+    )
+    .map_err(|e| match e {
+        raytree::formats::load::LoadError::Scene(e) => e,
+        other => panic!("{other}"),
+    })?;
+    let job = Submission::new(loaded, Some(text.to_owned()), None, true).unwrap();
+    let runtime = tokio::runtime::Builder::new_current_thread()
+        .enable_all()
+        .build()
+        .unwrap();
+    #[derive(Debug)]
+    enum Refused {
+        Scene(raytree::scene::SceneError),
+        Job(raytree::jobs::JobError),
+    }
+    impl From<raytree::jobs::JobError> for Refused {
+        fn from(e: raytree::jobs::JobError) -> Self {
+            Refused::Job(e)
+        }
+    }
+    let compile = async |l: Loaded| l.compile(&limits).map_err(Refused::Scene);
+    match runtime.block_on(submit(&jobs, job, false, compile)) {
+        Ok(s) => Ok(s.snapshot().id.to_string()),
+        Err(Refused::Scene(e)) => Err(e),
+        Err(Refused::Job(e)) => panic!("{e}"),
+    }
+}
+
 fn wait_until(
     con: &mut redis::Connection,
     id: &str,
@@ -212,7 +267,7 @@ fn a_worker_killed_mid_frame_leaves_its_tiles_to_the_others_and_the_bytes_match(
     let redis = start_redis();
     let mut con = redis.connect();
     let text = scene_text(320, 240);
-    let id = distributed::submit(&mut con, &text, &Limits::default(), 32, TTL).unwrap();
+    let id = submit(&redis.url, &text, 32).unwrap();
     // One tile enqueued twice, as after a reclaim whose first worker had stored it: harmless.
     let _: String = redis::cmd("XADD")
         .arg(STREAM)
@@ -252,7 +307,7 @@ fn a_cancelled_job_is_dropped_by_the_workers_within_a_tile() {
     let redis = start_redis();
     let mut con = redis.connect();
     let text = scene_text(320, 240);
-    let id = distributed::submit(&mut con, &text, &Limits::default(), 16, TTL).unwrap();
+    let id = submit(&redis.url, &text, 16).unwrap();
     let _w = worker(&redis.url, "only");
     wait_until(&mut con, &id, Duration::from_secs(60), |j| j.done >= 2);
     distributed::cancel(&mut con, &id).unwrap();
@@ -275,8 +330,8 @@ fn a_scene_that_fails_to_validate_is_refused_at_submit_with_its_path() {
     let redis = start_redis();
     let mut con = redis.connect();
     let bad = scene_text(32, 24).replace("\"fov_y\":42", "\"fov_y\":-42");
-    match distributed::submit(&mut con, &bad, &Limits::default(), 16, TTL) {
-        Err(distributed::DistError::Scene(e)) => assert_eq!(e.path, "camera.fov_y"),
+    match submit(&redis.url, &bad, 16) {
+        Err(e) => assert_eq!(e.path, "camera.fov_y"),
         other => panic!("{other:?}"),
     }
     let len: u64 = redis::cmd("XLEN").arg(STREAM).query(&mut con).unwrap_or(0);
@@ -307,7 +362,7 @@ fn with_aof_a_redis_killed_mid_job_loses_nothing_and_the_worker_carries_on() {
     let mut redis = start_redis_with(port, &aof);
     let mut con = redis.connect();
     let text = scene_text(320, 240);
-    let id = distributed::submit(&mut con, &text, &Limits::default(), 32, TTL).unwrap();
+    let id = submit(&redis.url, &text, 32).unwrap();
     let metrics_port = free_port();
     let metrics = format!("127.0.0.1:{metrics_port}");
     let _w = worker_with(&redis.url, "survivor", &["--metrics-addr", &metrics]);
@@ -350,3 +405,44 @@ fn with_aof_a_redis_killed_mid_job_loses_nothing_and_the_worker_carries_on() {
 
 #[path = "api_nodes.rs"]
 mod api_nodes;
+
+#[test]
+#[ignore = "needs redis-server: run with --include-ignored"]
+fn render_on_workers_reads_a_scenes_mesh_files_and_overrides_and_gives_the_local_bytes() {
+    let redis = start_redis();
+    let _w = worker(&redis.url, "only");
+    let dir = std::env::temp_dir().join(format!("raytree-cli-redis-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let (here, there) = (dir.join("here.png"), dir.join("there.png"));
+    // An OBJ read beside the scene, and the size given on the command line.
+    let size = ["--width", "64", "--height", "48"];
+    let local = Command::new(env!("CARGO_BIN_EXE_raytree"))
+        .args(["render", "scenes/obj.json"])
+        .args(size)
+        .arg("-o")
+        .arg(&here)
+        .output()
+        .unwrap();
+    assert!(local.status.success(), "{local:?}");
+    let remote = Command::new(env!("CARGO_BIN_EXE_raytree"))
+        .args([
+            "render",
+            "scenes/obj.json",
+            "--redis",
+            &redis.url,
+            "--tile",
+            "16",
+        ])
+        .args(size)
+        .arg("-o")
+        .arg(&there)
+        .output()
+        .unwrap();
+    assert!(remote.status.success(), "{remote:?}");
+    let (a, b) = (
+        std::fs::read(&here).unwrap(),
+        std::fs::read(&there).unwrap(),
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+    assert!(a == b, "the workers' PNG differs from the local one");
+}

@@ -241,43 +241,6 @@ pub fn enqueue(con: &mut redis::Connection, job: &NewJob, q: &Queueing) -> Resul
     }
 }
 
-/// Validate and queue a scene (no bound on the queue: `raytree render --redis`). Returns
-/// the job id.
-pub fn submit(
-    con: &mut redis::Connection,
-    text: &str,
-    limits: &Limits,
-    tile: u32,
-    ttl: std::time::Duration,
-) -> Result<String, DistError> {
-    let desc = Scene::parse(text)?;
-    let key = desc.content_key().hex();
-    let scene = Scene::from_desc(desc, limits)?;
-    let id = uuid::Uuid::new_v4().to_string();
-    let q = Queueing {
-        tile,
-        ttl,
-        capacity: 0,
-        owner_capacity: 0,
-        result_memory: 0,
-        max_render: None,
-    };
-    let job = NewJob {
-        id: &id,
-        scene: &scene,
-        text,
-        key: &key,
-        limits,
-        owner: "",
-    };
-    match enqueue(con, &job, &q) {
-        Ok(()) => Ok(id),
-        Err(Refused::Dist(e)) => Err(e),
-        // Not with bounds of 0, but said if it were.
-        Err(other) => Err(DistError::Refused(other.to_string())),
-    }
-}
-
 fn field<T: std::str::FromStr>(
     map: &std::collections::HashMap<String, String>,
     id: &str,

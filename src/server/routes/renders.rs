@@ -1,4 +1,6 @@
 use super::trace::trace_response;
+use crate::formats::load::Loaded;
+use crate::jobs::submit::{Submission, Submitted, submit};
 use crate::jobs::{ErrorCode, JobError, JobSnapshot, JobState, SHUTDOWN_CANCELLED, wait_terminal};
 use crate::server::error::ApiError;
 use crate::server::extract::{QueryParams, SceneBody};
@@ -11,7 +13,6 @@ use axum::response::{IntoResponse, Response};
 use serde_json::{Value, json};
 use std::collections::HashMap;
 use std::convert::Infallible;
-use std::sync::Arc;
 use std::time::Duration;
 use uuid::Uuid;
 
@@ -59,40 +60,25 @@ pub async fn renders_create(
     let assets = state.assets.clone();
     let read_limits = limits.clone();
     let owner = tenant.0.clone();
-    let (loaded, key, text) = compiling(&state, move || {
+    let job = compiling(&state, move || {
         // The text goes before the compile (unless kept for the store): a large mesh body
         // then never sits beside its compiled world.
         let (loaded, body) = body.load(&assets, &read_limits)?;
-        // Each key's results are its own: no key learns from `cached` what another rendered.
-        let key = loaded.desc.content_key().for_owner(owner.as_deref());
-        // A scene whose meshes came from files is kept with them read in: the store, and
-        // workers elsewhere, need nothing but the text.
-        let text = keep.then(|| match loaded.read_in {
-            false => Ok(Arc::from(body)),
-            true => serde_json::to_string(&loaded.desc).map(Arc::from),
-        });
-        let text = text
-            .transpose()
-            .map_err(|e| ApiError::Internal(e.to_string()))?;
-        Ok::<_, ApiError>((loaded, key, text))
+        Submission::new(loaded, Some(body), owner, keep)
+            .map_err(|e| ApiError::Internal(e.to_string()))
     })
     .await??;
-    let cached = if use_cache {
-        state
-            .jobs
-            .submit_cached(key, text.clone(), tenant.0.clone())
+    let compile = async |loaded: Loaded| {
+        compiling(&state, move || loaded.compile(&limits))
             .await?
-    } else {
-        None
+            .map_err(ApiError::from)
     };
-    let snap = match cached {
-        Some(snap) => {
-            tracing::info!(job = %snap.id, key = %key.hex(), "job answered from the cache");
+    let snap = match submit(state.jobs.as_ref(), job, use_cache, compile).await? {
+        Submitted::Cached(snap) => {
+            tracing::info!(job = %snap.id, "job answered from the cache");
             snap
         }
-        None => {
-            let scene = compiling(&state, move || loaded.compile(&limits)).await??;
-            let snap = state.jobs.submit(scene, text, key, tenant.0).await?;
+        Submitted::Queued(snap) => {
             tracing::info!(job = %snap.id, width = snap.width, height = snap.height, "job queued");
             snap
         }
