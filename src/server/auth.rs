@@ -1,8 +1,8 @@
 //! Optional API keys: `--api-keys FILE` lists `NAME SHA256-OF-KEY` lines (keys are stored
 //! hashed, never in the clear; `raytree api-key NAME` makes one). A request to `/v1/...` then
 //! needs `Authorization: Bearer KEY`; each key sees and deletes only its own jobs, and is held
-//! to its own request rate (a token bucket) besides the per-key job limits of `jobs`. Without
-//! keys every client is the same anonymous tenant. `/healthz`, `/readyz`, `/metrics` and
+//! to its own request rate (governor's GCRA, a token bucket in effect) besides the per-key job
+//! limits of `jobs`. Without keys every client is the same anonymous tenant. `/healthz`, `/readyz`, `/metrics` and
 //! `/openapi.json` need no key.
 
 use super::AppState;
@@ -13,9 +13,9 @@ use axum::middleware::Next;
 use axum::response::Response;
 use sha2::{Digest, Sha256};
 use std::collections::HashMap;
+use std::num::NonZeroU32;
 use std::path::Path;
 use std::sync::{Arc, Mutex};
-use std::time::Instant;
 
 /// Who a request acts for: a key's name, or nobody in particular when no keys are set.
 #[derive(Clone, Debug, PartialEq, Eq, Hash, Default)]
@@ -147,29 +147,39 @@ impl Drop for TraceSlot<'_> {
     }
 }
 
-/// Per-tenant token buckets for the request rate.
-#[derive(Debug, Default)]
-pub struct RateLimits {
-    buckets: Mutex<HashMap<Tenant, (f64, Instant)>>,
-}
+/// Each tenant's request rate (governor's GCRA, one cell a tenant; tenants are the keys of
+/// the keys file, or the one anonymous tenant, so the map is bounded).
+type Limiter = governor::RateLimiter<
+    Tenant,
+    governor::state::keyed::HashMapStateStore<Tenant>,
+    governor::clock::DefaultClock,
+>;
+
+/// Per-tenant request rates: `rate` a second, `burst` at once beyond it.
+pub struct RateLimits(Option<Limiter>);
 
 impl RateLimits {
-    /// Take a token for `t`: None if granted, else the seconds until one is free.
-    fn take(&self, t: &Tenant, rate: f64, burst: f64) -> Option<f64> {
-        if !(rate > 0.0) {
-            return None;
-        }
-        let mut g = self.buckets.lock().unwrap_or_else(|e| e.into_inner());
-        let now = Instant::now();
-        let (tokens, at) = g.entry(t.clone()).or_insert((burst, now));
-        *tokens = (*tokens + now.duration_since(*at).as_secs_f64() * rate).min(burst);
-        *at = now;
-        if *tokens >= 1.0 {
-            *tokens -= 1.0;
-            None
-        } else {
-            Some((1.0 - *tokens) / rate)
-        }
+    /// No limit for a rate that is not a positive number of requests a second (0, the
+    /// default) or is too large to state as a period (under a nanosecond); one request a
+    /// year at the least (governor keeps nanoseconds in a u64: 584 years).
+    pub fn new(rate: f64, burst: f64) -> RateLimits {
+        const YEAR: std::time::Duration = std::time::Duration::from_secs(365 * 24 * 3600);
+        let period = (rate > 0.0).then(|| {
+            std::time::Duration::try_from_secs_f64(1.0 / rate).map_or(YEAR, |p| p.min(YEAR))
+        });
+        let quota = period.and_then(governor::Quota::with_period).map(|q| {
+            // `as` saturates: a burst past u32 is u32::MAX, NaN is 0 and then 1.
+            q.allow_burst(NonZeroU32::new(burst as u32).unwrap_or(NonZeroU32::MIN))
+        });
+        RateLimits(quota.map(Limiter::hashmap))
+    }
+
+    /// Take a request for `t`: None if granted, else the seconds until one is.
+    fn take(&self, t: &Tenant) -> Option<f64> {
+        use governor::clock::Clock;
+        let limiter = self.0.as_ref()?;
+        let refused = limiter.check_key(t).err()?;
+        Some(refused.wait_time_from(limiter.clock().now()).as_secs_f64())
     }
 }
 
@@ -204,11 +214,7 @@ pub async fn authenticate(
             }
         }
     };
-    let cfg = &state.config;
-    if let Some(wait) = state
-        .rates
-        .take(&tenant, cfg.key_rate, cfg.key_burst.max(1.0))
-    {
+    if let Some(wait) = state.rates.take(&tenant) {
         return Err(ApiError::RateLimited {
             retry_after: wait.ceil().max(1.0) as u64,
         });
@@ -236,16 +242,29 @@ mod tests {
     }
 
     #[test]
-    fn a_bucket_refills_at_its_rate() {
-        let r = RateLimits::default();
+    fn a_tenants_rate_refills_and_names_the_wait() {
+        let r = RateLimits::new(1.0, 2.0);
         let t = Tenant(Some(Arc::from("a")));
-        assert!(r.take(&t, 1.0, 2.0).is_none());
-        assert!(r.take(&t, 1.0, 2.0).is_none());
-        let wait = r.take(&t, 1.0, 2.0).expect("empty");
-        assert!(wait > 0.0 && wait <= 1.0);
-        assert!(
-            r.take(&Tenant(None), 1.0, 2.0).is_none(),
-            "buckets are per tenant"
-        );
+        assert!(r.take(&t).is_none());
+        assert!(r.take(&t).is_none());
+        let wait = r.take(&t).expect("empty");
+        assert!(wait > 0.0 && wait <= 1.0, "{wait}");
+        assert!(r.take(&Tenant(None)).is_none(), "rates are per tenant");
+        std::thread::sleep(std::time::Duration::from_secs_f64(wait + 0.001));
+        assert!(r.take(&t).is_none(), "one more after the wait it named");
+    }
+
+    #[test]
+    fn rates_that_are_not_a_period_mean_no_limit() {
+        for rate in [0.0, -1.0, f64::NAN, f64::INFINITY, 1e300] {
+            let r = RateLimits::new(rate, f64::NAN);
+            let t = Tenant(None);
+            assert!((0..100).all(|_| r.take(&t).is_none()), "{rate}");
+        }
+        // A rate too small to state is one request a year, not no limit.
+        let r = RateLimits::new(1e-300, f64::NAN);
+        assert!(r.take(&Tenant(None)).is_none());
+        let wait = r.take(&Tenant(None)).expect("refused");
+        assert!(wait > 364.0 * 24.0 * 3600.0, "{wait}");
     }
 }

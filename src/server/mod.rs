@@ -104,6 +104,7 @@ impl AppState {
             None => None,
         };
         let limits = config.limits();
+        let rates = Arc::new(auth::RateLimits::new(config.key_rate, config.key_burst));
         let assets = match &config.assets {
             Some(dir) => crate::formats::assets::Assets::confined(dir)
                 .map_err(|e| std::io::Error::other(format!("--assets {}: {e}", dir.display())))?,
@@ -119,7 +120,7 @@ impl AppState {
             compile_slots: Arc::new(tokio::sync::Semaphore::new(COMPILE_SLOTS)),
             connections: Default::default(),
             api_keys,
-            rates: Default::default(),
+            rates,
             traces: Default::default(),
         })
     }
