@@ -6,5 +6,6 @@ mod bvh;
 mod wide;
 
 pub use bvh::{Bvh, MAX_LEAF, Visit};
-pub use wide::simd::prefetch;
+pub use wide::packet::{LeafFilter, NoFilter};
+pub use wide::simd::{Kernel, isa_name, prefetch};
 pub use wide::{PACKET, WideBvh};

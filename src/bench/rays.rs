@@ -10,7 +10,7 @@ use crate::accel::PACKET;
 use crate::camera::Camera;
 use crate::math::{DVec3, Ray, Rng};
 use crate::render::world::Hit;
-use crate::scene::desc::{MeshDesc, ObjectDesc, SceneDesc};
+use crate::scene::desc::{CameraDesc, MeshDesc, ObjectDesc, RenderDesc, SceneDesc};
 use crate::scene::{Limits, Scene};
 use rayon::prelude::*;
 use std::fmt::Write;
@@ -57,34 +57,38 @@ fn heightfield(n: u32) -> (Vec<[f64; 3]>, Vec<[u32; 3]>) {
     (pos, tris)
 }
 
+/// Where the camera of `which` looks from and at: the view that fills the frame.
+fn view(which: BenchMesh) -> CameraDesc {
+    let (eye, look_at, fov_y) = match which {
+        BenchMesh::Sphere => ([0.0, 0.4, -3.2], [0.0; 3], 40.0),
+        BenchMesh::Heightfield => ([0.0, 1.1, -1.6], [0.0, -0.1, 0.1], 45.0),
+    };
+    CameraDesc {
+        eye,
+        look_at,
+        up: [0.0, 1.0, 0.0],
+        fov_y,
+        width: WIDTH,
+        height: HEIGHT,
+    }
+}
+
 /// The mesh and the camera that looks at it.
 pub fn mesh(which: BenchMesh) -> (Vec<[f64; 3]>, Vec<[u32; 3]>, Camera) {
-    match which {
-        BenchMesh::Sphere => {
-            let (p, t) = bumpy_sphere_mesh(707, 707);
-            let cam = Camera::new(
-                DVec3::new(0.0, 0.4, -3.2),
-                DVec3::ZERO,
-                DVec3::Y,
-                40.0,
-                WIDTH,
-                HEIGHT,
-            );
-            (p, t, cam)
-        }
-        BenchMesh::Heightfield => {
-            let (p, t) = heightfield(707);
-            let cam = Camera::new(
-                DVec3::new(0.0, 1.1, -1.6),
-                DVec3::new(0.0, -0.1, 0.1),
-                DVec3::Y,
-                45.0,
-                WIDTH,
-                HEIGHT,
-            );
-            (p, t, cam)
-        }
-    }
+    let (p, t) = match which {
+        BenchMesh::Sphere => bumpy_sphere_mesh(707, 707),
+        BenchMesh::Heightfield => heightfield(707),
+    };
+    let v = view(which);
+    let cam = Camera::new(
+        DVec3::from(v.eye),
+        DVec3::from(v.look_at),
+        DVec3::from(v.up),
+        v.fov_y,
+        v.width,
+        v.height,
+    );
+    (p, t, cam)
 }
 
 /// Side of the square blocks of pixels whose camera rays are listed together (one packet).
@@ -198,9 +202,14 @@ fn rate_packets(
 pub fn run(which: BenchMesh, repeat: u32, every: usize) -> String {
     let (pos, tris, cam) = mesh(which);
     let ntri = tris.len();
+    // The camera's view, primary rays only, no lights: a render of it casts the camera set's
+    // rays (pixel centres) through the whole render path, the trivial shade and the image.
     let desc = SceneDesc {
-        camera: Default::default(),
-        render: Default::default(),
+        camera: view(which),
+        render: RenderDesc {
+            max_depth: 0,
+            ..Default::default()
+        },
         background: [0.0; 3],
         ambient: [0.1; 3],
         lights: Vec::new(),
@@ -218,8 +227,9 @@ pub fn run(which: BenchMesh, repeat: u32, every: usize) -> String {
     let mut out = String::new();
     let _ = writeln!(
         out,
-        "raytree: {which:?} mesh, {ntri} triangles, scene compiled in {build:.3} s, {} threads, best of {repeat}",
-        rayon::current_num_threads()
+        "raytree: {which:?} mesh, {ntri} triangles, scene compiled in {build:.3} s, {} threads, best of {repeat}, traversal in {}",
+        rayon::current_num_threads(),
+        crate::accel::isa_name()
     );
     for set in ray_sets(&cam) {
         let rays: Vec<Ray> = set
@@ -266,5 +276,28 @@ pub fn run(which: BenchMesh, repeat: u32, every: usize) -> String {
             let _ = writeln!(out, "{}_any_mrays {:.3}", set.name, any / 1e6);
         }
     }
+    if every <= 1 {
+        let _ = writeln!(out, "{}", render_rate(&scene, repeat));
+    }
     out
+}
+
+/// The camera set's rays cast by a render of the view (`render::render`: tiles, camera rays,
+/// packets, the shade, the image), in rays a second, best of `repeat`.
+fn render_rate(scene: &Scene, repeat: u32) -> String {
+    let mut best = f64::INFINITY;
+    let mut hits = 0;
+    for _ in 0..repeat.max(1) {
+        let t = Instant::now();
+        match crate::render::render(&scene.world, Default::default()) {
+            Ok(r) => hits = r.stats.rays.primary - r.stats.terminated.miss,
+            Err(e) => return format!("render_mrays failed: {e:?}"),
+        }
+        best = best.min(t.elapsed().as_secs_f64());
+    }
+    let rays = f64::from(WIDTH) * f64::from(HEIGHT);
+    format!(
+        "render_mrays {:.3} (hits {hits} of {rays}; primary-only render of the view, {WIDTH}x{HEIGHT})",
+        rays / best / 1e6
+    )
 }

@@ -161,7 +161,7 @@ pub fn render_command(
         out.display().to_string()
     };
     eprintln!(
-        "rendered {}x{} in {:.3} s: {} rays ({} primary, {} shadow, {} reflection, {} refraction; {:.2} M rays/s); \
+        "rendered {}x{} in {:.3} s: {} rays ({} primary, {} shadow, {} reflection, {} refraction; {:.2} M rays/s, traversal in {}); \
          branches ended by miss {}, max_depth {}, min_weight {}, total internal reflection {} -> {to}",
         img.width,
         img.height,
@@ -172,6 +172,7 @@ pub fn render_command(
         r.reflection,
         r.refraction,
         r.total() as f64 / secs / 1e6,
+        crate::accel::isa_name(),
         t.miss,
         t.max_depth,
         t.min_weight,

@@ -63,6 +63,7 @@ mod polyhedron;
 mod quadric;
 mod sphere;
 mod triangle;
+pub mod triangle_packet;
 
 pub use boxes::AxisBox;
 pub use cone::Cone;

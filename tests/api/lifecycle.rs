@@ -302,6 +302,7 @@ async fn metrics_count_jobs_and_rays() {
     let text = app.metrics_text().await;
     for needle in [
         "raytree_queue_depth 0".to_string(),
+        "# TYPE raytree_traversal_isa gauge".to_string(),
         "raytree_jobs{state=\"done\"} 2".to_string(),
         "raytree_rays_total{kind=\"primary\"}".to_string(),
         format!(

@@ -304,3 +304,41 @@ fn feeler_packets_find_the_blockers_single_feelers_find() {
         "{blocked_rays} of 1000 blocked"
     );
 }
+
+/// The traversal's two instruction sets (AVX2 where the processor has it, and the portable
+/// code that `RAYTREE_SIMD=portable` asks for) give the same PNG bytes, packets and single
+/// rays both, on scenes of every kind of primitive and on meshes.
+#[test]
+fn the_avx2_and_the_portable_traversal_render_the_same_bytes() {
+    let png = |scene: &str, portable: bool| {
+        let mut cmd = std::process::Command::new(env!("CARGO_BIN_EXE_raytree"));
+        cmd.args([
+            "render", scene, "--width", "160", "--height", "120", "-o", "-",
+        ]);
+        if portable {
+            cmd.env("RAYTREE_SIMD", "portable");
+        } else {
+            cmd.env_remove("RAYTREE_SIMD");
+        }
+        let out = cmd.output().unwrap();
+        assert!(out.status.success(), "{scene}: {out:?}");
+        let said = String::from_utf8_lossy(&out.stderr);
+        if portable {
+            assert!(said.contains("traversal in portable"), "{said}");
+        }
+        out.stdout
+    };
+    for scene in [
+        "scenes/whitted.json",
+        "scenes/quadrics.json",
+        "scenes/polyhedra.json",
+        "scenes/mesh.json",
+        "scenes/obj.json",
+        "scenes/ply.json",
+        "scenes/spd/gears.nff",
+    ] {
+        let (a, b) = (png(scene, false), png(scene, true));
+        assert!(a.len() > 1000, "{scene}: a PNG");
+        assert!(a == b, "{scene}: the portable traversal's PNG differs");
+    }
+}

@@ -35,7 +35,7 @@ use crate::math::{Aabb, Ray};
 use smallvec::SmallVec;
 
 mod build;
-mod packet;
+pub mod packet;
 mod ray;
 pub(crate) mod simd;
 #[cfg(test)]

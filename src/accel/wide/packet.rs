@@ -2,6 +2,24 @@
 
 use super::*;
 
+/// What `WideBvh::closest_packet` asks before it hands a leaf's slot to the rays of `mask`
+/// one by one: those of them that may hit it (all, unless the slot can test the packet at
+/// once). A trait rather than a closure, so that an implementation's `#[inline(always)]`
+/// puts its code inside the walk, compiled for the walk's instruction set.
+pub trait LeafFilter {
+    fn filter(&self, slot: u32, mask: u64) -> u64;
+}
+
+/// Every ray handed every slot.
+pub struct NoFilter;
+
+impl LeafFilter for NoFilter {
+    #[inline(always)]
+    fn filter(&self, _: u32, mask: u64) -> u64 {
+        mask
+    }
+}
+
 /// Rays of a packet per chunk of `CHUNK`, structure of arrays, for testing one box against
 /// many rays at once (`Packet::test`).
 pub(super) const CHUNK: usize = 8;
@@ -155,10 +173,16 @@ impl WideBvh {
     /// skipped only for a ray whose box test or entry bound rules it out, the same
     /// conservative tests) and maybe more, in another order: so a caller whose choice among
     /// equal distances does not depend on the order finds exactly the hits `closest` finds.
+    ///
+    /// `filter.filter(slot, rays)` may take out of the rays a leaf's slot is about to be
+    /// handed (bit k for ray k) those whose `hit` is sure to be None: the slot's test of the
+    /// whole packet at once (a triangle's in f32), where it is cheaper than the tests one by
+    /// one.
     pub fn closest_packet(
         &self,
         rays: &[Ray],
         t_max: &mut [f64],
+        filter: impl LeafFilter,
         mut hit: impl FnMut(usize, u32, f64) -> Option<f64>,
     ) {
         let n = rays.len().min(t_max.len()).min(PACKET);
@@ -168,7 +192,7 @@ impl WideBvh {
             }
             return;
         }
-        self.in_isa(move || self.closest_packet_walk(&rays[..n], t_max, &mut hit));
+        self.in_isa(move || self.closest_packet_walk(&rays[..n], t_max, &filter, &mut hit));
     }
 
     /// `closest_packet`'s walk of an interior root.
@@ -177,6 +201,7 @@ impl WideBvh {
         &self,
         rays: &[Ray],
         t_max: &mut [f64],
+        filter: &impl LeafFilter,
         hit: &mut impl FnMut(usize, u32, f64) -> Option<f64>,
     ) {
         let n = rays.len();
@@ -193,7 +218,7 @@ impl WideBvh {
             if child & LEAF != 0 {
                 let first = child & !LEAF;
                 for slot in first..first + count {
-                    let mut m = mask;
+                    let mut m = filter.filter(slot, mask);
                     while m != 0 {
                         let k = m.trailing_zeros() as usize;
                         m &= m - 1;

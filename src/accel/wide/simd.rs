@@ -145,8 +145,40 @@ pub(super) fn in_avx2<R>(bvh: &super::WideBvh, f: impl FnOnce() -> R) -> R {
     unsafe { run(f) }
 }
 
+/// Work to be compiled for a tree's instruction set (`WideBvh::run_kernel`), as a type whose
+/// `run` is `#[inline(always)]`: unlike a closure's body, which the compiler may leave out of
+/// line and so compile for the portable build, it is then sure to be compiled inside the AVX2
+/// entry below.
+pub trait Kernel {
+    type Out;
+    fn run(self) -> Self::Out;
+}
+
+/// `k.run()` compiled for AVX2, for a tree whose `avx2` flag `has_avx2()` set.
+#[cfg(target_arch = "x86_64")]
 #[inline(always)]
+pub(super) fn kernel_in_avx2<K: Kernel>(bvh: &super::WideBvh, k: K) -> K::Out {
+    #[target_feature(enable = "avx2")]
+    fn run<K: Kernel>(k: K) -> K::Out {
+        k.run()
+    }
+    assert!(bvh.avx2, "AVX2 code on a tree built without it");
+    // SAFETY: `WideBvh::avx2` is set from `has_avx2()`, the processor's own answer.
+    unsafe { run(k) }
+}
+
+/// Whether trees built now run their walks in AVX2: where the processor has it, unless the
+/// environment's `RAYTREE_SIMD=portable` asks for the portable code (to compare the two paths'
+/// images, or to rule one out). Read once.
 pub(super) fn has_avx2() -> bool {
+    static AVX2: std::sync::OnceLock<bool> = std::sync::OnceLock::new();
+    *AVX2.get_or_init(|| {
+        let portable = std::env::var("RAYTREE_SIMD").is_ok_and(|v| v == "portable");
+        !portable && detected_avx2()
+    })
+}
+
+fn detected_avx2() -> bool {
     #[cfg(target_arch = "x86_64")]
     {
         std::arch::is_x86_feature_detected!("avx2")
@@ -155,6 +187,11 @@ pub(super) fn has_avx2() -> bool {
     {
         false
     }
+}
+
+/// The instruction set the traversal runs in, as `bench-rays` and `/metrics` name it.
+pub fn isa_name() -> &'static str {
+    if has_avx2() { "avx2" } else { "portable" }
 }
 
 /// `Packet::test_lanes` in AVX2 intrinsics, eight rays a vector: the same operations in

@@ -276,7 +276,7 @@ fn packets_find_what_single_rays_find_at_every_scale() {
         }));
         for packet in rays.chunks(PACKET) {
             let mut t = vec![f64::INFINITY; packet.len()];
-            bvh.closest_packet(packet, &mut t, |k, i, tm| {
+            bvh.closest_packet(packet, &mut t, super::packet::NoFilter, |k, i, tm| {
                 slots[i as usize].intersect(&packet[k], tm).map(|h| h.t)
             });
             for (r, &tp) in packet.iter().zip(&t) {

@@ -2,6 +2,55 @@
 //! every hit of a segment, the occluded of a packet of feelers.
 
 use super::*;
+use crate::accel::{Kernel, LeafFilter};
+use crate::geometry::triangle_packet::{self, PacketRays};
+
+/// Rays of a packet a leaf's triangle must be handed for its f32 test of them all at once to
+/// run (fewer: the exact tests one by one cost less than the test and its set-up).
+const FILTER_FROM: u32 = 3;
+
+const _: () = assert!(triangle_packet::LANES == crate::accel::PACKET);
+
+/// `closest_packet`'s leaf filter: a triangle's f32 test of the packet's rays at once.
+struct TriangleFilter<'a> {
+    geometry: &'a Geometry,
+    rays: Option<PacketRays>,
+}
+
+impl LeafFilter for TriangleFilter<'_> {
+    #[inline(always)]
+    fn filter(&self, slot: u32, mask: u64) -> u64 {
+        let Some(rays) = &self.rays else { return mask };
+        if mask.count_ones() < FILTER_FROM {
+            return mask;
+        }
+        let g = self.geometry;
+        let p = g.slot_prim(slot);
+        match p.kind() {
+            PrimKind::Triangle => g.bvh.run_kernel(TriangleTest {
+                v: g.tri_vertices(p.index()),
+                rays,
+                mask,
+            }),
+            _ => mask,
+        }
+    }
+}
+
+/// One triangle's f32 test of a packet, compiled for the tree's instruction set.
+struct TriangleTest<'a> {
+    v: [DVec3; 3],
+    rays: &'a PacketRays,
+    mask: u64,
+}
+
+impl Kernel for TriangleTest<'_> {
+    type Out = u64;
+    #[inline(always)]
+    fn run(self) -> u64 {
+        triangle_packet::may_hit(&self.v, self.rays, self.mask)
+    }
+}
 
 /// The directions of a packet of rays from one origin (camera rays), as a cone around their
 /// mean: what a sphere outside it cannot meet.
@@ -117,8 +166,16 @@ impl Geometry {
         if let Some(slots) = self.bvh.root_leaf() {
             return self.closest_packet_one_leaf(slots, rays, &mut t_best, out, &mut slot_best);
         }
+        // Triangles tested against the packet's rays at once in f32 first, where it has
+        // enough of them in a leaf to pay for it: the exact test then runs only for the rays
+        // that may hit (the same hits).
+        let filter = TriangleFilter {
+            geometry: self,
+            rays: (!self.tris.is_empty())
+                .then(|| PacketRays::new(rays[..n].iter().map(|r| (r.origin, r.dir)))),
+        };
         self.bvh
-            .closest_packet(&rays[..n], &mut t_best[..n], |k, slot, tm| {
+            .closest_packet(&rays[..n], &mut t_best[..n], filter, |k, slot, tm| {
                 self.take(&rays[k], slot, tm, &mut out[k], &mut slot_best[k])
             });
     }

@@ -21,6 +21,13 @@ pub async fn metrics_get(
         m.queue_depth,
     )
     .by(
+        "raytree_traversal_isa",
+        Gauge,
+        "1 for the instruction set this server's traversal runs in (avx2 or portable).",
+        "isa",
+        [(crate::accel::isa_name(), 1)],
+    )
+    .by(
         "raytree_jobs",
         Gauge,
         "Jobs known to the server, by state.",
