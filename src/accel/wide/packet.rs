@@ -192,7 +192,13 @@ impl WideBvh {
             }
             return;
         }
-        self.in_isa(move || self.closest_packet_walk(&rays[..n], t_max, &filter, &mut hit));
+        self.run_kernel(ClosestWalk {
+            bvh: self,
+            rays: &rays[..n],
+            t_max,
+            filter: &filter,
+            hit: &mut hit,
+        });
     }
 
     /// `closest_packet`'s walk of an interior root.
@@ -301,7 +307,14 @@ impl WideBvh {
         if all & !done == 0 {
             return done;
         }
-        self.in_isa(move || self.any_packet_walk(&rays[..n], &t_max[..n], done, all, &mut hit))
+        self.run_kernel(AnyWalk {
+            bvh: self,
+            rays: &rays[..n],
+            t_max: &t_max[..n],
+            done,
+            all,
+            hit: &mut hit,
+        })
     }
 
     /// `any_packet`'s walk of an interior root, for the rays of `all` not `done`.
@@ -369,5 +382,45 @@ impl WideBvh {
                 }
             }
         }
+    }
+}
+
+/// `closest_packet_walk` as a `Kernel`: its code compiled inside the tree's instruction-set
+/// entry (a closure holding it is left out of line, in the portable build).
+struct ClosestWalk<'a, F, H> {
+    bvh: &'a WideBvh,
+    rays: &'a [Ray],
+    t_max: &'a mut [f64],
+    filter: &'a F,
+    hit: &'a mut H,
+}
+
+impl<F: LeafFilter, H: FnMut(usize, u32, f64) -> Option<f64>> simd::Kernel
+    for ClosestWalk<'_, F, H>
+{
+    type Out = ();
+    #[inline(always)]
+    fn run(self) {
+        self.bvh
+            .closest_packet_walk(self.rays, self.t_max, self.filter, self.hit)
+    }
+}
+
+/// `any_packet_walk` as a `Kernel` (as `ClosestWalk`).
+struct AnyWalk<'a, H> {
+    bvh: &'a WideBvh,
+    rays: &'a [Ray],
+    t_max: &'a [f64],
+    done: u64,
+    all: u64,
+    hit: &'a mut H,
+}
+
+impl<H: FnMut(usize, u32) -> bool> simd::Kernel for AnyWalk<'_, H> {
+    type Out = u64;
+    #[inline(always)]
+    fn run(self) -> u64 {
+        self.bvh
+            .any_packet_walk(self.rays, self.t_max, self.done, self.all, self.hit)
     }
 }
