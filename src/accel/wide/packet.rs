@@ -276,11 +276,14 @@ impl WideBvh {
     /// the packet: its box tests fail from then on (its bound is −∞) and it is handed no more
     /// slots. Every other ray is handed every slot `any` would hand it (the same conservative
     /// box tests, ray by ray), so whether it is blocked is what `any` finds.
+    ///
+    /// `filter` is as for `closest_packet`: it may take out the rays `hit` is sure to refuse.
     pub fn any_packet(
         &self,
         rays: &[Ray],
         t_max: &[f64],
         mut done: u64,
+        filter: impl LeafFilter,
         mut hit: impl FnMut(usize, u32) -> bool,
     ) -> u64 {
         let n = rays.len().min(t_max.len()).min(PACKET);
@@ -313,6 +316,7 @@ impl WideBvh {
             t_max: &t_max[..n],
             done,
             all,
+            filter: &filter,
             hit: &mut hit,
         })
     }
@@ -325,6 +329,7 @@ impl WideBvh {
         t_max: &[f64],
         mut done: u64,
         all: u64,
+        filter: &impl LeafFilter,
         hit: &mut impl FnMut(usize, u32) -> bool,
     ) -> u64 {
         let mut p = Packet::new(rays, t_max, self.avx2);
@@ -341,10 +346,11 @@ impl WideBvh {
             if child & LEAF != 0 {
                 let first = child & !LEAF;
                 for slot in first..first + count {
-                    let mut m = mask & !done;
-                    if m == 0 {
+                    let live = mask & !done;
+                    if live == 0 {
                         break;
                     }
+                    let mut m = filter.filter(slot, live);
                     while m != 0 {
                         let k = m.trailing_zeros() as usize;
                         m &= m - 1;
@@ -407,20 +413,27 @@ impl<F: LeafFilter, H: FnMut(usize, u32, f64) -> Option<f64>> simd::Kernel
 }
 
 /// `any_packet_walk` as a `Kernel` (as `ClosestWalk`).
-struct AnyWalk<'a, H> {
+struct AnyWalk<'a, F, H> {
     bvh: &'a WideBvh,
     rays: &'a [Ray],
     t_max: &'a [f64],
     done: u64,
     all: u64,
+    filter: &'a F,
     hit: &'a mut H,
 }
 
-impl<H: FnMut(usize, u32) -> bool> simd::Kernel for AnyWalk<'_, H> {
+impl<F: LeafFilter, H: FnMut(usize, u32) -> bool> simd::Kernel for AnyWalk<'_, F, H> {
     type Out = u64;
     #[inline(always)]
     fn run(self) -> u64 {
-        self.bvh
-            .any_packet_walk(self.rays, self.t_max, self.done, self.all, self.hit)
+        self.bvh.any_packet_walk(
+            self.rays,
+            self.t_max,
+            self.done,
+            self.all,
+            self.filter,
+            self.hit,
+        )
     }
 }

@@ -328,7 +328,7 @@ fn any_hit_packets_find_what_single_rays_find_at_every_scale() {
             for done in [0u64, 0x8000_0000_0000_0001, rng.next_u64()] {
                 let mut handed_after_blocked = false;
                 let mut blocked = done;
-                let got = bvh.any_packet(packet, t, done, |k, i| {
+                let got = bvh.any_packet(packet, t, done, super::packet::NoFilter, |k, i| {
                     handed_after_blocked |= blocked >> k & 1 == 1;
                     let hit = slots[i as usize].intersect(&packet[k], t[k]).is_some();
                     blocked |= (hit as u64) << k;

@@ -315,9 +315,15 @@ impl Geometry {
             hit
         };
         if self.use_bvh {
+            // A triangle tests the feelers at once in f32 first, as for `closest_packet`.
+            let filter = TriangleFilter {
+                geometry: self,
+                rays: (!self.tris.is_empty())
+                    .then(|| PacketRays::new(rays[..n].iter().map(|r| (r.origin, r.dir)))),
+            };
             blocked = self
                 .bvh
-                .any_packet(&rays[..n], &t_max[..n], blocked, |k, slot| {
+                .any_packet(&rays[..n], &t_max[..n], blocked, filter, |k, slot| {
                     test(k, self.slot_prim(slot))
                 });
         } else {
