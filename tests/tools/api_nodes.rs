@@ -273,17 +273,25 @@ fn redis_unreachable_is_a_503_naming_it_and_the_node_recovers_when_it_returns() 
     let ready = Client::new().get(api.url("/readyz")).send().unwrap();
     assert_eq!(ready.status().as_u16(), 503);
     assert!(ready.headers().contains_key("retry-after"));
-    // Redis comes up on that port: the same node takes and finishes jobs.
+    // Redis comes up on that port, but no worker yet: not ready, and it says why.
     let redis = start_redis_with(port, &[]);
-    assert_eq!(
-        Client::new()
-            .get(api.url("/readyz"))
-            .send()
-            .unwrap()
-            .status(),
-        200
-    );
+    let ready = Client::new().get(api.url("/readyz")).send().unwrap();
+    assert_eq!(ready.status().as_u16(), 503);
+    let why = ready.text().unwrap();
+    assert!(why.contains("no raytree worker"), "{why}");
+    // A worker starts: ready within its first heartbeat; the same node takes and finishes jobs.
     let _w = worker(&redis.url, "w");
+    let start = std::time::Instant::now();
+    while Client::new()
+        .get(api.url("/readyz"))
+        .send()
+        .unwrap()
+        .status()
+        != 200
+    {
+        assert!(start.elapsed() < Duration::from_secs(10), "never ready");
+        std::thread::sleep(Duration::from_millis(100));
+    }
     let (status, job) = api.submit(&text, "");
     assert_eq!(status, 202, "{job}");
     let id = id_of(&job);

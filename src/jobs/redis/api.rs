@@ -508,10 +508,22 @@ impl JobBackend for RedisJobs {
         Box::pin(async move {
             self.refuse_if_stopping()?;
             self.with(|con, inner| {
-                redis::cmd("PING")
-                    .query::<String>(con)
-                    .map(|_| ())
-                    .map_err(redis_err(&inner.config.url))
+                let err = redis_err(&inner.config.url);
+                // Workers that said so within WORKER_SEEN; older entries are dropped.
+                let since = now_ms().saturating_sub(super::WORKER_SEEN.as_millis() as u64);
+                let _: i64 = con
+                    .zrembyscore(super::WORKERS, 0, since as f64)
+                    .map_err(&err)?;
+                let live: u64 = con.zcard(super::WORKERS).map_err(&err)?;
+                if live == 0 {
+                    return Err(JobError::Unavailable(format!(
+                        "no raytree worker has reported to redis at {} in the last {} s: jobs \
+                         would be queued but not rendered (start `raytree worker --redis URL`)",
+                        inner.config.url,
+                        super::WORKER_SEEN.as_secs()
+                    )));
+                }
+                Ok(())
             })
             .await
         })

@@ -157,6 +157,11 @@ pub fn counters_key() -> &'static str {
 }
 
 pub const ACTIVE: &str = "raytree:active";
+/// Workers alive: each consumer's name, scored by the time it last said so (ms since the
+/// epoch), every `HEARTBEAT`; an API node is ready only while one has within `WORKER_SEEN`.
+pub const WORKERS: &str = "raytree:workers";
+pub const HEARTBEAT: std::time::Duration = std::time::Duration::from_secs(1);
+pub const WORKER_SEEN: std::time::Duration = std::time::Duration::from_secs(10);
 
 pub fn active_key(owner: &str) -> String {
     format!("raytree:active:{owner}")

@@ -3,7 +3,8 @@
 
 use super::api::stat_fields;
 use super::{
-    DistError, GROUP, STREAM, done_key, job_key, now_ms, scene_key, scripts, tile_key, tiles,
+    DistError, GROUP, HEARTBEAT, STREAM, WORKERS, done_key, job_key, now_ms, scene_key, scripts,
+    tile_key, tiles,
 };
 use crate::film::to_srgb8;
 use crate::jobs::{ErrorCode, WALL_TIME_EXCEEDED};
@@ -93,6 +94,48 @@ struct Entry {
 /// the scene cache of the one before.
 pub fn run(config: &WorkerConfig, stats: &WorkerStats, stop: &AtomicBool) -> Result<(), DistError> {
     let client = redis::Client::open(config.redis_url.as_str())?;
+    // Said to the API nodes (their /readyz) on a connection of its own, so that a long tile
+    // does not make the worker look gone; taken back when it stops.
+    let ended = AtomicBool::new(false);
+    std::thread::scope(|s| {
+        s.spawn(|| heartbeat(&client, &config.consumer, stop, &ended));
+        let out = work(&client, config, stats, stop);
+        ended.store(true, Ordering::Relaxed);
+        out
+    })
+}
+
+/// `ZADD raytree:workers NOW NAME` every `HEARTBEAT` until `stop` or `ended`, then `ZREM`.
+/// A Redis that does not answer is tried again at the next beat.
+fn heartbeat(client: &redis::Client, name: &str, stop: &AtomicBool, ended: &AtomicBool) {
+    let mut con = None;
+    let running = || !stop.load(Ordering::Relaxed) && !ended.load(Ordering::Relaxed);
+    while running() {
+        if con.is_none() {
+            con = client.get_connection_with_timeout(HEARTBEAT).ok();
+        }
+        if let Some(c) = con.as_mut() {
+            let said: redis::RedisResult<i64> = c.zadd(WORKERS, name, now_ms());
+            if said.is_err() {
+                con = None;
+            }
+        }
+        let next = Instant::now() + HEARTBEAT;
+        while running() && Instant::now() < next {
+            std::thread::sleep(Duration::from_millis(50));
+        }
+    }
+    if let Some(c) = con.as_mut() {
+        let _: redis::RedisResult<i64> = c.zrem(WORKERS, name);
+    }
+}
+
+fn work(
+    client: &redis::Client,
+    config: &WorkerConfig,
+    stats: &WorkerStats,
+    stop: &AtomicBool,
+) -> Result<(), DistError> {
     let mut con = client.get_connection()?;
     let _: Result<(), _> = redis::cmd("XGROUP")
         .arg(&["CREATE", STREAM, GROUP, "0", "MKSTREAM"])
