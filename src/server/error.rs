@@ -195,6 +195,15 @@ fn clipped(text: String, max: usize) -> String {
     }
 }
 
+impl ApiError {
+    /// The error's JSON body alone: for an error inside a response already under way (the
+    /// last event of an event stream).
+    pub fn body(&self) -> serde_json::Value {
+        let (_, code, path) = self.parts();
+        ApiError::shape(code, &clipped(self.to_string(), MAX_ECHO), path.as_deref())
+    }
+}
+
 impl IntoResponse for ApiError {
     fn into_response(self) -> Response {
         let (status, code, path) = self.parts();

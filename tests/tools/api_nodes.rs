@@ -425,3 +425,35 @@ fn a_jobs_warnings_are_kept_in_redis_and_seen_from_every_node() {
     assert_eq!(seen["warnings"], job["warnings"], "{seen}");
     assert_eq!(seen["warnings"][0]["line"], 10, "{seen}");
 }
+
+#[test]
+#[ignore = "needs redis-server: run with --include-ignored"]
+fn an_event_stream_ends_with_an_error_event_when_redis_stays_away() {
+    let redis = start_redis();
+    let api = node(&redis.url, &[]);
+    // No worker: the job stays queued, and its stream open.
+    let (status, job) = api.submit(&scene_text(32, 24), "");
+    assert_eq!(status, 202, "{job}");
+    let id = id_of(&job);
+    let url = api.url(&format!("/v1/renders/{id}/events"));
+    let reader = std::thread::spawn(move || {
+        let start = Instant::now();
+        let body = Client::builder()
+            .timeout(Duration::from_secs(60))
+            .build()
+            .unwrap()
+            .get(url)
+            .send()
+            .unwrap()
+            .text()
+            .unwrap_or_default();
+        (body, start.elapsed())
+    });
+    std::thread::sleep(Duration::from_millis(500));
+    drop(redis);
+    let (events, took) = reader.join().unwrap();
+    assert!(events.contains("event: progress"), "{events}");
+    assert!(events.contains("event: error"), "{events}");
+    assert!(events.contains("\"code\":\"unavailable\""), "{events}");
+    assert!(took < Duration::from_secs(30), "ended after {took:?}");
+}

@@ -16,6 +16,10 @@ use std::convert::Infallible;
 use std::time::Duration;
 use uuid::Uuid;
 
+/// How long an event stream waits for a job store out of reach before it ends with an `error`
+/// event.
+const STORE_GRACE: Duration = Duration::from_secs(10);
+
 fn job_json(s: &JobSnapshot) -> Value {
     let mut v = serde_json::to_value(s).unwrap_or_else(|_| json!({}));
     let base = format!("/v1/renders/{}", s.id);
@@ -214,7 +218,32 @@ pub async fn renders_events(
     let jobs = state.jobs.clone();
     let stream = async_stream(move |tx| async move {
         let mut last: Option<(JobState, u64)> = None;
-        while let Ok(snap) = jobs.follow(id).await {
+        let mut unreachable_since = None;
+        loop {
+            let snap = match jobs.follow(id).await {
+                Ok(snap) => snap,
+                // The store out of reach for a moment (Redis restarting): looked at again,
+                // the stream kept open by its keep-alives, for up to STORE_GRACE.
+                Err(JobError::Unavailable(_))
+                    if unreachable_since
+                        .get_or_insert_with(std::time::Instant::now)
+                        .elapsed()
+                        < STORE_GRACE =>
+                {
+                    tokio::time::sleep(Duration::from_secs(1)).await;
+                    continue;
+                }
+                // Otherwise the stream ends with what went wrong, as an error response says
+                // it, rather than with no final event.
+                Err(e) => {
+                    let ev = Event::default()
+                        .event("error")
+                        .json_data(ApiError::from(e).body());
+                    let _ = tx.send(ev.unwrap_or_default()).await;
+                    break;
+                }
+            };
+            unreachable_since = None;
             let key = (snap.status, (snap.progress * 1000.0) as u64);
             if snap.status.is_terminal() {
                 let _ = tx
