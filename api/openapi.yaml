@@ -185,10 +185,10 @@ paths:
                 type: object
                 required: [event, data]
                 properties:
-                  event: {type: string, enum: [progress, status]}
+                  event: {type: string, enum: [progress, status, error]}
                   data:
                     type: string
-                    description: "JSON: for progress {id, status, progress, queue_position, stats}; for status the Job."
+                    description: "JSON: for progress {id, status, progress, queue_position, stats}; for status the Job; for error (the job store out of reach for 10 s, or the job forgotten: the stream's last event) the Error."
                     contentMediaType: application/json
                   id: {type: string}
                   retry: {type: integer}

@@ -25,7 +25,8 @@ class RendersEventsResponse200:
     """ One server-sent event.
 
         Attributes:
-            data (str): JSON: for progress {id, status, progress, queue_position, stats}; for status the Job.
+            data (str): JSON: for progress {id, status, progress, queue_position, stats}; for status the Job; for error (the
+                job store out of reach for 10 s, or the job forgotten: the stream's last event) the Error.
             event (RendersEventsResponse200Event):
             id (str | Unset):
             retry (int | Unset):

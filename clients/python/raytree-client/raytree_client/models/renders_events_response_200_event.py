@@ -1,6 +1,7 @@
 from enum import StrEnum
 
 class RendersEventsResponse200Event(StrEnum):
+    ERROR = "error"
     PROGRESS = "progress"
     STATUS = "status"
 
