@@ -1,19 +1,28 @@
-//! A typed client of the HTTP API (cargo feature `client`, on reqwest): submit a scene, wait
-//! for it, fetch its image and any pixel's ray tree, follow its events, cancel it. It knows
-//! nothing of the server but the wire types (`jobs::JobSnapshot`, the error shape).
+//! A typed client of the HTTP API (cargo feature `client`, on reqwest): validate and submit a
+//! scene (its text, or a `SceneDesc` built in code), wait for it, fetch its image and any
+//! pixel's ray tree, follow its events, cancel it. It knows nothing of the server but the wire
+//! types, the very ones the server writes (`scene::desc::SceneDesc`, `jobs::JobSnapshot`,
+//! `jobs::Progress`, `jobs::Validation`, `render::PixelTree` and its `Node`s, the error shape).
 //!
 //! ```no_run
 //! # async fn demo() -> Result<(), raytree::client::ClientError> {
 //! let rt = raytree::client::Client::new("http://127.0.0.1:8080");
-//! let scene = std::fs::read_to_string("scenes/whitted.json").unwrap();
-//! let job = rt.submit(&scene).await?;
+//! let text = std::fs::read_to_string("scenes/whitted.json").unwrap();
+//! let mut scene: raytree::scene::desc::SceneDesc = serde_json::from_str(&text).unwrap();
+//! scene.camera.width = 320;
+//! scene.camera.height = 240;
+//! let checked = rt.validate_scene(&scene).await?;
+//! let job = rt.submit_scene(&scene).await?;
 //! let done = rt.wait(job.id, std::time::Duration::from_secs(60)).await?;
 //! let png = rt.image(done.id).await?;
-//! let tree = rt.trace(done.id, 320, 240).await?;
-//! # let _ = (png, tree); Ok(()) }
+//! let tree = rt.trace(done.id, 160, 120).await?;
+//! println!("{} rays at most; pixel colour {:?}", checked.estimated_max_rays, tree.color);
+//! # let _ = png; Ok(()) }
 //! ```
 
-use crate::jobs::{JobSnapshot, JobState};
+use crate::jobs::{JobSnapshot, JobState, Progress, Validation};
+use crate::render::PixelTree;
+use crate::scene::desc::SceneDesc;
 use futures_util::StreamExt;
 use std::time::Duration;
 use uuid::Uuid;
@@ -24,6 +33,8 @@ pub enum ClientError {
     /// The server answered with its error shape.
     #[error("{status} {code}: {message}")]
     Api {
+        /// The HTTP status; 0 for the `error` event that ended an event stream (whose
+        /// response had begun with 200).
         status: u16,
         code: String,
         message: String,
@@ -46,7 +57,7 @@ pub enum ClientError {
 #[derive(Clone, Debug, PartialEq)]
 pub enum JobEvent {
     /// While it waits and renders: the fraction done and the stats so far (as in the job).
-    Progress(serde_json::Value),
+    Progress(Progress),
     /// Its end: the final job; the stream ends after it.
     Status(JobSnapshot),
 }
@@ -109,6 +120,32 @@ impl Client {
         Ok(self.send(req).await?.json().await?)
     }
 
+    /// `submit` of a scene built in code (written out as the JSON the server reads).
+    pub async fn submit_scene(&self, scene: &SceneDesc) -> Result<JobSnapshot, ClientError> {
+        let req = self
+            .request(reqwest::Method::POST, "/v1/renders")
+            .json(scene);
+        Ok(self.send(req).await?.json().await?)
+    }
+
+    /// Check a scene (its JSON text) without rendering it: its size, ray bound and warnings;
+    /// an invalid one is `ClientError::Api` with code `invalid_scene` and the JSON path.
+    pub async fn validate(&self, scene: &str) -> Result<Validation, ClientError> {
+        let req = self
+            .request(reqwest::Method::POST, "/v1/validate")
+            .header("content-type", "application/json")
+            .body(scene.to_owned());
+        Ok(self.send(req).await?.json().await?)
+    }
+
+    /// `validate` of a scene built in code.
+    pub async fn validate_scene(&self, scene: &SceneDesc) -> Result<Validation, ClientError> {
+        let req = self
+            .request(reqwest::Method::POST, "/v1/validate")
+            .json(scene);
+        Ok(self.send(req).await?.json().await?)
+    }
+
     pub async fn job(&self, id: Uuid) -> Result<JobSnapshot, ClientError> {
         let req = self.request(reqwest::Method::GET, &format!("/v1/renders/{id}"));
         Ok(self.send(req).await?.json().await?)
@@ -151,7 +188,7 @@ impl Client {
     }
 
     /// The ray tree of pixel (x, y) of the job's scene (`docs/ray-tree.md`).
-    pub async fn trace(&self, id: Uuid, x: u32, y: u32) -> Result<serde_json::Value, ClientError> {
+    pub async fn trace(&self, id: Uuid, x: u32, y: u32) -> Result<PixelTree, ClientError> {
         let req = self.request(
             reqwest::Method::GET,
             &format!("/v1/renders/{id}/trace?x={x}&y={y}"),
@@ -228,6 +265,17 @@ fn parse_event(chunk: &str) -> Result<Option<JobEvent>, ClientError> {
         "status" => Ok(Some(JobEvent::Status(
             serde_json::from_str(&data).map_err(bad)?,
         ))),
+        // The stream's end with what went wrong (the job store out of reach, the job gone).
+        "error" => {
+            let v: serde_json::Value = serde_json::from_str(&data).map_err(bad)?;
+            let e = &v["error"];
+            Err(ClientError::Api {
+                status: 0,
+                code: e["code"].as_str().unwrap_or("unknown").to_owned(),
+                message: e["message"].as_str().unwrap_or("").to_owned(),
+                path: e["path"].as_str().map(str::to_owned),
+            })
+        }
         _ => Ok(None),
     }
 }

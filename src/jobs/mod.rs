@@ -14,7 +14,7 @@ mod types;
 
 pub use backend::{JobBackend, Watch, wait_terminal};
 pub use embedded::{JobManager, Renderer};
-pub use state::{ErrorCode, JobSnapshot, JobState, Timings};
+pub use state::{ErrorCode, JobSnapshot, JobState, Progress, Timings, Validation};
 pub use types::{
     JobConfig, JobError, Metrics, Owner, SHUTDOWN_CANCELLED, WALL_TIME_EXCEEDED, unix_ms,
 };

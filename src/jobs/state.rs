@@ -111,3 +111,27 @@ pub struct JobSnapshot {
     #[serde(default)]
     pub warnings: Vec<crate::scene::Warning>,
 }
+
+/// The data of a job's `progress` event (`GET /v1/renders/{id}/events`).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
+pub struct Progress {
+    pub id: Uuid,
+    pub status: JobState,
+    /// Fraction of the image rendered, 0..1.
+    pub progress: f64,
+    pub queue_position: Option<usize>,
+    /// Rays cast so far.
+    pub stats: Stats,
+}
+
+/// The answer of `POST /v1/validate` for a scene that compiles.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
+pub struct Validation {
+    pub valid: bool,
+    pub width: u32,
+    pub height: u32,
+    /// The upper bound on the rays a render casts (as the job's `estimated_max_rays`).
+    pub estimated_max_rays: f64,
+    /// What the scene's readers skipped or did not use.
+    pub warnings: Vec<crate::scene::Warning>,
+}

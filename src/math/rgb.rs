@@ -1,7 +1,16 @@
 use std::ops::{Add, AddAssign, Mul, MulAssign};
 
 /// A linear RGB triple in f64 (colours, weights and transmittances alike).
-#[derive(Clone, Copy, Debug, PartialEq, Default, serde::Serialize, schemars::JsonSchema)]
+#[derive(
+    Clone,
+    Copy,
+    Debug,
+    PartialEq,
+    Default,
+    serde::Serialize,
+    serde::Deserialize,
+    schemars::JsonSchema,
+)]
 pub struct Rgb(pub [f64; 3]);
 
 impl Rgb {

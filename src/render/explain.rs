@@ -8,9 +8,9 @@ use super::stats::Stats;
 use super::tracer::Tracer;
 use super::world::World;
 use crate::math::Rgb;
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
-#[derive(Clone, Debug, Serialize, schemars::JsonSchema)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 pub struct SampleTree {
     pub position: [f64; 2],
     pub color: Rgb,
@@ -18,7 +18,7 @@ pub struct SampleTree {
 }
 
 /// The ray tree of one pixel: the response of the trace endpoint.
-#[derive(Clone, Debug, Serialize, schemars::JsonSchema)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 pub struct PixelTree {
     pub pixel: [u32; 2],
     pub color: Rgb,

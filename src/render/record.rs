@@ -4,9 +4,9 @@
 
 use crate::material::Band;
 use crate::math::{DVec3, Ray, Rgb};
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, schemars::JsonSchema)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, schemars::JsonSchema)]
 #[serde(rename_all = "snake_case")]
 pub enum RayKind {
     Primary,
@@ -14,7 +14,7 @@ pub enum RayKind {
     Refraction,
 }
 
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, schemars::JsonSchema)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, schemars::JsonSchema)]
 #[serde(rename_all = "snake_case")]
 pub enum Termination {
     Miss,
@@ -94,13 +94,13 @@ impl Recorder for NoRecord {
     fn end(&mut self, _: Rgb, _: Option<Termination>) {}
 }
 
-#[derive(Clone, Debug, Serialize, PartialEq, schemars::JsonSchema)]
+#[derive(Clone, Debug, Serialize, Deserialize, PartialEq, schemars::JsonSchema)]
 pub struct IorPair {
     pub from: f64,
     pub to: f64,
 }
 
-#[derive(Clone, Debug, Serialize, PartialEq, schemars::JsonSchema)]
+#[derive(Clone, Debug, Serialize, Deserialize, PartialEq, schemars::JsonSchema)]
 pub struct HitJson {
     pub object: u32,
     /// For a hit on an instance: its index in the scene's `instances` (`object` is then the
@@ -121,7 +121,7 @@ pub struct HitJson {
     pub texture_point: Option<[f64; 3]>,
 }
 
-#[derive(Clone, Debug, Serialize, PartialEq, schemars::JsonSchema)]
+#[derive(Clone, Debug, Serialize, Deserialize, PartialEq, schemars::JsonSchema)]
 pub struct ShadowJson {
     pub light: usize,
     pub direction: [f64; 3],
@@ -134,7 +134,7 @@ pub struct ShadowJson {
 /// One NODE of the contract's ray tree. `coefficient` and `ior` are additions: the factor
 /// this node's colour is multiplied by in its parent's, and the indices of refraction on
 /// both sides for refraction rays, so a client can check the colour sum and Snell's law.
-#[derive(Clone, Debug, Serialize, PartialEq, schemars::JsonSchema)]
+#[derive(Clone, Debug, Serialize, Deserialize, PartialEq, schemars::JsonSchema)]
 pub struct Node {
     pub kind: RayKind,
     pub channel: Option<u8>,

@@ -1,7 +1,9 @@
 use super::trace::trace_response;
 use crate::formats::load::Loaded;
 use crate::jobs::submit::{Submission, Submitted, submit};
-use crate::jobs::{ErrorCode, JobError, JobSnapshot, JobState, SHUTDOWN_CANCELLED, wait_terminal};
+use crate::jobs::{
+    ErrorCode, JobError, JobSnapshot, JobState, Progress, SHUTDOWN_CANCELLED, wait_terminal,
+};
 use crate::server::error::ApiError;
 use crate::server::extract::{QueryParams, SceneBody};
 use crate::server::offload::compiling;
@@ -258,7 +260,13 @@ pub async fn renders_events(
             }
             if last != Some(key) {
                 last = Some(key);
-                let ev = Event::default().event("progress").json_data(json!({"id": id, "status": snap.status, "progress": snap.progress, "queue_position": snap.queue_position, "stats": snap.stats}));
+                let ev = Event::default().event("progress").json_data(Progress {
+                    id,
+                    status: snap.status,
+                    progress: snap.progress,
+                    queue_position: snap.queue_position,
+                    stats: snap.stats,
+                });
                 if tx.send(ev.unwrap_or_default()).await.is_err() {
                     break;
                 }

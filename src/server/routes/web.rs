@@ -76,13 +76,13 @@ pub async fn validate_create(
         let (loaded, _) = body.load(&assets, &limits)?;
         let scene = loaded.compile(&limits)?;
         let world = &scene.world;
-        Ok::<_, ApiError>(json!({
-            "valid": true,
-            "width": world.camera.width,
-            "height": world.camera.height,
-            "estimated_max_rays": crate::render::cost::max_rays(world),
-            "warnings": scene.warnings,
-        }))
+        Ok::<_, ApiError>(crate::jobs::Validation {
+            valid: true,
+            width: world.camera.width,
+            height: world.camera.height,
+            estimated_max_rays: crate::render::cost::max_rays(world),
+            warnings: scene.warnings.clone(),
+        })
     })
     .await??;
     Ok(axum::Json(summary).into_response())
