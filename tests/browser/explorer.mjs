@@ -632,6 +632,37 @@ try {
     assert.ok(edges.length && edges.every((n) => n > 10), `OBJ meshes drawn (${edges})`);
   }
 
+  step("a 1M-triangle mesh renders while the page stays responsive (no long task over 50 ms)");
+  {
+    // terrain.ply: a heightfield of 999,698 triangles, in the server's --assets.
+    const terrain = {
+      camera: { eye: [0, 1.1, -1.6], look_at: [0, -0.1, 0.1], up: [0, 1, 0], fov_y: 45, width: 640, height: 480 },
+      render: { max_depth: 2 },
+      background: [0.1, 0.1, 0.15],
+      ambient: [0.1, 0.1, 0.1],
+      lights: [{ type: "point", position: [1.5, 2, -1], color: [1, 1, 1] }],
+      materials: { ground: { color: [0.6, 0.55, 0.4], diffuse: 0.8, specular: 0.2 } },
+      objects: [{ type: "mesh", file: "terrain.ply", material: "ground" }],
+    };
+    await page.evaluate(() => {
+      window.__longTasks = [];
+      new PerformanceObserver((list) => { for (const e of list.getEntries()) window.__longTasks.push(e.duration); })
+        .observe({ type: "longtask" });
+    });
+    // The observer sees a task of 80 ms (so that none seen below means none there).
+    await page.evaluate(() => setTimeout(() => { const t = performance.now(); while (performance.now() - t < 80) { /* busy */ } }, 0));
+    await page.waitForFunction(() => window.__longTasks.some((d) => d >= 80), null, { timeout: 5000 });
+    await page.evaluate(() => { window.__longTasks = []; });
+    const t0 = Date.now();
+    await setScene(JSON.stringify(terrain, null, 2));
+    await renderEditor({ cache: false });
+    const took = Date.now() - t0;
+    await clickPixel(320, 300);
+    const longest = await page.evaluate(() => Math.max(0, ...window.__longTasks));
+    console.log(`explorer: 1M-triangle render ${took} ms from the scene set to the image shown; longest task ${longest.toFixed(1)} ms`);
+    assert.ok(longest <= 50, `a long task of ${longest} ms while the 1M-triangle scene rendered`);
+  }
+
   if (keyedBase) {
     step("API keys: asked for, refused when wrong, kept per tab unless remembered, and the scene kept");
     const kp = watch(await context.newPage());

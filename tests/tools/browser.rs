@@ -33,8 +33,14 @@ fn require_browser() {
 #[ignore = "needs node, playwright-core and Chromium: run with --include-ignored"]
 async fn the_explorer_renders_traces_validates_and_cancels_in_a_real_browser() {
     require_browser();
+    // A million-triangle mesh for the page to render while it is watched for long tasks.
+    let assets =
+        std::env::temp_dir().join(format!("raytree-browser-assets-{}", std::process::id()));
+    std::fs::create_dir_all(&assets).unwrap();
+    std::fs::write(assets.join("terrain.ply"), terrain_ply(707)).unwrap();
     let config = ServerConfig {
         threads: 2,
+        assets: Some(assets.clone()),
         ..ServerConfig::default()
     };
     let state = AppState::new(config).expect("state");
@@ -82,9 +88,48 @@ async fn the_explorer_renders_traces_validates_and_cancels_in_a_real_browser() {
     let _ = keyed_tx.send(());
     let _ = keyed_server.await;
     let _ = std::fs::remove_file(&keys);
+    let _ = std::fs::remove_dir_all(&assets);
     let stdout = String::from_utf8_lossy(&out.stdout);
     let stderr = String::from_utf8_lossy(&out.stderr);
     println!("{stdout}");
     assert!(out.status.success(), "{stdout}\n{stderr}");
     assert!(stdout.contains("all checks passed"), "{stdout}");
+}
+
+/// A binary PLY of an n × n heightfield over [-1, 1]² (2n² triangles): f32 vertices, u8-counted
+/// i32 faces.
+fn terrain_ply(n: u32) -> Vec<u8> {
+    let verts = (n + 1) * (n + 1);
+    let mut out = format!(
+        "ply\nformat binary_little_endian 1.0\nelement vertex {verts}\nproperty float x\n\
+         property float y\nproperty float z\nelement face {}\n\
+         property list uchar int vertex_indices\nend_header\n",
+        2 * n * n
+    )
+    .into_bytes();
+    for j in 0..=n {
+        for i in 0..=n {
+            let (x, z) = (
+                i as f32 / n as f32 * 2.0 - 1.0,
+                j as f32 / n as f32 * 2.0 - 1.0,
+            );
+            let y = 0.08 * (9.0 * x).sin() * (7.0 * z).cos() + 0.03 * (31.0 * x + 17.0 * z).sin();
+            for v in [x, y, z] {
+                out.extend_from_slice(&v.to_le_bytes());
+            }
+        }
+    }
+    for j in 0..n {
+        for i in 0..n {
+            let a = (j * (n + 1) + i) as i32;
+            let (b, c, d) = (a + 1, a + n as i32 + 1, a + n as i32 + 2);
+            for t in [[a, c, b], [b, c, d]] {
+                out.push(3);
+                for k in t {
+                    out.extend_from_slice(&k.to_le_bytes());
+                }
+            }
+        }
+    }
+    out
 }
