@@ -657,10 +657,11 @@ try {
     await setScene(JSON.stringify(terrain, null, 2));
     await renderEditor({ cache: false });
     const took = Date.now() - t0;
-    await clickPixel(320, 300);
     const longest = await page.evaluate(() => Math.max(0, ...window.__longTasks));
     console.log(`explorer: 1M-triangle render ${took} ms from the scene set to the image shown; longest task ${longest.toFixed(1)} ms`);
     assert.ok(longest <= 50, `a long task of ${longest} ms while the 1M-triangle scene rendered`);
+    // And a pixel of it traced (after the window watched: drawing a tree is not the render).
+    await clickPixel(320, 300);
   }
 
   if (keyedBase) {
