@@ -3,6 +3,7 @@
 //! budget; whole images and rectangles of them (a Redis worker's tiles).
 
 use super::adaptive::BaseGrid;
+use super::budget::Budget;
 use super::pixel::*;
 use super::record::{NoRecord, Recorder};
 use super::stats::Stats;
@@ -11,7 +12,7 @@ use super::world::World;
 use crate::math::Rgb;
 use rayon::prelude::*;
 use std::mem::MaybeUninit;
-use std::sync::atomic::{AtomicBool, AtomicU64, AtomicUsize, Ordering};
+use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 
 /// Tile side. Adaptive tiles are larger: each traces a one-pixel ring of corners around
 /// itself for its edge pixels' decisions ((w + 3)² for w² pixels: 64, 10% more; 16, 41%).
@@ -45,42 +46,6 @@ pub enum Stopped {
          server's --max-rays-per-job)"
     )]
     BudgetExceeded { limit: u64 },
-}
-
-/// Rays cast so far against the render's budget (`Settings::max_rays`), charged per pixel
-/// (per band of a tile, 4 rows, when camera rays go in packets).
-pub(super) struct Budget {
-    limit: u64,
-    used: AtomicU64,
-    over: AtomicBool,
-}
-
-impl Budget {
-    fn new(limit: u64) -> Self {
-        Budget {
-            limit,
-            used: AtomicU64::new(0),
-            over: AtomicBool::new(false),
-        }
-    }
-
-    /// Whether there is a budget to keep (no render is asked for u64::MAX rays).
-    pub(super) fn limited(&self) -> bool {
-        self.limit != u64::MAX
-    }
-
-    /// Add `n` rays; false once the budget is spent (and from then on for every row).
-    #[inline]
-    pub(super) fn charge(&self, n: u64) -> bool {
-        if self.limit == u64::MAX {
-            return true;
-        }
-        let used = self.used.fetch_add(n, Ordering::Relaxed).saturating_add(n);
-        if used > self.limit {
-            self.over.store(true, Ordering::Relaxed);
-        }
-        !self.over.load(Ordering::Relaxed)
-    }
 }
 
 /// The rays a band cast before the budget stopped it, reported (a failed job says what it

@@ -1,6 +1,7 @@
 //! The tracer and the render loop. Knows nothing of JSON or HTTP: it runs on a compiled `World`.
 
 mod adaptive;
+mod budget;
 pub mod cost;
 mod explain;
 mod frame;

@@ -3,7 +3,7 @@
 //! recursive rays (the Fresnel split, refraction, reflection: `recursion.rs`), each a method
 //! of its own.
 
-use super::frame::Budget;
+use super::budget::Budget;
 use super::media::Media;
 use super::record::{HitRecord, NodeStart, RayKind, Recorder, Termination};
 use super::stats::Stats;
