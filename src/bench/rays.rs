@@ -199,6 +199,8 @@ fn rate_packets(
 
 /// Trace the ray sets through the mesh: closest hit for every set, any hit for the random one.
 /// `every` > 1 keeps every n-th ray of each set (for instruction counts under callgrind).
+///
+/// A benchmark: the table's rows, one ray set after another.
 pub fn run(which: BenchMesh, repeat: u32, every: usize) -> String {
     let (pos, tris, cam) = mesh(which);
     let ntri = tris.len();

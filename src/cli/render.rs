@@ -191,6 +191,8 @@ pub fn render_command(
 /// `raytree render --redis URL`: the scene queued as tiles on Redis, rendered by whichever
 /// workers run (`raytree worker`), assembled here into the PNG the local render would write.
 /// It is submitted as the API nodes submit (`jobs::submit`), with no bound on the queue.
+///
+/// Load, submit and wait in order, in one async block around the backend.
 pub fn render_distributed_command(
     scene: &Path,
     out: &Path,

@@ -143,6 +143,9 @@ pub fn resolve(
 /// [`resolve`], with the warnings of the mesh files and their material libraries: each at
 /// the mesh's JSON path, with the line of the file it concerns, its message starting with
 /// that file's name.
+///
+/// One loop over the scene's meshes: each source (inline OBJ, a file by its extension, its
+/// .mtl) read in its arm, the warnings and the added materials shared by all.
 pub fn read_sources(
     desc: &mut SceneDesc,
     assets: &Assets,

@@ -132,6 +132,8 @@ fn color((line, text): (usize, &str), keyword: &str, v: Vec<f64>) -> Result<[f64
 }
 
 /// Read a .mtl file. Errors name the line and column; a statement before any `newmtl` is one.
+///
+/// One loop over the statements, an arm each, the material being read shared by all.
 pub fn read(text: &str) -> Result<MtlData, MeshError> {
     let mut out = MtlData::default();
     let mut current: Option<(usize, String, Read)> = None;

@@ -328,6 +328,8 @@ fn find(props: &[Property], name: &str) -> Option<usize> {
         .position(|p| matches!(p, Property::Scalar(_, n) if n == name))
 }
 
+/// The vertex layout found in the header, then the elements read: one pass, its checks in
+/// the order of the header, each naming its line.
 pub fn read(bytes: &[u8], max_triangles: usize) -> Result<MeshData, MeshError> {
     let h = header(bytes)?;
     let Some(vertex) = h.elements.iter().find(|e| e.name == "vertex") else {

@@ -60,6 +60,8 @@ fn numbers(v: &Json, n: usize) -> bool {
     matches!(v, Json::Array(a) if a.len() == n && a.iter().all(|x| matches!(x, Json::Number(_))))
 }
 
+/// What is wrong with one transform step, if anything, and where: one check after another
+/// in the order a reader fixes them (not an object, an unknown key, each key's value).
 fn step(s: &Json) -> Option<(String, String)> {
     let Json::Object(fields) = s else {
         return Some((

@@ -93,6 +93,9 @@ pub struct ConnStats {
 
 /// Accept connections until `stop` resolves, then stop accepting, ask the open connections to
 /// finish (their requests in flight are answered) and wait for them, at most `grace`.
+///
+/// Kept whole: the accept loop and the shutdown share the connection bounds and the watch
+/// that tells the connections to close.
 pub async fn serve(
     listener: TcpListener,
     app: Router,

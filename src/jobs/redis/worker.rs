@@ -130,6 +130,8 @@ fn heartbeat(client: &redis::Client, name: &str, stop: &AtomicBool, ended: &Atom
     }
 }
 
+/// The worker's loop, kept whole: claim or read a batch, prepare its tiles, render them in
+/// parallel, store and acknowledge, each step using what the one before left.
 fn work(
     client: &redis::Client,
     config: &WorkerConfig,
