@@ -395,6 +395,7 @@ fn with_aof_a_redis_killed_mid_job_loses_nothing_and_the_worker_carries_on() {
     // A tile stored just as Redis died, its reply lost, is rendered again and then found
     // stored: a duplicate.
     let done = metric("raytree_worker_tiles_done_total");
+    assert!(body.contains("raytree_traversal_isa{isa=\""), "{body}");
     assert!(
         done + metric("raytree_worker_tiles_duplicate_total") >= 80.0,
         "{body}"

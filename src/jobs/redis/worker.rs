@@ -44,7 +44,10 @@ pub struct WorkerStats {
 impl WorkerStats {
     /// The counters in Prometheus' text format, for a worker's `/metrics`.
     pub fn prometheus(&self) -> String {
-        use crate::prometheus::{Exposition, Kind::Counter};
+        use crate::prometheus::{
+            Exposition,
+            Kind::{Counter, Gauge},
+        };
         let get = |c: &AtomicU64| c.load(Ordering::Relaxed);
         let mut e = Exposition::new();
         for (name, help, value) in [
@@ -76,6 +79,13 @@ impl WorkerStats {
             Counter,
             "Wall time spent preparing, rendering and storing tiles.",
             format!("{:.6}", get(&self.tile_micros) as f64 / 1e6),
+        )
+        .by(
+            "raytree_traversal_isa",
+            Gauge,
+            "1 for the instruction set this worker's traversal runs in (avx2 or portable).",
+            "isa",
+            [(crate::accel::isa_name(), 1)],
         );
         e.finish()
     }
@@ -88,10 +98,8 @@ struct Entry {
     index: u32,
 }
 
-/// Runs until `stop` is set (checked between tiles and every blocking read, 1 s).
-///
-/// The worker loop: claim, render, store, acknowledge, each step on the Redis connection and
-/// the scene cache of the one before.
+/// Runs until `stop` is set (checked between tiles and every blocking read, 1 s): the
+/// worker loop (`work`), with its heartbeat beside it.
 pub fn run(config: &WorkerConfig, stats: &WorkerStats, stop: &AtomicBool) -> Result<(), DistError> {
     let client = redis::Client::open(config.redis_url.as_str())?;
     // Said to the API nodes (their /readyz) on a connection of its own, so that a long tile
