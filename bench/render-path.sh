@@ -1,11 +1,13 @@
 #!/usr/bin/env bash
-# Where a primary-only render's instructions go, against the packet walk inside it: the
+# Where a primary-only render's instructions go, against the packet walk inside it and its
+# exact primitive tests: the
 # heightfield view of `raytree bench-rays` (its exported mesh as a binary PLY, 1920x1080, no
 # lights, max_depth 0) rendered under callgrind on one thread, and the instructions per ray of
 # the render loop (render_rect, inclusive) and of the packet walk (Geometry::closest_packet).
 # Counts that do not move with the machine's load: for judging a change to either.
 #   usage: bench/render-path.sh   (after cargo build --release; needs valgrind; BIN=... for
-#   another build's binary)
+#   another build's binary, whose sources must still be where it was built: the counts are read
+#   from the annotated sources)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 BIN=${BIN:-$PWD/target/release/raytree}
@@ -34,9 +36,23 @@ PY
 RAYON_NUM_THREADS=1 valgrind --tool=callgrind --callgrind-out-file="$OUT/callgrind.out" \
   "$BIN" render "$OUT/view.json" -o "$OUT/view.png" >/dev/null 2>&1
 rays=$((1920 * 1080))
+# The annotated sources, whose call lines (`=> FILE:FUNCTION (Nx)`) give each call site's
+# inclusive cost: summed, a function's whole cost (its own summary lines are split by the
+# source file of the code inlined into it).
+callgrind_annotate --auto=yes "$OUT/callgrind.out" 2>/dev/null > "$OUT/annotated.txt"
+calls() { # FUNCTION-REGEX: "inclusive-cost calls", summed over its call sites
+  grep -E "=> .*$1 \(" "$OUT/annotated.txt" \
+    | sed -E 's/^ *([0-9,]+) .*\(([0-9,]+)x\).*/\1 \2/; s/,//g' \
+    | awk '{ ir += $1; n += $2 } END { print ir + 0, n + 0 }'
+}
 per() { # a function's inclusive instructions per ray
-  callgrind_annotate --inclusive=yes "$OUT/callgrind.out" 2>/dev/null \
-    | grep -m1 -E "$1 \[" | awk -v r=$rays '{gsub(",", "", $1); printf "%.0f", $1 / r}'
+  calls "$1" | awk -v r=$rays '{ printf "%.0f", $1 / r }'
 }
 printf "%-40s %s\n" "render loop (render_rect), per ray" "$(per 'frame::render_rect')"
-printf "%-40s %s\n" "packet walk (closest_packet), per ray" "$(per 'Geometry>::closest_packet')"
+printf "%-40s %s\n" "packet walk (closest_packet), per ray" "$(per 'query.rs:.*Geometry>::closest_packet')"
+printf "%-40s %s\n" "hit surfaces (Geometry::surface), per ray" "$(per 'prims.rs:.*Geometry>::surface')"
+printf "%-40s %s\n" "local terms (Tracer::local), per ray" "$(per 'local.rs:.*Tracer>::local')"
+printf "%-40s %s\n" "packet node tests (test_avx2), per ray" "$(per 'simd.rs:.*simd::test_avx2')"
+# The exact f64 primitive tests: the calls of Geometry::intersect, and their cost.
+read -r ir n < <(calls 'prims.rs:.*Geometry>::intersect')
+printf "%-40s %s\n" "exact primitive tests (Geometry::intersect)" "$n, $((ir / rays)) a ray"

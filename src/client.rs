@@ -101,13 +101,7 @@ impl Client {
         }
         let status = resp.status().as_u16();
         let body: serde_json::Value = resp.json().await.unwrap_or_default();
-        let e = &body["error"];
-        Err(ClientError::Api {
-            status,
-            code: e["code"].as_str().unwrap_or("unknown").to_owned(),
-            message: e["message"].as_str().unwrap_or("").to_owned(),
-            path: e["path"].as_str().map(str::to_owned),
-        })
+        Err(api_error(status, &body))
     }
 
     /// Queue a scene (its JSON text); the job as accepted (it may be done already, from the
@@ -243,6 +237,17 @@ impl Client {
     }
 }
 
+/// The server's error shape (`{"error": {"code", "message", "path"}}`) as a `ClientError`.
+fn api_error(status: u16, body: &serde_json::Value) -> ClientError {
+    let e = &body["error"];
+    ClientError::Api {
+        status,
+        code: e["code"].as_str().unwrap_or("unknown").to_owned(),
+        message: e["message"].as_str().unwrap_or("").to_owned(),
+        path: e["path"].as_str().map(str::to_owned),
+    }
+}
+
 /// One event block (`event: NAME`, `data: JSON`); None for a keep-alive comment.
 fn parse_event(chunk: &str) -> Result<Option<JobEvent>, ClientError> {
     let mut name = "message";
@@ -266,16 +271,7 @@ fn parse_event(chunk: &str) -> Result<Option<JobEvent>, ClientError> {
             serde_json::from_str(&data).map_err(bad)?,
         ))),
         // The stream's end with what went wrong (the job store out of reach, the job gone).
-        "error" => {
-            let v: serde_json::Value = serde_json::from_str(&data).map_err(bad)?;
-            let e = &v["error"];
-            Err(ClientError::Api {
-                status: 0,
-                code: e["code"].as_str().unwrap_or("unknown").to_owned(),
-                message: e["message"].as_str().unwrap_or("").to_owned(),
-                path: e["path"].as_str().map(str::to_owned),
-            })
-        }
+        "error" => Err(api_error(0, &serde_json::from_str(&data).map_err(bad)?)),
         _ => Ok(None),
     }
 }

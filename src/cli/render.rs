@@ -217,15 +217,8 @@ pub fn render_distributed_command(
     print_warnings(scene, &loaded.warnings);
     let config = RedisConfig {
         url: redis_url.to_owned(),
-        queueing: Queueing {
-            tile,
-            // Kept a day: long enough to fetch the result again by its id.
-            ttl: std::time::Duration::from_secs(24 * 3600),
-            capacity: 0,
-            owner_capacity: 0,
-            result_memory: 0,
-            max_render: None,
-        },
+        // Kept a day: long enough to fetch the result again by its id.
+        queueing: Queueing::unbounded(tile, std::time::Duration::from_secs(24 * 3600)),
         limits: limits.clone(),
     };
     let jobs = RedisJobs::new(config).map_err(|e| CliError::Usage(e.to_string()))?;

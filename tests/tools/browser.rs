@@ -37,7 +37,7 @@ async fn the_explorer_renders_traces_validates_and_cancels_in_a_real_browser() {
     let assets =
         std::env::temp_dir().join(format!("raytree-browser-assets-{}", std::process::id()));
     std::fs::create_dir_all(&assets).unwrap();
-    std::fs::write(assets.join("terrain.ply"), terrain_ply(707)).unwrap();
+    std::fs::write(assets.join("terrain.ply"), terrain_ply()).unwrap();
     let config = ServerConfig {
         threads: 2,
         assets: Some(assets.clone()),
@@ -96,39 +96,26 @@ async fn the_explorer_renders_traces_validates_and_cancels_in_a_real_browser() {
     assert!(stdout.contains("all checks passed"), "{stdout}");
 }
 
-/// A binary PLY of an n × n heightfield over [-1, 1]² (2n² triangles): f32 vertices, u8-counted
-/// i32 faces.
-fn terrain_ply(n: u32) -> Vec<u8> {
-    let verts = (n + 1) * (n + 1);
+/// `raytree bench-rays`' heightfield (999,698 triangles) as a binary PLY: f64 vertices,
+/// u8-counted u32 faces.
+fn terrain_ply() -> Vec<u8> {
+    use raytree::bench::rays::{BenchMesh, mesh};
+    let (pos, tris, _) = mesh(BenchMesh::Heightfield);
     let mut out = format!(
-        "ply\nformat binary_little_endian 1.0\nelement vertex {verts}\nproperty float x\n\
-         property float y\nproperty float z\nelement face {}\n\
-         property list uchar int vertex_indices\nend_header\n",
-        2 * n * n
+        "ply\nformat binary_little_endian 1.0\nelement vertex {}\nproperty double x\n\
+         property double y\nproperty double z\nelement face {}\n\
+         property list uchar uint vertex_indices\nend_header\n",
+        pos.len(),
+        tris.len()
     )
     .into_bytes();
-    for j in 0..=n {
-        for i in 0..=n {
-            let (x, z) = (
-                i as f32 / n as f32 * 2.0 - 1.0,
-                j as f32 / n as f32 * 2.0 - 1.0,
-            );
-            let y = 0.08 * (9.0 * x).sin() * (7.0 * z).cos() + 0.03 * (31.0 * x + 17.0 * z).sin();
-            for v in [x, y, z] {
-                out.extend_from_slice(&v.to_le_bytes());
-            }
-        }
+    for v in pos.iter().flatten() {
+        out.extend_from_slice(&v.to_le_bytes());
     }
-    for j in 0..n {
-        for i in 0..n {
-            let a = (j * (n + 1) + i) as i32;
-            let (b, c, d) = (a + 1, a + n as i32 + 1, a + n as i32 + 2);
-            for t in [[a, c, b], [b, c, d]] {
-                out.push(3);
-                for k in t {
-                    out.extend_from_slice(&k.to_le_bytes());
-                }
-            }
+    for t in &tris {
+        out.push(3);
+        for k in t {
+            out.extend_from_slice(&k.to_le_bytes());
         }
     }
     out

@@ -150,14 +150,7 @@ fn submit(url: &str, text: &str, tile: u32) -> Result<String, raytree::scene::Sc
     use raytree::jobs::redis::{Queueing, RedisConfig, RedisJobs};
     use raytree::jobs::submit::{Submission, submit};
     let limits = Limits::default();
-    let queueing = Queueing {
-        tile,
-        ttl: TTL,
-        capacity: 0,
-        owner_capacity: 0,
-        result_memory: 0,
-        max_render: None,
-    };
+    let queueing = Queueing::unbounded(tile, TTL);
     let jobs = RedisJobs::new(RedisConfig {
         url: url.to_owned(),
         queueing,

@@ -125,6 +125,21 @@ pub struct Queueing {
     pub max_render: Option<std::time::Duration>,
 }
 
+impl Queueing {
+    /// No bound on the queue, an owner's jobs, the results kept or a render's time: how a
+    /// command line (`raytree render --redis`) queues its one job.
+    pub fn unbounded(tile: u32, ttl: std::time::Duration) -> Self {
+        Queueing {
+            tile,
+            ttl,
+            capacity: 0,
+            owner_capacity: 0,
+            result_memory: 0,
+            max_render: None,
+        }
+    }
+}
+
 /// Why a job was not queued.
 #[derive(Debug, thiserror::Error)]
 pub enum Refused {

@@ -17,6 +17,17 @@ struct TriangleFilter<'a> {
     rays: Option<PacketRays>,
 }
 
+impl<'a> TriangleFilter<'a> {
+    /// The packet's rays in f32, where the scene has triangles to test them against.
+    fn new(geometry: &'a Geometry, rays: &[Ray]) -> Self {
+        TriangleFilter {
+            geometry,
+            rays: (!geometry.tris.is_empty())
+                .then(|| PacketRays::new(rays.iter().map(|r| (r.origin, r.dir)))),
+        }
+    }
+}
+
 impl LeafFilter for TriangleFilter<'_> {
     #[inline(always)]
     fn filter(&self, slot: u32, mask: u64) -> u64 {
@@ -169,11 +180,7 @@ impl Geometry {
         // Triangles tested against the packet's rays at once in f32 first, where it has
         // enough of them in a leaf to pay for it: the exact test then runs only for the rays
         // that may hit (the same hits).
-        let filter = TriangleFilter {
-            geometry: self,
-            rays: (!self.tris.is_empty())
-                .then(|| PacketRays::new(rays[..n].iter().map(|r| (r.origin, r.dir)))),
-        };
+        let filter = TriangleFilter::new(self, &rays[..n]);
         self.bvh
             .closest_packet(&rays[..n], &mut t_best[..n], filter, |k, slot, tm| {
                 self.take(&rays[k], slot, tm, &mut out[k], &mut slot_best[k])
@@ -316,11 +323,7 @@ impl Geometry {
         };
         if self.use_bvh {
             // A triangle tests the feelers at once in f32 first, as for `closest_packet`.
-            let filter = TriangleFilter {
-                geometry: self,
-                rays: (!self.tris.is_empty())
-                    .then(|| PacketRays::new(rays[..n].iter().map(|r| (r.origin, r.dir)))),
-            };
+            let filter = TriangleFilter::new(self, &rays[..n]);
             blocked = self
                 .bvh
                 .any_packet(&rays[..n], &t_max[..n], blocked, filter, |k, slot| {
