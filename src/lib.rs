@@ -9,42 +9,58 @@
 // `!(x > y)` is deliberate throughout: it is true for NaN, which must fail every check.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
-pub mod accel;
-#[cfg(feature = "tools")]
-pub mod bench;
-pub mod camera;
-pub mod cli;
+/// Items compiled only with the `server` feature (on by default): the tracer, the job queue,
+/// the HTTP server, the readers and the command line. Without it, a `client` build compiles
+/// the wire types and the HTTP client alone.
+#[macro_export]
+#[doc(hidden)]
+macro_rules! server_only {
+    ($($item:item)*) => { $( #[cfg(feature = "server")] $item )* };
+}
+
 #[cfg(feature = "client")]
 pub mod client;
-pub mod film;
-pub mod formats;
-pub mod geometry;
 pub mod jobs;
-pub mod material;
 pub mod math;
-pub mod prometheus;
 pub mod render;
 pub mod scene;
-pub mod server;
+
+pub use render::{PixelTree, Stats};
+pub use scene::{SceneError, SceneErrorKind};
+
+#[cfg(feature = "tools")]
+pub mod bench;
 #[cfg(feature = "tools")]
 pub mod stress;
-pub mod web;
 
-pub use render::{PixelTree, RenderControl, Rendered, Stats, World, render, trace_pixel};
-pub use scene::{Limits, Scene, SceneError, SceneErrorKind};
+server_only! {
+    pub mod accel;
+    pub mod camera;
+    pub mod cli;
+    pub mod film;
+    pub mod formats;
+    pub mod geometry;
+    pub mod material;
+    pub mod prometheus;
+    pub mod server;
+    pub mod web;
 
-/// The JSON Schemas of `api/`: scene v1 and the ray-tree response, from the serde types.
-pub fn schemas() -> [(&'static str, String); 2] {
-    let pretty = |s: schemars::Schema| serde_json::to_string_pretty(&s).unwrap_or_default() + "\n";
-    [
-        (
-            "scene.schema.json",
-            serde_json::to_string_pretty(&scene::schema::scene_schema(None)).unwrap_or_default()
-                + "\n",
-        ),
-        (
-            "raytree.schema.json",
-            pretty(schemars::schema_for!(render::PixelTree)),
-        ),
-    ]
+    pub use render::{RenderControl, Rendered, World, render, trace_pixel};
+    pub use scene::{Limits, Scene};
+
+    /// The JSON Schemas of `api/`: scene v1 and the ray-tree response, from the serde types.
+    pub fn schemas() -> [(&'static str, String); 2] {
+        let pretty = |s: schemars::Schema| serde_json::to_string_pretty(&s).unwrap_or_default() + "\n";
+        [
+            (
+                "scene.schema.json",
+                serde_json::to_string_pretty(&scene::schema::scene_schema(None)).unwrap_or_default()
+                    + "\n",
+            ),
+            (
+                "raytree.schema.json",
+                pretty(schemars::schema_for!(render::PixelTree)),
+            ),
+        ]
+    }
 }

@@ -5,16 +5,24 @@
 //! `redis`: the other place jobs can live, Redis Streams and job records, with the worker
 //! loop that renders their tiles anywhere.
 
-pub mod backend;
-mod embedded;
-pub mod redis;
-mod state;
-pub mod submit;
-mod types;
+//!
+//! Without the `server` feature (a light `client` build) only the job's wire types (`state`)
+//! are compiled.
 
-pub use backend::{JobBackend, Watch, wait_terminal};
-pub use embedded::{JobManager, Renderer};
+mod state;
+
 pub use state::{ErrorCode, JobSnapshot, JobState, Progress, Timings, Validation};
-pub use types::{
-    JobConfig, JobError, Metrics, Owner, SHUTDOWN_CANCELLED, WALL_TIME_EXCEEDED, unix_ms,
-};
+
+crate::server_only! {
+    pub mod backend;
+    mod embedded;
+    pub mod redis;
+    pub mod submit;
+    mod types;
+
+    pub use backend::{JobBackend, Watch, wait_terminal};
+    pub use embedded::{JobManager, Renderer};
+    pub use types::{
+        JobConfig, JobError, Metrics, Owner, SHUTDOWN_CANCELLED, WALL_TIME_EXCEEDED, unix_ms,
+    };
+}

@@ -3,35 +3,11 @@
 
 use super::adaptive::Base;
 use super::pixel::*;
-use super::record::{NoRecord, Node, RayTree};
-use super::stats::Stats;
+use super::record::{NoRecord, RayTree};
+use super::tree::{Node, PixelTree, SampleTree};
 use super::tracer::Tracer;
 use super::world::World;
 use crate::math::Rgb;
-use serde::{Deserialize, Serialize};
-
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
-pub struct SampleTree {
-    pub position: [f64; 2],
-    pub color: Rgb,
-    pub ray: Node,
-}
-
-/// The ray tree of one pixel: the response of the trace endpoint.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
-pub struct PixelTree {
-    pub pixel: [u32; 2],
-    pub color: Rgb,
-    /// The samples whose mean is `color`.
-    pub samples: Vec<SampleTree>,
-    /// Adaptive sampling, refined pixels only: the samples near the pixel's four corners (top
-    /// left, top right, bottom left, bottom right; each within a quarter pixel of its corner
-    /// and shared with the pixels that meet there), which decided to supersample it and are
-    /// not part of its colour. Other pixels list their corners first among `samples`.
-    pub probes: Vec<SampleTree>,
-    /// Rays cast for this pixel, probes included.
-    pub stats: Stats,
-}
 
 /// Trace one pixel with the recording recorder. `x < width`, `y < height` (checked by the caller).
 pub fn trace_pixel(world: &World, x: u32, y: u32) -> PixelTree {

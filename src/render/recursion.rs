@@ -3,7 +3,8 @@
 //! dispersive split), a thin sheet's undeviated transmission, and the mirror reflection.
 
 use super::media::{Media, Split, SubRay};
-use super::record::{NodeStart, RayKind, Recorder, Termination};
+use super::record::{NodeStart, Recorder};
+use super::tree::{RayKind, Termination};
 use super::tracer::{RayState, Site, Tracer};
 use crate::material::{Band, Material, fresnel_dielectric, fresnel_sheet, reflect, refract};
 use crate::math::{DVec3, Ray, Rgb, offset_origin};

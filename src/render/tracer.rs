@@ -5,7 +5,8 @@
 
 use super::budget::Budget;
 use super::media::Media;
-use super::record::{HitRecord, NodeStart, RayKind, Recorder, Termination};
+use super::record::{HitRecord, NodeStart, Recorder};
+use super::tree::{RayKind, Termination};
 use super::stats::Stats;
 use super::world::{Hit, LightKind, PrimRef, World};
 use crate::accel::PACKET;

@@ -8,6 +8,7 @@ use std::collections::BTreeMap;
 /// The other fields of a tagged object (a light, an object: all but its `type`), as the
 /// reader holds them, to be read as the tag's type. The wire types know no reader: the
 /// strict JSON reader (`strict::Json`) is one.
+#[cfg(feature = "server")]
 pub(crate) trait Fields {
     type Error;
     fn typed<T: serde::de::DeserializeOwned>(&self) -> Result<T, Self::Error>;
@@ -167,6 +168,7 @@ pub enum LightDesc {
 impl LightDesc {
     pub const TYPES: &'static [&'static str] = &["point", "directional"];
 
+    #[cfg(feature = "server")]
     pub(crate) fn from_tagged<F: Fields>(tag: &str, rest: F) -> Option<Result<Self, F::Error>> {
         Some(match tag {
             "point" => rest.typed().map(LightDesc::Point),
@@ -445,6 +447,7 @@ macro_rules! object_structs {
             }
             /// Type one object given its tag and its other fields as JSON, keeping the path of
             /// any error inside it.
+            #[cfg(feature = "server")]
             pub(crate) fn from_tagged<F: Fields>(tag: &str, rest: F) -> Option<Result<Self, F::Error>> {
                 Some(match tag {
                     $( $tag => rest.typed().map(ObjectDesc::$variant), )*

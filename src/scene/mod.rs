@@ -1,82 +1,31 @@
 //! Scene v1: the JSON description (`desc`), its parsing with JSON paths (`parse`), and its
 //! compilation into the tracer's `World` (`compile`), where every rule is checked.
+//!
+//! Without the `server` feature (a light `client` build) only the description and the error
+//! and warning shapes are compiled.
 
-mod compile;
 pub mod desc;
 mod error;
-mod key;
-mod limits;
-mod parse;
-mod read_errors;
-pub mod rules;
-pub mod schema;
-mod strict;
-mod transform;
-mod transform_errors;
 
-pub use compile::{MAX_POLYHEDRON_PLANES, zero_area_polygon, zero_area_triangle};
 pub use desc::SceneDesc;
 pub use error::{SceneError, SceneErrorKind, Warning};
-pub use key::{ContentKey, RENDERER_VERSION};
-pub use limits::Limits;
-pub(crate) use read_errors::quoted;
 
-use crate::render::World;
+crate::server_only! {
+    mod compile;
+    mod compiled;
+    mod key;
+    mod limits;
+    mod parse;
+    mod read_errors;
+    pub mod rules;
+    pub mod schema;
+    mod strict;
+    mod transform;
+    mod transform_errors;
 
-/// A validated, compiled scene. The description it came from is not kept: a mesh's arrays
-/// live once, in the world.
-#[derive(Clone, Debug)]
-pub struct Scene {
-    pub world: World,
-    /// What its readers skipped or did not use (`formats::load`); none for a description
-    /// compiled as it is.
-    pub warnings: Vec<Warning>,
-}
-
-impl Scene {
-    /// Parse and compile with the library's default limits.
-    pub fn from_json(json: &str) -> Result<Scene, SceneError> {
-        Scene::from_json_with_limits(json, &Limits::default())
-    }
-
-    pub fn from_json_with_limits(json: &str, limits: &Limits) -> Result<Scene, SceneError> {
-        Scene::from_desc(Scene::parse(json)?, limits)
-    }
-
-    /// A scene inside a larger JSON body read with `read_json`.
-    pub fn from_value(v: serde_json::Value, limits: &Limits) -> Result<Scene, SceneError> {
-        Scene::from_desc(parse::from_value(v)?, limits)
-    }
-
-    /// Read JSON text as scenes are read: a repeated key or a number beyond f64 is an error
-    /// at its path. For bodies that carry a scene inside (`{"scene": ..., "pixel": ...}`).
-    pub fn read_json(json: &str) -> Result<serde_json::Value, SceneError> {
-        strict::read_value(json)
-    }
-
-    /// Read scene JSON into its description (every error with its JSON path), unchecked:
-    /// `from_desc` checks the rules and compiles. Apart, so that a caller can free the text
-    /// before compiling.
-    pub fn parse(json: &str) -> Result<SceneDesc, SceneError> {
-        parse::parse(json)
-    }
-
-    /// A scene inside a larger JSON body, into its description (see `parse`).
-    pub fn parse_value(v: serde_json::Value) -> Result<SceneDesc, SceneError> {
-        parse::from_value(v)
-    }
-
-    /// Rough heap size of the compiled scene.
-    pub fn approx_bytes(&self) -> usize {
-        self.world.approx_bytes()
-    }
-
-    pub fn from_desc(desc: SceneDesc, limits: &Limits) -> Result<Scene, SceneError> {
-        let world = compile::compile(&desc, limits)?;
-        drop(desc);
-        Ok(Scene {
-            world,
-            warnings: Vec::new(),
-        })
-    }
+    pub use compile::{MAX_POLYHEDRON_PLANES, zero_area_polygon, zero_area_triangle};
+    pub use compiled::Scene;
+    pub use key::{ContentKey, RENDERER_VERSION};
+    pub use limits::Limits;
+    pub(crate) use read_errors::quoted;
 }

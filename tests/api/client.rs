@@ -5,7 +5,7 @@ use crate::helpers::*;
 use futures_util::StreamExt;
 use raytree::client::{Client, ClientError, JobEvent};
 use raytree::jobs::JobState;
-use raytree::render::record::RayKind;
+use raytree::render::RayKind;
 use raytree::scene::desc::SceneDesc;
 use std::time::Duration;
 

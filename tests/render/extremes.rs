@@ -1,7 +1,7 @@
 //! Extreme values through every number of a scene: each is either refused with its path or
 //! renders an image and a ray tree free of NaN and infinity.
 
-use raytree::render::record::Node;
+use raytree::render::Node;
 use raytree::{Limits, Scene, render, trace_pixel};
 use serde_json::{Value, json};
 

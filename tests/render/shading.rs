@@ -1,6 +1,6 @@
 //! The tracer against values computed by hand from the contract's Shading section.
 
-use raytree::render::record::{Node, RayKind, Termination};
+use raytree::render::{Node, RayKind, Termination};
 use raytree::{Scene, trace_pixel};
 use serde_json::{Value, json};
 

@@ -2,7 +2,7 @@
 //! surfaces", "Shading normals" and checker rule state them.
 
 use raytree::math::{DVec3, Ray};
-use raytree::render::record::{Node, RayKind, Termination};
+use raytree::render::{Node, RayKind, Termination};
 use raytree::render::{RayState, RayTree, Tracer};
 use raytree::{Scene, render, trace_pixel};
 use serde_json::{Value, json};

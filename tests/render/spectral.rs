@@ -2,7 +2,7 @@
 //! refraction, each with its wavelength in the ray tree and Snell's law at that wavelength.
 
 use raytree::material::spectrum::{LAMBDA_MAX, LAMBDA_MIN};
-use raytree::render::record::{Node, RayKind};
+use raytree::render::{Node, RayKind};
 use raytree::{Scene, render, trace_pixel};
 use serde_json::{Value, json};
 

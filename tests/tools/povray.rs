@@ -14,7 +14,7 @@
 //! Needs `povray` on the PATH: ignored by a plain `cargo test`, failing without it when
 //! included (`.ci/run` installs POV-Ray).
 
-use raytree::render::record::{Node, Termination};
+use raytree::render::{Node, Termination};
 use raytree::{Scene, render, trace_pixel};
 use serde_json::{Value, json};
 use std::path::Path;

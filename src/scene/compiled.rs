@@ -1,0 +1,62 @@
+//! A scene as the tracer takes it: parsed, checked against the limits, compiled.
+
+use super::{Limits, SceneDesc, SceneError, Warning, compile, parse, strict};
+use crate::render::World;
+
+/// A validated, compiled scene. The description it came from is not kept: a mesh's arrays
+/// live once, in the world.
+#[derive(Clone, Debug)]
+pub struct Scene {
+    pub world: World,
+    /// What its readers skipped or did not use (`formats::load`); none for a description
+    /// compiled as it is.
+    pub warnings: Vec<Warning>,
+}
+
+impl Scene {
+    /// Parse and compile with the library's default limits.
+    pub fn from_json(json: &str) -> Result<Scene, SceneError> {
+        Scene::from_json_with_limits(json, &Limits::default())
+    }
+
+    pub fn from_json_with_limits(json: &str, limits: &Limits) -> Result<Scene, SceneError> {
+        Scene::from_desc(Scene::parse(json)?, limits)
+    }
+
+    /// A scene inside a larger JSON body read with `read_json`.
+    pub fn from_value(v: serde_json::Value, limits: &Limits) -> Result<Scene, SceneError> {
+        Scene::from_desc(parse::from_value(v)?, limits)
+    }
+
+    /// Read JSON text as scenes are read: a repeated key or a number beyond f64 is an error
+    /// at its path. For bodies that carry a scene inside (`{"scene": ..., "pixel": ...}`).
+    pub fn read_json(json: &str) -> Result<serde_json::Value, SceneError> {
+        strict::read_value(json)
+    }
+
+    /// Read scene JSON into its description (every error with its JSON path), unchecked:
+    /// `from_desc` checks the rules and compiles. Apart, so that a caller can free the text
+    /// before compiling.
+    pub fn parse(json: &str) -> Result<SceneDesc, SceneError> {
+        parse::parse(json)
+    }
+
+    /// A scene inside a larger JSON body, into its description (see `parse`).
+    pub fn parse_value(v: serde_json::Value) -> Result<SceneDesc, SceneError> {
+        parse::from_value(v)
+    }
+
+    /// Rough heap size of the compiled scene.
+    pub fn approx_bytes(&self) -> usize {
+        self.world.approx_bytes()
+    }
+
+    pub fn from_desc(desc: SceneDesc, limits: &Limits) -> Result<Scene, SceneError> {
+        let world = compile::compile(&desc, limits)?;
+        drop(desc);
+        Ok(Scene {
+            world,
+            warnings: Vec::new(),
+        })
+    }
+}
