@@ -74,7 +74,7 @@ pub fn load(
 ) -> Result<Loaded, LoadError> {
     let mut warnings = Vec::new();
     let (mut desc, nff_lines, given) = match source {
-        Source::Json(text) => (Scene::parse(text)?, None, false),
+        Source::Json(text) => (Scene::parse_within(text, limits)?, None, false),
         Source::Value(v) => (Scene::parse_value(v)?, None, true),
         Source::Nff(nff) => {
             let NffScene {
@@ -101,7 +101,7 @@ pub fn load(
                 warnings = w;
                 (desc, Some(lines), true)
             } else {
-                (Scene::parse(&text)?, None, false)
+                (Scene::parse_within(&text, limits)?, None, false)
             }
         }
     };

@@ -1,5 +1,6 @@
 //! A scene as the tracer takes it: parsed, checked against the limits, compiled.
 
+use super::counted::Bounds;
 use super::{Limits, SceneDesc, SceneError, Warning, compile, parse, strict};
 use crate::render::World;
 
@@ -20,7 +21,7 @@ impl Scene {
     }
 
     pub fn from_json_with_limits(json: &str, limits: &Limits) -> Result<Scene, SceneError> {
-        Scene::from_desc(Scene::parse(json)?, limits)
+        Scene::from_desc(Scene::parse_within(json, limits)?, limits)
     }
 
     /// A scene inside a larger JSON body read with `read_json`.
@@ -30,15 +31,23 @@ impl Scene {
 
     /// Read JSON text as scenes are read: a repeated key or a number beyond f64 is an error
     /// at its path. For bodies that carry a scene inside (`{"scene": ..., "pixel": ...}`).
-    pub fn read_json(json: &str) -> Result<serde_json::Value, SceneError> {
-        strict::read_value(json)
+    /// Its `scene`'s lists are counted as they are read, refused past `limits`.
+    pub fn read_json(json: &str, limits: &Limits) -> Result<serde_json::Value, SceneError> {
+        strict::read_value(json, &Bounds::of(limits))
     }
 
     /// Read scene JSON into its description (every error with its JSON path), unchecked:
     /// `from_desc` checks the rules and compiles. Apart, so that a caller can free the text
     /// before compiling.
     pub fn parse(json: &str) -> Result<SceneDesc, SceneError> {
-        parse::parse(json)
+        Scene::parse_within(json, &Limits::default())
+    }
+
+    /// `parse`, its lists counted as the text is read: one past `limits` (more instances than
+    /// `max_objects`, say) stops the reading there, so that a body far past the limits never
+    /// builds its whole tree.
+    pub fn parse_within(json: &str, limits: &Limits) -> Result<SceneDesc, SceneError> {
+        parse::parse(json, &Bounds::of(limits))
     }
 
     /// A scene inside a larger JSON body, into its description (see `parse`).

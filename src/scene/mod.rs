@@ -13,6 +13,7 @@ pub use error::{SceneError, SceneErrorKind, Warning};
 crate::server_only! {
     mod compile;
     mod compiled;
+    mod counted;
     mod key;
     mod limits;
     mod parse;

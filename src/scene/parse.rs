@@ -3,6 +3,7 @@
 //! first and each entry is typed by its `type` afterwards. The JSON itself is read strictly
 //! (`strict`): no repeated keys, no arrays standing for objects.
 
+use super::counted::{Bounds, Root};
 use super::desc::{LightDesc, ObjectDesc, SceneDesc, SceneOf};
 use super::error::{MAX_ERRORS, SceneError};
 use super::read_errors::path_error;
@@ -12,8 +13,9 @@ use serde_json::Value;
 
 type RawScene = SceneOf<Json, Json>;
 
-pub fn parse(json: &str) -> Result<SceneDesc, SceneError> {
-    from_json(strict::read(json)?)
+/// Scene text → its description; its lists counted as they are read, refused past `bounds`.
+pub fn parse(json: &str, bounds: &Bounds) -> Result<SceneDesc, SceneError> {
+    from_json(strict::read(json, bounds, Root::Scene)?)
 }
 
 /// A scene already parsed as JSON (by `strict::read_value`, as the trace endpoint's body is).
@@ -262,7 +264,11 @@ fn typed_entry<T>(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::scene::SceneErrorKind;
+    use crate::scene::{Limits, SceneErrorKind};
+
+    fn parse(json: &str) -> Result<SceneDesc, SceneError> {
+        super::parse(json, &Bounds::of(&Limits::default()))
+    }
 
     fn err(json: &str) -> SceneError {
         parse(json).unwrap_err()

@@ -6,6 +6,7 @@
 //! Both keep the JSON path of an error (through serde_path_to_error), and numbers beyond f64
 //! are reported at their path.
 
+use super::counted::{At, Bounds, Counted, Counter, Root};
 use super::error::SceneError;
 use super::read_errors::{DUPLICATE_KEY, path_error, syntax};
 use serde::de::value::StrDeserializer;
@@ -113,13 +114,13 @@ impl Triples {
 
 /// Builds an array, packing it while every element is a number triple.
 #[derive(Default)]
-struct ArrayBuilder {
+pub(super) struct ArrayBuilder {
     packed: Triples,
     items: Option<Vec<Json>>,
 }
 
 impl ArrayBuilder {
-    fn push(&mut self, v: Json) {
+    pub(super) fn push(&mut self, v: Json) {
         if let Some(items) = &mut self.items {
             items.push(v);
         } else if let Some(t) = Triples::pack(&v) {
@@ -133,7 +134,7 @@ impl ArrayBuilder {
         }
     }
 
-    fn finish(self) -> Json {
+    pub(super) fn finish(self) -> Json {
         match self.items {
             Some(items) => Json::Array(items),
             None if self.packed.len() == 0 => Json::Array(Vec::new()),
@@ -181,16 +182,27 @@ impl From<Json> for Value {
     }
 }
 
-/// JSON text → `Json`, refusing repeated keys, with the path of any error.
-pub(crate) fn read(json: &str) -> Result<Json, SceneError> {
+/// JSON text → `Json`, refusing repeated keys, with the path of any error; the scene's lists
+/// counted as they are read (`counted`), refused past `bounds`.
+pub(crate) fn read(json: &str, bounds: &Bounds, root: Root) -> Result<Json, SceneError> {
     // Tracking the path costs a quarter of the reading (a key copied at every level), and
     // almost every scene is well formed: read without it, and only after an error read again
-    // with it, which stops at the same place (the same reader, only observed).
+    // with it, which stops at the same place (the same reader, only observed). A list past
+    // its bound stops the first reading, with its own error.
+    let counter = Counter::new(*bounds, root);
     let mut de = serde_json::Deserializer::from_str(json);
-    if let Ok(v) = <Json as de::Deserialize>::deserialize(&mut de)
+    let first = Counted {
+        at: At::root(root),
+        counter: &counter,
+    }
+    .deserialize(&mut de);
+    if let Ok(v) = first
         && de.end().is_ok()
     {
         return Ok(v);
+    }
+    if let Some(e) = counter.refused() {
+        return Err(e);
     }
     let mut de = serde_json::Deserializer::from_str(json);
     let v: Json = serde_path_to_error::deserialize(&mut de).map_err(|e| path_error("", e))?;
@@ -198,9 +210,9 @@ pub(crate) fn read(json: &str) -> Result<Json, SceneError> {
     Ok(v)
 }
 
-/// JSON text → `Value`, read as `read` does (for bodies that carry a scene inside).
-pub(crate) fn read_value(json: &str) -> Result<Value, SceneError> {
-    read(json).map(Value::from)
+/// JSON text → `Value`, read as `read` does (for bodies that carry a scene in `scene`).
+pub(crate) fn read_value(json: &str, bounds: &Bounds) -> Result<Value, SceneError> {
+    read(json, bounds, Root::SceneMember).map(Value::from)
 }
 
 /// `Json` → `T`, refusing an array (or anything else) where `T` has a struct.
@@ -239,7 +251,7 @@ impl<'de> de::Deserialize<'de> for Json {
 }
 
 /// Reads any JSON value into `Json`, refusing repeated keys.
-struct JsonVisitor;
+pub(super) struct JsonVisitor;
 
 /// Objects up to this many keys are searched for a repeat key by key.
 const SCANNED_KEYS: usize = 16;
@@ -286,27 +298,36 @@ impl<'de> Visitor<'de> for JsonVisitor {
         Ok(b.finish())
     }
     fn visit_map<A: MapAccess<'de>>(self, mut map: A) -> Result<Json, A::Error> {
-        let mut out: Vec<(String, Json)> = Vec::new();
-        // Repeats are looked for by a scan while the object is small, by a set beyond.
-        let mut seen: Option<HashSet<String>> = None;
-        while let Some(key) = map.next_key::<String>()? {
-            let repeated = match &mut seen {
-                Some(set) => !set.insert(key.clone()),
-                None => out.iter().any(|(k, _)| *k == key),
-            };
-            if repeated {
-                return Err(de::Error::custom(format!("{DUPLICATE_KEY}{key}`")));
-            }
-            if seen.is_none() && out.len() >= SCANNED_KEYS {
-                let mut set: HashSet<String> = out.iter().map(|(k, _)| k.clone()).collect();
-                set.insert(key.clone());
-                seen = Some(set);
-            }
-            let v: Json = map.next_value()?;
-            out.push((key, v));
-        }
-        Ok(Json::Object(out))
+        read_map(&mut map, |_, map| map.next_value())
     }
+}
+
+/// An object read into `Json`, refusing a repeated key; `value` reads the value of each key
+/// (the counting reader reads some keys' values its own way).
+pub(super) fn read_map<'de, A: MapAccess<'de>>(
+    map: &mut A,
+    mut value: impl FnMut(&str, &mut A) -> Result<Json, A::Error>,
+) -> Result<Json, A::Error> {
+    let mut out: Vec<(String, Json)> = Vec::new();
+    // Repeats are looked for by a scan while the object is small, by a set beyond.
+    let mut seen: Option<HashSet<String>> = None;
+    while let Some(key) = map.next_key::<String>()? {
+        let repeated = match &mut seen {
+            Some(set) => !set.insert(key.clone()),
+            None => out.iter().any(|(k, _)| *k == key),
+        };
+        if repeated {
+            return Err(de::Error::custom(format!("{DUPLICATE_KEY}{key}`")));
+        }
+        if seen.is_none() && out.len() >= SCANNED_KEYS {
+            let mut set: HashSet<String> = out.iter().map(|(k, _)| k.clone()).collect();
+            set.insert(key.clone());
+            seen = Some(set);
+        }
+        let v = value(&key, map)?;
+        out.push((key, v));
+    }
+    Ok(Json::Object(out))
 }
 
 /// A deserializer over `Json` whose structs must be JSON objects. It reads the tree in place
@@ -459,7 +480,12 @@ impl<'de> MapAccess<'de> for Entries<'_> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::scene::Limits;
     use crate::scene::desc::CameraDesc;
+
+    fn read(json: &str) -> Result<Json, SceneError> {
+        super::read(json, &Bounds::of(&Limits::default()), Root::Scene)
+    }
 
     #[test]
     fn a_repeated_key_is_named_by_its_path() {

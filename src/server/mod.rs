@@ -85,7 +85,7 @@ impl AppState {
                         }
                         _ => crate::jobs::ErrorCode::RenderFailed,
                     };
-                    let desc = Scene::parse(text).map_err(|e| (code(&e), e.to_string()))?;
+                    let desc = Scene::parse_within(text, &limits).map_err(|e| (code(&e), e.to_string()))?;
                     let key = desc.content_key();
                     let scene =
                         Scene::from_desc(desc, &limits).map_err(|e| (code(&e), e.to_string()))?;

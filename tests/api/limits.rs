@@ -209,3 +209,71 @@ async fn queued_scenes_are_bounded_in_memory_too() {
     assert_eq!(app.metric("raytree_pending_bytes").await, 0.0);
     app.stop().await;
 }
+
+/// The server's resident memory, and its peak since it started, in bytes.
+fn memory_of(pid: u32) -> (u64, u64) {
+    let status = std::fs::read_to_string(format!("/proc/{pid}/status")).unwrap_or_default();
+    let field = |name: &str| {
+        status
+            .lines()
+            .find(|l| l.starts_with(name))
+            .and_then(|l| l.split_whitespace().nth(1))
+            .and_then(|kb| kb.parse::<u64>().ok())
+            .map_or(0, |kb| kb * 1024)
+    };
+    (field("VmRSS:"), field("VmHWM:"))
+}
+
+/// A body far past `--max-objects` (a million instances, 58 MB) is refused as it is read:
+/// the server's peak memory stays within a few bytes per byte of body, where reading it
+/// whole and checking after took 1.16 GB (16 per byte). docs/operations.md states the bound.
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_body_far_past_the_object_limit_is_refused_before_its_tree_is_built() {
+    let dir = crate::persistence::data_dir("counted-lists");
+    let server = crate::persistence::start_with(&dir, &["--max-body-bytes", "100000000"]).await;
+    let n = 1_000_000;
+    let mut body = String::with_capacity(60 * n);
+    body.push_str(
+        r#"{"camera": {"eye": [0, 1.5, -2], "look_at": [0, 0, 0], "width": 64, "height": 48},
+            "materials": {"m": {}},
+            "objects": [{"type": "sphere", "center": [0, 0, 0], "radius": 0.01, "material": "m", "name": "s"}],
+            "instances": ["#,
+    );
+    for i in 0..n {
+        let sep = if i == 0 { "" } else { "," };
+        let (x, z) = (
+            (i % 100) as f64 / 50.0 - 1.0,
+            (i / 100 % 100) as f64 / 50.0 - 1.0,
+        );
+        body.push_str(&format!(
+            r#"{sep}{{"of":"s","transform":{{"translate":[{x},0,{z}]}}}}"#
+        ));
+    }
+    body.push_str("]}");
+    let size = body.len();
+    let (idle, _) = memory_of(server.child.id());
+    let r = server
+        .app
+        .client
+        .post(server.app.url("/v1/renders"))
+        .header("content-type", "application/json")
+        .body(body)
+        .send()
+        .await
+        .unwrap();
+    let (status, v) = error_of(r).await;
+    assert_eq!(status, 422, "{v}");
+    assert_eq!(v["code"], "limit_exceeded", "{v}");
+    assert_eq!(v["path"], "instances", "{v}");
+    let message = v["message"].as_str().unwrap_or_default();
+    assert!(message.contains("at most 100000 instances"), "{message}");
+    assert!(message.contains("got 1000000"), "{message}");
+    let (_, peak) = memory_of(server.child.id());
+    let per_byte = peak.saturating_sub(idle) as f64 / size as f64;
+    assert!(
+        per_byte < 5.0,
+        "peak {peak} bytes from {idle} idle: {per_byte:.1} bytes per byte of a {size} byte body"
+    );
+    drop(server);
+    let _ = std::fs::remove_dir_all(&dir);
+}

@@ -25,7 +25,7 @@ pub async fn trace_create(
     let (scene, x, y) = compiling(&state, move || -> Result<(Scene, u32, u32), ApiError> {
         // Read as a scene body is: malformed JSON is a 400, a repeated key or a number
         // beyond f64 a 422 at its path.
-        let v = Scene::read_json(&body)?;
+        let v = Scene::read_json(&body, &limits)?;
         let Value::Object(mut map) = v else {
             return Err(ApiError::Unprocessable {
                 message: "the body must be an object {\"scene\": ..., \"pixel\": [x, y]}".into(),
