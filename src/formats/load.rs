@@ -75,7 +75,7 @@ pub fn load(
     let mut warnings = Vec::new();
     let (mut desc, nff_lines, given) = match source {
         Source::Json(text) => (Scene::parse_within(text, limits)?, None, false),
-        Source::Value(v) => (Scene::parse_value(v)?, None, true),
+        Source::Value(v) => (Scene::parse_value(v, limits)?, None, true),
         Source::Nff(nff) => {
             let NffScene {
                 desc,
@@ -137,25 +137,8 @@ pub fn load(
 /// other faults beside it, so that the one does not hide the others: the scene compiled with
 /// each mesh still unread standing in as one triangle, in place (the paths stay right).
 fn with_the_rest(e: SceneError, desc: &SceneDesc, limits: &Limits) -> SceneError {
-    use crate::scene::desc::{MeshDesc, ObjectDesc};
     let mut rest = desc.clone();
-    for o in rest.objects.iter_mut() {
-        if let ObjectDesc::Mesh(m) = o
-            && m.positions.is_empty()
-            && (m.file.is_some() || m.obj.is_some())
-        {
-            let stand_in = MeshDesc::arrays(
-                vec![[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]],
-                vec![[0, 1, 2]],
-                &m.material,
-            );
-            *m = MeshDesc {
-                name: m.name.take(),
-                transform: m.transform.take(),
-                ..stand_in
-            };
-        }
-    }
+    crate::scene::stand_in_unread_meshes(&mut rest);
     let others = Scene::from_desc(rest, limits).err();
     SceneError::gathered(std::iter::once(e).chain(others))
         .unwrap_or_else(|| SceneError::invalid("", "the scene's mesh sources could not be read"))

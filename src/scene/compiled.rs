@@ -1,6 +1,8 @@
 //! A scene as the tracer takes it: parsed, checked against the limits, compiled.
 
 use super::counted::Bounds;
+use super::desc::{MeshDesc, ObjectDesc};
+use super::parse::{Fault, StoodIn};
 use super::{Limits, SceneDesc, SceneError, Warning, compile, parse, strict};
 use crate::render::World;
 
@@ -26,7 +28,7 @@ impl Scene {
 
     /// A scene inside a larger JSON body read with `read_json`.
     pub fn from_value(v: serde_json::Value, limits: &Limits) -> Result<Scene, SceneError> {
-        Scene::from_desc(parse::from_value(v)?, limits)
+        Scene::from_desc(Scene::parse_value(v, limits)?, limits)
     }
 
     /// Read JSON text as scenes are read: a repeated key or a number beyond f64 is an error
@@ -46,13 +48,15 @@ impl Scene {
     /// `parse`, its lists counted as the text is read: one past `limits` (more instances than
     /// `max_objects`, say) stops the reading there, so that a body far past the limits never
     /// builds its whole tree.
+    /// A scene whose faults are all in entries of its lights and objects is also compiled,
+    /// each bad entry stood in for, and the faults of the rest are told with them.
     pub fn parse_within(json: &str, limits: &Limits) -> Result<SceneDesc, SceneError> {
-        parse::parse(json, &Bounds::of(limits))
+        parse::parse(json, &Bounds::of(limits)).map_err(|f| with_the_rest(f, limits))
     }
 
     /// A scene inside a larger JSON body, into its description (see `parse`).
-    pub fn parse_value(v: serde_json::Value) -> Result<SceneDesc, SceneError> {
-        parse::from_value(v)
+    pub fn parse_value(v: serde_json::Value, limits: &Limits) -> Result<SceneDesc, SceneError> {
+        parse::from_value(v).map_err(|f| with_the_rest(f, limits))
     }
 
     /// Rough heap size of the compiled scene.
@@ -67,5 +71,52 @@ impl Scene {
             world,
             warnings: Vec::new(),
         })
+    }
+}
+
+/// A scene's reading faults, with the compile faults of the rest of it where its bad entries
+/// could be stood in for (none of the stand-ins' own faults: they are not the scene's).
+fn with_the_rest(fault: Fault, limits: &Limits) -> SceneError {
+    let Some(rest) = fault.rest else {
+        return fault.error;
+    };
+    let StoodIn { mut desc, paths } = *rest;
+    stand_in_unread_meshes(&mut desc);
+    let under = |path: &str| {
+        paths.iter().any(|p| {
+            path.strip_prefix(p.as_str())
+                .is_some_and(|rest| rest.is_empty() || rest.starts_with(['.', '[']))
+        })
+    };
+    let rest = compile::compile(&desc, limits).err();
+    let rest = rest.iter().flat_map(SceneError::all).filter(|e| !under(&e.path));
+    let rest = rest.map(|e| SceneError {
+        also: Vec::new(),
+        ..e.clone()
+    });
+    SceneError::gathered(std::iter::once(fault.error).chain(rest))
+        .unwrap_or_else(|| SceneError::invalid("", "the scene does not read"))
+}
+
+/// Each mesh whose source is not read yet (a `file` or `obj`, read later beside the scene or
+/// under `--assets`) stood in for by one triangle in place, so that the rest of a scene can be
+/// compiled with its paths right while the source is missing or not yet read.
+pub(crate) fn stand_in_unread_meshes(desc: &mut SceneDesc) {
+    for o in desc.objects.iter_mut() {
+        if let ObjectDesc::Mesh(m) = o
+            && m.positions.is_empty()
+            && (m.file.is_some() || m.obj.is_some())
+        {
+            let stand_in = MeshDesc::arrays(
+                vec![[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]],
+                vec![[0, 1, 2]],
+                &m.material,
+            );
+            *m = MeshDesc {
+                name: m.name.take(),
+                transform: m.transform.take(),
+                ..stand_in
+            };
+        }
     }
 }

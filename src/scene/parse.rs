@@ -14,16 +14,51 @@ use serde_json::Value;
 type RawScene = SceneOf<Json, Json>;
 
 /// Scene text → its description; its lists counted as they are read, refused past `bounds`.
-pub fn parse(json: &str, bounds: &Bounds) -> Result<SceneDesc, SceneError> {
-    from_json(strict::read(json, bounds, Root::Scene)?)
+pub fn parse(json: &str, bounds: &Bounds) -> Result<SceneDesc, Fault> {
+    let v = strict::read(json, bounds, Root::Scene).map_err(Fault::alone)?;
+    from_json(v)
 }
 
 /// A scene already parsed as JSON (by `strict::read_value`, as the trace endpoint's body is).
-pub fn from_value(v: Value) -> Result<SceneDesc, SceneError> {
+pub fn from_value(v: Value) -> Result<SceneDesc, Fault> {
     from_json(Json::from(v))
 }
 
-fn from_json(mut v: Json) -> Result<SceneDesc, SceneError> {
+/// Why a scene did not read: its faults, and when they are all in entries of its `lights`
+/// and `objects`, the scene with each bad entry stood in for, so that the rest can be
+/// compiled and its faults told beside these.
+#[derive(Debug)]
+pub struct Fault {
+    pub error: SceneError,
+    pub rest: Option<Box<StoodIn>>,
+}
+
+/// A scene whose bad list entries are stood in for by plain ones in their places (each with
+/// the bad one's name and material, so that references to it still resolve).
+#[derive(Debug)]
+pub struct StoodIn {
+    pub desc: SceneDesc,
+    /// The JSON paths of the entries stood in for (`objects[3]`): what is found there is
+    /// the stand-in's, not the scene's.
+    pub paths: Vec<String>,
+}
+
+impl Fault {
+    fn alone(error: SceneError) -> Fault {
+        Fault { error, rest: None }
+    }
+}
+
+fn from_json(v: Json) -> Result<SceneDesc, Fault> {
+    read_scene(v).map_err(|(errors, rest)| Fault {
+        error: SceneError::gathered(errors).unwrap_or_else(unreachable_first),
+        rest,
+    })
+}
+
+type Faults = (Vec<SceneError>, Option<Box<StoodIn>>);
+
+fn read_scene(mut v: Json) -> Result<SceneDesc, Faults> {
     // The two tagged lists are moved out, not copied through serde into the raw scene: typing
     // an array of `Json` as `Vec<Json>` cannot fail, so an empty array in their place leaves
     // every other error where it was.
@@ -36,9 +71,8 @@ fn from_json(mut v: Json) -> Result<SceneDesc, SceneError> {
     };
     let (lights, objects) = (take("lights"), take("objects"));
     let raw: Result<RawScene, _> = strict::typed(&v);
-    let lights = lights.map(|l| typed_list(l, "lights", LightDesc::TYPES, LightDesc::from_tagged));
-    let objects =
-        objects.map(|o| typed_list(o, "objects", ObjectDesc::TYPES, ObjectDesc::from_tagged));
+    let lights = lights.map(|l| typed_list(l, &LIGHTS));
+    let objects = objects.map(|o| typed_list(o, &OBJECTS));
     let mut raw = match raw {
         Ok(raw) => raw,
         Err(e) => {
@@ -57,24 +91,32 @@ fn from_json(mut v: Json) -> Result<SceneDesc, SceneError> {
             if errors.is_empty() {
                 errors.push(first);
             }
-            return Err(SceneError::gathered(errors).unwrap_or_else(unreachable_first));
+            return Err((errors, None));
         }
     };
     drop(v);
     // A list not taken above (absent, or read as another kind of array) is typed as read.
     let lights = lights.unwrap_or_else(|| {
         let items = std::mem::take(&mut raw.lights);
-        typed_list(items, "lights", LightDesc::TYPES, LightDesc::from_tagged)
+        typed_list(items, &LIGHTS)
     });
     let objects = objects.unwrap_or_else(|| {
         let items = std::mem::take(&mut raw.objects);
-        typed_list(items, "objects", ObjectDesc::TYPES, ObjectDesc::from_tagged)
+        typed_list(items, &OBJECTS)
     });
     match (lights, objects) {
         (Ok(lights), Ok(objects)) => Ok(from_raw(raw, lights, objects)),
         (l, o) => {
-            let errors = l.err().into_iter().chain(o.err()).flatten();
-            Err(SceneError::gathered(errors).unwrap_or_else(unreachable_first))
+            let (l, o) = (ListFaults::of(l), ListFaults::of(o));
+            let errors = l.errors.into_iter().chain(o.errors).collect();
+            let rest = match (l.stood_in, o.stood_in) {
+                (Some(lights), Some(objects)) => Some(Box::new(StoodIn {
+                    desc: from_raw(raw, lights, objects),
+                    paths: l.paths.into_iter().chain(o.paths).collect(),
+                })),
+                _ => None,
+            };
+            Err((errors, rest))
         }
     }
 }
@@ -84,12 +126,10 @@ fn unreachable_first() -> SceneError {
     SceneError::invalid("", "the scene does not read")
 }
 
-fn list_errors<T>(
-    list: &Option<Result<Vec<T>, Vec<SceneError>>>,
-) -> impl Iterator<Item = SceneError> + '_ {
+fn list_errors<T>(list: &Option<Listed<T>>) -> impl Iterator<Item = SceneError> + '_ {
     list.iter()
         .filter_map(|r| r.as_ref().err())
-        .flatten()
+        .flat_map(|f| f.errors.iter())
         .cloned()
 }
 
@@ -168,85 +208,168 @@ fn from_raw(raw: RawScene, lights: Vec<LightDesc>, objects: Vec<ObjectDesc>) -> 
     }
 }
 
-type Tagged<T> = fn(&str, Json) -> Option<Result<T, serde_path_to_error::Error<serde_json::Error>>>;
+type Tagged<T> =
+    fn(&str, &Json) -> Option<Result<T, serde_path_to_error::Error<serde_json::Error>>>;
 
-/// Each entry typed by its `type`; every bad entry's fault (up to `MAX_ERRORS`).
-fn typed_list<T>(
-    items: Vec<Json>,
-    list: &str,
-    types: &[&str],
+/// How the entries of one tagged list are typed, and stood in for when one is bad.
+struct Tagging<T> {
+    list: &'static str,
+    types: &'static [&'static str],
     from_tagged: Tagged<T>,
-) -> Result<Vec<T>, Vec<SceneError>> {
-    // Collected into a vector of the known length: grown by doubling, a list of large
-    // descriptions was copied and its pages touched several times over.
-    let mut out = Vec::with_capacity(items.len());
-    let mut errors = Vec::new();
-    for (i, v) in items.into_iter().enumerate() {
-        if errors.len() >= MAX_ERRORS {
-            break;
+    /// A plain entry in place of a bad one, given its name and material.
+    stand_in: fn(Option<&str>, Option<&str>) -> Option<T>,
+}
+
+const LIGHTS: Tagging<LightDesc> = Tagging {
+    list: "lights",
+    types: LightDesc::TYPES,
+    from_tagged: |tag, rest| LightDesc::from_tagged(tag, rest),
+    stand_in: |_, _| {
+        serde_json::from_value(serde_json::json!({"type": "point", "position": [0, 0, 0]})).ok()
+    },
+};
+
+const OBJECTS: Tagging<ObjectDesc> = Tagging {
+    list: "objects",
+    types: ObjectDesc::TYPES,
+    from_tagged: |tag, rest| ObjectDesc::from_tagged(tag, rest),
+    stand_in: |name, material| {
+        let mut o = serde_json::json!({
+            "type": "sphere", "center": [0, 0, 0], "radius": 1, "material": material.unwrap_or("")
+        });
+        if let Some(name) = name {
+            o["name"] = name.into();
         }
-        match typed_entry(v, i, list, types, from_tagged) {
-            Ok(t) => out.push(t),
-            Err(e) => errors.push(e),
+        serde_json::from_value(o).ok()
+    },
+};
+
+/// The bad entries of a list: their faults, and the list with each stood in for (none if
+/// the reading stopped at `MAX_ERRORS`).
+#[derive(Debug)]
+struct ListFaults<T> {
+    errors: Vec<SceneError>,
+    stood_in: Option<Vec<T>>,
+    paths: Vec<String>,
+}
+
+impl<T> ListFaults<T> {
+    /// A list read without fault has nothing stood in.
+    fn of(listed: Listed<T>) -> ListFaults<T> {
+        match listed {
+            Ok(items) => ListFaults {
+                errors: Vec::new(),
+                stood_in: Some(items),
+                paths: Vec::new(),
+            },
+            Err(f) => f,
         }
-    }
-    if errors.is_empty() {
-        Ok(out)
-    } else {
-        Err(errors)
     }
 }
 
-fn typed_entry<T>(
-    v: Json,
-    i: usize,
-    list: &str,
-    types: &[&str],
-    from_tagged: Tagged<T>,
-) -> Result<T, SceneError> {
+type Listed<T> = Result<Vec<T>, ListFaults<T>>;
+
+/// Each entry typed by its `type`; every bad entry's fault (up to `MAX_ERRORS`).
+fn typed_list<T>(items: Vec<Json>, tagging: &Tagging<T>) -> Listed<T> {
+    // Collected into a vector of the known length: grown by doubling, a list of large
+    // descriptions was copied and its pages touched several times over.
+    let mut out = Some(Vec::with_capacity(items.len()));
+    let mut errors = Vec::new();
+    let mut paths = Vec::new();
+    for (i, v) in items.into_iter().enumerate() {
+        if errors.len() >= MAX_ERRORS {
+            out = None;
+            break;
+        }
+        match typed_entry(v, i, tagging) {
+            Ok(t) => {
+                if let Some(o) = &mut out {
+                    o.push(t);
+                }
+            }
+            Err((e, stand_in)) => {
+                errors.push(e);
+                paths.push(format!("{}[{i}]", tagging.list));
+                match (&mut out, stand_in) {
+                    (Some(o), Some(t)) => o.push(t),
+                    _ => out = None,
+                }
+            }
+        }
+    }
+    match (errors.is_empty(), out) {
+        (true, Some(items)) => Ok(items),
+        (_, stood_in) => Err(ListFaults {
+            errors,
+            stood_in,
+            paths,
+        }),
+    }
+}
+
+/// One entry typed by its tag; for a bad one, its fault and its stand-in.
+fn typed_entry<T>(v: Json, i: usize, tagging: &Tagging<T>) -> Result<T, (SceneError, Option<T>)> {
+    let Tagging {
+        list,
+        types,
+        from_tagged,
+        stand_in,
+    } = *tagging;
+    // The path is only spelled out for an error.
+    let at = || format!("{list}[{i}]");
+    let Json::Object(mut fields) = v else {
+        let e = SceneError::invalid(at(), format!("must be an object (got {})", json_kind(&v)));
+        return Err((e, stand_in(None, None)));
+    };
+    let text = |fields: &[(String, Json)], key: &str| {
+        fields.iter().find_map(|(k, v)| match v {
+            Json::String(s) if k == key => Some(s.clone()),
+            _ => None,
+        })
+    };
+    let stood_in = |fields: &[(String, Json)]| {
+        let (name, material) = (text(fields, "name"), text(fields, "material"));
+        stand_in(name.as_deref(), material.as_deref())
+    };
+    let tag = match fields
+        .iter()
+        .position(|(k, _)| k == "type")
+        .map(|at| fields.remove(at).1)
     {
-        // The path is only spelled out for an error.
-        let at = || format!("{list}[{i}]");
-        let Json::Object(mut fields) = v else {
-            return Err(SceneError::invalid(
-                at(),
-                format!("must be an object (got {})", json_kind(&v)),
-            ));
-        };
-        let tag = match fields
-            .iter()
-            .position(|(k, _)| k == "type")
-            .map(|at| fields.remove(at).1)
-        {
-            Some(Json::String(s)) => s,
-            Some(other) => {
-                return Err(SceneError::invalid(
-                    format!("{}.type", at()),
-                    format!("must be a string (got {})", json_kind(&other)),
-                ));
-            }
-            None => {
-                return Err(SceneError::invalid(
-                    format!("{}.type", at()),
-                    format!("is required: one of {}", types.join(", ")),
-                ));
-            }
-        };
-        // Only the transform is kept aside (small, unlike a mesh's arrays), to explain it.
-        let transform = fields
-            .iter()
-            .find(|(k, _)| k == "transform")
-            .map(|(_, t)| t.clone());
-        match from_tagged(&tag, Json::Object(fields)) {
-            Some(Ok(t)) => Ok(t),
-            Some(Err(e)) => {
-                let e = path_error(&at(), e);
-                Err(match &transform {
-                    Some(t) => explain_transform(t, &format!("{}.transform", at()), e),
-                    None => e,
-                })
-            }
-            None => Err(SceneError::invalid(
+        Some(Json::String(s)) => s,
+        Some(other) => {
+            let e = SceneError::invalid(
+                format!("{}.type", at()),
+                format!("must be a string (got {})", json_kind(&other)),
+            );
+            return Err((e, stood_in(&fields)));
+        }
+        None => {
+            let e = SceneError::invalid(
+                format!("{}.type", at()),
+                format!("is required: one of {}", types.join(", ")),
+            );
+            return Err((e, stood_in(&fields)));
+        }
+    };
+    let rest = Json::Object(fields);
+    let fields = match &rest {
+        Json::Object(fields) => &fields[..],
+        _ => &[],
+    };
+    match from_tagged(&tag, &rest) {
+        Some(Ok(t)) => Ok(t),
+        Some(Err(e)) => {
+            let e = path_error(&at(), e);
+            let transform = fields.iter().find(|(k, _)| k == "transform");
+            let e = match transform {
+                Some((_, t)) => explain_transform(t, &format!("{}.transform", at()), e),
+                None => e,
+            };
+            Err((e, stood_in(fields)))
+        }
+        None => {
+            let e = SceneError::invalid(
                 format!("{}.type", at()),
                 format!(
                     "unknown type {}: must be one of {}{}",
@@ -256,7 +379,8 @@ fn typed_entry<T>(
                         .map(|t| format!(" (did you mean {t:?}?)"))
                         .unwrap_or_default()
                 ),
-            )),
+            );
+            Err((e, stood_in(fields)))
         }
     }
 }
@@ -267,7 +391,7 @@ mod tests {
     use crate::scene::{Limits, SceneErrorKind};
 
     fn parse(json: &str) -> Result<SceneDesc, SceneError> {
-        super::parse(json, &Bounds::of(&Limits::default()))
+        super::parse(json, &Bounds::of(&Limits::default())).map_err(|f| f.error)
     }
 
     fn err(json: &str) -> SceneError {

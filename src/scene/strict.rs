@@ -216,7 +216,7 @@ pub(crate) fn read_value(json: &str, bounds: &Bounds) -> Result<Value, SceneErro
 }
 
 /// `Json` → `T`, refusing an array (or anything else) where `T` has a struct.
-impl super::desc::Fields for Json {
+impl super::desc::Fields for &Json {
     type Error = serde_path_to_error::Error<serde_json::Error>;
     fn typed<T: DeserializeOwned>(&self) -> Result<T, Self::Error> {
         typed(self)

@@ -604,3 +604,41 @@ async fn an_unreadable_mesh_file_is_reported_beside_the_scenes_other_faults() {
     assert_eq!(paths, ["objects[3].file", "camera.fov_y"], "{e}");
     app.stop().await;
 }
+
+/// Faults found while reading (an unknown type, a short vector) do not hide those the
+/// compile finds in the rest of the scene, nor do an instance's hide its objects'; a bad
+/// entry's stand-in adds none of its own, and instances of it by name still resolve.
+#[tokio::test]
+async fn reading_faults_and_the_rest_of_the_scenes_faults_are_told_together() {
+    let app = spawn_app().await;
+    let mut s = scene(8, 6);
+    s["camera"]["fov_y"] = json!(200);
+    s["lights"][0]["position"] = json!([1, 2]);
+    s["objects"][0]["type"] = json!("shpere");
+    s["objects"][0]["name"] = json!("ball");
+    s["objects"][2]["radius"] = json!(-1);
+    s["instances"] = json!([{"of": "ball"}, {"of": "missing"}]);
+    for path in ["/v1/validate", "/v1/renders"] {
+        let (status, e) = error_of(app.post_json(path, &s).await).await;
+        assert_eq!(status, 422, "{e}");
+        let mut paths: Vec<&str> = e["errors"]
+            .as_array()
+            .expect("errors")
+            .iter()
+            .map(|f| f["path"].as_str().unwrap())
+            .collect();
+        paths.sort_unstable();
+        assert_eq!(
+            paths,
+            [
+                "camera.fov_y",
+                "instances[1].of",
+                "lights[0].position",
+                "objects[0].type",
+                "objects[2].radius"
+            ],
+            "{path}: {e}"
+        );
+    }
+    app.stop().await;
+}

@@ -8,6 +8,16 @@ pub(super) struct Instanced<'a> {
     pub(super) by_name: HashMap<&'a str, usize>,
 }
 
+impl Instanced<'_> {
+    /// No object copied (for checking the objects when the instances are at fault).
+    pub(super) fn none(objects: usize) -> Self {
+        Instanced {
+            flags: vec![false; objects],
+            by_name: HashMap::new(),
+        }
+    }
+}
+
 impl std::ops::Index<usize> for Instanced<'_> {
     type Output = bool;
     fn index(&self, i: usize) -> &bool {

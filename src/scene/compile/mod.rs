@@ -3,7 +3,7 @@
 //! trust what it is given. `compile` is the recipe; each step has a file of its own.
 
 use super::desc::*;
-use super::error::SceneError;
+use super::error::{MAX_ERRORS, SceneError};
 use super::limits::Limits;
 use super::rules::*;
 use super::transform::transform;

@@ -43,10 +43,17 @@ impl<'d> Placer<'d> {
             .iter()
             .filter(|o| matches!(o, ObjectDesc::Sphere(_)));
         geo.spheres.reserve(spheres.count());
+        // A fault of the instances does not hide the objects': they are checked all the same,
+        // as if nothing copied them.
+        let mut errors = Vec::new();
+        let instanced = instanced_objects(desc, limits).unwrap_or_else(|e| {
+            errors.push(e);
+            Instanced::none(n)
+        });
         let mut p = Placer {
             desc,
             by_name,
-            instanced: instanced_objects(desc, limits)?,
+            instanced,
             geo,
             objects: Vec::with_capacity(n + desc.instances.len()),
             parts: Vec::new(),
@@ -57,7 +64,16 @@ impl<'d> Placer<'d> {
             protos: Protos::default(),
         };
         for (i, o) in desc.objects.iter().enumerate() {
-            p.object(i, o)?;
+            if errors.len() >= MAX_ERRORS {
+                break;
+            }
+            if let Err(e) = p.object(i, o) {
+                errors.push(e);
+            }
+        }
+        // Instances read the objects' records by index: only once every object is placed.
+        if let Some(e) = SceneError::gathered(errors) {
+            return Err(e);
         }
         for (k, inst) in desc.instances.iter().enumerate() {
             p.instance(k, inst)?;
