@@ -18,8 +18,15 @@ async fn main() -> Result<(), Box<dyn std::error::Error>> {
     let done = rt.wait(job.id, Duration::from_secs(120)).await?;
     std::fs::write(out, rt.image(done.id).await?)?;
     let tree = rt.trace(done.id, 80, 60).await?;
-    let root = &tree.samples[0].ray;
-    println!("{} rays at most, {} cast", checked.estimated_max_rays, done.stats.rays.total());
-    println!("pixel (80, 60): colour {:?}, {} child rays", tree.color, root.children.len());
+    let children = tree.samples.first().map_or(0, |s| s.ray.children.len());
+    println!(
+        "{} rays at most, {} cast",
+        checked.estimated_max_rays,
+        done.stats.rays.total()
+    );
+    println!(
+        "pixel (80, 60): colour {:?}, {} child rays",
+        tree.color, children
+    );
     Ok(())
 }
