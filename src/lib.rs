@@ -12,11 +12,10 @@
 /// Items compiled only with the `server` feature (on by default): the tracer, the job queue,
 /// the HTTP server, the readers and the command line. Without it, a `client` build compiles
 /// the wire types and the HTTP client alone.
-#[macro_export]
-#[doc(hidden)]
 macro_rules! server_only {
     ($($item:item)*) => { $( #[cfg(feature = "server")] $item )* };
 }
+pub(crate) use server_only;
 
 #[cfg(feature = "client")]
 pub mod client;

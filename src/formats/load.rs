@@ -111,7 +111,12 @@ pub fn load(
     };
     let (read, mesh_warnings) = match read_sources(&mut desc, assets, limits.max_triangles) {
         Ok(r) => r,
-        Err(e) => return Err(explain(with_the_rest(e, &desc, limits)).into()),
+        // A mesh source that could not be read (no `--assets`, a missing file) does not
+        // hide the scene's other faults.
+        Err(e) => {
+            let e = crate::scene::told_with_the_rest(e, desc.clone(), &[], limits);
+            return Err(explain(e).into());
+        }
     };
     warnings.extend(mesh_warnings);
     let overridden =
@@ -131,17 +136,6 @@ pub fn load(
         warnings,
         read_in: read || given || overridden,
     })
-}
-
-/// A mesh source that could not be read (no `--assets`, a missing file), with the scene's
-/// other faults beside it, so that the one does not hide the others: the scene compiled with
-/// each mesh still unread standing in as one triangle, in place (the paths stay right).
-fn with_the_rest(e: SceneError, desc: &SceneDesc, limits: &Limits) -> SceneError {
-    let mut rest = desc.clone();
-    crate::scene::stand_in_unread_meshes(&mut rest);
-    let others = Scene::from_desc(rest, limits).err();
-    SceneError::gathered(std::iter::once(e).chain(others))
-        .unwrap_or_else(|| SceneError::invalid("", "the scene's mesh sources could not be read"))
 }
 
 impl Loaded {

@@ -75,15 +75,30 @@ impl Scene {
 }
 
 /// A scene's reading faults, with the compile faults of the rest of it where its bad entries
-/// could be stood in for (none of the stand-ins' own faults: they are not the scene's).
+/// could be stood in for.
 fn with_the_rest(fault: Fault, limits: &Limits) -> SceneError {
-    let Some(rest) = fault.rest else {
-        return fault.error;
-    };
-    let StoodIn { mut desc, paths } = *rest;
+    match fault.rest {
+        Some(rest) => {
+            let StoodIn { desc, paths } = *rest;
+            told_with_the_rest(fault.error, desc, &paths, limits)
+        }
+        None => fault.error,
+    }
+}
+
+/// `first`, with the faults of the rest of `desc` beside it, so that the one does not hide
+/// the others: `desc` compiled with each mesh still unread standing in as one triangle in
+/// place (the paths stay right), and none of the faults at or under `stood_in` (entries that
+/// are stand-ins, whose faults are not the scene's).
+pub(crate) fn told_with_the_rest(
+    first: SceneError,
+    mut desc: SceneDesc,
+    stood_in: &[String],
+    limits: &Limits,
+) -> SceneError {
     stand_in_unread_meshes(&mut desc);
     let under = |path: &str| {
-        paths.iter().any(|p| {
+        stood_in.iter().any(|p| {
             path.strip_prefix(p.as_str())
                 .is_some_and(|rest| rest.is_empty() || rest.starts_with(['.', '[']))
         })
@@ -94,14 +109,13 @@ fn with_the_rest(fault: Fault, limits: &Limits) -> SceneError {
         also: Vec::new(),
         ..e.clone()
     });
-    SceneError::gathered(std::iter::once(fault.error).chain(rest))
+    SceneError::gathered(std::iter::once(first).chain(rest))
         .unwrap_or_else(|| SceneError::invalid("", "the scene does not read"))
 }
 
 /// Each mesh whose source is not read yet (a `file` or `obj`, read later beside the scene or
-/// under `--assets`) stood in for by one triangle in place, so that the rest of a scene can be
-/// compiled with its paths right while the source is missing or not yet read.
-pub(crate) fn stand_in_unread_meshes(desc: &mut SceneDesc) {
+/// under `--assets`) stood in for by one triangle in place.
+fn stand_in_unread_meshes(desc: &mut SceneDesc) {
     for o in desc.objects.iter_mut() {
         if let ObjectDesc::Mesh(m) = o
             && m.positions.is_empty()

@@ -26,7 +26,7 @@ crate::server_only! {
 
     pub use compile::{MAX_POLYHEDRON_PLANES, zero_area_polygon, zero_area_triangle};
     pub use compiled::Scene;
-    pub(crate) use compiled::stand_in_unread_meshes;
+    pub(crate) use compiled::told_with_the_rest;
     pub use key::{ContentKey, RENDERER_VERSION};
     pub use limits::Limits;
     pub(crate) use read_errors::quoted;

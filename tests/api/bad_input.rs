@@ -546,12 +546,7 @@ async fn a_scene_with_three_faults_gets_three_errors_and_a_transform_typo_its_ke
     s["objects"][2]["radius"] = json!(-1);
     let (status, e) = error_of(app.post_scene(&s).await).await;
     assert_eq!(status, 422, "{e}");
-    let paths: Vec<&str> = e["errors"]
-        .as_array()
-        .expect("errors")
-        .iter()
-        .map(|f| f["path"].as_str().unwrap())
-        .collect();
+    let paths = error_paths(&e);
     assert_eq!(
         paths,
         [
@@ -595,12 +590,7 @@ async fn an_unreadable_mesh_file_is_reported_beside_the_scenes_other_faults() {
         .push(json!({"type": "mesh", "file": "bunny.ply", "material": "mirror"}));
     let (status, e) = error_of(app.post_scene(&s).await).await;
     assert_eq!(status, 422, "{e}");
-    let paths: Vec<&str> = e["errors"]
-        .as_array()
-        .expect("errors")
-        .iter()
-        .map(|f| f["path"].as_str().unwrap())
-        .collect();
+    let paths = error_paths(&e);
     assert_eq!(paths, ["objects[3].file", "camera.fov_y"], "{e}");
     app.stop().await;
 }
@@ -621,12 +611,7 @@ async fn reading_faults_and_the_rest_of_the_scenes_faults_are_told_together() {
     for path in ["/v1/validate", "/v1/renders"] {
         let (status, e) = error_of(app.post_json(path, &s).await).await;
         assert_eq!(status, 422, "{e}");
-        let mut paths: Vec<&str> = e["errors"]
-            .as_array()
-            .expect("errors")
-            .iter()
-            .map(|f| f["path"].as_str().unwrap())
-            .collect();
+        let mut paths = error_paths(&e);
         paths.sort_unstable();
         assert_eq!(
             paths,

@@ -218,6 +218,15 @@ pub async fn error_of(r: reqwest::Response) -> (u16, Value) {
     (status, v["error"].clone())
 }
 
+/// The paths of a refused scene's `errors` (of `error_of`'s error), in their order.
+pub fn error_paths(e: &Value) -> Vec<&str> {
+    let errors = e["errors"].as_array().expect("errors");
+    errors
+        .iter()
+        .map(|f| f["path"].as_str().expect("a path"))
+        .collect()
+}
+
 /// A scene that renders in a few milliseconds.
 pub fn tiny_scene() -> Value {
     scene(8, 6)
