@@ -2,10 +2,12 @@
 # Peak memory of `raytree serve` per byte of request body: each body is posted once to a fresh
 # server (`--max-body-bytes 200000000`, the other limits at their defaults), and the server's
 # peak resident memory (VmHWM) read when the submit has answered, less its idle memory.
-#   usage: python3 bench/body-memory.py target/release/raytree
+#   usage: python3 bench/body-memory.py target/release/raytree [LABEL-PREFIX...]
 # Bodies: 1e6 instances (past the default --max-objects 100000: refused), 1e5 instances (at
 # the limit), a 1.6 M-triangle mesh as JSON, and a 2 M-triangle binary PLY uploaded as a
-# multipart part. The render itself (64x48) is not waited for.
+# multipart part, accepted and then refused once read (its material unknown: what reading the
+# part and the file costs, without the compiled mesh). The render itself (64x48) is not waited
+# for.
 import json, math, socket, struct, subprocess, sys, time, urllib.request
 
 binary = sys.argv[1]
@@ -38,7 +40,7 @@ def mesh_json(n):
     return json.dumps(scene).encode(), "application/json"
 
 
-def ply_multipart(n):
+def ply_multipart(n, material="m"):
     pos, tris = grid(n)
     head = (f"ply\nformat binary_little_endian 1.0\nelement vertex {len(pos)}\n"
             "property float x\nproperty float y\nproperty float z\n"
@@ -49,7 +51,7 @@ def ply_multipart(n):
     for t in tris:
         body += struct.pack("<B3i", 3, *t)
     scene = json.dumps({"camera": camera, "materials": {"m": {}},
-                        "objects": [{"type": "mesh", "file": "grid.ply", "material": "m"}]}).encode()
+                        "objects": [{"type": "mesh", "file": "grid.ply", "material": material}]}).encode()
     b = b"raytree-body-memory"
     out = bytearray()
     for name, filename, data in (("scene", None, scene), ("grid.ply", "grid.ply", bytes(body))):
@@ -98,6 +100,10 @@ def measure(label, body, ctype):
 for label, make in (("1e6 instances", lambda: instances(1_000_000)),
                     ("1e5 instances", lambda: instances(100_000)),
                     ("mesh JSON, 1.6M triangles", lambda: mesh_json(900)),
-                    ("binary PLY part, 2M triangles", lambda: ply_multipart(1000))):
+                    ("binary PLY part, 2M triangles", lambda: ply_multipart(1000)),
+                    ("the same, its scene refused once the part is read (unknown material)",
+                     lambda: ply_multipart(1000, material="no-such-material"))):
+    if sys.argv[2:] and not any(label.startswith(p) for p in sys.argv[2:]):
+        continue
     body, ctype = make()
     measure(label, body, ctype)

@@ -99,21 +99,27 @@ fn bad_multipart(message: impl Into<String>) -> ApiError {
     }
 }
 
-/// The `scene` part and the files of a multipart body.
+/// The `scene` part and the files of a multipart body, read as the body arrives: each part
+/// is kept once, in a buffer of its own, and the body is never held whole beside it.
 async fn multipart(
-    bytes: Vec<u8>,
+    req: Request,
+    state: &AppState,
     boundary: String,
 ) -> Result<(String, bool, HashMap<String, Vec<u8>>), ApiError> {
-    let body = axum::body::Bytes::from(bytes);
-    let stream = futures_util::stream::once(async move { Ok::<_, std::io::Error>(body) });
-    let mut parts = multer::Multipart::new(stream, boundary);
+    let (chunks, fault, declared) = limited_chunks(req, state)?;
+    let mut parts = multer::Multipart::new(chunks, boundary);
+    let read_fault = |e: multer::Error, what: &str| {
+        fault.take().unwrap_or_else(|| bad_multipart(format!("{what} does not read: {e}")))
+    };
     let mut scene = None;
     let mut uploads = HashMap::new();
     let mut count = 0;
-    while let Some(field) = parts
+    // What the parts before this one took of the declared length: the most this one can be.
+    let mut taken = 0;
+    while let Some(mut field) = parts
         .next_field()
         .await
-        .map_err(|e| bad_multipart(format!("the multipart body does not read: {e}")))?
+        .map_err(|e| read_fault(e, "the multipart body"))?
     {
         count += 1;
         if count > MAX_PARTS {
@@ -129,18 +135,28 @@ async fn multipart(
             || file
                 .as_deref()
                 .is_some_and(|f| f.to_ascii_lowercase().ends_with(".nff"));
-        let data = field
-            .bytes()
+        // Reserved from the declared length, so a large part is not grown by doubling (which
+        // holds the old and the new buffer at once); handed back if the part was small.
+        let mut data = Vec::with_capacity(declared.map_or(0, |n| n.saturating_sub(taken)));
+        while let Some(chunk) = field
+            .chunk()
             .await
-            .map_err(|e| bad_multipart(format!("a multipart part does not read: {e}")))?;
+            .map_err(|e| read_fault(e, "a multipart part"))?
+        {
+            data.extend_from_slice(&chunk);
+        }
+        taken += data.len();
+        if data.capacity() > 2 * data.len() {
+            data.shrink_to_fit();
+        }
         if name.as_deref() == Some("scene") {
             if scene.is_some() {
                 return Err(bad_multipart(
                     "the multipart body has two parts named \"scene\": send one scene",
                 ));
             }
-            let text = String::from_utf8(data.to_vec())
-                .map_err(|_| bad_multipart("the scene part is not UTF-8"))?;
+            let text =
+                String::from_utf8(data).map_err(|_| bad_multipart("the scene part is not UTF-8"))?;
             scene = Some((text, nff));
             continue;
         }
@@ -149,7 +165,7 @@ async fn multipart(
                 "a multipart part has neither a name nor a file name",
             ));
         };
-        if uploads.insert(key.clone(), data.to_vec()).is_some() {
+        if uploads.insert(key.clone(), data).is_some() {
             return Err(bad_multipart(format!(
                 "two parts are named {}",
                 crate::scene::quoted(&key)
@@ -182,8 +198,7 @@ impl FromRequest<AppState> for SceneBody {
         let (text, nff, uploads) = match boundary {
             Some(b) => {
                 let b = b.map_err(|e| bad_multipart(format!("Content-Type: {e}")))?;
-                let bytes = read_limited_bytes(req, state).await?;
-                multipart(bytes, b).await?
+                multipart(req, state, b).await?
             }
             None => (read_limited(req, state).await?, nff, HashMap::new()),
         };
@@ -216,73 +231,98 @@ async fn read_limited(req: Request, state: &AppState) -> Result<String, ApiError
 
 /// The body, up to the configured size, at the configured minimum rate.
 async fn read_limited_bytes(req: Request, state: &AppState) -> Result<Vec<u8>, ApiError> {
-    {
-        let cfg = &state.config;
-        let limit = cfg.max_body_bytes;
-        let declared = req
-            .headers()
-            .get(header::CONTENT_LENGTH)
-            .and_then(|v| v.to_str().ok()?.parse::<u64>().ok());
-        // Decompressed bodies carry no length; a declared one over the limit is refused unread.
-        if declared.is_some_and(|n| n > limit as u64)
-            && !req.headers().contains_key(header::CONTENT_ENCODING)
-        {
-            return Err(ApiError::BodyTooLarge { limit });
-        }
-        // Reserved up front from the declared length: growing by doubling would hold the
-        // old and the new buffer at once, up to 3× the body.
-        let capacity = declared.map_or(0, |n| n.min(limit as u64) as usize);
-        read_body(
-            req.into_body(),
-            limit,
-            capacity,
-            Duration::from_secs_f64(cfg.body_timeout_secs.max(0.0)),
-            cfg.body_min_rate.max(1.0),
-        )
-        .await
-    }
-}
-
-/// The body, which must arrive within `grace` plus its size at `min_rate` bytes per second.
-async fn read_body(
-    body: axum::body::Body,
-    limit: usize,
-    capacity: usize,
-    grace: Duration,
-    min_rate: f64,
-) -> Result<Vec<u8>, ApiError> {
-    let start = Instant::now();
-    let mut stream = body.into_data_stream();
-    let mut bytes: Vec<u8> = Vec::with_capacity(capacity);
-    loop {
-        let allowed = grace + Duration::from_secs_f64(bytes.len() as f64 / min_rate);
-        let left = allowed.saturating_sub(start.elapsed());
-        let next = match tokio::time::timeout(left, stream.next()).await {
-            Ok(next) => next,
-            Err(_) => {
-                return Err(ApiError::BodyTimeout {
-                    received: bytes.len(),
-                    seconds: start.elapsed().as_secs_f64(),
-                });
-            }
-        };
-        match next {
-            None => break,
-            Some(Ok(chunk)) => {
-                if bytes.len() + chunk.len() > limit {
-                    return Err(ApiError::BodyTooLarge { limit });
-                }
-                bytes.extend_from_slice(&chunk);
-            }
-            Some(Err(e)) => {
-                return Err(ApiError::BadRequest {
+    let (mut chunks, fault, declared) = limited_chunks(req, state)?;
+    // Reserved up front from the declared length: growing by doubling would hold the old and
+    // the new buffer at once, up to 3× the body.
+    let mut bytes = Vec::with_capacity(declared.unwrap_or(0));
+    while let Some(chunk) = chunks.next().await {
+        match chunk {
+            Ok(chunk) => bytes.extend_from_slice(&chunk),
+            Err(e) => {
+                return Err(fault.take().unwrap_or_else(|| ApiError::BadRequest {
                     message: format!("could not read the request body: {e}"),
                     path: None,
-                });
+                }));
             }
         }
     }
     Ok(bytes)
+}
+
+/// Where a body stream leaves the fault that ended it, for the caller to answer as itself
+/// (413, 408) rather than as whatever read the stream (multer's error).
+#[derive(Clone, Default)]
+struct Fault(std::sync::Arc<std::sync::Mutex<Option<ApiError>>>);
+
+impl Fault {
+    fn set(&self, e: ApiError) {
+        if let Ok(mut f) = self.0.lock() {
+            *f = Some(e);
+        }
+    }
+    fn take(&self) -> Option<ApiError> {
+        self.0.lock().ok()?.take()
+    }
+}
+
+type Chunks = std::pin::Pin<
+    Box<dyn futures_util::Stream<Item = Result<axum::body::Bytes, std::io::Error>> + Send>,
+>;
+
+/// The body's chunks as they arrive, held to the configured size and to arriving within the
+/// grace period plus its size at the minimum rate; and the declared length (at most the
+/// limit). A declared length over the limit is refused unread, unless the body is
+/// compressed (decoded bodies carry no length). A fault ends the stream with an I/O error
+/// and is left in the `Fault`.
+fn limited_chunks(
+    req: Request,
+    state: &AppState,
+) -> Result<(Chunks, Fault, Option<usize>), ApiError> {
+    let cfg = &state.config;
+    let limit = cfg.max_body_bytes;
+    let declared = req
+        .headers()
+        .get(header::CONTENT_LENGTH)
+        .and_then(|v| v.to_str().ok()?.parse::<u64>().ok());
+    if declared.is_some_and(|n| n > limit as u64)
+        && !req.headers().contains_key(header::CONTENT_ENCODING)
+    {
+        return Err(ApiError::BodyTooLarge { limit });
+    }
+    let declared = declared.map(|n| n.min(limit as u64) as usize);
+    let grace = Duration::from_secs_f64(cfg.body_timeout_secs.max(0.0));
+    let min_rate = cfg.body_min_rate.max(1.0);
+    let fault = Fault::default();
+    let start = Instant::now();
+    let state = (req.into_body().into_data_stream(), 0usize, Some(fault.clone()));
+    let chunks = futures_util::stream::unfold(state, move |(mut body, received, fault)| {
+        async move {
+            // After a fault the stream has ended.
+            let fault = fault?;
+            let allowed = grace + Duration::from_secs_f64(received as f64 / min_rate);
+            let left = allowed.saturating_sub(start.elapsed());
+            let failure = match tokio::time::timeout(left, body.next()).await {
+                Err(_) => ApiError::BodyTimeout {
+                    received,
+                    seconds: start.elapsed().as_secs_f64(),
+                },
+                Ok(None) => return None,
+                Ok(Some(Ok(chunk))) if received + chunk.len() <= limit => {
+                    let received = received + chunk.len();
+                    return Some((Ok(chunk), (body, received, Some(fault))));
+                }
+                Ok(Some(Ok(_))) => ApiError::BodyTooLarge { limit },
+                Ok(Some(Err(e))) => ApiError::BadRequest {
+                    message: format!("could not read the request body: {e}"),
+                    path: None,
+                },
+            };
+            let message = failure.to_string();
+            fault.set(failure);
+            Some((Err(std::io::Error::other(message)), (body, received, None)))
+        }
+    });
+    Ok((Box::pin(chunks), fault, declared))
 }
 
 fn is_multipart(content_type: &str) -> bool {

@@ -306,3 +306,50 @@ async fn bodies_need_a_json_content_type_and_may_be_gzipped() {
         .unwrap();
     assert_eq!(r.status(), 400, "an empty wait is not a yes");
 }
+
+/// A multipart body is read as it arrives, part by part: its faults of size and pace are
+/// still answered as themselves (413, 408), not as a multipart that does not read.
+#[tokio::test]
+async fn a_multipart_body_is_held_to_the_body_limits_as_it_streams() {
+    let app = spawn_with(ServerConfig {
+        max_body_bytes: 4000,
+        ..tight()
+    })
+    .await;
+    let scene = tiny_scene().to_string();
+    let part = |name: &str, data: &str| {
+        format!(
+            "--b\r\nContent-Disposition: form-data; name=\"{name}\"; filename=\"{name}\"\r\n\r\n{data}\r\n"
+        )
+    };
+    // Chunked, so no declared length gives it away before it is read.
+    let body = part("scene", &scene) + &part("big.ply", &"x".repeat(8000)) + "--b--\r\n";
+    let mut s = connect(&app.base).await;
+    let head = "POST /v1/renders HTTP/1.1\r\nHost: x\r\nContent-Type: multipart/form-data; boundary=b\r\nTransfer-Encoding: chunked\r\n\r\n";
+    s.write_all(head.as_bytes()).await.unwrap();
+    for piece in body.as_bytes().chunks(1000) {
+        let chunk = [format!("{:x}\r\n", piece.len()).as_bytes(), piece, b"\r\n"].concat();
+        if s.write_all(&chunk).await.is_err() {
+            break;
+        }
+    }
+    let _ = s.write_all(b"0\r\n\r\n").await;
+    let got = read_to_close(&mut s, Duration::from_secs(4)).await.unwrap();
+    let (status, v) = parse(&got);
+    assert_eq!(status, 413, "{}", String::from_utf8_lossy(&got));
+    assert_eq!(v["error"]["code"], "body_too_large");
+
+    // Its scene part sent, then the rest trickled: cut off in time with 408.
+    let start = Instant::now();
+    let mut s = connect(&app.base).await;
+    let first = part("scene", &scene);
+    let head = format!(
+        "POST /v1/renders HTTP/1.1\r\nHost: x\r\nContent-Type: multipart/form-data; boundary=b\r\nContent-Length: 3900\r\n\r\n{first}"
+    );
+    s.write_all(head.as_bytes()).await.unwrap();
+    let got = read_to_close(&mut s, Duration::from_secs(4)).await.unwrap();
+    let (status, v) = parse(&got);
+    assert_eq!(status, 408, "{}", String::from_utf8_lossy(&got));
+    assert_eq!(v["error"]["code"], "body_timeout");
+    assert!(start.elapsed() < Duration::from_secs(4));
+}
