@@ -236,24 +236,81 @@ async fn malformed_and_oversized_request_heads_get_the_error_shape() {
             "header_too_large",
         ),
     ] {
+        // Alone; after a request answered on the same kept-alive connection (its body
+        // chunked, so the head after it is found by its framing); and sent with it at once.
+        let good = format!(
+            "POST /v1/validate HTTP/1.1\r\nHost: x\r\nContent-Type: application/json\r\n\
+             Transfer-Encoding: chunked\r\n\r\n{:x}\r\n{}\r\n0\r\n\r\n",
+            tiny_scene().to_string().len(),
+            tiny_scene()
+        );
         let mut s = connect(&app.base).await;
+        s.write_all(good.as_bytes()).await.unwrap();
+        let first = read_response(&mut s).await;
+        assert_eq!(parse(&first).0, 200, "{}", String::from_utf8_lossy(&first));
         s.write_all(req.as_bytes()).await.unwrap();
-        let got = read_to_close(&mut s, Duration::from_secs(3))
+        let after = read_to_close(&mut s, Duration::from_secs(3))
             .await
             .expect("answered");
-        let (status, v) = parse(&got);
-        assert_eq!(status, want, "{}", String::from_utf8_lossy(&got));
-        assert_eq!(
-            v["error"]["code"],
-            code,
-            "{}",
-            String::from_utf8_lossy(&got)
-        );
-        assert!(
-            v["error"]["message"]
-                .as_str()
-                .is_some_and(|m| !m.is_empty())
-        );
+        let mut s = connect(&app.base).await;
+        s.write_all(format!("{good}{good}{req}").as_bytes())
+            .await
+            .unwrap();
+        let both = read_to_close(&mut s, Duration::from_secs(3))
+            .await
+            .expect("answered");
+        let text = String::from_utf8_lossy(&both);
+        assert_eq!(text.matches("HTTP/1.1 200 OK").count(), 2, "{text}");
+        let refused = &both[text.rfind("HTTP/1.1 ").unwrap_or(0)..];
+        let mut s = connect(&app.base).await;
+        s.write_all(req.as_bytes()).await.unwrap();
+        let alone = read_to_close(&mut s, Duration::from_secs(3))
+            .await
+            .expect("answered");
+        for got in [&alone[..], &after, refused] {
+            let (status, v) = parse(got);
+            assert_eq!(status, want, "{}", String::from_utf8_lossy(got));
+            assert_eq!(
+                v["error"]["code"],
+                code,
+                "{}",
+                String::from_utf8_lossy(got)
+            );
+            assert!(
+                v["error"]["message"]
+                    .as_str()
+                    .is_some_and(|m| !m.is_empty())
+            );
+        }
+    }
+}
+
+/// One response with a `content-length`, read whole, the connection left open.
+async fn read_response(s: &mut TcpStream) -> Vec<u8> {
+    let mut out = Vec::new();
+    let mut buf = [0u8; 4096];
+    loop {
+        let n = tokio::time::timeout(Duration::from_secs(3), s.read(&mut buf))
+            .await
+            .expect("a response in time")
+            .expect("read");
+        assert!(n > 0, "closed before a whole response");
+        out.extend_from_slice(&buf[..n]);
+        let text = String::from_utf8_lossy(&out);
+        if let Some(end) = text.find("\r\n\r\n") {
+            let length: usize = text[..end]
+                .lines()
+                .find_map(|l| {
+                    l.to_ascii_lowercase()
+                        .strip_prefix("content-length: ")?
+                        .parse()
+                        .ok()
+                })
+                .expect("a content-length");
+            if out.len() >= end + 4 + length {
+                return out;
+            }
+        }
     }
 }
 

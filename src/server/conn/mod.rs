@@ -5,22 +5,26 @@
 //! server for the rest, whose header timeout starts whenever the connection waits for a
 //! request: it bounds a slow head and an idle keep-alive connection alike.
 //!
-//! A later request on a kept-alive connection is parsed by hyper itself: a malformed one there
-//! is refused by hyper, with the same status and an empty body.
+//! Every later request head on a kept-alive connection is judged the same way before hyper
+//! reads it (`checked`): a bad one is answered in the error shape once the responses before it
+//! are written, and the connection closed.
+
+mod checked;
+mod head;
 
 use super::error::ApiError;
+use checked::Checked;
+use head::Head;
 use axum::Router;
 use axum::http::StatusCode;
 use hyper_util::rt::{TokioIo, TokioTimer};
 use hyper_util::server::graceful::GracefulShutdown;
 use hyper_util::service::TowerToHyperService;
 use std::io;
-use std::pin::Pin;
 use std::sync::Arc;
 use std::sync::atomic::{AtomicU64, Ordering};
-use std::task::{Context, Poll};
 use std::time::Duration;
-use tokio::io::{AsyncRead, AsyncReadExt, AsyncWrite, AsyncWriteExt, ReadBuf};
+use tokio::io::{AsyncReadExt, AsyncWriteExt};
 use tokio::net::{TcpListener, TcpStream};
 use tokio::sync::Semaphore;
 
@@ -146,9 +150,9 @@ pub async fn serve(
                 // A probe is still answered, on a few connections set aside for it.
                 match reserve.clone().try_acquire_owned() {
                     Ok(r) => {
-                        let app = app.clone();
+                        let (app, stats) = (app.clone(), stats.clone());
                         tokio::spawn(async move {
-                            probe_or_refuse(stream, app, limits, why).await;
+                            probe_or_refuse(stream, app, limits, stats, why).await;
                             drop(r);
                         });
                     }
@@ -164,7 +168,7 @@ pub async fn serve(
         let (app, stats, watcher) = (app.clone(), stats.clone(), graceful.watcher());
         let closing = closing.clone();
         tokio::spawn(async move {
-            connection(stream, app, limits, &stats, watcher, closing).await;
+            connection(stream, app, limits, stats.clone(), watcher, closing).await;
             stats.open.fetch_sub(1, Ordering::Relaxed);
             drop((permit, slot));
         });
@@ -184,7 +188,7 @@ async fn connection(
     mut stream: TcpStream,
     app: Router,
     limits: ConnLimits,
-    stats: &ConnStats,
+    stats: Arc<ConnStats>,
     watcher: hyper_util::server::graceful::Watcher,
     mut closing: tokio::sync::watch::Receiver<bool>,
 ) {
@@ -208,14 +212,13 @@ async fn connection(
             return;
         }
     };
-    let io = TokioIo::new(Prefixed {
-        prefix: head,
-        pos: 0,
-        inner: stream,
-    });
+    let io = TokioIo::new(Checked::new(stream, head, limits, stats.clone()));
     let conn = hyper::server::conn::http1::Builder::new()
         .timer(TokioTimer::new())
         .header_read_timeout(limits.header_timeout)
+        // A refused head ends the stream hyper reads: that must not cut short a response
+        // still being written before it (`Checked`).
+        .half_close(true)
         .max_buf_size(limits.max_head_bytes.max(8192))
         .serve_connection(io, TowerToHyperService::new(app));
     if let Err(e) = watcher.watch(conn).await
@@ -225,56 +228,15 @@ async fn connection(
     }
 }
 
-enum Head {
-    Closed,
-    Bad(StatusCode, String),
-}
-
-/// Read until the end of the first request head (`\r\n\r\n`), checking its request line.
+/// Read until the end of the first request head, judging it as it comes (`head::judge`).
 /// Returns every byte read (the head and whatever of the body came with it) for hyper.
 async fn read_head(stream: &mut TcpStream, limits: &ConnLimits) -> Result<Vec<u8>, Head> {
     let mut buf = Vec::with_capacity(4096);
     let mut chunk = [0u8; 4096];
     loop {
-        let too_large = || {
-            Head::Bad(
-                StatusCode::REQUEST_HEADER_FIELDS_TOO_LARGE,
-                format!(
-                    "the request head is larger than the limit of {} bytes",
-                    limits.max_head_bytes
-                ),
-            )
-        };
-        let head_end = find(&buf, b"\r\n\r\n");
-        if bare_lf(&buf[..head_end.map_or(buf.len(), |e| e + 4)]) {
-            // Left to hyper, such a head waits for a CRLF that never comes, to the timeout.
-            return Err(Head::Bad(
-                StatusCode::BAD_REQUEST,
-                "a line of the request head ends in a bare LF: lines end in CRLF (RFC 9112 §2.2)"
-                    .into(),
-            ));
-        }
-        if let Some(line_end) = find(&buf, b"\r\n") {
-            check_request_line(&buf[..line_end], limits)?;
-            if let Some(end) = head_end {
-                if end + 4 > limits.max_head_bytes {
-                    return Err(too_large());
-                }
-                check_fields(&buf[..end + 4])?;
-                return Ok(buf);
-            }
-        } else if buf.len() > limits.max_target_bytes + 64 {
-            // The request line alone is past any valid one's length.
-            return Err(Head::Bad(
-                StatusCode::URI_TOO_LONG,
-                format!(
-                    "the request target is longer than the limit of {} bytes",
-                    limits.max_target_bytes
-                ),
-            ));
-        }
-        if buf.len() > limits.max_head_bytes {
-            return Err(too_large());
+        let blank = head::leading_empty_lines(&buf);
+        if head::judge(&buf[blank..], limits)?.is_some() {
+            return Ok(buf);
         }
         let n = stream.read(&mut chunk).await.map_err(|_| Head::Closed)?;
         if n == 0 {
@@ -282,95 +244,6 @@ async fn read_head(stream: &mut TcpStream, limits: &ConnLimits) -> Result<Vec<u8
         }
         buf.extend_from_slice(&chunk[..n]);
     }
-}
-
-/// An LF not preceded by CR.
-fn bare_lf(head: &[u8]) -> bool {
-    head.iter()
-        .enumerate()
-        .any(|(i, &b)| b == b'\n' && (i == 0 || head[i - 1] != b'\r'))
-}
-
-/// The header fields hyper would refuse with an empty body, refused here in the error shape:
-/// one that does not parse (a NUL in a value), more than hyper's 100, two different
-/// `Content-Length`s, or `Content-Length` beside `Transfer-Encoding` (RFC 9112 §6.3: a
-/// request smuggling vector, refused rather than served on a kept-alive connection).
-fn check_fields(head: &[u8]) -> Result<(), Head> {
-    const MAX_FIELDS: usize = 100;
-    let bad = |m: String| Head::Bad(StatusCode::BAD_REQUEST, m);
-    let mut fields = [httparse::EMPTY_HEADER; MAX_FIELDS];
-    let mut req = httparse::Request::new(&mut fields);
-    match req.parse(head) {
-        Ok(_) => {}
-        Err(httparse::Error::TooManyHeaders) => {
-            return Err(Head::Bad(
-                StatusCode::REQUEST_HEADER_FIELDS_TOO_LARGE,
-                format!("the request has more than {MAX_FIELDS} header fields"),
-            ));
-        }
-        Err(e) => return Err(bad(format!("the request head does not parse: {e}"))),
-    }
-    let mut length: Option<&[u8]> = None;
-    let mut encoded = false;
-    for f in req.headers.iter() {
-        if f.name.eq_ignore_ascii_case("content-length") {
-            if length.is_some_and(|l| l != f.value) {
-                return Err(bad("two different Content-Length values".into()));
-            }
-            length = Some(f.value);
-        } else if f.name.eq_ignore_ascii_case("transfer-encoding") {
-            encoded = true;
-        }
-    }
-    if length.is_some() && encoded {
-        return Err(bad(
-            "Content-Length together with Transfer-Encoding: send one or the other \
-             (RFC 9112 §6.3)"
-                .into(),
-        ));
-    }
-    Ok(())
-}
-
-fn find(hay: &[u8], needle: &[u8]) -> Option<usize> {
-    hay.windows(needle.len()).position(|w| w == needle)
-}
-
-/// `METHOD SP target SP HTTP/1.x`, the method a token, the target within the limit.
-fn check_request_line(line: &[u8], limits: &ConnLimits) -> Result<(), Head> {
-    let bad = |why: &str| {
-        Head::Bad(
-            StatusCode::BAD_REQUEST,
-            format!("malformed request line: {why}"),
-        )
-    };
-    let mut parts = line.split(|&b| b == b' ');
-    let (Some(method), Some(target), Some(version), None) =
-        (parts.next(), parts.next(), parts.next(), parts.next())
-    else {
-        return Err(bad("expected METHOD TARGET HTTP/1.1"));
-    };
-    let token = |b: &u8| b.is_ascii_alphanumeric() || b"!#$%&'*+-.^_`|~".contains(b);
-    if method.is_empty() || !method.iter().all(token) {
-        return Err(bad("the method is not a token"));
-    }
-    if target.is_empty() || target.iter().any(|b| b.is_ascii_control() || *b >= 0x7f) {
-        return Err(bad("the target is empty or has control characters"));
-    }
-    if target.len() > limits.max_target_bytes {
-        return Err(Head::Bad(
-            StatusCode::URI_TOO_LONG,
-            format!(
-                "the request target is {} bytes, longer than the limit of {}",
-                target.len(),
-                limits.max_target_bytes
-            ),
-        ));
-    }
-    if version != b"HTTP/1.1" && version != b"HTTP/1.0" {
-        return Err(bad("the version is not HTTP/1.0 or HTTP/1.1"));
-    }
-    Ok(())
 }
 
 /// An HTTP/1.1 response carrying the error shape, and `Connection: close`.
@@ -409,7 +282,13 @@ async fn respond_and_close(
 
 /// Past a connection cap: a liveness or readiness probe answered (one request, then the
 /// connection closed), anything else refused with 503.
-async fn probe_or_refuse(mut stream: TcpStream, app: Router, limits: ConnLimits, why: String) {
+async fn probe_or_refuse(
+    mut stream: TcpStream,
+    app: Router,
+    limits: ConnLimits,
+    stats: Arc<ConnStats>,
+    why: String,
+) {
     let head = tokio::time::timeout(PROBE_HEAD_TIMEOUT, read_head(&mut stream, &limits)).await;
     let Ok(Ok(head)) = head else {
         return refuse(stream, why).await;
@@ -421,11 +300,7 @@ async fn probe_or_refuse(mut stream: TcpStream, app: Router, limits: ConnLimits,
     if !probe {
         return refuse(stream, why).await;
     }
-    let io = TokioIo::new(Prefixed {
-        prefix: head,
-        pos: 0,
-        inner: stream,
-    });
+    let io = TokioIo::new(Checked::new(stream, head, limits, stats));
     let conn = hyper::server::conn::http1::Builder::new()
         .timer(TokioTimer::new())
         .header_read_timeout(PROBE_HEAD_TIMEOUT)
@@ -468,98 +343,9 @@ async fn linger(mut stream: TcpStream) -> io::Result<()> {
     Ok(())
 }
 
-/// The connection's stream with the bytes already read in front of it.
-struct Prefixed {
-    prefix: Vec<u8>,
-    pos: usize,
-    inner: TcpStream,
-}
-
-impl AsyncRead for Prefixed {
-    fn poll_read(
-        mut self: Pin<&mut Self>,
-        cx: &mut Context<'_>,
-        buf: &mut ReadBuf<'_>,
-    ) -> Poll<io::Result<()>> {
-        if self.pos < self.prefix.len() {
-            let n = (self.prefix.len() - self.pos).min(buf.remaining());
-            let start = self.pos;
-            buf.put_slice(&self.prefix[start..start + n]);
-            self.pos += n;
-            if self.pos == self.prefix.len() {
-                self.prefix = Vec::new();
-                self.pos = 0;
-            }
-            return Poll::Ready(Ok(()));
-        }
-        Pin::new(&mut self.inner).poll_read(cx, buf)
-    }
-}
-
-impl AsyncWrite for Prefixed {
-    fn poll_write(
-        mut self: Pin<&mut Self>,
-        cx: &mut Context<'_>,
-        buf: &[u8],
-    ) -> Poll<io::Result<usize>> {
-        Pin::new(&mut self.inner).poll_write(cx, buf)
-    }
-    fn poll_flush(mut self: Pin<&mut Self>, cx: &mut Context<'_>) -> Poll<io::Result<()>> {
-        Pin::new(&mut self.inner).poll_flush(cx)
-    }
-    fn poll_shutdown(mut self: Pin<&mut Self>, cx: &mut Context<'_>) -> Poll<io::Result<()>> {
-        Pin::new(&mut self.inner).poll_shutdown(cx)
-    }
-    fn poll_write_vectored(
-        mut self: Pin<&mut Self>,
-        cx: &mut Context<'_>,
-        bufs: &[io::IoSlice<'_>],
-    ) -> Poll<io::Result<usize>> {
-        Pin::new(&mut self.inner).poll_write_vectored(cx, bufs)
-    }
-    fn is_write_vectored(&self) -> bool {
-        self.inner.is_write_vectored()
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    fn limits() -> ConnLimits {
-        ConnLimits {
-            header_timeout: Duration::from_secs(1),
-            max_head_bytes: 1024,
-            max_target_bytes: 64,
-            max_connections: 4,
-            max_connections_per_peer: 4,
-        }
-    }
-
-    fn status(line: &str) -> Option<StatusCode> {
-        match check_request_line(line.as_bytes(), &limits()) {
-            Ok(()) => None,
-            Err(Head::Bad(s, _)) => Some(s),
-            Err(Head::Closed) => Some(StatusCode::IM_A_TEAPOT),
-        }
-    }
-
-    #[test]
-    fn request_lines_are_checked_before_hyper_sees_them() {
-        assert_eq!(status("GET /healthz HTTP/1.1"), None);
-        assert_eq!(status("POST /v1/renders?wait=true HTTP/1.0"), None);
-        assert_eq!(status("GET /healthz"), Some(StatusCode::BAD_REQUEST));
-        assert_eq!(status("G(T / HTTP/1.1"), Some(StatusCode::BAD_REQUEST));
-        assert_eq!(status("GET / HTTP/2.0"), Some(StatusCode::BAD_REQUEST));
-        assert_eq!(
-            status("\u{16}\u{3}\u{1} x y"),
-            Some(StatusCode::BAD_REQUEST)
-        );
-        assert_eq!(
-            status(&format!("GET /{} HTTP/1.1", "a".repeat(100))),
-            Some(StatusCode::URI_TOO_LONG)
-        );
-    }
 
     #[test]
     fn error_responses_carry_the_error_shape() {

@@ -1,0 +1,261 @@
+//! The connection's stream as hyper reads it: every request head on it held back until it is
+//! whole and judged (`head::judge`), bodies passed through as their framing says. A head
+//! that fails is never shown to hyper, which would refuse it with an empty body: hyper reads
+//! the end of the stream there, finishes the responses before it, and as it closes the
+//! connection the refusal is written in the service's error shape.
+//!
+//! hyper must serve it with `half_close(true)`: the end of reading must not cut short a
+//! response still being written.
+
+use super::head::{self, Framing, Head};
+use super::{ConnLimits, ConnStats, error_response};
+use axum::http::StatusCode;
+use std::future::Future;
+use std::io;
+use std::pin::Pin;
+use std::sync::Arc;
+use std::sync::atomic::Ordering;
+use std::task::{Context, Poll, ready};
+use std::time::Duration;
+use tokio::io::{AsyncRead, AsyncWrite, ReadBuf};
+use tokio::net::TcpStream;
+
+/// How long a refused connection reads what the client still sends after the refusal:
+/// closing with unread data would reset the connection before the client reads the answer.
+const LINGER: Duration = Duration::from_millis(200);
+
+pub(super) struct Checked {
+    inner: TcpStream,
+    limits: ConnLimits,
+    stats: Arc<ConnStats>,
+    /// Read from the socket, not yet judged.
+    unread: Vec<u8>,
+    /// Judged, for hyper; `passed` of it already given.
+    ready: Vec<u8>,
+    passed: usize,
+    framing: Framing,
+    /// The socket's end was read.
+    eof: bool,
+    refusal: Option<Refusal>,
+}
+
+struct Refusal {
+    response: Vec<u8>,
+    written: usize,
+    /// Set once the response is written and the writing side shut.
+    linger: Option<Pin<Box<tokio::time::Sleep>>>,
+}
+
+impl Checked {
+    /// `read` is what was read of the connection already: its first head, judged and
+    /// passed, and what came with it.
+    pub(super) fn new(
+        inner: TcpStream,
+        read: Vec<u8>,
+        limits: ConnLimits,
+        stats: Arc<ConnStats>,
+    ) -> Checked {
+        let mut c = Checked {
+            inner,
+            limits,
+            stats,
+            unread: read,
+            ready: Vec::new(),
+            passed: 0,
+            framing: Framing::Head,
+            eof: false,
+            refusal: None,
+        };
+        c.judge();
+        c
+    }
+
+    /// Move what may pass from `unread` to `ready`; stop at a head still coming, or refuse.
+    fn judge(&mut self) {
+        let mut at = 0;
+        while at < self.unread.len() && self.refusal.is_none() {
+            let rest = &self.unread[at..];
+            let step = match self.framing {
+                Framing::Head => {
+                    let blank = head::leading_empty_lines(rest);
+                    if blank > 0 {
+                        // Dropped, not passed: hyper need not see them.
+                        at += blank;
+                        continue;
+                    }
+                    match head::judge(rest, &self.limits) {
+                        Ok(step) => step,
+                        Err(Head::Bad(status, message)) => {
+                            self.refuse(status, &message);
+                            break;
+                        }
+                        Err(Head::Closed) => None,
+                    }
+                }
+                Framing::Length(n) => {
+                    let k = (rest.len() as u64).min(n);
+                    let next = if k == n {
+                        Framing::Head
+                    } else {
+                        Framing::Length(n - k)
+                    };
+                    Some((k as usize, next))
+                }
+                Framing::Chunked(c) => head::step_chunked(c, rest),
+                Framing::Opaque => Some((rest.len(), Framing::Opaque)),
+            };
+            let Some((n, next)) = step else { break };
+            self.ready.extend_from_slice(&rest[..n]);
+            at += n;
+            self.framing = next;
+        }
+        if self.refusal.is_some() {
+            // Nothing after a refused head is read.
+            self.unread.clear();
+        } else {
+            self.unread.drain(..at);
+        }
+    }
+
+    fn refuse(&mut self, status: StatusCode, message: &str) {
+        self.stats.bad_heads.fetch_add(1, Ordering::Relaxed);
+        let code = match status {
+            StatusCode::URI_TOO_LONG => "uri_too_long",
+            StatusCode::REQUEST_HEADER_FIELDS_TOO_LARGE => "header_too_large",
+            _ => "bad_request",
+        };
+        self.refusal = Some(Refusal {
+            response: error_response(status, code, message, false),
+            written: 0,
+            linger: None,
+        });
+    }
+
+    /// How many bytes may go from the socket straight to hyper, unjudged: the rest of a body
+    /// of known length, once nothing is waiting before it.
+    fn straight(&self) -> Option<u64> {
+        if !self.unread.is_empty() || self.passed < self.ready.len() {
+            return None;
+        }
+        match self.framing {
+            Framing::Length(n) | Framing::Chunked(head::Chunk::Data(n)) => Some(n),
+            Framing::Opaque => Some(u64::MAX),
+            _ => None,
+        }
+    }
+}
+
+impl AsyncRead for Checked {
+    fn poll_read(
+        mut self: Pin<&mut Self>,
+        cx: &mut Context<'_>,
+        buf: &mut ReadBuf<'_>,
+    ) -> Poll<io::Result<()>> {
+        let this = &mut *self;
+        if buf.remaining() == 0 {
+            return Poll::Ready(Ok(()));
+        }
+        loop {
+            if this.passed < this.ready.len() {
+                let n = (this.ready.len() - this.passed).min(buf.remaining());
+                buf.put_slice(&this.ready[this.passed..this.passed + n]);
+                this.passed += n;
+                if this.passed == this.ready.len() {
+                    this.ready.clear();
+                    this.passed = 0;
+                }
+                return Poll::Ready(Ok(()));
+            }
+            // The end of the stream for hyper: the socket's, or a refused head's.
+            if this.eof || this.refusal.is_some() {
+                return Poll::Ready(Ok(()));
+            }
+            let mut chunk = [0u8; 16384];
+            if let Some(n) = this.straight() {
+                let room = buf.remaining().min(usize::try_from(n).unwrap_or(usize::MAX));
+                let mut raw = ReadBuf::new(&mut chunk[..room.min(16384)]);
+                ready!(Pin::new(&mut this.inner).poll_read(cx, &mut raw))?;
+                let got = raw.filled().len();
+                buf.put_slice(raw.filled());
+                if got == 0 {
+                    this.eof = true;
+                }
+                let got = got as u64;
+                this.framing = match this.framing {
+                    Framing::Length(n) if n == got => Framing::Head,
+                    Framing::Length(n) => Framing::Length(n - got),
+                    Framing::Chunked(head::Chunk::Data(n)) if n == got => {
+                        Framing::Chunked(head::Chunk::DataEnd)
+                    }
+                    Framing::Chunked(head::Chunk::Data(n)) => {
+                        Framing::Chunked(head::Chunk::Data(n - got))
+                    }
+                    other => other,
+                };
+                return Poll::Ready(Ok(()));
+            }
+            let mut raw = ReadBuf::new(&mut chunk);
+            ready!(Pin::new(&mut this.inner).poll_read(cx, &mut raw))?;
+            if raw.filled().is_empty() {
+                this.eof = true;
+                continue;
+            }
+            this.unread.extend_from_slice(raw.filled());
+            this.judge();
+        }
+    }
+}
+
+impl AsyncWrite for Checked {
+    fn poll_write(
+        mut self: Pin<&mut Self>,
+        cx: &mut Context<'_>,
+        buf: &[u8],
+    ) -> Poll<io::Result<usize>> {
+        Pin::new(&mut self.inner).poll_write(cx, buf)
+    }
+    fn poll_flush(mut self: Pin<&mut Self>, cx: &mut Context<'_>) -> Poll<io::Result<()>> {
+        Pin::new(&mut self.inner).poll_flush(cx)
+    }
+    /// hyper closing the connection: a refusal is written first, and read past for a moment.
+    fn poll_shutdown(mut self: Pin<&mut Self>, cx: &mut Context<'_>) -> Poll<io::Result<()>> {
+        let this = &mut *self;
+        let Some(r) = this.refusal.as_mut() else {
+            return Pin::new(&mut this.inner).poll_shutdown(cx);
+        };
+        while r.written < r.response.len() {
+            let n = ready!(Pin::new(&mut this.inner).poll_write(cx, &r.response[r.written..]))?;
+            if n == 0 {
+                return Poll::Ready(Err(io::ErrorKind::WriteZero.into()));
+            }
+            r.written += n;
+        }
+        if r.linger.is_none() {
+            ready!(Pin::new(&mut this.inner).poll_shutdown(cx))?;
+            r.linger = Some(Box::pin(tokio::time::sleep(LINGER)));
+        }
+        let mut sink = [0u8; 4096];
+        loop {
+            let mut raw = ReadBuf::new(&mut sink);
+            match Pin::new(&mut this.inner).poll_read(cx, &mut raw) {
+                Poll::Ready(Ok(())) if !raw.filled().is_empty() => continue,
+                Poll::Ready(_) => return Poll::Ready(Ok(())),
+                Poll::Pending => break,
+            }
+        }
+        match r.linger.as_mut() {
+            Some(sleep) => sleep.as_mut().poll(cx).map(Ok),
+            None => Poll::Ready(Ok(())),
+        }
+    }
+    fn poll_write_vectored(
+        mut self: Pin<&mut Self>,
+        cx: &mut Context<'_>,
+        bufs: &[io::IoSlice<'_>],
+    ) -> Poll<io::Result<usize>> {
+        Pin::new(&mut self.inner).poll_write_vectored(cx, bufs)
+    }
+    fn is_write_vectored(&self) -> bool {
+        self.inner.is_write_vectored()
+    }
+}
