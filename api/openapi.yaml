@@ -467,7 +467,7 @@ components:
       description: No such job (never created, or deleted).
       content: {application/json: {schema: {$ref: "#/components/schemas/Error"}}}
     Gone:
-      description: The job's result expired (TTL or memory bound) and was discarded.
+      description: The job's result expired (TTL or memory bound) and was discarded (expired); or, with --redis, the job was accepted but the Redis that held it has lost it, restarted without persistence or flushed since (lost).
       content: {application/json: {schema: {$ref: "#/components/schemas/Error"}}}
     Conflict:
       description: The job has not finished (or did not finish with an image); for pixel classes, also a job that has none (no_pixel_classes).
@@ -514,7 +514,7 @@ components:
                 A stable machine-readable code: malformed_json, invalid_scene, limit_exceeded,
                 invalid_request, bad_request, body_too_large, body_timeout, uri_too_long,
                 header_too_large, unsupported_media_type, unauthorized, rate_limited,
-                too_many_jobs, too_many_connections, not_found, expired, not_finished, malformed_nff,
+                too_many_jobs, too_many_connections, not_found, expired, lost, not_finished, malformed_nff,
                 queue_full, shutting_down, recovering, unavailable, no_pixel_classes, method_not_allowed, budget_exceeded,
                 wall_time_exceeded, render_failed, storage_failed, internal.
             message: {type: string}

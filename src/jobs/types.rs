@@ -69,6 +69,13 @@ pub enum JobError {
     NotFound(Uuid),
     #[error("job {0} has expired and its result was discarded")]
     Gone(Uuid),
+    /// Accepted, but its record is gone with the store that held it (a Redis restarted
+    /// without its data, or flushed).
+    #[error(
+        "job {0} was accepted, but the Redis that held it has lost it (restarted without \
+         persistence, or flushed, after the job was submitted); submit the scene again"
+    )]
+    Lost(Uuid),
     #[error(
         "the scene takes about {need} bytes, more than the server keeps for finished jobs \
          ({limit} bytes)"

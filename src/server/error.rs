@@ -116,6 +116,7 @@ impl ApiError {
                 (StatusCode::CONFLICT, "no_pixel_classes", None)
             }
             ApiError::Job(JobError::Gone(_)) => (StatusCode::GONE, "expired", None),
+            ApiError::Job(JobError::Lost(_)) => (StatusCode::GONE, "lost", None),
             ApiError::Job(JobError::TooLarge { .. }) => {
                 (StatusCode::UNPROCESSABLE_ENTITY, "limit_exceeded", None)
             }

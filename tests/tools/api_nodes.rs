@@ -406,6 +406,64 @@ fn with_aof_every_job_a_node_accepted_survives_a_redis_crash() {
 
 #[test]
 #[ignore = "needs redis-server: run with --include-ignored"]
+fn without_aof_a_job_redis_lost_is_410_lost_and_an_unknown_id_still_404() {
+    let port = free_port();
+    let mut redis = start_redis_with(port, &[]);
+    let api = node(&redis.url, &[]);
+    let (status, job) = api.submit(&scene_text(32, 24), "");
+    assert_eq!(status, 202, "{job}");
+    let lost = id_of(&job);
+    // Redis dies and comes back empty: no AOF, no RDB.
+    redis.child.kill().unwrap();
+    let _ = redis.child.wait();
+    let redis = start_redis_with(port, &[]);
+    let never = "8c0c5a4e-3f0e-4d8e-9a51-6a1f0c2b7d11";
+    for round in ["before any new job", "after a new job marked the data set"] {
+        let (status, body) = api.job(&lost);
+        assert_eq!(
+            (status, body["error"]["code"].as_str()),
+            (410, Some("lost")),
+            "{round}: {body}"
+        );
+        assert!(
+            body["error"]["message"]
+                .as_str()
+                .unwrap_or("")
+                .contains(&lost)
+        );
+        assert_eq!(api.image(&lost).0, 410, "{round}");
+        let r = Client::new()
+            .delete(api.url(&format!("/v1/renders/{lost}")))
+            .send()
+            .unwrap();
+        assert_eq!(r.status().as_u16(), 410, "{round}");
+        let (status, body) = api.job(never);
+        assert_eq!(
+            (status, body["error"]["code"].as_str()),
+            (404, Some("not_found")),
+            "{round}: {body}"
+        );
+        let (status, job) = api.submit(&scene_text(24, 16), "");
+        assert_eq!(status, 202, "{job}");
+    }
+    // A job of the new data set, deleted, is unknown (404), not lost.
+    let (_, job) = api.submit(&scene_text(16, 12), "");
+    let fresh = id_of(&job);
+    let r = Client::new()
+        .delete(api.url(&format!("/v1/renders/{fresh}")))
+        .send()
+        .unwrap();
+    assert!(r.status().is_success(), "{}", r.status());
+    let r = Client::new()
+        .delete(api.url(&format!("/v1/renders/{fresh}")))
+        .send()
+        .unwrap();
+    assert_eq!(r.status().as_u16(), 404);
+    drop(redis);
+}
+
+#[test]
+#[ignore = "needs redis-server: run with --include-ignored"]
 fn a_jobs_warnings_are_kept_in_redis_and_seen_from_every_node() {
     let redis = start_redis();
     let (a, b) = (node(&redis.url, &[]), node(&redis.url, &[]));

@@ -240,8 +240,39 @@ fn visible_job(con: &mut redis::Connection, url: &str, id: Uuid) -> Result<Field
     let map: Fields = con
         .hgetall(job_key(&id.to_string()))
         .map_err(redis_err(url))?;
+    present(con, url, &map, id)?;
     visible(&map, id, None)?;
     Ok(map)
+}
+
+/// A job Redis holds no record of is lost when its id was issued before the data set
+/// Redis holds began (`EPOCH`; none at all: everything since was lost), else unknown (404):
+/// never submitted, forgotten after its TTL, or deleted.
+fn present(con: &mut redis::Connection, url: &str, map: &Fields, id: Uuid) -> Result<(), JobError> {
+    if !map.is_empty() {
+        return Ok(());
+    }
+    Err(absent(con, url, id))
+}
+
+fn absent(con: &mut redis::Connection, url: &str, id: Uuid) -> JobError {
+    let Some(issued) = super::issued_ms(id) else {
+        return JobError::NotFound(id);
+    };
+    let epoch: Option<u64> = match con.get(super::EPOCH) {
+        Ok(e) => e,
+        Err(e) => return redis_err(url)(e),
+    };
+    // An id from the future was not issued here.
+    let lost = match epoch {
+        Some(began) => issued < began,
+        None => issued <= now_ms(),
+    };
+    if lost {
+        JobError::Lost(id)
+    } else {
+        JobError::NotFound(id)
+    }
 }
 
 /// The job as its owner may see it: NotFound when it is unknown, another's, or deleted.
@@ -270,16 +301,18 @@ impl JobBackend for RedisJobs {
     ) -> BoxFuture<'_, Result<Option<JobSnapshot>, JobError>> {
         Box::pin(async move {
             self.refuse_if_stopping()?;
-            let id = Uuid::new_v4();
+            let id = super::new_job_id();
             self.with(move |con, inner| {
                 let err = redis_err(&inner.config.url);
                 let ttl = super::expiry_ms(inner.config.queueing.ttl);
                 let hit: i64 = scripts::CACHED
                     .key(cache_key(&key.hex()))
                     .key(job_key(&id.to_string()))
+                    .key(super::EPOCH)
                     .arg(now_ms())
                     .arg(owner_name(&owner))
                     .arg(ttl)
+                    .arg(super::issued_ms(id).unwrap_or_else(now_ms))
                     .invoke(con)
                     .map_err(&err)?;
                 if hit == 0 {
@@ -312,7 +345,7 @@ impl JobBackend for RedisJobs {
                     limit: q.result_memory,
                 });
             }
-            let id = Uuid::new_v4();
+            let id = super::new_job_id();
             self.call(true, move |con, inner| {
                 let q = &inner.config.queueing;
                 let name = owner_name(&owner);
@@ -354,16 +387,20 @@ impl JobBackend for RedisJobs {
     ) -> BoxFuture<'a, Result<(), JobError>> {
         let owner = owner.clone();
         Box::pin(self.with(move |con, inner| {
+            let url = &inner.config.url;
             let map: Fields = con
                 .hgetall(job_key(&id.to_string()))
-                .map_err(redis_err(&inner.config.url))?;
+                .map_err(redis_err(url))?;
+            present(con, url, &map, id)?;
             visible(&map, id, Some(&owner))
         }))
     }
 
     fn status(&self, id: Uuid) -> BoxFuture<'_, Result<JobSnapshot, JobError>> {
         Box::pin(self.with(move |con, inner| {
-            let (map, done) = read_job(con, id).map_err(redis_err(&inner.config.url))?;
+            let url = &inner.config.url;
+            let (map, done) = read_job(con, id).map_err(redis_err(url))?;
+            present(con, url, &map, id)?;
             visible(&map, id, None)?;
             snapshot(id, &map, done, now_ms())
         }))
@@ -371,10 +408,9 @@ impl JobBackend for RedisJobs {
 
     fn follow(&self, id: Uuid) -> BoxFuture<'_, Result<JobSnapshot, JobError>> {
         Box::pin(self.with(move |con, inner| {
-            let (map, done) = read_job(con, id).map_err(redis_err(&inner.config.url))?;
-            if map.is_empty() {
-                return Err(JobError::NotFound(id));
-            }
+            let url = &inner.config.url;
+            let (map, done) = read_job(con, id).map_err(redis_err(url))?;
+            present(con, url, &map, id)?;
             snapshot(id, &map, done, now_ms())
         }))
     }
@@ -460,7 +496,8 @@ impl JobBackend for RedisJobs {
                 .invoke(con)
                 .map_err(&err)?;
             match r {
-                -1 => Err(JobError::NotFound(id)),
+                -1 => Err(absent(con, &inner.config.url, id)),
+                -2 => Err(JobError::NotFound(id)),
                 0 => Ok(None),
                 _ => {
                     let (map, done) = read_job(con, id).map_err(&err)?;

@@ -39,6 +39,26 @@ use crate::scene::{Limits, Scene, SceneError};
 use redis::Commands;
 
 pub const STREAM: &str = "raytree:tiles";
+
+/// When the data set Redis holds began: the issue time (ms) of the first job submitted to it,
+/// set by the submit scripts when absent. A job id issued before it names a job Redis lost
+/// (`JobError::Lost`).
+pub const EPOCH: &str = "raytree:epoch";
+
+/// A new job's id: a UUIDv7, whose first 48 bits are its issue time, so that a job Redis no
+/// longer holds can be told lost (issued before the data set began) from one never known.
+pub fn new_job_id() -> uuid::Uuid {
+    uuid::Uuid::now_v7()
+}
+
+/// When a job id was issued (ms), for the ids `new_job_id` makes.
+pub fn issued_ms(id: uuid::Uuid) -> Option<u64> {
+    if id.get_version_num() != 7 {
+        return None;
+    }
+    let (secs, nanos) = id.get_timestamp()?.to_unix();
+    Some(secs * 1000 + u64::from(nanos) / 1_000_000)
+}
 pub const GROUP: &str = "workers";
 
 pub fn job_key(id: &str) -> String {
@@ -246,11 +266,18 @@ pub fn enqueue(con: &mut redis::Connection, job: &NewJob, q: &Queueing) -> Resul
         .key(scene_key(key))
         .key(STREAM)
         .key(counters_key())
+        .key(EPOCH)
         .arg(q.capacity)
         .arg(q.owner_capacity)
         .arg(id)
         .arg(count)
-        .arg(text);
+        .arg(text)
+        .arg(
+            uuid::Uuid::parse_str(id)
+                .ok()
+                .and_then(issued_ms)
+                .unwrap_or_else(now_ms),
+        );
     for (k, v) in &fields {
         call.arg(*k).arg(v);
     }

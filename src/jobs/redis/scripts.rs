@@ -15,16 +15,19 @@ pub static FAIL: LazyLock<Script> = LazyLock::new(|| Script::new(&fail()));
 pub static CANCEL: LazyLock<Script> = LazyLock::new(|| Script::new(&cancel()));
 pub static CACHED: LazyLock<Script> = LazyLock::new(|| Script::new(CACHED_SRC));
 
-/// KEYS: active set, owner's active set, job hash, scene, stream, counters.
-/// ARGV: capacity (0: none), owner's capacity (0: none), id, tiles, scene text, then the
-/// job hash's field/value pairs. Returns 0 (queued), 1 (queue full), 2 (owner busy).
+/// KEYS: active set, owner's active set, job hash, scene, stream, counters, epoch.
+/// ARGV: capacity (0: none), owner's capacity (0: none), id, tiles, scene text, the id's
+/// issue time (ms), then the job hash's field/value pairs. Returns 0 (queued), 1 (queue
+/// full), 2 (owner busy).
 const SUBMIT_SRC: &str = r#"
 local cap, ocap = tonumber(ARGV[1]), tonumber(ARGV[2])
 if cap > 0 and redis.call('SCARD', KEYS[1]) >= cap then return 1 end
 if ocap > 0 and redis.call('SCARD', KEYS[2]) >= ocap then return 2 end
+-- The first job of a data set marks when it began.
+redis.call('SET', KEYS[7], ARGV[6], 'NX')
 redis.call('SET', KEYS[4], ARGV[5])
 local fields = {}
-for i = 6, #ARGV do fields[#fields + 1] = ARGV[i] end
+for i = 7, #ARGV do fields[#fields + 1] = ARGV[i] end
 redis.call('HSET', KEYS[3], unpack(fields))
 redis.call('SADD', KEYS[1], ARGV[3])
 redis.call('SADD', KEYS[2], ARGV[3])
@@ -143,12 +146,13 @@ return 1
 
 /// DELETE of a job. A queued or running one is cancelled (workers skip its tiles) and kept
 /// a minute, marked deleted, for the event streams following it: returns 1. A finished one
-/// is forgotten: 0. Unknown: -1. KEYS: job hash. ARGV: now, id.
+/// is forgotten: 0. No record: -1; deleted already: -2. KEYS: job hash. ARGV: now, id.
 fn cancel() -> String {
     END.to_owned()
         + r#"
 local s = redis.call('HGET', KEYS[1], 'status')
-if not s or redis.call('HGET', KEYS[1], 'deleted') == '1' then return -1 end
+if not s then return -1 end
+if redis.call('HGET', KEYS[1], 'deleted') == '1' then return -2 end
 if s == 'queued' or s == 'running' then
   finish(KEYS[1], ARGV[2], tonumber(ARGV[1]), 'cancelled', 'cancelled')
   redis.call('HSET', KEYS[1], 'deleted', '1')
@@ -161,8 +165,9 @@ return 0
 }
 
 /// A job answered from the result cache: a new job record, done, whose pixels are those of
-/// the job that rendered the scene. KEYS: cache entry, new job hash. ARGV: now, owner, TTL
-/// (ms). Returns 1 (a hit) or 0 (a miss); counts either.
+/// the job that rendered the scene. KEYS: cache entry, new job hash, epoch. ARGV: now,
+/// owner, TTL (ms), the new id's issue time (ms). Returns 1 (a hit) or 0 (a miss); counts
+/// either.
 const CACHED_SRC: &str = r#"
 local src = redis.call('GET', KEYS[1])
 local job = src and ('raytree:job:' .. src)
@@ -171,6 +176,7 @@ if not src or redis.call('HGET', job, 'status') ~= 'done'
   redis.call('HINCRBY', 'raytree:counters', 'cache_misses', 1)
   return 0
 end
+redis.call('SET', KEYS[3], ARGV[4], 'NX')
 local f = redis.call('HGETALL', job)
 local skip = {owner = true, submitted_ms = true, started_ms = true, finished_ms = true, ttl_ms = true}
 local out = {}

@@ -28,8 +28,8 @@ class ErrorError:
         Attributes:
             code (str): A stable machine-readable code: malformed_json, invalid_scene, limit_exceeded, invalid_request,
                 bad_request, body_too_large, body_timeout, uri_too_long, header_too_large, unsupported_media_type, unauthorized,
-                rate_limited, too_many_jobs, too_many_connections, not_found, expired, not_finished, malformed_nff, queue_full,
-                shutting_down, recovering, unavailable, no_pixel_classes, method_not_allowed, budget_exceeded,
+                rate_limited, too_many_jobs, too_many_connections, not_found, expired, lost, not_finished, malformed_nff,
+                queue_full, shutting_down, recovering, unavailable, no_pixel_classes, method_not_allowed, budget_exceeded,
                 wall_time_exceeded, render_failed, storage_failed, internal.
             message (str):
             path (None | str): The JSON path of the offending value ("" for the body itself), for errors about a value of
