@@ -270,12 +270,7 @@ async fn malformed_and_oversized_request_heads_get_the_error_shape() {
         for got in [&alone[..], &after, refused] {
             let (status, v) = parse(got);
             assert_eq!(status, want, "{}", String::from_utf8_lossy(got));
-            assert_eq!(
-                v["error"]["code"],
-                code,
-                "{}",
-                String::from_utf8_lossy(got)
-            );
+            assert_eq!(v["error"]["code"], code, "{}", String::from_utf8_lossy(got));
             assert!(
                 v["error"]["message"]
                     .as_str()
