@@ -305,28 +305,27 @@ fn feeler_packets_find_the_blockers_single_feelers_find() {
     );
 }
 
-/// The traversal's two instruction sets (AVX2 where the processor has it, and the portable
-/// code that `RAYTREE_SIMD=portable` asks for) give the same PNG bytes, packets and single
-/// rays both, on scenes of every kind of primitive and on meshes.
+/// The traversal's instruction sets (AVX-512 or AVX2 where the processor has it, and the
+/// lesser ones `RAYTREE_SIMD=avx2` and `RAYTREE_SIMD=portable` ask for) give the same PNG
+/// bytes, packets and single rays both, on scenes of every kind of primitive and on meshes.
 #[test]
-fn the_avx2_and_the_portable_traversal_render_the_same_bytes() {
-    let png = |scene: &str, portable: bool| {
+fn every_instruction_set_of_the_traversal_renders_the_same_bytes() {
+    let png = |scene: &str, isa: Option<&str>| {
         let mut cmd = std::process::Command::new(env!("CARGO_BIN_EXE_raytree"));
         cmd.args([
             "render", scene, "--width", "160", "--height", "120", "-o", "-",
         ]);
-        if portable {
-            cmd.env("RAYTREE_SIMD", "portable");
-        } else {
-            cmd.env_remove("RAYTREE_SIMD");
-        }
+        match isa {
+            Some(isa) => cmd.env("RAYTREE_SIMD", isa),
+            None => cmd.env_remove("RAYTREE_SIMD"),
+        };
         let out = cmd.output().unwrap();
         assert!(out.status.success(), "{scene}: {out:?}");
-        let said = String::from_utf8_lossy(&out.stderr);
-        if portable {
+        let said = String::from_utf8_lossy(&out.stderr).into_owned();
+        if isa == Some("portable") {
             assert!(said.contains("traversal in portable"), "{said}");
         }
-        out.stdout
+        (out.stdout, said)
     };
     for scene in [
         "scenes/whitted.json",
@@ -337,8 +336,14 @@ fn the_avx2_and_the_portable_traversal_render_the_same_bytes() {
         "scenes/ply.json",
         "scenes/spd/gears.nff",
     ] {
-        let (a, b) = (png(scene, false), png(scene, true));
-        assert!(a.len() > 1000, "{scene}: a PNG");
-        assert!(a == b, "{scene}: the portable traversal's PNG differs");
+        let (best, said) = png(scene, None);
+        assert!(best.len() > 1000, "{scene}: a PNG");
+        for isa in ["avx2", "portable"] {
+            let (other, other_said) = png(scene, Some(isa));
+            assert!(
+                best == other,
+                "{scene}: the {isa} traversal's PNG differs ({said} against {other_said})"
+            );
+        }
     }
 }

@@ -59,6 +59,7 @@ impl WideBvh {
             root_leaf: None,
             bounds: tree.bounds(),
             avx2: simd::has_avx2(),
+            avx512: simd::has_avx512(),
             prefetch: false,
         };
         match tree {

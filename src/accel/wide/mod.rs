@@ -5,7 +5,8 @@
 //! are written for the compiler's vectoriser (SSE on any x86-64), with the same results.
 //! Children are visited nearest first from a fixed-size stack. Packets of up to 64 coherent
 //! rays (`closest_packet`) walk the tree together: one box against eight rays at a time, in
-//! AVX2 where the processor has it (`unsafe`, as in one other place of the crate, the frame's
+//! AVX2 where the processor has it, sixteen rays at a time in AVX-512 where it has that
+//! (`unsafe`, as in one other place of the crate, the frame's
 //! unwritten memory: calling that compilation after the processor said it can run it). In a
 //! tree too big for the caches, single rays ask ahead for the memory of the children they
 //! will visit (a prefetch hint, in the same `unsafe` module).
@@ -104,6 +105,8 @@ pub struct WideBvh {
     bounds: Aabb,
     /// The packet test's AVX2 kernel runs here: decided once, when the tree is built.
     avx2: bool,
+    /// And its AVX-512 one, in walks compiled for AVX-512 (implies `avx2`).
+    avx512: bool,
     /// The single-ray walks ask ahead for the nodes and leaves they will visit: in a tree
     /// too big for the caches (see `PREFETCH_ABOVE`).
     prefetch: bool,
@@ -116,6 +119,7 @@ impl Default for WideBvh {
             root_leaf: None,
             bounds: Aabb::EMPTY,
             avx2: false,
+            avx512: false,
             prefetch: false,
         }
     }

@@ -42,6 +42,8 @@ pub(super) struct Packet {
     /// Rays the f32 test does not apply to (`WideRay::fast`): tested one by one in f64.
     pub(super) slow: u64,
     pub(super) avx2: bool,
+    /// Its box test in AVX-512 (`avx2` set too).
+    pub(super) avx512: bool,
 }
 
 impl Packet {
@@ -54,6 +56,7 @@ impl Packet {
             t_far: [[f32::NEG_INFINITY; CHUNK]; CHUNKS],
             slow: 0,
             avx2,
+            avx512: false,
         };
         let n = rays.len().min(t_max.len()).min(PACKET);
         // Four rays at a time with AVX2 (the same conversions and selects), the rest here.
@@ -88,6 +91,10 @@ impl Packet {
     /// so the same bits), else SSE2.
     #[inline(always)]
     pub(super) fn test(&self, n: &Node, mask: u64) -> ([u64; W], [f32; W]) {
+        #[cfg(target_arch = "x86_64")]
+        if self.avx512 {
+            return simd::packet_test_avx512(self, n, mask);
+        }
         #[cfg(target_arch = "x86_64")]
         if self.avx2 {
             return simd::packet_test_avx2(self, n, mask);
@@ -212,6 +219,7 @@ impl WideBvh {
     ) {
         let n = rays.len();
         let mut p = Packet::new(rays, t_max, self.avx2);
+        p.avx512 = self.avx512;
         let all = if n == PACKET {
             u64::MAX
         } else {
@@ -333,6 +341,7 @@ impl WideBvh {
         hit: &mut impl FnMut(usize, u32) -> bool,
     ) -> u64 {
         let mut p = Packet::new(rays, t_max, self.avx2);
+        p.avx512 = self.avx512;
         let mut m = done;
         while m != 0 {
             let k = m.trailing_zeros() as usize;

@@ -1,7 +1,7 @@
 //! The traversal's one use of `unsafe`: the AVX2 kernels (a packet's and a single ray's box
-//! tests, the sort of a node's hit children: their vector loads and stores) and the
-//! single-ray walks compiled for AVX2, called once the processor said it has AVX2; and the
-//! prefetch hint.
+//! tests, the sort of a node's hit children: their vector loads and stores), the AVX-512
+//! packet box test, and the walks compiled for AVX2 or AVX-512, called once the processor
+//! said it has them; and the prefetch hint.
 
 #![allow(unsafe_code)]
 
@@ -167,31 +167,160 @@ pub(super) fn kernel_in_avx2<K: Kernel>(bvh: &super::WideBvh, k: K) -> K::Out {
     unsafe { run(k) }
 }
 
-/// Whether trees built now run their walks in AVX2: where the processor has it, unless the
-/// environment's `RAYTREE_SIMD=portable` asks for the portable code (to compare the two paths'
+/// The instruction sets the traversal is compiled for, least first.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
+pub enum Isa {
+    Portable,
+    /// AVX2 and FMA's processors: eight f32 lanes a vector.
+    Avx2,
+    /// AVX-512 (F, VL, BW, DQ): a packet's box test sixteen rays a vector, in walks compiled
+    /// for it; every other kernel as in AVX2.
+    Avx512,
+}
+
+/// The instruction set trees built now run their walks in: the best the processor has,
+/// unless `RAYTREE_SIMD` asks for less (`portable` or `avx2`: to compare the paths'
 /// images, or to rule one out). Read once.
-pub(super) fn has_avx2() -> bool {
-    static AVX2: std::sync::OnceLock<bool> = std::sync::OnceLock::new();
-    *AVX2.get_or_init(|| {
-        let portable = std::env::var("RAYTREE_SIMD").is_ok_and(|v| v == "portable");
-        !portable && detected_avx2()
+pub(crate) fn isa() -> Isa {
+    static ISA: std::sync::OnceLock<Isa> = std::sync::OnceLock::new();
+    *ISA.get_or_init(|| {
+        let cap = match std::env::var("RAYTREE_SIMD").as_deref() {
+            Ok("portable") => Isa::Portable,
+            Ok("avx2") => Isa::Avx2,
+            _ => Isa::Avx512,
+        };
+        detected().min(cap)
     })
 }
 
-fn detected_avx2() -> bool {
+/// Whether trees built now run their walks in AVX2 or above (`isa`).
+pub(super) fn has_avx2() -> bool {
+    isa() >= Isa::Avx2
+}
+
+/// Whether trees built now test packets in AVX-512 (`isa`).
+pub(super) fn has_avx512() -> bool {
+    isa() == Isa::Avx512
+}
+
+fn detected() -> Isa {
     #[cfg(target_arch = "x86_64")]
     {
-        std::arch::is_x86_feature_detected!("avx2")
+        use std::arch::is_x86_feature_detected as has;
+        if has!("avx512f") && has!("avx512vl") && has!("avx512bw") && has!("avx512dq") {
+            return Isa::Avx512;
+        }
+        if has!("avx2") {
+            return Isa::Avx2;
+        }
     }
-    #[cfg(not(target_arch = "x86_64"))]
-    {
-        false
-    }
+    Isa::Portable
 }
 
 /// The instruction set the traversal runs in, as `bench-rays` and `/metrics` name it.
 pub fn isa_name() -> &'static str {
-    if has_avx2() { "avx2" } else { "portable" }
+    match isa() {
+        Isa::Avx512 => "avx512",
+        Isa::Avx2 => "avx2",
+        Isa::Portable => "portable",
+    }
+}
+
+/// `f` run in code compiled for AVX-512 (and so AVX2), for a tree whose `avx512` flag
+/// `has_avx512()` set; as `in_avx2`.
+#[cfg(target_arch = "x86_64")]
+#[inline(always)]
+pub(super) fn in_avx512<R>(bvh: &super::WideBvh, f: impl FnOnce() -> R) -> R {
+    #[target_feature(enable = "avx512f,avx512vl,avx512bw,avx512dq,avx2,fma")]
+    fn run<R>(f: impl FnOnce() -> R) -> R {
+        f()
+    }
+    assert!(bvh.avx512, "AVX-512 code on a tree built without it");
+    // SAFETY: `WideBvh::avx512` is set from `has_avx512()`, the processor's own answer.
+    unsafe { run(f) }
+}
+
+/// `k.run()` compiled for AVX-512, for a tree whose `avx512` flag `has_avx512()` set.
+#[cfg(target_arch = "x86_64")]
+#[inline(always)]
+pub(super) fn kernel_in_avx512<K: Kernel>(bvh: &super::WideBvh, k: K) -> K::Out {
+    #[target_feature(enable = "avx512f,avx512vl,avx512bw,avx512dq,avx2,fma")]
+    fn run<K: Kernel>(k: K) -> K::Out {
+        k.run()
+    }
+    assert!(bvh.avx512, "AVX-512 code on a tree built without it");
+    // SAFETY: `WideBvh::avx512` is set from `has_avx512()`, the processor's own answer.
+    unsafe { run(k) }
+}
+
+/// `test_avx2` sixteen rays a vector: two of its chunks at once, with the lanes of a chunk
+/// that holds none of `mask`'s rays masked off (`test_avx2` skips such a chunk), so the same
+/// hit lanes; and the same entries as values (a zero's sign aside, which the children's
+/// sort does not see: it adds +0 first).
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx512f,avx512vl,avx512bw,avx512dq,avx2,fma")]
+fn test_avx512(p: &Packet, n: &Node, mask: u64) -> ([u64; W], [f32; W]) {
+    use super::{CHUNK, CHUNKS, EMPTY, SLACK, min};
+    use std::arch::x86_64::*;
+    const WIDE: usize = 2 * CHUNK;
+    const { assert!(WIDE == 16 && CHUNKS.is_multiple_of(2)) };
+    // SAFETY (loads): `rows` is CHUNKS × CHUNK contiguous f32 and 16·g + 16 ≤ CHUNKS·CHUNK;
+    // the pointer is the whole array's, so it may read across its rows.
+    let load = |rows: &[[f32; CHUNK]; CHUNKS], g: usize| unsafe {
+        _mm512_loadu_ps(rows.as_ptr().cast::<f32>().add(WIDE * g))
+    };
+    // The lanes of each chunk that holds a ray of `mask`.
+    let mut live = [0u16; CHUNKS / 2];
+    for (g, l) in live.iter_mut().enumerate() {
+        let lo = (mask >> (WIDE * g)) as u8 != 0;
+        let hi = (mask >> (WIDE * g + CHUNK)) as u8 != 0;
+        *l = (lo as u16 * 0x00ff) | (hi as u16 * 0xff00);
+    }
+    let (below, above) = (_mm512_set1_ps(1.0 - SLACK), _mm512_set1_ps(1.0 + SLACK));
+    let inf = _mm512_set1_ps(f32::INFINITY);
+    let mut lanes = [0u64; W];
+    let mut entry = [f32::INFINITY; W];
+    for i in 0..W {
+        if n.child[i] == EMPTY {
+            continue;
+        }
+        let lo = [0, 1, 2].map(|a| _mm512_set1_ps(n.b[a][i]));
+        let hi = [0, 1, 2].map(|a| _mm512_set1_ps(n.b[a + 3][i]));
+        let mut least = inf;
+        for (g, &live) in live.iter().enumerate() {
+            if live == 0 {
+                continue;
+            }
+            let mut t0 = _mm512_setzero_ps();
+            let mut t1 = load(&p.t_far, g);
+            for a in 0..3 {
+                let inv = load(&p.inv[a], g);
+                let x = _mm512_mul_ps(_mm512_sub_ps(lo[a], load(&p.o_up[a], g)), inv);
+                let y = _mm512_mul_ps(_mm512_sub_ps(hi[a], load(&p.o_down[a], g)), inv);
+                t0 = _mm512_max_ps(t0, _mm512_min_ps(x, y));
+                t1 = _mm512_min_ps(t1, _mm512_max_ps(x, y));
+            }
+            let e = _mm512_mul_ps(t0, below);
+            let h = _mm512_mask_cmp_ps_mask::<_CMP_LE_OQ>(live, e, _mm512_mul_ps(t1, above));
+            lanes[i] |= (h as u64) << (WIDE * g);
+            least = _mm512_min_ps(least, _mm512_mask_blend_ps(h, inf, e));
+        }
+        let mut v = [0.0f32; WIDE];
+        // SAFETY: `v` holds 16 f32.
+        unsafe { _mm512_storeu_ps(v.as_mut_ptr(), least) };
+        entry[i] = v.iter().fold(f32::INFINITY, |m, &x| min(m, x));
+    }
+    (lanes, entry)
+}
+
+/// `test_avx512`, for trees whose `avx512` flag `has_avx512()` set when they were built.
+#[cfg(target_arch = "x86_64")]
+#[inline(always)]
+pub(super) fn packet_test_avx512(p: &Packet, n: &Node, mask: u64) -> ([u64; W], [f32; W]) {
+    debug_assert!(has_avx512());
+    // SAFETY: `Packet::avx512` comes from `WideBvh::avx512`, set from `has_avx512()` (the
+    // processor's own answer) by the process that built the tree and traces it.
+    unsafe { test_avx512(p, n, mask) }
 }
 
 /// `Packet::test_lanes` in AVX2 intrinsics, eight rays a vector: the same operations in

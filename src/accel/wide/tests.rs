@@ -111,16 +111,23 @@ fn walks_that_ask_ahead_find_what_the_others_find_and_touch_every_leaf_they_visi
 }
 
 #[test]
-fn the_portable_walks_find_what_the_avx2_ones_find() {
-    // On a processor with AVX2 the trees walk in AVX2; the same tree told otherwise takes
-    // the portable code, whose slots, order and hits must be the same.
+fn the_portable_walks_find_what_the_avx2_and_avx512_ones_find() {
+    // On a processor with AVX2 (or AVX-512) the trees walk in it; the same tree told
+    // otherwise takes the AVX2 or the portable code, whose slots, order and hits must be the
+    // same.
     for (n, scale, offset) in [(3000, 1.0, 0.0), (2000, 1e-4, 1e6)] {
         let s = spheres(n, scale, offset);
-        let (bvh, slots) = build(&s);
+        let (best, slots) = build(&s);
+        let avx2 = WideBvh {
+            avx512: false,
+            ..best.clone()
+        };
         let portable = WideBvh {
             avx2: false,
-            ..bvh.clone()
+            avx512: false,
+            ..best.clone()
         };
+        for bvh in [&best, &avx2] {
         let mut rng = Rng::for_pixel(7, 8, 9);
         for _ in 0..1000 {
             let r = random_ray(&mut rng, scale, offset);
@@ -132,7 +139,7 @@ fn the_portable_walks_find_what_the_avx2_ones_find() {
                 });
                 (t, seen)
             };
-            assert_eq!(walk(&bvh), walk(&portable));
+            assert_eq!(walk(bvh), walk(&portable));
             let blockers = |tree: &WideBvh| {
                 let mut seen = Vec::new();
                 tree.any(&r, f64::INFINITY, |i| {
@@ -141,7 +148,8 @@ fn the_portable_walks_find_what_the_avx2_ones_find() {
                 });
                 seen
             };
-            assert_eq!(blockers(&bvh), blockers(&portable));
+            assert_eq!(blockers(bvh), blockers(&portable));
+        }
         }
     }
 }
@@ -433,6 +441,25 @@ fn the_avx2_and_the_portable_packet_tests_agree() {
         #[cfg(target_arch = "x86_64")]
         if simd::has_avx2() {
             assert_eq!(portable, simd::packet_test_avx2(&p, node, u64::MAX));
+        }
+    }
+    // AVX-512 against AVX2 under masks that leave chunks empty (which AVX2 skips): the same
+    // hit lanes, and entries equal as values.
+    #[cfg(target_arch = "x86_64")]
+    if simd::has_avx512() {
+        for k in 0..2000u64 {
+            let mask = match k % 4 {
+                0 => rng.next_u64(),
+                1 => rng.next_u64() & rng.next_u64() & rng.next_u64(),
+                2 => 1 << (k % 64),
+                _ => (rng.next_u64() & 0x00ff_00ff_00ff_00ff) | 1,
+            };
+            for node in bvh.nodes.iter().step_by(7) {
+                let (lanes, entry) = simd::packet_test_avx2(&p, node, mask);
+                let (wide_lanes, wide_entry) = simd::packet_test_avx512(&p, node, mask);
+                assert_eq!(lanes, wide_lanes, "mask {mask:x}");
+                assert_eq!(entry, wide_entry, "mask {mask:x}");
+            }
         }
     }
 }

@@ -95,13 +95,17 @@ impl WideBvh {
         }
     }
 
-    /// `f` compiled for this tree's instruction set: AVX2 where the processor has it
-    /// (decided when the tree was built), else the portable build. Every walk, single rays
+    /// `f` compiled for this tree's instruction set: AVX-512 or AVX2 where the processor has
+    /// it (decided when the tree was built), else the portable build. Every walk, single rays
     /// and packets, is entered through here.
     /// `k.run()` compiled for this tree's instruction set, as `in_isa` runs a walk: for a
     /// primitive's test of a whole packet that a walk's caller hands it (`LeafFilter`).
     #[inline(always)]
     pub fn run_kernel<K: simd::Kernel>(&self, k: K) -> K::Out {
+        #[cfg(target_arch = "x86_64")]
+        if self.avx512 {
+            return simd::kernel_in_avx512(self, k);
+        }
         #[cfg(target_arch = "x86_64")]
         if self.avx2 {
             return simd::kernel_in_avx2(self, k);
@@ -111,6 +115,10 @@ impl WideBvh {
 
     #[inline(always)]
     pub(super) fn in_isa<R>(&self, f: impl FnOnce() -> R) -> R {
+        #[cfg(target_arch = "x86_64")]
+        if self.avx512 {
+            return simd::in_avx512(self, f);
+        }
         #[cfg(target_arch = "x86_64")]
         if self.avx2 {
             return simd::in_avx2(self, f);
