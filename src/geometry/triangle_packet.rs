@@ -40,17 +40,18 @@ const F64_MARGIN: f32 = 1.0 / 1_099_511_627_776.0;
 /// The f64 edge's absolute error, per unit of its vertices' magnitude (with `MARGIN`: above ε₆₄).
 const EDGE_ERROR: f64 = 1.0 / 536_870_912.0;
 
-/// Lanes tested together: one AVX2 register of f32 (a row of an 8×8 block of camera rays).
-const GROUP: usize = 8;
-const GROUPS: usize = LANES / GROUP;
+/// Lanes tested together, `may_hit`'s `G`: one AVX2 register of f32 (a row of an 8×8 block
+/// of camera rays), or one AVX-512 register (two rows). A group that holds none of the
+/// mask's rays is skipped; each lane's answer is its own, whatever the group.
+pub const GROUP: usize = 8;
+pub const WIDE_GROUP: usize = 16;
 
-/// A packet's rays in f32, per axis and lane (in groups of `GROUP`), with the sums of their
-/// components' magnitudes.
+/// A packet's rays in f32, per axis and lane, with the sums of their components' magnitudes.
 pub struct PacketRays {
-    o: [[[f32; GROUP]; GROUPS]; 3],
-    d: [[[f32; GROUP]; GROUPS]; 3],
-    o_sum: [[f32; GROUP]; GROUPS],
-    d_sum: [[f32; GROUP]; GROUPS],
+    o: [[f32; LANES]; 3],
+    d: [[f32; LANES]; 3],
+    o_sum: [f32; LANES],
+    d_sum: [f32; LANES],
 }
 
 impl PacketRays {
@@ -58,19 +59,18 @@ impl PacketRays {
     /// values are zero: every value is zero, so none is refused, and no caller asks for them).
     pub fn new(rays: impl Iterator<Item = (DVec3, DVec3)>) -> Self {
         let mut p = PacketRays {
-            o: [[[0.0; GROUP]; GROUPS]; 3],
-            d: [[[0.0; GROUP]; GROUPS]; 3],
-            o_sum: [[0.0; GROUP]; GROUPS],
-            d_sum: [[0.0; GROUP]; GROUPS],
+            o: [[0.0; LANES]; 3],
+            d: [[0.0; LANES]; 3],
+            o_sum: [0.0; LANES],
+            d_sum: [0.0; LANES],
         };
         for (k, (o, d)) in rays.take(LANES).enumerate() {
-            let (g, j) = (k / GROUP, k % GROUP);
             for a in 0..3 {
-                p.o[a][g][j] = o[a] as f32;
-                p.d[a][g][j] = d[a] as f32;
+                p.o[a][k] = o[a] as f32;
+                p.d[a][k] = d[a] as f32;
             }
-            p.o_sum[g][j] = p.o[0][g][j].abs() + p.o[1][g][j].abs() + p.o[2][g][j].abs();
-            p.d_sum[g][j] = p.d[0][g][j].abs() + p.d[1][g][j].abs() + p.d[2][g][j].abs();
+            p.o_sum[k] = p.o[0][k].abs() + p.o[1][k].abs() + p.o[2][k].abs();
+            p.d_sum[k] = p.d[0][k].abs() + p.d[1][k].abs() + p.d[2][k].abs();
         }
         p
     }
@@ -80,7 +80,9 @@ impl PacketRays {
 /// pass beside it (which `intersect_triangle` refuses). Inlined, so that it is compiled for
 /// the instruction set of the walk that calls it (AVX2's eight lanes and variable shifts).
 #[inline(always)]
-pub fn may_hit(v: &[DVec3; 3], r: &PacketRays, mask: u64) -> u64 {
+pub fn may_hit<const G: usize>(v: &[DVec3; 3], r: &PacketRays, mask: u64) -> u64 {
+    const { assert!(G <= 32 && LANES.is_multiple_of(G)) };
+    let group_bits = (1u64 << G) - 1;
     let f = |p: DVec3| [p.x as f32, p.y as f32, p.z as f32];
     let l1 = |p: DVec3| p.x.abs() + p.y.abs() + p.z.abs();
     let (e1, e2) = (v[1] - v[0], v[2] - v[0]);
@@ -90,15 +92,16 @@ pub fn may_hit(v: &[DVec3; 3], r: &PacketRays, mask: u64) -> u64 {
     let e2n = (l1(e2) + EDGE_ERROR * (v2s + v0s)) as f32;
     let (v0, e1, e2, v0s) = (f(v[0]), f(e1), f(e2), v0s as f32);
     let mut keep = 0u64;
-    for g in 0..GROUPS {
-        if (mask >> (GROUP * g)) as u8 == 0 {
+    for g in 0..LANES / G {
+        if (mask >> (G * g)) & group_bits == 0 {
             continue;
         }
-        let (ox, oy, oz) = (&r.o[0][g], &r.o[1][g], &r.o[2][g]);
-        let (dx, dy, dz) = (&r.d[0][g], &r.d[1][g], &r.d[2][g]);
-        let (o_sum, d_sum) = (&r.o_sum[g], &r.d_sum[g]);
-        let mut kept = [0u32; GROUP];
-        for j in 0..GROUP {
+        let group = |row| group::<G>(row, g);
+        let (ox, oy, oz) = (group(&r.o[0]), group(&r.o[1]), group(&r.o[2]));
+        let (dx, dy, dz) = (group(&r.d[0]), group(&r.d[1]), group(&r.d[2]));
+        let (o_sum, d_sum) = (group(&r.o_sum), group(&r.d_sum));
+        let mut kept = [0u32; G];
+        for j in 0..G {
             let (dx, dy, dz) = (dx[j], dy[j], dz[j]);
             let (tx, ty, tz) = (ox[j] - v0[0], oy[j] - v0[1], oz[j] - v0[2]);
             let (px, py, pz) = (
@@ -130,9 +133,15 @@ pub fn may_hit(v: &[DVec3; 3], r: &PacketRays, mask: u64) -> u64 {
             kept[j] = u32::from(!(negative & positive)) << j;
         }
         let bits = kept.iter().fold(0u32, |acc, &b| acc | b);
-        keep |= u64::from(bits) << (GROUP * g);
+        keep |= u64::from(bits) << (G * g);
     }
     keep & mask
+}
+
+/// Lanes `G·g .. G·g + G` of a row.
+#[inline(always)]
+fn group<const G: usize>(row: &[f32; LANES], g: usize) -> &[f32; G] {
+    &row.as_chunks::<G>().0[g]
 }
 
 #[cfg(test)]
@@ -162,7 +171,8 @@ mod tests {
         } else {
             (1u64 << rays.len()) - 1
         };
-        let keep = may_hit(&v, &p, all);
+        let keep = may_hit::<GROUP>(&v, &p, all);
+        assert_eq!(keep, may_hit::<WIDE_GROUP>(&v, &p, all));
         let mut hits = 0;
         for (k, r) in rays.iter().enumerate() {
             if intersect_triangle(r, v[0], v[1], v[2], f64::INFINITY).is_some() {
@@ -245,6 +255,7 @@ mod tests {
                 )
             })
             .collect();
-        assert_eq!(may_hit(&v, &packet(&rays), 0xff), 0xff);
+        assert_eq!(may_hit::<GROUP>(&v, &packet(&rays), 0xff), 0xff);
+        assert_eq!(may_hit::<WIDE_GROUP>(&v, &packet(&rays), 0xff), 0xff);
     }
 }

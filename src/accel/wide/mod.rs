@@ -178,6 +178,12 @@ impl WideBvh {
         self.nodes.len()
     }
 
+    /// Whether the tree's walks run in AVX-512, where kernels handed to `run_kernel` may
+    /// take sixteen f32 lanes a vector.
+    pub fn sixteen_lanes(&self) -> bool {
+        self.avx512
+    }
+
     pub fn memory_bytes(&self) -> usize {
         self.nodes.len() * std::mem::size_of::<Node>()
     }

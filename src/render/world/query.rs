@@ -42,6 +42,7 @@ impl LeafFilter for TriangleFilter<'_> {
                 v: g.tri_vertices(p.index()),
                 rays,
                 mask,
+                wide: g.bvh.sixteen_lanes(),
             }),
             _ => mask,
         }
@@ -53,13 +54,20 @@ struct TriangleTest<'a> {
     v: [DVec3; 3],
     rays: &'a PacketRays,
     mask: u64,
+    /// Sixteen lanes a group (in AVX-512), else eight.
+    wide: bool,
 }
 
 impl Kernel for TriangleTest<'_> {
     type Out = u64;
     #[inline(always)]
     fn run(self) -> u64 {
-        triangle_packet::may_hit(&self.v, self.rays, self.mask)
+        use triangle_packet::{GROUP, WIDE_GROUP, may_hit};
+        if self.wide {
+            may_hit::<WIDE_GROUP>(&self.v, self.rays, self.mask)
+        } else {
+            may_hit::<GROUP>(&self.v, self.rays, self.mask)
+        }
     }
 }
 
