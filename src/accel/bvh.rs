@@ -133,18 +133,20 @@ impl Build {
     }
 }
 
-/// The binned-SAH binary tree over `bounds` (None when there are none), primitive i of
-/// weight `weight(i)` (1 to `MAX_LEAF`): what its test costs the SAH, against a node visit's
+/// The binned-SAH binary tree over the `n` boxes `bound(i)` (None when there are none; each
+/// box is asked for once, so the caller need not hold them all beside the build's own copy),
+/// primitive i of weight `weight(i)` (1 to `MAX_LEAF`): what its test costs the SAH, against a node visit's
 /// `TRAVERSAL_COST`, and how much of a leaf it fills. Leaves are made at most `MAX_LEAF` in
 /// weight, or up to four times that where the SAH finds no split that pays. A tree of up to
 /// `MAX_LEAF` primitives, of any weight, is one leaf (a scene of a few objects is then tested
 /// object by object, with no box test at all). With the tree, the input index of each item
 /// in the order the build left them, which its leaves' ranges index.
 pub(super) fn build_tree(
-    bounds: &[Aabb],
+    n: usize,
+    bound: impl Fn(usize) -> Aabb,
     weight: impl Fn(usize) -> u32,
 ) -> Option<(Build, Vec<u32>)> {
-    let mut items = items_of(bounds, weight);
+    let mut items = items_of(n, bound, weight);
     if items.is_empty() {
         return None;
     }
@@ -159,15 +161,16 @@ pub(super) fn build_tree(
     Some((tree, index))
 }
 
-fn items_of(bounds: &[Aabb], weight: impl Fn(usize) -> u32) -> Vec<Item> {
-    bounds
-        .iter()
-        .enumerate()
-        .map(|(i, b)| Item {
-            bounds: *b,
-            centroid: b.centroid(),
-            index: i as u32,
-            weight: weight(i).clamp(1, MAX_LEAF as u32),
+fn items_of(n: usize, bound: impl Fn(usize) -> Aabb, weight: impl Fn(usize) -> u32) -> Vec<Item> {
+    (0..n)
+        .map(|i| {
+            let b = bound(i);
+            Item {
+                bounds: b,
+                centroid: b.centroid(),
+                index: i as u32,
+                weight: weight(i).clamp(1, MAX_LEAF as u32),
+            }
         })
         .collect()
 }
@@ -208,7 +211,7 @@ struct Split {
 impl Bvh {
     /// Build over `bounds`; returns the tree and the slot order (slot → input index).
     pub fn build(bounds: &[Aabb]) -> (Self, Vec<u32>) {
-        let Some((tree, index)) = build_tree(bounds, |_| 1) else {
+        let Some((tree, index)) = build_tree(bounds.len(), |i| bounds[i], |_| 1) else {
             return (Bvh::default(), Vec::new());
         };
         let mut bvh = Bvh {
@@ -664,7 +667,7 @@ mod tests {
                 MAX_LEAF as u32
             }
         };
-        let (tree, index) = build_tree(&bounds, |i| weight(i as u32)).unwrap();
+        let (tree, index) = build_tree(bounds.len(), |i| bounds[i], |i| weight(i as u32)).unwrap();
         let mut out = Vec::new();
         leaves(&tree, &index, &weight, &mut out);
         assert_eq!(out.iter().map(|l| l.0).sum::<usize>(), 5000);
@@ -676,7 +679,7 @@ mod tests {
             out.len()
         );
         // All light: leaves of up to four, as before weights.
-        let (tree, index) = build_tree(&bounds, |_| 1).unwrap();
+        let (tree, index) = build_tree(bounds.len(), |i| bounds[i], |_| 1).unwrap();
         let mut light = Vec::new();
         leaves(&tree, &index, &|_| 1, &mut light);
         assert!(light.len() * 2 < out.len());
@@ -686,12 +689,12 @@ mod tests {
     fn a_few_primitives_of_any_weight_are_one_leaf() {
         let s = spheres(MAX_LEAF);
         let bounds: Vec<Aabb> = s.iter().map(|s| s.bounds()).collect();
-        let (tree, _) = build_tree(&bounds, |_| MAX_LEAF as u32).unwrap();
+        let (tree, _) = build_tree(bounds.len(), |i| bounds[i], |_| MAX_LEAF as u32).unwrap();
         assert!(matches!(tree, Build::Leaf { count, .. } if count as usize == MAX_LEAF));
         let more = spheres(MAX_LEAF + 1);
         let bounds: Vec<Aabb> = more.iter().map(|s| s.bounds()).collect();
         assert!(matches!(
-            build_tree(&bounds, |_| MAX_LEAF as u32).unwrap().0,
+            build_tree(bounds.len(), |i| bounds[i], |_| MAX_LEAF as u32).unwrap().0,
             Build::Interior { .. }
         ));
     }
@@ -748,7 +751,7 @@ mod tests {
                     Aabb::new(c, c + DVec3::splat(0.1 + rng.next_f64()))
                 })
                 .collect();
-            let mut items = items_of(&bounds, |_| 1 + (case % 4) as u32);
+            let mut items = items_of(bounds.len(), |i| bounds[i], |_| 1 + (case % 4) as u32);
             let (b, cb) = extents(&items);
             let w = weight_of(&items);
             let Some((_, i)) = full_sweep_cut(&items, &cb) else {

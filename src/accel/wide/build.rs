@@ -50,12 +50,22 @@ impl WideBvh {
 
     /// Build over `bounds`, primitive i of weight `weight(i)` (see `bvh::build_tree`).
     pub fn build_weighted(bounds: &[Aabb], weight: impl Fn(usize) -> u32) -> (Self, Vec<u32>) {
-        let mut order = Vec::with_capacity(bounds.len());
-        let Some((tree, index)) = build_tree(bounds, weight) else {
+        Self::build_with(bounds.len(), |i| bounds[i], weight)
+    }
+
+    /// Build over the `n` boxes `bound(i)`, each asked for once (see `bvh::build_tree`):
+    /// for a caller that need not keep them.
+    pub fn build_with(
+        n: usize,
+        bound: impl Fn(usize) -> Aabb,
+        weight: impl Fn(usize) -> u32,
+    ) -> (Self, Vec<u32>) {
+        let mut order = Vec::with_capacity(n);
+        let Some((tree, index)) = build_tree(n, bound, weight) else {
             return (WideBvh::default(), order);
         };
         let mut bvh = WideBvh {
-            nodes: Vec::with_capacity(bounds.len() / 6 + 1),
+            nodes: Vec::with_capacity(n / 6 + 1),
             root_leaf: None,
             bounds: tree.bounds(),
             avx2: simd::has_avx2(),

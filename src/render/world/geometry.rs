@@ -103,8 +103,12 @@ impl Geometry {
                 prims.extend((0..self.count(k)).map(|i| PrimRef::new(k, i)));
             }
         }
-        let bounds: Vec<Aabb> = prims.iter().map(|&p| self.bounds(p)).collect();
-        let (bvh, order) = WideBvh::build_weighted(&bounds, |i| prims[i].kind().leaf_weight());
+        // Each box made as the build takes it, not held in a list beside the build's copy.
+        let (bvh, order) = WideBvh::build_with(
+            prims.len(),
+            |i| self.bounds(prims[i]),
+            |i| prims[i].kind().leaf_weight(),
+        );
         self.bvh = bvh;
         // Each kind's primitives stored in slot order: a leaf's primitives, and the next
         // leaf's, are then neighbours in memory (a mesh's vertices too, see `renumber`).

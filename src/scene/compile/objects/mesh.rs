@@ -230,6 +230,9 @@ pub(super) fn add_mesh(
         geo.colors.extend_from_slice(c);
     }
     let inside_out = closed && signed_volume(pos, tris) < 0.0;
+    // Reserved, not grown by doubling (which holds the old and the new list at once).
+    geo.tris.reserve(tris.len());
+    geo.tri_info.reserve(tris.len());
     for (i, t) in tris.iter().enumerate() {
         // Zero-area triangles are kept (a generated mesh may have them) but can never be hit:
         // the watertight test's determinant is zero for them.
