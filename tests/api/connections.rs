@@ -405,3 +405,39 @@ async fn a_multipart_body_is_held_to_the_body_limits_as_it_streams() {
     assert_eq!(v["error"]["code"], "body_timeout");
     assert!(start.elapsed() < Duration::from_secs(4));
 }
+
+/// A bad head sent right behind a request whose answer takes a while (a render waited for):
+/// the answer comes whole first, then the refusal, then the close.
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_refused_head_behind_a_slow_answer_waits_for_it() {
+    let app = spawn_with(tight()).await;
+    let mut scene = tiny_scene();
+    scene["render"] = serde_json::json!({"samples": 16});
+    let body = scene.to_string();
+    let req = format!(
+        "POST /v1/renders?wait=true HTTP/1.1\r\nHost: x\r\nContent-Type: application/json\r\n\
+         Content-Length: {}\r\n\r\n{body}GET /healthz HTTP/1.1\r\nX: a\0b\r\n\r\n",
+        body.len()
+    );
+    let mut s = connect(&app.base).await;
+    s.write_all(req.as_bytes()).await.unwrap();
+    let got = read_to_close(&mut s, Duration::from_secs(10))
+        .await
+        .expect("answered and closed");
+    let head_end = got
+        .windows(4)
+        .position(|w| w == b"\r\n\r\n")
+        .expect("a head");
+    let head = String::from_utf8_lossy(&got[..head_end]).to_ascii_lowercase();
+    assert!(head.starts_with("http/1.1 200"), "{head}");
+    assert!(head.contains("content-type: image/png"), "{head}");
+    let length: usize = head
+        .lines()
+        .find_map(|l| l.strip_prefix("content-length: ")?.parse().ok())
+        .expect("a content-length");
+    let png = &got[head_end + 4..head_end + 4 + length];
+    assert!(png.starts_with(b"\x89PNG"), "the PNG whole");
+    let (status, v) = parse(&got[head_end + 4 + length..]);
+    assert_eq!(status, 400);
+    assert_eq!(v["error"]["code"], "bad_request");
+}

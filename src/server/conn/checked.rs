@@ -1,12 +1,11 @@
 //! The connection's stream as hyper reads it: every request head on it held back until it is
 //! whole and judged (`head::judge`), bodies passed through as their framing says. A head
-//! that fails is never shown to hyper, which would refuse it with an empty body: hyper reads
-//! the end of the stream there, finishes the responses before it, and as it closes the
-//! connection the refusal is written in the service's error shape.
-//!
-//! hyper must serve it with `half_close(true)`: the end of reading must not cut short a
-//! response still being written.
+//! that fails is never shown to hyper, which would refuse it with an empty body: once the
+//! requests before it are answered whole (`answers`), hyper reads the end of the stream
+//! there, and as it closes the connection the refusal is written in the service's error
+//! shape. (Shown the end sooner, hyper would drop a response still being written.)
 
+use super::answers::Answers;
 use super::head::{self, Framing, Head};
 use super::{ConnLimits, ConnStats, error_response};
 use axum::http::StatusCode;
@@ -15,7 +14,7 @@ use std::io;
 use std::pin::Pin;
 use std::sync::Arc;
 use std::sync::atomic::Ordering;
-use std::task::{Context, Poll, ready};
+use std::task::{Context, Poll, Waker, ready};
 use std::time::Duration;
 use tokio::io::{AsyncRead, AsyncWrite, ReadBuf};
 use tokio::net::TcpStream;
@@ -37,6 +36,10 @@ pub(super) struct Checked {
     /// The socket's end was read.
     eof: bool,
     refusal: Option<Refusal>,
+    /// The requests passed to hyper, and how far their answers are written.
+    answers: Answers,
+    /// hyper's read, waiting (after a refusal) for the answers before it to be written.
+    waiting: Option<Waker>,
 }
 
 struct Refusal {
@@ -65,6 +68,8 @@ impl Checked {
             framing: Framing::Head,
             eof: false,
             refusal: None,
+            answers: Answers::default(),
+            waiting: None,
         };
         c.judge();
         c
@@ -105,6 +110,9 @@ impl Checked {
                 Framing::Opaque => Some((rest.len(), Framing::Opaque)),
             };
             let Some((n, next)) = step else { break };
+            if self.framing == Framing::Head {
+                self.answers.asked(rest.starts_with(b"HEAD "));
+            }
             self.ready.extend_from_slice(&rest[..n]);
             at += n;
             self.framing = next;
@@ -129,6 +137,24 @@ impl Checked {
             written: 0,
             linger: None,
         });
+    }
+
+    /// The first `n` bytes of `bufs` were written: followed, and a read waiting on their
+    /// answers woken once they are whole.
+    fn written(&mut self, bufs: &[io::IoSlice<'_>], mut n: usize) {
+        for b in bufs {
+            let k = b.len().min(n);
+            self.answers.wrote(&b[..k]);
+            n -= k;
+            if n == 0 {
+                break;
+            }
+        }
+        if self.answers.all_answered()
+            && let Some(w) = self.waiting.take()
+        {
+            w.wake();
+        }
     }
 
     /// How many bytes may go from the socket straight to hyper, unjudged: the rest of a body
@@ -166,9 +192,17 @@ impl AsyncRead for Checked {
                 }
                 return Poll::Ready(Ok(()));
             }
-            // The end of the stream for hyper: the socket's, or a refused head's.
-            if this.eof || this.refusal.is_some() {
+            if this.eof {
                 return Poll::Ready(Ok(()));
+            }
+            // A refused head is the end of the stream for hyper, once the requests before it
+            // are answered.
+            if this.refusal.is_some() {
+                if this.answers.all_answered() {
+                    return Poll::Ready(Ok(()));
+                }
+                this.waiting = Some(cx.waker().clone());
+                return Poll::Pending;
             }
             let mut chunk = [0u8; 16384];
             if let Some(n) = this.straight() {
@@ -212,7 +246,9 @@ impl AsyncWrite for Checked {
         cx: &mut Context<'_>,
         buf: &[u8],
     ) -> Poll<io::Result<usize>> {
-        Pin::new(&mut self.inner).poll_write(cx, buf)
+        let n = ready!(Pin::new(&mut self.inner).poll_write(cx, buf))?;
+        self.written(&[io::IoSlice::new(&buf[..n])], n);
+        Poll::Ready(Ok(n))
     }
     fn poll_flush(mut self: Pin<&mut Self>, cx: &mut Context<'_>) -> Poll<io::Result<()>> {
         Pin::new(&mut self.inner).poll_flush(cx)
@@ -253,7 +289,9 @@ impl AsyncWrite for Checked {
         cx: &mut Context<'_>,
         bufs: &[io::IoSlice<'_>],
     ) -> Poll<io::Result<usize>> {
-        Pin::new(&mut self.inner).poll_write_vectored(cx, bufs)
+        let n = ready!(Pin::new(&mut self.inner).poll_write_vectored(cx, bufs))?;
+        self.written(bufs, n);
+        Poll::Ready(Ok(n))
     }
     fn is_write_vectored(&self) -> bool {
         self.inner.is_write_vectored()

@@ -9,6 +9,7 @@
 //! reads it (`checked`): a bad one is answered in the error shape once the responses before it
 //! are written, and the connection closed.
 
+mod answers;
 mod checked;
 mod head;
 
@@ -216,9 +217,6 @@ async fn connection(
     let conn = hyper::server::conn::http1::Builder::new()
         .timer(TokioTimer::new())
         .header_read_timeout(limits.header_timeout)
-        // A refused head ends the stream hyper reads: that must not cut short a response
-        // still being written before it (`Checked`).
-        .half_close(true)
         .max_buf_size(limits.max_head_bytes.max(8192))
         .serve_connection(io, TowerToHyperService::new(app));
     if let Err(e) = watcher.watch(conn).await
