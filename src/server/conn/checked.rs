@@ -7,7 +7,7 @@
 
 use super::answers::Answers;
 use super::head::{self, Framing, Head};
-use super::{ConnLimits, ConnStats, error_response};
+use super::{ConnLimits, ConnStats, head_refusal};
 use axum::http::StatusCode;
 use std::future::Future;
 use std::io;
@@ -127,13 +127,8 @@ impl Checked {
 
     fn refuse(&mut self, status: StatusCode, message: &str) {
         self.stats.bad_heads.fetch_add(1, Ordering::Relaxed);
-        let code = match status {
-            StatusCode::URI_TOO_LONG => "uri_too_long",
-            StatusCode::REQUEST_HEADER_FIELDS_TOO_LARGE => "header_too_large",
-            _ => "bad_request",
-        };
         self.refusal = Some(Refusal {
-            response: error_response(status, code, message, false),
+            response: head_refusal(status, message),
             written: 0,
             linger: None,
         });

@@ -262,19 +262,22 @@ fn error_response(status: StatusCode, code: &str, message: &str, retry: bool) ->
     out
 }
 
-async fn respond_and_close(
-    mut stream: TcpStream,
-    status: StatusCode,
-    message: &str,
-) -> io::Result<()> {
+/// The answer to a refused request head (`Head::Bad`), in the error shape.
+fn head_refusal(status: StatusCode, message: &str) -> Vec<u8> {
     let code = match status {
         StatusCode::URI_TOO_LONG => "uri_too_long",
         StatusCode::REQUEST_HEADER_FIELDS_TOO_LARGE => "header_too_large",
         _ => "bad_request",
     };
-    stream
-        .write_all(&error_response(status, code, message, false))
-        .await?;
+    error_response(status, code, message, false)
+}
+
+async fn respond_and_close(
+    mut stream: TcpStream,
+    status: StatusCode,
+    message: &str,
+) -> io::Result<()> {
+    stream.write_all(&head_refusal(status, message)).await?;
     linger(stream).await
 }
 
