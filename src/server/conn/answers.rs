@@ -59,23 +59,13 @@ impl Answers {
                     self.at = self.after_head(end + 4);
                     self.partial.clear();
                 }
-                Out::Body(Framing::Length(n)) => {
+                Out::Body(f) if let Some(n) = f.counted() => {
                     let k = (bytes.len() as u64).min(n);
                     bytes = &bytes[k as usize..];
-                    self.at = if k == n {
-                        self.answered()
-                    } else {
-                        Out::Body(Framing::Length(n - k))
+                    self.at = match f.after(k) {
+                        Framing::Head => self.answered(),
+                        next => Out::Body(next),
                     };
-                }
-                Out::Body(Framing::Chunked(Chunk::Data(n))) => {
-                    let k = (bytes.len() as u64).min(n);
-                    bytes = &bytes[k as usize..];
-                    self.at = Out::Body(Framing::Chunked(if k == n {
-                        Chunk::DataEnd
-                    } else {
-                        Chunk::Data(n - k)
-                    }));
                 }
                 Out::Body(Framing::Chunked(c)) => {
                     // A size line, a data end or a trailer line: taken whole, so gathered

@@ -99,12 +99,7 @@ impl Checked {
                 }
                 Framing::Length(n) => {
                     let k = (rest.len() as u64).min(n);
-                    let next = if k == n {
-                        Framing::Head
-                    } else {
-                        Framing::Length(n - k)
-                    };
-                    Some((k as usize, next))
+                    Some((k as usize, self.framing.after(k)))
                 }
                 Framing::Chunked(c) => head::step_chunked(c, rest),
                 Framing::Opaque => Some((rest.len(), Framing::Opaque)),
@@ -159,9 +154,8 @@ impl Checked {
             return None;
         }
         match self.framing {
-            Framing::Length(n) | Framing::Chunked(head::Chunk::Data(n)) => Some(n),
             Framing::Opaque => Some(u64::MAX),
-            _ => None,
+            f => f.counted(),
         }
     }
 }
@@ -199,31 +193,21 @@ impl AsyncRead for Checked {
                 this.waiting = Some(cx.waker().clone());
                 return Poll::Pending;
             }
-            let mut chunk = [0u8; 16384];
+            // Not zeroed on every read: `ReadBuf` tracks what the socket filled.
+            let mut chunk = [std::mem::MaybeUninit::<u8>::uninit(); 16384];
             if let Some(n) = this.straight() {
                 let room = buf.remaining().min(usize::try_from(n).unwrap_or(usize::MAX));
-                let mut raw = ReadBuf::new(&mut chunk[..room.min(16384)]);
+                let mut raw = ReadBuf::uninit(&mut chunk[..room.min(16384)]);
                 ready!(Pin::new(&mut this.inner).poll_read(cx, &mut raw))?;
                 let got = raw.filled().len();
                 buf.put_slice(raw.filled());
                 if got == 0 {
                     this.eof = true;
                 }
-                let got = got as u64;
-                this.framing = match this.framing {
-                    Framing::Length(n) if n == got => Framing::Head,
-                    Framing::Length(n) => Framing::Length(n - got),
-                    Framing::Chunked(head::Chunk::Data(n)) if n == got => {
-                        Framing::Chunked(head::Chunk::DataEnd)
-                    }
-                    Framing::Chunked(head::Chunk::Data(n)) => {
-                        Framing::Chunked(head::Chunk::Data(n - got))
-                    }
-                    other => other,
-                };
+                this.framing = this.framing.after(got as u64);
                 return Poll::Ready(Ok(()));
             }
-            let mut raw = ReadBuf::new(&mut chunk);
+            let mut raw = ReadBuf::uninit(&mut chunk);
             ready!(Pin::new(&mut this.inner).poll_read(cx, &mut raw))?;
             if raw.filled().is_empty() {
                 this.eof = true;

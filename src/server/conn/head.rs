@@ -23,6 +23,29 @@ pub(super) enum Framing {
     Opaque,
 }
 
+impl Framing {
+    /// The bytes of a counted run left here: the rest of a `Content-Length` body or of a
+    /// chunk's data; None elsewhere.
+    pub(super) fn counted(self) -> Option<u64> {
+        match self {
+            Framing::Length(n) | Framing::Chunked(Chunk::Data(n)) => Some(n),
+            _ => None,
+        }
+    }
+
+    /// The framing once `k` bytes (at most `counted()`) of a counted run have passed: the
+    /// run's end is a head after a body, the CRLF after a chunk's data.
+    pub(super) fn after(self, k: u64) -> Framing {
+        match self {
+            Framing::Length(n) if k >= n => Framing::Head,
+            Framing::Length(n) => Framing::Length(n - k),
+            Framing::Chunked(Chunk::Data(n)) if k >= n => Framing::Chunked(Chunk::DataEnd),
+            Framing::Chunked(Chunk::Data(n)) => Framing::Chunked(Chunk::Data(n - k)),
+            other => other,
+        }
+    }
+}
+
 /// Where a chunked body is (RFC 9112 §7.1).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub(super) enum Chunk {
@@ -101,12 +124,7 @@ pub(super) fn step_chunked(chunk: Chunk, buf: &[u8]) -> Option<(usize, Framing)>
     match chunk {
         Chunk::Data(n) => {
             let k = (buf.len() as u64).min(n);
-            let next = if k == n {
-                Chunk::DataEnd
-            } else {
-                Chunk::Data(n - k)
-            };
-            (k > 0).then_some((k as usize, Framing::Chunked(next)))
+            (k > 0).then(|| (k as usize, Framing::Chunked(chunk).after(k)))
         }
         Chunk::DataEnd => {
             if buf.starts_with(b"\r\n") {
