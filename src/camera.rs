@@ -45,7 +45,7 @@ impl Camera {
     }
 
     /// The unit direction of `ray(px, py)`.
-    #[inline]
+    #[inline(always)]
     pub fn direction(&self, px: f64, py: f64) -> DVec3 {
         let sx = 2.0 * px / self.width as f64 - 1.0;
         let sy = 1.0 - 2.0 * py / self.height as f64;

@@ -35,13 +35,7 @@ impl Tracer<'_> {
     /// wound and from whichever side it is seen.
     #[inline]
     fn base(&self, site: &Site, mat: &Material) -> Rgb {
-        let color = if self.world.features.colored {
-            self.world
-                .vertex_color(site.prim, site.inner, site.uv)
-                .unwrap_or(mat.color)
-        } else {
-            mat.color
-        };
+        let color = self.untextured_base(site.prim, site.inner, site.uv, mat);
         match &mat.texture {
             // Read in the object's own space: the pattern moves with the object (the scene
             // point, where nothing is placed).
@@ -51,6 +45,32 @@ impl Tracer<'_> {
             }
             None => color,
         }
+    }
+
+    /// `base` before the texture: the material's colour, or the mesh's vertex colour at
+    /// barycentrics `uv` of the triangle hit (`prim`, `inner` inside an instance).
+    #[inline(always)]
+    pub(super) fn untextured_base(
+        &self,
+        prim: PrimRef,
+        inner: u32,
+        uv: [f64; 2],
+        mat: &Material,
+    ) -> Rgb {
+        if self.world.features.colored {
+            self.world
+                .vertex_color(prim, inner, uv)
+                .unwrap_or(mat.color)
+        } else {
+            mat.color
+        }
+    }
+
+    /// The ambient term of the local colour, Ka·base·ambient (the whole local term where
+    /// no light reaches: `Features::unlit`).
+    #[inline(always)]
+    pub(super) fn ambient_term(&self, base: Rgb, mat: &Material) -> Rgb {
+        base * self.world.ambient * mat.ambient
     }
 
     /// `base` in a scene with placed objects, out of line: the common case stays small.
@@ -210,7 +230,7 @@ impl Tracer<'_> {
         // The object hit from outside (not from inside: a solid can shadow its own inner
         // surface, so the per-object shortcut below does not apply there).
         let outside_of = (!site.inside).then_some(site.object);
-        let mut local = base * world.ambient * mat.ambient;
+        let mut local = self.ambient_term(base, mat);
         let view = -ray.dir;
         for (li, light) in world.lights.iter().enumerate() {
             let Some(aim) = Self::aim(light, p, ns) else {

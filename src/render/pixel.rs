@@ -7,7 +7,7 @@ use super::stats::PixelCounts;
 use super::tracer::Tracer;
 use super::world::Adaptive;
 use crate::accel::PACKET;
-use crate::math::{Rgb, pixel_samples};
+use crate::math::{Rgb, SamplePattern, pixel_samples};
 use std::mem::MaybeUninit;
 
 /// The colour of pixel (x, y). `after_sample(position, colour)` runs after each sample so a
@@ -165,12 +165,18 @@ pub(super) fn shade_band<R: Recorder>(
     out: &mut [&mut [MaybeUninit<Rgb>]],
 ) -> usize {
     let s = tracer.world.settings;
+    if s.samples == SamplePattern::Centre {
+        return shade_band_centres(tracer, rec, Rect { x0, y0, x1, y1 }, out);
+    }
     let BandScratch {
         permutation,
         positions,
         sums,
     } = scratch;
+    let pixels = ((x1 - x0) * (y1 - y0)) as usize;
+    let n = s.samples.count() as usize;
     positions.clear();
+    positions.reserve(pixels * n);
     for y in y0..y1 {
         for x in x0..x1 {
             pixel_samples(s.samples, s.seed, x, y, permutation, |px, py| {
@@ -178,8 +184,6 @@ pub(super) fn shade_band<R: Recorder>(
             });
         }
     }
-    let pixels = ((x1 - x0) * (y1 - y0)) as usize;
-    let n = s.samples.count() as usize;
     debug_assert_eq!(positions.len(), pixels * n);
     sums.clear();
     sums.resize(pixels, Rgb::BLACK);
@@ -206,6 +210,38 @@ pub(super) fn shade_band<R: Recorder>(
         }
     }
     writes
+}
+
+/// `shade_band` with one sample a pixel, at its centre: the pixels' positions made as their
+/// packets are, and each colour written as it comes (no lists of positions and sums). The
+/// colour is the same sum of one sample, scaled by 1, so the same bits.
+fn shade_band_centres<R: Recorder>(
+    tracer: &mut Tracer<'_>,
+    rec: &mut R,
+    Rect { x0, y0, x1, y1 }: Rect,
+    out: &mut [&mut [MaybeUninit<Rgb>]],
+) -> usize {
+    let mut pos = [[0.0; 2]; PACKET];
+    let mut colour = [Rgb::BLACK; PACKET];
+    let mut at = (y0..y1).flat_map(|y| (x0..x1).map(move |x| (x, y)));
+    let mut cells = out.iter_mut().flat_map(|row| row.iter_mut());
+    let mut writes = 0;
+    loop {
+        let mut m = 0;
+        for (p, (x, y)) in pos.iter_mut().zip(at.by_ref()) {
+            *p = [x as f64 + 0.5, y as f64 + 0.5];
+            m += 1;
+        }
+        if m == 0 {
+            return writes;
+        }
+        tracer.primaries(&pos[..m], &mut colour[..m], rec);
+        // The colours first: a zip pulls from its left side first, and would drop a cell.
+        for (&c, px) in colour[..m].iter().zip(cells.by_ref()) {
+            px.write((Rgb::BLACK + c) * 1.0);
+            writes += 1;
+        }
+    }
 }
 
 /// One primary ray through film position (px, py): a pure function of the position.

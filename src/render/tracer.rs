@@ -9,10 +9,11 @@ use super::record::{HitRecord, NodeStart, Recorder};
 use super::tree::{RayKind, Termination};
 use super::stats::Stats;
 use super::world::{Hit, LightKind, PrimRef, World};
-use crate::accel::PACKET;
+use crate::accel::{Kernel, PACKET};
 use crate::geometry::Surface;
 use crate::material::Band;
 use crate::math::{DVec3, Ray, Rgb, Rng};
+use std::mem::MaybeUninit;
 use std::sync::atomic::{AtomicBool, Ordering};
 
 /// Everything a ray inherits from its parent.
@@ -69,6 +70,26 @@ const CHARGE_EVERY: u64 = 4096;
 /// the rays' own (measured: an adaptive sphereflake 4 with up to 4 samples a pixel, whose
 /// probes come in fours, took 13% more instructions as packets).
 const MIN_PACKET: usize = 8;
+
+/// A packet's camera rays, one a film position, made in the traversal's instruction set
+/// (`WideBvh::run_kernel`): the same rays, bit for bit, as `Tracer::camera_ray` makes one by
+/// one (nothing is fused or reordered), in fewer instructions.
+struct CameraRays<'a> {
+    world: &'a World,
+    pos: &'a [[f64; 2]],
+    out: &'a mut [MaybeUninit<Ray>],
+}
+
+impl Kernel for CameraRays<'_> {
+    type Out = ();
+    #[inline(always)]
+    fn run(self) {
+        let (camera, geometry) = (&self.world.camera, &self.world.geometry);
+        for (&[px, py], ray) in self.pos.iter().zip(self.out) {
+            ray.write(geometry.ray(camera.eye, camera.direction(px, py)));
+        }
+    }
+}
 
 /// How far a ray's tracing was done before `trace_from`.
 #[derive(Clone, Copy)]
@@ -268,14 +289,28 @@ impl<'w> Tracer<'w> {
             }
             return;
         }
-        let mut rays = [self.camera_ray(pos[0]); PACKET];
-        for k in 1..n {
-            rays[k] = self.camera_ray(pos[k]);
-        }
+        let mut made = [MaybeUninit::<Ray>::uninit(); PACKET];
+        let world = self.world;
+        world.geometry.bvh.run_kernel(CameraRays {
+            world,
+            pos: &pos[..n],
+            out: &mut made[..n],
+        });
+        #[allow(unsafe_code)]
+        // SAFETY: `CameraRays` wrote each of the first n (it writes one ray a position).
+        let rays = unsafe { made[..n].assume_init_ref() };
         let mut hits = [None; PACKET];
         self.world
             .geometry
-            .closest_packet(&rays[..n], &mut hits[..n]);
+            .closest_packet(rays, &mut hits[..n]);
+        // No light reaches and nothing reflects: each colour is its hit's ambient term, read
+        // from the hit as the walk found it. (A recorder that records nothing sees no calls
+        // here: it would learn no more than the stats say.)
+        if self.world.features.unlit && !R::RECORDS && self.stop(&RayState::primary()).is_none()
+        {
+            self.shade_unlit(rays, &hits[..n], &mut out[..n]);
+            return;
+        }
         // The primary hits' shadow feelers cast as packets too, where that gives the same
         // answers (`feelers_in_packets`) and the primary rays are not cut off at once.
         if self.feelers_in_packets::<R>() && self.stop(&RayState::primary()).is_none() {
@@ -284,13 +319,38 @@ impl<'w> Tracer<'w> {
                 sites[k] = self.hit(&rays[k], Some(hits[k]), rec);
             }
             self.cast_feelers(&sites[..n]);
-            self.shade_primaries(&rays[..n], pos, out, rec, |k| match sites[k] {
+            self.shade_primaries(rays, pos, out, rec, |k| match sites[k] {
                 Some(site) => Start::Shaded(site, k),
                 None => Start::Hit(None),
             });
         } else {
-            self.shade_primaries(&rays[..n], pos, out, rec, |k| Start::Hit(hits[k]));
+            self.shade_primaries(rays, pos, out, rec, |k| Start::Hit(hits[k]));
         }
+    }
+
+    /// The colours `trace_from` gives a packet's primary rays in an unlit scene
+    /// (`Features::unlit`), and its stats, without making the hits' surfaces: a hit's colour
+    /// is `local`'s ambient term, a miss's what `escaped` says.
+    #[inline(always)]
+    fn shade_unlit(&mut self, rays: &[Ray], hits: &[Option<Hit>], out: &mut [Rgb]) {
+        let world = self.world;
+        for ((ray, hit), o) in rays.iter().zip(hits).zip(out.iter_mut()) {
+            *o = match hit {
+                Some(hit) => {
+                    let object = world.geometry.hit_object(hit);
+                    let info = &world.objects[object as usize];
+                    let mat = &world.materials[info.material as usize];
+                    let (inner, uv) = (hit.local.inner, hit.local.uv);
+                    let base = self.untextured_base(hit.prim, inner, uv, mat);
+                    self.ambient_term(base, mat)
+                }
+                None => {
+                    self.stats.terminated.miss += 1;
+                    self.escaped(ray.dir)
+                }
+            };
+        }
+        self.stats.rays.primary += rays.len() as u64;
     }
 
     /// The rest of `primaries`: each ray traced on from `start(k)`, in order.

@@ -347,3 +347,100 @@ fn every_instruction_set_of_the_traversal_renders_the_same_bytes() {
         }
     }
 }
+
+/// Ambient light only (no lights; nothing reflects, refracts or is textured): balls, a plane,
+/// a mesh with vertex colours, an instance of it with a material of its own, and a background
+/// the misses show.
+fn unlit_scene() -> Scene {
+    let mut v = raytree::bench::sphereflake(2, 53, 38);
+    v["lights"] = serde_json::json!([]);
+    v["background"] = serde_json::json!([0.2, 0.3, 0.4]);
+    // Looking up past the balls: sky above them.
+    v["camera"]["look_at"] = serde_json::json!([0, 1.4, 0]);
+    v["ambient"] = serde_json::json!([0.9, 0.7, 0.5]);
+    for (_, m) in v["materials"].as_object_mut().unwrap() {
+        m["specular"] = serde_json::json!(0.0);
+        m["transmission"] = serde_json::json!(0.0);
+        m["ambient"] = serde_json::json!(0.8);
+        m.as_object_mut().unwrap().remove("texture");
+    }
+    let material = v["objects"][0]["material"].clone();
+    v["materials"]["other"] = serde_json::json!({"color": [0.3, 0.9, 0.2], "ambient": 0.6});
+    let objects = v["objects"].as_array_mut().unwrap();
+    objects.push(serde_json::json!({"type": "plane", "normal": [0.0, 1.0, 0.0], "offset": 1.2, "material": material.clone()}));
+    let mut grid = grid_mesh(6);
+    let n = grid["positions"].as_array().unwrap().len();
+    grid["colors"] = (0..n)
+        .map(|i| serde_json::json!([(i % 7) as f64 / 7.0, (i % 3) as f64 / 3.0, 0.5]))
+        .collect();
+    grid["material"] = material;
+    grid["name"] = serde_json::json!("grid");
+    grid["transform"] = serde_json::json!({"scale": 0.2, "translate": [0.0, 0.9, 0.0]});
+    objects.push(grid);
+    v["instances"] = serde_json::json!([
+        {"of": "grid", "material": "other", "transform": {"rotate": {"axis": [1, 0, 0], "degrees": 70}, "translate": [0.8, 0.3, -0.5]}}
+    ]);
+    Scene::from_desc(serde_json::from_value(v).unwrap(), &Default::default())
+        .unwrap_or_else(|e| panic!("{e}"))
+}
+
+#[test]
+fn an_unlit_scene_renders_the_same_bytes_with_and_without_packets() {
+    // Its packets' colours are read from the hits alone, with no surface made
+    // (`Features::unlit`); single rays take the whole path.
+    let s = unlit_scene();
+    assert!(s.world.features.unlit && s.world.features.colored && s.world.features.placed);
+    let (a, b) = both(&s.world);
+    assert!(a.stats.terminated.miss > 100, "{:?}", a.stats);
+    let distinct: std::collections::HashSet<_> =
+        a.pixels.iter().map(|c| c.0.map(f64::to_bits)).collect();
+    assert!(distinct.len() > 50, "{} colours", distinct.len());
+    assert_same("unlit", (a, b));
+    // Several samples a pixel, and adaptive sampling, take packets too.
+    for samples in [4, 3] {
+        let mut w = s.world.clone();
+        w.settings.samples = raytree::math::SamplePattern::for_count(samples);
+        assert_same(&format!("unlit, {samples} samples"), both(&w));
+    }
+    let mut w = s.world.clone();
+    w.settings.adaptive = Some(raytree::render::world::Adaptive {
+        threshold: 0.05,
+        max_samples: 16,
+    });
+    assert_same("unlit, adaptive", both(&w));
+}
+
+#[test]
+fn a_light_or_a_mirror_makes_a_scene_lit() {
+    let s = unlit_scene();
+    let desc = |f: &dyn Fn(&mut serde_json::Value)| {
+        let mut v = raytree::bench::sphereflake(2, 8, 8);
+        v["lights"] = serde_json::json!([]);
+        for (_, m) in v["materials"].as_object_mut().unwrap() {
+            m["specular"] = serde_json::json!(0.0);
+            m["transmission"] = serde_json::json!(0.0);
+        }
+        f(&mut v);
+        Scene::from_desc(serde_json::from_value(v).unwrap(), &Default::default())
+            .unwrap()
+            .world
+            .features
+            .unlit
+    };
+    assert!(s.world.features.unlit);
+    assert!(desc(&|_| {}));
+    assert!(!desc(
+        &|v| v["lights"] = serde_json::json!([{"type": "point", "position": [0, 5, 0]}])
+    ));
+    assert!(!desc(&|v| {
+        for (_, m) in v["materials"].as_object_mut().unwrap() {
+            m["specular"] = serde_json::json!(0.5);
+        }
+    }));
+    assert!(!desc(&|v| {
+        for (_, m) in v["materials"].as_object_mut().unwrap() {
+            m["texture"] =
+                serde_json::json!({"type": "checker", "size": 1, "colors": [[1, 1, 1], [0, 0, 0]]});
+        }
+    }));
+}

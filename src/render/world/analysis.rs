@@ -37,6 +37,10 @@ pub fn features(w: &World) -> Features {
         placed: !w.placements.is_empty() || !w.geometry.instances.is_empty(),
         colored: !w.geometry.colors.is_empty()
             || w.geometry.protos.iter().any(|p| !p.colors.is_empty()),
+        unlit: w.lights.is_empty()
+            && used
+                .iter()
+                .all(|m| m.specular == 0.0 && m.transmission == 0.0 && m.texture.is_none()),
     }
 }
 

@@ -29,6 +29,10 @@ pub struct Features {
     /// Some mesh has vertex colours: a hit's base colour may be its mesh's, not its
     /// material's.
     pub colored: bool,
+    /// A hit's colour is its ambient term alone: no lights, and no material that reflects,
+    /// refracts or is textured. A primary ray's colour is then its base colour × ambient ×
+    /// Ka, which needs no surface (point, normals) at the hit: `Tracer::primaries` skips it.
+    pub unlit: bool,
 }
 
 impl Features {
@@ -44,6 +48,7 @@ impl Features {
             lights: 0,
             placed: true,
             colored: true,
+            unlit: false,
         }
     }
 
