@@ -95,13 +95,88 @@ pub struct Bvh {
     nodes: Vec<Node>,
 }
 
+/// A box of f32 corners, the least containing an f64 box (`widen`): what the tree's nodes
+/// keep of it. Rounding outward is monotone, so the f32 box of a union of these is their
+/// union: the build may keep its boxes so and make the very nodes it made from f64 ones, in
+/// 24 bytes a box instead of 48.
+#[derive(Clone, Copy)]
+pub(super) struct Box32 {
+    lo: [f32; 3],
+    hi: [f32; 3],
+}
+
+impl Box32 {
+    const EMPTY: Box32 = Box32 {
+        lo: [f32::INFINITY; 3],
+        hi: [f32::NEG_INFINITY; 3],
+    };
+
+    /// The union, exact in f32 (min and max do not round). By comparisons, one instruction
+    /// each (no box holds a NaN, which `f32::min` would take the time to skip).
+    #[inline(always)]
+    fn union(self, o: Box32) -> Box32 {
+        let min = |a: f32, b: f32| if a < b { a } else { b };
+        let max = |a: f32, b: f32| if a > b { a } else { b };
+        Box32 {
+            lo: [0, 1, 2].map(|a| min(self.lo[a], o.lo[a])),
+            hi: [0, 1, 2].map(|a| max(self.hi[a], o.hi[a])),
+        }
+    }
+
+    fn of(b: &Aabb) -> Self {
+        let (lo, hi) = widen(b);
+        Box32 { lo, hi }
+    }
+
+    #[inline(always)]
+    pub(super) fn aabb(&self) -> Aabb {
+        let f = |v: [f32; 3]| DVec3::new(v[0] as f64, v[1] as f64, v[2] as f64);
+        Aabb::new(f(self.lo), f(self.hi))
+    }
+
+    /// The surface area the SAH weighs, of the box held within ±f32::MAX: finite, so a box
+    /// beyond f32's range (its side ∞ in the nodes) still has a cost to compare.
+    #[inline(always)]
+    fn area(&self) -> f64 {
+        const MAX: f64 = f32::MAX as f64;
+        let held = |v: [f32; 3]| DVec3::from(v.map(|x| (x as f64).clamp(-MAX, MAX)));
+        Aabb::new(held(self.lo), held(self.hi)).surface_area()
+    }
+
+    /// The centre on `axis`, held within ±f32::MAX: finite, so one box beyond f32's range
+    /// does not leave the SAH without bins for the rest (those boxes, [MAX, ∞] in the nodes,
+    /// the walk cannot tell apart either); [−∞, ∞] counts as MAX. Two instructions (`minsd`,
+    /// `maxsd`).
+    #[inline(always)]
+    fn centre_on(&self, axis: usize) -> f64 {
+        const MAX: f64 = f32::MAX as f64;
+        let c = (self.lo[axis] as f64 + self.hi[axis] as f64) * 0.5;
+        let c = if c < MAX { c } else { MAX };
+        if c > -MAX { c } else { -MAX }
+    }
+}
+
+/// A primitive as the build sees it: its box as the nodes will keep it, its input index and
+/// weight. 32 bytes, where its f64 box and centroid took 80: at ten million triangles, 480
+/// MB of the build's peak.
 #[derive(Clone, Copy)]
 struct Item {
-    bounds: Aabb,
-    centroid: DVec3,
+    b: Box32,
     index: u32,
     /// Its test's cost in the SAH, and its share of a leaf's `MAX_LEAF`.
     weight: u32,
+}
+
+impl Item {
+    #[inline(always)]
+    fn centroid_on(&self, axis: usize) -> f64 {
+        self.b.centre_on(axis)
+    }
+
+    #[inline(always)]
+    fn centroid(&self) -> DVec3 {
+        DVec3::new(self.centroid_on(0), self.centroid_on(1), self.centroid_on(2))
+    }
 }
 
 /// A subtree under construction (before flattening).
@@ -110,12 +185,12 @@ pub(super) enum Build {
     /// index): a range, not a vector per leaf, so a tree of many small leaves is not as many
     /// allocations.
     Leaf {
-        bounds: Aabb,
+        bounds: Box32,
         first: u32,
         count: u32,
     },
     Interior {
-        bounds: Aabb,
+        bounds: Box32,
         children: Box<(Build, Build)>,
     },
 }
@@ -123,7 +198,7 @@ pub(super) enum Build {
 impl Build {
     pub(super) fn bounds(&self) -> Aabb {
         match self {
-            Build::Leaf { bounds, .. } | Build::Interior { bounds, .. } => *bounds,
+            Build::Leaf { bounds, .. } | Build::Interior { bounds, .. } => bounds.aabb(),
         }
     }
 
@@ -163,14 +238,10 @@ pub(super) fn build_tree(
 
 fn items_of(n: usize, bound: impl Fn(usize) -> Aabb, weight: impl Fn(usize) -> u32) -> Vec<Item> {
     (0..n)
-        .map(|i| {
-            let b = bound(i);
-            Item {
-                bounds: b,
-                centroid: b.centroid(),
-                index: i as u32,
-                weight: weight(i).clamp(1, MAX_LEAF as u32),
-            }
+        .map(|i| Item {
+            b: Box32::of(&bound(i)),
+            index: i as u32,
+            weight: weight(i).clamp(1, MAX_LEAF as u32),
         })
         .collect()
 }
@@ -183,7 +254,7 @@ fn leaf(items: &[Item], index: &mut [u32], offset: usize, bounds: Aabb) -> Build
         *slot = it.index;
     }
     Build::Leaf {
-        bounds,
+        bounds: Box32::of(&bounds),
         first: offset as u32,
         count: items.len() as u32,
     }
@@ -195,9 +266,10 @@ fn weight_of(items: &[Item]) -> u64 {
 
 /// The union of the items' boxes and the bounds of their centroids.
 fn extents(items: &[Item]) -> (Aabb, Aabb) {
-    items.iter().fold((Aabb::EMPTY, Aabb::EMPTY), |(b, c), it| {
-        (b.union(it.bounds), c.grow(it.centroid))
-    })
+    let (b, c) = items.iter().fold((Box32::EMPTY, Aabb::EMPTY), |(b, c), it| {
+        (b.union(it.b), c.grow(it.centroid()))
+    });
+    (b.aabb(), c)
 }
 
 /// Where `sah_split` cuts: the right half's first index, and each half's box (the union of
@@ -229,7 +301,7 @@ impl Bvh {
                 first,
                 count,
             } => {
-                let (min, max) = widen(&bounds);
+                let (min, max) = (bounds.lo, bounds.hi);
                 self.nodes.push(Node {
                     b: [min, max],
                     offset: order.len() as u32,
@@ -238,7 +310,7 @@ impl Bvh {
                 order.extend_from_slice(Build::items(first, count, index));
             }
             Build::Interior { bounds, children } => {
-                let (min, max) = widen(&bounds);
+                let (min, max) = (bounds.lo, bounds.hi);
                 let idx = self.nodes.len();
                 self.nodes.push(Node {
                     b: [min, max],
@@ -435,7 +507,7 @@ fn build_rec(
         (left(), right())
     };
     Build::Interior {
-        bounds,
+        bounds: Box32::of(&bounds),
         children: Box::new((l, r)),
     }
 }
@@ -464,12 +536,12 @@ fn sah_split(items: &mut [Item], bounds: &Aabb, cb: &Aabb, w: u64) -> Option<Spl
     // Through i32, not usize: the same bin for the values here (0 to BINS), in fewer
     // instructions than a conversion to 64 bits unsigned.
     let bin_of = |c: f64| (((c - lo) * scale) as i32).min(BINS as i32 - 1) as usize;
-    let mut bin_bounds = [Aabb::EMPTY; BINS];
+    let mut bin_bounds = [Box32::EMPTY; BINS];
     // Weights, not counts: a bin is empty exactly when its weight is 0 (each is ≥ 1).
     let mut bin_weight = [0u64; BINS];
     for it in items.iter() {
-        let b = bin_of(it.centroid[axis]);
-        bin_bounds[b] = bin_bounds[b].union(it.bounds);
+        let b = bin_of(it.centroid_on(axis));
+        bin_bounds[b] = bin_bounds[b].union(it.b);
         bin_weight[b] += it.weight as u64;
     }
     // Only a bin that is not empty can end a cut's left side: a cut after an empty bin has
@@ -489,19 +561,19 @@ fn sah_split(items: &mut [Item], bounds: &Aabb, cb: &Aabb, w: u64) -> Option<Spl
     // cheapest cut.
     let mut right_area = [0.0; BINS];
     let mut right_weight = [0u64; BINS];
-    let (mut acc, mut sum) = (Aabb::EMPTY, 0);
+    let (mut acc, mut sum) = (Box32::EMPTY, 0);
     for j in (1..k).rev() {
         acc = acc.union(bin_bounds[used[j]]);
         sum += bin_weight[used[j]];
-        right_area[j] = acc.surface_area();
+        right_area[j] = acc.area();
         right_weight[j] = sum;
     }
     let mut best = (f64::INFINITY, 0usize);
-    let (mut acc, mut sum) = (Aabb::EMPTY, 0);
+    let (mut acc, mut sum) = (Box32::EMPTY, 0);
     for j in 0..k.saturating_sub(1) {
         acc = acc.union(bin_bounds[used[j]]);
         sum += bin_weight[used[j]];
-        let cost = acc.surface_area() * sum as f64 + right_area[j + 1] * right_weight[j + 1] as f64;
+        let cost = acc.area() * sum as f64 + right_area[j + 1] * right_weight[j + 1] as f64;
         if cost < best.0 {
             best = (cost, used[j]);
         }
@@ -512,15 +584,15 @@ fn sah_split(items: &mut [Item], bounds: &Aabb, cb: &Aabb, w: u64) -> Option<Spl
     let n = items.len();
     let mut mid = 0;
     for i in 0..n {
-        if bin_of(items[i].centroid[axis]) <= best.1 {
+        if bin_of(items[i].centroid_on(axis)) <= best.1 {
             items.swap(i, mid);
             mid += 1;
         }
     }
     // The halves' boxes are their bins' unions (exact: min and max do not round), so only
     // their centroids' bounds take a pass over the items.
-    let union = |bins: &[Aabb]| bins.iter().fold(Aabb::EMPTY, |a, b| a.union(*b));
-    let centroids = |items: &[Item]| items.iter().fold(Aabb::EMPTY, |c, it| c.grow(it.centroid));
+    let union = |bins: &[Box32]| bins.iter().fold(Box32::EMPTY, |a, b| a.union(*b)).aabb();
+    let centroids = |items: &[Item]| items.iter().fold(Aabb::EMPTY, |c, it| c.grow(it.centroid()));
     let left_w: u64 = bin_weight[..=best.1].iter().sum();
     Some(Split {
         mid,
@@ -541,7 +613,7 @@ fn sah_split(items: &mut [Item], bounds: &Aabb, cb: &Aabb, w: u64) -> Option<Spl
 /// lighter sets are leaves already), on the same axis: every cut between neighbours in
 /// centroid order, with no bins to fill and sweep, and the same rule for a leaf.
 fn small_split(items: &mut [Item], bounds: &Aabb, axis: usize, w: u64) -> Option<Split> {
-    items.sort_by(|a, b| a.centroid[axis].total_cmp(&b.centroid[axis]));
+    items.sort_by(|a, b| a.centroid_on(axis).total_cmp(&b.centroid_on(axis)));
     let mut best: Option<(f64, usize)> = None;
     for mid in 1..items.len() {
         let (l, r) = (half(&items[..mid]), half(&items[mid..]));
@@ -715,8 +787,8 @@ mod tests {
         let mut bb = [Aabb::EMPTY; BINS];
         let mut bw = [0u64; BINS];
         for it in items {
-            let b = bin_of(it.centroid[axis]);
-            bb[b] = bb[b].union(it.bounds);
+            let b = bin_of(it.centroid_on(axis));
+            bb[b] = bb[b].union(it.b.aabb());
             bw[b] += it.weight as u64;
         }
         let mut best = None::<(f64, usize)>;
@@ -733,6 +805,65 @@ mod tests {
             }
         }
         best
+    }
+
+    #[test]
+    fn f32_boxes_hold_their_boxes_and_union_as_their_f64_boxes_do() {
+        let mut rng = Rng::for_pixel(9, 8, 7);
+        let mut v = || {
+            let scale = [1e-40, 1e-20, 1.0, 3.3e38, 1e39, 1e100][(rng.next_f64() * 6.0) as usize];
+            (rng.next_f64() * 2.0 - 1.0) * scale
+        };
+        for _ in 0..2000 {
+            let boxes: Vec<Aabb> = (0..3)
+                .map(|_| {
+                    let (a, b) = (DVec3::new(v(), v(), v()), DVec3::new(v(), v(), v()));
+                    Aabb::new(a.min(b), a.max(b))
+                })
+                .collect();
+            for b in &boxes {
+                let f = Box32::of(b).aabb();
+                // Holds it, and is the least f32 box that does.
+                for a in 0..3 {
+                    assert!(f.min[a] <= b.min[a] && f.max[a] >= b.max[a], "{b:?} {f:?}");
+                    let (lo, hi) = (f.min[a] as f32, f.max[a] as f32);
+                    assert!(lo == f32::MAX || (lo.next_up() as f64) > b.min[a]);
+                    assert!(hi == -f32::MAX || (hi.next_down() as f64) < b.max[a]);
+                }
+            }
+            let u64 = boxes.iter().fold(Aabb::EMPTY, |u, b| u.union(*b));
+            let u32 = boxes.iter().fold(Box32::EMPTY, |u, b| u.union(Box32::of(b)));
+            assert_eq!(Box32::of(&u64).aabb(), u32.aabb());
+        }
+        let all = Box32::of(&Aabb::new(DVec3::splat(-1e100), DVec3::splat(1e100)));
+        assert_eq!(all.centre_on(0), f32::MAX as f64);
+        let far = Box32::of(&Aabb::new(DVec3::splat(-2e39), DVec3::splat(-1e39)));
+        assert_eq!(far.centre_on(1), -f32::MAX as f64);
+        let near = Box32::of(&Aabb::new(DVec3::splat(1.0), DVec3::splat(2.0)));
+        assert_eq!(near.centre_on(2), 1.5);
+    }
+
+    #[test]
+    fn a_box_beyond_f32_range_leaves_the_rest_split_by_the_sah() {
+        // A thousand unit boxes and one far beyond f32's range: the far one is cut off, and
+        // the rest still make small leaves (not one leaf of all, as with no finite centre).
+        let mut bounds: Vec<Aabb> = (0..1000)
+            .map(|i| {
+                let c = DVec3::new((i % 10) as f64, (i / 10 % 10) as f64, (i / 100) as f64) * 3.0;
+                Aabb::new(c, c + DVec3::ONE)
+            })
+            .collect();
+        bounds.push(Aabb::new(DVec3::splat(1e39), DVec3::splat(1e40)));
+        let (tree, _) = build_tree(bounds.len(), |i| bounds[i], |_| 1).unwrap();
+        fn largest_leaf(b: &Build) -> u32 {
+            match b {
+                Build::Leaf { count, .. } => *count,
+                Build::Interior { children, .. } => {
+                    largest_leaf(&children.0).max(largest_leaf(&children.1))
+                }
+            }
+        }
+        assert!(largest_leaf(&tree) <= MAX_LEAF as u32, "{}", largest_leaf(&tree));
     }
 
     #[test]
@@ -762,7 +893,7 @@ mod tests {
             let left = items
                 .iter()
                 .filter(|it| {
-                    let x = (it.centroid[axis] - cb.min[axis]) * (BINS as f64 / ext[axis]);
+                    let x = (it.centroid_on(axis) - cb.min[axis]) * (BINS as f64 / ext[axis]);
                     (x as usize).min(BINS - 1) <= i
                 })
                 .count();
