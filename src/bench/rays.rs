@@ -73,11 +73,16 @@ fn view(which: BenchMesh) -> CameraDesc {
     }
 }
 
-/// The mesh and the camera that looks at it.
-pub fn mesh(which: BenchMesh) -> (Vec<[f64; 3]>, Vec<[u32; 3]>, Camera) {
+/// The triangles of the default benchmark mesh: about a million (707 × 707 cells of two).
+pub const DEFAULT_TRIANGLES: usize = 1_000_000;
+
+/// The mesh of about `triangles` triangles (two a cell of a square grid) and the camera that
+/// looks at it.
+pub fn mesh(which: BenchMesh, triangles: usize) -> (Vec<[f64; 3]>, Vec<[u32; 3]>, Camera) {
+    let n = ((triangles as f64 / 2.0).sqrt().round() as u32).max(1);
     let (p, t) = match which {
-        BenchMesh::Sphere => bumpy_sphere_mesh(707, 707),
-        BenchMesh::Heightfield => heightfield(707),
+        BenchMesh::Sphere => bumpy_sphere_mesh(n, n),
+        BenchMesh::Heightfield => heightfield(n),
     };
     let v = view(which);
     let cam = Camera::new(
@@ -142,10 +147,11 @@ fn write_f64s(path: &Path, v: impl Iterator<Item = f64>) -> std::io::Result<()> 
     std::fs::write(path, bytes)
 }
 
-/// Write the mesh and the ray sets to `dir`.
-pub fn export(which: BenchMesh, dir: &Path) -> std::io::Result<()> {
+/// Write the mesh and the ray sets to `dir`; and the view `run` renders as a scene
+/// (`view.json`, its mesh the binary PLY `view.ply`), for `raytree render`.
+pub fn export(which: BenchMesh, triangles: usize, dir: &Path) -> std::io::Result<()> {
     std::fs::create_dir_all(dir)?;
-    let (pos, tris, cam) = mesh(which);
+    let (pos, tris, cam) = mesh(which, triangles);
     write_f64s(&dir.join("positions.f64"), pos.iter().flatten().copied())?;
     let bytes: Vec<u8> = tris
         .iter()
@@ -153,6 +159,7 @@ pub fn export(which: BenchMesh, dir: &Path) -> std::io::Result<()> {
         .flat_map(|v| v.to_le_bytes())
         .collect();
     std::fs::write(dir.join("triangles.u32"), bytes)?;
+    write_view(which, &pos, &tris, dir)?;
     for set in ray_sets(&cam) {
         write_f64s(
             &dir.join(format!("rays-{}.f64", set.name)),
@@ -160,6 +167,55 @@ pub fn export(which: BenchMesh, dir: &Path) -> std::io::Result<()> {
         )?;
     }
     Ok(())
+}
+
+/// The scene `run` renders, written as files: `view.ply` (binary, f64 positions) and
+/// `view.json`.
+fn write_view(
+    which: BenchMesh,
+    pos: &[[f64; 3]],
+    tris: &[[u32; 3]],
+    dir: &Path,
+) -> std::io::Result<()> {
+    let mut ply = format!(
+        "ply\nformat binary_little_endian 1.0\nelement vertex {}\nproperty double x\n\
+         property double y\nproperty double z\nelement face {}\n\
+         property list uchar uint vertex_indices\nend_header\n",
+        pos.len(),
+        tris.len()
+    )
+    .into_bytes();
+    ply.reserve(pos.len() * 24 + tris.len() * 13);
+    ply.extend(pos.iter().flatten().flat_map(|v| v.to_le_bytes()));
+    for t in tris {
+        ply.push(3);
+        ply.extend(t.iter().flat_map(|v| v.to_le_bytes()));
+    }
+    std::fs::write(dir.join("view.ply"), ply)?;
+    let mut desc = view_scene(which, Vec::new());
+    desc.objects = Vec::new();
+    let mut json = serde_json::to_value(&desc).map_err(std::io::Error::other)?;
+    json["objects"] = serde_json::json!([{"type": "mesh", "file": "view.ply", "material": "m"}]);
+    std::fs::write(dir.join("view.json"), json.to_string())
+}
+
+/// The camera's view, primary rays only, no lights, of `objects`: a render of it casts the
+/// camera set's rays (pixel centres) through the whole render path, the trivial shade and the
+/// image.
+fn view_scene(which: BenchMesh, objects: Vec<ObjectDesc>) -> SceneDesc {
+    SceneDesc {
+        camera: view(which),
+        render: RenderDesc {
+            max_depth: 0,
+            ..Default::default()
+        },
+        background: [0.0; 3],
+        ambient: [0.1; 3],
+        lights: Vec::new(),
+        materials: [("m".to_owned(), Default::default())].into_iter().collect(),
+        objects,
+        instances: Vec::new(),
+    }
 }
 
 /// Rays per second over `rays` on the rayon pool, best of `repeat`, and how many hit:
@@ -201,24 +257,13 @@ fn rate_packets(
 /// `every` > 1 keeps every n-th ray of each set (for instruction counts under callgrind).
 ///
 /// A benchmark: the table's rows, one ray set after another.
-pub fn run(which: BenchMesh, repeat: u32, every: usize) -> String {
-    let (pos, tris, cam) = mesh(which);
+pub fn run(which: BenchMesh, triangles: usize, repeat: u32, every: usize) -> String {
+    let (pos, tris, cam) = mesh(which, triangles);
     let ntri = tris.len();
-    // The camera's view, primary rays only, no lights: a render of it casts the camera set's
-    // rays (pixel centres) through the whole render path, the trivial shade and the image.
-    let desc = SceneDesc {
-        camera: view(which),
-        render: RenderDesc {
-            max_depth: 0,
-            ..Default::default()
-        },
-        background: [0.0; 3],
-        ambient: [0.1; 3],
-        lights: Vec::new(),
-        materials: [("m".to_owned(), Default::default())].into_iter().collect(),
-        objects: vec![ObjectDesc::Mesh(MeshDesc::arrays(pos, tris, "m"))],
-        instances: Vec::new(),
-    };
+    let desc = view_scene(
+        which,
+        vec![ObjectDesc::Mesh(MeshDesc::arrays(pos, tris, "m"))],
+    );
     let t = Instant::now();
     let scene = match Scene::from_desc(desc, &Limits::default()) {
         Ok(s) => s,

@@ -40,6 +40,10 @@ pub struct BenchRaysArgs {
     /// Which million-triangle mesh the rays are cast at.
     #[arg(long, value_enum, default_value = "sphere")]
     pub mesh: crate::bench::rays::BenchMesh,
+    /// About how many triangles the mesh has (two a cell of a square grid).
+    #[arg(long, default_value_t = crate::bench::rays::DEFAULT_TRIANGLES as u64,
+          value_parser = clap::value_parser!(u64).range(2..=100_000_000))]
+    pub triangles: u64,
     /// Runs of each ray set; the table gives the best.
     #[arg(long, default_value_t = 3)]
     pub repeat: u32,
@@ -54,7 +58,13 @@ pub struct BenchRaysArgs {
 
 impl BenchRaysArgs {
     pub fn run(self) -> Result<(), CliError> {
-        bench_rays_command(self.mesh, self.repeat, self.every, self.export.as_deref())
+        bench_rays_command(
+            self.mesh,
+            self.triangles as usize,
+            self.repeat,
+            self.every,
+            self.export.as_deref(),
+        )
     }
 }
 
@@ -207,16 +217,17 @@ pub fn bench_command(quick: bool, repeat: u32) -> Result<(), CliError> {
 /// ray sets written to a folder for another ray tracer.
 pub fn bench_rays_command(
     mesh: crate::bench::rays::BenchMesh,
+    triangles: usize,
     repeat: u32,
     every: usize,
     export: Option<&Path>,
 ) -> Result<(), CliError> {
     match export {
-        Some(dir) => crate::bench::rays::export(mesh, dir).map_err(|source| CliError::Io {
+        Some(dir) => crate::bench::rays::export(mesh, triangles, dir).map_err(|source| CliError::Io {
             path: dir.display().to_string(),
             source,
         }),
-        None => print(crate::bench::rays::run(mesh, repeat, every)),
+        None => print(crate::bench::rays::run(mesh, triangles, repeat, every)),
     }
 }
 

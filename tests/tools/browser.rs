@@ -99,8 +99,8 @@ async fn the_explorer_renders_traces_validates_and_cancels_in_a_real_browser() {
 /// `raytree bench-rays`' heightfield (999,698 triangles) as a binary PLY: f64 vertices,
 /// u8-counted u32 faces.
 fn terrain_ply() -> Vec<u8> {
-    use raytree::bench::rays::{BenchMesh, mesh};
-    let (pos, tris, _) = mesh(BenchMesh::Heightfield);
+    use raytree::bench::rays::{BenchMesh, DEFAULT_TRIANGLES, mesh};
+    let (pos, tris, _) = mesh(BenchMesh::Heightfield, DEFAULT_TRIANGLES);
     let mut out = format!(
         "ply\nformat binary_little_endian 1.0\nelement vertex {}\nproperty double x\n\
          property double y\nproperty double z\nelement face {}\n\
