@@ -39,12 +39,22 @@ fn srgb8_by_formula(v: f64) -> u8 {
 
 /// Where the 8-bit code steps up: `steps[k]` is the least double in [0, 1] whose code is
 /// above k. Found once by bisection over the doubles' bits (non-negative doubles order as
-/// their bit patterns do), with the formula itself.
+/// their bit patterns do), with the formula itself: between the doubles 64 apart around where
+/// the inverse puts the step (decode((k + ½)/255), a few ulps off), where they hold it, else
+/// over all of [0, 1]. Seven steps a code instead of 62: this table was three fifths of a
+/// small render's whole command.
 fn srgb8_steps() -> &'static [f64; 255] {
     static STEPS: OnceLock<[f64; 255]> = OnceLock::new();
     STEPS.get_or_init(|| {
         std::array::from_fn(|k| {
-            let (mut lo, mut hi) = (0u64, 1.0f64.to_bits());
+            let code = |bits: u64| srgb8_by_formula(f64::from_bits(bits)) as usize;
+            let guess = srgb_decode((k as f64 + 0.5) / 255.0).to_bits();
+            let (near_lo, near_hi) = (guess.saturating_sub(64), guess + 64);
+            let (mut lo, mut hi) = if code(near_lo) <= k && code(near_hi) > k {
+                (near_lo, near_hi)
+            } else {
+                (0u64, 1.0f64.to_bits())
+            };
             // Invariant: code(lo) ≤ k < code(hi).
             while hi - lo > 1 {
                 let mid = lo + (hi - lo) / 2;
