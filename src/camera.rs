@@ -44,6 +44,11 @@ impl Camera {
         Ray::new(self.eye, self.direction(px, py))
     }
 
+    /// f, a·t·r and t·u: `direction`'s frame, for code that makes its rays several at once.
+    pub(crate) fn frame(&self) -> [DVec3; 3] {
+        [self.forward, self.right, self.up]
+    }
+
     /// The unit direction of `ray(px, py)`.
     #[inline(always)]
     pub fn direction(&self, px: f64, py: f64) -> DVec3 {

@@ -7,5 +7,6 @@ mod wide;
 
 pub use bvh::{Bvh, MAX_LEAF, Visit};
 pub use wide::packet::{LeafFilter, NoFilter};
+pub(crate) use wide::simd::has_avx2;
 pub use wide::simd::{Kernel, isa_name, prefetch};
 pub use wide::{PACKET, WideBvh};

@@ -12,6 +12,7 @@ pub use tree::{HitJson, IorPair, Node, PixelTree, RayKind, SampleTree, ShadowJso
 crate::server_only! {
     mod adaptive;
     mod budget;
+    mod camera_rays;
     pub mod cost;
     mod explain;
     mod frame;

@@ -9,7 +9,8 @@ use super::record::{HitRecord, NodeStart, Recorder};
 use super::tree::{RayKind, Termination};
 use super::stats::Stats;
 use super::world::{Hit, LightKind, PrimRef, World};
-use crate::accel::{Kernel, PACKET};
+use super::camera_rays::camera_rays;
+use crate::accel::PACKET;
 use crate::geometry::Surface;
 use crate::material::Band;
 use crate::math::{DVec3, Ray, Rgb, Rng};
@@ -70,26 +71,6 @@ const CHARGE_EVERY: u64 = 4096;
 /// the rays' own (measured: an adaptive sphereflake 4 with up to 4 samples a pixel, whose
 /// probes come in fours, took 13% more instructions as packets).
 const MIN_PACKET: usize = 8;
-
-/// A packet's camera rays, one a film position, made in the traversal's instruction set
-/// (`WideBvh::run_kernel`): the same rays, bit for bit, as `Tracer::camera_ray` makes one by
-/// one (nothing is fused or reordered), in fewer instructions.
-struct CameraRays<'a> {
-    world: &'a World,
-    pos: &'a [[f64; 2]],
-    out: &'a mut [MaybeUninit<Ray>],
-}
-
-impl Kernel for CameraRays<'_> {
-    type Out = ();
-    #[inline(always)]
-    fn run(self) {
-        let (camera, geometry) = (&self.world.camera, &self.world.geometry);
-        for (&[px, py], ray) in self.pos.iter().zip(self.out) {
-            ray.write(geometry.ray(camera.eye, camera.direction(px, py)));
-        }
-    }
-}
 
 /// How far a ray's tracing was done before `trace_from`.
 #[derive(Clone, Copy)]
@@ -290,14 +271,9 @@ impl<'w> Tracer<'w> {
             return;
         }
         let mut made = [MaybeUninit::<Ray>::uninit(); PACKET];
-        let world = self.world;
-        world.geometry.bvh.run_kernel(CameraRays {
-            world,
-            pos: &pos[..n],
-            out: &mut made[..n],
-        });
+        camera_rays(self.world, &pos[..n], &mut made[..n]);
         #[allow(unsafe_code)]
-        // SAFETY: `CameraRays` wrote each of the first n (it writes one ray a position).
+        // SAFETY: `camera_rays` wrote each of the first n (it writes one ray a position).
         let rays = unsafe { made[..n].assume_init_ref() };
         let mut hits = [None; PACKET];
         self.world

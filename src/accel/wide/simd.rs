@@ -194,7 +194,7 @@ pub(crate) fn isa() -> Isa {
 }
 
 /// Whether trees built now run their walks in AVX2 or above (`isa`).
-pub(super) fn has_avx2() -> bool {
+pub(crate) fn has_avx2() -> bool {
     isa() >= Isa::Avx2
 }
 

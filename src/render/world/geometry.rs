@@ -86,11 +86,17 @@ impl Geometry {
     /// frame only where the geometry has triangles of its own (`Ray::without_shear`).
     #[inline(always)]
     pub fn ray(&self, origin: DVec3, dir: DVec3) -> Ray {
-        if self.tris.is_empty() {
-            Ray::without_shear(origin, dir)
-        } else {
+        if self.shears() {
             Ray::new(origin, dir)
+        } else {
+            Ray::without_shear(origin, dir)
         }
+    }
+
+    /// Whether this geometry's rays carry the triangle test's frame (`ray`).
+    #[inline(always)]
+    pub fn shears(&self) -> bool {
+        !self.tris.is_empty()
     }
 
     /// Collect the bounded primitives and build the BVH over them.
