@@ -6,7 +6,7 @@
 //! tolerance of 1e-6 (relative to its brightness, at least 1e-6 absolute) on its linear colour.
 //! Near a discontinuity of the picture (an edge, a shadow boundary, a critical angle, a
 //! weight cutoff) rounding can put the two on different sides; such a pixel is recognised,
-//! not excused blindly: the reference is traced again at four points 1e-6 pixel away, and
+//! not excused blindly: the reference is traced again at eight points 1e-6 pixel away, and
 //! with its spawn offset (its one approximation, `reference::EPS`) a hundred times larger and
 //! smaller; only if one of those jumps by at least half the disagreement is the pixel taken
 //! to sit on a discontinuity (or to be ill-conditioned: a ray grazing a plane far away, where
@@ -65,12 +65,26 @@ fn judge(reference: &Reference, scene: &Value, got: [f64; 3], x: u32, y: u32) ->
     if diff <= TOLERANCE {
         return Verdict::Agree;
     }
-    // Nudged, with the centre's wavelengths (the jitter is a function of position).
+    // Nudged, with the centre's wavelengths (the jitter is a function of position): along
+    // the axes and the diagonals. Eight, not four: where a ray meets a far textured plane at a
+    // grazing angle, a nudge moves its hit across many cells, and the colour found there is
+    // one of two as if at random: four nudges all drew the centre's colour at one pixel of a
+    // run of 6000 scenes (regressions/grazing-refraction-onto-a-far-checker.json).
     let xi = raytree::render::wavelength_jitter(reference.seed, px, py);
-    let nudged = [(NUDGE, 0.0), (-NUDGE, 0.0), (0.0, NUDGE), (0.0, -NUDGE)]
-        .iter()
-        .map(|(dx, dy)| relative(reference.sample_with(px + dx, py + dy, xi), want))
-        .fold(0.0, f64::max);
+    let d = NUDGE * std::f64::consts::FRAC_1_SQRT_2;
+    let nudged = [
+        (NUDGE, 0.0),
+        (-NUDGE, 0.0),
+        (0.0, NUDGE),
+        (0.0, -NUDGE),
+        (d, d),
+        (-d, d),
+        (d, -d),
+        (-d, -d),
+    ]
+    .iter()
+    .map(|(dx, dy)| relative(reference.sample_with(px + dx, py + dy, xi), want))
+    .fold(0.0, f64::max);
     let offsets = [reference::EPS * 100.0, reference::EPS / 100.0]
         .iter()
         .map(|&eps| relative(Reference::new(scene).with_offset(eps).sample(px, py), want))
