@@ -111,8 +111,9 @@ impl Box32 {
         hi: [f32::NEG_INFINITY; 3],
     };
 
-    /// The union, exact in f32 (min and max do not round). By comparisons, one instruction
-    /// each (no box holds a NaN, which `f32::min` would take the time to skip).
+    /// The union, exact in f32 (min and max do not round). By comparisons, as the f64 boxes'
+    /// unions take them (`DVec3::min`), so a NaN side goes through as it did there: one
+    /// instruction each, where `f32::min`'s NaN rule costs several.
     #[inline(always)]
     fn union(self, o: Box32) -> Box32 {
         let min = |a: f32, b: f32| if a < b { a } else { b };
