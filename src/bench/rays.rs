@@ -169,14 +169,8 @@ pub fn export(which: BenchMesh, triangles: usize, dir: &Path) -> std::io::Result
     Ok(())
 }
 
-/// The scene `run` renders, written as files: `view.ply` (binary, f64 positions) and
-/// `view.json`.
-fn write_view(
-    which: BenchMesh,
-    pos: &[[f64; 3]],
-    tris: &[[u32; 3]],
-    dir: &Path,
-) -> std::io::Result<()> {
+/// A mesh as a binary little-endian PLY: f64 vertices, u8-counted u32 faces.
+pub fn binary_ply(pos: &[[f64; 3]], tris: &[[u32; 3]]) -> Vec<u8> {
     let mut ply = format!(
         "ply\nformat binary_little_endian 1.0\nelement vertex {}\nproperty double x\n\
          property double y\nproperty double z\nelement face {}\n\
@@ -191,9 +185,19 @@ fn write_view(
         ply.push(3);
         ply.extend(t.iter().flat_map(|v| v.to_le_bytes()));
     }
-    std::fs::write(dir.join("view.ply"), ply)?;
-    let mut desc = view_scene(which, Vec::new());
-    desc.objects = Vec::new();
+    ply
+}
+
+/// The scene `run` renders, written as files: `view.ply` (binary, f64 positions) and
+/// `view.json`.
+fn write_view(
+    which: BenchMesh,
+    pos: &[[f64; 3]],
+    tris: &[[u32; 3]],
+    dir: &Path,
+) -> std::io::Result<()> {
+    std::fs::write(dir.join("view.ply"), binary_ply(pos, tris))?;
+    let desc = view_scene(which, Vec::new());
     let mut json = serde_json::to_value(&desc).map_err(std::io::Error::other)?;
     json["objects"] = serde_json::json!([{"type": "mesh", "file": "view.ply", "material": "m"}]);
     std::fs::write(dir.join("view.json"), json.to_string())

@@ -96,27 +96,9 @@ async fn the_explorer_renders_traces_validates_and_cancels_in_a_real_browser() {
     assert!(stdout.contains("all checks passed"), "{stdout}");
 }
 
-/// `raytree bench-rays`' heightfield (999,698 triangles) as a binary PLY: f64 vertices,
-/// u8-counted u32 faces.
+/// `raytree bench-rays`' heightfield (999,698 triangles) as a binary PLY.
 fn terrain_ply() -> Vec<u8> {
-    use raytree::bench::rays::{BenchMesh, DEFAULT_TRIANGLES, mesh};
+    use raytree::bench::rays::{BenchMesh, DEFAULT_TRIANGLES, binary_ply, mesh};
     let (pos, tris, _) = mesh(BenchMesh::Heightfield, DEFAULT_TRIANGLES);
-    let mut out = format!(
-        "ply\nformat binary_little_endian 1.0\nelement vertex {}\nproperty double x\n\
-         property double y\nproperty double z\nelement face {}\n\
-         property list uchar uint vertex_indices\nend_header\n",
-        pos.len(),
-        tris.len()
-    )
-    .into_bytes();
-    for v in pos.iter().flatten() {
-        out.extend_from_slice(&v.to_le_bytes());
-    }
-    for t in &tris {
-        out.push(3);
-        for k in t {
-            out.extend_from_slice(&k.to_le_bytes());
-        }
-    }
-    out
+    binary_ply(&pos, &tris)
 }
