@@ -34,6 +34,15 @@ per() { # a function's inclusive instructions per ray
 }
 printf "%-40s %s\n" "render loop (render_rect), per ray" "$(per 'frame::render_rect')"
 printf "%-40s %s\n" "packet walk (closest_packet), per ray" "$(per 'query.rs:.*Geometry>::closest_packet')"
+loop=$(per 'frame::render_rect')
+walk=$(per 'query.rs:.*Geometry>::closest_packet')
+prim=$(per 'tracer.rs:.*Tracer::primaries')
+cam=$(per 'camera_rays.rs:.*camera_rays')
+# Around the walk: the camera rays, the rest of a packet's tracing (its shade and
+# bookkeeping), and the bands and tiles around the packets.
+printf "%-40s %s\n" "camera rays (camera_rays), per ray" "$cam"
+printf "%-40s %s\n" "packets' shade and bookkeeping, per ray" "$((prim - walk - cam))"
+printf "%-40s %s\n" "bands and tiles around them, per ray" "$((loop - prim))"
 printf "%-40s %s\n" "hit surfaces (Geometry::surface), per ray" "$(per 'prims.rs:.*Geometry>::surface')"
 printf "%-40s %s\n" "local terms (Tracer::local), per ray" "$(per 'local.rs:.*Tracer>::local')"
 printf "%-40s %s\n" "packet node tests (test_avx2), per ray" "$(per 'simd.rs:.*simd::test_avx2')"

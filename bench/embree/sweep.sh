@@ -22,7 +22,7 @@ field() { awk -v k="$1" '$1 == k { print $2 }'; }
 max() { if [ -z "$1" ] || (( $(echo "$2 > $1" | bc -l) )); then echo "$2"; else echo "$1"; fi; }
 echo "M rays/s, best of $ROUNDS alternating rounds; ratios raytree over Embree (above 1: raytree faster)"
 printf "%10s %9s %9s %9s %7s %7s %9s %9s %7s %7s\n" triangles packets render embree16 pk/em \
-  rd/em "rt MB" "em MB" "rt B/t" "em B/t"
+  rd/em "rt MiB" "em MiB" "rt B/t" "em B/t"
 for n in $SIZES; do
   d=$OUT/$n
   $BIN bench-rays --mesh heightfield --triangles "$n" --export "$d" >/dev/null
