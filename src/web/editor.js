@@ -82,7 +82,7 @@ const theme = EditorView.theme({
 export class SceneEditor {
   /// `parent`: the element the editor fills; `onChange(text)` after each edit.
   constructor(host, { onChange, label, describedBy }) {
-    this.lang = new Compartment();
+    this.lang = new Compartment(); this.undo = new Compartment();
     this.silent = false; this.nff = false;
     // In a shadow root of its own: CodeMirror's styles are then constructed style sheets, which
     // the page's content security policy (style-src 'self', no inline styles) allows.
@@ -97,13 +97,13 @@ export class SceneEditor {
       parent, root: shadow,
       state: EditorState.create({ doc: "", extensions: [...(this.base = [
           lineNumbers(), foldGutter({ markerDOM: (open) => { const s = document.createElement("span"); s.textContent = open ? "▾" : "▸"; s.setAttribute("aria-hidden", "true"); return s; } }),
-          lintGutter(), highlightActiveLineGutter(), highlightSpecialChars(), history(), drawSelection(), dropCursor(),
+          lintGutter(), highlightActiveLineGutter(), highlightSpecialChars(), drawSelection(), dropCursor(),
           indentOnInput(), bracketMatching(), highlightActiveLine(), highlightSelectionMatches(),
           syntaxHighlighting(highlight), theme, EditorView.lineWrapping,
           keymap.of([...defaultKeymap, ...historyKeymap, ...foldKeymap, ...searchKeymap, ...lintKeymap]),
           EditorView.contentAttributes.of({ "aria-label": label, tabindex: "0", ...(describedBy ? { "aria-describedby": describedBy } : {}) }),
           EditorView.updateListener.of((u) => { if (u.docChanged && !this.silent) onChange?.(this.text); }),
-        ]), this.lang.of(json())] }),
+        ]), this.lang.of(json()), this.undo.of(history())] }),
     });
   }
 
@@ -113,7 +113,15 @@ export class SceneEditor {
   set(text, { nff = false } = {}) {
     this.silent = true;
     this.nff = nff;
-    this.view.setState(EditorState.create({ doc: text, extensions: [...this.base, this.lang.of(nff ? [] : json())] }));
+    // One edit of the view, not a new state: a new state redraws the whole editor. The undo
+    // history is dropped with this edit and started afresh after it.
+    const st = this.view.state;
+    this.view.dispatch({
+      changes: { from: 0, to: st.doc.length, insert: text }, selection: { anchor: 0 },
+      effects: [this.lang.reconfigure(nff ? [] : json()), this.undo.reconfigure([]),
+        ...[].concat(setDiagnostics(st, []).effects), EditorView.scrollIntoView(0)],
+    });
+    this.view.dispatch({ effects: this.undo.reconfigure(history()) });
     this.silent = false;
   }
 

@@ -585,6 +585,22 @@ try {
     await page.screenshot({ path: `${shots}/explorer-invalid.png` });
     await axe("an error in the editor");
 
+    step("a scene set in the editor: the old one's markers gone, the view at its top, its own undo history");
+    const fresh = JSON.stringify(small(whitted, 64, 48), null, 2);
+    await setScene(fresh);
+    await page.waitForSelector('#validation[data-state="valid"]');
+    await page.waitForTimeout(100);
+    assert.equal(await page.locator("#editor .cm-lintRange-error, #editor .cm-lint-marker-error").count(), 0, "no marker left from the last scene");
+    assert.equal(await page.evaluate(() => window.raytree.editor.view.scrollDOM.scrollTop), 0, "the new text from its top");
+    await page.evaluate(() => window.raytree.editor.focus());
+    await page.keyboard.press("Control+z");
+    assert.equal(await page.evaluate(() => window.raytree.editor.text), fresh, "undo does not bring back the last scene");
+    await page.keyboard.press("Control+End");
+    await page.keyboard.type(" ");
+    assert.notEqual(await page.evaluate(() => window.raytree.editor.text), fresh);
+    await page.keyboard.press("Control+z");
+    assert.equal(await page.evaluate(() => window.raytree.editor.text), fresh, "an edit is undone back to the scene set");
+
     step("a JSON syntax error names its line and column and jumps there");
     const text = JSON.stringify(whitted, null, 2).replace('"fov_y": 42,', '"fov_y": 42');
     await setScene(text);
@@ -652,9 +668,14 @@ try {
     // The observer sees a task of 80 ms (so that none seen below means none there).
     await page.evaluate(() => setTimeout(() => { const t = performance.now(); while (performance.now() - t < 80) { /* busy */ } }, 0));
     await page.waitForFunction(() => window.__longTasks.some((d) => d >= 80), null, { timeout: 5000 });
-    await page.evaluate(() => { window.__longTasks = []; });
     const t0 = Date.now();
     await setScene(JSON.stringify(terrain, null, 2));
+    await page.waitForSelector('#validation[data-state="valid"]');
+    // The window opens once the editor has drawn the new text: replacing the editor's whole
+    // state is a frame of its own (20-30 ms, past 50 when the machine's cores are busy), and
+    // it is not the render.
+    await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+    await page.evaluate(() => { window.__longTasks = []; });
     await renderEditor({ cache: false });
     const took = Date.now() - t0;
     const longest = await page.evaluate(() => Math.max(0, ...window.__longTasks));
