@@ -10,27 +10,151 @@ use std::mem::MaybeUninit;
 /// `Ray::new`'s axes (kx, ky, kz) by kz, then by whether dir[kz] < 0 (kx and ky swapped).
 const PERMS: [[u8; 3]; 6] = [[1, 2, 0], [2, 1, 0], [2, 0, 1], [0, 2, 1], [0, 1, 2], [1, 0, 2]];
 
+/// `PERMS` by a lane's code: 1 where x dominates (kz = 0), 2 where y does (kz = 1), neither
+/// for z, plus 4 where dir[kz] < 0. Codes 3 and 7 (both x and y) do not occur.
+const PERM_BY_CODE: [[u8; 3]; 8] = {
+    let mut t = [[0; 3]; 8];
+    let mut c = 0;
+    while c < 8 {
+        let kz = if c & 1 != 0 { 0 } else if c & 2 != 0 { 1 } else { 2 };
+        t[c] = PERMS[2 * kz + (c >> 2)];
+        c += 1;
+    }
+    t
+};
+
+/// The film positions of a packet's camera rays: a list, or the centres of a run of pixels
+/// (`Centres`), which are not written out as a list first.
+pub(super) trait FilmPositions {
+    fn len(&self) -> usize;
+    /// Position k (k < len).
+    fn at(&self, k: usize) -> [f64; 2];
+    /// `f` of the positions in fours, in order (the len / 4 whole fours).
+    #[inline(always)]
+    fn each_four(&self, f: impl FnMut(Four)) {
+        listed_fours(self, f);
+    }
+}
+
+/// Four film positions.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(super) enum Four {
+    /// x's and y's.
+    Listed([f64; 4], [f64; 4]),
+    /// The centres of pixels (x, y) to (x + 3, y): (x + 0.5 + l, y + 0.5) for l = 0..4.
+    Row(u32, u32),
+}
+
+impl Four {
+    /// The x's and y's (as the AVX2 code makes them).
+    #[cfg(test)]
+    fn xy(self) -> ([f64; 4], [f64; 4]) {
+        match self {
+            Four::Listed(x, y) => (x, y),
+            // x + 0.5 + l is (x + l) + 0.5: both exact (integers far below 2⁵²).
+            Four::Row(x, y) => {
+                let (x, y) = (x as f64, y as f64 + 0.5);
+                ([x + 0.5, x + 1.5, x + 2.5, x + 3.5], [y; 4])
+            }
+        }
+    }
+}
+
+/// `each_four` by `at`.
+#[inline(always)]
+fn listed_fours<P: FilmPositions + ?Sized>(pos: &P, mut f: impl FnMut(Four)) {
+    for j in 0..pos.len() / 4 {
+        let p: [[f64; 2]; 4] = std::array::from_fn(|i| pos.at(4 * j + i));
+        f(Four::Listed(p.map(|p| p[0]), p.map(|p| p[1])));
+    }
+}
+
+impl FilmPositions for [[f64; 2]] {
+    #[inline(always)]
+    fn len(&self) -> usize {
+        <[_]>::len(self)
+    }
+    #[inline(always)]
+    fn at(&self, k: usize) -> [f64; 2] {
+        self[k]
+    }
+}
+
+/// The centres of `n` pixels in row order from pixel `start` of a `width`-wide rectangle
+/// whose first pixel is (x0, y0): pixel (x, y)'s centre (x + 0.5, y + 0.5), exactly.
+#[derive(Clone, Copy)]
+pub(super) struct Centres {
+    pub x0: u32,
+    pub y0: u32,
+    pub width: u32,
+    pub start: usize,
+    pub n: usize,
+}
+
+impl FilmPositions for Centres {
+    #[inline(always)]
+    fn len(&self) -> usize {
+        self.n
+    }
+    #[inline(always)]
+    fn at(&self, k: usize) -> [f64; 2] {
+        let (i, w) = (self.start + k, self.width as usize);
+        [
+            (self.x0 as usize + i % w) as f64 + 0.5,
+            (self.y0 as usize + i / w) as f64 + 0.5,
+        ]
+    }
+    #[inline(always)]
+    fn each_four(&self, mut f: impl FnMut(Four)) {
+        let w = self.width as usize;
+        if !w.is_multiple_of(4) || !self.start.is_multiple_of(4) {
+            return listed_fours(self, f);
+        }
+        // Whole fours along each row: row by row, from the packet's first pixel.
+        let mut left = self.n / 4;
+        let (mut x, mut y) = (self.x0 + (self.start % w) as u32, self.y0 + (self.start / w) as u32);
+        let x_end = self.x0 + self.width;
+        while left > 0 {
+            let take = (((x_end - x) / 4) as usize).min(left);
+            for q in 0..take as u32 {
+                f(Four::Row(x + 4 * q, y));
+            }
+            left -= take;
+            (x, y) = (self.x0, y + 1);
+        }
+    }
+}
+
 /// The camera ray through each film position of `pos`, written into `out` (one a position).
 #[inline]
-pub(super) fn camera_rays(world: &World, pos: &[[f64; 2]], out: &mut [MaybeUninit<Ray>]) {
+pub(super) fn camera_rays<P: FilmPositions + ?Sized>(
+    world: &World,
+    pos: &P,
+    out: &mut [MaybeUninit<Ray>],
+) {
     let n = pos.len().min(out.len());
     let mut done = 0;
     #[cfg(target_arch = "x86_64")]
     if crate::accel::has_avx2() {
         // SAFETY: the processor has AVX2 (`has_avx2` asked it).
-        done = unsafe { fours_avx2(world, &pos[..n], &mut out[..n]) };
+        done = unsafe { fours_avx2(world, pos, &mut out[..n]) };
     }
     let (camera, geometry) = (&world.camera, &world.geometry);
-    for (&[px, py], ray) in pos[done..n].iter().zip(&mut out[done..n]) {
+    for (k, ray) in out.iter_mut().enumerate().take(n).skip(done) {
+        let [px, py] = pos.at(k);
         ray.write(geometry.ray(camera.eye, camera.direction(px, py)));
     }
 }
 
-/// The rays of `pos` four at a time; returns how many it made (the rest, fewer than four,
-/// are the caller's).
+/// The rays of `pos` four at a time, into `out` (no longer than `pos`); returns how many it
+/// made (the rest, fewer than four, are the caller's).
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
-fn fours_avx2(world: &World, pos: &[[f64; 2]], out: &mut [MaybeUninit<Ray>]) -> usize {
+fn fours_avx2<P: FilmPositions + ?Sized>(
+    world: &World,
+    pos: &P,
+    out: &mut [MaybeUninit<Ray>],
+) -> usize {
     use std::arch::x86_64::*;
     let camera = &world.camera;
     let shear = world.geometry.shears();
@@ -46,16 +170,24 @@ fn fours_avx2(world: &World, pos: &[[f64; 2]], out: &mut [MaybeUninit<Ray>]) -> 
         unsafe { _mm256_storeu_pd(a.as_mut_ptr(), v) };
         a
     };
+    let centre_offsets = _mm256_setr_pd(0.5, 1.5, 2.5, 3.5);
     let mut made = 0;
-    for (p, o) in pos.chunks_exact(4).zip(out.chunks_exact_mut(4)) {
-        // SAFETY: `p` is four [f64; 2], eight f64 in a row.
-        let (a, b) = unsafe {
-            let q = p.as_ptr().cast::<f64>();
-            (_mm256_loadu_pd(q), _mm256_loadu_pd(q.add(4)))
+    pos.each_four(|four| {
+        let Some(o) = out.get_mut(made..made + 4) else {
+            return;
         };
-        // [p0 p2 p1 p3] within the lanes, put in order.
-        let px = _mm256_permute4x64_pd::<0b11_01_10_00>(_mm256_unpacklo_pd(a, b));
-        let py = _mm256_permute4x64_pd::<0b11_01_10_00>(_mm256_unpackhi_pd(a, b));
+        made += 4;
+        let (px, py) = match four {
+            // As `Four::xy` makes them.
+            Four::Row(x, y) => (
+                _mm256_add_pd(splat(x as f64), centre_offsets),
+                splat(y as f64 + 0.5),
+            ),
+            Four::Listed(xs, ys) => {
+                // SAFETY: each is four f64.
+                unsafe { (_mm256_loadu_pd(xs.as_ptr()), _mm256_loadu_pd(ys.as_ptr())) }
+            }
+        };
         // direction: 2·px/w − 1, 1 − 2·py/h, (f + r·sx) + u·sy, times 1/√((x² + y²) + z²).
         let sx = _mm256_sub_pd(_mm256_div_pd(_mm256_mul_pd(two, px), w), one);
         let sy = _mm256_sub_pd(one, _mm256_div_pd(_mm256_mul_pd(two, py), h));
@@ -83,8 +215,7 @@ fn fours_avx2(world: &World, pos: &[[f64; 2]], out: &mut [MaybeUninit<Ray>]) -> 
                     shear: DVec3::NAN,
                 });
             }
-            made += 4;
-            continue;
+            return;
         }
         // Ray::new's frame: kz where x, else y, dominates; (kx, ky) the next axes cyclically,
         // swapped where dir[kz] < 0.
@@ -101,23 +232,22 @@ fn fours_avx2(world: &World, pos: &[[f64; 2]], out: &mut [MaybeUninit<Ray>]) -> 
         let sx = _mm256_div_pd(_mm256_blendv_pd(next, after, flip), kz_d);
         let sy = _mm256_div_pd(_mm256_blendv_pd(after, next, flip), kz_d);
         let (sx, sy, sz) = (store(sx), store(sy), store(pick(inv[0], inv[1], inv[2])));
-        let (x_bits, y_bits) = (_mm256_movemask_pd(on_x), _mm256_movemask_pd(on_y));
-        let flip_bits = _mm256_movemask_pd(flip);
+        // Each lane's `PERM_BY_CODE` index, from its masks.
+        let bit = |m: __m256d, b: i64| _mm256_and_si256(_mm256_castpd_si256(m), _mm256_set1_epi64x(b));
+        let code = _mm256_or_si256(_mm256_or_si256(bit(on_x, 1), bit(on_y, 2)), bit(flip, 4));
+        let mut codes = [0i64; 4];
+        // SAFETY: `codes` holds four i64.
+        unsafe { _mm256_storeu_si256(codes.as_mut_ptr().cast(), code) };
         for (i, ray) in o.iter_mut().enumerate() {
-            // kz is 0 on x, 1 on y (never both: `on_y` excludes x), else 2.
-            let kz = 2 - 2 * (x_bits >> i & 1) - (y_bits >> i & 1);
-            let flipped = flip_bits >> i & 1;
-            let [kx, ky, kz] = PERMS[(2 * kz + flipped) as usize];
             ray.write(Ray {
                 origin: camera.eye,
                 dir: DVec3::new(dx[i], dy[i], dz[i]),
                 inv_dir: DVec3::new(ix[i], iy[i], iz[i]),
-                perm: [kx, ky, kz],
+                perm: PERM_BY_CODE[(codes[i] & 7) as usize],
                 shear: DVec3::new(sx[i], sy[i], sz[i]),
             });
         }
-        made += 4;
-    }
+    });
     made
 }
 
@@ -167,6 +297,40 @@ mod tests {
                     assert_eq!(bits(got.inv_dir), bits(want.inv_dir));
                     assert_eq!(got.perm, want.perm, "at {px}, {py}");
                     assert_eq!(bits(got.shear), bits(want.shear), "at {px}, {py}");
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn centres_are_the_pixel_centres_and_give_their_rays() {
+        let w = world(true);
+        for width in [1, 3, 4, 5, 8, 16, 17] {
+            for (y0, start, n) in [(0, 0, 64), (5, 4, 13), (22, 64, 7), (1, 3, 1)] {
+                let x0 = 2;
+                let c = Centres { x0, y0, width, start, n };
+                let list: Vec<[f64; 2]> = (start..start + n)
+                    .map(|i| {
+                        let (x, y) = (x0 + i as u32 % width, y0 + i as u32 / width);
+                        [x as f64 + 0.5, y as f64 + 0.5]
+                    })
+                    .collect();
+                for (k, &p) in list.iter().enumerate() {
+                    assert_eq!(c.at(k), p);
+                }
+                let (mut from_centres, mut listed) = (Vec::new(), Vec::new());
+                c.each_four(|f| from_centres.push(f.xy()));
+                list[..].each_four(|f| listed.push(f.xy()));
+                assert_eq!(from_centres.len(), n / 4);
+                assert_eq!(from_centres, listed, "width {width}");
+                let mut a = vec![MaybeUninit::<Ray>::uninit(); n];
+                let mut b = vec![MaybeUninit::<Ray>::uninit(); n];
+                camera_rays(&w, &c, &mut a);
+                camera_rays(&w, &list[..], &mut b);
+                for (a, b) in a.iter().zip(&b) {
+                    // SAFETY: `camera_rays` wrote each of them.
+                    let (a, b) = unsafe { (a.assume_init_ref(), b.assume_init_ref()) };
+                    assert_eq!(format!("{a:?}"), format!("{b:?}"));
                 }
             }
         }

@@ -66,11 +66,9 @@ impl Tracer<'_> {
         }
     }
 
-    /// The ambient term of the local colour, Ka·base·ambient (the whole local term where
-    /// no light reaches: `Features::unlit`).
     #[inline(always)]
     pub(super) fn ambient_term(&self, base: Rgb, mat: &Material) -> Rgb {
-        base * self.world.ambient * mat.ambient
+        self.world.ambient_term(base, mat)
     }
 
     /// `base` in a scene with placed objects, out of line: the common case stays small.

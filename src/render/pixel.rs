@@ -2,6 +2,7 @@
 //! (uniform sampling's, and adaptive sampling's across pixels).
 
 use super::adaptive::{self, Base, BaseGrid, Pending, Step, Treatment};
+use super::camera_rays::Centres;
 use super::record::Recorder;
 use super::stats::PixelCounts;
 use super::tracer::Tracer;
@@ -212,36 +213,44 @@ pub(super) fn shade_band<R: Recorder>(
     writes
 }
 
-/// `shade_band` with one sample a pixel, at its centre: the pixels' positions made as their
-/// packets are, and each colour written as it comes (no lists of positions and sums). The
-/// colour is the same sum of one sample, scaled by 1, so the same bits.
+/// `shade_band` with one sample a pixel, at its centre: the packets' positions made where
+/// their rays are (`Centres`), and each colour written as it comes (no lists of positions and
+/// sums). The colour is the same sum of one sample, scaled by 1, so the same bits.
 fn shade_band_centres<R: Recorder>(
     tracer: &mut Tracer<'_>,
     rec: &mut R,
     Rect { x0, y0, x1, y1 }: Rect,
     out: &mut [&mut [MaybeUninit<Rgb>]],
 ) -> usize {
-    let mut pos = [[0.0; 2]; PACKET];
     let mut colour = [Rgb::BLACK; PACKET];
-    let mut at = (y0..y1).flat_map(|y| (x0..x1).map(move |x| (x, y)));
-    let mut cells = out.iter_mut().flat_map(|row| row.iter_mut());
-    let mut writes = 0;
-    loop {
-        let mut m = 0;
-        for (p, (x, y)) in pos.iter_mut().zip(at.by_ref()) {
-            *p = [x as f64 + 0.5, y as f64 + 0.5];
-            m += 1;
+    let width = (x1 - x0) as usize;
+    let total = width * (y1 - y0) as usize;
+    let mut start = 0;
+    while start < total {
+        let n = (total - start).min(PACKET);
+        let centres = Centres {
+            x0,
+            y0,
+            width: x1 - x0,
+            start,
+            n,
+        };
+        tracer.primaries(&centres, &mut colour[..n], rec);
+        // Row by row: the part of each row the packet covers.
+        let mut k = 0;
+        while k < n {
+            let (row, col) = ((start + k) / width, (start + k) % width);
+            let take = (width - col).min(n - k);
+            for (px, &c) in out[row][col..col + take].iter_mut().zip(&colour[k..k + take]) {
+                // 0 + c as the sum of one sample is (a −0 made +0); its scaling by 1 is no
+                // operation (c is no signalling NaN: arithmetic makes none).
+                px.write(Rgb::BLACK + c);
+            }
+            k += take;
         }
-        if m == 0 {
-            return writes;
-        }
-        tracer.primaries(&pos[..m], &mut colour[..m], rec);
-        // The colours first: a zip pulls from its left side first, and would drop a cell.
-        for (&c, px) in colour[..m].iter().zip(cells.by_ref()) {
-            px.write((Rgb::BLACK + c) * 1.0);
-            writes += 1;
-        }
+        start += n;
     }
+    total
 }
 
 /// One primary ray through film position (px, py): a pure function of the position.

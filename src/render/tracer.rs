@@ -9,7 +9,7 @@ use super::record::{HitRecord, NodeStart, Recorder};
 use super::tree::{RayKind, Termination};
 use super::stats::Stats;
 use super::world::{Hit, LightKind, PrimRef, World};
-use super::camera_rays::camera_rays;
+use super::camera_rays::{FilmPositions, camera_rays};
 use crate::accel::PACKET;
 use crate::geometry::Surface;
 use crate::material::Band;
@@ -253,8 +253,14 @@ impl<'w> Tracer<'w> {
     /// too (`cast_feelers`); fewer than `MIN_PACKET` are traced one by one. `out[k]` is
     /// `primary(pos[k])`: the same colour, the same recorder calls and stats, the samples
     /// taken in order.
-    #[inline]
-    pub fn primaries<R: Recorder>(&mut self, pos: &[[f64; 2]], out: &mut [Rgb], rec: &mut R) {
+    /// (Out of line: one call a packet, and a function of its own in profiles.)
+    #[inline(never)]
+    pub(super) fn primaries<R: Recorder, P: FilmPositions + ?Sized>(
+        &mut self,
+        pos: &P,
+        out: &mut [Rgb],
+        rec: &mut R,
+    ) {
         let n = pos.len().min(out.len()).min(PACKET);
         if n == 0 {
             return;
@@ -265,13 +271,14 @@ impl<'w> Tracer<'w> {
             return;
         }
         if n < MIN_PACKET || self.single_rays {
-            for k in 0..n {
-                out[k] = self.primary(pos[k][0], pos[k][1], rec);
+            for (k, o) in out[..n].iter_mut().enumerate() {
+                let [px, py] = pos.at(k);
+                *o = self.primary(px, py, rec);
             }
             return;
         }
         let mut made = [MaybeUninit::<Ray>::uninit(); PACKET];
-        camera_rays(self.world, &pos[..n], &mut made[..n]);
+        camera_rays(self.world, pos, &mut made[..n]);
         #[allow(unsafe_code)]
         // SAFETY: `camera_rays` wrote each of the first n (it writes one ray a position).
         let rays = unsafe { made[..n].assume_init_ref() };
@@ -312,6 +319,7 @@ impl<'w> Tracer<'w> {
         let world = self.world;
         for ((ray, hit), o) in rays.iter().zip(hits).zip(out.iter_mut()) {
             *o = match hit {
+                Some(hit) if !world.features.colored => world.ambient_colour(hit),
                 Some(hit) => {
                     let object = world.geometry.hit_object(hit);
                     let info = &world.objects[object as usize];
@@ -331,10 +339,10 @@ impl<'w> Tracer<'w> {
 
     /// The rest of `primaries`: each ray traced on from `start(k)`, in order.
     #[inline(always)]
-    fn shade_primaries<R: Recorder>(
+    fn shade_primaries<R: Recorder, P: FilmPositions + ?Sized>(
         &mut self,
         rays: &[Ray],
-        pos: &[[f64; 2]],
+        pos: &P,
         out: &mut [Rgb],
         rec: &mut R,
         start: impl Fn(usize) -> Start,
@@ -345,8 +353,8 @@ impl<'w> Tracer<'w> {
                 continue;
             }
             if self.world.features.spectral {
-                self.wavelength_jitter =
-                    wavelength_jitter(self.world.settings.seed, pos[k][0], pos[k][1]);
+                let [px, py] = pos.at(k);
+                self.wavelength_jitter = wavelength_jitter(self.world.settings.seed, px, py);
             }
             out[k] = self.trace_from(&rays[k], RayState::primary(), start(k), rec);
         }

@@ -352,7 +352,25 @@ fn every_instruction_set_of_the_traversal_renders_the_same_bytes() {
 /// a mesh with vertex colours, an instance of it with a material of its own, and a background
 /// the misses show.
 fn unlit_scene() -> Scene {
-    let mut v = raytree::bench::sphereflake(2, 53, 38);
+    unlit_scene_of(UnlitScene {
+        width: 53,
+        height: 38,
+        vertex_colours: true,
+        one_material: false,
+    })
+}
+
+struct UnlitScene {
+    width: u32,
+    height: u32,
+    /// The grid mesh with colours at its vertices.
+    vertex_colours: bool,
+    /// Every object of the same material (the instance too).
+    one_material: bool,
+}
+
+fn unlit_scene_of(o: UnlitScene) -> Scene {
+    let mut v = raytree::bench::sphereflake(2, o.width, o.height);
     v["lights"] = serde_json::json!([]);
     v["background"] = serde_json::json!([0.2, 0.3, 0.4]);
     // Looking up past the balls: sky above them.
@@ -366,19 +384,31 @@ fn unlit_scene() -> Scene {
     }
     let material = v["objects"][0]["material"].clone();
     v["materials"]["other"] = serde_json::json!({"color": [0.3, 0.9, 0.2], "ambient": 0.6});
+    let other = if o.one_material {
+        material.clone()
+    } else {
+        serde_json::json!("other")
+    };
     let objects = v["objects"].as_array_mut().unwrap();
+    if o.one_material {
+        for object in objects.iter_mut() {
+            object["material"] = material.clone();
+        }
+    }
     objects.push(serde_json::json!({"type": "plane", "normal": [0.0, 1.0, 0.0], "offset": 1.2, "material": material.clone()}));
     let mut grid = grid_mesh(6);
     let n = grid["positions"].as_array().unwrap().len();
-    grid["colors"] = (0..n)
-        .map(|i| serde_json::json!([(i % 7) as f64 / 7.0, (i % 3) as f64 / 3.0, 0.5]))
-        .collect();
+    if o.vertex_colours {
+        grid["colors"] = (0..n)
+            .map(|i| serde_json::json!([(i % 7) as f64 / 7.0, (i % 3) as f64 / 3.0, 0.5]))
+            .collect();
+    }
     grid["material"] = material;
     grid["name"] = serde_json::json!("grid");
     grid["transform"] = serde_json::json!({"scale": 0.2, "translate": [0.0, 0.9, 0.0]});
     objects.push(grid);
     v["instances"] = serde_json::json!([
-        {"of": "grid", "material": "other", "transform": {"rotate": {"axis": [1, 0, 0], "degrees": 70}, "translate": [0.8, 0.3, -0.5]}}
+        {"of": "grid", "material": other, "transform": {"rotate": {"axis": [1, 0, 0], "degrees": 70}, "translate": [0.8, 0.3, -0.5]}}
     ]);
     Scene::from_desc(serde_json::from_value(v).unwrap(), &Default::default())
         .unwrap_or_else(|e| panic!("{e}"))
@@ -408,6 +438,39 @@ fn an_unlit_scene_renders_the_same_bytes_with_and_without_packets() {
         max_samples: 16,
     });
     assert_same("unlit, adaptive", both(&w));
+}
+
+#[test]
+fn an_unlit_scene_without_vertex_colours_renders_the_same_bytes_with_and_without_packets() {
+    // Its hits' colours are each object's ambient colour, made once (one for the whole scene
+    // where every object has the same). Frames of many tiles too, whose bands are traced one
+    // after another, with tiles at the edges narrower than a packet's rows.
+    use raytree::render::world::AmbientColours;
+    for one_material in [false, true] {
+        for (width, height) in [(53, 38), (170, 115)] {
+            let s = unlit_scene_of(UnlitScene {
+                width,
+                height,
+                vertex_colours: false,
+                one_material,
+            });
+            assert!(s.world.features.unlit && !s.world.features.colored);
+            let uniform = matches!(s.world.ambient_colours, AmbientColours::Uniform(_));
+            assert_eq!(uniform, one_material);
+            let (a, b) = both(&s.world);
+            let distinct: std::collections::HashSet<_> =
+                a.pixels.iter().map(|c| c.0.map(f64::to_bits)).collect();
+            // The background and the objects' colours.
+            assert!(
+                distinct.len() >= if one_material { 2 } else { 3 },
+                "{distinct:?}"
+            );
+            assert_same(
+                &format!("unlit, one material: {one_material}, {width}×{height}"),
+                (a, b),
+            );
+        }
+    }
 }
 
 #[test]

@@ -72,6 +72,24 @@ pub struct World {
     pub placements: Vec<Placement>,
     pub geometry: Geometry,
     pub features: Features,
+    /// Per object, its material's ambient term of its colour, Ka·colour·ambient
+    /// (`World::ambient_colours_of`): the whole colour of a hit in an unlit scene
+    /// (`Features::unlit`) where no vertex colour varies it, made once, not per hit.
+    pub ambient_colours: AmbientColours,
+}
+
+/// `World::ambient_colours`: one colour when every object has the same (then a hit's object
+/// need not be looked up), else one an object.
+#[derive(Clone, Debug)]
+pub enum AmbientColours {
+    Uniform(Rgb),
+    PerObject(Vec<Rgb>),
+}
+
+impl Default for AmbientColours {
+    fn default() -> Self {
+        AmbientColours::PerObject(Vec::new())
+    }
 }
 
 /// The scene-space surface `surf` of an object placed by `pl`, carried back into the object's
@@ -98,6 +116,40 @@ pub struct TexturePoint {
 }
 
 impl World {
+    /// `ambient_colours`: each object's the `ambient_term` of its material's colour.
+    pub fn ambient_colours_of(&self) -> AmbientColours {
+        let each: Vec<Rgb> = self
+            .objects
+            .iter()
+            .map(|o| {
+                let mat = &self.materials[o.material as usize];
+                self.ambient_term(mat.color, mat)
+            })
+            .collect();
+        // The same bits (a NaN is not equal to itself: objects keep their own then).
+        let same = |c: &Rgb| c.0.map(f64::to_bits) == each[0].0.map(f64::to_bits);
+        match each.first() {
+            Some(&c) if each.iter().all(same) => AmbientColours::Uniform(c),
+            _ => AmbientColours::PerObject(each),
+        }
+    }
+
+    /// The `ambient_colours` entry of the object `hit` is on.
+    #[inline(always)]
+    pub fn ambient_colour(&self, hit: &Hit) -> Rgb {
+        match &self.ambient_colours {
+            AmbientColours::Uniform(c) => *c,
+            AmbientColours::PerObject(each) => each[self.geometry.hit_object(hit) as usize],
+        }
+    }
+
+    /// The ambient term of a local colour, Ka·base·ambient (the whole local term where no
+    /// light reaches: `Features::unlit`).
+    #[inline(always)]
+    pub fn ambient_term(&self, base: Rgb, mat: &Material) -> Rgb {
+        base * self.ambient * mat.ambient
+    }
+
     #[inline]
     pub fn material_of(&self, object: u32) -> &Material {
         &self.materials[self.objects[object as usize].material as usize]

@@ -106,8 +106,10 @@ pub fn compile(desc: &SceneDesc, limits: &Limits) -> R<World> {
         placements,
         geometry,
         features: Default::default(),
+        ambient_colours: Default::default(),
     };
     world.features = features(&world);
+    world.ambient_colours = world.ambient_colours_of();
     Ok(world)
 }
 
