@@ -23,6 +23,9 @@ pub(super) const ADAPTIVE_TILE: u32 = 64;
 /// Rows of a tile traced together with uniform sampling: a band of 4 × 16 pixels is one
 /// packet of camera rays per sample.
 pub(super) const BAND: u32 = 4;
+/// Tiles a thread of a frame, at least, for a uniformly sampled tile's bands to be traced one
+/// after another (`render_rect`): fewer, and they go in parallel.
+const TILES_A_THREAD: usize = 8;
 
 /// A finished render: linear colours, top row first.
 #[derive(Clone, Debug)]
@@ -316,39 +319,65 @@ pub(super) fn render_rect<R: Recorder + Default>(
         .zip((y0..y1).step_by(band as usize))
         .map(|(rows, y)| (y, rows, class_bands.next()))
         .collect();
-    let band_stats: Vec<(Stats, usize)> = bands
-        .into_par_iter()
-        .map(|(y, rows, classes)| {
-            let y_end = (y + band).min(y1);
-            let mut tracer = Tracer::cancellable(world, control.cancel).with_budget(budget);
-            tracer.single_rays = control.single_rays;
-            let mut rec = R::default();
-            let mut writes = 0;
-            if packets {
-                let rect = Rect {
-                    x0,
-                    y0: y,
-                    x1,
-                    y1: y_end,
-                };
-                writes = match (&grid, world.settings.adaptive) {
-                    (Some(grid), Some(a)) => shade_adaptive_band(
-                        &mut tracer,
-                        &mut rec,
-                        (grid, &a),
-                        rect,
-                        &mut AdaptiveScratch::default(),
-                        rows,
-                        classes,
-                    ),
-                    _ => shade_band(
-                        &mut tracer,
-                        &mut rec,
-                        rect,
-                        &mut BandScratch::default(),
-                        rows,
-                    ),
-                };
+    type Pixels<'a, 'b> = &'a mut [&'b mut [MaybeUninit<Rgb>]];
+    type Band<'a, 'b> = (u32, Pixels<'a, 'b>, Option<&'a mut [&'b mut [u8]]>);
+    let shade = |(y, rows, classes): Band<'_, '_>| {
+        let y_end = (y + band).min(y1);
+        let mut tracer = Tracer::cancellable(world, control.cancel).with_budget(budget);
+        tracer.single_rays = control.single_rays;
+        let mut rec = R::default();
+        let mut writes = 0;
+        if packets {
+            let rect = Rect {
+                x0,
+                y0: y,
+                x1,
+                y1: y_end,
+            };
+            writes = match (&grid, world.settings.adaptive) {
+                (Some(grid), Some(a)) => shade_adaptive_band(
+                    &mut tracer,
+                    &mut rec,
+                    (grid, &a),
+                    rect,
+                    &mut AdaptiveScratch::default(),
+                    rows,
+                    classes,
+                ),
+                _ => shade_band(
+                    &mut tracer,
+                    &mut rec,
+                    rect,
+                    &mut BandScratch::default(),
+                    rows,
+                ),
+            };
+            if tracer.cancelled() {
+                return Err(Stopped::Cancelled);
+            }
+            if !tracer.settle_budget() {
+                report_spent(control, &tracer);
+                return Err(over());
+            }
+        } else {
+            let mut permutation = Vec::new();
+            let mut classes = classes.and_then(|c| c.first_mut()).map(|c| c.iter_mut());
+            for (x, px) in (x0..x1).zip(rows[0].iter_mut()) {
+                let before = tracer.stats.pixels;
+                px.write(shade_pixel(
+                    &mut tracer,
+                    x,
+                    y,
+                    &mut permutation,
+                    &mut rec,
+                    grid.as_ref().map(|g| g.pixel(x, y)),
+                    |_, _, _| {},
+                ));
+                writes += 1;
+                if let Some(class) = classes.as_mut().and_then(|c| c.next()) {
+                    *class = PixelClass::between(before, tracer.stats.pixels);
+                }
+                // Once cancelled, the samples since came back black: drop the image.
                 if tracer.cancelled() {
                     return Err(Stopped::Cancelled);
                 }
@@ -356,47 +385,31 @@ pub(super) fn render_rect<R: Recorder + Default>(
                     report_spent(control, &tracer);
                     return Err(over());
                 }
-            } else {
-                let mut permutation = Vec::new();
-                let mut classes = classes.and_then(|c| c.first_mut()).map(|c| c.iter_mut());
-                for (x, px) in (x0..x1).zip(rows[0].iter_mut()) {
-                    let before = tracer.stats.pixels;
-                    px.write(shade_pixel(
-                        &mut tracer,
-                        x,
-                        y,
-                        &mut permutation,
-                        &mut rec,
-                        grid.as_ref().map(|g| g.pixel(x, y)),
-                        |_, _, _| {},
-                    ));
-                    writes += 1;
-                    if let Some(class) = classes.as_mut().and_then(|c| c.next()) {
-                        *class = PixelClass::between(before, tracer.stats.pixels);
-                    }
-                    // Once cancelled, the samples since came back black: drop the image.
-                    if tracer.cancelled() {
-                        return Err(Stopped::Cancelled);
-                    }
-                    if !tracer.settle_budget() {
-                        report_spent(control, &tracer);
-                        return Err(over());
-                    }
-                }
             }
-            if let Some(report) = control.stats {
-                report(&tracer.stats);
-            }
-            let k = rows_done
-                .done
-                .fetch_add((y_end - y) as usize, Ordering::Relaxed)
-                + (y_end - y) as usize;
-            if let Some(p) = control.progress {
-                p(k as f64 / rows_done.total as f64);
-            }
-            Ok((tracer.stats, writes))
-        })
-        .collect::<Result<_, _>>()?;
+        }
+        if let Some(report) = control.stats {
+            report(&tracer.stats);
+        }
+        let k = rows_done
+            .done
+            .fetch_add((y_end - y) as usize, Ordering::Relaxed)
+            + (y_end - y) as usize;
+        if let Some(p) = control.progress {
+            p(k as f64 / rows_done.total as f64);
+        }
+        Ok((tracer.stats, writes))
+    };
+    // Uniform sampling's bands one after another where the frame has tiles enough to keep
+    // every thread busy: a band is one packet there, and a parallel task for each cost 8
+    // instructions a ray (of 1337, a primary-only render of a mesh). An adaptive tile's bands
+    // (whose cost follows the picture) and a small frame's go in parallel.
+    let tiles = world.camera.width.div_ceil(TILE) as usize * world.camera.height.div_ceil(TILE) as usize;
+    let band_stats: Vec<(Stats, usize)> =
+        if grid.is_none() && tiles >= TILES_A_THREAD * rayon::current_num_threads() {
+            bands.into_iter().map(shade).collect::<Result<_, _>>()?
+        } else {
+            bands.into_par_iter().map(shade).collect::<Result<_, _>>()?
+        };
     let mut writes = 0;
     for (st, n) in band_stats {
         tracer.stats += st;
