@@ -5,10 +5,11 @@
 # both), over the rays the render reports. For the mesh: closest-hit traversal alone, over
 # every 20th ray of `bench-rays` (heightfield and sphere): single rays (camera and random),
 # and camera rays in packets (every 20th packet of 64).
-#   usage: bench/callgrind.sh   (after cargo build --release; needs valgrind)
+#   usage: bench/callgrind.sh   (after cargo build --release; needs valgrind; BIN=... for
+#   another build's binary)
 set -euo pipefail
 cd "$(dirname "$0")/.."
-BIN=target/release/raytree
+BIN=${BIN:-target/release/raytree}
 OUT=bench/out/callgrind
 mkdir -p "$OUT"
 ir() { # total instructions of a command (one rayon thread)

@@ -129,22 +129,6 @@ pub(super) fn nearest_first(mask: u32, t0: [f32; W]) -> ([usize; W], usize) {
     )
 }
 
-/// `f` run in code compiled for AVX2, for a tree whose `avx2` flag `has_avx2()` set: so
-/// is everything `f` inlines, as it inlines the walks (the same operations: Rust never
-/// fuses a product and a sum, so the same bits). `f` has this one caller, where the compiler
-/// inlines it (the instruction counts of `bench/callgrind.sh` show it).
-#[cfg(target_arch = "x86_64")]
-#[inline(always)]
-pub(super) fn in_avx2<R>(bvh: &super::WideBvh, f: impl FnOnce() -> R) -> R {
-    #[target_feature(enable = "avx2")]
-    fn run<R>(f: impl FnOnce() -> R) -> R {
-        f()
-    }
-    assert!(bvh.avx2, "AVX2 code on a tree built without it");
-    // SAFETY: `WideBvh::avx2` is set from `has_avx2()`, the processor's own answer.
-    unsafe { run(f) }
-}
-
 /// Work to be compiled for a tree's instruction set (`WideBvh::run_kernel`), as a type whose
 /// `run` is `#[inline(always)]`: unlike a closure's body, which the compiler may leave out of
 /// line and so compile for the portable build, it is then sure to be compiled inside the AVX2
@@ -154,7 +138,9 @@ pub trait Kernel {
     fn run(self) -> Self::Out;
 }
 
-/// `k.run()` compiled for AVX2, for a tree whose `avx2` flag `has_avx2()` set.
+/// `k.run()` compiled for AVX2, for a tree whose `avx2` flag `has_avx2()` set: so is
+/// everything `run` inlines (the same operations: Rust never fuses a product and a sum, so
+/// the same bits).
 #[cfg(target_arch = "x86_64")]
 #[inline(always)]
 pub(super) fn kernel_in_avx2<K: Kernel>(bvh: &super::WideBvh, k: K) -> K::Out {
@@ -226,21 +212,8 @@ pub fn isa_name() -> &'static str {
     }
 }
 
-/// `f` run in code compiled for AVX-512 (and so AVX2), for a tree whose `avx512` flag
-/// `has_avx512()` set; as `in_avx2`.
-#[cfg(target_arch = "x86_64")]
-#[inline(always)]
-pub(super) fn in_avx512<R>(bvh: &super::WideBvh, f: impl FnOnce() -> R) -> R {
-    #[target_feature(enable = "avx512f,avx512vl,avx512bw,avx512dq,avx2,fma")]
-    fn run<R>(f: impl FnOnce() -> R) -> R {
-        f()
-    }
-    assert!(bvh.avx512, "AVX-512 code on a tree built without it");
-    // SAFETY: `WideBvh::avx512` is set from `has_avx512()`, the processor's own answer.
-    unsafe { run(f) }
-}
-
-/// `k.run()` compiled for AVX-512, for a tree whose `avx512` flag `has_avx512()` set.
+/// `k.run()` compiled for AVX-512 (and so AVX2), for a tree whose `avx512` flag
+/// `has_avx512()` set; as `kernel_in_avx2`.
 #[cfg(target_arch = "x86_64")]
 #[inline(always)]
 pub(super) fn kernel_in_avx512<K: Kernel>(bvh: &super::WideBvh, k: K) -> K::Out {

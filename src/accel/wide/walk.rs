@@ -77,6 +77,27 @@ impl<V: FnMut(u32) -> Visit, T: Fn(u32)> Walk for Any<'_, V, T> {
     }
 }
 
+/// A single-ray walk as a `Kernel`: compiled inside the tree's instruction-set entry, with
+/// its node tests and sorts inlined. (A closure handed to that entry was left out of line,
+/// compiled for the portable build, and called the AVX2 node test and sort out of line.)
+struct WalkKernel<'a, W> {
+    bvh: &'a WideBvh,
+    r: WideRay,
+    w: W,
+}
+
+impl<W: Walk> simd::Kernel for WalkKernel<'_, W> {
+    type Out = W::Out;
+    #[inline(always)]
+    fn run(self) -> W::Out {
+        if self.bvh.prefetch {
+            self.w.walk::<true>(self.bvh, &self.r)
+        } else {
+            self.w.walk::<false>(self.bvh, &self.r)
+        }
+    }
+}
+
 impl WideBvh {
     /// Runs walk `w` of `ray` as this tree's walks run: compiled for AVX2 where the processor
     /// has it (decided when the tree was built), asking ahead for memory in a tree too big
@@ -88,18 +109,13 @@ impl WideBvh {
             avx2: self.avx2,
             ..WideRay::new(ray)
         };
-        if self.prefetch {
-            self.in_isa(move || w.walk::<true>(self, &r))
-        } else {
-            self.in_isa(move || w.walk::<false>(self, &r))
-        }
+        self.run_kernel(WalkKernel { bvh: self, r, w })
     }
 
-    /// `f` compiled for this tree's instruction set: AVX-512 or AVX2 where the processor has
-    /// it (decided when the tree was built), else the portable build. Every walk, single rays
-    /// and packets, is entered through here.
-    /// `k.run()` compiled for this tree's instruction set, as `in_isa` runs a walk: for a
-    /// primitive's test of a whole packet that a walk's caller hands it (`LeafFilter`).
+    /// `k.run()` compiled for this tree's instruction set: AVX-512 or AVX2 where the
+    /// processor has it (decided when the tree was built), else the portable build. Every
+    /// walk, single rays and packets, is entered through here, and so is a primitive's test
+    /// of a whole packet that a walk's caller hands it (`LeafFilter`).
     #[inline(always)]
     pub fn run_kernel<K: simd::Kernel>(&self, k: K) -> K::Out {
         #[cfg(target_arch = "x86_64")]
@@ -111,19 +127,6 @@ impl WideBvh {
             return simd::kernel_in_avx2(self, k);
         }
         k.run()
-    }
-
-    #[inline(always)]
-    pub(super) fn in_isa<R>(&self, f: impl FnOnce() -> R) -> R {
-        #[cfg(target_arch = "x86_64")]
-        if self.avx512 {
-            return simd::in_avx512(self, f);
-        }
-        #[cfg(target_arch = "x86_64")]
-        if self.avx2 {
-            return simd::in_avx2(self, f);
-        }
-        f()
     }
 
     /// Closest hit: `hit(slot, t_max)` tests one primitive and returns its t when it is hit
