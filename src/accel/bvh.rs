@@ -14,7 +14,7 @@ pub const MAX_LEAF: usize = 4;
 const TRAVERSAL_COST: f64 = 1.0;
 /// Traversal stack depth. The builder stops splitting at MAX_DEPTH − 2 levels, so no
 /// traversal ever needs more.
-const MAX_DEPTH: usize = 64;
+pub(super) const MAX_DEPTH: usize = 64;
 /// Below this many primitives a subtree is built on the current thread.
 const PARALLEL_MIN: usize = 4096;
 

@@ -33,12 +33,12 @@
 
 use super::bvh::{Build, Visit, build_tree};
 use crate::math::{Aabb, Ray};
-use smallvec::SmallVec;
 
 mod build;
 pub mod packet;
 mod ray;
 pub(crate) mod simd;
+mod stack;
 #[cfg(test)]
 mod tests;
 mod walk;
@@ -46,13 +46,10 @@ mod walk;
 // The parts see one another through this module, as the one file they were.
 use packet::*;
 use ray::*;
+use stack::Stack;
 
 /// Relative slack on the f32 entry and exit distances: 2⁻²¹ > γ₃ in f32 (see the module).
 const SLACK: f32 = 1.0 / (1u32 << 21) as f32;
-/// Deferred children kept on the traversal's own stack frame. W − 1 a level at most (seven),
-/// so more only in a tree deeper than nine levels where every node has all its children hit;
-/// beyond it they go to the heap (allocated only then).
-const INLINE: usize = 64;
 /// Marks a child reference as a leaf (its primitives start at the low bits' slot).
 const LEAF: u32 = 1 << 31;
 const EMPTY: u32 = u32::MAX;
@@ -122,26 +119,6 @@ impl Default for WideBvh {
             avx512: false,
             prefetch: false,
         }
-    }
-}
-
-/// A LIFO of deferred children: on the traversal's stack frame up to `INLINE`, on the heap
-/// beyond (allocated only then). Its slots are not filled when it is made (a fixed array
-/// was, for every ray: 2% of a sphereflake's instructions).
-struct Stack<T: Copy>(SmallVec<[T; INLINE]>);
-
-impl<T: Copy> Stack<T> {
-    #[inline(always)]
-    fn new() -> Self {
-        Stack(SmallVec::new())
-    }
-    #[inline(always)]
-    fn push(&mut self, v: T) {
-        self.0.push(v);
-    }
-    #[inline(always)]
-    fn pop(&mut self) -> Option<T> {
-        self.0.pop()
     }
 }
 

@@ -1,7 +1,7 @@
-//! The traversal's one use of `unsafe`: the AVX2 kernels (a packet's and a single ray's box
-//! tests, the sort of a node's hit children: their vector loads and stores), the AVX-512
-//! packet box test, and the walks compiled for AVX2 or AVX-512, called once the processor
-//! said it has them; and the prefetch hint.
+//! The traversal's `unsafe` but its stack's (`stack.rs`): the AVX2 kernels (a packet's and
+//! a single ray's box tests, the sort of a node's hit children: their vector loads and
+//! stores), the AVX-512 packet box test, and the walks compiled for AVX2 or AVX-512, called
+//! once the processor said it has them; and the prefetch hint.
 
 #![allow(unsafe_code)]
 
