@@ -116,7 +116,7 @@ pub struct TexturePoint {
 }
 
 impl World {
-    /// `ambient_colours`: each object's the `ambient_term` of its material's colour.
+    /// `ambient_colours`: for each object, the `ambient_term` of its material's colour.
     pub fn ambient_colours_of(&self) -> AmbientColours {
         let each: Vec<Rgb> = self
             .objects
@@ -126,10 +126,11 @@ impl World {
                 self.ambient_term(mat.color, mat)
             })
             .collect();
-        // The same bits (a NaN is not equal to itself: objects keep their own then).
-        let same = |c: &Rgb| c.0.map(f64::to_bits) == each[0].0.map(f64::to_bits);
+        // One colour only where all have the very same bits (−0 and +0 are equal numbers,
+        // not the same colour to write).
+        let bits = |c: &Rgb| c.0.map(f64::to_bits);
         match each.first() {
-            Some(&c) if each.iter().all(same) => AmbientColours::Uniform(c),
+            Some(&c) if each.iter().all(|e| bits(e) == bits(&c)) => AmbientColours::Uniform(c),
             _ => AmbientColours::PerObject(each),
         }
     }
