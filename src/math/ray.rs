@@ -1,16 +1,18 @@
 use glam::DVec3;
 
 /// A ray with a unit direction. `inv_dir` (slab tests) and the shear of the watertight
-/// triangle test (`perm`, `shear`) are computed once per ray, not per primitive.
+/// triangle test (`perm`, `shear`) are computed once per ray, not per primitive. Laid out as
+/// declared, its twelve f64 in a row: the AVX2 camera rays store them four at a time.
 #[derive(Clone, Copy, Debug)]
+#[repr(C)]
 pub struct Ray {
     pub origin: DVec3,
     pub dir: DVec3,
     pub inv_dir: DVec3,
-    /// Axis indices (kx, ky, kz): kz the dominant axis of `dir`, (kx, ky) keep the winding.
-    pub perm: [u8; 3],
     /// (Sx, Sy, Sz) = (dx/dz, dy/dz, 1/dz) in the permuted axes (Woop, Benthin & Wald 2013).
     pub shear: DVec3,
+    /// Axis indices (kx, ky, kz): kz the dominant axis of `dir`, (kx, ky) keep the winding.
+    pub perm: [u8; 3],
 }
 
 impl Ray {

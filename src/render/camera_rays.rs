@@ -10,6 +10,36 @@ use std::mem::MaybeUninit;
 /// `Ray::new`'s axes (kx, ky, kz) by kz, then by whether dir[kz] < 0 (kx and ky swapped).
 const PERMS: [[u8; 3]; 6] = [[1, 2, 0], [2, 1, 0], [2, 0, 1], [0, 2, 1], [0, 1, 2], [1, 0, 2]];
 
+// `fours_avx2` stores a ray's f64 as the twelve in a row from its start.
+const _: () = {
+    use std::mem::{offset_of, size_of};
+    // glam's DVec3 is `repr(C)` x, y, z.
+    assert!(size_of::<DVec3>() == 24);
+    assert!(offset_of!(Ray, origin) == 0 && offset_of!(Ray, dir) == 24);
+    assert!(offset_of!(Ray, inv_dir) == 48 && offset_of!(Ray, shear) == 72);
+};
+
+/// Rows of the 4×4 matrix whose columns are a, b, c, e: [a_i b_i c_i e_i] for lane i.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+fn transpose(
+    a: std::arch::x86_64::__m256d,
+    b: std::arch::x86_64::__m256d,
+    c: std::arch::x86_64::__m256d,
+    e: std::arch::x86_64::__m256d,
+) -> [std::arch::x86_64::__m256d; 4] {
+    use std::arch::x86_64::*;
+    // [a0 b0 a2 b2], [a1 b1 a3 b3], and the same of c and e.
+    let (ab0, ab1) = (_mm256_unpacklo_pd(a, b), _mm256_unpackhi_pd(a, b));
+    let (ce0, ce1) = (_mm256_unpacklo_pd(c, e), _mm256_unpackhi_pd(c, e));
+    [
+        _mm256_permute2f128_pd::<0x20>(ab0, ce0),
+        _mm256_permute2f128_pd::<0x20>(ab1, ce1),
+        _mm256_permute2f128_pd::<0x31>(ab0, ce0),
+        _mm256_permute2f128_pd::<0x31>(ab1, ce1),
+    ]
+}
+
 /// `PERMS` by a lane's code: 1 where x dominates (kz = 0), 2 where y does (kz = 1), neither
 /// for z, plus 4 where dir[kz] < 0. Codes 3 and 7 (both x and y) do not occur.
 const PERM_BY_CODE: [[u8; 3]; 8] = {
@@ -203,9 +233,9 @@ fn fours_avx2<P: FilmPositions + ?Sized>(
         let inv_len = _mm256_div_pd(one, _mm256_sqrt_pd(dot));
         let d = [vx, vy, vz].map(|v| _mm256_mul_pd(v, inv_len));
         let inv = d.map(|v| _mm256_div_pd(one, v));
-        let (dx, dy, dz) = (store(d[0]), store(d[1]), store(d[2]));
-        let (ix, iy, iz) = (store(inv[0]), store(inv[1]), store(inv[2]));
         if !shear {
+            let (dx, dy, dz) = (store(d[0]), store(d[1]), store(d[2]));
+            let (ix, iy, iz) = (store(inv[0]), store(inv[1]), store(inv[2]));
             for (i, ray) in o.iter_mut().enumerate() {
                 ray.write(Ray {
                     origin: camera.eye,
@@ -231,21 +261,30 @@ fn fours_avx2<P: FilmPositions + ?Sized>(
         let flip = _mm256_cmp_pd::<_CMP_LT_OQ>(kz_d, zero);
         let sx = _mm256_div_pd(_mm256_blendv_pd(next, after, flip), kz_d);
         let sy = _mm256_div_pd(_mm256_blendv_pd(after, next, flip), kz_d);
-        let (sx, sy, sz) = (store(sx), store(sy), store(pick(inv[0], inv[1], inv[2])));
+        let sz = store(pick(inv[0], inv[1], inv[2]));
         // Each lane's `PERM_BY_CODE` index, from its masks.
         let bit = |m: __m256d, b: i64| _mm256_and_si256(_mm256_castpd_si256(m), _mm256_set1_epi64x(b));
         let code = _mm256_or_si256(_mm256_or_si256(bit(on_x, 1), bit(on_y, 2)), bit(flip, 4));
         let mut codes = [0i64; 4];
         // SAFETY: `codes` holds four i64.
         unsafe { _mm256_storeu_si256(codes.as_mut_ptr().cast(), code) };
+        // Each ray's f64 after its origin, [dx dy dz ix] and [iy iz sx sy], as the rows of
+        // two 4×4 transposes, stored where `Ray` holds them; then sz and the permutation.
+        let first = transpose(d[0], d[1], d[2], inv[0]);
+        let second = transpose(inv[1], inv[2], sx, sy);
         for (i, ray) in o.iter_mut().enumerate() {
-            ray.write(Ray {
-                origin: camera.eye,
-                dir: DVec3::new(dx[i], dy[i], dz[i]),
-                inv_dir: DVec3::new(ix[i], iy[i], iz[i]),
-                perm: PERM_BY_CODE[(codes[i] & 7) as usize],
-                shear: DVec3::new(sx[i], sy[i], sz[i]),
-            });
+            let p = ray.as_mut_ptr();
+            // SAFETY: `p` is one `Ray`, whose f64 lie in a row from its start (`repr(C)`,
+            // checked at the top of this file): 3..7 and 7..11 are dir and inv_dir.x, and
+            // inv_dir.yz and shear.xy.
+            unsafe {
+                let f = p.cast::<f64>();
+                (&raw mut (*p).origin).write(camera.eye);
+                _mm256_storeu_pd(f.add(3), first[i]);
+                _mm256_storeu_pd(f.add(7), second[i]);
+                f.add(11).write(sz[i]);
+                (&raw mut (*p).perm).write(PERM_BY_CODE[(codes[i] & 7) as usize]);
+            }
         }
     });
     made
