@@ -251,7 +251,7 @@ impl<'w> Tracer<'w> {
     /// `primary` for several film positions at once (at most `PACKET`), their camera rays'
     /// closest hits found as one packet, and in an opaque scene their hits' shadow feelers
     /// too (`cast_feelers`); fewer than `MIN_PACKET` are traced one by one. `out[k]` is
-    /// `primary(pos[k])`: the same colour, the same recorder calls and stats, the samples
+    /// `primary(pos.at(k))`: the same colour, the same recorder calls and stats, the samples
     /// taken in order.
     /// (Out of line: one call a packet, and a function of its own in profiles.)
     #[inline(never)]
